@@ -440,7 +440,7 @@ mod tests {
         }
         let bad = MethodDesign { dither: DitherConfig::new(0.5, 0.0), ..design };
         assert!(
-            matches!(bad.build(Method::Dither), Err(Error::Controller(e)) if e.parameter == "frequency")
+            matches!(bad.build(Method::Dither), Err(Error::Config(e)) if e.parameter == "frequency")
         );
     }
 }

@@ -22,7 +22,7 @@
 use crate::{
     BoundaryLayer, ConfigError, Controller, DirectionLatch, Limits, Measurement, Output, Period,
     Real, Reference, SignSource, Terms,
-    error::{finite, non_negative, positive},
+    validate::{finite, non_negative, positive},
 };
 
 /// Configuration of [`SlotineLi`], checked once by [`SlotineLi::new`].

@@ -69,10 +69,8 @@
 mod adaptive;
 pub mod compensation;
 mod controller;
-mod error;
 mod limits;
 mod multi_axis;
-mod period;
 mod pid;
 mod real;
 pub mod sign;
@@ -85,17 +83,17 @@ pub use compensation::{
     SignShape, VelocitySource,
 };
 pub use controller::Controller;
-pub use error::{ConfigError, ErrorKind};
 pub use limits::Limits;
 pub use multi_axis::{
     FrictionSign, MassCoulombViscous, MultiAxisConfig, MultiAxisOutput, MultiAxisSlotineLi,
     Regressor, RegressorSignals,
 };
-pub use period::Period;
 pub use pid::{
     AntiWindup, DerivativeSource, Gains, IntegratorReversal, Mode, NeverReverse, Pid, PidConfig,
     ReversedPid,
 };
-pub use real::Real;
+pub use stiction_core::{ConfigError, ErrorKind, Period, Real};
+
 pub use sign::{BoundaryLayer, Direction, DirectionLatch, SignSource};
 pub use signal::{Measurement, Output, Reference, Terms};
+use stiction_core::validate;

@@ -1,10 +1,6 @@
 //! Validated lower and upper bounds.
 
-use crate::{
-    ConfigError, Real,
-    error::{ErrorKind, finite},
-    real::is_nan,
-};
+use crate::{ConfigError, ErrorKind, Real, real::is_nan, validate::finite};
 
 /// A closed interval `[min, max]`, checked once: neither bound is NaN and `min <= max`.
 ///

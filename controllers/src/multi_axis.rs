@@ -18,7 +18,7 @@ use nalgebra::{SMatrix, SVector};
 
 use crate::{
     BoundaryLayer, ConfigError, Measurement, Period, Real, Reference,
-    error::{finite, non_negative, positive},
+    validate::{finite, non_negative, positive},
 };
 
 /// The signals a regressor may depend on, all per axis.
@@ -62,25 +62,14 @@ pub struct MassCoulombViscous<T> {
     pub sign: FrictionSign<T>,
 }
 
-#[inline]
-fn hard_sign<T: Real>(v: T) -> T {
-    if v > T::zero() {
-        T::one()
-    } else if v < T::zero() {
-        -T::one()
-    } else {
-        T::zero()
-    }
-}
-
 impl<T: Real, const N: usize, const P: usize> Regressor<T, N, P> for MassCoulombViscous<T> {
     fn regressor(&self, signals: &RegressorSignals<T, N>) -> SMatrix<T, N, P> {
         const { assert!(P == 3 * N, "MassCoulombViscous needs P = 3 N parameters") };
         let mut y = SMatrix::<T, N, P>::zeros();
         for i in 0..N {
             let sign = match self.sign {
-                FrictionSign::Measured => hard_sign(signals.velocity[i]),
-                FrictionSign::Command => hard_sign(signals.command_velocity[i]),
+                FrictionSign::Measured => stiction_core::sign(signals.velocity[i]),
+                FrictionSign::Command => stiction_core::sign(signals.command_velocity[i]),
                 FrictionSign::Smoothed(layer) => layer.sign(signals.velocity[i]),
             };
             y[(i, 3 * i)] = signals.reference_acceleration[i];

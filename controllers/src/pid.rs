@@ -25,7 +25,7 @@
 use crate::{
     ConfigError, Controller, DirectionLatch, Limits, Measurement, Output, Period, Real, Reference,
     SignSource, Terms,
-    error::{non_negative, unit_interval},
+    validate::{non_negative, unit_interval},
 };
 
 /// Where the derivative term gets its rate from.

@@ -18,7 +18,7 @@
 
 use crate::{
     ConfigError, Measurement, Real, Reference,
-    error::{non_negative, positive},
+    validate::{non_negative, positive},
 };
 
 /// The velocity whose sign decides the direction of motion.

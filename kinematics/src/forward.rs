@@ -5,11 +5,12 @@
 //! pose by [`apply_twist`]. Because the residual is the closed-form IK itself, a converged pose
 //! reproduces the joints to within the tolerance by construction.
 
-use crate::error::{ConfigError, ErrorKind, positive};
 use crate::linear::Equilibrated;
 use crate::real::lit;
+use crate::{ConfigError, ErrorKind};
 use crate::{Joints, KinematicsError, ParallelMechanism, Real, apply_twist, pose::check_pose};
 use nalgebra::Isometry3;
+use stiction_core::validate::positive;
 
 /// How many times a Newton step may be halved before the iteration gives up: a step that must
 /// be cut by more than `2^-8` is not heading for a nearby solution.
@@ -60,7 +61,7 @@ impl<T: Real> ForwardConfig<T> {
     /// # Errors
     /// `singularity_threshold` not finite or outside `(0, 1)`.
     pub fn with_singularity_threshold(self, singularity_threshold: T) -> Result<Self, ConfigError> {
-        let singularity_threshold = crate::error::inside(
+        let singularity_threshold = stiction_core::validate::inside(
             "singularity_threshold",
             singularity_threshold,
             T::zero(),
@@ -89,12 +90,12 @@ impl<T: Real> ForwardConfig<T> {
 }
 
 impl<T: Real> Default for ForwardConfig<T> {
-    /// Tolerance [`Real::DEFAULT_TOLERANCE`], at most 20 steps (a warm start needs 1 to 3; a
+    /// Tolerance [`default_tolerance`](crate::default_tolerance), at most 20 steps (a warm start needs 1 to 3; a
     /// cold start from home, anywhere in the default workspaces, 3 to 6), singularity threshold
     /// `1e-3`.
     fn default() -> Self {
         Self {
-            tolerance: T::DEFAULT_TOLERANCE,
+            tolerance: crate::default_tolerance(),
             max_iterations: 20,
             singularity_threshold: lit(DEFAULT_SINGULARITY_THRESHOLD),
         }

@@ -127,11 +127,12 @@ mod prps;
 mod real;
 mod stewart;
 
-pub use error::{ConfigError, ErrorKind, KinematicsError};
+pub use error::KinematicsError;
 pub use forward::{ForwardConfig, ForwardSolution};
 pub use limits::JointLimits;
 pub use mechanism::ParallelMechanism;
 pub use pose::{JOINTS, Jacobian, Joints, Twist, apply_twist, pose_from_xyz_rpy};
 pub use prps::{ThreePrps, ThreePrpsParams};
-pub use real::Real;
+pub use real::default_tolerance;
 pub use stewart::{StewartGough, StewartParams};
+pub use stiction_core::{ConfigError, ErrorKind, Real};

@@ -1,6 +1,6 @@
 //! Joint strokes.
 
-use crate::error::{ConfigError, ErrorKind};
+use crate::{ConfigError, ErrorKind};
 use crate::{JOINTS, Joints, KinematicsError, Real};
 
 /// The stroke of every joint: joint `j` may move within `[lower[j], upper[j]]` (m).

@@ -4,10 +4,11 @@ use core::f64::consts::FRAC_PI_2;
 
 use nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector2, Vector3};
 
-use crate::error::{ConfigError, ErrorKind, positive};
 use crate::pose::{check_pose, set_line_row};
 use crate::real::{deg, lit};
+use crate::{ConfigError, ErrorKind};
 use crate::{Jacobian, JointLimits, Joints, KinematicsError, ParallelMechanism, Real};
+use stiction_core::validate::positive;
 
 /// Dimensions and strokes of a [`ThreePrps`]. The defaults are the reconstruction's.
 #[derive(Debug, Clone, Copy, PartialEq)]

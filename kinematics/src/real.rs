@@ -1,39 +1,19 @@
-//! The scalar types the kinematics run on.
+//! What the kinematics add to the shared scalar trait [`stiction_core::Real`].
 
-use nalgebra::RealField;
+use crate::Real;
 
-/// A real scalar the kinematics run on: `f32` or `f64`.
+/// The default tolerance of forward kinematics on the joint residual (m), by precision.
 ///
-/// The trait is sealed: every computation is tested for exactly these two types, and each type
-/// carries the default forward-kinematics tolerance that suits its precision.
-pub trait Real: RealField + Copy + sealed::Sealed {
-    /// Default tolerance of forward kinematics on the joint residual (m).
-    ///
-    /// For `f64`, `1e-12` m: some four orders of magnitude above the rounding noise of the
-    /// joint coordinates of a mechanism 0.1 m across. For `f32`, `1e-6` m: about ten times its
-    /// rounding noise, and still well below the 5 um resolution of the paper's position sensors.
-    const DEFAULT_TOLERANCE: Self;
+/// For `f64`, `1e-12` m: some four orders of magnitude above the rounding noise of the joint
+/// coordinates of a mechanism 0.1 m across. For `f32`, `1e-6` m: about ten times its rounding
+/// noise, and still well below the 5 um resolution of the paper's position sensors.
+#[must_use]
+pub fn default_tolerance<T: Real>() -> T {
+    // The sealed scalar is f32 or f64: tell them apart by their machine epsilon.
+    if T::default_epsilon() > lit(1e-10) { lit(1e-6) } else { lit(1e-12) }
 }
 
-impl Real for f32 {
-    const DEFAULT_TOLERANCE: f32 = 1e-6;
-}
-
-impl Real for f64 {
-    const DEFAULT_TOLERANCE: f64 = 1e-12;
-}
-
-mod sealed {
-    pub trait Sealed {}
-    impl Sealed for f32 {}
-    impl Sealed for f64 {}
-}
-
-/// Converts an `f64` constant into the scalar type.
-#[inline]
-pub(crate) fn lit<T: Real>(value: f64) -> T {
-    nalgebra::convert(value)
-}
+pub(crate) use stiction_core::lit;
 
 /// Converts an angle in degrees (an `f64` constant) into radians of the scalar type.
 #[inline]

@@ -4,11 +4,12 @@ use core::cmp::Ordering;
 
 use nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3};
 
-use crate::error::{ConfigError, ErrorKind, inside, positive};
 use crate::forward::DEFAULT_SINGULARITY_THRESHOLD;
 use crate::pose::{check_pose, set_line_row};
 use crate::real::{deg, lit};
+use crate::{ConfigError, ErrorKind};
 use crate::{Jacobian, JointLimits, Joints, KinematicsError, ParallelMechanism, Real};
+use stiction_core::validate::{inside, positive};
 
 /// Dimensions and strokes of a [`StewartGough`] platform. The defaults describe a small
 /// precision hexapod (a 200 mm base, a 120 mm plate, 120 mm legs with +-10 mm stroke).

@@ -1,9 +1,11 @@
 //! A one-axis voice-coil actuator: a moving mass driven by coil current through the force
 //! constant, with friction, optional viscous damping and a current limit.
 
-use crate::error::{ConfigError, finite, non_negative, positive, positive_or_infinite, too_small};
+use crate::ConfigError;
+use crate::Real;
 use crate::friction::FrictionModel;
-use crate::real::{Real, lit};
+use stiction_core::lit;
+use stiction_core::validate::{finite, non_negative, positive, positive_or_infinite, too_small};
 
 /// The paper's moving-coil mass (kg).
 pub(crate) const PAPER_MASS: f64 = 0.044;
@@ -69,7 +71,7 @@ impl<T: Real> ActuatorConfig<T> {
         finite("load", self.load)?;
         positive("period", self.period)?;
         if self.substeps == 0 {
-            return Err(ConfigError::TooSmall { parameter: "substeps", minimum: 1.0 });
+            return Err(stiction_core::validate::too_small("substeps", T::one()));
         }
         Ok(self)
     }
@@ -235,7 +237,7 @@ mod tests {
 
                 use crate::friction::{CoulombConfig, Friction, KarnoppConfig, StribeckConfig};
                 use crate::integrate;
-                use crate::{Actuator, ActuatorConfig, ConfigError, State};
+                use crate::{Actuator, ActuatorConfig, ConfigError, ErrorKind, State};
 
                 /// Bit patterns, so that `-0.0` and `0.0` differ.
                 fn bits(x: $t) -> $bits {
@@ -271,7 +273,10 @@ mod tests {
                     friction: Friction<$t>,
                 ) -> Actuator<$t, Friction<$t>> {
                     match Actuator::new(config, friction) {
-                        Err(ConfigError::TooSmall { parameter: "substeps", minimum }) => {
+                        Err(ConfigError {
+                            parameter: "substeps",
+                            kind: ErrorKind::TooSmall { minimum },
+                        }) => {
                             let substeps = minimum as u32;
                             Actuator::new(ActuatorConfig { substeps, ..config }, friction).unwrap()
                         }

@@ -2,10 +2,10 @@
 
 use nalgebra::SVector;
 
+use crate::ConfigError;
+use crate::Real;
 use crate::actuator::{Actuator, ActuatorConfig, State};
-use crate::error::ConfigError;
 use crate::friction::FrictionModel;
-use crate::real::Real;
 
 /// `N` independent actuators that share a control period, stepped with one current each.
 ///

@@ -4,9 +4,10 @@
 //! Heun's method (second order); static maps add exact location of velocity zero crossings,
 //! bristle models an exponential midpoint step.
 
+use crate::Real;
 use crate::actuator::{ActuatorConfig, State};
 use crate::friction::{FrictionModel, Stiction};
-use crate::real::{Real, lit, sgn};
+use stiction_core::{lit, sign};
 
 /// The mechanical parameters of a sub-step.
 #[derive(Clone, Copy, Debug)]
@@ -142,9 +143,9 @@ fn exact<T: Real, F: FrictionModel<T> + ?Sized>(
             if holds(applied, breakaway) {
                 return; // held: velocity exactly zero, position unchanged
             }
-            sgn(applied)
+            sign(applied)
         } else {
-            sgn(v0)
+            sign(v0)
         };
         let (k1, predicted, v1) = heun(v0, friction, body, applied, left);
         if v0 == T::zero() && direction * k1 <= T::zero() {

@@ -17,8 +17,8 @@
 //!
 //! | model | force | sticking |
 //! | --- | --- | --- |
-//! | [`Coulomb`] | `F_c sgn(v) + F_v v` | exact, breakaway at `F_c` |
-//! | [`Stribeck`] | `(F_c + (F_s - F_c) exp(-\|v/v_s\|^a)) sgn(v) + F_v v` | exact, breakaway at `F_s` |
+//! | [`Coulomb`] | `F_c sign(v) + F_v v` | exact, breakaway at `F_c` |
+//! | [`Stribeck`] | `(F_c + (F_s - F_c) exp(-\|v/v_s\|^a)) sign(v) + F_v v` | exact, breakaway at `F_s` |
 //! | [`Karnopp`] | Stribeck outside `\|v\| < dv`, balances the applied force inside | band |
 //! | [`Dahl`] | `sigma_0 z`, `z' = v - sigma_0 \|v\| z / F_c` | presliding |
 //! | [`LuGre`] | `sigma_0 z + sigma_1 z' + sigma_2 v`, `z' = v - sigma_0 \|v\| z / g(v)` | presliding |
@@ -92,28 +92,25 @@
 //!
 //! // A bad parameter names itself.
 //! let err = StribeckConfig { stiction: 0.3, ..StribeckConfig::paper(0.4) }.build();
-//! assert_eq!(err.unwrap_err().parameter(), "stiction");
+//! assert_eq!(err.unwrap_err().parameter, "stiction");
 //! # Ok(())
 //! # }
 //! ```
 
 mod actuator;
 mod axes;
-mod error;
 mod friction;
 mod integrate;
-mod real;
 mod sensor;
 
 pub use actuator::{Actuator, ActuatorConfig, State};
 pub use axes::Axes;
-pub use error::ConfigError;
 pub use friction::{
     Coulomb, CoulombConfig, Dahl, DahlConfig, Friction, FrictionModel, Karnopp, KarnoppConfig,
     LuGre, LuGreConfig, Stiction, Stribeck, StribeckConfig,
 };
-pub use real::Real;
 pub use sensor::{
     PositionSensor, PositionSensorConfig, VelocityEstimator, VelocityEstimatorConfig,
     VelocityFilter,
 };
+pub use stiction_core::{ConfigError, ErrorKind, Period, Real};

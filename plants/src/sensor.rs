@@ -5,8 +5,10 @@ use rand_distr::{Distribution, StandardNormal};
 use rand_pcg::Pcg64;
 use rand_pcg::rand_core::SeedableRng;
 
-use crate::error::{ConfigError, non_negative, positive};
-use crate::real::{Real, lit};
+use crate::ConfigError;
+use crate::Real;
+use stiction_core::lit;
+use stiction_core::validate::{non_negative, positive};
 
 /// Parameters of a [`PositionSensor`].
 #[derive(Clone, Copy, Debug, PartialEq)]

@@ -125,7 +125,7 @@ proptest! {
 fn bad_actuator_parameters_are_named() {
     let p = ActuatorConfig::<f64>::paper();
     let lugre = paper_lugre();
-    let name = |c: ActuatorConfig<f64>| Actuator::new(c, lugre).err().unwrap().parameter();
+    let name = |c: ActuatorConfig<f64>| Actuator::new(c, lugre).err().unwrap().parameter;
     assert_eq!(name(ActuatorConfig { mass: 0.0, ..p }), "mass");
     assert_eq!(name(ActuatorConfig { force_constant: -0.8, ..p }), "force_constant");
     assert_eq!(name(ActuatorConfig { damping: -1.0, ..p }), "damping");
@@ -138,7 +138,7 @@ fn bad_actuator_parameters_are_named() {
     assert!(Actuator::new(ActuatorConfig { current_limit: f64::INFINITY, ..p }, lugre).is_ok());
 
     let mut coil = Actuator::new(p, lugre).unwrap();
-    assert_eq!(coil.set_load(f64::NAN).unwrap_err().parameter(), "load");
+    assert_eq!(coil.set_load(f64::NAN).unwrap_err().parameter, "load");
     assert_eq!(coil.config().load, 0.0);
 }
 
@@ -147,9 +147,7 @@ fn sub_steps_too_long_for_the_model_are_rejected_with_the_minimum_count() {
     // Karnopp's 0.1 mm/s band at 0.6 N on 0.044 kg needs h <= 7.3 us: 137 sub-steps per ms.
     let karnopp = KarnoppConfig { band: 1e-4, ..KarnoppConfig::paper(0.4) }.build().unwrap();
     let err = Actuator::new(ActuatorConfig::paper(), karnopp).unwrap_err();
-    let ConfigError::TooSmall { parameter, minimum } = err else { panic!("{err:?}") };
-    assert_eq!(parameter, "substeps");
-    assert_eq!(minimum, 137.0);
+    assert_eq!(err, ConfigError::new("substeps", ErrorKind::TooSmall { minimum: 137.0 }));
     let enough = ActuatorConfig { substeps: 137, ..ActuatorConfig::paper() };
     assert!(Actuator::new(enough, karnopp).is_ok());
 
@@ -157,7 +155,7 @@ fn sub_steps_too_long_for_the_model_are_rejected_with_the_minimum_count() {
     let one = ActuatorConfig { substeps: 1, ..ActuatorConfig::paper() };
     assert!(Actuator::new(one, paper_lugre()).is_ok());
     let long = ActuatorConfig { period: 2e-3, ..one };
-    assert_eq!(Actuator::new(long, paper_lugre()).unwrap_err().parameter(), "substeps");
+    assert_eq!(Actuator::new(long, paper_lugre()).unwrap_err().parameter, "substeps");
 }
 
 #[test]

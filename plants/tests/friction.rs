@@ -209,7 +209,7 @@ mod validation {
     use stiction_plants::*;
 
     fn name<M>(result: Result<M, ConfigError>) -> &'static str {
-        result.err().expect("should be rejected").parameter()
+        result.err().expect("should be rejected").parameter
     }
 
     #[test]
@@ -245,9 +245,9 @@ mod validation {
     #[test]
     fn errors_say_what_is_wrong() {
         let e = StribeckConfig { stiction: 0.3, ..StribeckConfig::<f64>::paper(0.4) }.build();
-        assert_eq!(e.unwrap_err().to_string(), "`stiction` must be at least `coulomb`");
+        assert_eq!(e.unwrap_err().to_string(), "invalid `stiction`: must be at least `coulomb`");
         let e = DahlConfig { coulomb: 0.4, stiffness: f64::NAN }.build();
-        assert_eq!(e.unwrap_err().to_string(), "`stiffness` must be a finite number");
+        assert_eq!(e.unwrap_err().to_string(), "invalid `stiffness`: must be a finite number");
     }
 
     #[test]

@@ -99,11 +99,11 @@ fn first_order_filter_follows_its_exponential_step_response() {
 #[test]
 fn bad_sensor_parameters_are_named() {
     let p = PositionSensorConfig::<f64>::paper();
-    let name = |c: PositionSensorConfig<f64>| c.build().err().unwrap().parameter();
+    let name = |c: PositionSensorConfig<f64>| c.build().err().unwrap().parameter;
     assert_eq!(name(PositionSensorConfig { resolution: -1e-6, ..p }), "resolution");
     assert_eq!(name(PositionSensorConfig { noise_std: f64::NAN, ..p }), "noise_std");
     let v = |period, filter| {
-        VelocityEstimatorConfig { period, filter }.build().err().unwrap().parameter()
+        VelocityEstimatorConfig { period, filter }.build().err().unwrap().parameter
     };
     assert_eq!(v(0.0, VelocityFilter::Difference), "period");
     assert_eq!(v(1e-3, VelocityFilter::FirstOrder { time_constant: -1.0 }), "time_constant");

@@ -2,10 +2,12 @@
 
 use nalgebra::Vector3;
 
-use crate::error::{Error, ErrorKind, finite, positive};
+use crate::error::finite;
 use crate::phase::{Phase, validated_ramp};
 use crate::scalar::lit;
-use crate::{Real, Reversals, Sample, Trajectory};
+use crate::{ConfigError, ErrorKind};
+use crate::{Reversals, Sample, Scalar, Trajectory};
+use stiction_core::validate::positive;
 
 /// `p(t) = centre + radius * (cos(theta) u + sin(theta) v)`: a circle in the plane spanned by
 /// the orthonormal axes `u` and `v` through `centre`.
@@ -26,10 +28,10 @@ use crate::{Real, Reversals, Sample, Trajectory};
 /// let start = circle.sample(0.0);
 /// assert_eq!(start.position, Vector3::new(1.5e-3, 0.0, 0.04));
 /// assert_eq!(start.velocity, Vector3::zeros());
-/// # Ok::<(), stiction_trajectories::Error>(())
+/// # Ok::<(), stiction_trajectories::ConfigError>(())
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Circle<T: Real> {
+pub struct Circle<T: Scalar> {
     centre: Vector3<T>,
     radius: T,
     u: Vector3<T>,
@@ -41,7 +43,7 @@ pub struct Circle<T: Real> {
 /// Configures a [`Circle`]; see [`Circle::builder`].
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[must_use]
-pub struct CircleBuilder<T: Real> {
+pub struct CircleBuilder<T: Scalar> {
     centre: Vector3<T>,
     radius: T,
     period: T,
@@ -53,7 +55,7 @@ pub struct CircleBuilder<T: Real> {
     accept_velocity_step: bool,
 }
 
-impl<T: Real> Circle<T> {
+impl<T: Scalar> Circle<T> {
     /// A circle about `centre` (m) of `radius` (m, positive), one revolution per `period` (s,
     /// positive) at full speed; by default in the xy plane, counter-clockwise, starting at angle
     /// 0 with a ramp time of one period.
@@ -110,7 +112,7 @@ impl<T: Real> Circle<T> {
     }
 }
 
-impl<T: Real> CircleBuilder<T> {
+impl<T: Scalar> CircleBuilder<T> {
     /// The start angle `theta(0)` (rad), measured from `u` towards `v`; default 0.
     pub fn start_angle(mut self, start_angle: T) -> Self {
         self.start_angle = start_angle;
@@ -154,7 +156,7 @@ impl<T: Real> CircleBuilder<T> {
     ///
     /// A non-finite parameter, a radius or period that is not positive, a negative ramp time, a
     /// zero ramp time that was not accepted, or plane axes that are not orthonormal.
-    pub fn build(self) -> Result<Circle<T>, Error> {
+    pub fn build(self) -> Result<Circle<T>, ConfigError> {
         let period = positive("period", self.period)?;
         let ramp = validated_ramp(self.ramp_time, self.accept_velocity_step)?;
         let (u, v) = orthonormal(finite("u", self.u)?, finite("v", self.v)?)?;
@@ -175,18 +177,21 @@ impl<T: Real> CircleBuilder<T> {
 }
 
 /// `u` and `v` cleaned by Gram-Schmidt, if they are orthonormal to within `sqrt(epsilon)`.
-fn orthonormal<T: Real>(u: Vector3<T>, v: Vector3<T>) -> Result<(Vector3<T>, Vector3<T>), Error> {
+fn orthonormal<T: Scalar>(
+    u: Vector3<T>,
+    v: Vector3<T>,
+) -> Result<(Vector3<T>, Vector3<T>), ConfigError> {
     let tolerance = T::default_epsilon().sqrt();
     let unit = |w: &Vector3<T>| (w.norm_squared() - T::one()).abs() <= tolerance;
     if !(unit(&u) && unit(&v) && u.dot(&v).abs() <= tolerance) {
-        return Err(Error::new("plane", ErrorKind::NotOrthonormal));
+        return Err(ConfigError::new("plane", ErrorKind::NotOrthonormal));
     }
     let u = u.normalize();
     let v = (v - u * u.dot(&v)).normalize();
     Ok((u, v))
 }
 
-impl<T: Real> Trajectory for Circle<T> {
+impl<T: Scalar> Trajectory for Circle<T> {
     type Scalar = T;
     type Point = Vector3<T>;
 
@@ -209,7 +214,7 @@ impl<T: Real> Trajectory for Circle<T> {
     }
 }
 
-impl<T: Real> Reversals for Circle<T> {
+impl<T: Scalar> Reversals for Circle<T> {
     /// Component 0, 1 or 2 (x, y, z): [`Circle::reversals_along`] the coordinate axis.
     fn reversals(&self, component: usize, t0: T, t1: T) -> impl Iterator<Item = T> {
         let mut axis = Vector3::zeros();

@@ -32,8 +32,10 @@
 //! 0.47 um (linear), 8 nm (Catmull-Rom) and 0.025 nm (Hermite), all below the 5 um sensor
 //! resolution.
 
-use crate::error::{Error, finite, positive};
+use crate::ConfigError;
+use crate::error::finite;
 use nalgebra::RealField;
+use stiction_core::validate::positive;
 
 use crate::scalar::{lit, one, zero};
 use crate::{Sample, Value};
@@ -63,7 +65,7 @@ struct Cubic<P: Value> {
 }
 
 impl<P: Value> Cubic<P> {
-    fn new(period: P::Scalar, initial: P) -> Result<Self, Error> {
+    fn new(period: P::Scalar, initial: P) -> Result<Self, ConfigError> {
         let period = positive("coarse_period", period)?;
         let initial = finite("initial", initial)?;
         Ok(Self {
@@ -117,7 +119,7 @@ macro_rules! impl_fine_interpolator {
 /// let mid = joint.sample(0.5);
 /// assert_eq!(mid.position, 4e-6);
 /// assert!((mid.velocity - 1e-3).abs() < 1e-15);
-/// # Ok::<(), stiction_trajectories::Error>(())
+/// # Ok::<(), stiction_trajectories::ConfigError>(())
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct LinearInterpolator<P: Value> {
@@ -132,7 +134,7 @@ impl<P: Value> LinearInterpolator<P> {
     /// # Errors
     ///
     /// A coarse period that is not positive and finite, or a non-finite initial value.
-    pub fn new(coarse_period: P::Scalar, initial: P) -> Result<Self, Error> {
+    pub fn new(coarse_period: P::Scalar, initial: P) -> Result<Self, ConfigError> {
         Ok(Self { last: initial, cubic: Cubic::new(coarse_period, initial)? })
     }
 
@@ -157,7 +159,7 @@ impl_fine_interpolator!(LinearInterpolator, 1.0);
 /// joints.push(SVector::repeat(1e-6));
 /// let command = joints.sample(0.125); // 1 ms into the interval
 /// assert!(command.position.iter().all(|q| q.is_finite()));
-/// # Ok::<(), stiction_trajectories::Error>(())
+/// # Ok::<(), stiction_trajectories::ConfigError>(())
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct CatmullRomInterpolator<P: Value> {
@@ -173,7 +175,7 @@ impl<P: Value> CatmullRomInterpolator<P> {
     /// # Errors
     ///
     /// A coarse period that is not positive and finite, or a non-finite initial value.
-    pub fn new(coarse_period: P::Scalar, initial: P) -> Result<Self, Error> {
+    pub fn new(coarse_period: P::Scalar, initial: P) -> Result<Self, ConfigError> {
         Ok(Self { history: [initial; 4], cubic: Cubic::new(coarse_period, initial)? })
     }
 
@@ -203,7 +205,7 @@ impl_fine_interpolator!(CatmullRomInterpolator, 2.0);
 /// let mut joint = HermiteInterpolator::new(0.008, 0.0_f64)?;
 /// joint.push(8e-6, 1e-3); // position (m) and velocity (m/s) of the next coarse sample
 /// assert!((joint.sample(1.0).position - 8e-6).abs() < 1e-18);
-/// # Ok::<(), stiction_trajectories::Error>(())
+/// # Ok::<(), stiction_trajectories::ConfigError>(())
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct HermiteInterpolator<P: Value> {
@@ -218,7 +220,7 @@ impl<P: Value> HermiteInterpolator<P> {
     /// # Errors
     ///
     /// A coarse period that is not positive and finite, or a non-finite initial value.
-    pub fn new(coarse_period: P::Scalar, initial: P) -> Result<Self, Error> {
+    pub fn new(coarse_period: P::Scalar, initial: P) -> Result<Self, ConfigError> {
         Ok(Self { last: (initial, P::zeros()), cubic: Cubic::new(coarse_period, initial)? })
     }
 

@@ -22,7 +22,7 @@
 //! and give the command at each fine tick, with error bounds in their documentation.
 //!
 //! Conventions: SI units; parameters are validated once, at construction, with a typed
-//! [`Error`]; sampling, pushing and interpolating never allocate and never panic. Every
+//! [`ConfigError`]; sampling, pushing and interpolating never allocate and never panic. Every
 //! trajectory starts at `t = 0` and rests at its start state before it.
 //!
 //! ```
@@ -58,7 +58,7 @@
 //!         }
 //!     }
 //! }
-//! # Ok::<(), stiction_trajectories::Error>(())
+//! # Ok::<(), stiction_trajectories::ConfigError>(())
 //! ```
 
 mod circle;
@@ -76,15 +76,15 @@ mod sync;
 mod trajectory;
 
 pub use circle::{Circle, CircleBuilder};
-pub use error::{Error, ErrorKind};
 pub use interpolate::{
     CatmullRomInterpolator, FineInterpolator, HermiteInterpolator, LinearInterpolator,
 };
 pub use polynomial::Polynomial;
 pub use profile::{Limits, Profile};
 pub use sample::Sample;
-pub use scalar::{Real, Value};
+pub use scalar::{Scalar, Value};
 pub use sequence::{Sequence, Shape};
 pub use sine::{Sine, SineBuilder};
+pub use stiction_core::{ConfigError, ErrorKind, Period, Real};
 pub use sync::Synchronized;
 pub use trajectory::{Reversals, Trajectory};

@@ -16,10 +16,11 @@
 //! ramp the path lags a path started at full speed by `T_r / 2`. `T_r = 0` starts at full rate
 //! (a velocity step at `t = 0`).
 
-use crate::error::{Error, ErrorKind, non_negative};
 use crate::roots::bisect;
 use crate::scalar::lit;
-use crate::{Real, Sample};
+use crate::{ConfigError, ErrorKind};
+use crate::{Sample, Scalar};
+use stiction_core::validate::non_negative;
 
 /// A validated angle profile (the callers check the parameters).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -36,7 +37,7 @@ pub(crate) struct Phase<T> {
     direction: T,
 }
 
-impl<T: Real> Phase<T> {
+impl<T: Scalar> Phase<T> {
     pub(crate) fn new(start: T, period: T, ramp: T, direction: T) -> Self {
         Self { start, period, rate: T::two_pi() / period, ramp, direction }
     }
@@ -127,7 +128,7 @@ impl<T: Real> Phase<T> {
 
 /// The quintic smoothstep `10 x^3 - 15 x^4 + 6 x^5`: 0 to 1 with zero first and second
 /// derivatives at both ends.
-fn smoothstep<T: Real>(x: T) -> T {
+fn smoothstep<T: Scalar>(x: T) -> T {
     x * x * x * (lit::<T>(10.0) + x * (lit::<T>(6.0) * x - lit(15.0)))
 }
 
@@ -142,7 +143,7 @@ pub(crate) struct Crossings<T> {
     done: bool,
 }
 
-impl<T: Real> Iterator for Crossings<T> {
+impl<T: Scalar> Iterator for Crossings<T> {
     type Item = T;
 
     fn next(&mut self) -> Option<T> {
@@ -165,10 +166,10 @@ impl<T: Real> Iterator for Crossings<T> {
 
 /// The ramp time (s) if it is finite and not negative, and positive unless the velocity step it
 /// causes is accepted.
-pub(crate) fn validated_ramp<T: Real>(ramp_time: T, accept_step: bool) -> Result<T, Error> {
+pub(crate) fn validated_ramp<T: Scalar>(ramp_time: T, accept_step: bool) -> Result<T, ConfigError> {
     let ramp = non_negative("ramp_time", ramp_time)?;
     if ramp == T::zero() && !accept_step {
-        Err(Error::new("ramp_time", ErrorKind::VelocityStep))
+        Err(ConfigError::new("ramp_time", ErrorKind::VelocityStep))
     } else {
         Ok(ramp)
     }

@@ -1,9 +1,13 @@
 //! Polynomial point-to-point moves: cubic, quintic and minimum-jerk.
 
-use crate::error::{Error, finite, positive};
+use stiction_core::sign;
+
+use crate::ConfigError;
+use crate::error::finite;
 use crate::roots::{MAX_COEFFICIENTS, horner, roots_in};
 use crate::scalar::lit;
-use crate::{Real, Reversals, Sample, Trajectory};
+use crate::{Reversals, Sample, Scalar, Trajectory};
+use stiction_core::validate::positive;
 
 /// A move of prescribed duration `T` whose position is a polynomial in `tau = t / T`, matching
 /// boundary states at both ends:
@@ -23,7 +27,7 @@ use crate::{Real, Reversals, Sample, Trajectory};
 /// let mv = Polynomial::minimum_jerk(0.0, 2e-3, 0.5)?;
 /// assert_eq!(mv.sample(0.5).position, 2e-3);
 /// assert_eq!(mv.sample(9.0).velocity, 0.0);
-/// # Ok::<(), stiction_trajectories::Error>(())
+/// # Ok::<(), stiction_trajectories::ConfigError>(())
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Polynomial<T> {
@@ -37,14 +41,14 @@ pub struct Polynomial<T> {
     end: Sample<T>,
 }
 
-impl<T: Real> Polynomial<T> {
+impl<T: Scalar> Polynomial<T> {
     /// The cubic from position `x0` (m) with velocity `v0` (m/s) to `x1` with `v1` in `duration`
     /// (s, positive).
     ///
     /// # Errors
     ///
     /// A non-finite value or a duration that is not positive.
-    pub fn cubic(x0: T, v0: T, x1: T, v1: T, duration: T) -> Result<Self, Error> {
+    pub fn cubic(x0: T, v0: T, x1: T, v1: T, duration: T) -> Result<Self, ConfigError> {
         let start = Sample {
             position: finite("x0", x0)?,
             velocity: finite("v0", v0)?,
@@ -72,7 +76,7 @@ impl<T: Real> Polynomial<T> {
     /// # Errors
     ///
     /// A non-finite value or a duration that is not positive.
-    pub fn quintic(start: Sample<T>, end: Sample<T>, duration: T) -> Result<Self, Error> {
+    pub fn quintic(start: Sample<T>, end: Sample<T>, duration: T) -> Result<Self, ConfigError> {
         for (name, value) in [
             ("start.position", start.position),
             ("start.velocity", start.velocity),
@@ -100,7 +104,7 @@ impl<T: Real> Polynomial<T> {
     /// # Errors
     ///
     /// A non-finite value or a duration that is not positive.
-    pub fn minimum_jerk(x0: T, x1: T, duration: T) -> Result<Self, Error> {
+    pub fn minimum_jerk(x0: T, x1: T, duration: T) -> Result<Self, ConfigError> {
         finite("x0", x0)?;
         finite("x1", x1)?;
         Self::quintic(Sample::rest(x0), Sample::rest(x1), duration)
@@ -152,7 +156,7 @@ impl<T: Real> Polynomial<T> {
 }
 
 /// The polynomial `sum c[k] x^k` and its first two derivatives at `x`.
-fn horner_derivatives<T: Real>(c: &[T], x: T) -> (T, T, T) {
+fn horner_derivatives<T: Scalar>(c: &[T], x: T) -> (T, T, T) {
     let (mut p, mut dp, mut half_ddp) = (T::zero(), T::zero(), T::zero());
     for &ck in c.iter().rev() {
         half_ddp = half_ddp * x + dp;
@@ -163,7 +167,7 @@ fn horner_derivatives<T: Real>(c: &[T], x: T) -> (T, T, T) {
 }
 
 /// Continues `state` with its velocity for `dt` (s).
-fn coast<T: Real>(state: Sample<T>, dt: T) -> Sample<T> {
+fn coast<T: Scalar>(state: Sample<T>, dt: T) -> Sample<T> {
     Sample {
         position: state.position + state.velocity * dt,
         velocity: state.velocity,
@@ -171,7 +175,7 @@ fn coast<T: Real>(state: Sample<T>, dt: T) -> Sample<T> {
     }
 }
 
-impl<T: Real> Trajectory for Polynomial<T> {
+impl<T: Scalar> Trajectory for Polynomial<T> {
     type Scalar = T;
     type Point = T;
 
@@ -193,7 +197,7 @@ impl<T: Real> Trajectory for Polynomial<T> {
     }
 }
 
-impl<T: Real> Reversals for Polynomial<T> {
+impl<T: Scalar> Reversals for Polynomial<T> {
     /// The sign changes of the velocity polynomial inside the move (a rest-to-rest move has
     /// none); outside it the velocity is constant.
     fn reversals(&self, component: usize, t0: T, t1: T) -> impl Iterator<Item = T> {
@@ -215,7 +219,7 @@ impl<T: Real> Reversals for Polynomial<T> {
         let mut left = T::zero();
         for right in inner.chain(core::iter::once(T::one())) {
             let s = sign(horner(&velocity, (left + right) * lit(0.5)));
-            if s != 0 {
+            if s != T::zero() {
                 if last == -s {
                     events[count] = left * self.duration;
                     count += 1;
@@ -225,16 +229,5 @@ impl<T: Real> Reversals for Polynomial<T> {
             left = right;
         }
         events.into_iter().take(count).filter(move |&t| t >= t0 && t <= t1)
-    }
-}
-
-/// -1, 0 or +1.
-pub(crate) fn sign<T: Real>(x: T) -> i8 {
-    if x > T::zero() {
-        1
-    } else if x < T::zero() {
-        -1
-    } else {
-        0
     }
 }

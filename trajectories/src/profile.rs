@@ -1,9 +1,11 @@
 //! Time-optimal rest-to-rest moves under velocity and acceleration limits (trapezoidal velocity)
 //! and, with a jerk limit, jerk-limited S-curves.
 
-use crate::error::{Error, ErrorKind, finite, positive};
+use crate::error::finite;
 use crate::scalar::lit;
-use crate::{Real, Reversals, Sample, Trajectory};
+use crate::{ConfigError, ErrorKind};
+use crate::{Reversals, Sample, Scalar, Trajectory};
+use stiction_core::validate::positive;
 
 /// Kinematic limits of a move; all positive and finite. Without a jerk limit a move has a
 /// trapezoidal velocity profile (the acceleration jumps), with one an S-curve.
@@ -17,7 +19,7 @@ pub struct Limits<T> {
     pub jerk: Option<T>,
 }
 
-impl<T: Real> Limits<T> {
+impl<T: Scalar> Limits<T> {
     /// Velocity (m/s) and acceleration (m/s²) limits, jerk unlimited.
     #[must_use]
     pub fn new(velocity: T, acceleration: T) -> Self {
@@ -30,7 +32,7 @@ impl<T: Real> Limits<T> {
         Self { jerk: Some(jerk), ..self }
     }
 
-    fn validated(self) -> Result<Self, Error> {
+    fn validated(self) -> Result<Self, ConfigError> {
         positive("velocity", self.velocity)?;
         positive("acceleration", self.acceleration)?;
         if let Some(jerk) = self.jerk {
@@ -66,7 +68,7 @@ impl<T: Real> Limits<T> {
 /// assert_eq!(mv.duration(), Some(2.0)); // triangular: 1 s up to 1 m/s, 1 s down
 /// let s_curve = Profile::new(0.0, 1.0, Limits::new(1.0, 1.0).with_jerk(10.0))?;
 /// assert!(s_curve.duration().unwrap() > 2.0);
-/// # Ok::<(), stiction_trajectories::Error>(())
+/// # Ok::<(), stiction_trajectories::ConfigError>(())
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Profile<T> {
@@ -92,13 +94,13 @@ pub struct Profile<T> {
     duration: T,
 }
 
-impl<T: Real> Profile<T> {
+impl<T: Scalar> Profile<T> {
     /// The fastest move from rest at `start` (m) to rest at `end` within `limits`.
     ///
     /// # Errors
     ///
     /// A non-finite position, or a limit that is not positive and finite.
-    pub fn new(start: T, end: T, limits: Limits<T>) -> Result<Self, Error> {
+    pub fn new(start: T, end: T, limits: Limits<T>) -> Result<Self, ConfigError> {
         let limits = limits.validated()?;
         let distance = (finite("end", end)? - finite("start", start)?).abs();
         if distance == T::zero() {
@@ -137,7 +139,12 @@ impl<T: Real> Profile<T> {
     ///
     /// As [`new`](Self::new); a duration that is not finite and positive; and
     /// [`ErrorKind::Infeasible`] when the duration is shorter than the fastest move.
-    pub fn with_duration(start: T, end: T, limits: Limits<T>, duration: T) -> Result<Self, Error> {
+    pub fn with_duration(
+        start: T,
+        end: T,
+        limits: Limits<T>,
+        duration: T,
+    ) -> Result<Self, ConfigError> {
         let fastest = Self::new(start, end, limits)?;
         fastest.stretched(positive("duration", duration)?)
     }
@@ -147,12 +154,12 @@ impl<T: Real> Profile<T> {
     /// # Errors
     ///
     /// [`ErrorKind::Infeasible`] when `duration` is shorter than the move (beyond rounding).
-    pub fn stretched(&self, duration: T) -> Result<Self, Error> {
+    pub fn stretched(&self, duration: T) -> Result<Self, ConfigError> {
         let duration = finite("duration", duration)?;
         let slack = T::one() - lit::<T>(4.0) * T::default_epsilon();
         if duration < self.duration * slack {
             let minimum_duration = self.duration.to_f64();
-            return Err(Error::new("duration", ErrorKind::Infeasible { minimum_duration }));
+            return Err(ConfigError::new("duration", ErrorKind::Infeasible { minimum_duration }));
         }
         if self.start == self.end {
             return Ok(Self { duration: duration.max(T::zero()), ..*self });
@@ -298,11 +305,11 @@ impl<T: Real> Profile<T> {
 }
 
 /// The jerk-phase and constant-acceleration durations (s) of an S-curve from rest to `v`.
-fn s_curve_phases<T: Real>(v: T, a: T, j: T) -> (T, T) {
+fn s_curve_phases<T: Scalar>(v: T, a: T, j: T) -> (T, T) {
     if v * j >= a * a { (a / j, v / a - a / j) } else { ((v / j).sqrt(), T::zero()) }
 }
 
-impl<T: Real> Trajectory for Profile<T> {
+impl<T: Scalar> Trajectory for Profile<T> {
     type Scalar = T;
     type Point = T;
 
@@ -338,7 +345,7 @@ impl<T: Real> Trajectory for Profile<T> {
     }
 }
 
-impl<T: Real> Reversals for Profile<T> {
+impl<T: Scalar> Reversals for Profile<T> {
     /// None: the velocity keeps the sign of the displacement throughout.
     fn reversals(&self, _component: usize, _t0: T, _t1: T) -> impl Iterator<Item = T> {
         core::iter::empty()

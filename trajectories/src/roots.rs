@@ -1,10 +1,10 @@
 //! Root finding for the event computations: bisection and real polynomial roots on an interval.
 
-use crate::Real;
+use crate::Scalar;
 
 /// A root of the continuous `f` in `[lo, hi]`, where `f(lo)` and `f(hi)` do not have the same
 /// strict sign, to the resolution of `T` relative to the interval's width.
-pub(crate) fn bisect<T: Real>(f: impl Fn(T) -> T, mut lo: T, mut hi: T) -> T {
+pub(crate) fn bisect<T: Scalar>(f: impl Fn(T) -> T, mut lo: T, mut hi: T) -> T {
     let f_lo = f(lo);
     if f_lo == T::zero() {
         return lo;
@@ -35,7 +35,7 @@ pub(crate) fn bisect<T: Real>(f: impl Fn(T) -> T, mut lo: T, mut hi: T) -> T {
 }
 
 /// The polynomial `sum c[k] x^k` at `x` (Horner).
-pub(crate) fn horner<T: Real>(c: &[T], x: T) -> T {
+pub(crate) fn horner<T: Scalar>(c: &[T], x: T) -> T {
     c.iter().rev().fold(T::zero(), |acc, &ck| acc * x + ck)
 }
 
@@ -50,7 +50,7 @@ pub(crate) const MAX_COEFFICIENTS: usize = 6;
 /// not have the same strict sign, and bisection finds it. Roots of even multiplicity are found
 /// only when the polynomial evaluates to exactly zero there, which is all the event code needs:
 /// it asks for sign changes.
-pub(crate) fn roots_in<T: Real>(c: &[T], lo: T, hi: T, out: &mut [T; MAX_COEFFICIENTS]) -> usize {
+pub(crate) fn roots_in<T: Scalar>(c: &[T], lo: T, hi: T, out: &mut [T; MAX_COEFFICIENTS]) -> usize {
     // Trailing zeros do not raise the degree.
     let len = c.iter().rposition(|&ck| ck != T::zero()).map_or(0, |i| i + 1);
     let c = &c[..len.min(MAX_COEFFICIENTS)];

@@ -4,35 +4,26 @@
 use core::fmt::Debug;
 use core::ops::{Add, Sub};
 
-use nalgebra::{RealField, SVector};
+use nalgebra::SVector;
+
+use crate::Real;
 
 mod sealed {
     pub trait Sealed {}
     impl Sealed for f32 {}
     impl Sealed for f64 {}
-    impl<T: super::Real, const N: usize> Sealed for nalgebra::SVector<T, N> {}
+    impl<T: super::Scalar, const N: usize> Sealed for nalgebra::SVector<T, N> {}
 }
 
-/// The floating-point scalar of a trajectory: implemented for `f32` and `f64` only.
+/// The scalar of a trajectory: a [`Real`] (`f32` or `f64`) that is also a one-dimensional
+/// [`Value`], so a scalar axis is simply a trajectory whose point type is `T`.
 ///
-/// A scalar is also a one-dimensional [`Value`], so a scalar axis is simply a trajectory whose
-/// point type is `T`.
-pub trait Real: RealField + Copy + Value<Scalar = Self> {
-    /// The value as an `f64` (exact for both implementations); used to report numbers in errors.
-    fn to_f64(self) -> f64;
-}
+/// This adds nothing to the shared [`Real`] but that link; it exists because the crate's generic
+/// code needs to use its scalar as a point.
+pub trait Scalar: Real + Value<Scalar = Self> {}
 
-impl Real for f32 {
-    fn to_f64(self) -> f64 {
-        f64::from(self)
-    }
-}
-
-impl Real for f64 {
-    fn to_f64(self) -> f64 {
-        self
-    }
-}
+impl Scalar for f32 {}
+impl Scalar for f64 {}
 
 /// What a trajectory or an interpolator carries: a scalar `T` or a vector `SVector<T, N>`
 /// (a Cartesian point, a pose as a 6-vector, or several joints at once).
@@ -43,7 +34,7 @@ pub trait Value:
     Copy + Debug + PartialEq + Add<Output = Self> + Sub<Output = Self> + sealed::Sealed
 {
     /// The scalar type of the components.
-    type Scalar: Real;
+    type Scalar: Scalar;
     /// The number of components (1 for a scalar).
     const DIM: usize;
     /// The zero value.
@@ -85,7 +76,7 @@ macro_rules! impl_scalar_value {
 impl_scalar_value!(f32);
 impl_scalar_value!(f64);
 
-impl<T: Real, const N: usize> Value for SVector<T, N> {
+impl<T: Scalar, const N: usize> Value for SVector<T, N> {
     type Scalar = T;
     const DIM: usize = N;
     fn zeros() -> Self {
@@ -105,20 +96,16 @@ impl<T: Real, const N: usize> Value for SVector<T, N> {
     }
 }
 
-/// `x` converted to the scalar type (for literals).
-#[inline]
-pub(crate) fn lit<T: Real>(x: f64) -> T {
-    nalgebra::convert(x)
-}
+pub(crate) use stiction_core::lit;
 
 /// Zero of the scalar type (callable where the scalar is an associated type).
 #[inline]
-pub(crate) fn zero<T: Real>() -> T {
+pub(crate) fn zero<T: Scalar>() -> T {
     T::zero()
 }
 
 /// One of the scalar type.
 #[inline]
-pub(crate) fn one<T: Real>() -> T {
+pub(crate) fn one<T: Scalar>() -> T {
     T::one()
 }

@@ -1,9 +1,11 @@
 //! Point-to-point moves and dwells, one after another.
 
-use crate::error::{Error, ErrorKind, finite, non_negative};
-use crate::polynomial::sign;
+use crate::error::finite;
 use crate::scalar::{one, zero};
-use crate::{Limits, Polynomial, Profile, Real, Reversals, Sample, Trajectory, Value};
+use crate::{ConfigError, ErrorKind};
+use crate::{Limits, Polynomial, Profile, Reversals, Sample, Scalar, Trajectory, Value};
+use stiction_core::sign;
+use stiction_core::validate::non_negative;
 
 /// How a [`Sequence`] move travels its straight line from rest to rest.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -35,7 +37,7 @@ enum Motion<T> {
     Profile(Profile<T>),
 }
 
-impl<T: Real> Motion<T> {
+impl<T: Scalar> Motion<T> {
     fn duration(&self) -> T {
         match self {
             Self::Dwell(duration) => *duration,
@@ -93,7 +95,7 @@ struct Segment<P: Value> {
 ///     .move_to(0.0, Shape::MinimumJerk { duration: 0.5 })?;
 /// assert_eq!(seq.duration(), Some(1.2));
 /// assert_eq!(seq.sample(0.6).position, 2e-3);
-/// # Ok::<(), stiction_trajectories::Error>(())
+/// # Ok::<(), stiction_trajectories::ConfigError>(())
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Sequence<P: Value, const N: usize> {
@@ -108,7 +110,7 @@ impl<P: Value, const N: usize> Sequence<P, N> {
     /// # Errors
     ///
     /// A non-finite start.
-    pub fn new(start: P) -> Result<Self, Error> {
+    pub fn new(start: P) -> Result<Self, ConfigError> {
         let start = finite("start", start)?;
         let idle = Segment {
             start: zero::<P::Scalar>(),
@@ -125,7 +127,7 @@ impl<P: Value, const N: usize> Sequence<P, N> {
     ///
     /// A non-finite target, an invalid shape (duration or limit not positive and finite), or no
     /// room left.
-    pub fn move_to(self, target: P, shape: Shape<P::Scalar>) -> Result<Self, Error> {
+    pub fn move_to(self, target: P, shape: Shape<P::Scalar>) -> Result<Self, ConfigError> {
         let target = finite("target", target)?;
         let from = self.end();
         let delta = target - from;
@@ -149,16 +151,16 @@ impl<P: Value, const N: usize> Sequence<P, N> {
     /// # Errors
     ///
     /// A negative or non-finite duration, or no room left.
-    pub fn dwell(self, duration: P::Scalar) -> Result<Self, Error> {
+    pub fn dwell(self, duration: P::Scalar) -> Result<Self, ConfigError> {
         let duration = non_negative("duration", duration)?;
         let from = self.end();
         self.push(from, P::zeros(), Motion::Dwell(duration))
     }
 
-    fn push(mut self, from: P, delta: P, motion: Motion<P::Scalar>) -> Result<Self, Error> {
+    fn push(mut self, from: P, delta: P, motion: Motion<P::Scalar>) -> Result<Self, ConfigError> {
         let start = self.total_duration();
         let Some(slot) = self.segments.get_mut(self.len) else {
-            return Err(Error::new("segments", ErrorKind::CapacityExceeded { capacity: N }));
+            return Err(ConfigError::new("segments", ErrorKind::CapacityExceeded { capacity: N }));
         };
         *slot = Segment { start, from, delta, motion };
         self.len += 1;
@@ -227,14 +229,14 @@ impl<P: Value, const N: usize> Reversals for Sequence<P, N> {
         t0: P::Scalar,
         t1: P::Scalar,
     ) -> impl Iterator<Item = P::Scalar> {
-        let mut last = 0;
+        let mut last = zero::<P::Scalar>();
         self.segments()
             .iter()
             .filter(|s| s.motion.duration() > zero::<P::Scalar>())
             .filter_map(move |s| {
                 let direction = sign(s.delta.component(component));
-                let reversed = direction != 0 && last == -direction;
-                if direction != 0 {
+                let reversed = direction != zero::<P::Scalar>() && last == -direction;
+                if direction != zero::<P::Scalar>() {
                     last = direction;
                 }
                 reversed.then_some(s.start)

@@ -1,8 +1,10 @@
 //! A sinusoid on one axis, ramped in from rest.
 
-use crate::error::{Error, finite, positive};
+use crate::ConfigError;
+use crate::error::finite;
 use crate::phase::{Phase, validated_ramp};
-use crate::{Real, Reversals, Sample, Trajectory};
+use crate::{Reversals, Sample, Scalar, Trajectory};
+use stiction_core::validate::positive;
 
 /// `x(t) = offset + amplitude * sin(theta(t))` with `theta(0) = phase` and the angle ramped from
 /// rest to the rate `2 pi / period` as described in [`SineBuilder::ramp_time`].
@@ -14,7 +16,7 @@ use crate::{Real, Reversals, Sample, Trajectory};
 /// // 1 mm amplitude, 1 Hz, full speed after one period.
 /// let sine = Sine::builder(1e-3, 1.0).build()?;
 /// assert_eq!(sine.sample(0.0).velocity, 0.0);
-/// # Ok::<(), stiction_trajectories::Error>(())
+/// # Ok::<(), stiction_trajectories::ConfigError>(())
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Sine<T> {
@@ -35,7 +37,7 @@ pub struct SineBuilder<T> {
     accept_velocity_step: bool,
 }
 
-impl<T: Real> Sine<T> {
+impl<T: Scalar> Sine<T> {
     /// A sine of `amplitude` (m or rad, any sign) and `period` (s, positive), with offset 0,
     /// phase 0 and a ramp time of one period unless changed.
     pub fn builder(amplitude: T, period: T) -> SineBuilder<T> {
@@ -62,7 +64,7 @@ impl<T: Real> Sine<T> {
     }
 }
 
-impl<T: Real> SineBuilder<T> {
+impl<T: Scalar> SineBuilder<T> {
     /// The centre of the oscillation (m or rad); default 0.
     pub fn offset(mut self, offset: T) -> Self {
         self.offset = offset;
@@ -97,7 +99,7 @@ impl<T: Real> SineBuilder<T> {
     ///
     /// A non-finite parameter, a period that is not positive, a negative ramp time, or a ramp
     /// time of zero that was not accepted.
-    pub fn build(self) -> Result<Sine<T>, Error> {
+    pub fn build(self) -> Result<Sine<T>, ConfigError> {
         let period = positive("period", self.period)?;
         let ramp = validated_ramp(self.ramp_time, self.accept_velocity_step)?;
         Ok(Sine {
@@ -108,7 +110,7 @@ impl<T: Real> SineBuilder<T> {
     }
 }
 
-impl<T: Real> Trajectory for Sine<T> {
+impl<T: Scalar> Trajectory for Sine<T> {
     type Scalar = T;
     type Point = T;
 
@@ -128,7 +130,7 @@ impl<T: Real> Trajectory for Sine<T> {
     }
 }
 
-impl<T: Real> Reversals for Sine<T> {
+impl<T: Scalar> Reversals for Sine<T> {
     /// Where `cos(theta(t))` changes sign (`theta' > 0` after the start); none for a zero
     /// amplitude.
     fn reversals(&self, component: usize, t0: T, t1: T) -> impl Iterator<Item = T> {

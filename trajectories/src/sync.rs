@@ -2,8 +2,9 @@
 
 use nalgebra::SVector;
 
-use crate::error::{Error, positive};
-use crate::{Limits, Profile, Real, Reversals, Sample, Trajectory};
+use crate::ConfigError;
+use crate::{Limits, Profile, Reversals, Sample, Scalar, Trajectory};
+use stiction_core::validate::positive;
 
 /// `N` axes, each a [`Profile`] within its own [`Limits`], all starting at `t = 0` and arriving
 /// together: the slowest axis moves time-optimally and the faster ones are slowed down uniformly
@@ -22,7 +23,7 @@ use crate::{Limits, Profile, Real, Reversals, Sample, Trajectory};
 /// let mv = Synchronized::new(Vector2::zeros(), Vector2::new(0.02, -0.005), limits)?;
 /// let end = mv.duration().unwrap();
 /// assert_eq!(mv.sample(end).position, Vector2::new(0.02, -0.005));
-/// # Ok::<(), stiction_trajectories::Error>(())
+/// # Ok::<(), stiction_trajectories::ConfigError>(())
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Synchronized<T, const N: usize> {
@@ -30,7 +31,7 @@ pub struct Synchronized<T, const N: usize> {
     duration: T,
 }
 
-impl<T: Real, const N: usize> Synchronized<T, N> {
+impl<T: Scalar, const N: usize> Synchronized<T, N> {
     /// The fastest synchronised move from rest at `start` (m) to rest at `end`, axis `i` within
     /// `limits[i]`.
     ///
@@ -41,7 +42,7 @@ impl<T: Real, const N: usize> Synchronized<T, N> {
         start: SVector<T, N>,
         end: SVector<T, N>,
         limits: [Limits<T>; N],
-    ) -> Result<Self, Error> {
+    ) -> Result<Self, ConfigError> {
         let mut axes = [Profile::new(T::zero(), T::zero(), Limits::new(T::one(), T::one()))?; N];
         let mut duration = T::zero();
         for (i, axis) in axes.iter_mut().enumerate() {
@@ -62,12 +63,12 @@ impl<T: Real, const N: usize> Synchronized<T, N> {
         end: SVector<T, N>,
         limits: [Limits<T>; N],
         duration: T,
-    ) -> Result<Self, Error> {
+    ) -> Result<Self, ConfigError> {
         let fastest = Self::new(start, end, limits)?;
         Self::with_axes(fastest.axes, positive("duration", duration)?)
     }
 
-    fn with_axes(mut axes: [Profile<T>; N], duration: T) -> Result<Self, Error> {
+    fn with_axes(mut axes: [Profile<T>; N], duration: T) -> Result<Self, ConfigError> {
         for axis in &mut axes {
             *axis = axis.stretched(duration)?;
         }
@@ -81,7 +82,7 @@ impl<T: Real, const N: usize> Synchronized<T, N> {
     }
 }
 
-impl<T: Real, const N: usize> Trajectory for Synchronized<T, N> {
+impl<T: Scalar, const N: usize> Trajectory for Synchronized<T, N> {
     type Scalar = T;
     type Point = SVector<T, N>;
 
@@ -101,7 +102,7 @@ impl<T: Real, const N: usize> Trajectory for Synchronized<T, N> {
     }
 }
 
-impl<T: Real, const N: usize> Reversals for Synchronized<T, N> {
+impl<T: Scalar, const N: usize> Reversals for Synchronized<T, N> {
     /// None: every axis moves in one direction.
     fn reversals(&self, _component: usize, _t0: T, _t1: T) -> impl Iterator<Item = T> {
         core::iter::empty()

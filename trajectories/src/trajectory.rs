@@ -1,6 +1,6 @@
 //! The sampling trait shared by every generator, and the velocity-reversal events.
 
-use crate::{Real, Sample, Value};
+use crate::{Sample, Scalar, Value};
 
 /// A reference trajectory: sampled at any time `t` (s) into position, velocity and acceleration.
 ///
@@ -10,7 +10,7 @@ use crate::{Real, Sample, Value};
 /// allocates, and returns finite values for any finite `t`.
 pub trait Trajectory {
     /// The scalar type, `f32` or `f64`.
-    type Scalar: Real;
+    type Scalar: Scalar;
     /// What the trajectory carries: the scalar itself for one axis, an `SVector` for a path.
     type Point: Value<Scalar = Self::Scalar>;
 

@@ -451,8 +451,8 @@ macro_rules! generator_suite {
                 let f = fast.sample(0.5 * fast.duration().unwrap());
                 approx::assert_relative_eq!(s.position, f.position, max_relative = 8.0 * T::EPSILON);
                 let err = Profile::with_duration(0.0, 0.05, lim, 0.9 * fast.duration().unwrap()).unwrap_err();
-                assert_eq!(err.parameter(), "duration");
-                assert!(matches!(err.kind(), ErrorKind::Infeasible { minimum_duration }
+                assert_eq!(err.parameter, "duration");
+                assert!(matches!(err.kind, ErrorKind::Infeasible { minimum_duration }
                     if (minimum_duration - fast.duration().unwrap() as f64).abs() < 1e-12));
             }
 
@@ -521,7 +521,7 @@ macro_rules! generator_suite {
             #[test]
             fn invalid_parameters_are_named() {
                 let nan = T::NAN;
-                let cases: Vec<(Result<(), stiction_trajectories::Error>, &str, ErrorKind)> = vec![
+                let cases: Vec<(Result<(), stiction_trajectories::ConfigError>, &str, ErrorKind)> = vec![
                     (Sine::builder(1.0, 0.0 as T).build().map(drop), "period", ErrorKind::NotPositive),
                     (Sine::builder(nan, 1.0 as T).build().map(drop), "amplitude", ErrorKind::NotFinite),
                     (Sine::builder(1.0, 1.0 as T).ramp_time(0.0).build().map(drop), "ramp_time", ErrorKind::VelocityStep),
@@ -544,7 +544,7 @@ macro_rules! generator_suite {
                 ];
                 for (result, parameter, kind) in cases {
                     let err = result.unwrap_err();
-                    assert_eq!((err.parameter(), err.kind()), (parameter, kind), "{err}");
+                    assert_eq!((err.parameter, err.kind), (parameter, kind), "{err}");
                     assert!(err.to_string().contains(parameter));
                 }
             }

@@ -3,7 +3,7 @@
 use crate::{
     ConfigError, Measurement, Period, Real, Reference,
     compensation::Compensator,
-    error::{finite, non_negative, positive},
+    validate::{finite, non_negative, positive},
 };
 
 /// Configuration of [`Dither`], checked once by [`Dither::new`].

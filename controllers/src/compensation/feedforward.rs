@@ -3,7 +3,7 @@
 use crate::{
     ConfigError, Measurement, Period, Real, Reference,
     compensation::{Compensator, FrictionMap, SignShape, VelocitySource},
-    error::{non_negative, positive},
+    validate::{non_negative, positive},
 };
 
 /// Configuration of [`FrictionFeedforward`], checked once by [`FrictionFeedforward::new`].

@@ -3,7 +3,7 @@
 use crate::{
     ConfigError, Measurement, Period, Real, Reference,
     compensation::{Compensator, FrictionMap, VelocitySource},
-    error::{non_negative, positive},
+    validate::{non_negative, positive},
 };
 
 /// Configuration of [`LuGreObserver`], checked once by [`LuGreObserver::new`].

@@ -3,7 +3,7 @@
 
 use crate::{
     ConfigError, ErrorKind, Measurement, Real, Reference,
-    error::{non_negative, positive},
+    validate::{non_negative, positive},
 };
 
 /// A static friction map (N) with the Stribeck effect and viscous friction:
@@ -125,22 +125,10 @@ impl<T: Real> SignShape<T> {
     #[must_use]
     pub fn sign(&self, velocity: T) -> T {
         match *self {
-            Self::Hard => hard_sign(velocity, T::zero()),
+            Self::Hard => stiction_core::sign(velocity),
             Self::Tanh { width } => (velocity / width).tanh(),
-            Self::DeadBand { width } => hard_sign(velocity, width),
+            Self::DeadBand { width } => stiction_core::sign_beyond(velocity, width),
         }
-    }
-}
-
-/// `+1` above `band`, `-1` below `-band`, `0` in between.
-#[inline]
-fn hard_sign<T: Real>(velocity: T, band: T) -> T {
-    if velocity > band {
-        T::one()
-    } else if velocity < -band {
-        -T::one()
-    } else {
-        T::zero()
     }
 }
 

@@ -2,7 +2,7 @@
 
 use crate::{
     ConfigError, Limits, Measurement, Period, Real, Reference, compensation::Compensator,
-    error::positive,
+    validate::positive,
 };
 
 /// Configuration of [`DisturbanceObserver`], checked once by [`DisturbanceObserver::new`].

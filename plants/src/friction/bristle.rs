@@ -1,7 +1,8 @@
 //! The bristle state shared by Dahl and LuGre: `z' = v - sigma_0 |v| z / g`, solved exactly for
 //! a velocity (and so `g`) held over the step.
 
-use crate::real::{Real, lit, sgn};
+use crate::Real;
+use stiction_core::{lit, sign};
 
 /// The bristle deflection at the end of a step and its mean over the step, both in m.
 #[derive(Clone, Copy, Debug)]
@@ -13,7 +14,7 @@ pub(crate) struct Relaxed<T> {
 /// Exact solution over `dt` (s) of `z' = v - sigma_0 |v| z / g` for `v` (m/s) and `g` (N) held,
 /// from the deflection `z` (m); `sigma_0` in N/m.
 ///
-/// With `v` held, `z` relaxes exponentially toward `z_ss = g sgn(v) / sigma_0` over the sliding
+/// With `v` held, `z` relaxes exponentially toward `z_ss = g sign(v) / sigma_0` over the sliding
 /// distance `|v| dt`, with length scale `g / sigma_0`: `x = sigma_0 |v| dt / g` is the
 /// dimensionless relaxation. The update is a convex combination of `z` and `z_ss`, so it is
 /// unconditionally stable and keeps `|sigma_0 z| <= max g`.
@@ -22,7 +23,7 @@ pub(crate) fn relax<T: Real>(z: T, velocity: T, sigma_0: T, g: T, dt: T) -> Rela
     if velocity == T::zero() {
         return Relaxed { end: z, mean: z };
     }
-    let gap = sgn(velocity) * g / sigma_0 - z;
+    let gap = sign(velocity) * g / sigma_0 - z;
     let x = sigma_0 * velocity.abs() * dt / g;
     let (reached, mean_reached) = weights(x);
     Relaxed { end: z + gap * reached, mean: z + gap * mean_reached }

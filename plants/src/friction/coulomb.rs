@@ -1,8 +1,10 @@
-//! Coulomb plus viscous friction: `F(v) = F_c sgn(v) + F_v v`.
+//! Coulomb plus viscous friction: `F(v) = F_c sign(v) + F_v v`.
 
 use super::{FrictionModel, Stiction, damping_limit};
-use crate::error::{ConfigError, non_negative};
-use crate::real::{Real, lit, sgn};
+use crate::ConfigError;
+use crate::Real;
+use stiction_core::validate::non_negative;
+use stiction_core::{lit, sign};
 
 /// Parameters of [`Coulomb`] friction.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -15,7 +17,7 @@ pub struct CoulombConfig<T> {
 
 impl<T: Real> CoulombConfig<T> {
     /// Pure Coulomb friction of level `coulomb` (N), no viscous part: the plant of the paper's
-    /// Eq. (1), `m x'' = u - delta sgn(x')`, with `delta = coulomb`.
+    /// Eq. (1), `m x'' = u - delta sign(x')`, with `delta = coulomb`.
     #[must_use]
     pub fn new(coulomb: T) -> Self {
         Self { coulomb, viscous: T::zero() }
@@ -64,7 +66,7 @@ impl<T: Real> FrictionModel<T> for Coulomb<T> {
         if velocity == T::zero() {
             applied.clamp(-self.coulomb, self.coulomb)
         } else {
-            self.coulomb * sgn(velocity) + self.viscous * velocity
+            self.coulomb * sign(velocity) + self.viscous * velocity
         }
     }
 

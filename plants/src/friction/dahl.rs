@@ -2,8 +2,10 @@
 
 use super::bristle::relax;
 use super::{FrictionModel, Stiction};
-use crate::error::{ConfigError, positive};
-use crate::real::{Real, lit};
+use crate::ConfigError;
+use crate::Real;
+use stiction_core::lit;
+use stiction_core::validate::positive;
 
 /// Parameters of [`Dahl`] friction.
 #[derive(Clone, Copy, Debug, PartialEq)]

@@ -1,8 +1,10 @@
 //! Karnopp's stick band around a Stribeck map.
 
 use super::{FrictionModel, Stiction, Stribeck, StribeckConfig, damping_limit};
-use crate::error::{ConfigError, positive};
-use crate::real::{Real, lit};
+use crate::ConfigError;
+use crate::Real;
+use stiction_core::lit;
+use stiction_core::validate::positive;
 
 /// Parameters of [`Karnopp`] friction.
 #[derive(Clone, Copy, Debug, PartialEq)]

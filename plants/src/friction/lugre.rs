@@ -4,8 +4,10 @@
 
 use super::bristle::relax;
 use super::{FrictionModel, Stiction, Stribeck, StribeckConfig};
-use crate::error::{ConfigError, at_least, non_negative, positive};
-use crate::real::{Real, lit};
+use crate::ConfigError;
+use crate::Real;
+use stiction_core::lit;
+use stiction_core::validate::{at_least, non_negative, positive};
 
 /// The damping ratio of the bristle-mass oscillation in the published example,
 /// `316 / (2 sqrt(1e5 * 1))`; [`LuGreConfig::scaled`] keeps it.
@@ -120,7 +122,7 @@ impl<T: Real> LuGreConfig<T> {
 /// A held mass sticks through the bristle: below the breakaway force it settles at a presliding
 /// deflection of a few micrometres, and a slowly varying force makes it drift slowly (both are
 /// properties of the model, not integration errors). At constant velocity the force tends to the
-/// Stribeck map `g(v) sgn(v) + sigma_2 v`.
+/// Stribeck map `g(v) sign(v) + sigma_2 v`.
 ///
 /// Passivity: with storage `sigma_0 z^2 / 2`, the dissipation `F v - d/dt(sigma_0 z^2 / 2)` is a
 /// quadratic in `z` whose minimum is `v^2 (sigma_1 + sigma_2 - sigma_1^2 |v| / (4 g(v)))`, so the
@@ -171,7 +173,7 @@ impl<T: Real> LuGre<T> {
         self.map.level(velocity)
     }
 
-    /// The steady-state friction `g(v) sgn(v) + sigma_2 v` (N) at a constant `velocity` (m/s):
+    /// The steady-state friction `g(v) sign(v) + sigma_2 v` (N) at a constant `velocity` (m/s):
     /// the Stribeck map the model relaxes to.
     #[must_use]
     pub fn steady_state(&self, velocity: T) -> T {

@@ -18,9 +18,9 @@ pub use karnopp::{Karnopp, KarnoppConfig};
 pub use lugre::{LuGre, LuGreConfig};
 pub use stribeck::{Stribeck, StribeckConfig};
 
+use crate::Real;
 use crate::actuator::{ActuatorConfig, State};
 use crate::integrate;
-use crate::real::Real;
 
 /// Presliding length `F_c / sigma_0` (m) of the crate's bristle presets: that of the published
 /// LuGre example (1 N / 1e5 N/m).

@@ -1,9 +1,11 @@
 //! The Stribeck static map:
-//! `F(v) = (F_c + (F_s - F_c) exp(-|v / v_s|^a)) sgn(v) + F_v v`.
+//! `F(v) = (F_c + (F_s - F_c) exp(-|v / v_s|^a)) sign(v) + F_v v`.
 
 use super::{FrictionModel, Stiction, damping_limit};
-use crate::error::{ConfigError, at_least, non_negative, positive};
-use crate::real::{Real, lit, sgn};
+use crate::ConfigError;
+use crate::Real;
+use stiction_core::validate::{at_least, non_negative, positive};
+use stiction_core::{lit, sign};
 
 /// Parameters of the [`Stribeck`] map.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -147,10 +149,10 @@ impl<T: Real> Stribeck<T> {
         self.stiction
     }
 
-    /// The sliding friction `level(v) sgn(v) + F_v v` (N) at a non-zero `velocity` (m/s).
+    /// The sliding friction `level(v) sign(v) + F_v v` (N) at a non-zero `velocity` (m/s).
     #[inline]
     pub(crate) fn sliding(&self, velocity: T) -> T {
-        self.level(velocity) * sgn(velocity) + self.viscous * velocity
+        self.level(velocity) * sign(velocity) + self.viscous * velocity
     }
 }
 
