@@ -28,32 +28,22 @@ pub use stiction_kinematics as kinematics;
 pub use stiction_plants as plants;
 pub use stiction_trajectories as trajectories;
 
-mod closed_loop;
-mod comparison;
-mod drive;
 mod error;
-mod estimate;
-mod experiment;
-pub mod figures;
-mod methods;
-mod metrics;
 pub mod paper;
-mod record;
-pub mod tuning;
+pub mod simulation;
 
-pub use closed_loop::{ClosedLoop, Rates};
-pub use comparison::{Case, CaseResult, Condition, MethodComparison, PathKind, PointToPoint};
-pub use drive::{Drive, SensingConfig, Tick};
 pub use error::Error;
-pub use estimate::{EstimateRun, EstimateScenario};
-pub use experiment::{CircleRun, CircleScenario, Comparison, FrictionKind, Law};
-pub use methods::{
-    CommandBand, Method, MethodController, MethodDesign, NominalFriction, slotine_li,
+pub use paper::{
+    Case, CaseResult, CircleRun, CircleScenario, Comparison, Condition, EstimateRun,
+    EstimateScenario, FrictionKind, Law, Method, MethodComparison, MethodController, MethodDesign,
+    NominalFriction, PathKind, PointToPoint, slotine_li, tuning,
 };
-pub use metrics::{
-    ErrorStats, RadialSample, angular_distance, distance_to_multiple, peak_angles, radial_errors,
+#[cfg(feature = "figures")]
+pub use simulation::figures;
+pub use simulation::{
+    ClosedLoop, Drive, ErrorStats, PlateSample, RadialSample, Rates, Record, SensingConfig, Tick,
+    angular_distance, distance_to_multiple, peak_angles, radial_errors,
 };
-pub use record::{PlateSample, Record};
 
 /// The README's Rust examples, compiled and run as doc tests.
 #[doc = include_str!("../README.md")]

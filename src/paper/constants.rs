@@ -15,8 +15,9 @@ pub const CONTROL_PERIOD: f64 = 1e-3;
 pub const TRAJECTORY_PERIOD: f64 = 8e-3;
 /// Radius of the circle drawn by the top plate, m (Section 6, Figs. 7 and 8).
 pub const CIRCLE_RADIUS: f64 = 1.5e-3;
-/// Period of one revolution of the circle, s. Reconstruction: the paper does not state it; 2 s
-/// keeps the joint speeds (≈ 4.7 mm/s) in the micro-positioning range of a ±3 mm stroke.
+/// Period of one revolution of the circle, s. Reconstruction: the paper does not state it; 1 s
+/// makes each horizontal joint move as Fig. 2's 1 Hz sine, with joint speeds (≈ 9.4 mm/s peak)
+/// in the micro-positioning range of a ±3 mm stroke.
 pub const CIRCLE_PERIOD: f64 = 1.0;
 /// Actuator stroke, m (reconstruction: ±3 mm).
 pub const STROKE: f64 = 3e-3;

@@ -95,7 +95,7 @@ pub struct CircleScenario {
 
 impl CircleScenario {
     /// The paper's experiment as reconstructed here: Stribeck friction with stiction at 0.4 N,
-    /// a 2 s circle, one warm-up and one measured revolution, an ideal sensor, a 20 Hz pole
+    /// a 1 s circle, one warm-up and one measured revolution, an ideal sensor, a 20 Hz pole
     /// placement and a 1 ms velocity filter.
     #[must_use]
     pub fn paper() -> Self {
