@@ -8,7 +8,7 @@ use std::hint::black_box;
 use std::time::Duration;
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
-use stiction::{CircleScenario, Law};
+use stiction::{CircleScenario, Method};
 
 fn circle(c: &mut Criterion) {
     // One ramp-in revolution and one measured revolution of the paper's 1 s circle: 2 s.
@@ -21,7 +21,7 @@ fn circle(c: &mut Criterion) {
         .warm_up_time(Duration::from_secs(1))
         // Elements are simulated milliseconds: criterion's throughput is then simulated ms per s.
         .throughput(Throughput::Elements(simulated_ms));
-    for (name, law) in [("pid_2s", Law::Pid), ("reversed_2s", Law::ReversedIntegral)] {
+    for (name, law) in [("pid_2s", Method::Pid), ("reversed_2s", Method::ReversedIntegral)] {
         group.bench_function(name, |b| b.iter(|| black_box(scenario.run(law).unwrap()).radial.max));
     }
     group.finish();

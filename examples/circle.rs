@@ -108,7 +108,7 @@ fn print_table(scenario: &CircleScenario, c: &Comparison, written: &[PathBuf]) {
     for run in [&c.pid, &c.reversed] {
         println!(
             "{:<22} {:>14.4} {:>14.4} {:>16.4} {:>16.4}",
-            format!("{:?}", run.law),
+            format!("{:?}", run.method),
             mm(run.radial.max),
             mm(run.radial.rms),
             mm(run.tracking.max),

@@ -102,7 +102,7 @@ fn design_summary(d: &MethodDesign) -> serde_json::Value {
         "observer_bandwidth_rad_per_s": d.observer.bandwidth,
         "lugre_gain_per_s": d.lugre.gain,
         "dither": { "amplitude_a": d.dither.amplitude, "frequency_hz": d.dither.frequency },
-        "command_band_m_per_s": d.command_band,
+        "command_band_m_per_s": stiction::paper::COMMAND_BAND,
     })
 }
 

@@ -16,7 +16,7 @@
 //!   three friction models and four plant conditions on two paths ([`MethodComparison`]).
 //!
 //! ```
-//! use stiction::{CircleScenario, Law};
+//! use stiction::CircleScenario;
 //! // A short run of the paper's circle, at 0.5 s per revolution.
 //! let scenario = CircleScenario { circle_period: 0.5, ..CircleScenario::paper() };
 //! let comparison = scenario.compare().unwrap();
@@ -35,7 +35,7 @@ pub mod simulation;
 pub use error::Error;
 pub use paper::{
     Case, CaseResult, CircleRun, CircleScenario, Comparison, Condition, EstimateRun,
-    EstimateScenario, FrictionKind, Law, Method, MethodComparison, MethodController, MethodDesign,
+    EstimateScenario, FrictionKind, Method, MethodComparison, MethodController, MethodDesign,
     NominalFriction, PathKind, PointToPoint, slotine_li, tuning,
 };
 #[cfg(feature = "figures")]

@@ -2,17 +2,23 @@
 //! - the matrix holds every (path, friction, condition, method) once;
 //! - on the nominal circle every friction-compensating method beats the plain PID, for every
 //!   friction model;
-//! - on the point-to-point path, the command velocities the controllers see (after the methods'
-//!   command band) reverse exactly when the exact joint motion does; the raw interpolated ones
-//!   do not, which is why the band is there.
+//! - on the point-to-point path, the reversed integral the comparison builds (its direction rule
+//!   with the command band) reverses exactly when the exact joint motion does, fed the
+//!   interpolated command velocities the run recorded; a latch without the band does not, which
+//!   is why the band is there.
 
 use std::collections::HashSet;
 
 use nalgebra::{Isometry3, Translation3, Vector6};
-use stiction::controllers::{DirectionLatch, Measurement, Reference, SignSource};
+use stiction::controllers::{
+    Controller, DirectionLatch, Measurement, Period, Reference, SignSource,
+};
 use stiction::kinematics::ParallelMechanism;
 use stiction::trajectories::Trajectory;
-use stiction::{Case, CircleScenario, Condition, Method, MethodComparison, PathKind, Record};
+use stiction::{
+    Case, CircleScenario, Condition, Method, MethodComparison, MethodController, MethodDesign,
+    PathKind, Record,
+};
 
 #[test]
 fn the_matrix_holds_every_case_once() {
@@ -48,11 +54,32 @@ fn every_method_beats_the_pid_on_the_nominal_circle() {
     }
 }
 
-/// Latched flips of a velocity series, the reversed integral's rule (command-velocity sign).
+/// Latched flips of a velocity series under the plain command-velocity sign (no band).
 fn flips(velocities: impl Iterator<Item = f64>) -> usize {
     let mut latch = DirectionLatch::new(SignSource::CommandVelocity).unwrap();
     let at_rest = Measurement::new(0.0, 0.0);
     velocities.filter(|&v| latch.update(&Reference::new(0.0, v, 0.0), &at_rest)).count()
+}
+
+/// Direction changes of the design's own reversed-integral controller fed `velocities` as
+/// command velocities (the axis held at the command, so only the direction rule acts).
+fn reversals_of_the_method(design: &MethodDesign, velocities: &[f64]) -> usize {
+    let Ok(MethodController::ReversedIntegral(mut law)) = design.build(Method::ReversedIntegral)
+    else {
+        panic!("the design builds a reversed integral");
+    };
+    let period = Period::new(1e-3).unwrap();
+    let at_rest = Measurement::new(0.0, 0.0);
+    let mut direction = law.direction();
+    let mut count = 0;
+    for &v in velocities {
+        law.step(&Reference::new(0.0, v, 0.0), &at_rest, period);
+        if law.direction() != direction {
+            direction = law.direction();
+            count += 1;
+        }
+    }
+    count
 }
 
 /// The run's interpolated command velocity of `joint`, and the exact one at the same ticks
@@ -95,8 +122,7 @@ fn the_command_band_leaves_exactly_the_real_reversals() {
     for joint in 0..3 {
         let (commanded, exact) = joint_velocities(&comparison, &record, joint);
         let real = flips(exact.into_iter());
-        let band = |v: f64| if v.abs() <= design.command_band { 0.0 } else { v };
-        assert_eq!(flips(commanded.iter().copied().map(band)), real, "joint {joint}");
+        assert_eq!(reversals_of_the_method(&design, &commanded), real, "joint {joint}");
         raw_spurious += flips(commanded.into_iter()) - real;
     }
     // Without the band the interpolation's residue at the stops reads as reversals.

@@ -53,8 +53,9 @@ fn pid_error_peaks_recur_every_60_degrees() {
     // grows after its reversal until the controller breaks it away, so each peak follows its
     // reversal by the same lag. Six peaks, one per reversal, on a 60-degree comb.
     for friction in STICTION_MODELS {
-        let run =
-            CircleScenario { friction, ..CircleScenario::paper() }.run(stiction::Law::Pid).unwrap();
+        let run = CircleScenario { friction, ..CircleScenario::paper() }
+            .run(stiction::Method::Pid)
+            .unwrap();
         let peaks = &run.peak_angles;
         assert_eq!(peaks.len(), 6);
         let lags: Vec<f64> = peaks.iter().map(|a| a.rem_euclid(60.0)).collect();
@@ -100,9 +101,9 @@ fn fig2_integrator_estimates_the_coulomb_level() {
 fn same_seed_same_result_other_seed_other_noise() {
     let noisy =
         CircleScenario { circle_period: 0.5, ..CircleScenario::paper() }.with_sensor(5e-6, 2e-6);
-    let a = noisy.run(stiction::Law::ReversedIntegral).unwrap();
-    let b = noisy.run(stiction::Law::ReversedIntegral).unwrap();
-    let c = CircleScenario { seed: 7, ..noisy }.run(stiction::Law::ReversedIntegral).unwrap();
+    let a = noisy.run(stiction::Method::ReversedIntegral).unwrap();
+    let b = noisy.run(stiction::Method::ReversedIntegral).unwrap();
+    let c = CircleScenario { seed: 7, ..noisy }.run(stiction::Method::ReversedIntegral).unwrap();
     assert_eq!(a.record, b.record);
     assert_ne!(a.record.joint_measured, c.record.joint_measured);
 }

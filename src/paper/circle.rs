@@ -7,63 +7,20 @@
 
 use nalgebra::Vector3;
 use serde::Serialize;
-use stiction_controllers::{
-    AntiWindup, Controller, DerivativeSource, Limits, Pid, PidConfig, ReversedPid, SignSource,
-};
+use stiction_controllers::{Controller, PidConfig};
 use stiction_kinematics::{ParallelMechanism, ThreePrps, ThreePrpsParams};
 use stiction_plants::{
-    Actuator, ActuatorConfig, CoulombConfig, Friction, FrictionModel, KarnoppConfig, LuGreConfig,
-    PositionSensorConfig, StribeckConfig, VelocityEstimatorConfig, VelocityFilter,
+    Actuator, ActuatorConfig, Friction, FrictionModel, PositionSensorConfig,
+    VelocityEstimatorConfig, VelocityFilter,
 };
 use stiction_trajectories::{Circle, Trajectory};
 
-use crate::{
-    ClosedLoop, Drive, Error, ErrorStats, RadialSample, Rates, Record, SensingConfig, paper,
-    peak_angles, radial_errors, tuning::PolePlacement,
+use super::{FrictionKind, Method, MethodDesign, constants as paper, tuning::PolePlacement};
+use crate::Error;
+use crate::simulation::{
+    ClosedLoop, Drive, ErrorStats, RadialSample, Rates, Record, SensingConfig, peak_angles,
+    radial_errors,
 };
-
-/// The friction model of every joint.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum FrictionKind {
-    /// Coulomb plus viscous friction, no stiction (`F_s = F_c`).
-    Coulomb,
-    /// The Stribeck map with `F_s = 1.5 F_c`, exact stick-slip at zero velocity.
-    Stribeck,
-    /// The same map inside Karnopp's stick band.
-    Karnopp,
-    /// LuGre with the same steady-state map: presliding, frictional lag.
-    LuGre,
-}
-
-impl FrictionKind {
-    /// Every model, for sweeps.
-    pub const ALL: [Self; 4] = [Self::Coulomb, Self::Stribeck, Self::Karnopp, Self::LuGre];
-
-    /// The model at Coulomb level `coulomb` (N), with this crate's presets for the other
-    /// parameters (see each config's `paper` constructor in `stiction-plants`).
-    ///
-    /// # Errors
-    /// An invalid level (negative or not finite).
-    pub fn build(self, coulomb: f64) -> Result<Friction<f64>, Error> {
-        Ok(match self {
-            Self::Coulomb => CoulombConfig::paper(coulomb).build()?.into(),
-            Self::Stribeck => StribeckConfig::paper(coulomb).build()?.into(),
-            Self::Karnopp => KarnoppConfig::paper(coulomb).build()?.into(),
-            Self::LuGre => LuGreConfig::paper(coulomb).build()?.into(),
-        })
-    }
-}
-
-/// Which controller runs on every joint.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum Law {
-    /// The conventional PID (Fig. 7).
-    Pid,
-    /// The reversed-integral PID with the same gains, sign from the command velocity (Fig. 8).
-    ReversedIntegral,
-}
 
 /// Everything the circle experiment can vary; [`CircleScenario::paper`] gives the defaults.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -125,13 +82,7 @@ impl CircleScenario {
     #[must_use]
     pub fn pid_config(&self) -> PidConfig<f64> {
         let limit = ActuatorConfig::<f64>::paper().current_limit;
-        let gains = PolePlacement::PAPER_AXIS.with_bandwidth(self.bandwidth).gains();
-        PidConfig {
-            derivative_source: DerivativeSource::Velocities,
-            output_limits: Limits::symmetric(limit).unwrap_or_else(|_| Limits::unbounded()),
-            anti_windup: AntiWindup::Clamping,
-            ..PidConfig::new(gains.kp, gains.ki, gains.kd)
-        }
+        PolePlacement::PAPER_AXIS.with_bandwidth(self.bandwidth).pid_config(limit)
     }
 
     /// The time of the ramp-in plus the warm-up, after which errors are measured, s.
@@ -146,27 +97,34 @@ impl CircleScenario {
         self.measure_from() + self.circle_period * self.measured_revolutions
     }
 
-    /// Runs the experiment under `law`.
+    /// The design of every method's controller on this scenario's axis: [`pid_config`]
+    /// (Self::pid_config) and the compensators for this scenario's friction (see
+    /// [`MethodDesign::paper`]).
+    #[must_use]
+    pub fn design(&self) -> MethodDesign {
+        let pole = PolePlacement::PAPER_AXIS.with_bandwidth(self.bandwidth);
+        MethodDesign::paper(self.pid_config(), &pole, self.friction, self.coulomb)
+    }
+
+    /// Runs the experiment under `method`, designed by [`design`](Self::design).
     ///
     /// # Errors
     /// An invalid option (a negative friction level, a non-positive period, ...).
-    pub fn run(&self, law: Law) -> Result<CircleRun, Error> {
-        let config = self.pid_config();
-        let record = match law {
-            Law::Pid => self.simulate(|| Ok(Pid::new(config)?))?,
-            Law::ReversedIntegral => {
-                self.simulate(|| Ok(ReversedPid::reversed(config, SignSource::CommandVelocity)?))?
-            }
-        };
-        Ok(CircleRun::new(law, self, record))
+    pub fn run(&self, method: Method) -> Result<CircleRun, Error> {
+        let design = self.design();
+        let record = self.simulate(|| design.build(method))?;
+        Ok(CircleRun::new(method, self, record))
     }
 
-    /// Runs both laws.
+    /// Runs the paper's two laws, the PID (Fig. 7) and the reversed integral (Fig. 8).
     ///
     /// # Errors
     /// As [`run`](Self::run).
     pub fn compare(&self) -> Result<Comparison, Error> {
-        Ok(Comparison { pid: self.run(Law::Pid)?, reversed: self.run(Law::ReversedIntegral)? })
+        Ok(Comparison {
+            pid: self.run(Method::Pid)?,
+            reversed: self.run(Method::ReversedIntegral)?,
+        })
     }
 
     /// The mechanism with the documented default geometry.
@@ -251,7 +209,7 @@ impl CircleScenario {
 #[derive(Debug, Clone)]
 pub struct CircleRun {
     /// The controller.
-    pub law: Law,
+    pub method: Method,
     /// Radial error statistics over the measured revolutions.
     pub radial: ErrorStats,
     /// Statistics of the full tracking error `|p - p_d|` over the measured revolutions.
@@ -265,12 +223,12 @@ pub struct CircleRun {
 }
 
 impl CircleRun {
-    fn new(law: Law, scenario: &CircleScenario, record: Record) -> Self {
+    fn new(method: Method, scenario: &CircleScenario, record: Record) -> Self {
         let centre = Vector3::new(0.0, 0.0, ThreePrpsParams::<f64>::default().home_height);
         let radial_errors =
             radial_errors(&record.plate, centre, paper::CIRCLE_RADIUS, scenario.measure_from());
         Self {
-            law,
+            method,
             radial: ErrorStats::of(radial_errors.iter().map(|s| s.error)),
             tracking: ErrorStats::of(radial_errors.iter().map(|s| s.tracking_error)),
             peak_angles: peak_angles(&radial_errors, 6, 30.0),

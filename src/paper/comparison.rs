@@ -21,10 +21,11 @@ use serde::Serialize;
 use stiction_kinematics::{ParallelMechanism, ThreePrps, ThreePrpsParams};
 use stiction_trajectories::{Sequence, Shape, Trajectory};
 
-use crate::{
-    CircleScenario, Error, ErrorStats, FrictionKind, Method, MethodDesign, Record, paper,
-    radial_errors, tuning::PolePlacement,
+use super::{
+    CircleScenario, FrictionKind, Method, MethodDesign, constants as paper, tuning::PolePlacement,
 };
+use crate::Error;
+use crate::simulation::{ErrorStats, Record, radial_errors};
 
 /// The path the plate follows.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]
@@ -100,7 +101,7 @@ impl Condition {
 /// Every duration is a multiple of the 8 ms coarse period, so that each move ends on a coarse
 /// sample, where the cubic Hermite fine interpolation of the joints reproduces a stop without
 /// overshoot; the rounding residue that remains is removed by the methods'
-/// [`CommandBand`](crate::CommandBand).
+/// [`COMMAND_BAND`](crate::paper::COMMAND_BAND).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct PointToPoint {
     /// Rest at home before the first move, s; not measured.

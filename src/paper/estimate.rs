@@ -5,12 +5,14 @@
 //! before each reversal of a slow enough command `K_t u_I` estimates the friction level `δ`
 //! (Eq. 19). The paper shows it with a 1 Hz sine under 0.4 N and 1.2 N of friction (Fig. 2).
 
-use stiction_controllers::{AntiWindup, DerivativeSource, Limits, Pid, PidConfig, Reference};
+use stiction_controllers::{Pid, Reference};
 use stiction_plants::{Actuator, ActuatorConfig, CoulombConfig, PositionSensorConfig};
 use stiction_plants::{VelocityEstimatorConfig, VelocityFilter};
 use stiction_trajectories::{Reversals, Sine, Trajectory};
 
-use crate::{Drive, Error, SensingConfig, paper, tuning::PolePlacement};
+use super::{constants as paper, tuning::PolePlacement};
+use crate::Error;
+use crate::simulation::{Drive, SensingConfig};
 
 /// One axis of the paper's actuator with pure Coulomb friction (Eq. 1) following a sine under a
 /// PID.
@@ -57,14 +59,9 @@ impl EstimateScenario {
     /// An invalid option.
     pub fn run(&self) -> Result<EstimateRun, Error> {
         let sine = Sine::builder(self.amplitude, 1.0 / self.frequency).build()?;
-        let gains = PolePlacement::PAPER_AXIS.with_bandwidth(self.bandwidth).gains();
         let actuator = ActuatorConfig::paper();
-        let config = PidConfig {
-            derivative_source: DerivativeSource::Velocities,
-            output_limits: Limits::symmetric(actuator.current_limit)?,
-            anti_windup: AntiWindup::Clamping,
-            ..PidConfig::new(gains.kp, gains.ki, gains.kd)
-        };
+        let pole = PolePlacement::PAPER_AXIS.with_bandwidth(self.bandwidth);
+        let config = pole.pid_config(actuator.current_limit);
         let friction = CoulombConfig::new(self.coulomb).build()?;
         let sensing = SensingConfig {
             position: PositionSensorConfig {

@@ -19,13 +19,13 @@
 use serde::Serialize;
 use stiction_controllers::{
     Compensated, Controller, DisturbanceObserver, DisturbanceObserverConfig, Dither, DitherConfig,
-    FeedforwardConfig, FrictionFeedforward, FrictionMap, LuGreObserver, LuGreObserverConfig,
-    Measurement, Output, Period, Pid, PidConfig, Reference, ReversedPid, SignSource, SlotineLi,
+    FeedforwardConfig, FrictionFeedforward, LuGreObserver, LuGreObserverConfig, Measurement,
+    Output, Period, Pid, PidConfig, Reference, ReversedPid, SignShape, SignSource, SlotineLi,
     SlotineLiConfig,
 };
-use stiction_plants::{CoulombConfig, LuGreConfig, StribeckConfig};
 
-use crate::{Error, FrictionKind, tuning::PolePlacement};
+use super::{FrictionKind, NominalFriction, tuning::PolePlacement};
+use crate::Error;
 
 /// A friction-compensation method: a feedback law, possibly with a compensator.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]
@@ -74,47 +74,6 @@ impl Method {
     }
 }
 
-/// The friction a model-based compensator assumes for a joint: the plant's friction kind at its
-/// nominal level, from the same presets the plants are built with (`stiction-plants`' `paper`
-/// constructors).
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct NominalFriction {
-    /// The static map: Coulomb plus viscous for [`FrictionKind::Coulomb`], the Stribeck map for
-    /// Stribeck and Karnopp, LuGre's steady state for LuGre (all with the Stribeck exponent 2 of
-    /// the presets).
-    pub map: FrictionMap<f64>,
-    /// Bristle stiffness `σ₀` the LuGre observer assumes, N/m: the LuGre preset's at this level
-    /// (10 µm of presliding at `F_c`) for every kind.
-    pub stiffness: f64,
-    /// Bristle damping `σ₁` the LuGre observer assumes, N·s/m: the LuGre preset's.
-    pub damping: f64,
-}
-
-impl NominalFriction {
-    /// The nominal friction of `kind` at Coulomb level `coulomb` (N).
-    #[must_use]
-    pub fn of(kind: FrictionKind, coulomb: f64) -> Self {
-        let lugre = LuGreConfig::<f64>::paper(coulomb);
-        let map = match kind {
-            FrictionKind::Coulomb => {
-                let c = CoulombConfig::<f64>::paper(coulomb);
-                FrictionMap::coulomb(c.coulomb, c.viscous)
-            }
-            FrictionKind::Stribeck | FrictionKind::Karnopp => {
-                let s = StribeckConfig::<f64>::paper(coulomb);
-                FrictionMap::stribeck(s.coulomb, s.stiction, s.stribeck_velocity, s.viscous)
-            }
-            FrictionKind::LuGre => FrictionMap::stribeck(
-                lugre.coulomb,
-                lugre.stiction,
-                lugre.stribeck_velocity,
-                lugre.viscous,
-            ),
-        };
-        Self { map, stiffness: lugre.stiffness, damping: lugre.damping }
-    }
-}
-
 /// The Slotine-Li parameters that match the pole-placement PID.
 ///
 /// Away from reversals the law of Eq. 2 with the adaptation of Eq. 8 is linear:
@@ -155,9 +114,9 @@ pub struct MethodDesign {
     pub lugre: LuGreObserverConfig<f64>,
     /// The dither.
     pub dither: DitherConfig<f64>,
-    /// Command velocities within `±command_band` (m/s) reach every controller as exactly zero
-    /// (see [`CommandBand`]).
-    pub command_band: f64,
+    /// The direction rule of the reversed integral (the comparison's: the command velocity
+    /// with [`COMMAND_BAND`] of hysteresis).
+    pub reversal_sign: SignSource<f64>,
 }
 
 impl MethodDesign {
@@ -175,7 +134,8 @@ impl MethodDesign {
     ///   with `k = 100 /s`: an error of 20 µm (twice the presliding length `F_c / σ₀`) swings the
     ///   stuck bristle estimate across its whole range, `±F_c / σ₀`, in 10 ms;
     /// - dither of `F_c / K_t` (0.5 A at 0.4 N) at 100 Hz, five times the loop's bandwidth;
-    /// - a command-velocity band of 1 µm/s for every method ([`CommandBand`]).
+    /// - [`COMMAND_BAND`] for every law that takes the command velocity's sign: the reversed
+    ///   integral's and Slotine-Li's direction latch, the feed-forward's sign.
     ///
     /// The three free parameters follow these rules rather than the best score. A sweep over the
     /// whole comparison found: the DOB's errors keep falling up to `g h = 2` (320 Hz, a third
@@ -194,9 +154,14 @@ impl MethodDesign {
         let (mass, force_constant) = (pole.mass, pole.force_constant);
         Self {
             pid,
-            slotine_li: SlotineLiConfig { output_limits: pid.output_limits, ..slotine_li(pole) },
+            slotine_li: SlotineLiConfig {
+                output_limits: pid.output_limits,
+                sign: SignSource::CommandWithHysteresis { band: COMMAND_BAND },
+                ..slotine_li(pole)
+            },
             feedforward: FeedforwardConfig {
                 mass,
+                sign: SignShape::DeadBand { width: COMMAND_BAND },
                 ..FeedforwardConfig::new(friction.map, force_constant)
             },
             observer: DisturbanceObserverConfig::new(
@@ -212,7 +177,7 @@ impl MethodDesign {
                 force_constant,
             ),
             dither: DitherConfig::new(coulomb / force_constant, 100.0),
-            command_band: COMMAND_BAND,
+            reversal_sign: SignSource::CommandWithHysteresis { band: COMMAND_BAND },
         }
     }
 
@@ -220,19 +185,14 @@ impl MethodDesign {
     ///
     /// # Errors
     /// An invalid parameter of the design.
-    pub fn build(&self, method: Method) -> Result<CommandBand<MethodController>, Error> {
-        CommandBand::new(self.law(method)?, self.command_band)
-    }
-
-    /// The controller of `method` without the command band.
-    fn law(&self, method: Method) -> Result<MethodController, Error> {
+    pub fn build(&self, method: Method) -> Result<MethodController, Error> {
         let pid = || Pid::new(self.pid);
         let limits = self.pid.output_limits;
         Ok(match method {
             Method::Pid => MethodController::Pid(pid()?),
             Method::ReversedIntegral => MethodController::ReversedIntegral(ReversedPid::reversed(
                 self.pid,
-                SignSource::CommandVelocity,
+                self.reversal_sign,
             )?),
             Method::SlotineLi => MethodController::SlotineLi(SlotineLi::new(self.slotine_li)?),
             Method::FrictionFeedforward => MethodController::FrictionFeedforward(Compensated::new(
@@ -259,66 +219,17 @@ impl MethodDesign {
     }
 }
 
-/// The comparison's command-velocity band, m/s.
-const COMMAND_BAND: f64 = 1e-6;
-
-/// A controller whose command velocities within `±band` are passed on as exactly zero.
+/// The comparison's command-velocity band, m/s: within `±COMMAND_BAND` a command velocity counts
+/// as no motion for every law that takes its sign.
 ///
-/// The multi-rate loop interpolates each joint's 8 ms samples to 1 ms with cubic Hermite
-/// segments. Where the path rests, the interpolated velocity is not always exactly zero: a coarse
-/// sample taken a rounding error before a move ends carries a velocity of order 1e-33 m/s, and a
-/// stop between coarse samples overshoots to an opposite velocity of order 1e-7 m/s. Every law
-/// that takes the sign of the command velocity without a band (the reversed integral and
-/// Slotine-Li through their direction latch, the feed-forward's hard sign) reads that residue as
-/// a reversal, and on the point-to-point path flips its friction estimate for a whole dwell.
-/// The band removes the residue for every method alike; at 1 µm/s it lies far below the paths'
-/// speeds (mm/s) and changes a derivative term on velocities by at most `K_D · 1 µm/s` (20 µA
-/// for the paper's axis). (The band belongs in the controllers' sign rule, as an option of the
-/// command-velocity source; this adapter stands in for it.)
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct CommandBand<C> {
-    law: C,
-    band: f64,
-}
-
-impl<C> CommandBand<C> {
-    /// `law` with a command-velocity band of `band` (m/s, `>= 0`; 0 passes every velocity on).
-    ///
-    /// # Errors
-    /// A negative or non-finite band.
-    pub fn new(law: C, band: f64) -> Result<Self, Error> {
-        if band.is_finite() && band >= 0.0 {
-            Ok(Self { law, band })
-        } else {
-            Err(Error::Scenario("the command-velocity band must be finite and >= 0"))
-        }
-    }
-
-    /// The wrapped controller.
-    pub fn law(&self) -> &C {
-        &self.law
-    }
-}
-
-impl<C: Controller<f64>> Controller<f64> for CommandBand<C> {
-    #[inline]
-    fn step(
-        &mut self,
-        reference: &Reference<f64>,
-        measurement: &Measurement<f64>,
-        period: Period<f64>,
-    ) -> Output<f64> {
-        let mut reference = *reference;
-        if reference.velocity.abs() <= self.band {
-            reference.velocity = 0.0;
-        }
-        self.law.step(&reference, measurement, period)
-    }
-
-    fn reset(&mut self) {
-        self.law.reset();
-    }
-}
+/// The multi-rate loop interpolates each joint's coarse samples with cubic Hermite segments.
+/// Where the path rests, the interpolated velocity is not always exactly zero: a coarse sample
+/// taken a rounding error before a move ends carries a velocity of order 1e-33 m/s, and a stop
+/// between coarse samples overshoots to an opposite velocity of order 1e-7 m/s. Without a band
+/// every law that takes the sign of the command velocity reads that residue as a reversal, and on
+/// the point-to-point path flips its friction estimate for a whole dwell. At 1 µm/s the band lies
+/// far below the paths' speeds (mm/s).
+pub const COMMAND_BAND: f64 = 1e-6;
 
 /// Any of the seven methods' controllers, so that they can share one closed loop.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -427,7 +338,7 @@ mod tests {
         let design = MethodDesign::paper(pid, &pole, FrictionKind::LuGre, 0.4);
         for method in Method::ALL {
             let built = design.build(method).unwrap();
-            let kind = match built.law() {
+            let kind = match built {
                 MethodController::Pid(_) => Method::Pid,
                 MethodController::ReversedIntegral(_) => Method::ReversedIntegral,
                 MethodController::SlotineLi(_) => Method::SlotineLi,

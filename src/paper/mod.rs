@@ -8,13 +8,13 @@ mod circle;
 mod comparison;
 mod constants;
 mod estimate;
+mod friction;
 mod methods;
 pub mod tuning;
 
-pub use circle::{CircleRun, CircleScenario, Comparison, FrictionKind, Law};
+pub use circle::{CircleRun, CircleScenario, Comparison};
 pub use comparison::{Case, CaseResult, Condition, MethodComparison, PathKind, PointToPoint};
 pub use constants::*;
 pub use estimate::{EstimateRun, EstimateScenario};
-pub use methods::{
-    CommandBand, Method, MethodController, MethodDesign, NominalFriction, slotine_li,
-};
+pub use friction::{FrictionKind, NominalFriction};
+pub use methods::{COMMAND_BAND, Method, MethodController, MethodDesign, slotine_li};

@@ -34,7 +34,7 @@
 //! Since the paper's claims are ratios between two controllers sharing these gains, the examples
 //! also show how the ratios move with the bandwidth.
 
-use stiction_controllers::Gains;
+use stiction_controllers::{AntiWindup, DerivativeSource, Gains, Limits, PidConfig};
 
 /// PID gains that place the three closed-loop poles of a current-driven mass at `-ω`.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -50,8 +50,8 @@ pub struct PolePlacement {
 impl PolePlacement {
     /// The paper's voice-coil axis (0.044 kg, 0.8 N/A) with a 20 Hz triple pole.
     pub const PAPER_AXIS: Self = Self {
-        mass: crate::paper::MOVING_MASS,
-        force_constant: crate::paper::FORCE_CONSTANT,
+        mass: super::constants::MOVING_MASS,
+        force_constant: super::constants::FORCE_CONSTANT,
         bandwidth: 2.0 * core::f64::consts::PI * 20.0,
     };
 
@@ -59,6 +59,20 @@ impl PolePlacement {
     #[must_use]
     pub fn with_bandwidth(self, bandwidth: f64) -> Self {
         Self { bandwidth, ..self }
+    }
+
+    /// The PID every method of the paper layer starts from: these [`gains`](Self::gains), the
+    /// derivative from the command and estimated velocities, output limits of `±current_limit`
+    /// (A; unlimited if it is not a positive number), and clamping anti-windup.
+    #[must_use]
+    pub fn pid_config(&self, current_limit: f64) -> PidConfig<f64> {
+        let gains = self.gains();
+        PidConfig {
+            derivative_source: DerivativeSource::Velocities,
+            output_limits: Limits::symmetric(current_limit).unwrap_or_else(|_| Limits::unbounded()),
+            anti_windup: AntiWindup::Clamping,
+            ..PidConfig::new(gains.kp, gains.ki, gains.kd)
+        }
     }
 
     /// `K_P` (A/m), `K_I` (A/(m·s)) and `K_D` (A·s/m) of `(s + ω)³`.
@@ -89,8 +103,8 @@ pub struct GainReading {
 /// Every plausible reading of `K_P = 7, K_I = 0.5, K_D = 4` on the paper's axis at 1 ms.
 #[must_use]
 pub fn paper_gain_readings() -> [GainReading; 4] {
-    let (kp, ki, kd) = crate::paper::STATED_GAINS;
-    let h = crate::paper::CONTROL_PERIOD;
+    let (kp, ki, kd) = super::constants::STATED_GAINS;
+    let h = super::constants::CONTROL_PERIOD;
     let readings = [
         ("SI units (A/m, A/(m s), A s/m)", Gains { kp, ki, kd }),
         (
@@ -107,8 +121,11 @@ pub fn paper_gain_readings() -> [GainReading; 4] {
 }
 
 fn evaluate(reading: &'static str, gains: Gains<f64>) -> GainReading {
-    let (m, kt, h) =
-        (crate::paper::MOVING_MASS, crate::paper::FORCE_CONSTANT, crate::paper::CONTROL_PERIOD);
+    let (m, kt, h) = (
+        super::constants::MOVING_MASS,
+        super::constants::FORCE_CONSTANT,
+        super::constants::CONTROL_PERIOD,
+    );
     GainReading {
         reading,
         gains,

@@ -19,7 +19,8 @@ use stiction_kinematics::{ForwardConfig, Joints, ParallelMechanism};
 use stiction_plants::FrictionModel;
 use stiction_trajectories::{FineInterpolator, HermiteInterpolator, Trajectory};
 
-use crate::{Drive, Error, Record};
+use super::{Drive, Record};
+use crate::Error;
 
 /// The two rates of the loop.
 #[derive(Debug, Clone, Copy, PartialEq)]

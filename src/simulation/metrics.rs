@@ -3,7 +3,7 @@
 
 use nalgebra::Vector3;
 
-use crate::PlateSample;
+use super::PlateSample;
 
 /// Maximum absolute value and root mean square of an error series.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]

@@ -3,7 +3,7 @@
 use nalgebra::{Vector3, Vector6};
 use stiction_trajectories::Sample;
 
-use crate::simulation::Tick;
+use super::Tick;
 
 /// The plate's commanded and measured centre at one forward-kinematics evaluation.
 #[derive(Debug, Clone, Copy, PartialEq)]
