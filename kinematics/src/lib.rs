@@ -116,6 +116,12 @@
 //! assert!(solution.pose.rotation.angle_to(&target.rotation) < 1e-9);
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
+//!
+//! # Features
+//!
+//! - `std` (default): use the standard library's math. Without it the crate is `no_std` and uses
+//!   `libm`.
+#![no_std]
 
 mod error;
 mod forward;

@@ -60,6 +60,12 @@
 //! }
 //! # Ok::<(), stiction_trajectories::ConfigError>(())
 //! ```
+//!
+//! # Features
+//!
+//! - `std` (default): use the standard library's math. Without it the crate is `no_std` and uses
+//!   `libm`.
+#![no_std]
 
 mod circle;
 mod error;
