@@ -97,3 +97,9 @@ pub use stiction_core::{ConfigError, ErrorKind, Period, Real};
 pub use sign::{BoundaryLayer, Direction, DirectionLatch, SignSource};
 pub use signal::{Measurement, Output, Reference, Terms};
 use stiction_core::validate;
+
+/// The README's examples, compiled and run as doc tests (the crate documentation above is the
+/// reference; the README is the package's page on crates.io).
+#[doc = include_str!("../README.md")]
+#[cfg(doctest)]
+pub struct ReadmeDoctests;

@@ -34,3 +34,9 @@ pub mod validate;
 pub use error::{ConfigError, ErrorKind};
 pub use period::Period;
 pub use real::{Real, lit, sign, sign_beyond};
+
+/// The README's examples, compiled and run as doc tests (the crate documentation above is the
+/// reference; the README is the package's page on crates.io).
+#[doc = include_str!("../README.md")]
+#[cfg(doctest)]
+pub struct ReadmeDoctests;

@@ -142,3 +142,9 @@ pub use prps::{ThreePrps, ThreePrpsParams};
 pub use real::default_tolerance;
 pub use stewart::{StewartGough, StewartParams};
 pub use stiction_core::{ConfigError, ErrorKind, Real};
+
+/// The README's examples, compiled and run as doc tests (the crate documentation above is the
+/// reference; the README is the package's page on crates.io).
+#[doc = include_str!("../README.md")]
+#[cfg(doctest)]
+pub struct ReadmeDoctests;

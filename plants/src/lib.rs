@@ -114,3 +114,9 @@ pub use sensor::{
     VelocityFilter,
 };
 pub use stiction_core::{ConfigError, ErrorKind, Period, Real};
+
+/// The README's examples, compiled and run as doc tests (the crate documentation above is the
+/// reference; the README is the package's page on crates.io).
+#[doc = include_str!("../README.md")]
+#[cfg(doctest)]
+pub struct ReadmeDoctests;

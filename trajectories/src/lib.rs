@@ -94,3 +94,9 @@ pub use sine::{Sine, SineBuilder};
 pub use stiction_core::{ConfigError, ErrorKind, Period, Real};
 pub use sync::Synchronized;
 pub use trajectory::{Reversals, Trajectory};
+
+/// The README's examples, compiled and run as doc tests (the crate documentation above is the
+/// reference; the README is the package's page on crates.io).
+#[doc = include_str!("../README.md")]
+#[cfg(doctest)]
+pub struct ReadmeDoctests;
