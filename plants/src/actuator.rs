@@ -182,7 +182,8 @@ impl<T: Real, F: FrictionModel<T>> Actuator<T, F> {
     /// Changes the constant external force (N).
     ///
     /// # Errors
-    /// [`ConfigError::NotFinite`] naming `load` (the load is then unchanged).
+    /// A [`ConfigError`] of kind [`NotFinite`](crate::ErrorKind::NotFinite) naming `load` (the
+    /// load is then unchanged).
     pub fn set_load(&mut self, load: T) -> Result<(), ConfigError> {
         self.config.load = finite("load", load)?;
         Ok(())
