@@ -116,6 +116,12 @@
 //! assert!(solution.pose.rotation.angle_to(&target.rotation) < 1e-9);
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
+//!
+//! # Features
+//!
+//! - `std` (default): use the standard library's math. Without it the crate is `no_std` and uses
+//!   `libm`.
+#![no_std]
 
 mod error;
 mod forward;
@@ -136,3 +142,9 @@ pub use prps::{ThreePrps, ThreePrpsParams};
 pub use real::default_tolerance;
 pub use stewart::{StewartGough, StewartParams};
 pub use stiction_core::{ConfigError, ErrorKind, Real};
+
+/// The README's examples, compiled and run as doc tests (the crate documentation above is the
+/// reference; the README is the package's page on crates.io).
+#[doc = include_str!("../README.md")]
+#[cfg(doctest)]
+pub struct ReadmeDoctests;

@@ -60,6 +60,12 @@
 //! }
 //! # Ok::<(), stiction_trajectories::ConfigError>(())
 //! ```
+//!
+//! # Features
+//!
+//! - `std` (default): use the standard library's math. Without it the crate is `no_std` and uses
+//!   `libm`.
+#![no_std]
 
 mod circle;
 mod error;
@@ -88,3 +94,9 @@ pub use sine::{Sine, SineBuilder};
 pub use stiction_core::{ConfigError, ErrorKind, Period, Real};
 pub use sync::Synchronized;
 pub use trajectory::{Reversals, Trajectory};
+
+/// The README's examples, compiled and run as doc tests (the crate documentation above is the
+/// reference; the README is the package's page on crates.io).
+#[doc = include_str!("../README.md")]
+#[cfg(doctest)]
+pub struct ReadmeDoctests;
