@@ -1,5 +1,5 @@
-//! One step of each friction compensator over a 1024-sample batch: alone (its own `Controller`
-//! impl) and added to the full PID by `Compensated`, beside the PID by itself.
+//! One step of each friction compensator over a 1024-sample batch: alone (`Compensated::alone`,
+//! without feedback) and added to the full PID by `Compensated`, beside the PID by itself.
 //!
 //! `cargo bench -p stiction-controllers --bench compensators`
 
@@ -57,7 +57,7 @@ fn steps(c: &mut Criterion) {
     macro_rules! bench_compensator {
         ($name:literal, $make:ident) => {
             group.bench_function(concat!($name, "_alone"), |b| {
-                let mut law = $make();
+                let mut law = Compensated::alone($make());
                 b.iter(|| run(&mut law, &batch));
             });
             group.bench_function(concat!("pid_plus_", $name), |b| {

@@ -78,7 +78,7 @@ fn steps(c: &mut Criterion) {
     });
     group.bench_function("stiction_reversed_pid", |b| {
         let mut pid =
-            ReversedPid::reversed(full_pid_config(), SignSource::CommandVelocity).unwrap();
+            ReversedPid::reversed(full_pid_config(), VelocitySource::Command, 0.0).unwrap();
         b.iter(|| run(&mut pid, &batch));
     });
     group.bench_function("stiction_slotine_li", |b| {

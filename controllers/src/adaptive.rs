@@ -9,19 +9,19 @@
 //! u_k    = m̂ x_r'' + K_D φ_k + δ̂_k s_k                 (Eq. 2)
 //! ```
 //!
-//! With the hard sign `s_k` from a [`DirectionLatch`](crate::DirectionLatch), no leakage (`σ = 0`),
+//! With the latched sign `s_k` of a [`DirectionLatch`](crate::DirectionLatch), no leakage (`σ = 0`),
 //! no dead zone and unbounded projection, `δ̂_k s_k` is exactly the reversed integral of `Γ φ`
 //! (Eq. 9), so the law equals PD plus the reversed integrals of `e` and `e'` with `K_P = K_D Λ`
 //! and `K_I = Γ Λ` (Eq. 10). The robustness options (projection, σ-modification, dead zone,
-//! boundary layer) trade that equivalence for bounded estimates under noise and unmodelled
+//! a smooth [`SignShape`](crate::SignShape)) trade that equivalence for bounded estimates under noise and unmodelled
 //! dynamics.
 //!
 //! Units for a command in U (A for current, N for force): `m̂` in U·s²/m (kg when U = N; `m / K_t`
 //! for a current command), `K_D` in U·s/m, `Λ` in 1/s, `Γ` in U/m, `δ̂` in U.
 
 use crate::{
-    BoundaryLayer, ConfigError, Controller, DirectionLatch, Limits, Measurement, Output, Period,
-    Real, Reference, SignSource, Terms,
+    ConfigError, Controller, DirectionLatch, Limits, Measurement, Output, Period, Real, Reference,
+    SignShape, Terms, VelocitySource,
     validate::{finite, non_negative, positive},
 };
 
@@ -39,8 +39,8 @@ use crate::{
 pub struct SlotineLiConfig<T> {
     /// Mass estimate `m̂`, U·s²/m, `>= 0`.
     pub mass: T,
-    /// Damping gain `K_D`, U·s/m, `>= 0`.
-    pub damping: T,
+    /// `K_D`, the sliding-surface gain, U·s/m, `>= 0`.
+    pub kd: T,
     /// Sliding-surface bandwidth `Λ`, 1/s, `> 0`.
     pub lambda: T,
     /// Adaptation gain `Γ`, U/m, `>= 0`.
@@ -48,10 +48,13 @@ pub struct SlotineLiConfig<T> {
     /// The friction estimate `δ̂` at start and after a reset, U; must lie within `projection`.
     pub initial_estimate: T,
     /// The velocity whose sign is `sgn(x')`.
-    pub sign: SignSource<T>,
-    /// Half-width of a boundary layer (m/s): if set, `sgn(v)` is replaced by `clamp(v / width)`
-    /// of the sign source's velocity (the latch and its band are then not used).
-    pub boundary_layer: Option<T>,
+    pub velocity: VelocitySource,
+    /// Half-width of the direction latch's hysteresis band, m/s, `>= 0` (see [`crate::sign`]).
+    pub hysteresis: T,
+    /// `None` (the default): `sgn(x')` is the latched direction, `±1`. `Some(shape)`: it is
+    /// `shape` applied to the velocity, without memory (the latch and its band are then not
+    /// used), e.g. a [`SignShape::BoundaryLayer`] against chattering at rest.
+    pub sign: Option<SignShape<T>>,
     /// Bounds the estimate is projected onto after each update, U.
     pub projection: Limits<T>,
     /// σ-modification leakage rate `σ`, 1/s, `>= 0`: pulls the estimate towards zero.
@@ -63,18 +66,19 @@ pub struct SlotineLiConfig<T> {
 }
 
 impl<T: Real> SlotineLiConfig<T> {
-    /// The paper's law with `m̂`, `K_D`, `Λ` and `Γ`: command-velocity sign, no robustness
-    /// modifications, estimate starting at zero, no limits.
+    /// The paper's law with `m̂`, `K_D`, `Λ` and `Γ`: the latched sign of the command velocity
+    /// without hysteresis, no robustness modifications, estimate starting at zero, no limits.
     #[must_use]
-    pub fn new(mass: T, damping: T, lambda: T, gamma: T) -> Self {
+    pub fn new(mass: T, kd: T, lambda: T, gamma: T) -> Self {
         Self {
             mass,
-            damping,
+            kd,
             lambda,
             gamma,
             initial_estimate: T::zero(),
-            sign: SignSource::CommandVelocity,
-            boundary_layer: None,
+            velocity: VelocitySource::Command,
+            hysteresis: T::zero(),
+            sign: None,
             projection: Limits::unbounded(),
             leakage: T::zero(),
             dead_zone: T::zero(),
@@ -85,16 +89,16 @@ impl<T: Real> SlotineLiConfig<T> {
     /// Checks every parameter; the error names the first one that is wrong.
     pub fn validate(self) -> Result<Self, ConfigError> {
         non_negative("mass", self.mass)?;
-        non_negative("damping", self.damping)?;
+        non_negative("kd", self.kd)?;
         positive("lambda", self.lambda)?;
         non_negative("gamma", self.gamma)?;
         non_negative("leakage", self.leakage)?;
         non_negative("dead_zone", self.dead_zone)?;
         finite("initial_estimate", self.initial_estimate)?;
         self.projection.check_contains("initial_estimate", self.initial_estimate)?;
-        self.sign.validate()?;
-        if let Some(width) = self.boundary_layer {
-            BoundaryLayer::new(width)?;
+        non_negative("hysteresis", self.hysteresis)?;
+        if let Some(shape) = self.sign {
+            shape.validate()?;
         }
         Ok(self)
     }
@@ -115,7 +119,6 @@ impl<T: Real> SlotineLiConfig<T> {
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SlotineLi<T> {
     config: SlotineLiConfig<T>,
-    boundary_layer: Option<BoundaryLayer<T>>,
     latch: DirectionLatch<T>,
     estimate: T,
     last: Output<T>,
@@ -125,11 +128,9 @@ impl<T: Real> SlotineLi<T> {
     /// The law for a checked configuration.
     pub fn new(config: SlotineLiConfig<T>) -> Result<Self, ConfigError> {
         let config = config.validate()?;
-        let boundary_layer = config.boundary_layer.map(BoundaryLayer::new).transpose()?;
         Ok(Self {
             config,
-            boundary_layer,
-            latch: DirectionLatch::new(config.sign)?,
+            latch: DirectionLatch::new(config.velocity, config.hysteresis)?,
             estimate: config.initial_estimate,
             last: Output::default(),
         })
@@ -156,8 +157,8 @@ impl<T: Real> SlotineLi<T> {
     ) -> (T, DirectionLatch<T>) {
         let mut latch = self.latch;
         latch.update(reference, measurement);
-        let sign = match &self.boundary_layer {
-            Some(layer) => layer.sign(self.config.sign.velocity_and_band(reference, measurement).0),
+        let sign = match &self.config.sign {
+            Some(shape) => shape.sign(self.config.velocity.select(reference, measurement)),
             None => latch.signum(),
         };
         (sign, latch)
@@ -189,9 +190,9 @@ impl<T: Real> Controller<T> for SlotineLi<T> {
         let (sign, latch) = self.sign(reference, measurement);
         let estimate = self.adapt(phi, sign, period.seconds());
         let terms = Terms {
-            proportional: c.damping * c.lambda * error,
+            proportional: c.kd * c.lambda * error,
             integral: estimate * sign,
-            derivative: c.damping * error_rate,
+            derivative: c.kd * error_rate,
             feedforward: c.mass * (reference.acceleration + c.lambda * error_rate),
         };
         if !(terms.is_finite() && estimate.is_finite()) {

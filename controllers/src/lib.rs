@@ -26,7 +26,7 @@
 //! | --- | --- |
 //! | Eqs. 2, 8, 9: one-axis adaptive law | [`SlotineLi`] |
 //! | general `u = Y â + K_D s`, `â' = Γ Yᵀ s` | [`MultiAxisSlotineLi`], [`Regressor`] |
-//! | Eqs. 11-14: reversed integral | [`ReversedPid`] (integrator), [`DirectionLatch`] (sign) |
+//! | Eqs. 11-14: reversed integral | [`ReversedPid`] (integrator), [`DirectionLatch`] (sign; see [`sign`] for the vocabulary) |
 //! | Eq. 16: PD + reversed integral | [`ReversedPid`] with [`Gains::from_adaptive`] |
 //! | conventional PID of Fig. 1 | [`Pid`] |
 //! | baselines (not in the paper): friction feed-forward, disturbance observer, LuGre observer, dither | [`FrictionFeedforward`], [`DisturbanceObserver`], [`LuGreObserver`], [`Dither`], added to any law by [`Compensated`] |
@@ -42,7 +42,7 @@
 //! };
 //! let mut laws: [&mut dyn Controller<f64>; 3] = [
 //!     &mut Pid::new(config).unwrap(),
-//!     &mut ReversedPid::reversed(config, SignSource::CommandVelocity).unwrap(),
+//!     &mut ReversedPid::reversed(config, VelocitySource::Command, 0.0).unwrap(),
 //!     &mut SlotineLi::new(SlotineLiConfig::new(0.055, 15.0, 100.0, 1000.0)).unwrap(),
 //! ];
 //! let period = Period::new(1e-3).unwrap(); // 1 kHz
@@ -80,13 +80,13 @@ pub use adaptive::{SlotineLi, SlotineLiConfig};
 pub use compensation::{
     Compensated, Compensator, DisturbanceObserver, DisturbanceObserverConfig, Dither, DitherConfig,
     FeedforwardConfig, FrictionFeedforward, FrictionMap, LuGreObserver, LuGreObserverConfig,
-    SignShape, VelocitySource,
+    NoFeedback,
 };
 pub use controller::Controller;
 pub use limits::Limits;
 pub use multi_axis::{
-    FrictionSign, MassCoulombViscous, MultiAxisConfig, MultiAxisOutput, MultiAxisSlotineLi,
-    Regressor, RegressorSignals,
+    MassCoulombViscous, MultiAxisConfig, MultiAxisOutput, MultiAxisSlotineLi, Regressor,
+    RegressorSignals,
 };
 pub use pid::{
     AntiWindup, DerivativeSource, Gains, IntegratorReversal, Mode, NeverReverse, Pid, PidConfig,
@@ -94,6 +94,6 @@ pub use pid::{
 };
 pub use stiction_core::{ConfigError, ErrorKind, Period, Real};
 
-pub use sign::{BoundaryLayer, Direction, DirectionLatch, SignSource};
+pub use sign::{Direction, DirectionLatch, SignShape, VelocitySource};
 pub use signal::{Measurement, Output, Reference, Terms};
 use stiction_core::validate;

@@ -17,7 +17,7 @@
 use nalgebra::{SMatrix, SVector};
 
 use crate::{
-    BoundaryLayer, ConfigError, Measurement, Period, Real, Reference,
+    ConfigError, Measurement, Period, Real, Reference, SignShape, VelocitySource,
     validate::{finite, non_negative, positive},
 };
 
@@ -43,23 +43,34 @@ pub trait Regressor<T: Real, const N: usize, const P: usize> {
     fn regressor(&self, signals: &RegressorSignals<T, N>) -> SMatrix<T, N, P>;
 }
 
-/// The velocity whose sign a friction regressor uses.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub enum FrictionSign<T> {
-    /// `sgn(x')` of the measured velocity, `0` at exactly zero (the textbook form).
-    Measured,
-    /// `sgn(x_d')` of the command velocity, `0` at exactly zero.
-    Command,
-    /// `clamp(x' / width, -1, 1)` of the measured velocity: a boundary layer.
-    Smoothed(BoundaryLayer<T>),
-}
-
 /// Independent axes, each with mass, Coulomb and viscous friction: `P = 3 N` parameters ordered
 /// `(m_0, F_c0, b_0, m_1, F_c1, b_1, ...)`; axis `i` needs `m_i x_r''_i + F_ci sgn(x'_i) + b_i x'_i`.
+///
+/// The Coulomb column is the [`SignShape`] of the chosen [`VelocitySource`]: the textbook form is
+/// the hard sign of the measured velocity.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct MassCoulombViscous<T> {
-    /// Which sign the Coulomb column uses.
-    pub sign: FrictionSign<T>,
+    velocity: VelocitySource,
+    sign: SignShape<T>,
+}
+
+impl<T: Real> MassCoulombViscous<T> {
+    /// The regressor whose Coulomb column is `sign` of `velocity`; rejects an invalid shape.
+    pub fn new(velocity: VelocitySource, sign: SignShape<T>) -> Result<Self, ConfigError> {
+        Ok(Self { velocity, sign: sign.validate()? })
+    }
+
+    /// The velocity the Coulomb column takes the sign of.
+    #[must_use]
+    pub fn velocity(&self) -> VelocitySource {
+        self.velocity
+    }
+
+    /// The shape of that sign.
+    #[must_use]
+    pub fn sign(&self) -> SignShape<T> {
+        self.sign
+    }
 }
 
 impl<T: Real, const N: usize, const P: usize> Regressor<T, N, P> for MassCoulombViscous<T> {
@@ -67,11 +78,8 @@ impl<T: Real, const N: usize, const P: usize> Regressor<T, N, P> for MassCoulomb
         const { assert!(P == 3 * N, "MassCoulombViscous needs P = 3 N parameters") };
         let mut y = SMatrix::<T, N, P>::zeros();
         for i in 0..N {
-            let sign = match self.sign {
-                FrictionSign::Measured => stiction_core::sign(signals.velocity[i]),
-                FrictionSign::Command => stiction_core::sign(signals.command_velocity[i]),
-                FrictionSign::Smoothed(layer) => layer.sign(signals.velocity[i]),
-            };
+            let velocity = self.velocity.pick(signals.command_velocity[i], signals.velocity[i]);
+            let sign = self.sign.sign(velocity);
             y[(i, 3 * i)] = signals.reference_acceleration[i];
             y[(i, 3 * i + 1)] = sign;
             y[(i, 3 * i + 2)] = signals.velocity[i];
@@ -83,8 +91,8 @@ impl<T: Real, const N: usize, const P: usize> Regressor<T, N, P> for MassCoulomb
 /// Configuration of [`MultiAxisSlotineLi`]; all gains are diagonal.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct MultiAxisConfig<T, const N: usize, const P: usize> {
-    /// `K_D` per axis, U·s/m, `>= 0`.
-    pub damping: SVector<T, N>,
+    /// `K_D` per axis, the sliding-surface gain, U·s/m, `>= 0`.
+    pub kd: SVector<T, N>,
     /// `Λ` per axis, 1/s, `> 0`.
     pub lambda: SVector<T, N>,
     /// Adaptation gain per parameter, `>= 0` (0 freezes that parameter at its initial value).
@@ -104,10 +112,10 @@ pub struct MultiAxisConfig<T, const N: usize, const P: usize> {
 impl<T: Real, const N: usize, const P: usize> MultiAxisConfig<T, N, P> {
     /// Uniform gains, estimates starting at zero, no projection, leakage or dead zone.
     #[must_use]
-    pub fn uniform(damping: T, lambda: T, gamma: T) -> Self {
+    pub fn uniform(kd: T, lambda: T, gamma: T) -> Self {
         let inf = T::one() / T::zero();
         Self {
-            damping: SVector::repeat(damping),
+            kd: SVector::repeat(kd),
             lambda: SVector::repeat(lambda),
             gamma: SVector::repeat(gamma),
             initial_estimate: SVector::zeros(),
@@ -120,8 +128,8 @@ impl<T: Real, const N: usize, const P: usize> MultiAxisConfig<T, N, P> {
 
     /// Checks every parameter; the error names the first one that is wrong.
     pub fn validate(self) -> Result<Self, ConfigError> {
-        for (&kd, &lambda) in self.damping.iter().zip(self.lambda.iter()) {
-            non_negative("damping", kd)?;
+        for (&kd, &lambda) in self.kd.iter().zip(self.lambda.iter()) {
+            non_negative("kd", kd)?;
             positive("lambda", lambda)?;
         }
         for i in 0..P {
@@ -152,10 +160,10 @@ pub struct MultiAxisOutput<T, const N: usize> {
 /// ```
 /// use nalgebra::Vector2;
 /// use stiction_controllers::{
-///     FrictionSign, MassCoulombViscous, Measurement, MultiAxisConfig, MultiAxisSlotineLi, Period,
-///     Reference,
+///     MassCoulombViscous, Measurement, MultiAxisConfig, MultiAxisSlotineLi, Period, Reference,
+///     SignShape, VelocitySource,
 /// };
-/// let regressor = MassCoulombViscous { sign: FrictionSign::Command };
+/// let regressor = MassCoulombViscous::new(VelocitySource::Command, SignShape::Hard).unwrap();
 /// let config = MultiAxisConfig::<f64, 2, 6>::uniform(20.0, 50.0, 10.0);
 /// let mut law = MultiAxisSlotineLi::new(config, regressor).unwrap();
 /// let reference = Reference { position: Vector2::new(1e-3, 0.0), velocity: Vector2::new(1e-2, 0.0),
@@ -222,7 +230,7 @@ impl<T: Real, R: Regressor<T, N, P>, const N: usize, const P: usize>
         let y = self.regressor.regressor(&signals);
         let estimate = self.adapt(&y, &s, period.seconds());
         let model = y * estimate;
-        let feedback = c.damping.component_mul(&s);
+        let feedback = c.kd.component_mul(&s);
         let output = MultiAxisOutput { command: model + feedback, model, feedback };
         if !(output.command.iter().all(|x| x.is_finite()) && estimate.iter().all(|x| x.is_finite()))
         {

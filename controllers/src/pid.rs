@@ -24,7 +24,7 @@
 
 use crate::{
     ConfigError, Controller, DirectionLatch, Limits, Measurement, Output, Period, Real, Reference,
-    SignSource, Terms,
+    Terms, VelocitySource,
     validate::{non_negative, unit_interval},
 };
 
@@ -127,10 +127,10 @@ impl<T: Real> Gains<T> {
     /// reversed integral of `e'` by its proportional effect `Γ e`, giving
     /// `kp = K_D Λ + Γ`, `ki = Γ Λ`, `kd = K_D`. Use with a [`ReversedPid`].
     ///
-    /// `damping` is `K_D` (U·s/m), `lambda` is `Λ` (1/s), `gamma` is `Γ` (U/m).
+    /// `kd` is `K_D` (U·s/m), `lambda` is `Λ` (1/s), `gamma` is `Γ` (U/m).
     #[must_use]
-    pub fn from_adaptive(damping: T, lambda: T, gamma: T) -> Self {
-        Self { kp: damping * lambda + gamma, ki: gamma * lambda, kd: damping }
+    pub fn from_adaptive(kd: T, lambda: T, gamma: T) -> Self {
+        Self { kp: kd * lambda + gamma, ki: gamma * lambda, kd }
     }
 }
 
@@ -281,16 +281,16 @@ pub struct Pid<T, R = NeverReverse> {
 /// The reversed-integral PID (Eqs. 11-14, and Eq. 16 with [`Gains::from_adaptive`]): the
 /// integrator output changes sign whenever the direction of motion reverses.
 ///
-/// The direction comes from a [`DirectionLatch`] on the chosen [`SignSource`] (the command
-/// velocity by default, as in the paper's experiments); see [`crate::sign`] for how zeros, dwells
-/// and chatter are handled.
+/// The direction comes from a [`DirectionLatch`] on the chosen [`VelocitySource`] (the command
+/// velocity, as in the paper's experiments, or the measured one) with a hysteresis band; see
+/// [`crate::sign`] for how zeros, dwells and chatter are handled.
 ///
 /// ```
 /// use stiction_controllers::{
-///     Controller, Measurement, Period, PidConfig, Reference, ReversedPid, SignSource,
+///     Controller, Measurement, Period, PidConfig, Reference, ReversedPid, VelocitySource,
 /// };
-/// let mut pid = ReversedPid::reversed(PidConfig::new(0.0, 1.0, 0.0), SignSource::CommandVelocity)
-///     .unwrap();
+/// let config = PidConfig::new(0.0, 1.0, 0.0);
+/// let mut pid = ReversedPid::reversed(config, VelocitySource::Command, 0.0).unwrap();
 /// let h = Period::new(1.0).unwrap();
 /// let at_rest = Measurement::new(0.0, 0.0);
 /// // Moving forward with 1 m of error for two samples: the integrator reaches 2.
@@ -309,9 +309,14 @@ impl<T: Real> Pid<T> {
 }
 
 impl<T: Real> ReversedPid<T> {
-    /// A reversed-integral PID whose direction of motion comes from `sign`.
-    pub fn reversed(config: PidConfig<T>, sign: SignSource<T>) -> Result<Self, ConfigError> {
-        Self::with_reversal(config, DirectionLatch::new(sign)?)
+    /// A reversed-integral PID whose direction of motion is the sign of `velocity`, latched with
+    /// a hysteresis band of half-width `hysteresis` (m/s, `>= 0`; 0 for the exact sign).
+    pub fn reversed(
+        config: PidConfig<T>,
+        velocity: VelocitySource,
+        hysteresis: T,
+    ) -> Result<Self, ConfigError> {
+        Self::with_reversal(config, DirectionLatch::new(velocity, hysteresis)?)
     }
 
     /// The latched direction of motion.

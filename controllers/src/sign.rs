@@ -1,12 +1,28 @@
-//! Which way an axis moves: the sign `sgn(x')` that the reversed integral and the adaptive law use.
+//! Which way an axis moves: the one vocabulary every law uses to turn a velocity into a sign.
+//!
+//! Three pieces, each used wherever a law needs it:
+//!
+//! - [`VelocitySource`] picks the velocity: the command `x_d'` (noise-free, ahead of the motion,
+//!   the paper's choice) or the measured `x'` (the one friction depends on, with its noise).
+//!   [`DirectionLatch`], [`SlotineLi`](crate::SlotineLi),
+//!   [`FrictionFeedforward`](crate::FrictionFeedforward), [`LuGreObserver`](crate::LuGreObserver)
+//!   and [`MassCoulombViscous`](crate::MassCoulombViscous) all take one.
+//! - [`SignShape`] turns that velocity into a sign in `[-1, 1]`, without memory: the hard sign
+//!   (`0` at exactly zero), a dead band, `tanh`, or a boundary layer. The friction feed-forward,
+//!   the multi-axis regressor and (optionally) [`SlotineLi`](crate::SlotineLi) use it.
+//! - [`DirectionLatch`] turns it into a *direction*, `±1` with memory and a hysteresis band: what
+//!   the reversed integral needs, because its integrator flips exactly once per reversal. The
+//!   [`ReversedPid`](crate::ReversedPid) and (by default) [`SlotineLi`](crate::SlotineLi) use it.
+//!
+//! # The direction latch
 //!
 //! The paper's discrete rule (Eq. 13) flips when `x'(k) x'(k-1) < 0`. Taken literally it misses a
 //! reversal that passes through an exact zero (`+, 0, -` never gives a negative product), and a
-//! noisy measured velocity flips it many times per reversal. This module replaces the product test
+//! noisy measured velocity flips it many times per reversal. The latch replaces the product test
 //! with a latched direction:
 //!
-//! - the direction changes only when the velocity is strictly beyond the band on the opposite side
-//!   (`v < -band` while positive, `v > band` while negative);
+//! - the direction changes only when the velocity is strictly beyond the hysteresis band on the
+//!   opposite side (`v < -band` while positive, `v > band` while negative);
 //! - a velocity inside the band, an exact zero included, keeps the last direction, however long it
 //!   dwells there;
 //! - the direction starts (and resets to) positive, so a first motion in the negative direction is a
@@ -14,60 +30,109 @@
 //!   Eq. 13's recursion equals `s_k Σ_{j<=k} s_j e_j` exactly.
 //!
 //! So one physical reversal gives exactly one flip, as long as the noise on the chosen velocity
-//! stays inside the band.
+//! stays inside the band. A band of zero is the exact sign of the velocity, latched through zeros.
 
 use crate::{
     ConfigError, Measurement, Real, Reference,
     validate::{non_negative, positive},
 };
 
-/// The velocity whose sign decides the direction of motion.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub enum SignSource<T> {
-    /// The reference (command) velocity `x_d'`: noise-free, and the paper's choice for its
-    /// experiments (Section 6). The default.
+/// The velocity a law reads: to evaluate friction at, or to take the sign of.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum VelocitySource {
+    /// The command (reference) velocity `x_d'`: noise-free, and ahead of the motion (friction is
+    /// compensated as the command asks to move, before the axis breaks away); the paper's choice
+    /// for its experiments (Section 6). The default.
     #[default]
-    CommandVelocity,
-    /// The command velocity with a hysteresis band (m/s): use it when the command dwells at
-    /// rest and its velocity there is not exactly zero (an interpolated command can leave
-    /// residues of rounding size, or of the interpolation error when a move ends between two
-    /// coarse samples), which the exact [`SignSource::CommandVelocity`] would read as reversals.
-    CommandWithHysteresis {
-        /// Half-width of the dead band, m/s, `>= 0`; above the command's residue at rest.
-        band: T,
+    Command,
+    /// The measured velocity `x'`: the velocity the friction actually depends on, as in the
+    /// derivation (Eqs. 2-11), with the sensor's noise and lag. Noise makes its sign chatter near
+    /// zero: give it a hysteresis band or a smooth [`SignShape`].
+    Measured,
+}
+
+impl VelocitySource {
+    /// The selected velocity, m/s.
+    #[inline]
+    #[must_use]
+    pub fn select<V: Copy>(self, reference: &Reference<V>, measurement: &Measurement<V>) -> V {
+        self.pick(reference.velocity, measurement.velocity)
+    }
+
+    /// `command` or `measured`, whichever this source selects.
+    #[inline]
+    #[must_use]
+    pub fn pick<V>(self, command: V, measured: V) -> V {
+        match self {
+            Self::Command => command,
+            Self::Measured => measured,
+        }
+    }
+}
+
+/// How a law turns a velocity into a sign `s(v)` in `[-1, 1]`, without memory.
+///
+/// A hard sign cancels Coulomb friction exactly when the velocity it reads is the true one, but
+/// flips at once on noise around zero; the other shapes trade some compensation at low speed for
+/// a command that noise below `width` cannot flip.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub enum SignShape<T> {
+    /// `sgn(v)`: `+1`, `-1`, and `0` at exactly zero (so a dwell of the command adds nothing).
+    /// The default.
+    #[default]
+    Hard,
+    /// `0` while `|v| <= width`, `sgn(v)` beyond: ignores velocity noise below `width` (m/s,
+    /// `>= 0`).
+    DeadBand {
+        /// Half-width of the band, m/s.
+        width: T,
     },
-    /// The measured velocity `x'`, as in the derivation (Eqs. 2-11). Noise makes it chatter near
-    /// zero; prefer [`SignSource::MeasuredWithHysteresis`] on real sensors.
-    MeasuredVelocity,
-    /// The measured velocity with a hysteresis band (m/s): the direction changes only once the
-    /// velocity has crossed to beyond `band` on the other side.
-    MeasuredWithHysteresis {
-        /// Half-width of the dead band, m/s, `>= 0`. Choose it above the velocity noise.
-        band: T,
+    /// `tanh(v / width)`, `width` in m/s, `> 0`.
+    Tanh {
+        /// Velocity scale of the transition, m/s.
+        width: T,
+    },
+    /// `clamp(v / width, -1, 1)`: a boundary layer of half-width `width` (m/s, `> 0`), the
+    /// adaptive-control way to avoid the chattering a hard sign causes at rest.
+    BoundaryLayer {
+        /// Half-width of the layer, m/s.
+        width: T,
     },
 }
 
-impl<T: Real> SignSource<T> {
-    /// Checks the band of the hysteresis variants.
+impl<T: Real> SignShape<T> {
+    /// Checks the width.
     pub fn validate(self) -> Result<Self, ConfigError> {
-        if let Self::CommandWithHysteresis { band } | Self::MeasuredWithHysteresis { band } = self {
-            non_negative("band", band)?;
+        match self {
+            Self::Hard => {}
+            Self::DeadBand { width } => {
+                non_negative("width", width)?;
+            }
+            Self::Tanh { width } | Self::BoundaryLayer { width } => {
+                positive("width", width)?;
+            }
         }
         Ok(self)
     }
 
-    /// The velocity this source watches, and the band around zero it ignores.
+    /// `s(v)`, in `[-1, 1]`.
     #[inline]
-    pub(crate) fn velocity_and_band(
-        &self,
-        reference: &Reference<T>,
-        measurement: &Measurement<T>,
-    ) -> (T, T) {
+    #[must_use]
+    pub fn sign(&self, velocity: T) -> T {
         match *self {
-            Self::CommandVelocity => (reference.velocity, T::zero()),
-            Self::CommandWithHysteresis { band } => (reference.velocity, band),
-            Self::MeasuredVelocity => (measurement.velocity, T::zero()),
-            Self::MeasuredWithHysteresis { band } => (measurement.velocity, band),
+            Self::Hard => stiction_core::sign(velocity),
+            Self::DeadBand { width } => stiction_core::sign_beyond(velocity, width),
+            Self::Tanh { width } => (velocity / width).tanh(),
+            Self::BoundaryLayer { width } => {
+                let s = velocity / width;
+                if s > T::one() {
+                    T::one()
+                } else if s < -T::one() {
+                    -T::one()
+                } else {
+                    s
+                }
+            }
         }
     }
 }
@@ -96,20 +161,33 @@ impl Direction {
 /// The latched direction of motion, as described in the [module docs](self).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct DirectionLatch<T> {
-    source: SignSource<T>,
+    velocity: VelocitySource,
+    hysteresis: T,
     direction: Direction,
 }
 
 impl<T: Real> DirectionLatch<T> {
-    /// A latch watching `source`, starting in the positive direction.
-    pub fn new(source: SignSource<T>) -> Result<Self, ConfigError> {
-        Ok(Self { source: source.validate()?, direction: Direction::Positive })
+    /// A latch watching `velocity` with a hysteresis band of half-width `hysteresis` (m/s,
+    /// `>= 0`; 0 for the exact sign), starting in the positive direction.
+    ///
+    /// Choose the band above the noise of a measured velocity, or above the residue an
+    /// interpolated command leaves at rest (of rounding size, or of the interpolation error when a
+    /// move ends between two coarse samples), which a zero band would read as reversals.
+    pub fn new(velocity: VelocitySource, hysteresis: T) -> Result<Self, ConfigError> {
+        let hysteresis = non_negative("hysteresis", hysteresis)?;
+        Ok(Self { velocity, hysteresis, direction: Direction::Positive })
     }
 
-    /// The velocity source this latch watches.
+    /// The velocity this latch watches.
     #[must_use]
-    pub fn source(&self) -> SignSource<T> {
-        self.source
+    pub fn velocity(&self) -> VelocitySource {
+        self.velocity
+    }
+
+    /// The half-width of its hysteresis band, m/s.
+    #[must_use]
+    pub fn hysteresis(&self) -> T {
+        self.hysteresis
     }
 
     /// The current direction.
@@ -128,10 +206,11 @@ impl<T: Real> DirectionLatch<T> {
     /// Feeds one sample; returns `true` when the direction reversed.
     #[inline]
     pub fn update(&mut self, reference: &Reference<T>, measurement: &Measurement<T>) -> bool {
-        let (velocity, band) = self.source.velocity_and_band(reference, measurement);
-        let seen = if velocity > band {
+        let velocity = self.velocity.select(reference, measurement);
+        let sign = stiction_core::sign_beyond(velocity, self.hysteresis);
+        let seen = if sign > T::zero() {
             Direction::Positive
-        } else if velocity < -band {
+        } else if sign < T::zero() {
             Direction::Negative
         } else {
             return false;
@@ -144,35 +223,5 @@ impl<T: Real> DirectionLatch<T> {
     /// Back to the positive direction.
     pub fn reset(&mut self) {
         self.direction = Direction::Positive;
-    }
-}
-
-/// A smooth stand-in for `sgn(v)`: `v / width` saturated to `[-1, 1]` (a boundary layer of
-/// half-width `width`, m/s).
-///
-/// Used by the adaptive laws to avoid the chattering a hard sign causes at rest.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct BoundaryLayer<T> {
-    width: T,
-}
-
-impl<T: Real> BoundaryLayer<T> {
-    /// A boundary layer of half-width `width` (m/s, `> 0`).
-    pub fn new(width: T) -> Result<Self, ConfigError> {
-        positive("boundary_layer", width).map(|width| Self { width })
-    }
-
-    /// `clamp(v / width, -1, 1)`.
-    #[inline]
-    #[must_use]
-    pub fn sign(&self, velocity: T) -> T {
-        let s = velocity / self.width;
-        if s > T::one() {
-            T::one()
-        } else if s < -T::one() {
-            -T::one()
-        } else {
-            s
-        }
     }
 }

@@ -36,7 +36,7 @@ proptest! {
         samples in prop::collection::vec((-1e-2..1e-2f64, -0.1..0.1f64, -0.1..0.1f64), 1..200),
         bound in 0.0..1.0f64,
     ) {
-        let regressor = MassCoulombViscous { sign: FrictionSign::Measured };
+        let regressor = MassCoulombViscous::new(VelocitySource::Measured, SignShape::Hard).unwrap();
         let config = MultiAxisConfig::<f64, 2, 6> {
             lower: SVector::repeat(-bound),
             upper: SVector::repeat(bound),
@@ -94,7 +94,7 @@ fn dead_zone_stops_adaptation_on_small_sliding_errors() {
 #[test]
 fn boundary_layer_scales_the_friction_term_near_zero_velocity() {
     let config = SlotineLiConfig {
-        boundary_layer: Some(2e-3),
+        sign: Some(SignShape::BoundaryLayer { width: 2e-3 }),
         initial_estimate: 0.5,
         ..SlotineLiConfig::new(0.05, 20.0, 100.0, 0.0)
     };

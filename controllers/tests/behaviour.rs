@@ -6,7 +6,7 @@ use proptest::prelude::*;
 use stiction_controllers::*;
 
 fn command_velocity_flips(velocities: &[f64]) -> usize {
-    let mut latch = DirectionLatch::new(SignSource::CommandVelocity).unwrap();
+    let mut latch = DirectionLatch::new(VelocitySource::Command, 0.0).unwrap();
     let at_rest = Measurement::new(0.0, 0.0);
     velocities.iter().filter(|&&v| latch.update(&Reference::new(0.0, v, 0.0), &at_rest)).count()
 }
@@ -34,7 +34,7 @@ proptest! {
         band in 0.05..0.3f64,
         periods in 1usize..4,
     ) {
-        let mut latch = DirectionLatch::new(SignSource::MeasuredWithHysteresis { band }).unwrap();
+        let mut latch = DirectionLatch::new(VelocitySource::Measured, band).unwrap();
         let reference = Reference::setpoint(0.0);
         let n = noise.len();
         let mut flips = 0;
@@ -80,8 +80,8 @@ fn constructors_name_the_bad_parameter() {
     }
     assert_eq!(Period::new(0.0f32).unwrap_err().kind, ErrorKind::NotPositive);
     assert_eq!(
-        ReversedPid::reversed(base, SignSource::MeasuredWithHysteresis { band: -0.1 }).unwrap_err(),
-        ConfigError::new("band", ErrorKind::Negative)
+        ReversedPid::reversed(base, VelocitySource::Measured, -0.1).unwrap_err(),
+        ConfigError::new("hysteresis", ErrorKind::Negative)
     );
     let adaptive = SlotineLiConfig::new(0.05, 10.0, 100.0, 100.0);
     let bad_adaptive = |c: SlotineLiConfig<f64>| SlotineLi::new(c).unwrap_err();
@@ -97,13 +97,22 @@ fn constructors_name_the_bad_parameter() {
         ConfigError::new("initial_estimate", ErrorKind::OutOfRange)
     );
     assert_eq!(
-        bad_adaptive(SlotineLiConfig { boundary_layer: Some(0.0), ..adaptive }).parameter,
-        "boundary_layer"
+        bad_adaptive(SlotineLiConfig {
+            sign: Some(SignShape::BoundaryLayer { width: 0.0 }),
+            ..adaptive
+        })
+        .parameter,
+        "width"
     );
     let multi = MultiAxisConfig::<f64, 2, 6>::uniform(1.0, 1.0, 1.0);
-    let regressor = MassCoulombViscous { sign: FrictionSign::Measured };
+    let regressor = MassCoulombViscous::new(VelocitySource::Measured, SignShape::Hard).unwrap();
     let err = MultiAxisSlotineLi::new(MultiAxisConfig { leakage: -1.0, ..multi }, regressor);
     assert_eq!(err.unwrap_err().parameter, "leakage");
+    assert_eq!(
+        MassCoulombViscous::new(VelocitySource::Measured, SignShape::BoundaryLayer { width: 0.0 })
+            .unwrap_err(),
+        ConfigError::new("width", ErrorKind::NotPositive)
+    );
     let text = ConfigError::new("kp", ErrorKind::Negative).to_string();
     assert_eq!(text, "invalid `kp`: must not be negative");
 }
@@ -141,7 +150,7 @@ proptest! {
             };
             match law {
                 0 => Box::new(Pid::new(pid).unwrap()),
-                1 => Box::new(ReversedPid::reversed(pid, SignSource::MeasuredWithHysteresis { band: 1e-3 }).unwrap()),
+                1 => Box::new(ReversedPid::reversed(pid, VelocitySource::Measured, 1e-3).unwrap()),
                 _ => Box::new(SlotineLi::new(SlotineLiConfig::new(0.05, 20.0, 100.0, 1e3)).unwrap()),
             }
         };
@@ -172,7 +181,7 @@ fn huge_finite_inputs_never_produce_nan() {
         output_limits: Limits::symmetric(1.0).unwrap(),
         ..PidConfig::new(1e300, 1e300, 1e300)
     };
-    let mut pid = ReversedPid::reversed(config, SignSource::MeasuredVelocity).unwrap();
+    let mut pid = ReversedPid::reversed(config, VelocitySource::Measured, 0.0).unwrap();
     let h = Period::new(1e-3).unwrap();
     for k in 0..50 {
         let x = if k % 2 == 0 { f64::MAX } else { -f64::MAX };
@@ -279,7 +288,7 @@ proptest! {
         back in any::<bool>(),
     ) {
         let mut banded =
-            DirectionLatch::new(SignSource::CommandWithHysteresis { band: 1e-6 }).unwrap();
+            DirectionLatch::new(VelocitySource::Command, 1e-6).unwrap();
         let at_rest = Measurement::new(0.0, 0.0);
         let last = if back { -1e-3 } else { 1e-3 };
         let velocities = std::iter::once(1e-3).chain(residues.iter().copied()).chain([last]);

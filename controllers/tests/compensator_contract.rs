@@ -70,10 +70,10 @@ macro_rules! contract {
             /// Every compensator of `kind`, alone and added to a PID, behind the common trait.
             fn laws(kind: Kind) -> [Box<dyn Controller<T>>; 2] {
                 match kind {
-                    Kind::Feedforward => [Box::new(feedforward()), Box::new(Compensated::new(pid(), feedforward(), limits()))],
-                    Kind::Observer => [Box::new(observer()), Box::new(Compensated::new(pid(), observer(), limits()))],
-                    Kind::LuGre => [Box::new(lugre()), Box::new(Compensated::new(pid(), lugre(), limits()))],
-                    Kind::Dither => [Box::new(dither()), Box::new(Compensated::new(pid(), dither(), limits()))],
+                    Kind::Feedforward => [Box::new(Compensated::alone(feedforward())), Box::new(Compensated::new(pid(), feedforward(), limits()))],
+                    Kind::Observer => [Box::new(Compensated::alone(observer())), Box::new(Compensated::new(pid(), observer(), limits()))],
+                    Kind::LuGre => [Box::new(Compensated::alone(lugre())), Box::new(Compensated::new(pid(), lugre(), limits()))],
+                    Kind::Dither => [Box::new(Compensated::alone(dither())), Box::new(Compensated::new(pid(), dither(), limits()))],
                 }
             }
 
@@ -117,6 +117,10 @@ macro_rules! contract {
                 assert_eq!(
                     ff(FeedforwardConfig { sign: SignShape::DeadBand { width: t(-1e-3) }, ..base }),
                     error("width", ErrorKind::Negative)
+                );
+                assert_eq!(
+                    ff(FeedforwardConfig { sign: SignShape::BoundaryLayer { width: t(0.0) }, ..base }),
+                    error("width", ErrorKind::NotPositive)
                 );
 
                 let dob = |mass, force_constant, bandwidth| {
@@ -222,7 +226,13 @@ macro_rules! contract {
                 #[test]
                 fn feedforward_is_odd_in_the_motion(v in -0.05..0.05f64, a in -2.0..2.0f64, width in 1e-4..5e-3f64) {
                     let h = Period::new(t(1e-3)).unwrap();
-                    for sign in [SignShape::Hard, SignShape::Tanh { width: t(width) }, SignShape::DeadBand { width: t(width) }] {
+                    let shapes = [
+                        SignShape::Hard,
+                        SignShape::Tanh { width: t(width) },
+                        SignShape::DeadBand { width: t(width) },
+                        SignShape::BoundaryLayer { width: t(width) },
+                    ];
+                    for sign in shapes {
                         let config = FeedforwardConfig { mass: t(0.044), sign, ..FeedforwardConfig::new(map(), t(0.8)) };
                         let mut ff = FrictionFeedforward::new(config).unwrap();
                         let rest = Measurement::default();

@@ -52,7 +52,7 @@ macro_rules! equivalence_suite {
             fn integrator_only(ki: f64) -> ReversedPid<T> {
                 let config =
                     PidConfig { anti_windup: AntiWindup::None, ..PidConfig::new(0.0, t(ki), 0.0) };
-                ReversedPid::reversed(config, SignSource::CommandVelocity).unwrap()
+                ReversedPid::reversed(config, VelocitySource::Command, 0.0).unwrap()
             }
 
             proptest! {
@@ -92,30 +92,31 @@ macro_rules! equivalence_suite {
                     samples in prop::collection::vec(
                         (-1e-3..1e-3f64, -1e-2..1e-2f64, -1.0..1.0f64), 300),
                     mass in 0.0..0.1f64,
-                    damping in 0.0..50.0f64,
+                    kd in 0.0..50.0f64,
                     lambda in 1.0..500.0f64,
                     gamma in 0.0..5e3f64,
                     measured_sign in any::<bool>(),
                 ) {
-                    let (mass, damping, lambda, gamma) = (t(mass), t(damping), t(lambda), t(gamma));
-                    let sign = if measured_sign {
-                        SignSource::MeasuredVelocity
+                    let (mass, kd, lambda, gamma) = (t(mass), t(kd), t(lambda), t(gamma));
+                    let velocity = if measured_sign {
+                        VelocitySource::Measured
                     } else {
-                        SignSource::CommandVelocity
+                        VelocitySource::Command
                     };
                     let h = Period::new(t(1e-3)).unwrap();
                     let mut adaptive = SlotineLi::new(SlotineLiConfig {
-                        sign,
-                        ..SlotineLiConfig::new(mass, damping, lambda, gamma)
+                        velocity,
+                        ..SlotineLiConfig::new(mass, kd, lambda, gamma)
                     })
                     .unwrap();
                     let pd_with_reversed_e = ReversedPid::reversed(
                         PidConfig {
                             derivative_source: DerivativeSource::Velocities,
                             anti_windup: AntiWindup::None,
-                            ..PidConfig::new(damping * lambda, gamma * lambda, damping)
+                            ..PidConfig::new(kd * lambda, gamma * lambda, kd)
                         },
-                        sign,
+                        velocity,
+                        t(0.0),
                     );
                     let mut pd_with_reversed_e = pd_with_reversed_e.unwrap();
                     let mut reversed_e_rate = integrator_only(f64::from(gamma));
@@ -171,24 +172,24 @@ macro_rules! equivalence_suite {
                     samples in prop::collection::vec(
                         (-1e-3..1e-3f64, -1e-2..1e-2f64, 0.01..0.1f64, any::<bool>(), -1.0..1.0f64), 200),
                     mass in 0.0..0.1f64,
-                    damping in 0.0..50.0f64,
+                    kd in 0.0..50.0f64,
                     lambda in 1.0..500.0f64,
                     gamma in 0.0..5e3f64,
                 ) {
-                    let (mass, damping, lambda, gamma) = (t(mass), t(damping), t(lambda), t(gamma));
+                    let (mass, kd, lambda, gamma) = (t(mass), t(kd), t(lambda), t(gamma));
                     let h = Period::new(t(1e-3)).unwrap();
                     let mut paper = SlotineLi::new(SlotineLiConfig {
-                        sign: SignSource::MeasuredVelocity,
-                        ..SlotineLiConfig::new(mass, damping, lambda, gamma)
+                        velocity: VelocitySource::Measured,
+                        ..SlotineLiConfig::new(mass, kd, lambda, gamma)
                     })
                     .unwrap();
                     let config = MultiAxisConfig::<T, 1, 3> {
                         // Mass and viscous estimates frozen at (m̂, 0): only δ̂ adapts.
                         gamma: SVector::from([0.0, gamma, 0.0]),
                         initial_estimate: SVector::from([mass, 0.0, 0.0]),
-                        ..MultiAxisConfig::uniform(damping, lambda, 0.0)
+                        ..MultiAxisConfig::uniform(kd, lambda, 0.0)
                     };
-                    let regressor = MassCoulombViscous { sign: FrictionSign::Measured };
+                    let regressor = MassCoulombViscous::new(VelocitySource::Measured, SignShape::Hard).unwrap();
                     let mut general = MultiAxisSlotineLi::new(config, regressor).unwrap();
                     for (k, &(e, ed, speed, forward, acc)) in samples.iter().enumerate() {
                         // Velocities are never exactly zero here, where sgn(0) = 0 in the regressor

@@ -83,7 +83,7 @@ macro_rules! pid_suite {
 
             pub(crate) fn law(c: &PidConfig<f64>, reversed: bool) -> Box<dyn Controller<T>> {
                 if reversed {
-                    Box::new(ReversedPid::reversed(config(c), SignSource::CommandVelocity).unwrap())
+                    Box::new(ReversedPid::reversed(config(c), VelocitySource::Command, 0.0).unwrap())
                 } else {
                     Box::new(Pid::new(config(c)).unwrap())
                 }
@@ -214,7 +214,7 @@ macro_rules! pid_suite {
                     let gains = Gains { kp: t(kp), ki: t(ki), kd: t(kd) };
                     let bump = if reversed {
                         bump_after_gain_change(
-                            ReversedPid::reversed(config(&c), SignSource::CommandVelocity).unwrap(), gains, &s)
+                            ReversedPid::reversed(config(&c), VelocitySource::Command, 0.0).unwrap(), gains, &s)
                     } else {
                         bump_after_gain_change(Pid::new(config(&c)).unwrap(), gains, &s)
                     };

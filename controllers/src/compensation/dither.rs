@@ -80,11 +80,6 @@ impl<T: Real> Dither<T> {
     pub fn config(&self) -> &DitherConfig<T> {
         &self.config
     }
-
-    pub(super) fn clear(&mut self) {
-        self.phase = self.initial_phase;
-        self.last = T::zero();
-    }
 }
 
 /// `phase` reduced to `[0, 2π)`.
@@ -122,5 +117,10 @@ impl<T: Real> Compensator<T> for Dither<T> {
 
     fn compensation(&self) -> T {
         self.last
+    }
+
+    fn reset(&mut self) {
+        self.phase = self.initial_phase;
+        self.last = T::zero();
     }
 }

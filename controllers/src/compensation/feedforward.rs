@@ -1,8 +1,8 @@
 //! Model-based friction feed-forward ([`FrictionFeedforward`]).
 
 use crate::{
-    ConfigError, Measurement, Period, Real, Reference,
-    compensation::{Compensator, FrictionMap, SignShape, VelocitySource},
+    ConfigError, Measurement, Period, Real, Reference, SignShape, VelocitySource,
+    compensation::{Compensator, FrictionMap},
     validate::{non_negative, positive},
 };
 
@@ -106,10 +106,6 @@ impl<T: Real> FrictionFeedforward<T> {
         let velocity = c.velocity.select(reference, measurement);
         c.mass * reference.acceleration + c.friction.force(velocity, c.sign.sign(velocity))
     }
-
-    pub(super) fn clear(&mut self) {
-        self.last = T::zero();
-    }
 }
 
 impl<T: Real> Compensator<T> for FrictionFeedforward<T> {
@@ -132,5 +128,9 @@ impl<T: Real> Compensator<T> for FrictionFeedforward<T> {
 
     fn compensation(&self) -> T {
         self.last
+    }
+
+    fn reset(&mut self) {
+        self.last = T::zero();
     }
 }

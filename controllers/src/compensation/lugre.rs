@@ -1,8 +1,8 @@
 //! Friction compensation with a LuGre-state observer ([`LuGreObserver`]).
 
 use crate::{
-    ConfigError, Measurement, Period, Real, Reference,
-    compensation::{Compensator, FrictionMap, VelocitySource},
+    ConfigError, Measurement, Period, Real, Reference, VelocitySource,
+    compensation::{Compensator, FrictionMap},
     validate::{non_negative, positive},
 };
 
@@ -139,12 +139,6 @@ impl<T: Real> LuGreObserver<T> {
     pub fn force(&self) -> T {
         self.force
     }
-
-    pub(super) fn clear(&mut self) {
-        self.deflection = T::zero();
-        self.force = T::zero();
-        self.last = T::zero();
-    }
 }
 
 /// `(e^{-x}, (1 - e^{-x}) / x)` for `x >= 0`, the second 1 at 0: the decay of the bristle state
@@ -191,5 +185,11 @@ impl<T: Real> Compensator<T> for LuGreObserver<T> {
 
     fn compensation(&self) -> T {
         self.last
+    }
+
+    fn reset(&mut self) {
+        self.deflection = T::zero();
+        self.force = T::zero();
+        self.last = T::zero();
     }
 }

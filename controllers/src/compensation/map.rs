@@ -1,8 +1,9 @@
-//! The static friction map the model-based compensators assume, which velocity they evaluate it
-//! at, and how they shape its sign near zero.
+//! The static friction map the model-based compensators assume. Which velocity they evaluate it
+//! at and how they shape its sign come from [`crate::sign`]: [`crate::VelocitySource`] and
+//! [`crate::SignShape`].
 
 use crate::{
-    ConfigError, ErrorKind, Measurement, Real, Reference,
+    ConfigError, ErrorKind, Real,
     validate::{non_negative, positive},
 };
 
@@ -12,7 +13,7 @@ use crate::{
 /// F(v) = g(v) s(v) + F_v v,     g(v) = F_c + (F_s - F_c) exp(-(v / v_s)²)
 /// ```
 ///
-/// where `s(v)` is the sign as shaped by a [`SignShape`]. With `F_s = F_c` it is Coulomb plus
+/// where `s(v)` is the sign as shaped by a [`SignShape`](crate::SignShape). With `F_s = F_c` it is Coulomb plus
 /// viscous friction ([`FrictionMap::coulomb`]); `g(v)` is also the steady-state level of the
 /// LuGre model.
 ///
@@ -78,80 +79,5 @@ impl<T: Real> FrictionMap<T> {
     #[must_use]
     pub fn force(&self, velocity: T, sign: T) -> T {
         self.level(velocity) * sign + self.viscous * velocity
-    }
-}
-
-/// How a compensator turns a velocity into the sign `s(v)` of its friction estimate.
-///
-/// A hard sign cancels Coulomb friction exactly when the velocity it reads is the true one, but
-/// flips at once on noise around zero; the smooth shapes trade some compensation at low speed for
-/// a continuous command.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub enum SignShape<T> {
-    /// `sgn(v)`: `+1`, `-1`, and `0` at exactly zero (so a dwell of the command adds nothing).
-    /// The default.
-    #[default]
-    Hard,
-    /// `tanh(v / width)`, `width` in m/s, `> 0`.
-    Tanh {
-        /// Velocity scale of the transition, m/s.
-        width: T,
-    },
-    /// `0` while `|v| <= width`, `sgn(v)` beyond: ignores velocity noise below `width` (m/s,
-    /// `>= 0`).
-    DeadBand {
-        /// Half-width of the band, m/s.
-        width: T,
-    },
-}
-
-impl<T: Real> SignShape<T> {
-    /// Checks the width.
-    pub fn validate(self) -> Result<Self, ConfigError> {
-        match self {
-            Self::Hard => {}
-            Self::Tanh { width } => {
-                positive("width", width)?;
-            }
-            Self::DeadBand { width } => {
-                non_negative("width", width)?;
-            }
-        }
-        Ok(self)
-    }
-
-    /// `s(v)`, in `[-1, 1]`.
-    #[inline]
-    #[must_use]
-    pub fn sign(&self, velocity: T) -> T {
-        match *self {
-            Self::Hard => stiction_core::sign(velocity),
-            Self::Tanh { width } => (velocity / width).tanh(),
-            Self::DeadBand { width } => stiction_core::sign_beyond(velocity, width),
-        }
-    }
-}
-
-/// The velocity a friction model is evaluated at.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-pub enum VelocitySource {
-    /// The command velocity `x_d'`: noise-free, and ahead of the motion (friction is compensated
-    /// as the command asks to move, before the axis breaks away). The default.
-    #[default]
-    Command,
-    /// The measured velocity `x'`: the velocity the friction actually depends on, with the
-    /// sensor's noise and lag.
-    Measured,
-}
-
-impl VelocitySource {
-    /// The selected velocity, m/s.
-    #[inline]
-    #[must_use]
-    pub fn select<T: Real>(self, reference: &Reference<T>, measurement: &Measurement<T>) -> T {
-        match self {
-            Self::Command => reference.velocity,
-            Self::Measured => measurement.velocity,
-        }
     }
 }

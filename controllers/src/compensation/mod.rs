@@ -12,10 +12,10 @@
 //! | [`Dither`] | `A sin(2π f t)` | amplitude, frequency |
 //!
 //! [`Compensated`] adds a compensator to any [`Controller`] and is itself a controller, so
-//! compensators stack (`Compensated<Compensated<Pid, DisturbanceObserver>, Dither>`). Every
-//! compensator is also a [`Controller`] on its own: its command is then its compensation alone
-//! (pure feed-forward, or an observer closing its own loop), with the compensation itself as the
-//! previous command.
+//! compensators stack (`Compensated<T, Compensated<T, Pid<T>, DisturbanceObserver<T>>,
+//! Dither<T>>`). A compensator is not a controller on its own: [`Compensated::alone`] (over
+//! [`NoFeedback`]) makes one whose command is the compensation alone (pure feed-forward, or an
+//! observer closing its own loop).
 //!
 //! Forces are in N, masses in kg and the force constant `K_t` in N/U (N/A for a current-driven
 //! voice coil): the compensators convert to command units themselves, so their parameters are
@@ -48,18 +48,21 @@ mod observer;
 pub use dither::{Dither, DitherConfig};
 pub use feedforward::{FeedforwardConfig, FrictionFeedforward};
 pub use lugre::{LuGreObserver, LuGreObserverConfig};
-pub use map::{FrictionMap, SignShape, VelocitySource};
+pub use map::FrictionMap;
 pub use observer::{DisturbanceObserver, DisturbanceObserverConfig};
 
 use crate::{Controller, Limits, Measurement, Output, Period, Real, Reference, Terms};
 
 /// A friction or disturbance compensator: per sample, a command (U) to add to a feedback law's.
 ///
-/// Every compensator is also a [`Controller`] on its own (its command is then the compensation
-/// alone); [`Controller::reset`] clears its state. Contract, as for controllers: `compensate`
-/// never panics or allocates, turns finite inputs into a finite compensation, and ignores a
-/// sample with a non-finite input (it returns the last compensation and keeps its state).
-pub trait Compensator<T: Real>: Controller<T> {
+/// Contract, as for controllers: `compensate` never panics or allocates, turns finite inputs into
+/// a finite compensation, and ignores a sample with a non-finite input (it returns the last
+/// compensation and keeps its state).
+///
+/// A compensator is not a [`Controller`]: it is told the applied command, which only the loop it
+/// is added to knows, and a feedback law's `step` has no such input. [`Compensated`] is the
+/// controller; [`Compensated::alone`] runs a compensator without feedback.
+pub trait Compensator<T: Real> {
     /// Runs one sample and returns the compensation, U.
     ///
     /// `applied` is the total command (U) applied over the previous period, after the output
@@ -76,6 +79,9 @@ pub trait Compensator<T: Real>: Controller<T> {
     /// The compensation returned by the latest [`compensate`](Self::compensate), U (zero after
     /// construction and reset).
     fn compensation(&self) -> T;
+
+    /// Clears all dynamic state back to how it was built.
+    fn reset(&mut self);
 }
 
 /// A feedback law `C` plus a compensator `K`, usable as one [`Controller`].
@@ -106,14 +112,23 @@ pub trait Compensator<T: Real>: Controller<T> {
 /// # Ok::<(), ConfigError>(())
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Compensated<C, K, T> {
+pub struct Compensated<T, C, K> {
     controller: C,
     compensator: K,
     output_limits: Limits<T>,
     last: Output<T>,
 }
 
-impl<T: Real, C: Controller<T>, K: Compensator<T>> Compensated<C, K, T> {
+impl<T: Real, K: Compensator<T>> Compensated<T, NoFeedback, K> {
+    /// `compensator` without feedback: its compensation is the command, unlimited, and the
+    /// applied command it is told is its own previous compensation.
+    #[must_use]
+    pub fn alone(compensator: K) -> Self {
+        Self::new(NoFeedback, compensator, Limits::unbounded())
+    }
+}
+
+impl<T: Real, C: Controller<T>, K: Compensator<T>> Compensated<T, C, K> {
     /// `controller` plus `compensator`, their sum clamped to `output_limits` (U).
     #[must_use]
     pub fn new(controller: C, compensator: K, output_limits: Limits<T>) -> Self {
@@ -145,7 +160,7 @@ impl<T: Real, C: Controller<T>, K: Compensator<T>> Compensated<C, K, T> {
     }
 }
 
-impl<T: Real, C: Controller<T>, K: Compensator<T>> Controller<T> for Compensated<C, K, T> {
+impl<T: Real, C: Controller<T>, K: Compensator<T>> Controller<T> for Compensated<T, C, K> {
     fn step(
         &mut self,
         reference: &Reference<T>,
@@ -178,42 +193,14 @@ impl<T: Real, C: Controller<T>, K: Compensator<T>> Controller<T> for Compensated
     }
 }
 
-/// One sample of a compensator used alone: its compensation is the command, and the previous
-/// command it is told about is its own previous compensation.
-#[inline]
-fn alone<T: Real, K: Compensator<T>>(
-    compensator: &mut K,
-    reference: &Reference<T>,
-    measurement: &Measurement<T>,
-    period: Period<T>,
-) -> Output<T> {
-    let applied = compensator.compensation();
-    let feedforward = compensator.compensate(reference, measurement, applied, period);
-    Output {
-        command: feedforward,
-        terms: Terms { feedforward, ..Terms::default() },
-        saturated: false,
+/// The feedback law that commands nothing (every term zero), for [`Compensated::alone`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct NoFeedback;
+
+impl<T: Real> Controller<T> for NoFeedback {
+    fn step(&mut self, _: &Reference<T>, _: &Measurement<T>, _: Period<T>) -> Output<T> {
+        Output::default()
     }
+
+    fn reset(&mut self) {}
 }
-
-/// `Controller` for compensators used alone, through [`alone`] and their `clear` method.
-macro_rules! controller_alone {
-    ($($compensator:ident),+) => {$(
-        impl<T: Real> Controller<T> for $compensator<T> {
-            fn step(
-                &mut self,
-                reference: &Reference<T>,
-                measurement: &Measurement<T>,
-                period: Period<T>,
-            ) -> Output<T> {
-                alone(self, reference, measurement, period)
-            }
-
-            fn reset(&mut self) {
-                self.clear();
-            }
-        }
-    )+};
-}
-
-controller_alone!(FrictionFeedforward, DisturbanceObserver, LuGreObserver, Dither);

@@ -119,12 +119,6 @@ impl<T: Real> DisturbanceObserver<T> {
         self.period = period;
         self.pole = (-self.config.bandwidth * period).exp();
     }
-
-    pub(super) fn clear(&mut self) {
-        self.previous_velocity = None;
-        self.estimate = T::zero();
-        self.last = T::zero();
-    }
 }
 
 impl<T: Real> Compensator<T> for DisturbanceObserver<T> {
@@ -164,5 +158,11 @@ impl<T: Real> Compensator<T> for DisturbanceObserver<T> {
 
     fn compensation(&self) -> T {
         self.last
+    }
+
+    fn reset(&mut self) {
+        self.previous_velocity = None;
+        self.estimate = T::zero();
+        self.last = T::zero();
     }
 }
