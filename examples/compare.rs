@@ -96,7 +96,7 @@ fn design_summary(d: &MethodDesign) -> serde_json::Value {
     serde_json::json!({
         "pid": { "kp_a_per_m": g.kp, "ki_a_per_m_s": g.ki, "kd_a_s_per_m": g.kd },
         "slotine_li": {
-            "mass_a_s2_per_m": s.mass, "damping_a_s_per_m": s.damping,
+            "mass_a_s2_per_m": s.mass, "damping_a_s_per_m": s.kd,
             "lambda_per_s": s.lambda, "gamma_a_per_m": s.gamma,
         },
         "observer_bandwidth_rad_per_s": d.observer.bandwidth,
@@ -117,7 +117,7 @@ fn design_line(d: &MethodDesign) -> String {
         g.ki,
         g.kd,
         s.mass,
-        s.damping,
+        s.kd,
         s.lambda,
         s.gamma,
         d.observer.bandwidth,

@@ -8,7 +8,7 @@
 use nalgebra::Vector3;
 use serde::Serialize;
 use stiction_controllers::{
-    AntiWindup, Controller, DerivativeSource, Limits, Pid, PidConfig, ReversedPid, SignSource,
+    AntiWindup, Controller, DerivativeSource, Limits, Pid, PidConfig, ReversedPid, VelocitySource,
 };
 use stiction_kinematics::{ParallelMechanism, ThreePrps, ThreePrpsParams};
 use stiction_plants::{
@@ -155,7 +155,7 @@ impl CircleScenario {
         let record = match law {
             Law::Pid => self.simulate(|| Ok(Pid::new(config)?))?,
             Law::ReversedIntegral => {
-                self.simulate(|| Ok(ReversedPid::reversed(config, SignSource::CommandVelocity)?))?
+                self.simulate(|| Ok(ReversedPid::reversed(config, VelocitySource::Command, 0.0)?))?
             }
         };
         Ok(CircleRun::new(law, self, record))

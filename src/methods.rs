@@ -20,8 +20,8 @@ use serde::Serialize;
 use stiction_controllers::{
     Compensated, Controller, DisturbanceObserver, DisturbanceObserverConfig, Dither, DitherConfig,
     FeedforwardConfig, FrictionFeedforward, FrictionMap, LuGreObserver, LuGreObserverConfig,
-    Measurement, Output, Period, Pid, PidConfig, Reference, ReversedPid, SignSource, SlotineLi,
-    SlotineLiConfig,
+    Measurement, Output, Period, Pid, PidConfig, Reference, ReversedPid, SlotineLi,
+    SlotineLiConfig, VelocitySource,
 };
 use stiction_plants::{CoulombConfig, LuGreConfig, StribeckConfig};
 
@@ -232,7 +232,8 @@ impl MethodDesign {
             Method::Pid => MethodController::Pid(pid()?),
             Method::ReversedIntegral => MethodController::ReversedIntegral(ReversedPid::reversed(
                 self.pid,
-                SignSource::CommandVelocity,
+                VelocitySource::Command,
+                0.0,
             )?),
             Method::SlotineLi => MethodController::SlotineLi(SlotineLi::new(self.slotine_li)?),
             Method::FrictionFeedforward => MethodController::FrictionFeedforward(Compensated::new(
@@ -331,13 +332,13 @@ pub enum MethodController {
     /// [`Method::SlotineLi`].
     SlotineLi(SlotineLi<f64>),
     /// [`Method::FrictionFeedforward`].
-    FrictionFeedforward(Compensated<Pid<f64>, FrictionFeedforward<f64>, f64>),
+    FrictionFeedforward(Compensated<f64, Pid<f64>, FrictionFeedforward<f64>>),
     /// [`Method::DisturbanceObserver`].
-    DisturbanceObserver(Compensated<Pid<f64>, DisturbanceObserver<f64>, f64>),
+    DisturbanceObserver(Compensated<f64, Pid<f64>, DisturbanceObserver<f64>>),
     /// [`Method::LuGreObserver`].
-    LuGreObserver(Compensated<Pid<f64>, LuGreObserver<f64>, f64>),
+    LuGreObserver(Compensated<f64, Pid<f64>, LuGreObserver<f64>>),
     /// [`Method::Dither`].
-    Dither(Compensated<Pid<f64>, Dither<f64>, f64>),
+    Dither(Compensated<f64, Pid<f64>, Dither<f64>>),
 }
 
 macro_rules! dispatch {
@@ -384,16 +385,16 @@ mod tests {
             let pid = pole.gains();
             let c = slotine_li(&pole);
             // Eq. 10's mapping, and the derivative gain including m̂ Λ; rounding only.
-            assert_relative_eq!(c.damping * c.lambda + c.gamma, pid.kp, max_relative = 1e-12);
+            assert_relative_eq!(c.kd * c.lambda + c.gamma, pid.kp, max_relative = 1e-12);
             assert_relative_eq!(c.gamma * c.lambda, pid.ki, max_relative = 1e-12);
-            assert_relative_eq!(c.damping + c.mass * c.lambda, pid.kd, max_relative = 1e-12);
+            assert_relative_eq!(c.kd + c.mass * c.lambda, pid.kd, max_relative = 1e-12);
             assert_relative_eq!(c.mass, pole.mass / pole.force_constant, max_relative = 1e-15);
             // So the linear closed loop is the PID's critically damped triple pole (the eigen
             // solver splits a triple root by about eps^(1/3): damping within 1e-4 of 1).
             let linear = Gains {
-                kp: c.damping * c.lambda + c.gamma,
+                kp: c.kd * c.lambda + c.gamma,
                 ki: c.gamma * c.lambda,
-                kd: c.damping + c.mass * c.lambda,
+                kd: c.kd + c.mass * c.lambda,
             };
             let zeta = least_damping_ratio(pole.mass, pole.force_constant, &linear);
             assert_relative_eq!(zeta, 1.0, epsilon = 1e-4);

@@ -127,7 +127,7 @@ macro_rules! claims {
                 // closes the loop (its compensation is the command).
                 let (disturbance, g) = (0.3, 2.0 * core::f64::consts::PI * 50.0);
                 let config = DisturbanceObserverConfig::new(t(MASS), t(FORCE_CONSTANT), t(g));
-                let mut dob = DisturbanceObserver::new(config).unwrap();
+                let mut dob = Compensated::alone(DisturbanceObserver::new(config).unwrap());
                 let period = Period::new(t(H)).unwrap();
                 let (mut velocity, mut command) = (0.0f64, 0.0f64);
                 for k in 0..200 {
@@ -139,7 +139,7 @@ macro_rules! claims {
                     // M/h = 44 N·s/m velocity-to-force factor on velocities of up to 1e-2 m/s):
                     // a few 1e-6 N.
                     let tolerance = if core::mem::size_of::<T>() == 8 { 1e-12 } else { 2e-5 };
-                    let estimate = f64::from(dob.estimate());
+                    let estimate = f64::from(dob.compensator().estimate());
                     assert!((estimate - expected).abs() <= tolerance, "k = {k}: {estimate} vs {expected}");
                     command = f64::from(out.command);
                     velocity += H * (FORCE_CONSTANT * command - disturbance) / MASS;

@@ -92,7 +92,7 @@
 
 use proptest::prelude::*;
 use stiction_controllers::{
-    Controller, Measurement, Period, Reference, SignSource, SlotineLi, SlotineLiConfig,
+    Controller, Measurement, Period, Reference, SlotineLi, SlotineLiConfig, VelocitySource,
 };
 use stiction_plants::*;
 
@@ -291,7 +291,7 @@ macro_rules! lyapunov_tests {
             /// Runs case `c` with the law and the plant in this scalar.
             fn run(c: &Case) -> Outcome {
                 let config = SlotineLiConfig {
-                    sign: SignSource::MeasuredVelocity,
+                    velocity: VelocitySource::Measured,
                     initial_estimate: (c.friction + c.d0) as $t,
                     ..SlotineLiConfig::new(
                         c.mass as $t,

@@ -9,7 +9,7 @@
 use std::collections::HashSet;
 
 use nalgebra::{Isometry3, Translation3, Vector6};
-use stiction::controllers::{DirectionLatch, Measurement, Reference, SignSource};
+use stiction::controllers::{DirectionLatch, Measurement, Reference, VelocitySource};
 use stiction::kinematics::ParallelMechanism;
 use stiction::trajectories::Trajectory;
 use stiction::{Case, CircleScenario, Condition, Method, MethodComparison, PathKind, Record};
@@ -50,7 +50,7 @@ fn every_method_beats_the_pid_on_the_nominal_circle() {
 
 /// Latched flips of a velocity series, the reversed integral's rule (command-velocity sign).
 fn flips(velocities: impl Iterator<Item = f64>) -> usize {
-    let mut latch = DirectionLatch::new(SignSource::CommandVelocity).unwrap();
+    let mut latch = DirectionLatch::new(VelocitySource::Command, 0.0).unwrap();
     let at_rest = Measurement::new(0.0, 0.0);
     velocities.filter(|&v| latch.update(&Reference::new(0.0, v, 0.0), &at_rest)).count()
 }
