@@ -20,8 +20,8 @@ use serde::Serialize;
 use stiction_controllers::{
     Compensated, Controller, DisturbanceObserver, DisturbanceObserverConfig, Dither, DitherConfig,
     FeedforwardConfig, FrictionFeedforward, LuGreObserver, LuGreObserverConfig, Measurement,
-    Output, Period, Pid, PidConfig, Reference, ReversedPid, SignShape, SignSource, SlotineLi,
-    SlotineLiConfig,
+    Output, Period, Pid, PidConfig, Reference, ReversedPid, SignShape, SlotineLi, SlotineLiConfig,
+    VelocitySource,
 };
 
 use super::{FrictionKind, NominalFriction, tuning::PolePlacement};
@@ -114,9 +114,9 @@ pub struct MethodDesign {
     pub lugre: LuGreObserverConfig<f64>,
     /// The dither.
     pub dither: DitherConfig<f64>,
-    /// The direction rule of the reversed integral (the comparison's: the command velocity
-    /// with [`COMMAND_BAND`] of hysteresis).
-    pub reversal_sign: SignSource<f64>,
+    /// Hysteresis of the reversed integral's direction latch on the command velocity, m/s (the
+    /// comparison's: [`COMMAND_BAND`]).
+    pub reversal_hysteresis: f64,
 }
 
 impl MethodDesign {
@@ -156,7 +156,8 @@ impl MethodDesign {
             pid,
             slotine_li: SlotineLiConfig {
                 output_limits: pid.output_limits,
-                sign: SignSource::CommandWithHysteresis { band: COMMAND_BAND },
+                velocity: VelocitySource::Command,
+                hysteresis: COMMAND_BAND,
                 ..slotine_li(pole)
             },
             feedforward: FeedforwardConfig {
@@ -177,7 +178,7 @@ impl MethodDesign {
                 force_constant,
             ),
             dither: DitherConfig::new(coulomb / force_constant, 100.0),
-            reversal_sign: SignSource::CommandWithHysteresis { band: COMMAND_BAND },
+            reversal_hysteresis: COMMAND_BAND,
         }
     }
 
@@ -192,7 +193,8 @@ impl MethodDesign {
             Method::Pid => MethodController::Pid(pid()?),
             Method::ReversedIntegral => MethodController::ReversedIntegral(ReversedPid::reversed(
                 self.pid,
-                self.reversal_sign,
+                VelocitySource::Command,
+                self.reversal_hysteresis,
             )?),
             Method::SlotineLi => MethodController::SlotineLi(SlotineLi::new(self.slotine_li)?),
             Method::FrictionFeedforward => MethodController::FrictionFeedforward(Compensated::new(
@@ -242,13 +244,13 @@ pub enum MethodController {
     /// [`Method::SlotineLi`].
     SlotineLi(SlotineLi<f64>),
     /// [`Method::FrictionFeedforward`].
-    FrictionFeedforward(Compensated<Pid<f64>, FrictionFeedforward<f64>, f64>),
+    FrictionFeedforward(Compensated<f64, Pid<f64>, FrictionFeedforward<f64>>),
     /// [`Method::DisturbanceObserver`].
-    DisturbanceObserver(Compensated<Pid<f64>, DisturbanceObserver<f64>, f64>),
+    DisturbanceObserver(Compensated<f64, Pid<f64>, DisturbanceObserver<f64>>),
     /// [`Method::LuGreObserver`].
-    LuGreObserver(Compensated<Pid<f64>, LuGreObserver<f64>, f64>),
+    LuGreObserver(Compensated<f64, Pid<f64>, LuGreObserver<f64>>),
     /// [`Method::Dither`].
-    Dither(Compensated<Pid<f64>, Dither<f64>, f64>),
+    Dither(Compensated<f64, Pid<f64>, Dither<f64>>),
 }
 
 macro_rules! dispatch {
@@ -295,16 +297,16 @@ mod tests {
             let pid = pole.gains();
             let c = slotine_li(&pole);
             // Eq. 10's mapping, and the derivative gain including m̂ Λ; rounding only.
-            assert_relative_eq!(c.damping * c.lambda + c.gamma, pid.kp, max_relative = 1e-12);
+            assert_relative_eq!(c.kd * c.lambda + c.gamma, pid.kp, max_relative = 1e-12);
             assert_relative_eq!(c.gamma * c.lambda, pid.ki, max_relative = 1e-12);
-            assert_relative_eq!(c.damping + c.mass * c.lambda, pid.kd, max_relative = 1e-12);
+            assert_relative_eq!(c.kd + c.mass * c.lambda, pid.kd, max_relative = 1e-12);
             assert_relative_eq!(c.mass, pole.mass / pole.force_constant, max_relative = 1e-15);
             // So the linear closed loop is the PID's critically damped triple pole (the eigen
             // solver splits a triple root by about eps^(1/3): damping within 1e-4 of 1).
             let linear = Gains {
-                kp: c.damping * c.lambda + c.gamma,
+                kp: c.kd * c.lambda + c.gamma,
                 ki: c.gamma * c.lambda,
-                kd: c.damping + c.mass * c.lambda,
+                kd: c.kd + c.mass * c.lambda,
             };
             let zeta = least_damping_ratio(pole.mass, pole.force_constant, &linear);
             assert_relative_eq!(zeta, 1.0, epsilon = 1e-4);
