@@ -34,7 +34,7 @@ impl<T: Real> Controller<T> for Constant<T> {
         Output {
             command: self.0,
             terms: Terms { feedforward: self.0, ..Terms::default() },
-            saturated: false,
+            ..Output::default()
         }
     }
     fn reset(&mut self) {}

@@ -22,7 +22,8 @@
 use crate::{
     BoundaryLayer, ConfigError, Controller, DirectionLatch, Limits, Measurement, Output, Period,
     Real, Reference, SignSource, Terms,
-    validate::{finite, non_negative, positive},
+    signal::finite_or,
+    validate::{derived, finite, non_negative, positive},
 };
 
 /// Configuration of [`SlotineLi`], checked once by [`SlotineLi::new`].
@@ -87,6 +88,8 @@ impl<T: Real> SlotineLiConfig<T> {
         non_negative("mass", self.mass)?;
         non_negative("damping", self.damping)?;
         positive("lambda", self.lambda)?;
+        // The proportional gain `K_D Λ` is a product of two parameters: it must be finite too.
+        derived("damping", self.damping, self.damping * self.lambda)?;
         non_negative("gamma", self.gamma)?;
         non_negative("leakage", self.leakage)?;
         non_negative("dead_zone", self.dead_zone)?;
@@ -187,21 +190,20 @@ impl<T: Real> Controller<T> for SlotineLi<T> {
         let error_rate = reference.velocity - measurement.velocity;
         let phi = error_rate + c.lambda * error;
         let (sign, latch) = self.sign(reference, measurement);
-        let estimate = self.adapt(phi, sign, period.seconds());
+        // An estimate that would overflow restarts from its initial value (`Output::recovered`).
+        let mut recovered = false;
+        let estimate =
+            finite_or(self.adapt(phi, sign, period.seconds()), c.initial_estimate, &mut recovered);
         let terms = Terms {
             proportional: c.damping * c.lambda * error,
             integral: estimate * sign,
             derivative: c.damping * error_rate,
             feedforward: c.mass * (reference.acceleration + c.lambda * error_rate),
         };
-        if !(terms.is_finite() && estimate.is_finite()) {
-            return self.last;
-        }
-        let unlimited = terms.sum();
-        let command = c.output_limits.clamp(unlimited);
         self.latch = latch;
         self.estimate = estimate;
-        self.last = Output { command, terms, saturated: command != unlimited };
+        self.last =
+            Output::limited(terms, terms.sum(), &c.output_limits, self.last.command, recovered);
         self.last
     }
 

@@ -2,9 +2,12 @@
 
 use crate::{ConfigError, ErrorKind, Real, real::is_nan, validate::finite};
 
-/// A closed interval `[min, max]`, checked once: neither bound is NaN and `min <= max`.
+/// A closed interval `[min, max]`, checked once: neither bound is NaN, `min <= max`, and the
+/// interval contains a finite value.
 ///
-/// Bounds may be infinite, for a side without a limit.
+/// Bounds may be infinite, for a side without a limit; but `min = +inf` or `max = -inf` would
+/// leave only an infinite value to clamp to (a controller would command it), so those are
+/// rejected as [`ErrorKind::NotFinite`].
 ///
 /// ```
 /// use stiction_controllers::Limits;
@@ -57,6 +60,14 @@ impl<T: Real> Limits<T> {
         }
         if min > max {
             return Err(ConfigError::new(min_name, ErrorKind::MinAboveMax));
+        }
+        // With `min <= max`, these two are exactly the intervals without a finite value.
+        let infinity = T::one() / T::zero();
+        if min == infinity {
+            return Err(ConfigError::new(min_name, ErrorKind::NotFinite));
+        }
+        if max == -infinity {
+            return Err(ConfigError::new(max_name, ErrorKind::NotFinite));
         }
         Ok(Self { min, max })
     }

@@ -25,7 +25,8 @@
 use crate::{
     ConfigError, Controller, DirectionLatch, Limits, Measurement, Output, Period, Real, Reference,
     SignSource, Terms,
-    validate::{non_negative, unit_interval},
+    signal::finite_or,
+    validate::{derived, non_negative, unit_interval},
 };
 
 /// Where the derivative term gets its rate from.
@@ -48,10 +49,20 @@ pub enum AntiWindup<T> {
     /// Conditional integration: while the output is limited, the integrator does not integrate
     /// errors that would push it further into the limit. The default.
     Clamping,
-    /// Back-calculation: the integrator is driven towards the value that would just reach the
-    /// limit, `I += K_b h (u_limited - u_unlimited)`.
+    /// Back-calculation: while the output is limited, the integrator tracks the value that would
+    /// just reach the limit, `I' = K_b (u_limited - u_unlimited)`.
+    ///
+    /// Discretised exactly for the other terms held over the period: the integrator moves
+    /// towards that value by the fraction `1 - exp(-K_b h)` of the excess, which is `K_b h` to
+    /// first order (the textbook explicit update `I -= K_b h excess`) but never overshoots. The
+    /// explicit update overshoots the limit once `K_b h > 1` and diverges once `K_b h > 2` (3000
+    /// 1/s at 1 kHz already does); the exact one is stable for every `K_b >= 0` and keeps `K_b`'s
+    /// meaning (a tracking time constant `1 / K_b`) independent of the sample time, where the
+    /// implicit `K_b h / (1 + K_b h)` would slow the tracking as `h` grows. A very large `K_b`
+    /// snaps the integrator to the limit in one sample.
     BackCalculation {
-        /// Tracking gain `K_b`, 1/s, `>= 0`; a common choice is `1 / sqrt(T_i T_d)` or `K_I / K_P`.
+        /// Tracking gain `K_b`, 1/s, finite and `>= 0`; a common choice is `1 / sqrt(T_i T_d)` or
+        /// `K_I / K_P`.
         tracking_gain: T,
     },
 }
@@ -217,15 +228,24 @@ struct PeriodCoefficients<T> {
     filter_pole: T,
     /// `1 - a`, the filter's input weight.
     filter_gain: T,
+    /// `1 - exp(-K_b h)`, the fraction of the excess back-calculation removes per sample.
+    tracking_fraction: T,
 }
 
 impl<T: Real> PeriodCoefficients<T> {
-    fn new(period: T, filter_time_constant: T) -> Self {
+    fn new(period: T, filter_time_constant: T, anti_windup: AntiWindup<T>) -> Self {
+        let tracking_gain = match anti_windup {
+            AntiWindup::BackCalculation { tracking_gain } => tracking_gain,
+            _ => T::zero(),
+        };
+        // As ratios, so that no sum of two huge values overflows (`T_f + h` would, and silence
+        // the derivative); `T_f = 0` gives `h / T_f = inf`, hence `a = 0` and `1 - a = 1`.
         Self {
             period,
             inverse_period: T::one() / period,
-            filter_pole: filter_time_constant / (filter_time_constant + period),
-            filter_gain: period / (filter_time_constant + period),
+            filter_pole: T::one() / (T::one() + period / filter_time_constant),
+            filter_gain: T::one() / (T::one() + filter_time_constant / period),
+            tracking_fraction: -(-tracking_gain * period).exp_m1(),
         }
     }
 }
@@ -326,7 +346,8 @@ impl<T: Real, R: IntegratorReversal<T>> Pid<T, R> {
     pub fn with_reversal(config: PidConfig<T>, reversal: R) -> Result<Self, ConfigError> {
         let config = config.validate()?;
         // Any valid period works as the initial cache: the first step replaces it.
-        let coefficients = PeriodCoefficients::new(T::one(), config.derivative_filter);
+        let coefficients =
+            PeriodCoefficients::new(T::one(), config.derivative_filter, config.anti_windup);
         Ok(Self {
             config,
             mode: Mode::Automatic,
@@ -369,14 +390,20 @@ impl<T: Real, R: IntegratorReversal<T>> Pid<T, R> {
     ///
     /// The integrator absorbs the change of the proportional and derivative terms at the last
     /// sample, so that the same inputs give the same output as before the change (up to the
-    /// integrator limits). Rejects invalid gains and keeps the old ones.
+    /// integrator limits). Rejects invalid gains and keeps the old ones; also rejects gains
+    /// whose bumpless rescale of the integrator would overflow ([`ErrorKind::Overflow`] naming
+    /// `kp` or `kd`), keeping the old gains and integrator.
+    ///
+    /// [`ErrorKind::Overflow`]: crate::ErrorKind::Overflow
     pub fn set_gains(&mut self, gains: Gains<T>) -> Result<(), ConfigError> {
         let gains = gains.validate()?;
         let old = self.config.gains;
-        let state = &mut self.state;
-        let absorbed =
-            (old.kp - gains.kp) * state.proportional_error + (old.kd - gains.kd) * state.rate;
-        state.integral = self.config.integrator_limits.clamp(state.integral + absorbed);
+        let state = &self.state;
+        let proportional = (old.kp - gains.kp) * state.proportional_error;
+        derived("kp", gains.kp, state.integral + proportional)?;
+        let integral = state.integral + proportional + (old.kd - gains.kd) * state.rate;
+        derived("kd", gains.kd, integral)?;
+        self.state.integral = self.config.integrator_limits.clamp(integral);
         self.config.gains = gains;
         Ok(())
     }
@@ -384,8 +411,11 @@ impl<T: Real, R: IntegratorReversal<T>> Pid<T, R> {
     #[inline]
     fn coefficients(&mut self, period: Period<T>) -> PeriodCoefficients<T> {
         if period.seconds() != self.coefficients.period {
-            self.coefficients =
-                PeriodCoefficients::new(period.seconds(), self.config.derivative_filter);
+            self.coefficients = PeriodCoefficients::new(
+                period.seconds(),
+                self.config.derivative_filter,
+                self.config.anti_windup,
+            );
         }
         self.coefficients
     }
@@ -415,14 +445,20 @@ impl<T: Real, R: IntegratorReversal<T>> Pid<T, R> {
     /// The integral term used this sample, and the integrator state to keep for the next one.
     /// `others` is the sum of the other terms.
     #[inline]
-    fn integrate(&self, start: T, error: T, others: T, period: T) -> (T, T) {
+    fn integrate(
+        &self,
+        start: T,
+        error: T,
+        others: T,
+        coefficients: &PeriodCoefficients<T>,
+    ) -> (T, T) {
         let limits = &self.config.integrator_limits;
         let outputs = &self.config.output_limits;
         if let Mode::Manual(value) = self.mode {
             let tracked = limits.clamp(outputs.clamp(value) - others);
             return (tracked, tracked);
         }
-        let candidate = limits.clamp(start + self.config.gains.ki * error * period);
+        let candidate = limits.clamp(start + self.config.gains.ki * error * coefficients.period);
         let unlimited = others + candidate;
         let excess = unlimited - outputs.clamp(unlimited);
         // Tested as guards, so that while the output is within its limits (the common case) the
@@ -430,22 +466,23 @@ impl<T: Real, R: IntegratorReversal<T>> Pid<T, R> {
         match self.config.anti_windup {
             // Integrate only what does not push further into the active limit.
             AntiWindup::Clamping if excess * (candidate - start) > T::zero() => (start, start),
-            AntiWindup::BackCalculation { tracking_gain } if excess != T::zero() => {
-                (candidate, limits.clamp(candidate - tracking_gain * period * excess))
+            AntiWindup::BackCalculation { .. } if excess != T::zero() => {
+                (candidate, limits.clamp(candidate - coefficients.tracking_fraction * excess))
             }
             _ => (candidate, candidate),
         }
     }
 
-    /// The command for the summed terms: the manual value, or the sum within the output limits.
+    /// The output for these terms: the manual value, or their sum within the output limits.
     #[inline]
-    fn command(&self, unlimited: T) -> (T, bool) {
+    fn command(&self, terms: Terms<T>, recovered: bool) -> Output<T> {
         let outputs = &self.config.output_limits;
         match self.mode {
-            Mode::Manual(value) => (outputs.clamp(value), false),
+            Mode::Manual(value) => {
+                Output { command: outputs.clamp(value), terms, saturated: false, recovered }
+            }
             Mode::Automatic => {
-                let command = outputs.clamp(unlimited);
-                (command, command != unlimited)
+                Output::limited(terms, terms.sum(), outputs, self.state.last.command, recovered)
             }
         }
     }
@@ -464,6 +501,7 @@ impl<T: Real, R: IntegratorReversal<T>> Controller<T> for Pid<T, R> {
             return self.state.last;
         }
         let coefficients = self.coefficients(period);
+        let mut recovered = false;
         let config = &self.config;
         let mut reversal = self.state.reversal;
         let start = if reversal.update(reference, measurement) {
@@ -476,20 +514,27 @@ impl<T: Real, R: IntegratorReversal<T>> Controller<T> for Pid<T, R> {
         let proportional_error =
             config.proportional_weight * reference.position - measurement.position;
         let (rate, previous_signal) = self.derivative_rate(reference, measurement, &coefficients);
+        // An overflowing derivative filter restarts as after a reset (no rate, nothing to
+        // difference); see `Output::recovered`.
+        let (rate, previous_signal) =
+            if rate.is_finite() && previous_signal.is_none_or(|signal| signal.is_finite()) {
+                (rate, previous_signal)
+            } else {
+                recovered = true;
+                (T::zero(), None)
+            };
         let proportional = config.gains.kp * proportional_error;
         let derivative = config.gains.kd * rate;
         let feedforward = config.velocity_feedforward * reference.velocity
             + config.acceleration_feedforward * reference.acceleration;
         let others = proportional + derivative + feedforward;
-        let (integral, next_integral) = self.integrate(start, error, others, coefficients.period);
+        let (integral, next_integral) = self.integrate(start, error, others, &coefficients);
+        // Likewise an overflowing integrator restarts from zero.
+        let integral = finite_or(integral, T::zero(), &mut recovered);
+        let next_integral = finite_or(next_integral, T::zero(), &mut recovered);
 
         let terms = Terms { proportional, integral, derivative, feedforward };
-        let (command, saturated) = self.command(terms.sum());
-        let output = Output { command, terms, saturated };
-        // Finite inputs can still overflow (huge gains times huge errors); never keep a NaN.
-        if !(terms.is_finite() && next_integral.is_finite() && rate.is_finite()) {
-            return self.state.last;
-        }
+        let output = self.command(terms, recovered);
         self.state = PidState {
             integral: next_integral,
             rate,

@@ -1,6 +1,6 @@
 //! What flows into and out of a single-axis controller each sample.
 
-use crate::Real;
+use crate::{Limits, Real};
 
 /// The commanded motion of one axis at this sample.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -76,10 +76,6 @@ impl<T: Real> Terms<T> {
     pub fn sum(&self) -> T {
         self.proportional + self.integral + self.derivative + self.feedforward
     }
-
-    pub(crate) fn is_finite(&self) -> bool {
-        self.sum().is_finite()
-    }
 }
 
 /// What a controller returns each sample.
@@ -90,6 +86,50 @@ pub struct Output<T> {
     pub command: T,
     /// Each term's contribution to the unlimited command.
     pub terms: Terms<T>,
-    /// Whether the output limits clipped the command this sample.
+    /// Whether the output limits clipped the command this sample. Also set when the terms' sum
+    /// overflowed (see [`recovered`](Self::recovered)).
     pub saturated: bool,
+    /// Whether this sample recovered from an overflow: finite but extreme inputs (or gains) made
+    /// a quantity non-finite, and the controller reset each state term that would have become
+    /// non-finite (an integrator, a filter, an estimate) to its value after a reset, so that it
+    /// returns to normal control with the next normal sample instead of staying frozen. If the
+    /// terms' sum itself overflowed past the output limits, the command is the previous one.
+    /// Set only on the sample where it happened.
+    pub recovered: bool,
+}
+
+impl<T: Real> Output<T> {
+    /// The output for these terms and the command they ask for, `unlimited`, clamped to
+    /// `limits`.
+    ///
+    /// A command that is not finite after clamping (an overflow past unbounded limits, or
+    /// opposite infinite terms) cannot be applied: the command is then `held` (the previous one)
+    /// and the sample counts as saturated and recovered.
+    #[inline]
+    pub(crate) fn limited(
+        terms: Terms<T>,
+        unlimited: T,
+        limits: &Limits<T>,
+        held: T,
+        recovered: bool,
+    ) -> Self {
+        let command = limits.clamp(unlimited);
+        if command.is_finite() {
+            Self { command, terms, saturated: command != unlimited, recovered }
+        } else {
+            Self { command: held, terms, saturated: true, recovered: true }
+        }
+    }
+}
+
+/// `value` if it is finite, otherwise `reset` with `recovered` set: the recovery rule every
+/// controller applies to a state term that would become non-finite.
+#[inline]
+pub(crate) fn finite_or<T: Real>(value: T, reset: T, recovered: &mut bool) -> T {
+    if value.is_finite() {
+        value
+    } else {
+        *recovered = true;
+        reset
+    }
 }

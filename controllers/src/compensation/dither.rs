@@ -3,7 +3,7 @@
 use crate::{
     ConfigError, Measurement, Period, Real, Reference,
     compensation::Compensator,
-    validate::{finite, non_negative, positive},
+    validate::{derived, finite, non_negative, positive},
 };
 
 /// Configuration of [`Dither`], checked once by [`Dither::new`].
@@ -28,6 +28,8 @@ impl<T: Real> DitherConfig<T> {
     pub fn validate(self) -> Result<Self, ConfigError> {
         non_negative("amplitude", self.amplitude)?;
         positive("frequency", self.frequency)?;
+        // The phase advances by `2π f h`: the angular frequency must be finite.
+        derived("frequency", self.frequency, T::two_pi() * self.frequency)?;
         finite("phase", self.phase)?;
         Ok(self)
     }
@@ -65,6 +67,8 @@ pub struct Dither<T> {
     /// The phase of the next sample, rad, in `[0, 2π)`.
     phase: T,
     last: T,
+    /// Whether the latest sample restarted the phase after an overflow.
+    recovered: bool,
 }
 
 impl<T: Real> Dither<T> {
@@ -72,7 +76,7 @@ impl<T: Real> Dither<T> {
     pub fn new(config: DitherConfig<T>) -> Result<Self, ConfigError> {
         let config = config.validate()?;
         let initial_phase = wrap(config.phase);
-        Ok(Self { config, initial_phase, phase: initial_phase, last: T::zero() })
+        Ok(Self { config, initial_phase, phase: initial_phase, last: T::zero(), recovered: false })
     }
 
     /// The configuration in use.
@@ -84,6 +88,7 @@ impl<T: Real> Dither<T> {
     pub(super) fn clear(&mut self) {
         self.phase = self.initial_phase;
         self.last = T::zero();
+        self.recovered = false;
     }
 }
 
@@ -112,15 +117,19 @@ impl<T: Real> Compensator<T> for Dither<T> {
         let next = self.phase + T::two_pi() * self.config.frequency * period.seconds();
         // Below Nyquist the step is under a turn: one comparison keeps the phase in range.
         let advanced = if next < T::two_pi() { next } else { wrap(next) };
-        // A huge frequency times period can overflow the phase: keep the last one then.
-        if advanced.is_finite() {
-            self.phase = advanced;
-        }
+        // A huge frequency times a huge period can overflow the phase, which then means
+        // nothing: restart from the initial phase (never stay at one phase for ever).
+        self.recovered = !advanced.is_finite();
+        self.phase = if self.recovered { self.initial_phase } else { advanced };
         self.last = command;
         command
     }
 
     fn compensation(&self) -> T {
         self.last
+    }
+
+    fn recovered(&self) -> bool {
+        self.recovered
     }
 }

@@ -3,7 +3,7 @@
 use crate::{
     ConfigError, Measurement, Period, Real, Reference,
     compensation::{Compensator, FrictionMap, SignShape, VelocitySource},
-    validate::{non_negative, positive},
+    validate::{finite_rate, non_negative, positive},
 };
 
 /// Configuration of [`FrictionFeedforward`], checked once by [`FrictionFeedforward::new`].
@@ -40,6 +40,8 @@ impl<T: Real> FeedforwardConfig<T> {
         self.friction.validate()?;
         non_negative("mass", self.mass)?;
         positive("force_constant", self.force_constant)?;
+        // The command is the force times `1 / K_t`.
+        finite_rate("force_constant", self.force_constant)?;
         self.sign.validate()?;
         Ok(self)
     }

@@ -3,7 +3,7 @@
 use crate::{
     ConfigError, Measurement, Period, Real, Reference,
     compensation::{Compensator, FrictionMap, VelocitySource},
-    validate::{non_negative, positive},
+    validate::{derived, finite_rate, non_negative, positive},
 };
 
 /// Configuration of [`LuGreObserver`], checked once by [`LuGreObserver::new`].
@@ -53,9 +53,12 @@ impl<T: Real> LuGreObserverConfig<T> {
         // g(v) >= F_c must stay positive: it divides the bristle relaxation rate.
         positive("coulomb", self.friction.coulomb)?;
         positive("stiffness", self.stiffness)?;
+        // The relaxation rate is `σ₀ |v| / g(v)` with `g >= F_c`: its coefficient must be finite.
+        derived("stiffness", self.stiffness, self.stiffness / self.friction.coulomb)?;
         non_negative("damping", self.damping)?;
         non_negative("gain", self.gain)?;
         positive("force_constant", self.force_constant)?;
+        finite_rate("force_constant", self.force_constant)?;
         Ok(self)
     }
 }
@@ -109,6 +112,8 @@ pub struct LuGreObserver<T> {
     /// The estimated friction force `F̂`, N.
     force: T,
     last: T,
+    /// Whether the latest sample reset the observer after an overflow.
+    recovered: bool,
 }
 
 impl<T: Real> LuGreObserver<T> {
@@ -119,6 +124,7 @@ impl<T: Real> LuGreObserver<T> {
             deflection: T::zero(),
             force: T::zero(),
             last: T::zero(),
+            recovered: false,
         })
     }
 
@@ -144,6 +150,7 @@ impl<T: Real> LuGreObserver<T> {
         self.deflection = T::zero();
         self.force = T::zero();
         self.last = T::zero();
+        self.recovered = false;
     }
 }
 
@@ -181,15 +188,24 @@ impl<T: Real> Compensator<T> for LuGreObserver<T> {
             c.stiffness * deflection + c.damping * deflection_rate + c.friction.viscous * velocity;
         let command = force / c.force_constant;
         if !(deflection.is_finite() && force.is_finite() && command.is_finite()) {
+            // Extreme finite samples overflowed the bristle state: restart relaxed rather than
+            // keep a deflection whose force every later sample would overflow again.
+            self.clear();
+            self.recovered = true;
             return self.last;
         }
         self.deflection = deflection;
         self.force = force;
         self.last = command;
+        self.recovered = false;
         command
     }
 
     fn compensation(&self) -> T {
         self.last
+    }
+
+    fn recovered(&self) -> bool {
+        self.recovered
     }
 }

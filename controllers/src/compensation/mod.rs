@@ -76,6 +76,13 @@ pub trait Compensator<T: Real>: Controller<T> {
     /// The compensation returned by the latest [`compensate`](Self::compensate), U (zero after
     /// construction and reset).
     fn compensation(&self) -> T;
+
+    /// Whether the latest [`compensate`](Self::compensate) recovered from an overflow: it reset
+    /// a state that would have become non-finite, as [`Output::recovered`] describes. `false`
+    /// for compensators without state.
+    fn recovered(&self) -> bool {
+        false
+    }
 }
 
 /// A feedback law `C` plus a compensator `K`, usable as one [`Controller`].
@@ -161,13 +168,11 @@ impl<T: Real, C: Controller<T>, K: Compensator<T>> Controller<T> for Compensated
         let terms =
             Terms { feedforward: feedback.terms.feedforward + compensation, ..feedback.terms };
         let unlimited = feedback.command + compensation;
-        // Finite parts can still overflow when added; never hand out an infinite command.
-        if !unlimited.is_finite() {
-            return self.last;
-        }
-        let command = self.output_limits.clamp(unlimited);
-        self.last =
-            Output { command, terms, saturated: feedback.saturated || command != unlimited };
+        // Finite parts can still overflow when added: `limited` never hands out an infinite one.
+        let recovered = feedback.recovered || self.compensator.recovered();
+        let output =
+            Output::limited(terms, unlimited, &self.output_limits, self.last.command, recovered);
+        self.last = Output { saturated: output.saturated || feedback.saturated, ..output };
         self.last
     }
 
@@ -193,6 +198,7 @@ fn alone<T: Real, K: Compensator<T>>(
         command: feedforward,
         terms: Terms { feedforward, ..Terms::default() },
         saturated: false,
+        recovered: compensator.recovered(),
     }
 }
 

@@ -1,8 +1,9 @@
 //! The disturbance observer of Ohnishi et al. ([`DisturbanceObserver`]).
 
 use crate::{
-    ConfigError, Limits, Measurement, Period, Real, Reference, compensation::Compensator,
-    validate::positive,
+    ConfigError, Limits, Measurement, Period, Real, Reference,
+    compensation::Compensator,
+    validate::{finite_rate, positive},
 };
 
 /// Configuration of [`DisturbanceObserver`], checked once by [`DisturbanceObserver::new`].
@@ -30,6 +31,8 @@ impl<T: Real> DisturbanceObserverConfig<T> {
     pub fn validate(self) -> Result<Self, ConfigError> {
         positive("mass", self.mass)?;
         positive("force_constant", self.force_constant)?;
+        // The command is the estimate divided by `K_t`.
+        finite_rate("force_constant", self.force_constant)?;
         positive("bandwidth", self.bandwidth)?;
         Ok(self)
     }
@@ -84,6 +87,8 @@ pub struct DisturbanceObserver<T> {
     previous_velocity: Option<T>,
     estimate: T,
     last: T,
+    /// Whether the latest sample reset the observer after an overflow.
+    recovered: bool,
 }
 
 impl<T: Real> DisturbanceObserver<T> {
@@ -98,6 +103,7 @@ impl<T: Real> DisturbanceObserver<T> {
             previous_velocity: None,
             estimate: T::zero(),
             last: T::zero(),
+            recovered: false,
         };
         observer.set_period(T::one());
         Ok(observer)
@@ -124,6 +130,7 @@ impl<T: Real> DisturbanceObserver<T> {
         self.previous_velocity = None;
         self.estimate = T::zero();
         self.last = T::zero();
+        self.recovered = false;
     }
 }
 
@@ -154,15 +161,24 @@ impl<T: Real> Compensator<T> for DisturbanceObserver<T> {
         };
         let command = estimate / c.force_constant;
         if !(estimate.is_finite() && command.is_finite()) {
+            // Extreme finite samples overflowed the estimate: restart as after a reset rather
+            // than keep a state that every later sample would overflow again.
+            self.clear();
+            self.recovered = true;
             return self.last;
         }
         self.previous_velocity = Some(velocity);
         self.estimate = estimate;
         self.last = command;
+        self.recovered = false;
         command
     }
 
     fn compensation(&self) -> T {
         self.last
+    }
+
+    fn recovered(&self) -> bool {
+        self.recovered
     }
 }
