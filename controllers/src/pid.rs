@@ -466,7 +466,8 @@ impl<T: Real, R: IntegratorReversal<T>> Pid<T, R> {
         match self.config.anti_windup {
             // Integrate only what does not push further into the active limit.
             AntiWindup::Clamping if excess * (candidate - start) > T::zero() => (start, start),
-            AntiWindup::BackCalculation { .. } if excess != T::zero() => {
+            // An infinite excess (the other terms overflowed) has no finite value to track.
+            AntiWindup::BackCalculation { .. } if excess != T::zero() && excess.is_finite() => {
                 (candidate, limits.clamp(candidate - coefficients.tracking_fraction * excess))
             }
             _ => (candidate, candidate),

@@ -1,0 +1,283 @@
+//! Regressions of issue 10 (the controllers' part): back-calculation stable for every tracking
+//! gain, recovery from overflow instead of a frozen controller, `set_gains` and `Limits` that
+//! cannot store or command infinities, and derived quantities checked at construction.
+
+use approx::assert_relative_eq;
+use stiction_controllers::*;
+
+const H: f64 = 1e-3; // s, 1 kHz
+
+fn period() -> Period<f64> {
+    Period::new(H).unwrap()
+}
+
+fn at_rest() -> Measurement<f64> {
+    Measurement::new(0.0, 0.0)
+}
+
+/// The issue's design: K_P 2606 A/m, K_I 1.09e5 A/(m s), K_D 20.7 A s/m, ±3 A, back-calculation.
+fn issue_config(tracking_gain: f64) -> PidConfig<f64> {
+    PidConfig {
+        output_limits: Limits::symmetric(3.0).unwrap(),
+        anti_windup: AntiWindup::BackCalculation { tracking_gain },
+        ..PidConfig::new(2606.0, 1.09e5, 20.7)
+    }
+}
+
+#[test]
+fn back_calculation_with_large_tracking_gains_stays_bounded_and_never_freezes() {
+    // K_b h = 3 and 5: the explicit update diverged (factor 1 - K_b h < -1 per sample).
+    for tracking_gain in [3000.0, 5000.0] {
+        for step in [2e-3, 5e-3] {
+            let mut pid = Pid::new(issue_config(tracking_gain)).unwrap();
+            let reference = Reference::setpoint(step);
+            let (kp, ki) = (2606.0, 1.09e5);
+            let pushed = ki * step * H; // what one sample integrates, A
+            let fraction = -(-tracking_gain * H).exp_m1();
+            // The held axis saturates the output at +3 A; the integrator settles where the
+            // tracking removes exactly one sample's integration from the excess.
+            let settled = 3.0 - kp * step - pushed + pushed / fraction;
+            for k in 0..2000 {
+                let out = pid.step(&reference, &at_rest(), period());
+                assert_eq!(out.command, 3.0, "K_b {tracking_gain}, step {step}, sample {k}");
+                assert!(!out.recovered);
+                // Between zero and the settled value, never beyond (no overshoot).
+                assert!(pid.integral() <= 0.0 && pid.integral() >= settled - 1e-12);
+            }
+            // Converged geometrically by exp(-K_b h) per sample: rounding only is left (a few
+            // ulps of the terms, which are of order 10 A).
+            assert_relative_eq!(pid.integral(), settled, max_relative = 1e-12);
+            // Back on target the controller follows: the derivative's kick (-2 m/s, -41 A)
+            // saturates it once, then the integral alone is tracked back within the limits.
+            let mut out = pid.step(&Reference::setpoint(0.0), &at_rest(), period());
+            for _ in 0..20 {
+                out = pid.step(&Reference::setpoint(0.0), &at_rest(), period());
+            }
+            assert!(pid.integral().abs() <= 3.0 + 1e-9);
+            // Twenty samples of convergence by exp(-K_b h) <= exp(-3) leave e^-60 of an excess
+            // below 60 A: rounding is all that is left.
+            assert_relative_eq!(out.command, pid.integral(), max_relative = 1e-12);
+        }
+    }
+}
+
+#[test]
+fn back_calculation_is_the_exact_tracking_update() {
+    // One saturated sample from rest with a small K_b: the integrator loses the fraction
+    // 1 - exp(-K_b h) of the excess, which equals the old explicit K_b h to first order.
+    let tracking_gain = 10.0;
+    let mut pid = Pid::new(issue_config(tracking_gain)).unwrap();
+    let step = 2e-3;
+    pid.step(&Reference::setpoint(step), &at_rest(), period());
+    let candidate = 1.09e5 * step * H;
+    let excess = 2606.0 * step + candidate - 3.0;
+    let exact = candidate + (-tracking_gain * H).exp_m1() * excess;
+    // A handful of roundings on values of order 1 A.
+    assert_relative_eq!(pid.integral(), exact, max_relative = 1e-14);
+    let explicit = candidate - tracking_gain * H * excess;
+    // Second order: (K_b h)² / 2 of the excess, 1e-4 times it here.
+    assert!((pid.integral() - explicit).abs() <= (tracking_gain * H).powi(2) / 2.0 * excess);
+}
+
+/// Steps `twin` (freshly built) and `law` (just recovered) on the same normal samples and checks
+/// that their outputs agree from sample `skip` on (before it, a differenced derivative still
+/// sees the jump back from the extreme sample, which is real).
+fn behaves_like_fresh<C: Controller<f64>>(law: &mut C, mut twin: C, skip: usize) {
+    for k in 0..50 {
+        let reference = Reference::new(1e-3 * (k as f64 * 0.1).sin(), 1e-3, 0.0);
+        let measurement = Measurement::new(0.5e-3, 1e-3);
+        let ours = law.step(&reference, &measurement, period());
+        let fresh = twin.step(&reference, &measurement, period());
+        assert!(ours.command.is_finite());
+        if k >= skip {
+            // The same operations on the same values: equal to the last bit.
+            assert_eq!(ours, fresh, "sample {k}");
+        }
+    }
+}
+
+/// Steps `law` with `extreme` until the state term that overflowed has been reset (`reset`
+/// says when), asserting every command finite and the recovery reported.
+fn overflow<C: Controller<f64>>(
+    law: &mut C,
+    extreme: (Reference<f64>, Measurement<f64>),
+    reset: impl Fn(&C) -> bool,
+) {
+    let mut reported = false;
+    for _ in 0..10_000 {
+        let out = law.step(&extreme.0, &extreme.1, period());
+        assert!(out.command.is_finite());
+        reported |= out.recovered;
+        if reported && reset(law) {
+            return;
+        }
+    }
+    panic!("no recovery reported");
+}
+
+#[test]
+fn pid_driven_into_overflow_returns_to_normal_control() {
+    // Unbounded output: P (2.6e307 A) plus the growing integral overflows the sum first, then
+    // the integral itself. Before the fix the PID kept the integral near 1.5e308 A for ever.
+    let config = PidConfig::new(2606.0, 1.09e5, 20.7);
+    let fresh = Pid::new(config).unwrap();
+    let mut pid = fresh;
+    overflow(&mut pid, (Reference::setpoint(1e304), at_rest()), |pid| pid.integral() == 0.0);
+    behaves_like_fresh(&mut pid, fresh, 2);
+}
+
+#[test]
+fn reversed_pid_driven_into_overflow_returns_to_normal_control() {
+    let fresh = ReversedPid::reversed(issue_config(3000.0), SignSource::CommandVelocity).unwrap();
+    let fresh = {
+        // Without limits, as above; the reversal latch sees no motion and stays positive.
+        let config = PidConfig { output_limits: Limits::unbounded(), ..*fresh.config() };
+        ReversedPid::reversed(config, SignSource::CommandVelocity).unwrap()
+    };
+    let mut pid = fresh;
+    overflow(&mut pid, (Reference::setpoint(1e304), at_rest()), |pid| pid.integral() == 0.0);
+    behaves_like_fresh(&mut pid, fresh, 2);
+}
+
+#[test]
+fn pid_with_an_overflowing_derivative_filter_restarts_it() {
+    // A differenced jump of 2e306 m within 1 ms: the rate overflows and the filter restarts.
+    let config = PidConfig { derivative_filter: 1e-3, ..PidConfig::new(0.0, 0.0, 1.0) };
+    let fresh = Pid::new(config).unwrap();
+    let mut pid = fresh;
+    pid.step(&Reference::setpoint(-1e306), &at_rest(), period());
+    let out = pid.step(&Reference::setpoint(1e306), &at_rest(), period());
+    assert!(out.recovered && out.command.is_finite());
+    // The filter and the differencing restarted as after a reset: equal from the first sample.
+    behaves_like_fresh(&mut pid, fresh, 0);
+}
+
+#[test]
+fn slotine_li_driven_into_overflow_returns_to_normal_control() {
+    // 100 e of adaptation per sample at e = 8e304 m: the estimate overflows within 30 samples.
+    // Before the fix it stayed near 1.7e308 A (no leakage), commanding that for ever.
+    let fresh = SlotineLi::new(SlotineLiConfig::new(0.055, 20.7, 100.0, 1000.0)).unwrap();
+    let mut law = fresh;
+    overflow(&mut law, (Reference::setpoint(8e304), at_rest()), |law| law.estimate() == 0.0);
+    behaves_like_fresh(&mut law, fresh, 0);
+}
+
+#[test]
+fn disturbance_observer_driven_into_overflow_returns_to_normal_control() {
+    let fresh =
+        DisturbanceObserver::new(DisturbanceObserverConfig::new(0.044, 0.8, 300.0)).unwrap();
+    let mut dob = fresh;
+    // A velocity of -1e308 m/s, then rest: M dv / h overflows. Before the fix the observer kept
+    // -1e308 as its previous velocity and rejected every later sample.
+    dob.step(&Reference::setpoint(0.0), &Measurement::new(0.0, -1e308), period());
+    let out = dob.step(&Reference::setpoint(0.0), &at_rest(), period());
+    assert!(out.recovered && out.command == 0.0);
+    behaves_like_fresh(&mut dob, fresh, 0);
+}
+
+#[test]
+fn lugre_observer_driven_into_overflow_returns_to_normal_control() {
+    // At rest the error integrates into the deflection, 1e303 m per sample; its force overflows
+    // within a few samples. Before the fix the deflection stayed there and every later sample
+    // overflowed again.
+    let friction = FrictionMap::stribeck(0.4, 0.6, 1e-3, 0.16);
+    let config = LuGreObserverConfig::new(friction, 4e4, 41.9, 1e6, 0.8);
+    let fresh = LuGreObserver::new(config).unwrap();
+    let mut observer = fresh;
+    overflow(&mut observer, (Reference::setpoint(1e300), at_rest()), |o| o.deflection() == 0.0);
+    behaves_like_fresh(&mut observer, fresh, 0);
+}
+
+#[test]
+fn dither_with_an_overflowing_phase_restarts_it() {
+    let fresh = Dither::new(DitherConfig { phase: 1.0, ..DitherConfig::new(0.5, 1e10) }).unwrap();
+    let mut dither = fresh;
+    dither.step(&Reference::setpoint(0.0), &at_rest(), period());
+    // 2π f h overflows for a period of 1e300 s.
+    let out = dither.step(&Reference::setpoint(0.0), &at_rest(), Period::new(1e300).unwrap());
+    assert!(out.recovered && out.command.is_finite());
+    behaves_like_fresh(&mut dither, fresh, 0);
+}
+
+#[test]
+fn compensated_reports_the_compensators_recovery() {
+    let pid = Pid::new(PidConfig::new(1.0, 0.0, 0.0)).unwrap();
+    let dob = DisturbanceObserver::new(DisturbanceObserverConfig::new(0.044, 0.8, 300.0)).unwrap();
+    let mut law = Compensated::new(pid, dob, Limits::symmetric(3.0).unwrap());
+    law.step(&Reference::setpoint(0.0), &Measurement::new(0.0, -1e308), period());
+    assert!(law.step(&Reference::setpoint(0.0), &at_rest(), period()).recovered);
+    assert!(!law.step(&Reference::setpoint(0.0), &at_rest(), period()).recovered);
+}
+
+#[test]
+fn set_gains_rejects_a_rescale_that_overflows() {
+    let mut pid = Pid::new(PidConfig::new(0.0, 0.0, 0.0)).unwrap();
+    pid.step(&Reference::setpoint(2.0), &at_rest(), period());
+    let err = pid.set_gains(Gains { kp: f64::MAX, ki: 0.0, kd: 0.0 }).unwrap_err();
+    assert_eq!((err.parameter, err.kind), ("kp", ErrorKind::Overflow));
+    assert_eq!(pid.integral(), 0.0);
+    assert_eq!(pid.config().gains, Gains { kp: 0.0, ki: 0.0, kd: 0.0 });
+    // The derivative part is checked too: a 2e3 m/s rate times -MAX.
+    let mut pid = Pid::new(PidConfig::new(0.0, 0.0, 0.0)).unwrap();
+    pid.step(&Reference::setpoint(0.0), &at_rest(), period());
+    pid.step(&Reference::setpoint(2.0), &at_rest(), period());
+    let err = pid.set_gains(Gains { kp: 0.0, ki: 0.0, kd: f64::MAX }).unwrap_err();
+    assert_eq!((err.parameter, err.kind), ("kd", ErrorKind::Overflow));
+}
+
+#[test]
+fn limits_must_contain_a_finite_value() {
+    let inf = f64::INFINITY;
+    let err = Limits::new(inf, inf).unwrap_err();
+    assert_eq!((err.parameter, err.kind), ("min", ErrorKind::NotFinite));
+    let err = Limits::new(-inf, -inf).unwrap_err();
+    assert_eq!((err.parameter, err.kind), ("max", ErrorKind::NotFinite));
+    assert!(Limits::new(-inf, inf).is_ok() && Limits::new(3.0, inf).is_ok());
+    assert!(Limits::new(-inf, -3.0).is_ok());
+    let config = MultiAxisConfig::<f64, 1, 3> {
+        initial_estimate: nalgebra::Vector3::repeat(inf),
+        lower: nalgebra::Vector3::repeat(inf),
+        ..MultiAxisConfig::uniform(1.0, 1.0, 1.0)
+    };
+    assert_eq!(config.validate().unwrap_err().parameter, "initial_estimate");
+}
+
+#[test]
+fn reciprocals_and_products_of_parameters_must_be_finite() {
+    let overflow = |result: Result<(), ConfigError>, parameter: &str| {
+        let err = result.unwrap_err();
+        assert_eq!((err.parameter, err.kind), (parameter, ErrorKind::Overflow));
+    };
+    let tiny = 5e-324;
+    let map = FrictionMap::coulomb(0.4, 0.0);
+    overflow(
+        FrictionFeedforward::new(FeedforwardConfig::new(map, tiny)).map(drop),
+        "force_constant",
+    );
+    let dob = DisturbanceObserverConfig::new(0.044, tiny, 300.0);
+    overflow(DisturbanceObserver::new(dob).map(drop), "force_constant");
+    let lugre = LuGreObserverConfig::new(map, 4e4, 41.9, 2.0, tiny);
+    overflow(LuGreObserver::new(lugre).map(drop), "force_constant");
+    let lugre = LuGreObserverConfig::new(FrictionMap::coulomb(1e-10, 0.0), 1e300, 0.0, 2.0, 0.8);
+    overflow(LuGreObserver::new(lugre).map(drop), "stiffness");
+    // K_D Λ = 1.8e307 * 100 overflows the proportional gain.
+    let slotine = SlotineLiConfig::new(0.055, 1.8e307, 100.0, 500.0);
+    overflow(SlotineLi::new(slotine).map(drop), "damping");
+    overflow(Dither::new(DitherConfig::new(0.5, f64::MAX)).map(drop), "frequency");
+}
+
+#[test]
+fn derivative_filter_with_huge_time_constant_and_period_keeps_its_gain() {
+    // T_f = MAX and h = MAX / 2: a = 2/3, 1 - a = 1/3. `T_f + h` used to overflow and silence
+    // the derivative (a = 1 - a = 0).
+    let config = PidConfig {
+        derivative_source: DerivativeSource::Velocities,
+        derivative_filter: f64::MAX,
+        ..PidConfig::new(0.0, 0.0, 1.0)
+    };
+    let mut pid = Pid::new(config).unwrap();
+    let h = Period::new(f64::MAX / 2.0).unwrap();
+    let out = pid.step(&Reference::new(0.0, 1.0, 0.0), &at_rest(), h);
+    // Two roundings (a quotient and a sum) on a value of order 1.
+    assert_relative_eq!(out.terms.derivative, 1.0 / 3.0, max_relative = 1e-15);
+}
