@@ -85,7 +85,7 @@ fn back_calculation_is_the_exact_tracking_update() {
 fn behaves_like_fresh<C: Controller<f64>>(law: &mut C, mut twin: C, skip: usize) {
     for k in 0..50 {
         let reference = Reference::new(1e-3 * (k as f64 * 0.1).sin(), 1e-3, 0.0);
-        let measurement = Measurement::new(0.5e-3, 1e-3);
+        let measurement = Measurement::new(0.5e-3, 1e-3 * (k as f64 * 0.3).cos());
         let ours = law.step(&reference, &measurement, period());
         let fresh = twin.step(&reference, &measurement, period());
         assert!(ours.command.is_finite());
@@ -97,19 +97,20 @@ fn behaves_like_fresh<C: Controller<f64>>(law: &mut C, mut twin: C, skip: usize)
 }
 
 /// Steps `law` with `extreme` until the state term that overflowed has been reset (`reset`
-/// says when), asserting every command finite and the recovery reported.
+/// says when), asserting every command finite and the recovery reported; returns how many
+/// samples that took.
 fn overflow<C: Controller<f64>>(
     law: &mut C,
     extreme: (Reference<f64>, Measurement<f64>),
     reset: impl Fn(&C) -> bool,
-) {
+) -> usize {
     let mut reported = false;
-    for _ in 0..10_000 {
+    for k in 1..10_000 {
         let out = law.step(&extreme.0, &extreme.1, period());
         assert!(out.command.is_finite());
         reported |= out.recovered;
         if reported && reset(law) {
-            return;
+            return k;
         }
     }
     panic!("no recovery reported");
@@ -117,12 +118,15 @@ fn overflow<C: Controller<f64>>(
 
 #[test]
 fn pid_driven_into_overflow_returns_to_normal_control() {
-    // Unbounded output: P (2.6e307 A) plus the growing integral overflows the sum first, then
-    // the integral itself. Before the fix the PID kept the integral near 1.5e308 A for ever.
+    // Unbounded output, e = 1.5e303 m: the integral grows by 1.6e305 A per sample, overflows
+    // the sum with P (3.9e306 A) after about 1070 samples, then itself. Before the fix the PID
+    // then kept the integral near 1.75e308 A for ever, commanding that from normal samples.
     let config = PidConfig::new(2606.0, 1.09e5, 20.7);
     let fresh = Pid::new(config).unwrap();
     let mut pid = fresh;
-    overflow(&mut pid, (Reference::setpoint(1e304), at_rest()), |pid| pid.integral() == 0.0);
+    let samples =
+        overflow(&mut pid, (Reference::setpoint(1.5e303), at_rest()), |pid| pid.integral() == 0.0);
+    assert!(samples > 1000, "{samples}");
     behaves_like_fresh(&mut pid, fresh, 2);
 }
 
@@ -135,7 +139,9 @@ fn reversed_pid_driven_into_overflow_returns_to_normal_control() {
         ReversedPid::reversed(config, SignSource::CommandVelocity).unwrap()
     };
     let mut pid = fresh;
-    overflow(&mut pid, (Reference::setpoint(1e304), at_rest()), |pid| pid.integral() == 0.0);
+    let samples =
+        overflow(&mut pid, (Reference::setpoint(1.5e303), at_rest()), |pid| pid.integral() == 0.0);
+    assert!(samples > 1000, "{samples}");
     behaves_like_fresh(&mut pid, fresh, 2);
 }
 
@@ -154,11 +160,14 @@ fn pid_with_an_overflowing_derivative_filter_restarts_it() {
 
 #[test]
 fn slotine_li_driven_into_overflow_returns_to_normal_control() {
-    // 100 e of adaptation per sample at e = 8e304 m: the estimate overflows within 30 samples.
-    // Before the fix it stayed near 1.7e308 A (no leakage), commanding that for ever.
+    // 100 e of adaptation per sample at e = 1.5e303 m: the estimate overflows the sum with the
+    // P term after about 1200 samples, then itself. Before the fix it stayed near 1.8e308 A (no
+    // leakage), commanding that for ever.
     let fresh = SlotineLi::new(SlotineLiConfig::new(0.055, 20.7, 100.0, 1000.0)).unwrap();
     let mut law = fresh;
-    overflow(&mut law, (Reference::setpoint(8e304), at_rest()), |law| law.estimate() == 0.0);
+    let samples =
+        overflow(&mut law, (Reference::setpoint(1.5e303), at_rest()), |law| law.estimate() == 0.0);
+    assert!(samples > 1000, "{samples}");
     behaves_like_fresh(&mut law, fresh, 0);
 }
 
@@ -184,7 +193,9 @@ fn lugre_observer_driven_into_overflow_returns_to_normal_control() {
     let config = LuGreObserverConfig::new(friction, 4e4, 41.9, 1e6, 0.8);
     let fresh = LuGreObserver::new(config).unwrap();
     let mut observer = fresh;
-    overflow(&mut observer, (Reference::setpoint(1e300), at_rest()), |o| o.deflection() == 0.0);
+    let samples =
+        overflow(&mut observer, (Reference::setpoint(1e300), at_rest()), |o| o.deflection() == 0.0);
+    assert!(samples > 1, "{samples}");
     behaves_like_fresh(&mut observer, fresh, 0);
 }
 
