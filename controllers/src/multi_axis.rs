@@ -145,6 +145,12 @@ pub struct MultiAxisOutput<T, const N: usize> {
     pub model: SVector<T, N>,
     /// The feedback part `K_D s`.
     pub feedback: SVector<T, N>,
+    /// Whether this sample recovered from an overflow, as [`Output::recovered`] describes: if an
+    /// estimate would have become non-finite, all restarted from their initial values; a
+    /// command that would have been non-finite was replaced by the previous one.
+    ///
+    /// [`Output::recovered`]: crate::Output::recovered
+    pub recovered: bool,
 }
 
 /// The n-axis Slotine-Li adaptive controller with a user-supplied regressor.
@@ -220,15 +226,20 @@ impl<T: Real, R: Regressor<T, N, P>, const N: usize, const P: usize>
             reference_acceleration: reference.acceleration + c.lambda.component_mul(&error_rate),
         };
         let y = self.regressor.regressor(&signals);
-        let estimate = self.adapt(&y, &s, period.seconds());
-        let model = y * estimate;
-        let feedback = c.damping.component_mul(&s);
-        let output = MultiAxisOutput { command: model + feedback, model, feedback };
-        if !(output.command.iter().all(|x| x.is_finite()) && estimate.iter().all(|x| x.is_finite()))
-        {
-            return self.held();
+        let mut estimate = self.adapt(&y, &s, period.seconds());
+        // Estimates that would overflow restart from their initial values (never stay frozen):
+        // all of them, as they were fitted together.
+        let recovered = !estimate.iter().all(|x| x.is_finite());
+        if recovered {
+            estimate = c.initial_estimate;
         }
         self.estimate = estimate;
+        let model = y * estimate;
+        let feedback = c.damping.component_mul(&s);
+        let output = MultiAxisOutput { command: model + feedback, model, feedback, recovered };
+        if !output.command.iter().all(|x| x.is_finite()) {
+            return MultiAxisOutput { recovered: true, ..self.held() };
+        }
         self.last = Some(output);
         output
     }
@@ -238,6 +249,7 @@ impl<T: Real, R: Regressor<T, N, P>, const N: usize, const P: usize>
             command: SVector::zeros(),
             model: SVector::zeros(),
             feedback: SVector::zeros(),
+            recovered: false,
         })
     }
 

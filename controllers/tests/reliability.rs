@@ -292,3 +292,44 @@ fn derivative_filter_with_huge_time_constant_and_period_keeps_its_gain() {
     // Two roundings (a quotient and a sum) on a value of order 1.
     assert_relative_eq!(out.terms.derivative, 1.0 / 3.0, max_relative = 1e-15);
 }
+
+#[test]
+fn multi_axis_slotine_li_driven_into_overflow_returns_to_normal_control() {
+    use nalgebra::{Vector1, Vector3};
+    let regressor = MassCoulombViscous { sign: FrictionSign::Command };
+    let config = MultiAxisConfig::<f64, 1, 3>::uniform(20.0, 50.0, 10.0);
+    let fresh = MultiAxisSlotineLi::new(config, regressor).unwrap();
+    let mut law = fresh.clone();
+    let sample = |position: f64, velocity: f64| {
+        let reference = Reference {
+            position: Vector1::new(position),
+            velocity: Vector1::new(1e-3),
+            acceleration: Vector1::zeros(),
+        };
+        (reference, Measurement { position: Vector1::zeros(), velocity: Vector1::new(velocity) })
+    };
+    // e = 1e305 m on target velocity: s = 5e306 m/s, the Coulomb estimate moves by 5e304 A per
+    // sample; its sum with K_D s (1e308 A) overflows first, then the estimate itself. Before
+    // the fix the estimate stayed near 8e307 A for ever, commanding that from normal samples.
+    let (reference, measurement) = sample(1e305, 1e-3);
+    let mut samples = 0;
+    loop {
+        samples += 1;
+        assert!(samples < 10_000, "no recovery");
+        let out = law.step(&reference, &measurement, period());
+        assert!(out.command.iter().all(|x| x.is_finite()));
+        if out.recovered && *law.estimate() == Vector3::zeros() {
+            break;
+        }
+    }
+    assert!(samples > 1000, "{samples}");
+    let mut twin = fresh;
+    for k in 0..50 {
+        let (reference, measurement) = sample(1e-3 * (k as f64 * 0.1).sin(), 1e-3);
+        // The same operations on the same values: equal to the last bit.
+        assert_eq!(
+            law.step(&reference, &measurement, period()),
+            twin.step(&reference, &measurement, period())
+        );
+    }
+}
