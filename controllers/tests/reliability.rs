@@ -299,7 +299,7 @@ fn multi_axis_slotine_li_driven_into_overflow_returns_to_normal_control() {
     let regressor = MassCoulombViscous { sign: FrictionSign::Command };
     let config = MultiAxisConfig::<f64, 1, 3>::uniform(20.0, 50.0, 10.0);
     let fresh = MultiAxisSlotineLi::new(config, regressor).unwrap();
-    let mut law = fresh.clone();
+    let mut law = fresh;
     let sample = |position: f64, velocity: f64| {
         let reference = Reference {
             position: Vector1::new(position),
