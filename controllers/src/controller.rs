@@ -10,7 +10,11 @@ use crate::{Measurement, Output, Period, Real, Reference};
 ///
 /// Contract, shared by every implementation:
 /// - the step never panics and never allocates;
-/// - finite inputs never produce a NaN command or state;
+/// - finite inputs never produce a NaN command or state; if extreme finite inputs (or gains)
+///   would overflow a state term, that term restarts from its value after a reset and the
+///   output reports it ([`Output::recovered`](crate::Output::recovered)), so a controller never
+///   stays frozen on an overflowed state; a command that would overflow is replaced by the
+///   previous one;
 /// - a sample with a non-finite reference or measurement is ignored: the controller holds its last
 ///   output and leaves its state untouched, so the next finite sample continues normally.
 pub trait Controller<T: Real> {

@@ -3,8 +3,9 @@
 //!
 //! `#![no_std]`, no allocation, no `unsafe`. Every law is generic over [`Real`] (`f32` or `f64`),
 //! validates its configuration once when built (a [`ConfigError`] names the bad parameter), and
-//! has a step that cannot fail: it never panics, never turns finite inputs into NaN, and ignores a
-//! sample with a non-finite input without letting it into its state.
+//! has a step that cannot fail: it never panics, never turns finite inputs into NaN, ignores a
+//! sample with a non-finite input without letting it into its state, and recovers from an
+//! overflow of its state instead of freezing ([`Output::recovered`]).
 //!
 //! # The method
 //!
