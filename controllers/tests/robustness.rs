@@ -12,6 +12,9 @@
 //! - after extreme samples the law still works: finite commands on normal samples, and a reset
 //!   brings it back to a freshly built twin's behaviour.
 //!
+//! That an overflowed law returns to normal control (rather than holding a finite but stuck
+//! state) is shown case by case in `reliability.rs`.
+//!
 //! Each test prints how many configurations and steps it ran (`--nocapture`).
 
 use core::fmt::Debug;
@@ -561,6 +564,8 @@ macro_rules! suite {
                                 // upper bound below the lower one names the lower one.
                                 Err(e) => assert!(e.parameter == name || (["initial_estimate", "lower"].contains(&e.parameter) && ["lower", "upper"].contains(&name)), "{name}: {e}"),
                                 Ok(law) => {
+                                    // Stepped for one boundary layer, and for every layer
+                                    // at one value: enough to cover both, in a tenth the time.
                                     if width == 1.0 || value == 0.5 {
                                         multi_check(law);
                                     }
