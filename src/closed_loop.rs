@@ -15,6 +15,7 @@
 
 use nalgebra::{Isometry3, SVector, Translation3, UnitQuaternion, Vector3, Vector6};
 use stiction_controllers::{Controller, Reference};
+use stiction_core::validate;
 use stiction_kinematics::{ForwardConfig, Joints, ParallelMechanism};
 use stiction_plants::FrictionModel;
 use stiction_trajectories::{FineInterpolator, HermiteInterpolator, Trajectory};
@@ -39,6 +40,17 @@ impl Rates {
     /// errors by under 2 %.)
     pub const PAPER: Self =
         Self { control_period: 1e-3, control_ticks_per_coarse: 8, control_ticks_per_forward: 8 };
+
+    /// The most control ticks one [`ClosedLoop::run`] records: 600 000, ten minutes at 1 kHz.
+    /// Each tick keeps about 250 bytes of record, so a run stays below about 150 MB.
+    pub const MAX_TICKS: usize = 600_000;
+
+    /// The longest duration one [`ClosedLoop::run`] accepts, s: [`MAX_TICKS`](Self::MAX_TICKS)
+    /// control periods.
+    #[must_use]
+    pub fn max_duration(&self) -> f64 {
+        Self::MAX_TICKS as f64 * self.control_period
+    }
 
     /// The coarse period `H`, s.
     #[must_use]
@@ -109,8 +121,12 @@ where
     /// Runs for `duration` (s) and records every control tick.
     ///
     /// # Errors
-    /// A commanded pose out of reach (the path leaves the workspace).
+    /// A `duration` that is negative, not finite or above [`Rates::max_duration`] (its record
+    /// would not fit in memory); a commanded pose out of reach (the path leaves the workspace).
     pub fn run(&mut self, duration: f64) -> Result<Record, Error> {
+        validate::non_negative("duration", duration)?;
+        validate::at_most("duration", duration, self.rates.max_duration())?;
+        // At most MAX_TICKS (plus rounding): the cast cannot saturate.
         let ticks = (duration / self.rates.control_period).round() as usize;
         let mut record =
             Record::with_capacity(ticks, ticks / self.rates.control_ticks_per_forward + 1);
@@ -186,4 +202,28 @@ fn pose(position: Vector3<f64>, orientation: UnitQuaternion<f64>) -> Isometry3<f
 fn try_array<T>(mut make: impl FnMut(usize) -> Result<T, Error>) -> Result<[T; 6], Error> {
     let items = [make(0)?, make(1)?, make(2)?, make(3)?, make(4)?, make(5)?];
     Ok(items)
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::{CircleScenario, Error, Law, Rates};
+
+    #[test]
+    fn durations_beyond_the_record_bound_are_refused_before_allocating() {
+        // A 1e300 s circle or infinitely many revolutions used to overflow the record's
+        // capacity (a panic); 1e6 s tried to allocate about 24 GB.
+        let paper = CircleScenario::paper();
+        for scenario in [
+            CircleScenario { circle_period: 1e300, ..paper },
+            CircleScenario { circle_period: 1e6, ..paper },
+            CircleScenario { measured_revolutions: f64::INFINITY, ..paper },
+            CircleScenario { measured_revolutions: 1e6, ..paper },
+        ] {
+            match scenario.run(Law::Pid) {
+                Err(Error::Config(e)) => assert_eq!(e.parameter, "duration", "{scenario:?}"),
+                other => panic!("{scenario:?}: {:?}", other.map(|r| r.radial)),
+            }
+        }
+        assert_eq!(Rates::PAPER.max_duration(), 600.0);
+    }
 }

@@ -18,8 +18,8 @@ use stiction_plants::{
 use stiction_trajectories::{Circle, Trajectory};
 
 use crate::{
-    ClosedLoop, Drive, Error, ErrorStats, RadialSample, Rates, Record, SensingConfig, paper,
-    peak_angles, radial_errors, tuning::PolePlacement,
+    ClosedLoop, Drive, Error, ErrorStats, RadialSample, Rates, Record, SensingConfig, Travel,
+    paper, peak_angles, radial_errors, tuning::PolePlacement,
 };
 
 /// The friction model of every joint.
@@ -260,6 +260,9 @@ pub struct CircleRun {
     pub peak_angles: Vec<f64>,
     /// Radial error against angle over the measured revolutions.
     pub radial_errors: Vec<RadialSample>,
+    /// The plate's travel over the measured revolutions: a run whose plate did not follow the
+    /// circle ([`Travel::tracked`] false) has meaningless, often zero, radial errors.
+    pub travel: Travel,
     /// The full record.
     pub record: Record,
 }
@@ -275,6 +278,7 @@ impl CircleRun {
             tracking: ErrorStats::of(radial_errors.iter().map(|s| s.tracking_error)),
             peak_angles: peak_angles(&radial_errors, 6, 30.0),
             radial_errors,
+            travel: Travel::of(&record.plate, scenario.measure_from()),
             record,
         }
     }

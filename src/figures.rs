@@ -109,25 +109,43 @@ fn draw<B: DrawingBackend>(
     root.present().map_err(plot_error)
 }
 
-fn bounds(panel: &Panel) -> ((f64, f64), (f64, f64)) {
+/// The axis ranges of `panel`: its finite points' extent, padded.
+///
+/// # Errors
+/// No finite point, or an extent that is not a finite, non-empty range once padded (values near
+/// `f64::MAX`, or so large that the padding vanishes): plotters would loop for ever over such an
+/// axis.
+fn bounds(panel: &Panel) -> Result<((f64, f64), (f64, f64)), PlotError> {
     let points = panel.series.iter().flat_map(|s| s.points.iter());
     let (mut x0, mut x1, mut y0, mut y1) =
         (f64::INFINITY, f64::NEG_INFINITY, f64::INFINITY, f64::NEG_INFINITY);
     for &(x, y) in points.filter(|(x, y)| x.is_finite() && y.is_finite()) {
         (x0, x1, y0, y1) = (x0.min(x), x1.max(x), y0.min(y), y1.max(y));
     }
-    if x0.partial_cmp(&x1) != Some(core::cmp::Ordering::Less) {
-        (x0, x1) = (x0.min(0.0) - 1.0, x1.max(0.0) + 1.0);
+    if x0 > x1 {
+        return Err(PlotError(format!("panel \"{}\" has no finite point to plot", panel.title)));
+    }
+    if x0 == x1 {
+        (x0, x1) = (x0 - 1.0, x1 + 1.0);
     }
     let pad = if y1 > y0 { 0.08 * (y1 - y0) } else { 1.0 };
-    ((x0, x1), (y0 - pad, y1 + pad))
+    let (y0, y1) = (y0 - pad, y1 + pad);
+    let usable = |low: f64, high: f64| low.is_finite() && high.is_finite() && low < high;
+    if usable(x0, x1) && usable(y0, y1) {
+        Ok(((x0, x1), (y0, y1)))
+    } else {
+        Err(PlotError(format!(
+            "panel \"{}\" spans x {x0:e} to {x1:e}, y {y0:e} to {y1:e}: not a plottable range",
+            panel.title
+        )))
+    }
 }
 
 fn draw_panel<B: DrawingBackend>(
     area: &DrawingArea<B, plotters::coord::Shift>,
     panel: &Panel,
 ) -> Result<(), PlotError> {
-    let ((x0, x1), (y0, y1)) = bounds(panel);
+    let ((x0, x1), (y0, y1)) = bounds(panel)?;
     let mut chart = ChartBuilder::on(area)
         .caption(&panel.title, ("sans-serif", 20))
         .margin(12)
@@ -166,4 +184,46 @@ fn draw_panel<B: DrawingBackend>(
         .label_font(("sans-serif", 14))
         .draw()
         .map_err(plot_error)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn panel(points: Vec<(f64, f64)>) -> Panel {
+        Panel {
+            title: "t".into(),
+            x_label: "x".into(),
+            y_label: "y".into(),
+            series: vec![Series::line("s", points, colours::PID)],
+        }
+    }
+
+    #[test]
+    fn ranges_without_a_finite_extent_are_refused() {
+        // No point at all, only non-finite points, or an extent whose padding overflows: each
+        // used to give an infinite or empty axis on which plotters never finished.
+        for points in [
+            vec![],
+            vec![(f64::NAN, 1.0), (0.0, f64::INFINITY)],
+            vec![(0.0, -f64::MAX), (1.0, f64::MAX)],
+            vec![(1e300, 0.0)],
+        ] {
+            assert!(bounds(&panel(points.clone())).is_err(), "{points:?}");
+        }
+        let folder = std::env::temp_dir().join(format!("stiction-figures-{}", std::process::id()));
+        assert!(write(&folder.join("empty"), &[panel(vec![])]).is_err());
+        let _ = std::fs::remove_dir_all(&folder);
+    }
+
+    #[test]
+    fn ordinary_ranges_are_padded() {
+        let ((x0, x1), (y0, y1)) = bounds(&panel(vec![(0.0, 1.0), (2.0, 3.0)])).unwrap();
+        // 8 % of the y extent either side; x unpadded. Exact in binary up to rounding of 0.16.
+        assert_eq!((x0, x1), (0.0, 2.0));
+        approx::assert_relative_eq!(y0, 0.84, max_relative = 1e-15);
+        approx::assert_relative_eq!(y1, 3.16, max_relative = 1e-15);
+        // A single point gets a unit range around it.
+        assert_eq!(bounds(&panel(vec![(5.0, 2.0)])).unwrap(), ((4.0, 6.0), (1.0, 3.0)));
+    }
 }

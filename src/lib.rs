@@ -51,7 +51,8 @@ pub use methods::{
     CommandBand, Method, MethodController, MethodDesign, NominalFriction, slotine_li,
 };
 pub use metrics::{
-    ErrorStats, RadialSample, angular_distance, distance_to_multiple, peak_angles, radial_errors,
+    ErrorStats, RadialSample, Travel, angular_distance, distance_to_multiple, peak_angles,
+    radial_errors,
 };
 pub use record::{PlateSample, Record};
 

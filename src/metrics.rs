@@ -25,6 +25,56 @@ impl ErrorStats {
     }
 }
 
+/// How far the plate travelled against how far it was commanded to, over a stretch of a run:
+/// the lengths of the polylines through the commanded and the measured plate centres.
+///
+/// A plate that does not move (friction above what the current limit overcomes, zero gains, a
+/// sensor the controller cannot use) sits still on its start point; on the circle that point
+/// lies on the circle, so its radial error is zero, a perfect score. Comparing travels exposes it.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct Travel {
+    /// Length of the commanded path, m.
+    pub commanded: f64,
+    /// Length of the measured path, m.
+    pub measured: f64,
+}
+
+impl Travel {
+    /// The smallest fraction of the commanded travel a run must cover to count as tracking.
+    /// A run that tracks covers about all of it (measured errors and noise add a little), a plate
+    /// that sticks covers almost none; half separates the two with a wide margin either side.
+    pub const TRACKED_FRACTION: f64 = 0.5;
+
+    /// The travels of the plate samples taken at or after `from_time` (s).
+    #[must_use]
+    pub fn of(plate: &[PlateSample], from_time: f64) -> Self {
+        let after = || plate.iter().filter(move |s| s.time >= from_time);
+        Self {
+            commanded: path_length(after().map(|s| s.reference)),
+            measured: path_length(after().map(|s| s.measured)),
+        }
+    }
+
+    /// Whether the plate was commanded to move and covered at least
+    /// [`TRACKED_FRACTION`](Self::TRACKED_FRACTION) of the commanded travel.
+    #[must_use]
+    pub fn tracked(&self) -> bool {
+        self.commanded > 0.0 && self.measured >= Self::TRACKED_FRACTION * self.commanded
+    }
+}
+
+/// Length of the polyline through `points`, m.
+fn path_length(mut points: impl Iterator<Item = Vector3<f64>>) -> f64 {
+    let Some(mut last) = points.next() else { return 0.0 };
+    points
+        .map(|p| {
+            let step = (p - last).norm();
+            last = p;
+            step
+        })
+        .sum()
+}
+
 /// The radial error at one point of the circle.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct RadialSample {
