@@ -5,49 +5,19 @@
 
 mod common;
 
+use std::io::{self, Write};
 use std::path::PathBuf;
 
-use clap::{Parser, ValueEnum};
+use clap::Parser;
 use stiction::figures::{self, Panel, Series, colours};
-use stiction::{CircleRun, CircleScenario, Comparison, FrictionKind, paper};
-
-#[derive(Debug, Clone, Copy, ValueEnum)]
-enum FrictionArg {
-    Coulomb,
-    Stribeck,
-    Karnopp,
-    Lugre,
-}
-
-impl From<FrictionArg> for FrictionKind {
-    fn from(f: FrictionArg) -> Self {
-        match f {
-            FrictionArg::Coulomb => Self::Coulomb,
-            FrictionArg::Stribeck => Self::Stribeck,
-            FrictionArg::Karnopp => Self::Karnopp,
-            FrictionArg::Lugre => Self::LuGre,
-        }
-    }
-}
+use stiction::{CircleRun, CircleScenario, Comparison, paper};
 
 /// PID against reversed-integral PID on the 3-PRPS drawing the paper's 1.5 mm circle.
 #[derive(Debug, Parser)]
-#[command(version)]
+#[command(version, allow_negative_numbers = true)]
 struct Args {
-    /// Friction model of every joint.
-    #[arg(long, value_enum, default_value = "stribeck")]
-    friction: FrictionArg,
-    /// Coulomb friction level F_c, N.
-    #[arg(long, default_value_t = 0.4)]
-    coulomb: f64,
-    /// Period of one revolution, s.
-    #[arg(long, default_value_t = paper::CIRCLE_PERIOD)]
-    period: f64,
     #[command(flatten)]
-    sensor: common::SensorArgs,
-    /// Closed-loop bandwidth of the pole placement, Hz.
-    #[arg(long, default_value_t = 20.0)]
-    bandwidth_hz: f64,
+    circle: common::CircleArgs,
     /// Folder for the figures.
     #[arg(long, default_value = "out/circle")]
     out: PathBuf,
@@ -61,23 +31,19 @@ fn main() -> std::process::ExitCode {
 }
 
 fn run() -> Result<(), Box<dyn std::error::Error>> {
-    let args = Args::parse();
-    let scenario = CircleScenario {
-        friction: args.friction.into(),
-        coulomb: args.coulomb,
-        circle_period: args.period,
-        resolution: args.sensor.resolution,
-        noise_std: args.sensor.noise,
-        seed: args.sensor.seed,
-        bandwidth: 2.0 * std::f64::consts::PI * args.bandwidth_hz,
-        ..CircleScenario::paper()
-    };
-    let comparison = scenario.compare()?;
+    let common::Parsed { args, given } = common::parse::<Args>()?;
+    let scenario = args.circle.scenario()?;
+    common::check_out(&args.out)?;
+    let comparison = scenario.compare().map_err(common::explain)?;
+    if let Some(why) = common::not_tracked(&comparison, &given) {
+        return Err(common::Message(why).into());
+    }
     let written = write_figures(&args.out, &comparison)?;
+    let mut out = common::stdout();
     if args.json {
-        println!("{}", summary(&scenario, &comparison, &written));
+        common::write_json(&mut out, &summary(&scenario, &comparison, &written))?;
     } else {
-        print_table(&scenario, &comparison, &written);
+        print_table(&mut out, &scenario, &comparison, &written)?;
     }
     Ok(())
 }
@@ -86,8 +52,14 @@ fn mm(x: f64) -> f64 {
     x * 1e3
 }
 
-fn print_table(scenario: &CircleScenario, c: &Comparison, written: &[PathBuf]) {
-    println!(
+fn print_table(
+    out: &mut impl Write,
+    scenario: &CircleScenario,
+    c: &Comparison,
+    written: &[PathBuf],
+) -> io::Result<()> {
+    writeln!(
+        out,
         "3-PRPS circle: radius {:.1} mm, {:.1} s per revolution, {:?} friction F_c = {} N, sensor {} um / noise {} um",
         mm(paper::CIRCLE_RADIUS),
         scenario.circle_period,
@@ -95,39 +67,48 @@ fn print_table(scenario: &CircleScenario, c: &Comparison, written: &[PathBuf]) {
         scenario.coulomb,
         scenario.resolution * 1e6,
         scenario.noise_std * 1e6,
-    );
+    )?;
     let gains = scenario.pid_config().gains;
-    println!(
+    writeln!(
+        out,
         "gains (both laws): K_P = {:.0} A/m, K_I = {:.3e} A/(m s), K_D = {:.2} A s/m\n",
         gains.kp, gains.ki, gains.kd
-    );
-    println!(
+    )?;
+    writeln!(
+        out,
         "{:<22} {:>14} {:>14} {:>16} {:>16}",
         "controller", "max radial mm", "rms radial mm", "max tracking mm", "rms tracking mm"
-    );
+    )?;
     for run in [&c.pid, &c.reversed] {
-        println!(
+        writeln!(
+            out,
             "{:<22} {:>14.4} {:>14.4} {:>16.4} {:>16.4}",
             format!("{:?}", run.law),
             mm(run.radial.max),
             mm(run.radial.rms),
             mm(run.tracking.max),
             mm(run.tracking.rms)
-        );
+        )?;
     }
-    println!(
+    writeln!(
+        out,
         "{:<22} {:>14.2} {:>14.2}   (paper: {:.2} max, {:.2} rms)",
         "ratio PID / reversed",
         c.max_ratio(),
         c.rms_ratio(),
         paper::reported::MAX_RATIO,
         paper::reported::RMS_RATIO
-    );
-    println!("\nPID radial-error peaks (deg): {}", angles(&c.pid));
-    println!("reversed radial-error peaks (deg): {}", angles(&c.reversed));
-    for path in written {
-        println!("wrote {}", path.display());
-    }
+    )?;
+    writeln!(
+        out,
+        "plate travel over the measured revolution: {:.3} mm (PID), {:.3} mm (reversed) of {:.3} mm commanded",
+        mm(c.pid.travel.measured),
+        mm(c.reversed.travel.measured),
+        mm(c.pid.travel.commanded)
+    )?;
+    writeln!(out, "\nPID radial-error peaks (deg): {}", angles(&c.pid))?;
+    writeln!(out, "reversed radial-error peaks (deg): {}", angles(&c.reversed))?;
+    common::write_paths(out, written)
 }
 
 fn angles(run: &CircleRun) -> String {
@@ -143,6 +124,7 @@ fn summary(scenario: &CircleScenario, c: &Comparison, written: &[PathBuf]) -> se
             "rms_tracking_error_m": r.tracking.rms,
             "peak_angles_deg": r.peak_angles,
             "forward_kinematics_failures": r.record.forward_failures,
+            "travel_m": r.travel,
         })
     };
     serde_json::json!({

@@ -1,11 +1,35 @@
-//! What the examples share: their error reporting and the sensor options.
+//! What the examples share: parsing, one-line errors that name the option at fault, a quiet exit
+//! on a closed pipe, and the circle scenario's options with their validation.
+//!
+//! Every error is one line on stderr, `error: --option: what is wrong`, and a non-zero exit.
+//! Options are checked before anything is simulated: the values the library rejects are mapped
+//! back from its parameter names to the option ([`explain`]), the values it accepts but that make
+//! no experiment (a circle too fast for the 8 ms host, a run too long to record) are checked
+//! here, and the output folder is probed for writing.
 
+#![allow(dead_code)] // Each example uses a part.
+
+use std::fmt;
+use std::io::{self, Write};
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
-/// Runs an example's body; prints an error's message (not its debug form) and fails the process.
-pub fn main_with(run: fn() -> Result<(), Box<dyn std::error::Error>>) -> ExitCode {
+use clap::ValueEnum;
+use clap::parser::ValueSource;
+use stiction::controllers::{ConfigError, ErrorKind};
+use stiction::{CircleRun, CircleScenario, Comparison, FrictionKind, Rates, Travel, paper};
+use stiction_core::validate;
+
+/// The body of an example.
+pub type Run = fn() -> Result<(), Box<dyn std::error::Error>>;
+
+/// Runs an example's body. An error is printed as one line (its message, not its debug form) and
+/// fails the process; a closed stdout (`| head`) ends it quietly and successfully, since the
+/// reader has what it asked for.
+pub fn main_with(run: Run) -> ExitCode {
     match run() {
         Ok(()) => ExitCode::SUCCESS,
+        Err(e) if is_broken_pipe(e.as_ref()) => ExitCode::SUCCESS,
         Err(e) => {
             eprintln!("error: {e}");
             ExitCode::FAILURE
@@ -13,9 +37,186 @@ pub fn main_with(run: fn() -> Result<(), Box<dyn std::error::Error>>) -> ExitCod
     }
 }
 
+fn is_broken_pipe(e: &(dyn std::error::Error + 'static)) -> bool {
+    e.downcast_ref::<io::Error>().is_some_and(|e| e.kind() == io::ErrorKind::BrokenPipe)
+}
+
+/// The options as parsed, and which of them the command line gave (for messages).
+pub struct Parsed<T> {
+    /// The options.
+    pub args: T,
+    /// `--name value` for every option given on the command line, in the command's order.
+    pub given: Vec<String>,
+}
+
+/// Parses the command line. `--help` and `--version` print and exit as usual; a usage error
+/// (unknown option, a value that is not a number) becomes a one-line error.
+///
+/// # Errors
+/// A usage error, as clap's first line.
+pub fn parse<T: clap::Parser>() -> Result<Parsed<T>, Message> {
+    let usage = |e: clap::Error| {
+        if !e.use_stderr() {
+            e.exit(); // --help, --version: stdout and success.
+        }
+        let text = e.to_string();
+        let first = text.lines().next().unwrap_or_default();
+        Message(first.trim_start_matches("error: ").to_owned())
+    };
+    let command = T::command();
+    let matches = command.clone().try_get_matches().map_err(usage)?;
+    let given = command
+        .get_arguments()
+        .filter(|arg| matches.value_source(arg.get_id().as_str()) == Some(ValueSource::CommandLine))
+        .filter_map(|arg| {
+            let name = format!("--{}", arg.get_long()?);
+            let values =
+                arg.get_action().takes_values().then(|| matches.get_raw(arg.get_id().as_str()));
+            Some(match values.flatten() {
+                Some(values) => {
+                    let values: Vec<_> = values.map(|v| v.to_string_lossy()).collect();
+                    format!("{name} {}", values.join(" "))
+                }
+                None => name,
+            })
+        })
+        .collect();
+    let args = T::from_arg_matches(&matches).map_err(usage)?;
+    Ok(Parsed { args, given })
+}
+
+/// An error message that is already complete.
+#[derive(Debug)]
+pub struct Message(pub String);
+
+impl fmt::Display for Message {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(&self.0)
+    }
+}
+
+impl std::error::Error for Message {}
+
+/// A rejected option: `--period: must be at least 0.256 s ...`.
+#[derive(Debug)]
+pub struct OptionError {
+    /// The option, as spelled on the command line.
+    pub option: &'static str,
+    /// What is wrong with its value.
+    pub message: String,
+}
+
+impl OptionError {
+    fn new(option: &'static str, message: impl Into<String>) -> Self {
+        Self { option, message: message.into() }
+    }
+}
+
+impl fmt::Display for OptionError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{}: {}", self.option, self.message)
+    }
+}
+
+impl std::error::Error for OptionError {}
+
+/// Which option each library parameter the examples can get wrong comes from, and whether the
+/// parameter is the option's value itself (`true`) or derived from it. The library names its
+/// parameters as its configurations spell them (`ki`, `noise_std`); the user gave options.
+const OPTION_OF_PARAMETER: [(&str, &str, bool); 9] = [
+    ("coulomb", "--coulomb", true),
+    // The plant's sub-steps follow from the friction level (Karnopp's band on the mass).
+    ("substeps", "--coulomb", false),
+    // The gains follow from the pole placement.
+    ("kp", "--bandwidth-hz", false),
+    ("ki", "--bandwidth-hz", false),
+    ("kd", "--bandwidth-hz", false),
+    ("resolution", "--resolution", true),
+    ("noise_std", "--noise", true),
+    // The circle's period; the actuator's and the estimator's are fixed.
+    ("period", "--period", true),
+    ("ramp_time", "--period", false),
+];
+
+/// A library error under the name of the option it comes from, when there is one.
+pub fn explain(error: stiction::Error) -> Box<dyn std::error::Error> {
+    if let stiction::Error::Config(e) = &error {
+        let entry = OPTION_OF_PARAMETER.iter().find(|(p, ..)| *p == e.parameter);
+        if let Some(&(parameter, option, direct)) = entry {
+            let what = describe(e);
+            let message = if direct {
+                what
+            } else {
+                format!("makes the derived `{parameter}` invalid: {what}")
+            };
+            return Box::new(OptionError::new(option, message));
+        }
+    }
+    Box::new(error)
+}
+
+/// What is wrong, with the bounds the library reports in a readable form.
+fn describe(e: &ConfigError) -> String {
+    match e.kind {
+        ErrorKind::TooSmall { minimum } => format!("must be at least {}", number(minimum)),
+        ErrorKind::TooLarge { maximum } => format!("must be at most {}", number(maximum)),
+        kind => kind.to_string(),
+    }
+}
+
+/// `x` in plain notation when it is of ordinary size, in scientific notation otherwise (an
+/// option of 1e300 would fill the terminal).
+pub fn number(x: f64) -> String {
+    if x == 0.0 || !x.is_finite() || (1e-4..1e6).contains(&x.abs()) {
+        format!("{x}")
+    } else {
+        format!("{x:e}")
+    }
+}
+
+/// `value` checked by one of the library's validators, the error naming `option`.
+///
+/// # Errors
+/// The validator's, as an [`OptionError`].
+pub fn checked(
+    option: &'static str,
+    value: f64,
+    rule: fn(&'static str, f64) -> Result<f64, ConfigError>,
+) -> Result<f64, OptionError> {
+    rule(option, value)
+        .map_err(|e| OptionError::new(option, format!("{}, got {}", describe(&e), number(value))))
+}
+
+/// Creates the output folder and checks that a file can be written in it, before anything is
+/// simulated (a run can take minutes; its results should not be lost to a typo).
+///
+/// # Errors
+/// The folder cannot be created or written, naming `--out`.
+pub fn check_out(folder: &Path) -> Result<(), OptionError> {
+    let fail = |e: io::Error| OptionError::new("--out", format!("{}: {e}", folder.display()));
+    std::fs::create_dir_all(folder).map_err(fail)?;
+    let probe = folder.join(format!(".write-test-{}", std::process::id()));
+    std::fs::File::create(&probe).map_err(fail)?;
+    std::fs::remove_file(&probe).map_err(fail)
+}
+
+/// Standard output, locked: the examples write their tables with `writeln!`, so that a closed
+/// pipe is an error [`main_with`] recognises, not a panic.
+pub fn stdout() -> io::StdoutLock<'static> {
+    io::stdout().lock()
+}
+
+/// Writes `value` as pretty JSON and a newline.
+///
+/// # Errors
+/// A failed write.
+pub fn write_json(out: &mut impl Write, value: &serde_json::Value) -> io::Result<()> {
+    serde_json::to_writer_pretty(&mut *out, value)?;
+    writeln!(out)
+}
+
 /// The position sensor's options.
 #[derive(Debug, Clone, Copy, clap::Args)]
-#[allow(dead_code)] // Not every example reads every option.
 pub struct SensorArgs {
     /// Position-sensor resolution, m (the paper's: 5e-6; 0 for none).
     #[arg(long, default_value_t = 0.0)]
@@ -26,4 +227,189 @@ pub struct SensorArgs {
     /// Seed of the sensor noise.
     #[arg(long, default_value_t = 1)]
     pub seed: u64,
+}
+
+/// The friction models, as options.
+#[derive(Debug, Clone, Copy, ValueEnum)]
+pub enum FrictionArg {
+    /// Coulomb plus viscous, no stiction.
+    Coulomb,
+    /// The Stribeck map with stiction.
+    Stribeck,
+    /// The Stribeck map inside Karnopp's stick band.
+    Karnopp,
+    /// LuGre.
+    Lugre,
+}
+
+impl From<FrictionArg> for FrictionKind {
+    fn from(f: FrictionArg) -> Self {
+        match f {
+            FrictionArg::Coulomb => Self::Coulomb,
+            FrictionArg::Stribeck => Self::Stribeck,
+            FrictionArg::Karnopp => Self::Karnopp,
+            FrictionArg::Lugre => Self::LuGre,
+        }
+    }
+}
+
+/// Host (trajectory and kinematics) samples the measured stretch of a circle run must hold: 32
+/// samples of 8 ms, 11.25 degrees apart on one revolution, resolve the six error peaks 60 degrees
+/// apart that the paper discusses (and 256 control ticks of 1 ms). A shorter stretch holds few or
+/// no plate samples: its statistics are empty.
+pub const MIN_MEASURED_HOST_SAMPLES: f64 = 32.0;
+
+/// The shortest measured stretch of a circle run, s (0.256 s).
+pub fn min_measured_time() -> f64 {
+    MIN_MEASURED_HOST_SAMPLES * Rates::PAPER.coarse_period()
+}
+
+/// The pole placement is designed in continuous time; sampled at `h` its poles stay close to
+/// the design while the bandwidth is at most this fraction of the sample rate (`ω h <= 2π / 20
+/// ≈ 0.31`; the default 20 Hz at 1 kHz gives 0.13). Beyond, the sampled loop's delay and zero-
+/// order hold dominate and the comparison says more about sampling than about friction.
+pub const MAX_BANDWIDTH_FRACTION: f64 = 1.0 / 20.0;
+
+/// Checks that a circle run of `duration` (s) fits in one record ([`Rates::max_duration`]).
+///
+/// # Errors
+/// A longer run, naming `option`, whose value `value` makes it that long.
+pub fn check_duration(option: &'static str, value: f64, duration: f64) -> Result<(), OptionError> {
+    let max = Rates::PAPER.max_duration();
+    if duration <= max {
+        Ok(())
+    } else {
+        Err(OptionError::new(
+            option,
+            format!(
+                "{} makes the run {} s long; a run is bounded at {max} s of simulated time \
+                 (its record is kept in memory)",
+                number(value),
+                number(duration)
+            ),
+        ))
+    }
+}
+
+/// Checks the measured stretch of a circle run: `revolutions` of `period` (s).
+///
+/// # Errors
+/// Not finite or shorter than [`min_measured_time`], naming `option` with its value `value`.
+pub fn check_measured(
+    option: &'static str,
+    value: f64,
+    period: f64,
+    revolutions: f64,
+) -> Result<(), OptionError> {
+    let (measured, min) = (period * revolutions, min_measured_time());
+    if measured >= min {
+        return Ok(());
+    }
+    let unit = if option == "--period" { " s" } else { "" };
+    let least = if option == "--period" { min / revolutions } else { min / period };
+    Err(OptionError::new(
+        option,
+        format!(
+            "must be at least {least}{unit} (the measured stretch must hold {} host samples of \
+             {} ms), got {}",
+            MIN_MEASURED_HOST_SAMPLES,
+            Rates::PAPER.coarse_period() * 1e3,
+            number(value)
+        ),
+    ))
+}
+
+/// The options of the circle scenario (circle, sensitivity).
+#[derive(Debug, Clone, Copy, clap::Args)]
+pub struct CircleArgs {
+    /// Friction model of every joint.
+    #[arg(long, value_enum, default_value = "stribeck")]
+    pub friction: FrictionArg,
+    /// Coulomb friction level F_c, N.
+    #[arg(long, default_value_t = 0.4)]
+    pub coulomb: f64,
+    /// Period of one revolution, s (at least 0.256 s: 32 host samples of 8 ms).
+    #[arg(long, default_value_t = paper::CIRCLE_PERIOD)]
+    pub period: f64,
+    #[command(flatten)]
+    pub sensor: SensorArgs,
+    /// Closed-loop bandwidth of the pole placement, Hz (a warning above 1/20 of the 1 kHz
+    /// sample rate).
+    #[arg(long, default_value_t = 20.0)]
+    pub bandwidth_hz: f64,
+}
+
+impl CircleArgs {
+    /// The scenario, checked; a warning on stderr for a bandwidth beyond the pole placement's
+    /// range. The library validates the friction level and the sensor when it builds them.
+    ///
+    /// # Errors
+    /// A period too short or too long, a bandwidth that is not positive.
+    pub fn scenario(&self) -> Result<CircleScenario, OptionError> {
+        let base = CircleScenario::paper();
+        let period = checked("--period", self.period, validate::positive)?;
+        check_measured("--period", period, period, base.measured_revolutions)?;
+        let bandwidth_hz = checked("--bandwidth-hz", self.bandwidth_hz, validate::positive)?;
+        let scenario = CircleScenario {
+            friction: self.friction.into(),
+            coulomb: self.coulomb,
+            circle_period: period,
+            resolution: self.sensor.resolution,
+            noise_std: self.sensor.noise,
+            seed: self.sensor.seed,
+            bandwidth: 2.0 * std::f64::consts::PI * bandwidth_hz,
+            ..base
+        };
+        check_duration("--period", period, scenario.duration())?;
+        warn_bandwidth(bandwidth_hz);
+        Ok(scenario)
+    }
+}
+
+/// Warns on stderr when `bandwidth_hz` lies beyond [`MAX_BANDWIDTH_FRACTION`] of the sample rate.
+pub fn warn_bandwidth(bandwidth_hz: f64) {
+    let rate = 1.0 / Rates::PAPER.control_period;
+    let limit = MAX_BANDWIDTH_FRACTION * rate;
+    if bandwidth_hz > limit {
+        eprintln!(
+            "warning: --bandwidth-hz: {bandwidth_hz} Hz is above 1/20 of the {rate} Hz sample \
+             rate ({limit} Hz), where the continuous pole placement no longer describes the \
+             sampled loop; the results are not comparable with the paper's"
+        );
+    }
+}
+
+/// Why a comparison is not a result: the plate did not follow the circle under one of the laws
+/// (it covered less than [`Travel::TRACKED_FRACTION`] of the commanded travel), so its radial
+/// error, often zero for a plate stuck on the circle, means nothing. `None` when both tracked.
+pub fn not_tracked(comparison: &Comparison, given: &[String]) -> Option<String> {
+    let stuck: Vec<&CircleRun> = [&comparison.pid, &comparison.reversed]
+        .into_iter()
+        .filter(|r| !r.travel.tracked())
+        .collect();
+    let run = stuck.first()?;
+    let laws: Vec<String> = stuck.iter().map(|r| format!("{:?}", r.law)).collect();
+    let options = if given.is_empty() { "the defaults".to_owned() } else { given.join(" ") };
+    Some(format!(
+        "the plate did not follow the circle under {}: it travelled {:.3} mm of the {:.3} mm \
+         commanded over the measured revolution{} (less than {:.0} % of it), so its radial \
+         error means nothing; options: {options}",
+        laws.join(" and "),
+        run.travel.measured * 1e3,
+        run.travel.commanded * 1e3,
+        if run.record.forward_failures > 0 {
+            format!(", {} forward-kinematics failures", run.record.forward_failures)
+        } else {
+            String::new()
+        },
+        100.0 * Travel::TRACKED_FRACTION,
+    ))
+}
+
+/// The figure folder's paths, for the "wrote" lines.
+pub fn write_paths(out: &mut impl Write, paths: &[PathBuf]) -> io::Result<()> {
+    for path in paths {
+        writeln!(out, "wrote {}", path.display())?;
+    }
+    Ok(())
 }
