@@ -7,7 +7,10 @@
 //!
 //! `cargo run --release --example compare -- --help` lists the options.
 
+mod common;
+
 use std::fmt::Write as _;
+use std::io::Write as _;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
@@ -19,12 +22,13 @@ use stiction::{CaseResult, Method, MethodComparison, MethodDesign, PathKind, fig
 
 /// Every method against every friction model and condition, on two paths.
 #[derive(Debug, Parser)]
-#[command(version)]
+#[command(version, allow_negative_numbers = true)]
 struct Args {
     /// Folder for the table (CSV, JSON) and the chart.
     #[arg(long, default_value = "out/compare")]
     out: PathBuf,
-    /// Measured revolutions of the circle (after one ramp-in and one warm-up revolution).
+    /// Measured revolutions of the circle (after one ramp-in and one warm-up revolution), at
+    /// least 0.256 (32 host samples of 8 ms) and at most 598 (a run is bounded at 600 s).
     #[arg(long, default_value_t = 1.0)]
     revolutions: f64,
     /// Seed of the sensor noise.
@@ -33,19 +37,15 @@ struct Args {
 }
 
 fn main() -> std::process::ExitCode {
-    match run(&Args::parse()) {
-        Ok(()) => std::process::ExitCode::SUCCESS,
-        Err(e) => {
-            eprintln!("error: {e}");
-            std::process::ExitCode::FAILURE
-        }
-    }
+    common::main_with(run)
 }
 
-fn run(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
+fn run() -> Result<(), Box<dyn std::error::Error>> {
+    let args = common::parse::<Args>()?.args;
     let mut comparison = MethodComparison::paper();
-    comparison.circle.measured_revolutions = args.revolutions;
+    comparison.circle.measured_revolutions = revolutions(&comparison.circle, args.revolutions)?;
     comparison.circle.seed = args.seed;
+    common::check_out(&args.out)?;
     let cases = comparison.cases();
 
     let start = Instant::now();
@@ -60,19 +60,21 @@ fn run(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
             progress.inc(1);
             result
         })
-        .collect::<Result<Vec<_>, _>>()?;
+        .collect::<Result<Vec<_>, _>>()
+        .map_err(common::explain)?;
     progress.finish_and_clear();
     let elapsed = start.elapsed().as_secs_f64();
 
-    println!("{}\n", design_line(&comparison.design(&cases[0])));
-    println!("{}", markdown_table(&results));
+    let mut out = common::stdout();
+    writeln!(out, "{}\n", design_line(&comparison.design(&cases[0])))?;
+    writeln!(out, "{}", markdown_table(&results))?;
     let failures: usize = results.iter().map(|r| r.forward_failures).sum();
-    println!(
+    writeln!(
+        out,
         "{} cases in {elapsed:.1} s on {} threads; forward-kinematics failures: {failures}",
         results.len(),
         rayon::current_num_threads()
-    );
-    std::fs::create_dir_all(&args.out)?;
+    )?;
     let csv = args.out.join("compare.csv");
     std::fs::write(&csv, csv_table(&results))?;
     let json = args.out.join("compare.json");
@@ -83,10 +85,23 @@ fn run(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
     });
     std::fs::write(&json, serde_json::to_string_pretty(&summary)?)?;
     let figures = write_chart(&args.out.join("compare"), &results)?;
-    for path in [&csv, &json].into_iter().chain(&figures) {
-        println!("wrote {}", path.display());
-    }
+    common::write_paths(&mut out, &[csv, json])?;
+    common::write_paths(&mut out, &figures)?;
     Ok(())
+}
+
+/// The measured revolutions, checked: long enough to hold plate samples (a shorter stretch has
+/// none, and every method would score a perfect 0), short enough for the record.
+fn revolutions(
+    circle: &stiction::CircleScenario,
+    revolutions: f64,
+) -> Result<f64, common::OptionError> {
+    let revolutions =
+        common::checked("--revolutions", revolutions, stiction_core::validate::positive)?;
+    common::check_measured("--revolutions", revolutions, circle.circle_period, revolutions)?;
+    let scenario = stiction::CircleScenario { measured_revolutions: revolutions, ..*circle };
+    common::check_duration("--revolutions", revolutions, scenario.duration())?;
+    Ok(revolutions)
 }
 
 /// The design parameters shared by every case (the friction models differ per case).

@@ -109,13 +109,16 @@ fn draw<B: DrawingBackend>(
     root.present().map_err(plot_error)
 }
 
+/// An axis range, `(low, high)`.
+type Range = (f64, f64);
+
 /// The axis ranges of `panel`: its finite points' extent, padded.
 ///
 /// # Errors
 /// No finite point, or an extent that is not a finite, non-empty range once padded (values near
 /// `f64::MAX`, or so large that the padding vanishes): plotters would loop for ever over such an
 /// axis.
-fn bounds(panel: &Panel) -> Result<((f64, f64), (f64, f64)), PlotError> {
+fn bounds(panel: &Panel) -> Result<(Range, Range), PlotError> {
     let points = panel.series.iter().flat_map(|s| s.points.iter());
     let (mut x0, mut x1, mut y0, mut y1) =
         (f64::INFINITY, f64::NEG_INFINITY, f64::INFINITY, f64::NEG_INFINITY);
