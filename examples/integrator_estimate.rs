@@ -5,6 +5,7 @@
 
 mod common;
 
+use std::io::Write;
 use std::path::PathBuf;
 
 use clap::Parser;
@@ -13,7 +14,7 @@ use stiction::{EstimateRun, EstimateScenario, paper};
 
 /// The integrator as a friction estimator (Fig. 2, Table 1).
 #[derive(Debug, Parser)]
-#[command(version)]
+#[command(version, allow_negative_numbers = true)]
 struct Args {
     #[command(flatten)]
     sensor: common::SensorArgs,
@@ -27,7 +28,8 @@ fn main() -> std::process::ExitCode {
 }
 
 fn run() -> Result<(), Box<dyn std::error::Error>> {
-    let args = Args::parse();
+    let args = common::parse::<Args>()?.args;
+    common::check_out(&args.out)?;
     let mut runs = Vec::new();
     for coulomb in paper::FIG2_COULOMB_LEVELS {
         let scenario = EstimateScenario {
@@ -36,20 +38,21 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
             seed: args.sensor.seed,
             ..EstimateScenario::paper(coulomb)
         };
-        runs.push(scenario.run()?);
+        runs.push(scenario.run().map_err(common::explain)?);
     }
+    let mut out = common::stdout();
     for run in &runs {
-        println!("Coulomb friction {} N: K_t u_I just before each reversal", run.coulomb);
-        println!("{:>10} {:>14} {:>12}", "t (s)", "estimate (N)", "error (%)");
+        writeln!(out, "Coulomb friction {} N: K_t u_I just before each reversal", run.coulomb)?;
+        writeln!(out, "{:>10} {:>14} {:>12}", "t (s)", "estimate (N)", "error (%)")?;
         for &(t, estimate) in &run.before_reversals {
             let error = 100.0 * (estimate.abs() - run.coulomb) / run.coulomb;
-            println!("{t:>10.3} {estimate:>14.4} {error:>12.2}");
+            writeln!(out, "{t:>10.3} {estimate:>14.4} {error:>12.2}")?;
         }
-        println!("worst error after the ramp-in: {:.2} %\n", 100.0 * run.worst_relative_error(1.0));
+        let worst = 100.0 * run.worst_relative_error(1.0);
+        writeln!(out, "worst error after the ramp-in: {worst:.2} %\n")?;
     }
-    for path in figures::write(&args.out.join("fig2"), &[panel(&runs)])? {
-        println!("wrote {}", path.display());
-    }
+    let written = figures::write(&args.out.join("fig2"), &[panel(&runs)])?;
+    common::write_paths(&mut out, &written)?;
     Ok(())
 }
 

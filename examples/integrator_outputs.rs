@@ -6,6 +6,7 @@
 
 mod common;
 
+use std::io::Write;
 use std::path::PathBuf;
 
 use clap::Parser;
@@ -14,7 +15,7 @@ use stiction::{CircleScenario, Record};
 
 /// Integrator outputs of joint q0 under both laws (Fig. 9).
 #[derive(Debug, Parser)]
-#[command(version)]
+#[command(version, allow_negative_numbers = true)]
 struct Args {
     /// Coulomb friction level F_c, N.
     #[arg(long, default_value_t = 0.4)]
@@ -32,12 +33,17 @@ fn main() -> std::process::ExitCode {
 }
 
 fn run() -> Result<(), Box<dyn std::error::Error>> {
-    let args = Args::parse();
+    let common::Parsed { args, given } = common::parse::<Args>()?;
     if args.joint > 5 {
-        return Err("--joint must be 0 to 5".into());
+        let message = format!("must be 0 to 5 (0-2 horizontal), got {}", args.joint);
+        return Err(common::OptionError { option: "--joint", message }.into());
     }
+    common::check_out(&args.out)?;
     let scenario = CircleScenario { coulomb: args.coulomb, ..CircleScenario::paper() };
-    let comparison = scenario.compare()?;
+    let comparison = scenario.compare().map_err(common::explain)?;
+    if let Some(why) = common::not_tracked(&comparison, &given) {
+        return Err(common::Message(why).into());
+    }
     let (pid, reversed) = (&comparison.pid.record, &comparison.reversed.record);
     let j = args.joint;
     let integral = |r: &Record| Record::joint(&r.joint_integral, j).collect::<Vec<_>>();
@@ -73,14 +79,14 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
             colours::OTHER,
         ),
     ];
-    for path in figures::write(&args.out.join("fig9"), &panels)? {
-        println!("wrote {}", path.display());
-    }
-    println!(
+    let mut out = common::stdout();
+    common::write_paths(&mut out, &figures::write(&args.out.join("fig9"), &panels)?)?;
+    writeln!(
+        out,
         "joint q{j}: |u_I| <= {:.3} A, |u_Irev| <= {:.3} A, F_c / K_t = {:.3} A",
         u_i.iter().fold(0.0f64, |m, x| m.max(x.abs())),
         u_rev.iter().fold(0.0f64, |m, x| m.max(x.abs())),
         args.coulomb / stiction::paper::FORCE_CONSTANT
-    );
+    )?;
     Ok(())
 }
