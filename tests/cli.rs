@@ -1,0 +1,234 @@
+//! The examples from the command line: every bad option ends in one line on stderr naming the
+//! option and a non-zero exit, never a panic, a hang or a table of zeros; a good run succeeds.
+//!
+//! The examples are built once, in this test binary's own profile and target folder, by the cargo
+//! that runs the tests (`cargo test` builds them already, so that is a no-op there; with
+//! `--test cli` alone it builds them). Each run is killed after [`TIME_LIMIT`] and fails the test.
+
+use std::io::Read;
+use std::path::{Path, PathBuf};
+use std::process::{Child, Command, ExitStatus, Stdio};
+use std::sync::OnceLock;
+use std::time::{Duration, Instant};
+
+/// Longest a single run may take. The slowest run here simulates under a second of the circle
+/// in the dev profile; the limit only turns a hang into a failure.
+const TIME_LIMIT: Duration = Duration::from_secs(30);
+
+/// The folder holding the built examples: `<target>/<profile>/examples`, next to the `deps`
+/// folder this test runs from.
+fn examples_folder() -> &'static Path {
+    static FOLDER: OnceLock<PathBuf> = OnceLock::new();
+    FOLDER.get_or_init(|| {
+        let exe = std::env::current_exe().expect("the test's own path");
+        let profile_folder = exe.parent().and_then(Path::parent).expect("<target>/<profile>/deps");
+        let target = profile_folder.parent().expect("<target>/<profile>");
+        let profile = match profile_folder.file_name().and_then(|n| n.to_str()) {
+            Some("debug") | None => "dev",
+            Some(other) => other,
+        };
+        let status = Command::new(env!("CARGO"))
+            .args(["build", "--quiet", "--examples", "--profile", profile, "--target-dir"])
+            .arg(target)
+            .current_dir(env!("CARGO_MANIFEST_DIR"))
+            .status()
+            .expect("cargo runs");
+        assert!(status.success(), "building the examples failed");
+        profile_folder.join("examples")
+    })
+}
+
+/// What one run did.
+struct Outcome {
+    status: ExitStatus,
+    stdout: String,
+    stderr: String,
+}
+
+/// Runs `example` with `args`, killing it after [`TIME_LIMIT`] (a failure). With
+/// `close_stdout`, its stdout is a pipe that is closed at once (like `| head` that is done).
+fn run_with(example: &str, args: &[&str], close_stdout: bool) -> Outcome {
+    let mut child = Command::new(examples_folder().join(example))
+        .args(args)
+        .stdin(Stdio::null())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap_or_else(|e| panic!("{example} starts: {e}"));
+    let stdout = child.stdout.take().expect("piped");
+    let stdout = if close_stdout {
+        drop(stdout);
+        None
+    } else {
+        Some(reader(stdout))
+    };
+    let stderr = reader(child.stderr.take().expect("piped"));
+    let status = wait(&mut child, example, args);
+    Outcome {
+        status,
+        stdout: stdout.map(|r| r.join().expect("reader")).unwrap_or_default(),
+        stderr: stderr.join().expect("reader"),
+    }
+}
+
+fn run(example: &str, args: &[&str]) -> Outcome {
+    run_with(example, args, false)
+}
+
+/// Reads a pipe to its end on a thread, so that a full pipe cannot block the child.
+fn reader(mut pipe: impl Read + Send + 'static) -> std::thread::JoinHandle<String> {
+    std::thread::spawn(move || {
+        let mut text = String::new();
+        let _ = pipe.read_to_string(&mut text);
+        text
+    })
+}
+
+fn wait(child: &mut Child, example: &str, args: &[&str]) -> ExitStatus {
+    let start = Instant::now();
+    loop {
+        if let Some(status) = child.try_wait().expect("wait") {
+            return status;
+        }
+        if start.elapsed() > TIME_LIMIT {
+            let _ = child.kill();
+            let _ = child.wait();
+            panic!("{example} {args:?} did not finish within {TIME_LIMIT:?}");
+        }
+        std::thread::sleep(Duration::from_millis(10));
+    }
+}
+
+/// A scratch folder for `--out`, unique to this test process and `name`.
+fn scratch(name: &str) -> PathBuf {
+    let folder = std::env::temp_dir().join(format!("stiction-cli-{}-{name}", std::process::id()));
+    std::fs::create_dir_all(&folder).expect("scratch folder");
+    folder
+}
+
+/// Asserts that `example args` failed with one error line that names `option`.
+fn assert_rejected(example: &str, args: &[&str], option: &str) -> String {
+    let out = scratch(example);
+    let mut all: Vec<&str> = args.to_vec();
+    if !args.contains(&"--out") {
+        all.extend(["--out", out.to_str().expect("UTF-8 path")]);
+    }
+    let outcome = run(example, &all);
+    let context = format!("{example} {args:?}: stderr {:?}", outcome.stderr);
+    assert!(!outcome.status.success(), "{context}: exit 0 with stdout {:?}", outcome.stdout);
+    assert!(!outcome.stderr.contains("panicked"), "{context}");
+    let lines: Vec<&str> = outcome.stderr.lines().filter(|l| !l.trim().is_empty()).collect();
+    assert_eq!(lines.len(), 1, "{context}: not one line");
+    assert!(lines[0].starts_with("error: "), "{context}");
+    assert!(lines[0].contains(option), "{context}: does not name {option}");
+    // No table of results on a failure.
+    assert!(!outcome.stdout.contains("ratio"), "{context}: stdout {:?}", outcome.stdout);
+    lines[0].to_owned()
+}
+
+/// A path no folder can be created at: below a regular file.
+fn unwritable() -> String {
+    let file = scratch("unwritable").join("a-file");
+    std::fs::write(&file, "").expect("scratch file");
+    file.join("out").to_str().expect("UTF-8 path").to_owned()
+}
+
+#[test]
+fn circle_rejects_bad_options() {
+    // Periods too short for the 8 ms host (these hung), too long to record (these panicked or
+    // tried to allocate gigabytes), not numbers; negative values without `=`.
+    for period in ["0.005", "1e-3", "1e-300", "5e-324", "-1", "nan", "1e300", "1e6"] {
+        let line = assert_rejected("circle", &["--period", period], "--period");
+        assert!(line.starts_with("error: --period: "), "{line}");
+    }
+    for (option, value) in [
+        ("--coulomb", "-1"),
+        ("--coulomb", "inf"),
+        ("--bandwidth-hz", "-1"),
+        ("--bandwidth-hz", "0"),
+        ("--noise", "-1"),
+        ("--resolution", "-1"),
+        ("--seed", "-1"),
+    ] {
+        assert_rejected("circle", &[option, value], option);
+    }
+    // Options with which the plate never moves: these printed a perfect 0.0000 mm, exit 0.
+    for (option, value) in
+        [("--coulomb", "3"), ("--noise", "1"), ("--resolution", "5e-324"), ("--bandwidth-hz", "1")]
+    {
+        let line = assert_rejected("circle", &[option, value], option);
+        assert!(line.contains("did not follow the circle"), "{line}");
+    }
+    assert_rejected("circle", &["--no-such-option"], "--no-such-option");
+}
+
+#[test]
+fn the_output_folder_is_checked_before_simulating() {
+    let out = unwritable();
+    // With a plate that would not track, the simulation's complaint would come first if the
+    // folder were checked after it.
+    for example in ["circle", "integrator_outputs", "sensitivity"] {
+        let line = assert_rejected(example, &["--coulomb", "3", "--out", &out], "--out");
+        assert!(line.starts_with("error: --out: "), "{line}");
+    }
+    for example in ["compare", "integrator_estimate"] {
+        let line = assert_rejected(example, &["--out", &out], "--out");
+        assert!(line.starts_with("error: --out: "), "{line}");
+    }
+}
+
+#[test]
+fn compare_rejects_bad_revolutions() {
+    // -1, 0 and nan printed a table of 0.0 µm with "best" marks; inf panicked; 1e6 tried to
+    // allocate 24 GB; 0.1 holds no plate sample.
+    for args in [
+        &["--revolutions", "-1"][..],
+        &["--revolutions=-1"],
+        &["--revolutions", "0"],
+        &["--revolutions", "nan"],
+        &["--revolutions", "inf"],
+        &["--revolutions", "1e6"],
+        &["--revolutions", "0.1"],
+    ] {
+        let line = assert_rejected("compare", args, "--revolutions");
+        assert!(line.starts_with("error: --revolutions: "), "{line}");
+    }
+}
+
+#[test]
+fn the_other_examples_reject_bad_options() {
+    assert_rejected("sensitivity", &["--period", "0.005"], "--period");
+    assert_rejected("sensitivity", &["--bandwidth-hz", "-1"], "--bandwidth-hz");
+    // It used to ignore unknown options and `--help`.
+    assert_rejected("sensitivity", &["--no-such-option"], "--no-such-option");
+    assert_rejected("sensitivity", &["--coulomb", "3"], "--coulomb");
+    assert_rejected("integrator_estimate", &["--noise", "-1"], "--noise");
+    assert_rejected("integrator_estimate", &["--resolution", "-1"], "--resolution");
+    assert_rejected("integrator_outputs", &["--joint", "6"], "--joint");
+    assert_rejected("integrator_outputs", &["--coulomb", "-1"], "--coulomb");
+    assert_rejected("integrator_outputs", &["--coulomb", "3"], "--coulomb");
+}
+
+#[test]
+fn a_short_circle_runs_and_a_closed_pipe_ends_it_quietly() {
+    let out = scratch("happy");
+    let out = out.to_str().expect("UTF-8 path");
+    let outcome = run("circle", &["--period", "0.5", "--out", out]);
+    assert!(outcome.status.success(), "stderr {:?}", outcome.stderr);
+    assert!(outcome.stderr.is_empty(), "stderr {:?}", outcome.stderr);
+    assert!(outcome.stdout.contains("ratio PID / reversed"), "{}", outcome.stdout);
+    assert!(Path::new(out).join("radial_error.png").is_file());
+
+    // Beyond 1/20 of the sample rate: runs, with a warning naming the option.
+    let outcome = run("circle", &["--period", "0.5", "--bandwidth-hz", "200", "--out", out]);
+    assert!(outcome.status.success(), "stderr {:?}", outcome.stderr);
+    assert!(outcome.stderr.starts_with("warning: --bandwidth-hz: "), "{:?}", outcome.stderr);
+
+    // `| head` that has read enough: no panic, no error.
+    let outcome = run_with("circle", &["--period", "0.5", "--out", out], true);
+    assert!(outcome.status.success(), "stderr {:?}", outcome.stderr);
+    assert!(outcome.stderr.is_empty(), "stderr {:?}", outcome.stderr);
+
+    let outcome = run("sensitivity", &["--help"]);
+    assert!(outcome.status.success() && outcome.stdout.contains("--bandwidth-hz"));
+}
