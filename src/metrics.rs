@@ -143,3 +143,52 @@ pub fn distance_to_multiple(angle: f64, spacing: f64) -> f64 {
     let r = angle.rem_euclid(spacing);
     r.min(spacing - r)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Plate samples along a circle of `radius` about the origin, the measured centre at
+    /// `measured(angle)`.
+    fn samples(radius: f64, measured: impl Fn(f64) -> Vector3<f64>) -> Vec<PlateSample> {
+        (0..=100)
+            .map(|k| {
+                let angle = core::f64::consts::TAU * f64::from(k) / 100.0;
+                PlateSample {
+                    time: f64::from(k),
+                    reference: Vector3::new(radius * angle.cos(), radius * angle.sin(), 0.0),
+                    measured: measured(angle),
+                }
+            })
+            .collect()
+    }
+
+    #[test]
+    fn a_plate_stuck_on_the_circle_scores_zero_but_did_not_track() {
+        let r = 1.5e-3;
+        let stuck = samples(r, |_| Vector3::new(r, 0.0, 0.0));
+        // The trap: a motionless plate on its start point has no radial error at all.
+        let radial = radial_errors(&stuck, Vector3::zeros(), r, 0.0);
+        assert_eq!(ErrorStats::of(radial.iter().map(|s| s.error)).max, 0.0);
+        let travel = Travel::of(&stuck, 0.0);
+        assert_eq!(travel.measured, 0.0);
+        assert!(!travel.tracked());
+        // The commanded travel is the 100-gon's perimeter, 2 n r sin(pi / n), to rounding.
+        let perimeter = 200.0 * r * (core::f64::consts::PI / 100.0).sin();
+        approx::assert_relative_eq!(travel.commanded, perimeter, max_relative = 1e-12);
+    }
+
+    #[test]
+    fn travel_separates_following_from_sticking() {
+        let r = 1.5e-3;
+        // Following at 10 % too small a radius covers 90 % of the travel; at 40 % of the radius
+        // (mostly stuck) 40 %: one each side of the threshold.
+        let follows = samples(r, |a| Vector3::new(0.9 * r * a.cos(), 0.9 * r * a.sin(), 0.0));
+        assert!(Travel::of(&follows, 0.0).tracked());
+        let sticks = samples(r, |a| Vector3::new(0.4 * r * a.cos(), 0.4 * r * a.sin(), 0.0));
+        assert!(!Travel::of(&sticks, 0.0).tracked());
+        // Nothing commanded (no sample after `from_time`): not a tracking run either.
+        assert!(!Travel::of(&follows, 1e3).tracked());
+        assert_eq!(Travel::of(&[], 0.0), Travel { commanded: 0.0, measured: 0.0 });
+    }
+}
