@@ -98,7 +98,8 @@ fn revolutions(
 ) -> Result<f64, common::OptionError> {
     let revolutions =
         common::checked("--revolutions", revolutions, stiction_core::validate::positive)?;
-    common::check_measured("--revolutions", revolutions, circle.circle_period, revolutions)?;
+    let fewest = common::min_measured_time() / circle.circle_period;
+    common::check_measured("--revolutions", revolutions, fewest, "")?;
     let scenario = stiction::CircleScenario { measured_revolutions: revolutions, ..*circle };
     common::check_duration("--revolutions", revolutions, scenario.duration())?;
     Ok(revolutions)

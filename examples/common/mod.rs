@@ -17,7 +17,7 @@ use std::process::ExitCode;
 use clap::ValueEnum;
 use clap::parser::ValueSource;
 use stiction::controllers::{ConfigError, ErrorKind};
-use stiction::{CircleRun, CircleScenario, Comparison, FrictionKind, Rates, Travel, paper};
+use stiction::{CircleRun, CircleScenario, Comparison, FrictionKind, Law, Rates, Travel, paper};
 use stiction_core::validate;
 
 /// The body of an example.
@@ -291,28 +291,26 @@ pub fn check_duration(option: &'static str, value: f64, duration: f64) -> Result
     }
 }
 
-/// Checks the measured stretch of a circle run: `revolutions` of `period` (s).
+/// Checks that the measured stretch of a circle run is at least [`min_measured_time`] long:
+/// `value` of `option` must be at least `minimum` (in `unit`), the value giving that length.
 ///
 /// # Errors
-/// Not finite or shorter than [`min_measured_time`], naming `option` with its value `value`.
+/// A smaller `value`, or NaN.
 pub fn check_measured(
     option: &'static str,
     value: f64,
-    period: f64,
-    revolutions: f64,
+    minimum: f64,
+    unit: &str,
 ) -> Result<(), OptionError> {
-    let (measured, min) = (period * revolutions, min_measured_time());
-    if measured >= min {
+    if value >= minimum {
         return Ok(());
     }
-    let unit = if option == "--period" { " s" } else { "" };
-    let least = if option == "--period" { min / revolutions } else { min / period };
     Err(OptionError::new(
         option,
         format!(
-            "must be at least {least}{unit} (the measured stretch must hold {} host samples of \
-             {} ms), got {}",
-            MIN_MEASURED_HOST_SAMPLES,
+            "must be at least {}{unit} (the measured stretch must hold {MIN_MEASURED_HOST_SAMPLES} \
+             host samples of {} ms), got {}",
+            number(minimum),
             Rates::PAPER.coarse_period() * 1e3,
             number(value)
         ),
@@ -348,7 +346,8 @@ impl CircleArgs {
     pub fn scenario(&self) -> Result<CircleScenario, OptionError> {
         let base = CircleScenario::paper();
         let period = checked("--period", self.period, validate::positive)?;
-        check_measured("--period", period, period, base.measured_revolutions)?;
+        let shortest = min_measured_time() / base.measured_revolutions;
+        check_measured("--period", period, shortest, " s")?;
         let bandwidth_hz = checked("--bandwidth-hz", self.bandwidth_hz, validate::positive)?;
         let scenario = CircleScenario {
             friction: self.friction.into(),
@@ -372,9 +371,10 @@ pub fn warn_bandwidth(bandwidth_hz: f64) {
     let limit = MAX_BANDWIDTH_FRACTION * rate;
     if bandwidth_hz > limit {
         eprintln!(
-            "warning: --bandwidth-hz: {bandwidth_hz} Hz is above 1/20 of the {rate} Hz sample \
+            "warning: --bandwidth-hz: {bandwidth_hz} Hz is above 1/{} of the {rate} Hz sample \
              rate ({limit} Hz), where the continuous pole placement no longer describes the \
-             sampled loop; the results are not comparable with the paper's"
+             sampled loop; the results are not comparable with the paper's",
+            1.0 / MAX_BANDWIDTH_FRACTION
         );
     }
 }
@@ -388,22 +388,28 @@ pub fn not_tracked(comparison: &Comparison, given: &[String]) -> Option<String> 
         .filter(|r| !r.travel.tracked())
         .collect();
     let run = stuck.first()?;
-    let laws: Vec<String> = stuck.iter().map(|r| format!("{:?}", r.law)).collect();
+    let laws: Vec<&str> = stuck.iter().map(|r| law_label(r.law)).collect();
     let options = if given.is_empty() { "the defaults".to_owned() } else { given.join(" ") };
+    let failures = match run.record.forward_failures {
+        0 => String::new(),
+        n => format!("; {n} forward-kinematics failures"),
+    };
     Some(format!(
-        "the plate did not follow the circle under {}: it travelled {:.3} mm of the {:.3} mm \
-         commanded over the measured revolution{} (less than {:.0} % of it), so its radial \
-         error means nothing; options: {options}",
+        "the plate did not follow the circle under {}: it covered {:.3} mm of the {:.3} mm \
+         commanded over the measured revolution (under {:.0} %{failures}), so its radial error \
+         means nothing; options: {options}",
         laws.join(" and "),
         run.travel.measured * 1e3,
         run.travel.commanded * 1e3,
-        if run.record.forward_failures > 0 {
-            format!(", {} forward-kinematics failures", run.record.forward_failures)
-        } else {
-            String::new()
-        },
         100.0 * Travel::TRACKED_FRACTION,
     ))
+}
+
+fn law_label(law: Law) -> &'static str {
+    match law {
+        Law::Pid => "the PID",
+        Law::ReversedIntegral => "the reversed-integral PID",
+    }
 }
 
 /// The figure folder's paths, for the "wrote" lines.
