@@ -211,7 +211,7 @@ mod tests {
     #[test]
     fn durations_beyond_the_record_bound_are_refused_before_allocating() {
         // A 1e300 s circle or infinitely many revolutions used to overflow the record's
-        // capacity (a panic); 1e6 s tried to allocate about 24 GB.
+        // capacity (a panic); 1e6 s aborted allocating tens of gigabytes.
         let paper = CircleScenario::paper();
         for scenario in [
             CircleScenario { circle_period: 1e300, ..paper },
