@@ -42,7 +42,7 @@ pub use paper::{
 pub use simulation::figures;
 pub use simulation::{
     ClosedLoop, Drive, ErrorStats, PlateSample, RadialSample, Rates, Record, SensingConfig, Tick,
-    angular_distance, distance_to_multiple, peak_angles, radial_errors,
+    Travel, angular_distance, distance_to_multiple, peak_angles, radial_errors,
 };
 
 /// The README's Rust examples, compiled and run as doc tests.

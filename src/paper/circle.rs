@@ -18,7 +18,7 @@ use stiction_trajectories::{Circle, Trajectory};
 use super::{FrictionKind, Method, MethodDesign, constants as paper, tuning::PolePlacement};
 use crate::Error;
 use crate::simulation::{
-    ClosedLoop, Drive, ErrorStats, RadialSample, Rates, Record, SensingConfig, peak_angles,
+    ClosedLoop, Drive, ErrorStats, RadialSample, Rates, Record, SensingConfig, Travel, peak_angles,
     radial_errors,
 };
 
@@ -218,6 +218,9 @@ pub struct CircleRun {
     pub peak_angles: Vec<f64>,
     /// Radial error against angle over the measured revolutions.
     pub radial_errors: Vec<RadialSample>,
+    /// The plate's travel over the measured revolutions: a run whose plate did not follow the
+    /// circle ([`Travel::tracked`] false) has meaningless, often zero, radial errors.
+    pub travel: Travel,
     /// The full record.
     pub record: Record,
 }
@@ -233,6 +236,7 @@ impl CircleRun {
             tracking: ErrorStats::of(radial_errors.iter().map(|s| s.tracking_error)),
             peak_angles: peak_angles(&radial_errors, 6, 30.0),
             radial_errors,
+            travel: Travel::of(&record.plate, scenario.measure_from()),
             record,
         }
     }
@@ -258,5 +262,29 @@ impl Comparison {
     #[must_use]
     pub fn rms_ratio(&self) -> f64 {
         self.pid.radial.rms / self.reversed.radial.rms
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::{CircleScenario, Error, Method, Rates};
+
+    #[test]
+    fn durations_beyond_the_record_bound_are_refused_before_allocating() {
+        // A 1e300 s circle or infinitely many revolutions used to overflow the record's
+        // capacity (a panic); 1e6 s aborted allocating tens of gigabytes.
+        let paper = CircleScenario::paper();
+        for scenario in [
+            CircleScenario { circle_period: 1e300, ..paper },
+            CircleScenario { circle_period: 1e6, ..paper },
+            CircleScenario { measured_revolutions: f64::INFINITY, ..paper },
+            CircleScenario { measured_revolutions: 1e6, ..paper },
+        ] {
+            match scenario.run(Method::Pid) {
+                Err(Error::Config(e)) => assert_eq!(e.parameter, "duration", "{scenario:?}"),
+                other => panic!("{scenario:?}: {:?}", other.map(|r| r.radial)),
+            }
+        }
+        assert_eq!(Rates::PAPER.max_duration(), 600.0);
     }
 }

@@ -15,6 +15,7 @@
 
 use nalgebra::{Isometry3, SVector, Translation3, UnitQuaternion, Vector3, Vector6};
 use stiction_controllers::{Controller, Reference};
+use stiction_core::validate;
 use stiction_kinematics::{ForwardConfig, Joints, ParallelMechanism};
 use stiction_plants::FrictionModel;
 use stiction_trajectories::{FineInterpolator, HermiteInterpolator, Trajectory};
@@ -40,6 +41,17 @@ impl Rates {
     /// errors by under 2 %.)
     pub const PAPER: Self =
         Self { control_period: 1e-3, control_ticks_per_coarse: 8, control_ticks_per_forward: 8 };
+
+    /// The most control ticks one [`ClosedLoop::run`] records: 600 000, ten minutes at 1 kHz.
+    /// Each tick keeps about 250 bytes of record, so a run stays below about 150 MB.
+    pub const MAX_TICKS: usize = 600_000;
+
+    /// The longest duration one [`ClosedLoop::run`] accepts, s: [`MAX_TICKS`](Self::MAX_TICKS)
+    /// control periods.
+    #[must_use]
+    pub fn max_duration(&self) -> f64 {
+        Self::MAX_TICKS as f64 * self.control_period
+    }
 
     /// The coarse period `H`, s.
     #[must_use]
@@ -110,8 +122,12 @@ where
     /// Runs for `duration` (s) and records every control tick.
     ///
     /// # Errors
-    /// A commanded pose out of reach (the path leaves the workspace).
+    /// A `duration` that is negative, not finite or above [`Rates::max_duration`] (its record
+    /// would not fit in memory); a commanded pose out of reach (the path leaves the workspace).
     pub fn run(&mut self, duration: f64) -> Result<Record, Error> {
+        validate::non_negative("duration", duration)?;
+        validate::at_most("duration", duration, self.rates.max_duration())?;
+        // At most MAX_TICKS (plus rounding): the cast cannot saturate.
         let ticks = (duration / self.rates.control_period).round() as usize;
         let mut record =
             Record::with_capacity(ticks, ticks / self.rates.control_ticks_per_forward + 1);

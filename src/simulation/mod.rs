@@ -13,6 +13,7 @@ mod record;
 pub use closed_loop::{ClosedLoop, Rates};
 pub use drive::{Drive, SensingConfig, Tick};
 pub use metrics::{
-    ErrorStats, RadialSample, angular_distance, distance_to_multiple, peak_angles, radial_errors,
+    ErrorStats, RadialSample, Travel, angular_distance, distance_to_multiple, peak_angles,
+    radial_errors,
 };
 pub use record::{PlateSample, Record};
