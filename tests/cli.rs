@@ -3,101 +3,14 @@
 //!
 //! The examples are built once, in this test binary's own profile and target folder, by the cargo
 //! that runs the tests (`cargo test` builds them already, so that is a no-op there; with
-//! `--test cli` alone it builds them). Each run is killed after [`TIME_LIMIT`] and fails the test.
+//! `--test cli` alone it builds them). Each run is killed after a time limit and fails the test.
 
-use std::io::Read;
+mod common;
+
 use std::path::{Path, PathBuf};
-use std::process::{Child, Command, ExitStatus, Stdio};
-use std::sync::OnceLock;
-use std::time::{Duration, Instant};
 
-/// Longest a single run may take. The slowest run here simulates under a second of the circle
-/// in the dev profile; the limit only turns a hang into a failure.
-const TIME_LIMIT: Duration = Duration::from_secs(30);
+use common::{run, run_with};
 
-/// The folder holding the built examples: `<target>/<profile>/examples`, next to the `deps`
-/// folder this test runs from.
-fn examples_folder() -> &'static Path {
-    static FOLDER: OnceLock<PathBuf> = OnceLock::new();
-    FOLDER.get_or_init(|| {
-        let exe = std::env::current_exe().expect("the test's own path");
-        let profile_folder = exe.parent().and_then(Path::parent).expect("<target>/<profile>/deps");
-        let target = profile_folder.parent().expect("<target>/<profile>");
-        let profile = match profile_folder.file_name().and_then(|n| n.to_str()) {
-            Some("debug") | None => "dev",
-            Some(other) => other,
-        };
-        let status = Command::new(env!("CARGO"))
-            .args(["build", "--quiet", "--examples", "--profile", profile, "--target-dir"])
-            .arg(target)
-            .current_dir(env!("CARGO_MANIFEST_DIR"))
-            .status()
-            .expect("cargo runs");
-        assert!(status.success(), "building the examples failed");
-        profile_folder.join("examples")
-    })
-}
-
-/// What one run did.
-struct Outcome {
-    status: ExitStatus,
-    stdout: String,
-    stderr: String,
-}
-
-/// Runs `example` with `args`, killing it after [`TIME_LIMIT`] (a failure). With
-/// `close_stdout`, its stdout is a pipe that is closed at once (like `| head` that is done).
-fn run_with(example: &str, args: &[&str], close_stdout: bool) -> Outcome {
-    let mut child = Command::new(examples_folder().join(example))
-        .args(args)
-        .stdin(Stdio::null())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .unwrap_or_else(|e| panic!("{example} starts: {e}"));
-    let stdout = child.stdout.take().expect("piped");
-    let stdout = if close_stdout {
-        drop(stdout);
-        None
-    } else {
-        Some(reader(stdout))
-    };
-    let stderr = reader(child.stderr.take().expect("piped"));
-    let status = wait(&mut child, example, args);
-    Outcome {
-        status,
-        stdout: stdout.map(|r| r.join().expect("reader")).unwrap_or_default(),
-        stderr: stderr.join().expect("reader"),
-    }
-}
-
-fn run(example: &str, args: &[&str]) -> Outcome {
-    run_with(example, args, false)
-}
-
-/// Reads a pipe to its end on a thread, so that a full pipe cannot block the child.
-fn reader(mut pipe: impl Read + Send + 'static) -> std::thread::JoinHandle<String> {
-    std::thread::spawn(move || {
-        let mut text = String::new();
-        let _ = pipe.read_to_string(&mut text);
-        text
-    })
-}
-
-fn wait(child: &mut Child, example: &str, args: &[&str]) -> ExitStatus {
-    let start = Instant::now();
-    loop {
-        if let Some(status) = child.try_wait().expect("wait") {
-            return status;
-        }
-        if start.elapsed() > TIME_LIMIT {
-            let _ = child.kill();
-            let _ = child.wait();
-            panic!("{example} {args:?} did not finish within {TIME_LIMIT:?}");
-        }
-        std::thread::sleep(Duration::from_millis(10));
-    }
-}
 
 /// A scratch folder for `--out`, unique to this test process and `name`.
 fn scratch(name: &str) -> PathBuf {

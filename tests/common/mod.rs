@@ -1,0 +1,105 @@
+//! Running the built examples from a test: each is built once in the test binary's own profile
+//! and target folder, and each run is killed after [`TIME_LIMIT`] (a failure).
+
+#![allow(dead_code)] // Each test binary uses part of this.
+
+use std::io::Read;
+use std::path::{Path, PathBuf};
+use std::process::{Child, Command, ExitStatus, Stdio};
+use std::sync::OnceLock;
+use std::time::Duration;
+
+/// Longest a single run may take. The slowest run here simulates under a second of the circle
+/// in the dev profile; the limit only turns a hang into a failure.
+pub const TIME_LIMIT: Duration = Duration::from_secs(30);
+
+/// How often a running example is checked for having finished.
+const POLL: Duration = Duration::from_millis(10);
+
+/// The folder holding the built examples: `<target>/<profile>/examples`, next to the `deps`
+/// folder this test runs from.
+pub fn examples_folder() -> &'static Path {
+    static FOLDER: OnceLock<PathBuf> = OnceLock::new();
+    FOLDER.get_or_init(|| {
+        let exe = std::env::current_exe().expect("the test's own path");
+        let profile_folder = exe.parent().and_then(Path::parent).expect("<target>/<profile>/deps");
+        let target = profile_folder.parent().expect("<target>/<profile>");
+        let profile = match profile_folder.file_name().and_then(|n| n.to_str()) {
+            Some("debug") | None => "dev",
+            Some(other) => other,
+        };
+        let status = Command::new(env!("CARGO"))
+            .args(["build", "--quiet", "--examples", "--profile", profile, "--target-dir"])
+            .arg(target)
+            .current_dir(env!("CARGO_MANIFEST_DIR"))
+            .status()
+            .expect("cargo runs");
+        assert!(status.success(), "building the examples failed");
+        profile_folder.join("examples")
+    })
+}
+
+/// What one run did.
+pub struct Outcome {
+    /// Its exit status.
+    pub status: ExitStatus,
+    /// Everything it wrote to stdout.
+    pub stdout: String,
+    /// Everything it wrote to stderr.
+    pub stderr: String,
+}
+
+/// Runs `example` with `args`, killing it after [`TIME_LIMIT`] (a failure). With
+/// `close_stdout`, its stdout is a pipe that is closed at once (like `| head` that is done).
+pub fn run_with(example: &str, args: &[&str], close_stdout: bool) -> Outcome {
+    let mut child = Command::new(examples_folder().join(example))
+        .args(args)
+        .stdin(Stdio::null())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap_or_else(|e| panic!("{example} starts: {e}"));
+    let stdout = child.stdout.take().expect("piped");
+    let stdout = if close_stdout {
+        drop(stdout);
+        None
+    } else {
+        Some(reader(stdout))
+    };
+    let stderr = reader(child.stderr.take().expect("piped"));
+    let status = wait(&mut child, example, args);
+    Outcome {
+        status,
+        stdout: stdout.map(|r| r.join().expect("reader")).unwrap_or_default(),
+        stderr: stderr.join().expect("reader"),
+    }
+}
+
+/// Runs `example` with `args` (see [`run_with`]).
+pub fn run(example: &str, args: &[&str]) -> Outcome {
+    run_with(example, args, false)
+}
+
+/// Reads a pipe to its end on a thread, so that a full pipe cannot block the child.
+fn reader(mut pipe: impl Read + Send + 'static) -> std::thread::JoinHandle<String> {
+    std::thread::spawn(move || {
+        let mut text = String::new();
+        let _ = pipe.read_to_string(&mut text);
+        text
+    })
+}
+
+/// Waits for `child`, polling every [`POLL`]; kills it and fails once [`TIME_LIMIT`] has passed
+/// in polls (no clock is read: the limit only turns a hang into a failure).
+fn wait(child: &mut Child, example: &str, args: &[&str]) -> ExitStatus {
+    let polls = TIME_LIMIT.as_millis() / POLL.as_millis();
+    for _ in 0..polls {
+        if let Some(status) = child.try_wait().expect("wait") {
+            return status;
+        }
+        std::thread::sleep(POLL);
+    }
+    let _ = child.kill();
+    let _ = child.wait();
+    panic!("{example} {args:?} did not finish within {TIME_LIMIT:?}");
+}
