@@ -49,7 +49,7 @@ impl<C: Controller<f64>, F: FrictionModel<f64>> Drive<C, F> {
         position: f64,
     ) -> Result<Self, Error> {
         actuator.reset(State { position, velocity: 0.0 });
-        let period = Period::new(actuator.config().period)?;
+        let period = actuator.config().period;
         let mut drive = Self {
             controller,
             actuator,

@@ -74,17 +74,17 @@ impl EstimateScenario {
                 seed: self.seed,
             },
             velocity: VelocityEstimatorConfig {
-                period: actuator.period,
+                period: actuator.period.seconds(),
                 filter: VelocityFilter::FirstOrder { time_constant: 1e-3 },
             },
         };
         let start = sine.sample(0.0).position;
         let mut drive =
             Drive::new(Pid::new(config)?, Actuator::new(actuator, friction)?, &sensing, start)?;
-        let ticks = (self.duration / actuator.period).round() as usize;
+        let ticks = (self.duration / actuator.period.seconds()).round() as usize;
         let mut run = EstimateRun { coulomb: self.coulomb, ..EstimateRun::default() };
         for k in 0..ticks {
-            let t = k as f64 * actuator.period;
+            let t = k as f64 * actuator.period.seconds();
             let s = sine.sample(t);
             let tick = drive.tick(&Reference::new(s.position, s.velocity, s.acceleration));
             run.time.push(t);
@@ -94,7 +94,7 @@ impl EstimateScenario {
         run.before_reversals = sine
             .reversals(0, 0.0, self.duration)
             .filter_map(|t_r| {
-                let k = ((t_r / actuator.period).ceil() as usize).checked_sub(1)?;
+                let k = ((t_r / actuator.period.seconds()).ceil() as usize).checked_sub(1)?;
                 Some((t_r, *run.estimate.get(k)?))
             })
             .collect();

@@ -226,8 +226,10 @@ impl CircleScenario {
         let config = ActuatorConfig { substeps: self.substeps, ..ActuatorConfig::paper() };
         let needed = friction
             .max_substep(config.mass, config.damping)
-            .map_or(1.0, |limit| (config.period / limit).ceil());
-        // The ratio is a small positive count for any valid model; the cast saturates otherwise.
+            .map_or(1.0, |limit| (config.period.seconds() / limit.seconds).ceil());
+        // At most the bound, so that a model needing more is rejected by `Actuator::new` naming
+        // its friction parameter, not the sub-steps the user never set.
+        let needed = needed.min(f64::from(ActuatorConfig::<f64>::MAX_SUBSTEPS));
         ActuatorConfig { substeps: config.substeps.max(needed as u32), ..config }
     }
 

@@ -305,7 +305,7 @@ macro_rules! lyapunov_tests {
                     mass: c.mass as $t,
                     force_constant: 1.0,
                     current_limit: <$t>::INFINITY,
-                    period: H as $t,
+                    period: Period::new(H as $t).unwrap(),
                     substeps: SUBSTEPS,
                     ..ActuatorConfig::paper()
                 };

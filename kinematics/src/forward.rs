@@ -141,6 +141,14 @@ pub(crate) fn solve<T: Real, M: ParallelMechanism<T> + ?Sized>(
     let mut iterations = 0;
     loop {
         if residual <= config.tolerance {
+            if !fresh {
+                // The factorisation is from an earlier pose: the promise is about the pose
+                // returned, so check the conditioning there (a chord iteration can walk from a
+                // well-conditioned warm start to a singular solution).
+                let (_, jacobian) = mechanism.inverse_with_jacobian(&pose)?;
+                system.refactor(&jacobian);
+                check_conditioning(&system, config)?;
+            }
             return Ok(ForwardSolution { pose, residual, iterations });
         }
         let not_converged = KinematicsError::NotConverged { iterations, residual };

@@ -257,3 +257,24 @@ proptest! {
         }
     }
 }
+
+#[test]
+fn forward_checks_the_conditioning_at_the_pose_it_returns() {
+    // Issue 10, item 7: near a roll of 178 degrees, from a warm start 0.01 rad short (better
+    // conditioned), the chord iteration converged in two steps on the factorisation of the warm
+    // start to an f32 pose of conditioning 9.55e-4, below the default threshold 1e-3, and
+    // returned Ok there. (Found by scanning rolls 170..180 degrees in steps of 0.025.)
+    let m = StewartGough::<f32>::new(StewartParams::default()).unwrap();
+    let config = ForwardConfig::default();
+    let angle = (170.0_f32 + 323.0 * 0.025).to_radians();
+    let target = m.pose_from_home(0.0, 0.0, 0.0, angle, 0.0, 0.0);
+    let joints = m.inverse_geometric(&target).unwrap();
+    let guess = m.pose_from_home(0.0, 0.0, 0.0, angle - 0.01, 0.0, 0.0);
+    let result = m.forward_geometric(&joints, &guess, &config);
+    match result {
+        Err(KinematicsError::Singular { conditioning }) => {
+            assert!(conditioning < config.singularity_threshold());
+        }
+        other => panic!("expected Singular, got {other:?}"),
+    }
+}

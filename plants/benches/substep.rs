@@ -7,12 +7,16 @@ use std::time::Duration;
 use criterion::{Criterion, criterion_group, criterion_main};
 use stiction_plants::{
     Actuator, ActuatorConfig, CoulombConfig, DahlConfig, Friction, FrictionModel, KarnoppConfig,
-    LuGreConfig, StribeckConfig,
+    LuGreConfig, Period, StribeckConfig,
 };
 
 fn bench_model<F: FrictionModel<f64> + Clone>(c: &mut Criterion, name: &str, model: F) {
     // One sub-step of 0.1 ms per call, so each iteration is exactly one sub-step.
-    let config = ActuatorConfig { period: 1e-4, substeps: 1, ..ActuatorConfig::paper() };
+    let config = ActuatorConfig {
+        period: Period::new(1e-4).unwrap(),
+        substeps: 1,
+        ..ActuatorConfig::paper()
+    };
     let mut coil = Actuator::new(config, model).unwrap();
     let currents: Vec<f64> =
         (0..10_000).map(|k| 0.9 * (2.0 * std::f64::consts::PI * k as f64 * 1e-4).sin()).collect();

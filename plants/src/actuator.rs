@@ -1,23 +1,17 @@
 //! A one-axis voice-coil actuator: a moving mass driven by coil current through the force
 //! constant, with friction, optional viscous damping and a current limit.
 
-use crate::ConfigError;
-use crate::Real;
 use crate::friction::FrictionModel;
+use crate::integrate::{self, Steps};
+use crate::state::State;
+use crate::{ConfigError, ErrorKind, Period, Real};
 use stiction_core::lit;
-use stiction_core::validate::{finite, non_negative, positive, positive_or_infinite, too_small};
+use stiction_core::validate::{
+    at_most, derived, finite, finite_rate, non_negative, positive, positive_or_infinite, too_small,
+};
 
 /// The paper's moving-coil mass (kg).
 pub(crate) const PAPER_MASS: f64 = 0.044;
-
-/// Position and velocity of a moving mass.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
-pub struct State<T> {
-    /// Position (m).
-    pub position: T,
-    /// Velocity (m/s).
-    pub velocity: T,
-}
 
 /// Parameters of an [`Actuator`]:
 /// `m x'' = K_t clamp(i, -i_max, i_max) + F_load - b x' - F_friction`.
@@ -34,13 +28,21 @@ pub struct ActuatorConfig<T> {
     /// Constant external force `F_load` (N), finite: for example `-m g` on a vertical axis, or a
     /// disturbance. Positive pushes toward positive positions.
     pub load: T,
-    /// Control period (s), `> 0`: the time one [`Actuator::step`] advances.
-    pub period: T,
-    /// Number of equal integration sub-steps per period, `>= 1`.
+    /// Control period: the time one [`Actuator::step`] advances.
+    pub period: Period<T>,
+    /// Number of equal integration sub-steps per period, in
+    /// `1..=`[`MAX_SUBSTEPS`](ActuatorConfig::MAX_SUBSTEPS).
     pub substeps: u32,
 }
 
 impl<T: Real> ActuatorConfig<T> {
+    /// The most sub-steps a period may have: `2^18`, so that one period costs about a
+    /// millisecond of CPU at the most. Why: a LuGre sub-step costs about 3.5 ns (measured in
+    /// issue 10: `u32::MAX` sub-steps, one period, over 15 s), and `2^18 * 3.5 ns = 0.9 ms`, as
+    /// long as a real-time 1 kHz loop may spend on it. It is 26 000 times the default of 10, far
+    /// beyond what convergence needs (the LuGre preset is within 1 um at 10).
+    pub const MAX_SUBSTEPS: u32 = 1 << 18;
+
     /// The paper's actuator: 0.044 kg, 0.8 N/A, damping ignored, 1 ms control period, and two
     /// choices of this crate: a 3 A current limit (2.4 N, twice the largest friction level of
     /// the paper's Fig. 2; the paper gives none) and 10 sub-steps (0.1 ms).
@@ -52,7 +54,7 @@ impl<T: Real> ActuatorConfig<T> {
             damping: T::zero(),
             current_limit: lit(3.0),
             load: T::zero(),
-            period: lit(1e-3),
+            period: Period::new(lit(1e-3)).expect("1 ms is a valid period"),
             substeps: 10,
         }
     }
@@ -60,20 +62,31 @@ impl<T: Real> ActuatorConfig<T> {
     /// The integration sub-step `period / substeps` (s).
     #[must_use]
     pub fn substep(&self) -> T {
-        self.period / nalgebra::convert::<f64, T>(f64::from(self.substeps))
+        self.period.seconds() / nalgebra::convert::<f64, T>(f64::from(self.substeps))
     }
 
+    /// Checks every parameter, and the quantities derived from them that the steps compute
+    /// with: `1 / mass`, the largest force `K_t i_max`, and the rate of the sub-step.
     fn validate(self) -> Result<Self, ConfigError> {
-        positive("mass", self.mass)?;
-        positive("force_constant", self.force_constant)?;
+        finite_rate("mass", positive("mass", self.mass)?)?;
+        let force_constant = positive("force_constant", self.force_constant)?;
         non_negative("damping", self.damping)?;
-        positive_or_infinite("current_limit", self.current_limit)?;
-        finite("load", self.load)?;
-        positive("period", self.period)?;
-        if self.substeps == 0 {
-            return Err(stiction_core::validate::too_small("substeps", T::one()));
+        let limit = positive_or_infinite("current_limit", self.current_limit)?;
+        if limit.is_finite() {
+            derived("current_limit", limit, force_constant * limit)?;
         }
+        finite("load", self.load)?;
+        if self.substeps == 0 {
+            return Err(too_small("substeps", T::one()));
+        }
+        at_most("substeps", f64::from(self.substeps), f64::from(Self::MAX_SUBSTEPS))?;
+        Period::named("period", self.substep())?;
         Ok(self)
+    }
+
+    /// The integrator's view of this (validated) configuration.
+    fn steps(&self) -> Steps<T> {
+        Steps::new(self.mass, self.damping, self.substep(), self.substeps)
     }
 }
 
@@ -86,6 +99,8 @@ impl<T: Real> ActuatorConfig<T> {
 #[derive(Clone, Debug)]
 pub struct Actuator<T, F> {
     config: ActuatorConfig<T>,
+    /// The integrator's view of `config`, derived once.
+    steps: Steps<T>,
     friction: F,
     state: State<T>,
     current: T,
@@ -97,17 +112,28 @@ impl<T: Real, F: FrictionModel<T>> Actuator<T, F> {
     /// An actuator at rest at position 0.
     ///
     /// # Errors
-    /// A [`ConfigError`] naming the first invalid parameter of `config`, or `substeps` (with the
-    /// smallest acceptable count) when the sub-step is longer than
-    /// [`friction.max_substep`](FrictionModel::max_substep) allows.
+    /// A [`ConfigError`] naming the first invalid parameter of `config`, or, when the sub-step
+    /// is longer than [`friction.max_substep`](FrictionModel::max_substep) allows: `substeps`
+    /// with the smallest acceptable count if that count is at most
+    /// [`MAX_SUBSTEPS`](ActuatorConfig::MAX_SUBSTEPS), and otherwise
+    /// [`ErrorKind::OutOfRange`] naming the friction (or actuator) parameter that sets the limit
+    /// ([`SubstepLimit::parameter`](crate::SubstepLimit::parameter)), since then no sub-step
+    /// count the user could set would do.
     pub fn new(config: ActuatorConfig<T>, friction: F) -> Result<Self, ConfigError> {
         let config = config.validate()?;
         if let Some(limit) = friction.max_substep(config.mass, config.damping) {
-            if config.substep() > limit {
-                return Err(too_small("substeps", (config.period / limit).ceil()));
+            if config.substep() > limit.seconds {
+                let needed = (config.period.seconds() / limit.seconds).ceil();
+                let most = lit::<T>(f64::from(ActuatorConfig::<T>::MAX_SUBSTEPS));
+                return Err(if needed <= most {
+                    too_small("substeps", needed)
+                } else {
+                    ConfigError::new(limit.parameter, ErrorKind::OutOfRange)
+                });
             }
         }
         Ok(Self {
+            steps: config.steps(),
             config,
             friction,
             state: State { position: T::zero(), velocity: T::zero() },
@@ -123,17 +149,15 @@ impl<T: Real, F: FrictionModel<T>> Actuator<T, F> {
     /// A period whose result would not be finite (possible only with an unlimited current) is
     /// refused: the state stays, the friction state relaxes, and it counts as a fault.
     pub fn step(&mut self, current: T) -> State<T> {
-        self.advance(current, |state, friction, config, applied| {
-            friction.integrate_period(state, config, applied);
-        })
+        self.advance(current, integrate::period)
     }
 
     /// [`step`](Actuator::step) with the period's integration supplied by `integrate`, called
-    /// with the state, the friction model, the configuration and the applied force (N).
+    /// with the state, the friction model, the sub-steps and the applied force (N).
     #[inline]
     fn advance<I>(&mut self, current: T, integrate: I) -> State<T>
     where
-        I: FnOnce(&mut State<T>, &mut F, &ActuatorConfig<T>, T),
+        I: FnOnce(&mut State<T>, &mut F, &Steps<T>, T),
     {
         let limit = self.config.current_limit;
         let clamped = current.clamp(-limit, limit);
@@ -147,7 +171,7 @@ impl<T: Real, F: FrictionModel<T>> Actuator<T, F> {
         };
         let applied = self.applied_force();
         let start = self.state;
-        integrate(&mut self.state, &mut self.friction, &self.config, applied);
+        integrate(&mut self.state, &mut self.friction, &self.steps, applied);
         if !(self.state.position.is_finite() && self.state.velocity.is_finite()) {
             // Only reachable with an unlimited current driving the state past the float range:
             // refuse the period rather than hand out infinities.
@@ -158,8 +182,8 @@ impl<T: Real, F: FrictionModel<T>> Actuator<T, F> {
         // Momentum balance over the period: the mean friction force that the integration applied.
         let dv = self.state.velocity - start.velocity;
         let dx = self.state.position - start.position;
-        self.friction_force =
-            applied - (self.config.mass * dv + self.config.damping * dx) / self.config.period;
+        self.friction_force = applied
+            - (self.config.mass * dv + self.config.damping * dx) / self.config.period.seconds();
         self.state
     }
 
@@ -237,7 +261,7 @@ mod tests {
 
                 use crate::friction::{CoulombConfig, Friction, KarnoppConfig, StribeckConfig};
                 use crate::integrate;
-                use crate::{Actuator, ActuatorConfig, ConfigError, ErrorKind, State};
+                use crate::{Actuator, ActuatorConfig, ConfigError, ErrorKind, Period, State};
 
                 /// Bit patterns, so that `-0.0` and `0.0` differ.
                 fn bits(x: $t) -> $bits {
@@ -337,7 +361,7 @@ mod tests {
                             damping,
                             current_limit: limit,
                             load,
-                            period,
+                            period: Period::new(period).unwrap(),
                             substeps,
                         };
                         let mut fast = actuator(config, friction);

@@ -4,8 +4,9 @@ use nalgebra::SVector;
 
 use crate::ConfigError;
 use crate::Real;
-use crate::actuator::{Actuator, ActuatorConfig, State};
+use crate::actuator::{Actuator, ActuatorConfig};
 use crate::friction::FrictionModel;
+use crate::state::State;
 
 /// `N` independent actuators that share a control period, stepped with one current each.
 ///

@@ -5,8 +5,8 @@
 //! bristle models an exponential midpoint step.
 
 use crate::Real;
-use crate::actuator::{ActuatorConfig, State};
 use crate::friction::{FrictionModel, Stiction};
+use crate::state::State;
 use stiction_core::{lit, sign};
 
 /// The mechanical parameters of a sub-step.
@@ -17,6 +17,25 @@ struct Body<T> {
     inverse_mass: T,
     /// Viscous damping outside the friction model (N s/m), `>= 0`.
     damping: T,
+}
+
+/// What the integrator needs of a validated actuator configuration: the body and how the
+/// period is divided.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Steps<T> {
+    body: Body<T>,
+    /// The sub-step (s).
+    h: T,
+    /// Sub-steps per period, `>= 1`.
+    n: u32,
+}
+
+impl<T: Real> Steps<T> {
+    /// `n` sub-steps of `h` (s) for a mass of `mass` (kg, with a finite reciprocal) and
+    /// additional viscous `damping` (N s/m).
+    pub(crate) fn new(mass: T, damping: T, h: T, n: u32) -> Self {
+        Self { body: Body { inverse_mass: mass.recip(), damping }, h, n }
+    }
 }
 
 impl<T: Real> Body<T> {
@@ -31,7 +50,8 @@ impl<T: Real> Body<T> {
 /// and slide; the spare one absorbs rounding.
 const MAX_PHASES: usize = 3;
 
-/// Advances `state` by one period of `config` under `applied` (N).
+/// Advances `state` by one period of `steps` under `applied` (N), with the scheme of the
+/// model's [`Stiction`].
 ///
 /// A static map whose contact holds at the start of the period holds throughout, because the
 /// applied force is constant: then the sub-steps are skipped, with the same result bit for bit.
@@ -39,11 +59,11 @@ const MAX_PHASES: usize = 3;
 pub(crate) fn period<T: Real, F: FrictionModel<T> + ?Sized>(
     state: &mut State<T>,
     friction: &mut F,
-    config: &ActuatorConfig<T>,
+    steps: &Steps<T>,
     applied: T,
 ) {
     if !hold(state, friction.stiction(), applied) {
-        substeps(state, friction, config, applied);
+        substeps(state, friction, steps, applied);
     }
 }
 
@@ -83,12 +103,10 @@ fn in_band<T: Real>(velocity: T, half_width: T) -> bool {
 pub(crate) fn substeps<T: Real, F: FrictionModel<T> + ?Sized>(
     state: &mut State<T>,
     friction: &mut F,
-    config: &ActuatorConfig<T>,
+    steps: &Steps<T>,
     applied: T,
 ) {
-    let body = Body { inverse_mass: config.mass.recip(), damping: config.damping };
-    let h = config.substep();
-    let n = config.substeps;
+    let Steps { body, h, n } = *steps;
     match friction.stiction() {
         Stiction::Exact { breakaway } => {
             for _ in 0..n {

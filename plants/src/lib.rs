@@ -102,15 +102,17 @@ mod axes;
 mod friction;
 mod integrate;
 mod sensor;
+mod state;
 
-pub use actuator::{Actuator, ActuatorConfig, State};
+pub use actuator::{Actuator, ActuatorConfig};
 pub use axes::Axes;
 pub use friction::{
     Coulomb, CoulombConfig, Dahl, DahlConfig, Friction, FrictionModel, Karnopp, KarnoppConfig,
-    LuGre, LuGreConfig, Stiction, Stribeck, StribeckConfig,
+    LuGre, LuGreConfig, Stiction, Stribeck, StribeckConfig, SubstepLimit,
 };
 pub use sensor::{
     PositionSensor, PositionSensorConfig, VelocityEstimator, VelocityEstimatorConfig,
     VelocityFilter,
 };
+pub use state::State;
 pub use stiction_core::{ConfigError, ErrorKind, Period, Real};

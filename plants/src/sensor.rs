@@ -7,6 +7,7 @@ use rand_pcg::rand_core::SeedableRng;
 
 use crate::ConfigError;
 use crate::Real;
+use stiction_core::Period;
 use stiction_core::lit;
 use stiction_core::validate::{non_negative, positive};
 
@@ -131,7 +132,7 @@ impl<T: Real> VelocityEstimatorConfig<T> {
     /// # Errors
     /// A [`ConfigError`] naming `period` or `time_constant` when not finite and positive.
     pub fn build(self) -> Result<VelocityEstimator<T>, ConfigError> {
-        let period = positive("period", self.period)?;
+        let period = Period::named("period", self.period)?.seconds();
         let smoothing = match self.filter {
             VelocityFilter::Difference => T::zero(),
             VelocityFilter::FirstOrder { time_constant } => {
@@ -158,14 +159,21 @@ impl<T: Real> VelocityEstimator<T> {
     /// The first sample has no predecessor and gives zero. A non-finite sample is skipped: the
     /// previous estimate is returned and the next difference spans the gap from the last finite
     /// sample as if it were one period.
+    ///
+    /// Finite samples always give a finite estimate: a difference too large for `T` (say
+    /// `1e306` m in 1 ms) saturates at the largest finite value, and so does the estimate. Why
+    /// saturate rather than reset: the estimate keeps the direction and the size the type can
+    /// hold, and, being finite, the filter recovers as soon as the samples are ordinary again
+    /// (at once for the difference, with the pole `a` for the low-pass); an infinite estimate
+    /// would instead turn into NaN at the next `a * inf - ...` and stay there.
     pub fn update(&mut self, position: T) -> T {
         if !position.is_finite() {
             return self.estimate;
         }
         if let Some(previous) = self.previous.replace(position) {
-            let difference = (position - previous) / self.period;
+            let difference = saturate((position - previous) / self.period);
             self.estimate =
-                self.smoothing * self.estimate + (T::one() - self.smoothing) * difference;
+                saturate(self.smoothing * self.estimate + (T::one() - self.smoothing) * difference);
         }
         self.estimate
     }
@@ -181,4 +189,11 @@ impl<T: Real> VelocityEstimator<T> {
         self.previous = None;
         self.estimate = T::zero();
     }
+}
+
+/// `x` clamped to the finite range of `T` (`x` is never NaN here: finite samples only; the
+/// maximum exists for both `f32` and `f64`).
+fn saturate<T: Real>(x: T) -> T {
+    let most = T::max_value().unwrap_or_else(T::zero);
+    x.clamp(-most, most)
 }

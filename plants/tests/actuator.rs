@@ -132,7 +132,8 @@ fn bad_actuator_parameters_are_named() {
     assert_eq!(name(ActuatorConfig { current_limit: 0.0, ..p }), "current_limit");
     assert_eq!(name(ActuatorConfig { current_limit: f64::NAN, ..p }), "current_limit");
     assert_eq!(name(ActuatorConfig { load: f64::INFINITY, ..p }), "load");
-    assert_eq!(name(ActuatorConfig { period: 0.0, ..p }), "period");
+    // The period is validated by its type, under the field's name.
+    assert_eq!(Period::new(0.0_f64).unwrap_err().parameter, "period");
     assert_eq!(name(ActuatorConfig { substeps: 0, ..p }), "substeps");
     // An unlimited current is allowed.
     assert!(Actuator::new(ActuatorConfig { current_limit: f64::INFINITY, ..p }, lugre).is_ok());
@@ -154,8 +155,63 @@ fn sub_steps_too_long_for_the_model_are_rejected_with_the_minimum_count() {
     // LuGre at 0.4 N: omega = 953 rad/s, so one sub-step per 1 ms period passes and 2 ms fails.
     let one = ActuatorConfig { substeps: 1, ..ActuatorConfig::paper() };
     assert!(Actuator::new(one, paper_lugre()).is_ok());
-    let long = ActuatorConfig { period: 2e-3, ..one };
+    let long = ActuatorConfig { period: Period::new(2e-3).unwrap(), ..one };
     assert_eq!(Actuator::new(long, paper_lugre()).unwrap_err().parameter, "substeps");
+}
+
+#[test]
+fn sub_steps_are_bounded() {
+    // Issue 10, item 6: `u32::MAX` sub-steps made one LuGre period take over 15 s.
+    let most = ActuatorConfig::<f64>::MAX_SUBSTEPS;
+    let too_many = ActuatorConfig { substeps: u32::MAX, ..ActuatorConfig::paper() };
+    let err = Actuator::new(too_many, paper_lugre()).unwrap_err();
+    assert_eq!(err, ConfigError::new("substeps", ErrorKind::TooLarge { maximum: f64::from(most) }));
+    let just = ActuatorConfig { substeps: most, ..ActuatorConfig::paper() };
+    assert!(Actuator::new(just, paper_lugre()).is_ok());
+    assert!(Actuator::new(ActuatorConfig { substeps: most + 1, ..just }, paper_lugre()).is_err());
+}
+
+#[test]
+fn a_model_needing_more_sub_steps_than_allowed_names_its_own_parameter() {
+    // Issue 10, item 6: `circle --coulomb 1e300` failed with "`substeps` must be at least
+    // 9.09e177". No sub-step count would do, so the friction parameter that sets the limit is
+    // named: the viscous coefficient (4e299 N s/m) dominates the damping limit m / c.
+    let lugre = LuGreConfig::paper(1e300).build().unwrap();
+    let err = Actuator::new(ActuatorConfig::paper(), lugre).unwrap_err();
+    assert_eq!(err, ConfigError::new("viscous", ErrorKind::OutOfRange));
+    // A stiff Dahl bristle: the oscillation limit sqrt(m / sigma_0) names the stiffness.
+    let dahl = DahlConfig { coulomb: 1.0, stiffness: 1e300 }.build().unwrap();
+    let err = Actuator::new(ActuatorConfig::paper(), dahl).unwrap_err();
+    assert_eq!(err, ConfigError::new("stiffness", ErrorKind::OutOfRange));
+    // Karnopp's band, far too narrow: the band.
+    let karnopp = KarnoppConfig { band: 1e-200, ..KarnoppConfig::paper(0.4) }.build().unwrap();
+    let err = Actuator::new(ActuatorConfig::paper(), karnopp).unwrap_err();
+    assert_eq!(err, ConfigError::new("band", ErrorKind::OutOfRange));
+    // The actuator's own damping on a plain Coulomb map.
+    let coulomb = CoulombConfig::paper(0.4).build().unwrap();
+    let damped = ActuatorConfig { damping: 1e300, ..ActuatorConfig::paper() };
+    assert_eq!(Actuator::new(damped, coulomb).unwrap_err().parameter, "damping");
+}
+
+#[test]
+fn derived_quantities_that_overflow_are_rejected() {
+    // Issue 10, item 9: a subnormal mass has no finite reciprocal; the largest force
+    // `K_t i_max` must be finite.
+    let p = ActuatorConfig::<f64>::paper();
+    // No viscous part, so that no sub-step limit rejects the tiny mass on another ground.
+    let coulomb = CoulombConfig { coulomb: 0.4, viscous: 0.0 }.build().unwrap();
+    let err = |c: ActuatorConfig<f64>| Actuator::new(c, coulomb).unwrap_err();
+    assert_eq!(
+        err(ActuatorConfig { mass: 5e-324, ..p }),
+        ConfigError::new("mass", ErrorKind::Overflow)
+    );
+    assert_eq!(
+        err(ActuatorConfig { force_constant: 2.0, current_limit: f64::MAX, ..p }),
+        ConfigError::new("current_limit", ErrorKind::Overflow)
+    );
+    // The sub-step's rate too: a period of 1e-307 s in 2^18 sub-steps is subnormal.
+    let tiny = ActuatorConfig { period: Period::new(1e-307).unwrap(), substeps: 1 << 18, ..p };
+    assert_eq!(err(tiny), ConfigError::new("period", ErrorKind::Overflow));
 }
 
 #[test]

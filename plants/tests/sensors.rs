@@ -108,3 +108,33 @@ fn bad_sensor_parameters_are_named() {
     assert_eq!(v(0.0, VelocityFilter::Difference), "period");
     assert_eq!(v(1e-3, VelocityFilter::FirstOrder { time_constant: -1.0 }), "time_constant");
 }
+
+#[test]
+fn huge_finite_samples_saturate_and_the_estimate_recovers() {
+    // Issue 10, item 5: update(0) then update(1e306) at 1 ms gave inf, then NaN for ever
+    // (0 * inf in the filter). Now the estimate saturates at f64::MAX and comes back.
+    for filter in [VelocityFilter::Difference, VelocityFilter::FirstOrder { time_constant: 5e-3 }] {
+        let mut estimator = VelocityEstimatorConfig { period: 1e-3_f64, filter }.build().unwrap();
+        estimator.update(0.0);
+        let up = estimator.update(1e306);
+        let down = estimator.update(-1e306);
+        assert!(up.is_finite() && up > 0.0 && down.is_finite() && down < 0.0, "{filter:?}");
+        if filter == VelocityFilter::Difference {
+            assert_eq!((up, down), (f64::MAX, -f64::MAX), "saturated at the largest value");
+        }
+        // Back at rest: the difference recovers at once, the low-pass (pole exp(-0.2)) decays
+        // from f64::MAX below 1 um/s within 3600 samples (MAX * 0.82^3600 < 1e-6).
+        let mut v = f64::NAN;
+        for _ in 0..4000 {
+            v = estimator.update(5.0);
+            assert!(v.is_finite(), "{filter:?}");
+        }
+        assert!(v.abs() < 1e-6, "{filter:?}: {v}");
+    }
+}
+
+#[test]
+fn a_period_without_a_finite_rate_is_rejected() {
+    let config = VelocityEstimatorConfig { period: 5e-324, filter: VelocityFilter::Difference };
+    assert_eq!(config.build().unwrap_err(), ConfigError::new("period", ErrorKind::Overflow));
+}

@@ -1,6 +1,6 @@
 //! Coulomb plus viscous friction: `F(v) = F_c sign(v) + F_v v`.
 
-use super::{FrictionModel, Stiction, damping_limit};
+use super::{FrictionModel, Stiction, SubstepLimit, damping_limit};
 use crate::ConfigError;
 use crate::Real;
 use stiction_core::validate::non_negative;
@@ -74,7 +74,7 @@ impl<T: Real> FrictionModel<T> for Coulomb<T> {
         Stiction::Exact { breakaway: self.coulomb }
     }
 
-    fn max_substep(&self, mass: T, damping: T) -> Option<T> {
-        damping_limit(mass, self.viscous + damping)
+    fn max_substep(&self, mass: T, damping: T) -> Option<SubstepLimit<T>> {
+        damping_limit(mass, &[("viscous", self.viscous), ("damping", damping)])
     }
 }

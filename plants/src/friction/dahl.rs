@@ -87,7 +87,7 @@ impl<T: Real> FrictionModel<T> for Dahl<T> {
 
     /// The bristle spring and the mass oscillate at `omega = sqrt(sigma_0 / m)`; the scheme is
     /// stable for `omega h < 2` and accurate for `omega h <= 1`, which is the limit returned.
-    fn max_substep(&self, mass: T, damping: T) -> Option<T> {
-        super::bristle_limit(mass, self.stiffness, damping)
+    fn max_substep(&self, mass: T, damping: T) -> Option<super::SubstepLimit<T>> {
+        super::bristle_limit(mass, self.stiffness, &[("damping", damping)])
     }
 }

@@ -1,6 +1,6 @@
 //! Karnopp's stick band around a Stribeck map.
 
-use super::{FrictionModel, Stiction, Stribeck, StribeckConfig, damping_limit};
+use super::{FrictionModel, Stiction, Stribeck, StribeckConfig, SubstepLimit, damping_limit};
 use crate::ConfigError;
 use crate::Real;
 use stiction_core::lit;
@@ -80,17 +80,17 @@ impl<T: Real> FrictionModel<T> for Karnopp<T> {
     /// `(2 F_s + c dv) / m` (`c`: viscous plus actuator damping); one sub-step must not carry it
     /// across the band's width `2 dv`: `h <= 2 dv m / (2 F_s + c dv)`. The limit returned,
     /// `dv m / (F_s + c dv)`, is slightly stricter, and also bounded by the damping limit.
-    fn max_substep(&self, mass: T, damping: T) -> Option<T> {
-        let c = self.map.config().viscous + damping;
+    fn max_substep(&self, mass: T, damping: T) -> Option<SubstepLimit<T>> {
+        let viscous = self.map.config().viscous;
+        let c = viscous + damping;
         let breakaway = self.map.breakaway();
-        let band = if breakaway > T::zero() {
-            Some(self.band * mass / (breakaway + c * self.band))
-        } else {
-            None
-        };
-        match (band, damping_limit(mass, c)) {
-            (Some(a), Some(b)) => Some(a.min(b)),
-            (a, b) => a.or(b),
-        }
+        let band = (breakaway > T::zero()).then(|| SubstepLimit {
+            seconds: self.band * mass / (breakaway + c * self.band),
+            parameter: "band",
+        });
+        SubstepLimit::min_of(
+            band,
+            damping_limit(mass, &[("viscous", viscous), ("damping", damping)]),
+        )
     }
 }

@@ -226,7 +226,8 @@ impl<T: Real> FrictionModel<T> for LuGre<T> {
     /// `min(1 / omega, m / (sigma_1 + sigma_2 + b))` with `omega = sqrt(sigma_0 / m)`: about
     /// half the measured stability limit (see the crate docs). 1.05 ms for
     /// [`LuGreConfig::paper`] on the paper's coil at any friction level.
-    fn max_substep(&self, mass: T, damping: T) -> Option<T> {
-        super::bristle_limit(mass, self.stiffness, self.damping + self.viscous + damping)
+    fn max_substep(&self, mass: T, damping: T) -> Option<super::SubstepLimit<T>> {
+        let terms = [("damping", self.damping), ("viscous", self.viscous), ("damping", damping)];
+        super::bristle_limit(mass, self.stiffness, &terms)
     }
 }

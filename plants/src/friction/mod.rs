@@ -19,8 +19,6 @@ pub use lugre::{LuGre, LuGreConfig};
 pub use stribeck::{Stribeck, StribeckConfig};
 
 use crate::Real;
-use crate::actuator::{ActuatorConfig, State};
-use crate::integrate;
 
 /// Presliding length `F_c / sigma_0` (m) of the crate's bristle presets: that of the published
 /// LuGre example (1 N / 1e5 N/m).
@@ -77,38 +75,59 @@ pub trait FrictionModel<T: Real> {
     /// Returns the internal state to its initial value (relaxed bristles).
     fn reset(&mut self) {}
 
-    /// Advances `state` by one control period of `config` under the constant `applied` force
-    /// (N), with the crate's scheme for this model's [`Stiction`].
-    ///
-    /// An implementation hook, not an extension point: keep the provided method. A wrapper
-    /// around other models forwards it to the wrapped one, as [`Friction`] does, so that the
-    /// whole period runs monomorphised on the concrete model instead of dispatching on every
-    /// force evaluation.
-    #[doc(hidden)]
-    #[inline]
-    fn integrate_period(&mut self, state: &mut State<T>, config: &ActuatorConfig<T>, applied: T) {
-        integrate::period(state, self, config, applied);
-    }
-
-    /// The longest integration sub-step (s) the model supports on a mass of `mass` (kg) with
-    /// additional viscous `damping` (N s/m); `None` when there is no limit.
-    /// [`Actuator::new`](crate::Actuator::new) rejects longer sub-steps.
-    fn max_substep(&self, mass: T, damping: T) -> Option<T> {
-        damping_limit(mass, damping)
+    /// The longest integration sub-step the model supports on a mass of `mass` (kg) with
+    /// additional viscous `damping` (N s/m), and the parameter that sets it; `None` when there
+    /// is no limit. [`Actuator::new`](crate::Actuator::new) rejects longer sub-steps.
+    fn max_substep(&self, mass: T, damping: T) -> Option<SubstepLimit<T>> {
+        damping_limit(mass, &[("damping", damping)])
     }
 }
 
-/// The sub-step limit `m / c` of a total viscous coefficient `c` (N s/m) on `mass` (kg): it keeps
-/// the explicit treatment of damping well inside its stability region (`c h / m < 2`).
-fn damping_limit<T: Real>(mass: T, c: T) -> Option<T> {
-    (c > T::zero()).then(|| mass / c)
+/// The longest integration sub-step a friction model supports, and the parameter that bounds it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SubstepLimit<T> {
+    /// The longest sub-step (s).
+    pub seconds: T,
+    /// The parameter that sets the limit, as named in the model's configuration (or `damping`,
+    /// the actuator's): [`Actuator::new`](crate::Actuator::new) names it when no allowed number
+    /// of sub-steps is short enough, since the sub-step count is then not what the user can fix.
+    pub parameter: &'static str,
 }
 
-/// The sub-step limit of a bristle model of `stiffness` (N/m) on `mass` (kg) with total damping
-/// `c` (N s/m): `omega h <= 1` with `omega = sqrt(stiffness / mass)`, and the damping limit.
-fn bristle_limit<T: Real>(mass: T, stiffness: T, c: T) -> Option<T> {
-    let oscillation = (mass / stiffness).sqrt();
-    Some(damping_limit(mass, c).map_or(oscillation, |d| d.min(oscillation)))
+impl<T: Real> SubstepLimit<T> {
+    /// The stricter of two limits.
+    fn min(self, other: Self) -> Self {
+        if other.seconds < self.seconds { other } else { self }
+    }
+
+    /// The stricter of two optional limits.
+    fn min_of(a: Option<Self>, b: Option<Self>) -> Option<Self> {
+        match (a, b) {
+            (Some(a), Some(b)) => Some(a.min(b)),
+            (a, b) => a.or(b),
+        }
+    }
+}
+
+/// The sub-step limit `m / c` of a total viscous coefficient `c` (N s/m), the sum of the named
+/// `terms`, on `mass` (kg): it keeps the explicit treatment of damping well inside its stability
+/// region (`c h / m < 2`). The largest term is named as the one that sets it.
+fn damping_limit<T: Real>(mass: T, terms: &[(&'static str, T)]) -> Option<SubstepLimit<T>> {
+    let c = terms.iter().fold(T::zero(), |sum, &(_, x)| sum + x);
+    let (parameter, _) =
+        terms.iter().fold(("damping", T::zero()), |a, &b| if b.1 > a.1 { b } else { a });
+    (c > T::zero()).then(|| SubstepLimit { seconds: mass / c, parameter })
+}
+
+/// The sub-step limit of a bristle model of `stiffness` (N/m) on `mass` (kg) with the damping
+/// `terms` (N s/m): `omega h <= 1` with `omega = sqrt(stiffness / mass)`, and the damping limit.
+fn bristle_limit<T: Real>(
+    mass: T,
+    stiffness: T,
+    terms: &[(&'static str, T)],
+) -> Option<SubstepLimit<T>> {
+    let oscillation = SubstepLimit { seconds: (mass / stiffness).sqrt(), parameter: "stiffness" };
+    SubstepLimit::min_of(Some(oscillation), damping_limit(mass, terms))
 }
 
 /// Any of the crate's friction models, for choosing one at run time or mixing models in one
@@ -158,12 +177,7 @@ impl<T: Real> FrictionModel<T> for Friction<T> {
         dispatch!(self, m => m.reset());
     }
 
-    #[inline]
-    fn integrate_period(&mut self, state: &mut State<T>, config: &ActuatorConfig<T>, applied: T) {
-        dispatch!(self, m => m.integrate_period(state, config, applied));
-    }
-
-    fn max_substep(&self, mass: T, damping: T) -> Option<T> {
+    fn max_substep(&self, mass: T, damping: T) -> Option<SubstepLimit<T>> {
         dispatch!(self, m => m.max_substep(mass, damping))
     }
 }

@@ -1,7 +1,7 @@
 //! The Stribeck static map:
 //! `F(v) = (F_c + (F_s - F_c) exp(-|v / v_s|^a)) sign(v) + F_v v`.
 
-use super::{FrictionModel, Stiction, damping_limit};
+use super::{FrictionModel, Stiction, SubstepLimit, damping_limit};
 use crate::ConfigError;
 use crate::Real;
 use stiction_core::validate::{at_least, non_negative, positive};
@@ -170,8 +170,8 @@ impl<T: Real> FrictionModel<T> for Stribeck<T> {
         Stiction::Exact { breakaway: self.stiction }
     }
 
-    fn max_substep(&self, mass: T, damping: T) -> Option<T> {
-        damping_limit(mass, self.viscous + damping)
+    fn max_substep(&self, mass: T, damping: T) -> Option<SubstepLimit<T>> {
+        damping_limit(mass, &[("viscous", self.viscous), ("damping", damping)])
     }
 }
 
