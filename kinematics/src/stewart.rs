@@ -137,8 +137,9 @@ impl<T: Real> StewartGough<T> {
             let lever = rotation * self.plate[k];
             let leg = origin + lever - self.base[k];
             let length = leg.norm();
-            // Rejects a zero length (and NaN, which finite inputs cannot produce here).
-            if length.partial_cmp(&T::zero()) != Some(Ordering::Greater) {
+            // Rejects a zero length, and an infinite one: a finite translation far beyond the
+            // float range of its square (1e300 m) is out of reach, not a leg of infinite length.
+            if length.partial_cmp(&T::zero()) != Some(Ordering::Greater) || !length.is_finite() {
                 return Err(KinematicsError::Unreachable { leg: k });
             }
             each(k, &leg, &lever, length);

@@ -278,3 +278,13 @@ fn forward_checks_the_conditioning_at_the_pose_it_returns() {
         other => panic!("expected Singular, got {other:?}"),
     }
 }
+
+#[test]
+fn a_translation_beyond_the_float_range_of_its_square_is_unreachable() {
+    // Issue 10, item 9: a Stewart translation of 1e300 m gave Ok with infinite joints.
+    let m = stewart();
+    let far = pose_from_xyz_rpy(1e300, 0.0, 0.0, 0.0, 0.0, 0.0);
+    assert!(matches!(m.inverse_geometric(&far), Err(KinematicsError::Unreachable { .. })));
+    assert!(matches!(m.inverse_with_jacobian(&far), Err(KinematicsError::Unreachable { .. })));
+    assert!(m.jacobian(&far).is_err());
+}

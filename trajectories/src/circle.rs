@@ -7,7 +7,7 @@ use crate::phase::{Phase, validated_ramp};
 use crate::scalar::lit;
 use crate::{ConfigError, ErrorKind};
 use crate::{Reversals, Sample, Scalar, Trajectory};
-use stiction_core::validate::positive;
+use stiction_core::validate::{derived, positive};
 
 /// `p(t) = centre + radius * (cos(theta) u + sin(theta) v)`: a circle in the plane spanned by
 /// the orthonormal axes `u` and `v` through `centre`.
@@ -160,19 +160,15 @@ impl<T: Scalar> CircleBuilder<T> {
         let period = positive("period", self.period)?;
         let ramp = validated_ramp(self.ramp_time, self.accept_velocity_step)?;
         let (u, v) = orthonormal(finite("u", self.u)?, finite("v", self.v)?)?;
-        Ok(Circle {
-            centre: finite("centre", self.centre)?,
-            radius: positive("radius", self.radius)?,
-            u,
-            v,
-            period,
-            phase: Phase::new(
-                finite("start_angle", self.start_angle)?,
-                period,
-                ramp,
-                self.direction,
-            ),
-        })
+        let phase =
+            Phase::new(finite("start_angle", self.start_angle)?, period, ramp, self.direction)?;
+        let radius = positive("radius", self.radius)?;
+        // Velocity and acceleration are the radius times the phase's rates: finite.
+        derived("radius", radius, radius * phase.peak_acceleration())?;
+        let centre = finite("centre", self.centre)?;
+        // A point of the circle is the centre plus up to the radius along each axis.
+        derived("radius", radius, centre.amax() + radius)?;
+        Ok(Circle { centre, radius, u, v, period, phase })
     }
 }
 

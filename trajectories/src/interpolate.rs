@@ -35,7 +35,8 @@
 use crate::ConfigError;
 use crate::error::finite;
 use nalgebra::RealField;
-use stiction_core::validate::positive;
+use stiction_core::Period;
+use stiction_core::validate::derived;
 
 use crate::scalar::{lit, one, zero};
 use crate::{Sample, Value};
@@ -66,12 +67,16 @@ struct Cubic<P: Value> {
 
 impl<P: Value> Cubic<P> {
     fn new(period: P::Scalar, initial: P) -> Result<Self, ConfigError> {
-        let period = positive("coarse_period", period)?;
+        let period = Period::named("coarse_period", period)?.seconds();
+        let inverse_period = one::<P::Scalar>() / period;
+        // The acceleration scales by the squared rate, which overflows for periods below about
+        // 1e-154 s (f64): even at rest it would be 0 * inf = NaN.
+        derived("coarse_period", period, inverse_period * inverse_period)?;
         let initial = finite("initial", initial)?;
         Ok(Self {
             coefficients: [initial, P::zeros(), P::zeros(), P::zeros()],
             period,
-            inverse_period: one::<P::Scalar>() / period,
+            inverse_period,
         })
     }
 

@@ -20,7 +20,7 @@ use crate::roots::bisect;
 use crate::scalar::lit;
 use crate::{ConfigError, ErrorKind};
 use crate::{Sample, Scalar};
-use stiction_core::validate::non_negative;
+use stiction_core::validate::{derived, non_negative};
 
 /// A validated angle profile (the callers check the parameters).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -38,8 +38,27 @@ pub(crate) struct Phase<T> {
 }
 
 impl<T: Scalar> Phase<T> {
-    pub(crate) fn new(start: T, period: T, ramp: T, direction: T) -> Self {
-        Self { start, period, rate: T::two_pi() / period, ramp, direction }
+    pub(crate) fn new(start: T, period: T, ramp: T, direction: T) -> Result<Self, ConfigError> {
+        let rate = T::two_pi() / period;
+        derived("period", period, rate)?;
+        let phase = Self { start, period, rate, ramp, direction };
+        // The ramp's progress `w T_r` and acceleration `w / T_r` must be finite too.
+        if ramp > T::zero() {
+            derived("ramp_time", ramp, rate * ramp)?;
+            derived("ramp_time", ramp, rate / ramp)?;
+        }
+        derived("period", period, phase.peak_acceleration())?;
+        Ok(phase)
+    }
+
+    /// A bound, over all times, on the angular rate and on the angular acceleration plus squared
+    /// rate: `w^2 + 30 w / T_r + w` (the ramp's acceleration peaks below `30 w / (16 T_r)`).
+    /// A point moved by the phase on a radius `A` has velocity and acceleration below `A` times
+    /// it.
+    pub(crate) fn peak_acceleration(&self) -> T {
+        let ramp_term =
+            if self.ramp > T::zero() { lit::<T>(30.0) * self.rate / self.ramp } else { T::zero() };
+        self.rate * self.rate + ramp_term + self.rate
     }
 
     /// The angle (rad) with its derivatives; the angle is reduced by whole turns after the ramp
@@ -132,6 +151,10 @@ fn smoothstep<T: Scalar>(x: T) -> T {
     x * x * x * (lit::<T>(10.0) + x * (lit::<T>(6.0) * x - lit(15.0)))
 }
 
+/// The most crossings before `t0` that one call of [`Crossings::next`] skips (it needs at most
+/// three: the start is one crossing early, and rounding may add one on either side).
+const MAX_SKIPPED: usize = 8;
+
 /// The iterator of [`Phase::crossings`].
 #[derive(Clone, Debug)]
 pub(crate) struct Crossings<T> {
@@ -147,7 +170,12 @@ impl<T: Scalar> Iterator for Crossings<T> {
     type Item = T;
 
     fn next(&mut self) -> Option<T> {
-        while !self.done {
+        // The start `m` lies one crossing before `t0` (two with rounding): more skipped
+        // crossings mean the times are not what the counter assumed, so stop rather than walk.
+        for _ in 0..MAX_SKIPPED {
+            if self.done {
+                break;
+            }
             let t = self.phase.time_of(self.delta, self.m);
             let next = self.m + T::one();
             if t > self.t1 || next == self.m {
@@ -160,6 +188,7 @@ impl<T: Scalar> Iterator for Crossings<T> {
                 return Some(t);
             }
         }
+        self.done = true;
         None
     }
 }

@@ -7,7 +7,7 @@ use crate::error::finite;
 use crate::roots::{MAX_COEFFICIENTS, horner, roots_in};
 use crate::scalar::lit;
 use crate::{Reversals, Sample, Scalar, Trajectory};
-use stiction_core::validate::positive;
+use stiction_core::validate::{derived, positive};
 
 /// A move of prescribed duration `T` whose position is a polynomial in `tau = t / T`, matching
 /// boundary states at both ends:
@@ -63,7 +63,7 @@ impl<T: Scalar> Polynomial<T> {
         let (d, w0, w1) = (x1 - x0, v0 * t, v1 * t);
         let c2 = lit::<T>(3.0) * d - lit::<T>(2.0) * w0 - w1;
         let c3 = w0 + w1 - lit::<T>(2.0) * d;
-        let mut move_ = Self::new([x0, w0, c2, c3, T::zero(), T::zero()], t, start, end);
+        let mut move_ = Self::new([x0, w0, c2, c3, T::zero(), T::zero()], t, start, end, "x1")?;
         // The cubic cannot match accelerations: report the ones it has at its ends.
         move_.start.acceleration = move_.sample(T::zero()).acceleration;
         move_.end.acceleration = move_.sample(t).acceleration;
@@ -96,7 +96,7 @@ impl<T: Scalar> Polynomial<T> {
         let c3 = k(10.0) * d - k(6.0) * w0 - k(4.0) * w1 - k(3.0) * b0 + b1;
         let c4 = k(-15.0) * d + k(8.0) * w0 + k(7.0) * w1 + k(3.0) * b0 - k(2.0) * b1;
         let c5 = k(6.0) * d - k(3.0) * (w0 + w1) - b0 + b1;
-        Ok(Self::new([start.position, w0, b0, c3, c4, c5], t, start, end))
+        Self::new([start.position, w0, b0, c3, c4, c5], t, start, end, "end.position")
     }
 
     /// The minimum-jerk move from rest at `x0` (m) to rest at `x1` in `duration` (s, positive).
@@ -108,14 +108,19 @@ impl<T: Scalar> Polynomial<T> {
         finite("x0", x0)?;
         finite("x1", x1)?;
         Self::quintic(Sample::rest(x0), Sample::rest(x1), duration)
+            .map_err(|e| if e.parameter == "end.position" { e.renamed("x1") } else { e })
     }
 
+    /// The move with `coefficients` in normalised time, checked to sample finitely: an
+    /// [`ErrorKind::Overflow`](crate::ErrorKind::Overflow) names `positions` when the
+    /// positions overflow, `duration` when only the rates do (the move is too fast).
     fn new(
         coefficients: [T; MAX_COEFFICIENTS],
         duration: T,
         start: Sample<T>,
         end: Sample<T>,
-    ) -> Self {
+        positions: &'static str,
+    ) -> Result<Self, ConfigError> {
         // Taylor shift: q_j = (-1)^j sum_{k >= j} binomial(k, j) c_k.
         let mut mirrored = [T::zero(); MAX_COEFFICIENTS];
         for (j, q) in mirrored.iter_mut().enumerate() {
@@ -129,7 +134,15 @@ impl<T: Scalar> Polynomial<T> {
             }
         }
         mirrored[0] = end.position;
-        Self { coefficients, mirrored, duration, start, end }
+        let inv = T::one() / duration;
+        for c in [&coefficients, &mirrored] {
+            let [p, dp, ddp] = bounds(c);
+            derived(positions, duration, p)?;
+            derived("duration", duration, inv)?;
+            derived("duration", duration, dp * inv)?;
+            derived("duration", duration, ddp * inv * inv)?;
+        }
+        Ok(Self { coefficients, mirrored, duration, start, end })
     }
 
     /// The state at `t = 0`.
@@ -153,6 +166,21 @@ impl<T: Scalar> Polynomial<T> {
             (p, -dp, ddp)
         }
     }
+}
+
+/// Twice the bounds `sum |c_k|`, `sum k |c_k|` and `sum k (k - 1) |c_k|` on the polynomial and
+/// its first two derivatives over `|x| <= 1`: finite bounds (with the factor 2 covering Horner's
+/// rounding) mean every sample is finite.
+fn bounds<T: Scalar>(c: &[T]) -> [T; 3] {
+    let mut sums = [T::zero(); 3];
+    for (k, &ck) in c.iter().enumerate() {
+        let k = lit::<T>(k as f64);
+        let a = ck.abs();
+        sums[0] += a;
+        sums[1] += k * a;
+        sums[2] += k * (k - T::one()) * a;
+    }
+    sums.map(|s| s * lit(2.0))
 }
 
 /// The polynomial `sum c[k] x^k` and its first two derivatives at `x`.

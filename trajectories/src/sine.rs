@@ -4,7 +4,7 @@ use crate::ConfigError;
 use crate::error::finite;
 use crate::phase::{Phase, validated_ramp};
 use crate::{Reversals, Sample, Scalar, Trajectory};
-use stiction_core::validate::positive;
+use stiction_core::validate::{derived, positive};
 
 /// `x(t) = offset + amplitude * sin(theta(t))` with `theta(0) = phase` and the angle ramped from
 /// rest to the rate `2 pi / period` as described in [`SineBuilder::ramp_time`].
@@ -102,11 +102,14 @@ impl<T: Scalar> SineBuilder<T> {
     pub fn build(self) -> Result<Sine<T>, ConfigError> {
         let period = positive("period", self.period)?;
         let ramp = validated_ramp(self.ramp_time, self.accept_velocity_step)?;
-        Ok(Sine {
-            amplitude: finite("amplitude", self.amplitude)?,
-            offset: finite("offset", self.offset)?,
-            phase: Phase::new(finite("phase", self.phase)?, period, ramp, T::one()),
-        })
+        let phase = Phase::new(finite("phase", self.phase)?, period, ramp, T::one())?;
+        let amplitude = finite("amplitude", self.amplitude)?;
+        // The largest velocity and acceleration, `A w` and `A (w^2 + 30 w / T_r)` at most
+        // (`w` the angular rate, `T_r` the ramp), must be finite.
+        derived("amplitude", amplitude, amplitude * phase.peak_acceleration())?;
+        let offset = finite("offset", self.offset)?;
+        derived("amplitude", amplitude, offset.abs() + amplitude.abs())?;
+        Ok(Sine { amplitude, offset, phase })
     }
 }
 

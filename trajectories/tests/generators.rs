@@ -554,3 +554,53 @@ macro_rules! generator_suite {
 
 generator_suite!(f32_suite, f32);
 generator_suite!(f64_suite, f64);
+
+mod overflow {
+    //! Issue 10, items 8 and 9: values whose products or reciprocals overflow.
+    use stiction_trajectories::{
+        ConfigError, ErrorKind, FineInterpolator, HermiteInterpolator, LinearInterpolator,
+        Polynomial, Reversals, Sine, Trajectory,
+    };
+
+    fn overflow(parameter: &'static str) -> ConfigError {
+        ConfigError::new(parameter, ErrorKind::Overflow)
+    }
+
+    #[test]
+    fn an_endless_ramp_is_rejected_and_reversals_end() {
+        // The rate times the ramp overflowed, and `reversals(..).next()` walked 2^53 crossings.
+        let sine = Sine::builder(1.5e-3, 1.0).ramp_time(f64::MAX).build();
+        assert_eq!(sine.unwrap_err(), overflow("ramp_time"));
+        // A long but representable ramp: the iteration ends.
+        let sine = Sine::builder(1.5e-3, 1.0).ramp_time(1e300).build().unwrap();
+        assert!(sine.reversals(0, 1.0, 2.0).take(10).count() <= 10);
+    }
+
+    #[test]
+    fn a_huge_sine_amplitude_is_rejected() {
+        // A 1e308 m amplitude at 1 s: velocity 2 pi 1e308 = inf.
+        let sine = Sine::builder(1e308, 1.0).build();
+        assert_eq!(sine.unwrap_err(), overflow("amplitude"));
+        let fine = Sine::builder(1e300_f64, 1.0).build().unwrap();
+        let s = fine.sample(1.3);
+        assert!(s.position.is_finite() && s.velocity.is_finite() && s.acceleration.is_finite());
+    }
+
+    #[test]
+    fn a_cubic_whose_coefficients_overflow_is_rejected() {
+        // Sampled NaN before.
+        let cubic = Polynomial::cubic(f64::MAX, 0.0, 2e-3, 0.0, 0.5);
+        assert_eq!(cubic.unwrap_err(), overflow("x1"));
+        let fast = Polynomial::minimum_jerk(0.0, 1.0, 1e-200);
+        assert_eq!(fast.unwrap_err(), overflow("duration"));
+    }
+
+    #[test]
+    fn a_coarse_period_whose_squared_rate_overflows_is_rejected() {
+        // At 1e-155 s the acceleration at rest was 0 * inf = NaN.
+        assert_eq!(HermiteInterpolator::new(1e-155, 0.0).unwrap_err(), overflow("coarse_period"));
+        assert_eq!(LinearInterpolator::new(5e-324, 0.0).unwrap_err(), overflow("coarse_period"));
+        let fine = HermiteInterpolator::new(1e-150, 0.0_f64).unwrap();
+        assert_eq!(fine.sample(0.5).acceleration, 0.0);
+    }
+}
