@@ -65,7 +65,7 @@ pub struct PositionSensor<T> {
 }
 
 impl<T: Real> PositionSensor<T> {
-    /// Samples the true `position` (m) and returns the reading (m).
+    /// Samples the true `position` (m) and returns the reading (m), always finite.
     ///
     /// With the delay, the first call returns its own sample (there is no earlier one). A
     /// non-finite position is not sampled: the previous reading is returned again.
@@ -99,7 +99,17 @@ impl<T: Real> PositionSensor<T> {
             x += self.config.noise_std * lit(n);
         }
         let q = self.config.resolution;
-        if q > T::zero() { (x / q).round() * q } else { x }
+        let reading = if q > T::zero() {
+            let steps = x / q;
+            // With a resolution so fine that the step count overflows, the sample is its own
+            // quantization.
+            if steps.is_finite() { steps.round() * q } else { x }
+        } else {
+            x
+        };
+        // Noise of an extreme deviation can carry a finite position past the float range: the
+        // reading saturates, as a sensor at full scale.
+        saturate(reading)
     }
 }
 

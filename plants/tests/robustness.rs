@@ -1,0 +1,307 @@
+//! Edge values into every public constructor and step of the plants (issue 10): no panic; a
+//! rejected value is a `ConfigError` naming the parameter; an accepted configuration stepped with
+//! finite inputs stays finite; faults are counted and the state recovers. Each test prints its
+//! number of cases (`cargo test -p stiction-plants --test robustness -- --nocapture`).
+
+use stiction_plants::*;
+
+macro_rules! robustness {
+    ($t:ident) => {
+        mod $t {
+            use super::*;
+
+            type T = $t;
+
+            /// NaN, the infinities, the extremes, the smallest normal and subnormal, zeros,
+            /// negatives, huge and tiny, and ordinary values.
+            const EDGES: [T; 18] = [
+                T::NAN,
+                T::INFINITY,
+                T::NEG_INFINITY,
+                T::MAX,
+                -T::MAX,
+                T::MIN_POSITIVE,
+                -T::MIN_POSITIVE,
+                T::MIN_POSITIVE / 4.0, // subnormal
+                -T::MIN_POSITIVE / 4.0,
+                0.0,
+                -0.0,
+                -1.0,
+                1e30,
+                1e-30,
+                0.4,
+                1.0,
+                1e-3,
+                2.5,
+            ];
+
+            /// Currents: ordinary, beyond the limit and faulty.
+            const CURRENTS: [T; 8] = [0.0, 0.5, -1.0, 3.0, -1e30, T::NAN, T::INFINITY, 0.7];
+
+            /// Builds the actuator and steps it: every state and force finite, every
+            /// non-finite current counted as a fault. Returns the cases run.
+            fn exercise<F: FrictionModel<T>>(config: ActuatorConfig<T>, friction: F) -> usize {
+                let Ok(mut coil) = Actuator::new(config, friction) else {
+                    return 1;
+                };
+                let mut faults = 0;
+                for k in 0..40 {
+                    let i = CURRENTS[k % CURRENTS.len()];
+                    faults += u64::from(!i.is_finite());
+                    let s = coil.step(i);
+                    assert!(s.position.is_finite() && s.velocity.is_finite(), "{config:?} {i}");
+                    assert!(coil.friction_force().is_finite(), "{config:?} {i}");
+                }
+                assert!(coil.faults() >= faults, "every non-finite current is a fault");
+                41
+            }
+
+            /// A configuration error names one of `names`.
+            fn named<V>(result: &Result<V, ConfigError>, names: &[&str]) {
+                if let Err(e) = result {
+                    assert!(names.contains(&e.parameter), "{e} not among {names:?}");
+                }
+            }
+
+            /// Every friction parameter through the model's build and an actuator. The names an
+            /// actuator may give: sub-steps, or a parameter that sets the sub-step limit.
+            const LIMITS: [&str; 5] = ["substeps", "viscous", "damping", "stiffness", "band"];
+
+            #[test]
+            fn friction_configs() {
+                let mut cases = 0;
+                let base = ActuatorConfig::<T>::paper();
+                for x in EDGES {
+                    let c = CoulombConfig::<T>::paper(0.4);
+                    for (name, config) in [
+                        ("coulomb", CoulombConfig { coulomb: x, ..c }),
+                        ("viscous", CoulombConfig { viscous: x, ..c }),
+                    ] {
+                        let built = config.build();
+                        named(&built, &[name]);
+                        if let Ok(model) = built {
+                            named(&Actuator::new(base, model), &LIMITS);
+                            cases += exercise(base, model);
+                        }
+                        cases += 1;
+                    }
+                    let s = StribeckConfig::<T>::paper(0.4);
+                    for (name, config) in [
+                        ("coulomb", StribeckConfig { coulomb: x, ..s }),
+                        ("stiction", StribeckConfig { stiction: x, ..s }),
+                        ("stribeck_velocity", StribeckConfig { stribeck_velocity: x, ..s }),
+                        ("exponent", StribeckConfig { exponent: x, ..s }),
+                        ("viscous", StribeckConfig { viscous: x, ..s }),
+                    ] {
+                        let built = config.build();
+                        // A Coulomb level above the unchanged stiction is `stiction`'s fault.
+                        named(&built, &[name, "stiction"]);
+                        if let Ok(model) = built {
+                            named(&Actuator::new(base, model), &LIMITS);
+                            cases += exercise(base, model);
+                            let k = KarnoppConfig { map: config, band: 2e-3 }.build().unwrap();
+                            named(&Actuator::new(base, k), &LIMITS);
+                            cases += exercise(base, k);
+                        }
+                        let band = KarnoppConfig { map: s, band: x }.build();
+                        named(&band, &["band"]);
+                        if let Ok(model) = band {
+                            cases += exercise(base, model);
+                        }
+                        cases += 2;
+                    }
+                    let d = DahlConfig::<T>::paper(0.4);
+                    for (name, config) in [
+                        ("coulomb", DahlConfig { coulomb: x, ..d }),
+                        ("stiffness", DahlConfig { stiffness: x, ..d }),
+                    ] {
+                        let built = config.build();
+                        named(&built, &[name]);
+                        if let Ok(model) = built {
+                            named(&Actuator::new(base, model), &LIMITS);
+                            cases += exercise(base, model);
+                        }
+                        cases += 1;
+                    }
+                    let l = LuGreConfig::<T>::paper(0.4);
+                    for (name, config) in [
+                        ("coulomb", LuGreConfig { coulomb: x, ..l }),
+                        ("stiction", LuGreConfig { stiction: x, ..l }),
+                        ("stribeck_velocity", LuGreConfig { stribeck_velocity: x, ..l }),
+                        ("stiffness", LuGreConfig { stiffness: x, ..l }),
+                        ("damping", LuGreConfig { damping: x, ..l }),
+                        ("viscous", LuGreConfig { viscous: x, ..l }),
+                        ("damping_cutoff", LuGreConfig { damping_cutoff: Some(x), ..l }),
+                    ] {
+                        let built = config.build();
+                        named(&built, &[name, "stiction"]);
+                        if let Ok(model) = built {
+                            named(&Actuator::new(base, model), &LIMITS);
+                            cases += exercise(base, model);
+                        }
+                        cases += 1;
+                    }
+                }
+                println!("{}: friction_configs ran {cases} cases", stringify!($t));
+            }
+
+            #[test]
+            fn actuator_configs() {
+                let mut cases = 0;
+                let p = ActuatorConfig::<T>::paper();
+                let models: [Friction<T>; 3] = [
+                    CoulombConfig { coulomb: 0.4, viscous: 0.0 }.build().unwrap().into(),
+                    KarnoppConfig::paper(0.4).build().unwrap().into(),
+                    LuGreConfig::paper(0.4).build().unwrap().into(),
+                ];
+                for x in EDGES {
+                    let period = Period::new(x);
+                    named(&period, &["period"]);
+                    for (name, config) in [
+                        ("mass", ActuatorConfig { mass: x, ..p }),
+                        ("force_constant", ActuatorConfig { force_constant: x, ..p }),
+                        ("damping", ActuatorConfig { damping: x, ..p }),
+                        ("current_limit", ActuatorConfig { current_limit: x, ..p }),
+                        ("load", ActuatorConfig { load: x, ..p }),
+                        ("period", ActuatorConfig { period: period.unwrap_or(p.period), ..p }),
+                    ] {
+                        for model in models {
+                            // K_t i_max overflowing names the limit, whichever factor changed.
+                            let names = [&[name, "current_limit"][..], &LIMITS].concat();
+                            named(&Actuator::new(config, model), &names);
+                            cases += exercise(config, model);
+                        }
+                    }
+                }
+                let most = ActuatorConfig::<T>::MAX_SUBSTEPS;
+                for substeps in [0, 1, 2, 7, 1000, most, most + 1, u32::MAX] {
+                    let config = ActuatorConfig { substeps, ..p };
+                    for model in models {
+                        let built = Actuator::new(config, model);
+                        named(&built, &["substeps"]);
+                        // Out of 1..=MAX_SUBSTEPS always rejected; from 11 (Karnopp at 0.4 N needs
+                        // 7) up to the bound always accepted.
+                        if substeps == 0 || substeps > most {
+                            assert!(built.is_err(), "{substeps}");
+                        } else if substeps >= 11 {
+                            assert!(built.is_ok(), "{substeps}");
+                        }
+                        // Stepping 2^18 sub-steps 40 times is the cost bound itself: once.
+                        if substeps < 1000 {
+                            cases += exercise(config, model);
+                        }
+                        cases += 1;
+                    }
+                }
+                println!("{}: actuator_configs ran {cases} cases", stringify!($t));
+            }
+
+            #[test]
+            fn sensors() {
+                let mut cases = 0;
+                let positions: [T; 9] =
+                    [0.0, 1e-3, -2.0, 1e30, -1e30, T::MAX, -T::MAX, T::NAN, 5e-6];
+                for x in EDGES {
+                    let ideal = PositionSensorConfig::<T>::ideal();
+                    for (name, config) in [
+                        ("resolution", PositionSensorConfig { resolution: x, ..ideal }),
+                        ("noise_std", PositionSensorConfig { noise_std: x, ..ideal }),
+                        (
+                            "noise_std",
+                            PositionSensorConfig {
+                                noise_std: x,
+                                delayed: true,
+                                ..PositionSensorConfig::paper()
+                            },
+                        ),
+                    ] {
+                        let built = config.build();
+                        named(&built, &[name]);
+                        if let Ok(mut sensor) = built {
+                            for p in positions {
+                                let y = sensor.measure(p);
+                                assert!(y.is_finite(), "{config:?} measured {p} as {y}");
+                                cases += 1;
+                            }
+                        }
+                        cases += 1;
+                    }
+                    for (name, config) in [
+                        (
+                            "period",
+                            VelocityEstimatorConfig {
+                                period: x,
+                                filter: VelocityFilter::Difference,
+                            },
+                        ),
+                        (
+                            "period",
+                            VelocityEstimatorConfig {
+                                period: x,
+                                filter: VelocityFilter::FirstOrder { time_constant: 5e-3 },
+                            },
+                        ),
+                        (
+                            "time_constant",
+                            VelocityEstimatorConfig {
+                                period: 1e-3,
+                                filter: VelocityFilter::FirstOrder { time_constant: x },
+                            },
+                        ),
+                    ] {
+                        let built = config.build();
+                        named(&built, &[name]);
+                        if let Ok(mut estimator) = built {
+                            for p in positions.iter().chain(&positions) {
+                                assert!(estimator.update(*p).is_finite(), "{config:?} at {p}");
+                                cases += 1;
+                            }
+                            // Recovery: at rest again, the estimate returns to zero (or, with a slow
+                            // low-pass, decays toward it: 20 000 samples are 20 s at 1 kHz).
+                            let first = estimator.update(1.0);
+                            let mut v = T::NAN;
+                            for _ in 0..20_000 {
+                                v = estimator.update(1.0);
+                            }
+                            let decaying = v.abs() < first.abs() * 0.99;
+                            assert!(v.abs() < 1e-6 || decaying, "{config:?} stays at {v}");
+                            cases += 1;
+                        }
+                        cases += 1;
+                    }
+                }
+                println!("{}: sensors ran {cases} cases", stringify!($t));
+            }
+
+            #[test]
+            fn axes_and_recovery_after_faults() {
+                let lugre = LuGreConfig::<T>::paper(0.4).build().unwrap();
+                let mut axes = Axes::paper_manipulator(lugre, lugre).unwrap();
+                let mut faults = 0;
+                for k in 0..200 {
+                    let bad = [T::NAN, T::INFINITY, T::NEG_INFINITY][k % 3];
+                    let mut currents = [0.5; 6];
+                    if k % 4 == 0 {
+                        currents[k % 6] = bad;
+                        faults += 1;
+                    }
+                    for s in axes.step(&currents) {
+                        assert!(s.position.is_finite() && s.velocity.is_finite());
+                    }
+                }
+                let counted: u64 = axes.axes().iter().map(Actuator::faults).sum();
+                assert_eq!(counted, faults);
+                // After the faults, ordinary currents move every axis again.
+                let before = axes.positions();
+                for _ in 0..50 {
+                    axes.step(&[1.0; 6]);
+                }
+                assert!((axes.positions() - before).iter().all(|d| *d > 0.0));
+                println!("{}: axes_and_recovery_after_faults ran 251 cases", stringify!($t));
+            }
+        }
+    };
+}
+
+robustness!(f32);
+robustness!(f64);
