@@ -153,13 +153,14 @@ impl<T: Real> ThreePrps<T> {
             if !(radial.abs() < l && axial > T::zero()) {
                 return Err(KinematicsError::Unreachable { leg: i });
             }
-            *leg = Leg {
-                lever,
-                radial,
-                axial,
-                carriage: self.tangential[i].dot(&d) - axial,
-                vertical: joint.z - self.params.home_height,
-            };
+            let carriage = self.tangential[i].dot(&d) - axial;
+            let vertical = joint.z - self.params.home_height;
+            // A height near the float range's end can overflow its offset from home: out of
+            // reach rather than an infinite joint.
+            if !(carriage.is_finite() && vertical.is_finite()) {
+                return Err(KinematicsError::Unreachable { leg: i });
+            }
+            *leg = Leg { lever, radial, axial, carriage, vertical };
         }
         Ok(legs)
     }
