@@ -5,7 +5,7 @@ use crate::error::finite;
 use crate::scalar::lit;
 use crate::{ConfigError, ErrorKind};
 use crate::{Reversals, Sample, Scalar, Trajectory};
-use stiction_core::validate::positive;
+use stiction_core::validate::{derived, positive};
 
 /// Kinematic limits of a move; all positive and finite. Without a jerk limit a move has a
 /// trapezoidal velocity profile (the acceleration jumps), with one an S-curve.
@@ -33,10 +33,15 @@ impl<T: Scalar> Limits<T> {
     }
 
     fn validated(self) -> Result<Self, ConfigError> {
-        positive("velocity", self.velocity)?;
-        positive("acceleration", self.acceleration)?;
+        let v = positive("velocity", self.velocity)?;
+        let a = positive("acceleration", self.acceleration)?;
+        // The phase times `v / a` and `a / j` are divided by: their reciprocals must be finite.
+        derived("acceleration", a, a / v)?;
+        derived("acceleration", a, v / a)?;
         if let Some(jerk) = self.jerk {
-            positive("jerk", jerk)?;
+            let j = positive("jerk", jerk)?;
+            derived("jerk", j, j / a)?;
+            derived("jerk", j, a / j)?;
         }
         Ok(self)
     }
@@ -128,7 +133,13 @@ impl<T: Scalar> Profile<T> {
                 }
             }
         };
-        Ok(Self::from_phases(start, end, jerk_time, acceleration_time, velocity))
+        let profile = Self::from_phases(start, end, jerk_time, acceleration_time, velocity);
+        // A distance near the float range (or beyond it, `end - start` overflowing), or one
+        // far too long for the limits, takes longer than any finite time and the samples would
+        // be NaN: an overflow, named after the move's `end`.
+        derived("end", end, distance)?;
+        derived("end", end, profile.duration)?;
+        Ok(profile)
     }
 
     /// The move within `limits` that takes exactly `duration` (s): the fastest one slowed down
@@ -165,13 +176,18 @@ impl<T: Scalar> Profile<T> {
             return Ok(Self { duration: duration.max(T::zero()), ..*self });
         }
         let k = (duration / self.duration).max(T::one());
-        Ok(Self::from_phases(
+        let stretched = Self::from_phases(
             self.start,
             self.end,
             self.jerk_time * k,
             self.acceleration_time * k,
             self.velocity / k,
-        ))
+        );
+        // So long a stretch that the phase times overflow (or the speed vanishes) cannot be
+        // sampled: an overflow of `duration`.
+        derived("duration", duration, stretched.duration)?;
+        derived("duration", duration, stretched.distance_3)?;
+        Ok(stretched)
     }
 
     /// At rest at `position` for no time.

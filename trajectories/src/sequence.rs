@@ -1,11 +1,11 @@
 //! Point-to-point moves and dwells, one after another.
 
 use crate::error::finite;
-use crate::scalar::{one, zero};
+use crate::scalar::{lit, one, zero};
 use crate::{ConfigError, ErrorKind};
 use crate::{Limits, Polynomial, Profile, Reversals, Sample, Scalar, Trajectory, Value};
 use stiction_core::sign;
-use stiction_core::validate::non_negative;
+use stiction_core::validate::{derived, non_negative};
 
 /// How a [`Sequence`] move travels its straight line from rest to rest.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -134,10 +134,10 @@ impl<P: Value, const N: usize> Sequence<P, N> {
         let (zero, one) = (zero::<P::Scalar>(), one::<P::Scalar>());
         let motion = match shape {
             Shape::Cubic { duration } => {
-                Motion::Polynomial(Polynomial::cubic(zero, zero, one, zero, duration)?)
+                scaled(delta, Polynomial::cubic(zero, zero, one, zero, duration)?)?
             }
             Shape::MinimumJerk { duration } => {
-                Motion::Polynomial(Polynomial::minimum_jerk(zero, one, duration)?)
+                scaled(delta, Polynomial::minimum_jerk(zero, one, duration)?)?
             }
             Shape::Limited(limits) => {
                 Motion::Profile(Profile::new(zero, delta.euclidean_norm(), limits)?)
@@ -243,4 +243,18 @@ impl<P: Value, const N: usize> Reversals for Sequence<P, N> {
             })
             .filter(move |&t| t >= t0 && t <= t1)
     }
+}
+
+/// The unit move `unit` (0 to 1) as the motion over `delta`, if the scaled samples are finite:
+/// the unit rest-to-rest cubic and quintic stay below 2 / T in velocity and 6 / T^2 in
+/// acceleration, so `|delta| (1 + 2 / T + 6 / T^2)` bounds every sample's magnitude.
+fn scaled<P: Value>(
+    delta: P,
+    unit: Polynomial<P::Scalar>,
+) -> Result<Motion<P::Scalar>, ConfigError> {
+    let one = one::<P::Scalar>();
+    let t = unit.duration().unwrap_or(one);
+    let rates = one + lit::<P::Scalar>(2.0) / t + lit::<P::Scalar>(6.0) / (t * t);
+    derived("target", delta.euclidean_norm(), delta.euclidean_norm() * rates)?;
+    Ok(Motion::Polynomial(unit))
 }

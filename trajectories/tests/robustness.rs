@@ -1,0 +1,265 @@
+//! Edge values into every trajectory generator and interpolator (issue 10): no panic; a rejected
+//! value is a `ConfigError` naming the parameter; an accepted generator samples finitely at
+//! finite times, and its reversal iteration ends. Each test prints its number of cases
+//! (`cargo test -p stiction-trajectories --test robustness -- --nocapture`).
+
+use nalgebra::{SVector, Vector3};
+use stiction_trajectories::*;
+
+macro_rules! robustness {
+    ($t:ident) => {
+        mod $t {
+            use super::*;
+
+            type T = $t;
+
+            /// NaN, the infinities, the extremes, the smallest normal and a subnormal, zeros,
+            /// negatives, huge and tiny, and ordinary values.
+            const EDGES: [T; 16] = [
+                T::NAN,
+                T::INFINITY,
+                T::NEG_INFINITY,
+                T::MAX,
+                -T::MAX,
+                T::MIN_POSITIVE,
+                T::MIN_POSITIVE / 4.0,
+                0.0,
+                -0.0,
+                -1.0,
+                1e30,
+                1e-30,
+                1e-3,
+                0.5,
+                1.0,
+                8.0,
+            ];
+
+            /// A configuration error names one of `names`. (A polynomial whose positions
+            /// overflow names its end position, `x1` or `end.position`, whichever input
+            /// was extreme: the documented choice of `Polynomial`.)
+            fn named<V>(result: &Result<V, ConfigError>, names: &[&str]) {
+                if let Err(e) = result {
+                    assert!(names.contains(&e.parameter), "{e} not among {names:?}");
+                }
+            }
+
+            /// Every sample at finite times (before, inside and after any duration) is finite,
+            /// and the reversal iteration ends. Returns the cases run.
+            fn sampled<G>(g: &G) -> usize
+            where
+                G: Trajectory<Scalar = T> + Reversals,
+                G::Point: Value + core::fmt::Debug,
+                G: core::fmt::Debug,
+            {
+                let d = g.duration().unwrap_or(1.0);
+                let mut cases = 0;
+                let times = [-1.0, 0.0, 1e-3, 0.25 * d, 0.5 * d, d, 2.0 * d, 30.0];
+                for t in times.into_iter().filter(|t| t.is_finite()) {
+                    let s = g.sample(t);
+                    assert!(
+                        s.position.all_finite()
+                            && s.velocity.all_finite()
+                            && s.acceleration.all_finite(),
+                        "at {t}: {s:?} of {g:?}"
+                    );
+                    cases += 1;
+                }
+                for (t0, t1) in [(0.0, 2.0), (1.0, 2.0), (-1.0, 1e3), (5.0, 4.0), (T::NAN, 1.0)] {
+                    let n = g.reversals(0, t0, t1).take(2_000).count();
+                    assert!(n <= 2_000);
+                    cases += 1;
+                }
+                cases
+            }
+
+            #[test]
+            fn sines_and_circles() {
+                let mut cases = 0;
+                for x in EDGES {
+                    for (names, sine) in [
+                        (&["amplitude"][..], Sine::builder(x, 1.0).build()),
+                        (
+                            &["period", "ramp_time", "amplitude"][..],
+                            Sine::builder(1.5e-3, x).build(),
+                        ),
+                        (
+                            &["offset", "amplitude"][..],
+                            Sine::builder(1.5e-3, 1.0).offset(x).build(),
+                        ),
+                        (&["phase"][..], Sine::builder(1.5e-3, 1.0).phase(x).build()),
+                        (
+                            &["ramp_time", "amplitude"][..],
+                            Sine::builder(1.5e-3, 1.0).ramp_time(x).build(),
+                        ),
+                        (
+                            &["ramp_time", "amplitude"][..],
+                            Sine::builder(1.5e-3, 1.0).ramp_time(x).accept_velocity_step().build(),
+                        ),
+                    ] {
+                        named(&sine, names);
+                        if let Ok(sine) = sine {
+                            cases += sampled(&sine);
+                        }
+                        cases += 1;
+                    }
+                    let c = Vector3::new(0.0, 0.0, 0.1);
+                    for (names, circle) in [
+                        (&["radius"][..], Circle::builder(c, x, 1.0).build()),
+                        (
+                            &["period", "ramp_time", "radius"][..],
+                            Circle::builder(c, 1.5e-3, x).build(),
+                        ),
+                        (
+                            &["centre", "radius"][..],
+                            Circle::builder(Vector3::new(x, 0.0, 0.0), 1.5e-3, 1.0).build(),
+                        ),
+                        (
+                            &["start_angle"][..],
+                            Circle::builder(c, 1.5e-3, 1.0).start_angle(x).build(),
+                        ),
+                        (
+                            &["ramp_time", "radius"][..],
+                            Circle::builder(c, 1.5e-3, 1.0).ramp_time(x).build(),
+                        ),
+                        (
+                            &["u", "v", "plane"][..],
+                            Circle::builder(c, 1.5e-3, 1.0)
+                                .plane(Vector3::new(1.0, x, 0.0), Vector3::y())
+                                .build(),
+                        ),
+                    ] {
+                        named(&circle, names);
+                        if let Ok(circle) = circle {
+                            cases += sampled(&circle);
+                            let n =
+                                circle.reversals_along(Vector3::x(), 0.0, 3.0).take(100).count();
+                            assert!(n <= 100);
+                        }
+                        cases += 1;
+                    }
+                }
+                println!("{}: sines_and_circles ran {cases} cases", stringify!($t));
+            }
+
+            #[test]
+            fn polynomials_and_profiles() {
+                let mut cases = 0;
+                for x in EDGES {
+                    for (names, p) in [
+                        (&["x0", "x1"][..], Polynomial::cubic(x, 0.0, 2e-3, 0.0, 0.5)),
+                        (&["v0", "duration", "x1"][..], Polynomial::cubic(0.0, x, 2e-3, 0.0, 0.5)),
+                        (&["x1"][..], Polynomial::cubic(0.0, 0.0, x, 0.0, 0.5)),
+                        (&["v1", "duration", "x1"][..], Polynomial::cubic(0.0, 0.0, 2e-3, x, 0.5)),
+                        (&["duration", "x1"][..], Polynomial::cubic(0.0, 0.0, 2e-3, 0.0, x)),
+                        (&["x0", "x1"][..], Polynomial::minimum_jerk(x, 1.0, 0.5)),
+                        (&["duration", "x1"][..], Polynomial::minimum_jerk(0.0, 1.0, x)),
+                        (
+                            &["start.acceleration", "duration", "end.position"][..],
+                            Polynomial::quintic(
+                                Sample { position: 0.0, velocity: 0.0, acceleration: x },
+                                Sample::rest(1.0),
+                                0.5,
+                            ),
+                        ),
+                    ] {
+                        named(&p, names);
+                        if let Ok(p) = p {
+                            cases += sampled(&p);
+                        }
+                        cases += 1;
+                    }
+                    let limits = Limits::new(0.1, 1.0);
+                    for (names, p) in [
+                        (&["start", "end"][..], Profile::new(x, 1e-2, limits)),
+                        (&["end"][..], Profile::new(0.0, x, limits)),
+                        (
+                            &["velocity", "acceleration", "end"][..],
+                            Profile::new(0.0, 1e-2, Limits::new(x, 1.0)),
+                        ),
+                        (
+                            &["acceleration", "end"][..],
+                            Profile::new(0.0, 1e-2, Limits::new(0.1, x)),
+                        ),
+                        (&["jerk", "end"][..], Profile::new(0.0, 1e-2, limits.with_jerk(x))),
+                        (&["duration"][..], Profile::with_duration(0.0, 1e-2, limits, x)),
+                    ] {
+                        named(&p, names);
+                        if let Ok(p) = p {
+                            cases += sampled(&p);
+                        }
+                        cases += 1;
+                    }
+                    let start = SVector::<T, 2>::zeros();
+                    let sync = Synchronized::new(start, SVector::from([1e-2, x]), [limits; 2]);
+                    named(&sync, &["end"]);
+                    let seq = Sequence::<T, 4>::new(0.0)
+                        .and_then(|s| s.move_to(1e-3, Shape::Cubic { duration: x })?.dwell(x));
+                    named(&seq, &["duration"]);
+                    if let Ok(seq) = seq {
+                        cases += sampled(&seq);
+                    }
+                    let seq = Sequence::<T, 4>::new(0.0)
+                        .and_then(|s| s.move_to(x, Shape::MinimumJerk { duration: 0.5 }));
+                    named(&seq, &["target", "duration", "x1", "end.position"]);
+                    if let Ok(seq) = seq {
+                        cases += sampled(&seq);
+                    }
+                    cases += 3;
+                }
+                println!("{}: polynomials_and_profiles ran {cases} cases", stringify!($t));
+            }
+
+            #[test]
+            fn interpolators() {
+                let mut cases = 0;
+                let pushes: [T; 6] = [0.0, 1e-3, -1.0, 1e3, 0.5, 0.0];
+                for x in EDGES {
+                    for initial in [0.0, x] {
+                        let linear = LinearInterpolator::new(x, initial);
+                        named(&linear, &["coarse_period", "initial"]);
+                        let catmull = CatmullRomInterpolator::new(x, initial);
+                        named(&catmull, &["coarse_period", "initial"]);
+                        let hermite = HermiteInterpolator::new(x, initial);
+                        named(&hermite, &["coarse_period", "initial"]);
+                        let sane = |s: Sample<T>| {
+                            s.position.is_finite()
+                                && s.velocity.is_finite()
+                                && s.acceleration.is_finite()
+                        };
+                        if let (Ok(mut l), Ok(mut c), Ok(mut h)) = (linear, catmull, hermite) {
+                            // At rest every sample is finite: no 0 * inf.
+                            for u in [0.0, 0.5, 1.0] {
+                                assert!(
+                                    sane(l.sample(u)) && sane(c.sample(u)) && sane(h.sample(u)),
+                                    "{x}"
+                                );
+                            }
+                            // Ordinary pushes at an ordinary period.
+                            if (1e-4..1.0).contains(&x) {
+                                for p in pushes {
+                                    l.push(p);
+                                    c.push(p);
+                                    h.push(p, 0.0);
+                                    for u in [T::NAN, -1.0, 0.0, 0.3, 1.0, 2.0] {
+                                        assert!(
+                                            sane(l.sample(u))
+                                                && sane(c.sample(u))
+                                                && sane(h.sample(u))
+                                        );
+                                        cases += 3;
+                                    }
+                                }
+                            }
+                            cases += 9;
+                        }
+                        cases += 3;
+                    }
+                }
+                println!("{}: interpolators ran {cases} cases", stringify!($t));
+            }
+        }
+    };
+}
+
+robustness!(f32);
+robustness!(f64);
