@@ -1,7 +1,7 @@
 //! A one-axis voice-coil actuator: a moving mass driven by coil current through the force
 //! constant, with friction, optional viscous damping and a current limit.
 
-use crate::friction::FrictionModel;
+use crate::friction::{FrictionModel, PAPER_MASS};
 use crate::integrate::{self, Steps};
 use crate::state::State;
 use crate::{ConfigError, ErrorKind, Period, Real};
@@ -9,9 +9,6 @@ use stiction_core::lit;
 use stiction_core::validate::{
     at_most, derived, finite, finite_rate, non_negative, positive, positive_or_infinite, too_small,
 };
-
-/// The paper's moving-coil mass (kg).
-pub(crate) const PAPER_MASS: f64 = 0.044;
 
 /// Parameters of an [`Actuator`]:
 /// `m x'' = K_t clamp(i, -i_max, i_max) + F_load - b x' - F_friction`.
@@ -206,7 +203,7 @@ impl<T: Real, F: FrictionModel<T>> Actuator<T, F> {
     /// Changes the constant external force (N).
     ///
     /// # Errors
-    /// [`ConfigError::NotFinite`] naming `load` (the load is then unchanged).
+    /// A [`ConfigError`] of kind [`ErrorKind::NotFinite`] naming `load` (the load is then unchanged).
     pub fn set_load(&mut self, load: T) -> Result<(), ConfigError> {
         self.config.load = finite("load", load)?;
         Ok(())

@@ -82,7 +82,7 @@ impl<T: Real> LuGreConfig<T> {
     /// bristle-mass oscillation is at 953 rad/s.
     #[must_use]
     pub fn paper(coulomb: T) -> Self {
-        Self::scaled(coulomb, lit(crate::actuator::PAPER_MASS))
+        Self::scaled(coulomb, lit(super::PAPER_MASS))
     }
 
     /// Validates the parameters.

@@ -20,6 +20,12 @@ pub use stribeck::{Stribeck, StribeckConfig};
 
 use crate::Real;
 
+/// The paper's moving-coil mass (kg): that of
+/// [`ActuatorConfig::paper`](crate::ActuatorConfig::paper), to which the bristle presets are
+/// scaled. It lives here so that the friction models need nothing from the actuator, which
+/// depends on them.
+pub(crate) const PAPER_MASS: f64 = 0.044;
+
 /// Presliding length `F_c / sigma_0` (m) of the crate's bristle presets: that of the published
 /// LuGre example (1 N / 1e5 N/m).
 const PRESLIDING_LENGTH: f64 = 1e-5;
