@@ -106,10 +106,10 @@ pub trait ParallelMechanism<T: Real> {
     /// [`KinematicsError::NonFinite`] for a non-finite input; [`KinematicsError::Unreachable`]
     /// when `guess` itself is out of the mechanism's reach; [`KinematicsError::Singular`] when the
     /// [`conditioning`](Self::conditioning) is below [`ForwardConfig::singularity_threshold`] at
-    /// the warm start or wherever the Jacobian is refactored; [`KinematicsError::NotConverged`]
-    /// when the residual is still above [`ForwardConfig::tolerance`] after
-    /// [`ForwardConfig::max_iterations`] steps, or no step along the Newton direction from a
-    /// fresh Jacobian reduces it.
+    /// the warm start, wherever the Jacobian is refactored, or at the pose it would return;
+    /// [`KinematicsError::NotConverged`] when the residual is still above
+    /// [`ForwardConfig::tolerance`] after [`ForwardConfig::max_iterations`] steps, or no step
+    /// along the Newton direction from a fresh Jacobian reduces it.
     fn forward_geometric(
         &self,
         joints: &Joints<T>,
