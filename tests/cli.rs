@@ -11,7 +11,6 @@ use std::path::{Path, PathBuf};
 
 use common::{run, run_with};
 
-
 /// A scratch folder for `--out`, unique to this test process and `name`.
 fn scratch(name: &str) -> PathBuf {
     let folder = std::env::temp_dir().join(format!("stiction-cli-{}-{name}", std::process::id()));
@@ -66,12 +65,20 @@ fn circle_rejects_bad_options() {
         assert_rejected("circle", &[option, value], option);
     }
     // Options with which the plate never moves: these printed a perfect 0.0000 mm, exit 0.
-    for (option, value) in
-        [("--coulomb", "3"), ("--noise", "1"), ("--resolution", "5e-324"), ("--bandwidth-hz", "1")]
-    {
+    for (option, value) in [("--coulomb", "3"), ("--noise", "1"), ("--bandwidth-hz", "1")] {
         let line = assert_rejected("circle", &[option, value], option);
         assert!(line.contains("did not follow the circle"), "{line}");
     }
+    // A resolution finer than the float grid (5e-324 m) once froze the plate; the sensor now
+    // reads such a position as it is, so the run tracks like an ideal sensor's.
+    let out = scratch("fine");
+    let args = ["--resolution", "5e-324", "--period", "0.5", "--out", out.to_str().expect("utf-8")];
+    let fine = run("circle", &args);
+    assert!(
+        fine.status.success() && fine.stdout.contains("ratio PID / reversed"),
+        "{}",
+        fine.stderr
+    );
     assert_rejected("circle", &["--no-such-option"], "--no-such-option");
 }
 
