@@ -86,7 +86,7 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
         "joint q{j}: |u_I| <= {:.3} A, |u_Irev| <= {:.3} A, F_c / K_t = {:.3} A",
         u_i.iter().fold(0.0f64, |m, x| m.max(x.abs())),
         u_rev.iter().fold(0.0f64, |m, x| m.max(x.abs())),
-        args.coulomb / stiction::paper::FORCE_CONSTANT
+        args.coulomb / stiction::paper::actuator().force_constant
     )?;
     Ok(())
 }

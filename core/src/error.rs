@@ -25,6 +25,12 @@ pub enum ErrorKind {
         /// The parameter it must not be smaller than.
         other: &'static str,
     },
+    /// The value must equal another parameter (for example an actuator's period and the control
+    /// period of the loop it runs in).
+    Mismatch {
+        /// The parameter it must equal.
+        other: &'static str,
+    },
     /// The value is too small for the rest of the configuration.
     TooSmall {
         /// The smallest acceptable value.
@@ -98,6 +104,7 @@ impl fmt::Display for ErrorKind {
             Self::OutOfRange => write!(f, "is outside its allowed range"),
             Self::MinAboveMax => write!(f, "has its minimum above its maximum"),
             Self::BelowOther { other } => write!(f, "must be at least `{other}`"),
+            Self::Mismatch { other } => write!(f, "must equal `{other}`"),
             Self::TooSmall { minimum } => {
                 write!(f, "must be at least {minimum} for this configuration")
             }

@@ -17,7 +17,7 @@ use std::process::ExitCode;
 use clap::ValueEnum;
 use clap::parser::ValueSource;
 use stiction::controllers::{ConfigError, ErrorKind};
-use stiction::{CircleRun, CircleScenario, Comparison, FrictionKind, Method, Rates, Travel, paper};
+use stiction::{CircleRun, CircleScenario, Comparison, FrictionKind, Method, Travel, paper};
 use stiction_core::validate;
 
 /// The body of an example.
@@ -261,7 +261,7 @@ pub const MIN_MEASURED_HOST_SAMPLES: f64 = 32.0;
 
 /// The shortest measured stretch of a circle run, s (0.256 s).
 pub fn min_measured_time() -> f64 {
-    MIN_MEASURED_HOST_SAMPLES * Rates::PAPER.coarse_period()
+    MIN_MEASURED_HOST_SAMPLES * stiction::paper::rates().coarse_period()
 }
 
 /// The pole placement is designed in continuous time; sampled at `h` its poles stay close to
@@ -270,12 +270,12 @@ pub fn min_measured_time() -> f64 {
 /// order hold dominate and the comparison says more about sampling than about friction.
 pub const MAX_BANDWIDTH_FRACTION: f64 = 1.0 / 20.0;
 
-/// Checks that a circle run of `duration` (s) fits in one record ([`Rates::max_duration`]).
+/// Checks that a circle run of `duration` (s) fits in one record (`stiction::Rates::max_duration`).
 ///
 /// # Errors
 /// A longer run, naming `option`, whose value `value` makes it that long.
 pub fn check_duration(option: &'static str, value: f64, duration: f64) -> Result<(), OptionError> {
-    let max = Rates::PAPER.max_duration();
+    let max = stiction::paper::rates().max_duration();
     if duration <= max {
         Ok(())
     } else {
@@ -311,7 +311,7 @@ pub fn check_measured(
             "must be at least {}{unit} (the measured stretch must hold {MIN_MEASURED_HOST_SAMPLES} \
              host samples of {} ms), got {}",
             number(minimum),
-            Rates::PAPER.coarse_period() * 1e3,
+            stiction::paper::rates().coarse_period() * 1e3,
             number(value)
         ),
     ))
@@ -367,7 +367,7 @@ impl CircleArgs {
 
 /// Warns on stderr when `bandwidth_hz` lies beyond [`MAX_BANDWIDTH_FRACTION`] of the sample rate.
 pub fn warn_bandwidth(bandwidth_hz: f64) {
-    let rate = 1.0 / Rates::PAPER.control_period;
+    let rate = 1.0 / stiction::paper::rates().control_period().seconds();
     let limit = MAX_BANDWIDTH_FRACTION * rate;
     if bandwidth_hz > limit {
         eprintln!(

@@ -18,7 +18,7 @@ use stiction_trajectories::{Circle, Trajectory};
 use super::{FrictionKind, Method, MethodDesign, constants as paper, tuning::PolePlacement};
 use crate::Error;
 use crate::simulation::{
-    ClosedLoop, Drive, ErrorStats, RadialSample, Rates, Record, SensingConfig, Travel, peak_angles,
+    ClosedLoop, Drive, ErrorStats, RadialSample, Record, SensingConfig, Travel, peak_angles,
     radial_errors,
 };
 
@@ -65,7 +65,7 @@ impl CircleScenario {
             resolution: 0.0,
             noise_std: 0.0,
             seed: 1,
-            bandwidth: PolePlacement::PAPER_AXIS.bandwidth,
+            bandwidth: PolePlacement::PAPER_BANDWIDTH,
             velocity_filter: 1e-3,
             substeps: 10,
         }
@@ -82,7 +82,7 @@ impl CircleScenario {
     #[must_use]
     pub fn pid_config(&self) -> PidConfig<f64> {
         let limit = ActuatorConfig::<f64>::paper().current_limit;
-        PolePlacement::PAPER_AXIS.with_bandwidth(self.bandwidth).pid_config(limit)
+        PolePlacement::paper_axis().with_bandwidth(self.bandwidth).pid_config(limit)
     }
 
     /// The time of the ramp-in plus the warm-up, after which errors are measured, s.
@@ -102,7 +102,7 @@ impl CircleScenario {
     /// [`MethodDesign::paper`]).
     #[must_use]
     pub fn design(&self) -> MethodDesign {
-        let pole = PolePlacement::PAPER_AXIS.with_bandwidth(self.bandwidth);
+        let pole = PolePlacement::paper_axis().with_bandwidth(self.bandwidth);
         MethodDesign::paper(self.pid_config(), &pole, self.friction, self.coulomb)
     }
 
@@ -171,7 +171,7 @@ impl CircleScenario {
     {
         let friction = self.friction.build(self.coulomb)?;
         let actuator = self.actuator(&friction);
-        let mut closed_loop = ClosedLoop::new(mechanism, path, Rates::PAPER, |joint, start| {
+        let mut closed_loop = ClosedLoop::new(mechanism, path, paper::rates(), |joint, start| {
             let drive_actuator = Actuator::new(actuator, friction)?;
             Drive::new(controller()?, drive_actuator, &self.sensing(joint), start)
         })?;
@@ -200,7 +200,7 @@ impl CircleScenario {
                 seed: self.seed + joint as u64,
             },
             velocity: VelocityEstimatorConfig {
-                period: paper::CONTROL_PERIOD,
+                period: paper::actuator().period.seconds(),
                 filter: VelocityFilter::FirstOrder { time_constant: self.velocity_filter },
             },
         }
@@ -269,7 +269,7 @@ impl Comparison {
 
 #[cfg(test)]
 mod tests {
-    use crate::{CircleScenario, Error, Method, Rates};
+    use crate::{CircleScenario, Error, Method, paper};
 
     #[test]
     fn durations_beyond_the_record_bound_are_refused_before_allocating() {
@@ -287,6 +287,6 @@ mod tests {
                 other => panic!("{scenario:?}: {:?}", other.map(|r| r.radial)),
             }
         }
-        assert_eq!(Rates::PAPER.max_duration(), 600.0);
+        assert_eq!(paper::rates().max_duration(), 600.0);
     }
 }

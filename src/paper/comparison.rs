@@ -266,7 +266,7 @@ impl MethodComparison {
     /// The design of `case`'s controllers: nominal friction of its kind, whatever the plant's.
     #[must_use]
     pub fn design(&self, case: &Case) -> MethodDesign {
-        let pole = PolePlacement::PAPER_AXIS.with_bandwidth(self.circle.bandwidth);
+        let pole = PolePlacement::paper_axis().with_bandwidth(self.circle.bandwidth);
         MethodDesign::paper(self.circle.pid_config(), &pole, case.friction, self.circle.coulomb)
     }
 

@@ -2,17 +2,37 @@
 //!
 //! Section numbers refer to the reference paper; "reconstruction" marks values this project had
 //! to choose because the paper does not give them.
+//!
+//! The voice coil itself (moving mass 0.044 kg, force constant 0.8 N/A, 1 ms control period) has
+//! one owner, the plants crate's preset [`ActuatorConfig::paper`]: [`actuator`] returns it, and
+//! every number of the axis is read from there.
 
-/// Moving mass of a voice-coil actuator, kg (Section 6).
-pub const MOVING_MASS: f64 = 0.044;
-/// Force ("torque") constant of the voice coil, N/A (Sections 5 and 6).
-pub const FORCE_CONSTANT: f64 = 0.8;
+use core::num::NonZeroUsize;
+
+use stiction_plants::ActuatorConfig;
+
+use crate::simulation::Rates;
+
+/// The paper's voice-coil axis (Section 6): the plants crate's preset [`ActuatorConfig::paper`].
+#[must_use]
+pub fn actuator() -> ActuatorConfig<f64> {
+    ActuatorConfig::paper()
+}
+
+/// The paper's rates (Section 6): control at the actuator's 1 ms; trajectory, inverse and
+/// forward kinematics at 8 ms on the host. (Forward kinematics every 1 ms changes the reported
+/// errors by under 2 %.)
+#[must_use]
+pub fn rates() -> Rates {
+    let ticks = CONTROL_TICKS_PER_HOST_PERIOD;
+    Rates::new(actuator().period, ticks, ticks)
+}
+
 /// Position-sensor resolution, m (Section 5: "approximately ±5 µm").
 pub const SENSOR_RESOLUTION: f64 = 5e-6;
-/// Control period of the DSP, s (Section 6).
-pub const CONTROL_PERIOD: f64 = 1e-3;
-/// Period of trajectory generation and kinematics on the VME host, s (Section 6).
-pub const TRAJECTORY_PERIOD: f64 = 8e-3;
+/// Control periods per period of trajectory generation and kinematics on the VME host: 8 (8 ms
+/// at the 1 ms control period of the DSP, Section 6).
+pub const CONTROL_TICKS_PER_HOST_PERIOD: NonZeroUsize = NonZeroUsize::MIN.saturating_add(7);
 /// Radius of the circle drawn by the top plate, m (Section 6, Figs. 7 and 8).
 pub const CIRCLE_RADIUS: f64 = 1.5e-3;
 /// Period of one revolution of the circle, s. Reconstruction: the paper does not state it; 1 s

@@ -46,7 +46,7 @@ impl EstimateScenario {
             amplitude: paper::CIRCLE_RADIUS,
             frequency: paper::FIG2_SINE_FREQUENCY,
             duration: 6.0,
-            bandwidth: PolePlacement::PAPER_AXIS.bandwidth,
+            bandwidth: PolePlacement::PAPER_BANDWIDTH,
             resolution: 0.0,
             noise_std: 0.0,
             seed: 1,
@@ -60,7 +60,7 @@ impl EstimateScenario {
     pub fn run(&self) -> Result<EstimateRun, Error> {
         let sine = Sine::builder(self.amplitude, 1.0 / self.frequency).build()?;
         let actuator = ActuatorConfig::paper();
-        let pole = PolePlacement::PAPER_AXIS.with_bandwidth(self.bandwidth);
+        let pole = PolePlacement::paper_axis().with_bandwidth(self.bandwidth);
         let config = pole.pid_config(actuator.current_limit);
         let friction = CoulombConfig::new(self.coulomb).build()?;
         let sensing = SensingConfig {

@@ -293,7 +293,7 @@ mod tests {
     #[test]
     fn slotine_li_matches_the_pole_placement_pid() {
         for hz in [10.0, 20.0, 40.0] {
-            let pole = PolePlacement::PAPER_AXIS.with_bandwidth(2.0 * core::f64::consts::PI * hz);
+            let pole = PolePlacement::paper_axis().with_bandwidth(2.0 * core::f64::consts::PI * hz);
             let pid = pole.gains();
             let c = slotine_li(&pole);
             // Eq. 10's mapping, and the derivative gain including m̂ Λ; rounding only.
@@ -317,7 +317,7 @@ mod tests {
     fn the_pid_derivative_gain_alone_leaves_no_real_solution() {
         // Why K_D is not taken equal to the PID's: K_D Λ² - K_P Λ + K_I = 0 has a negative
         // discriminant for the pole-placement gains (9 - 12 in units of (m ω² / K_t)²).
-        let g = PolePlacement::PAPER_AXIS.gains();
+        let g = PolePlacement::paper_axis().gains();
         assert!(g.kp * g.kp - 4.0 * g.kd * g.ki < 0.0);
     }
 
@@ -335,7 +335,7 @@ mod tests {
 
     #[test]
     fn every_method_builds_and_reports_its_own_kind() {
-        let pole = PolePlacement::PAPER_AXIS;
+        let pole = PolePlacement::paper_axis();
         let pid = crate::CircleScenario::paper().pid_config();
         let design = MethodDesign::paper(pid, &pole, FrictionKind::LuGre, 0.4);
         for method in Method::ALL {

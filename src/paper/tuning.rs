@@ -28,7 +28,7 @@
 //!
 //! [`PolePlacement`] puts all three closed-loop poles at `-ω` (critical damping):
 //! `K_D = 3 m ω / K_t`, `K_P = 3 m ω² / K_t`, `K_I = m ω³ / K_t`. The reproduction uses
-//! `ω = 2π · 20 Hz` ([`PolePlacement::PAPER_AXIS`]): `ω h ≈ 0.13` keeps the sampled loop close to
+//! `ω = 2π · 20 Hz` ([`PolePlacement::paper_axis()`]): `ω h ≈ 0.13` keeps the sampled loop close to
 //! the continuous design, and the resulting PD stiffness (≈ 2.1 kN/m) lets 0.4 N of Coulomb
 //! friction deflect the axis by ≈ 0.19 mm, the size of the errors the paper reports (0.223 mm).
 //! Since the paper's claims are ratios between two controllers sharing these gains, the examples
@@ -48,12 +48,20 @@ pub struct PolePlacement {
 }
 
 impl PolePlacement {
-    /// The paper's voice-coil axis (0.044 kg, 0.8 N/A) with a 20 Hz triple pole.
-    pub const PAPER_AXIS: Self = Self {
-        mass: super::constants::MOVING_MASS,
-        force_constant: super::constants::FORCE_CONSTANT,
-        bandwidth: 2.0 * core::f64::consts::PI * 20.0,
-    };
+    /// The reproduction's bandwidth: a 20 Hz triple pole, rad/s.
+    pub const PAPER_BANDWIDTH: f64 = 2.0 * core::f64::consts::PI * 20.0;
+
+    /// The paper's voice-coil axis ([`actuator`](super::actuator): 0.044 kg, 0.8 N/A) with
+    /// [`PAPER_BANDWIDTH`](Self::PAPER_BANDWIDTH).
+    #[must_use]
+    pub fn paper_axis() -> Self {
+        let axis = super::actuator();
+        Self {
+            mass: axis.mass,
+            force_constant: axis.force_constant,
+            bandwidth: Self::PAPER_BANDWIDTH,
+        }
+    }
 
     /// The same axis with another bandwidth `ω` (rad/s).
     #[must_use]
@@ -104,7 +112,7 @@ pub struct GainReading {
 #[must_use]
 pub fn paper_gain_readings() -> [GainReading; 4] {
     let (kp, ki, kd) = super::constants::STATED_GAINS;
-    let h = super::constants::CONTROL_PERIOD;
+    let h = super::actuator().period.seconds();
     let readings = [
         ("SI units (A/m, A/(m s), A s/m)", Gains { kp, ki, kd }),
         (
@@ -121,11 +129,8 @@ pub fn paper_gain_readings() -> [GainReading; 4] {
 }
 
 fn evaluate(reading: &'static str, gains: Gains<f64>) -> GainReading {
-    let (m, kt, h) = (
-        super::constants::MOVING_MASS,
-        super::constants::FORCE_CONSTANT,
-        super::constants::CONTROL_PERIOD,
-    );
+    let axis = super::actuator();
+    let (m, kt, h) = (axis.mass, axis.force_constant, axis.period.seconds());
     GainReading {
         reading,
         gains,
@@ -159,9 +164,9 @@ mod tests {
 
     #[test]
     fn pole_placement_gives_a_critically_damped_triple_pole() {
-        let g = PolePlacement::PAPER_AXIS.gains();
+        let g = PolePlacement::paper_axis().gains();
         // Closed forms of (s + ω)³ scaled by m / K_t; rounding only.
-        let w = PolePlacement::PAPER_AXIS.bandwidth;
+        let w = PolePlacement::PAPER_BANDWIDTH;
         assert_relative_eq!(g.kd * 0.8 / 0.044, 3.0 * w, max_relative = 1e-12);
         assert_relative_eq!(g.kp * 0.8 / 0.044, 3.0 * w * w, max_relative = 1e-12);
         assert_relative_eq!(g.ki * 0.8 / 0.044, w * w * w, max_relative = 1e-12);

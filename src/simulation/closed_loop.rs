@@ -13,9 +13,11 @@
 //! The coarse sample for `t = (j + 1) H` is pushed at `t = j H`, which cancels the interpolator's
 //! one-period lag (the path is known in advance).
 
+use core::num::NonZeroUsize;
 use nalgebra::{Isometry3, SVector, Translation3, UnitQuaternion, Vector3, Vector6};
 use stiction_controllers::{Controller, Reference};
-use stiction_core::validate;
+
+use stiction_core::{ConfigError, ErrorKind, Period, validate};
 use stiction_kinematics::{ForwardConfig, Joints, ParallelMechanism};
 use stiction_plants::FrictionModel;
 use stiction_trajectories::{FineInterpolator, HermiteInterpolator, Trajectory};
@@ -26,21 +28,48 @@ use crate::Error;
 /// The two rates of the loop.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Rates {
-    /// Control period `h`, s (the drives' actuators must be configured with the same period).
-    pub control_period: f64,
-    /// Control periods per coarse (trajectory and kinematics) period: 8 in the paper.
-    pub control_ticks_per_coarse: usize,
-    /// Control periods between forward-kinematics evaluations of the measured joints (1: every
-    /// tick). The task-space record has one sample per evaluation.
-    pub control_ticks_per_forward: usize,
+    control_period: Period<f64>,
+    control_ticks_per_coarse: usize,
+    control_ticks_per_forward: usize,
 }
 
 impl Rates {
-    /// The paper's rates (Section 6): control at 1 ms; trajectory, inverse and forward
-    /// kinematics at 8 ms on the host. (Forward kinematics every 1 ms changes the reported
-    /// errors by under 2 %.)
-    pub const PAPER: Self =
-        Self { control_period: 1e-3, control_ticks_per_coarse: 8, control_ticks_per_forward: 8 };
+    /// Control at `control_period` (the drives' actuators must run at the same period, which
+    /// [`ClosedLoop::new`] checks); trajectory, inverse kinematics and the fine interpolation's
+    /// coarse samples every `control_ticks_per_coarse` control periods; forward kinematics of
+    /// the measured joints every `control_ticks_per_forward` (1: every tick; the task-space
+    /// record has one sample per evaluation). The counts are non-zero by type, so nothing is
+    /// left to check.
+    #[must_use]
+    pub const fn new(
+        control_period: Period<f64>,
+        control_ticks_per_coarse: NonZeroUsize,
+        control_ticks_per_forward: NonZeroUsize,
+    ) -> Self {
+        Self {
+            control_period,
+            control_ticks_per_coarse: control_ticks_per_coarse.get(),
+            control_ticks_per_forward: control_ticks_per_forward.get(),
+        }
+    }
+
+    /// The control period `h`.
+    #[must_use]
+    pub fn control_period(&self) -> Period<f64> {
+        self.control_period
+    }
+
+    /// Control periods per coarse period.
+    #[must_use]
+    pub fn control_ticks_per_coarse(&self) -> usize {
+        self.control_ticks_per_coarse
+    }
+
+    /// Control periods between forward-kinematics evaluations.
+    #[must_use]
+    pub fn control_ticks_per_forward(&self) -> usize {
+        self.control_ticks_per_forward
+    }
 
     /// The most control ticks one [`ClosedLoop::run`] records: 600 000, ten minutes at 1 kHz.
     /// Each tick keeps about 250 bytes of record, so a run stays below about 150 MB.
@@ -50,13 +79,13 @@ impl Rates {
     /// control periods.
     #[must_use]
     pub fn max_duration(&self) -> f64 {
-        Self::MAX_TICKS as f64 * self.control_period
+        Self::MAX_TICKS as f64 * self.control_period.seconds()
     }
 
     /// The coarse period `H`, s.
     #[must_use]
     pub fn coarse_period(&self) -> f64 {
-        self.control_period * self.control_ticks_per_coarse as f64
+        self.control_period.seconds() * self.control_ticks_per_coarse as f64
     }
 }
 
@@ -85,20 +114,26 @@ where
     /// actuator at rest at `start` (m), the joint's position at the path's start.
     ///
     /// # Errors
-    /// The start of the path out of reach, or an invalid drive or rate.
+    /// The start of the path out of reach, an invalid drive, or an actuator whose period is not
+    /// the loop's control period (a [`ConfigError`] naming `period`).
     pub fn new(
         mechanism: M,
         path: P,
         rates: Rates,
         mut make_drive: impl FnMut(usize, f64) -> Result<Drive<C, F>, Error>,
     ) -> Result<Self, Error> {
-        if rates.control_ticks_per_coarse == 0 || rates.control_ticks_per_forward == 0 {
-            return Err(Error::Scenario("tick ratios must be at least 1"));
-        }
         let orientation = mechanism.home().rotation;
         let start_pose = pose(path.sample(0.0).position, orientation);
         let start = mechanism.inverse(&start_pose)?;
-        let drives = try_array(|joint| make_drive(joint, start[joint]))?;
+        let drives = try_array(|joint| {
+            let drive = make_drive(joint, start[joint])?;
+            // The loop's clock and each actuator's integration period must be one and the same.
+            if drive.actuator().config().period != rates.control_period {
+                let other = "control_period";
+                return Err(ConfigError::new("period", ErrorKind::Mismatch { other }).into());
+            }
+            Ok(drive)
+        })?;
         let interpolator = HermiteInterpolator::new(rates.coarse_period(), start)?;
         let forward = ForwardConfig::new(1e-12, 20)?;
         Ok(Self {
@@ -128,7 +163,7 @@ where
         validate::non_negative("duration", duration)?;
         validate::at_most("duration", duration, self.rates.max_duration())?;
         // At most MAX_TICKS (plus rounding): the cast cannot saturate.
-        let ticks = (duration / self.rates.control_period).round() as usize;
+        let ticks = (duration / self.rates.control_period.seconds()).round() as usize;
         let mut record =
             Record::with_capacity(ticks, ticks / self.rates.control_ticks_per_forward + 1);
         for _ in 0..ticks {
@@ -141,7 +176,7 @@ where
     fn step(&mut self, record: &mut Record) -> Result<(), Error> {
         let rates = self.rates;
         let phase = self.tick % rates.control_ticks_per_coarse;
-        let time = self.tick as f64 * rates.control_period;
+        let time = self.tick as f64 * rates.control_period.seconds();
         if phase == 0 {
             self.push_coarse(time + rates.coarse_period())?;
         }

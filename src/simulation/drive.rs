@@ -1,7 +1,9 @@
 //! One servo axis in simulation: its controller, its actuator, and the sensors it reads.
 
 use crate::Error;
-use stiction_controllers::{Controller, Measurement, Output, Period, Reference};
+use stiction_controllers::{
+    ConfigError, Controller, ErrorKind, Measurement, Output, Period, Reference,
+};
 use stiction_plants::{
     Actuator, FrictionModel, PositionSensor, PositionSensorConfig, State, VelocityEstimator,
     VelocityEstimatorConfig,
@@ -41,7 +43,8 @@ impl<C: Controller<f64>, F: FrictionModel<f64>> Drive<C, F> {
     /// A drive whose actuator starts at rest at `position` (m).
     ///
     /// # Errors
-    /// An invalid sensor configuration.
+    /// An invalid sensor configuration, or a velocity estimate whose sample period is not the
+    /// actuator's control period (a [`ConfigError`](crate::ConfigError) naming `period`).
     pub fn new(
         controller: C,
         mut actuator: Actuator<f64, F>,
@@ -50,6 +53,10 @@ impl<C: Controller<f64>, F: FrictionModel<f64>> Drive<C, F> {
     ) -> Result<Self, Error> {
         actuator.reset(State { position, velocity: 0.0 });
         let period = actuator.config().period;
+        if sensing.velocity.period != period.seconds() {
+            let other = "control_period";
+            return Err(ConfigError::new("period", ErrorKind::Mismatch { other }).into());
+        }
         let mut drive = Self {
             controller,
             actuator,
