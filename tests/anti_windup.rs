@@ -8,8 +8,9 @@ use stiction::plants::{VelocityEstimatorConfig, VelocityFilter};
 use stiction::{Drive, SensingConfig, paper};
 
 /// Runs a 5 mm step for 2 s under a back-calculation PID with `tracking_gain` (1/s) and returns
-/// the final position (m) and the largest |integral term| seen (A).
-fn step_response(tracking_gain: f64) -> (f64, f64) {
+/// the final position (m), the largest |integral term| seen (A), and the largest
+/// |proportional + derivative| (A).
+fn step_response(tracking_gain: f64) -> (f64, f64, f64) {
     let config = PidConfig {
         derivative_source: DerivativeSource::Velocities,
         output_limits: Limits::symmetric(3.0).unwrap(),
@@ -28,29 +29,35 @@ fn step_response(tracking_gain: f64) -> (f64, f64) {
     let mut drive = Drive::new(Pid::new(config).unwrap(), actuator, &sensing, 0.0).unwrap();
     let target = Reference::setpoint(5e-3);
     let mut largest_integral: f64 = 0.0;
+    let mut largest_feedback: f64 = 0.0;
     let mut position = 0.0;
     for _ in 0..2000 {
         let tick = drive.tick(&target);
         assert!(!tick.output.recovered, "K_b = {tracking_gain}: the integrator had to be reset");
-        largest_integral = largest_integral.max(tick.output.terms.integral.abs());
+        let terms = tick.output.terms;
+        largest_integral = largest_integral.max(terms.integral.abs());
+        largest_feedback = largest_feedback.max((terms.proportional + terms.derivative).abs());
         position = tick.state.position;
     }
-    (position, largest_integral)
+    (position, largest_integral, largest_feedback)
 }
 
 #[test]
 fn back_calculation_settles_the_step_for_every_tracking_gain() {
     // 3000 and 5000 /s are the gains that froze the controller (K_b h = 3 and 5 at 1 kHz).
     for tracking_gain in [100.0, 1000.0, 3000.0, 5000.0, 1e6] {
-        let (position, largest_integral) = step_response(tracking_gain);
+        let (position, largest_integral, largest_feedback) = step_response(tracking_gain);
         // The axis ends at the target within the band where stiction can hold it against the
         // proportional term alone: F_s / (K_t K_P) = 0.6 N / (0.8 N/A * 2606 A/m) = 0.29 mm
         // (stick-slip near the target is the friction's, not the anti-windup's). Before the fix
         // it ran off by metres.
         let band = 0.6 / (0.8 * 2606.0);
         assert!((position - 5e-3).abs() < band, "K_b = {tracking_gain}: ended at {position} m");
-        // The integral never exceeds what the limits and the friction call for (3 A plus one
-        // sample's K_I e h at the largest error).
-        assert!(largest_integral < 3.0 + 1.09e5 * 5e-3 * 1e-3, "K_b = {tracking_gain}");
+        // While saturated the tracking drives the integral towards `u_max - (P + D)`, and it moves
+        // by at most `K_I e h` otherwise: it stays within the limit plus the largest P + D plus
+        // one sample's integration at the largest error (5 mm). The diverging update exceeded
+        // this without bound (to 6e307).
+        let bound = 3.0 + largest_feedback + 1.09e5 * 5e-3 * 1e-3;
+        assert!(largest_integral <= bound, "K_b = {tracking_gain}: {largest_integral} A");
     }
 }
