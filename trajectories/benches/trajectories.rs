@@ -6,9 +6,9 @@ use std::time::Duration;
 use criterion::{Criterion, criterion_group, criterion_main};
 use nalgebra::{SVector, Vector3};
 use stiction_trajectories::{
-    CatmullRomInterpolator, Circle, FineInterpolator, HermiteInterpolator, Limits,
-    LinearInterpolator, Polynomial, Profile, Reversals, Sample, Sequence, Shape, Sine,
-    Synchronized, Trajectory,
+    CatmullRomInterpolator, Circle, FineInterpolator, HermiteInterpolator, LinearInterpolator,
+    MotionLimits, Polynomial, Profile, Reversals, Sample, Sequence, Shape, Sine, Synchronized,
+    Trajectory,
 };
 
 fn sample<Tr: Trajectory<Scalar = f64>>(c: &mut Criterion, name: &str, trajectory: &Tr, t: f64) {
@@ -22,7 +22,7 @@ fn generators(c: &mut Criterion) {
     let rest = Sample::rest;
     let quintic = Polynomial::quintic(rest(0.0), rest(1e-3), 0.5).unwrap();
     let minimum_jerk = Polynomial::minimum_jerk(0.0, 1e-3, 0.5).unwrap();
-    let limits = Limits::new(0.05, 2.0);
+    let limits = MotionLimits::new(0.05, 2.0);
     let trapezoid = Profile::new(0.0, 1e-2, limits).unwrap();
     let s_curve = Profile::new(0.0, 1e-2, limits.with_jerk(200.0)).unwrap();
     let sync = Synchronized::new(

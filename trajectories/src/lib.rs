@@ -86,7 +86,7 @@ pub use interpolate::{
     CatmullRomInterpolator, FineInterpolator, HermiteInterpolator, LinearInterpolator,
 };
 pub use polynomial::Polynomial;
-pub use profile::{Limits, Profile};
+pub use profile::{MotionLimits, Profile};
 pub use sample::Sample;
 pub use scalar::{Scalar, Value};
 pub use sequence::{Sequence, Shape};

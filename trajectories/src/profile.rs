@@ -10,7 +10,7 @@ use stiction_core::validate::{derived, positive};
 /// Kinematic limits of a move; all positive and finite. Without a jerk limit a move has a
 /// trapezoidal velocity profile (the acceleration jumps), with one an S-curve.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Limits<T> {
+pub struct MotionLimits<T> {
     /// The largest speed (m/s).
     pub velocity: T,
     /// The largest magnitude of the acceleration (m/s²).
@@ -19,7 +19,7 @@ pub struct Limits<T> {
     pub jerk: Option<T>,
 }
 
-impl<T: Scalar> Limits<T> {
+impl<T: Scalar> MotionLimits<T> {
     /// Velocity (m/s) and acceleration (m/s²) limits, jerk unlimited.
     #[must_use]
     pub fn new(velocity: T, acceleration: T) -> Self {
@@ -47,7 +47,7 @@ impl<T: Scalar> Limits<T> {
     }
 }
 
-/// A rest-to-rest move that is time-optimal for its [`Limits`]: bang-bang in the highest limited
+/// A rest-to-rest move that is time-optimal for its [`MotionLimits`]: bang-bang in the highest limited
 /// derivative, so at every instant one limit is active.
 ///
 /// The acceleration half of the move has up to three phases (jerk up, constant acceleration,
@@ -68,10 +68,10 @@ impl<T: Scalar> Limits<T> {
 /// evaluated as the mirror image of the first, so both end points are exact.
 ///
 /// ```
-/// use stiction_trajectories::{Limits, Profile, Trajectory};
-/// let mv = Profile::new(0.0, 1.0, Limits::new(1.0, 1.0))?;
+/// use stiction_trajectories::{MotionLimits, Profile, Trajectory};
+/// let mv = Profile::new(0.0, 1.0, MotionLimits::new(1.0, 1.0))?;
 /// assert_eq!(mv.duration(), Some(2.0)); // triangular: 1 s up to 1 m/s, 1 s down
-/// let s_curve = Profile::new(0.0, 1.0, Limits::new(1.0, 1.0).with_jerk(10.0))?;
+/// let s_curve = Profile::new(0.0, 1.0, MotionLimits::new(1.0, 1.0).with_jerk(10.0))?;
 /// assert!(s_curve.duration().unwrap() > 2.0);
 /// # Ok::<(), stiction_trajectories::ConfigError>(())
 /// ```
@@ -105,7 +105,7 @@ impl<T: Scalar> Profile<T> {
     /// # Errors
     ///
     /// A non-finite position, or a limit that is not positive and finite.
-    pub fn new(start: T, end: T, limits: Limits<T>) -> Result<Self, ConfigError> {
+    pub fn new(start: T, end: T, limits: MotionLimits<T>) -> Result<Self, ConfigError> {
         let limits = limits.validated()?;
         let distance = (finite("end", end)? - finite("start", start)?).abs();
         if distance == T::zero() {
@@ -153,7 +153,7 @@ impl<T: Scalar> Profile<T> {
     pub fn with_duration(
         start: T,
         end: T,
-        limits: Limits<T>,
+        limits: MotionLimits<T>,
         duration: T,
     ) -> Result<Self, ConfigError> {
         let fastest = Self::new(start, end, limits)?;

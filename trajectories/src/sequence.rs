@@ -3,7 +3,7 @@
 use crate::error::finite;
 use crate::scalar::{lit, one, zero};
 use crate::{ConfigError, ErrorKind};
-use crate::{Limits, Polynomial, Profile, Reversals, Sample, Scalar, Trajectory, Value};
+use crate::{MotionLimits, Polynomial, Profile, Reversals, Sample, Scalar, Trajectory, Value};
 use stiction_core::sign;
 use stiction_core::validate::{derived, non_negative};
 
@@ -24,7 +24,7 @@ pub enum Shape<T> {
     },
     /// The time-optimal [`Profile`] within these limits on the path: speed, magnitude of the
     /// acceleration and of the jerk along the line (m/s, m/s², m/s³; for a scalar, the axis).
-    Limited(Limits<T>),
+    Limited(MotionLimits<T>),
 }
 
 /// The motion of one segment along its line, as the path parameter `s` from 0 to 1.

@@ -3,10 +3,10 @@
 use nalgebra::SVector;
 
 use crate::ConfigError;
-use crate::{Limits, Profile, Reversals, Sample, Scalar, Trajectory};
+use crate::{MotionLimits, Profile, Reversals, Sample, Scalar, Trajectory};
 use stiction_core::validate::positive;
 
-/// `N` axes, each a [`Profile`] within its own [`Limits`], all starting at `t = 0` and arriving
+/// `N` axes, each a [`Profile`] within its own [`MotionLimits`], all starting at `t = 0` and arriving
 /// together: the slowest axis moves time-optimally and the faster ones are slowed down uniformly
 /// in time ([`Profile::stretched`]) to its duration, so every axis stays within its limits.
 ///
@@ -18,8 +18,8 @@ use stiction_core::validate::positive;
 ///
 /// ```
 /// use nalgebra::Vector2;
-/// use stiction_trajectories::{Limits, Synchronized, Trajectory};
-/// let limits = [Limits::new(0.1, 1.0); 2];
+/// use stiction_trajectories::{MotionLimits, Synchronized, Trajectory};
+/// let limits = [MotionLimits::new(0.1, 1.0); 2];
 /// let mv = Synchronized::new(Vector2::zeros(), Vector2::new(0.02, -0.005), limits)?;
 /// let end = mv.duration().unwrap();
 /// assert_eq!(mv.sample(end).position, Vector2::new(0.02, -0.005));
@@ -41,9 +41,10 @@ impl<T: Scalar, const N: usize> Synchronized<T, N> {
     pub fn new(
         start: SVector<T, N>,
         end: SVector<T, N>,
-        limits: [Limits<T>; N],
+        limits: [MotionLimits<T>; N],
     ) -> Result<Self, ConfigError> {
-        let mut axes = [Profile::new(T::zero(), T::zero(), Limits::new(T::one(), T::one()))?; N];
+        let mut axes =
+            [Profile::new(T::zero(), T::zero(), MotionLimits::new(T::one(), T::one()))?; N];
         let mut duration = T::zero();
         for (i, axis) in axes.iter_mut().enumerate() {
             *axis = Profile::new(start[i], end[i], limits[i])?;
@@ -61,7 +62,7 @@ impl<T: Scalar, const N: usize> Synchronized<T, N> {
     pub fn with_duration(
         start: SVector<T, N>,
         end: SVector<T, N>,
-        limits: [Limits<T>; N],
+        limits: [MotionLimits<T>; N],
         duration: T,
     ) -> Result<Self, ConfigError> {
         let fastest = Self::new(start, end, limits)?;

@@ -7,8 +7,8 @@ use common::{Bounds, check_derivatives, grid, step};
 use nalgebra::{Matrix4, Matrix6, SVector, Vector3, Vector4, Vector6};
 use proptest::prelude::*;
 use stiction_trajectories::{
-    Circle, ErrorKind, Limits, Polynomial, Profile, Sample, Sequence, Shape, Sine, Synchronized,
-    Trajectory,
+    Circle, ErrorKind, MotionLimits, Polynomial, Profile, Sample, Sequence, Shape, Sine,
+    Synchronized, Trajectory,
 };
 
 /// Coefficients (in tau = t / T, lowest first) of the polynomial matching the boundary states,
@@ -232,7 +232,7 @@ macro_rules! generator_suite {
                     acceleration in 0.01..20.0f64, jerk in 0.1..1000.0f64, limit_jerk: bool,
                     at in prop::collection::vec(0.0..1.0f64, 8),
                 ) {
-                    let mut limits = Limits::new(velocity as T, acceleration as T);
+                    let mut limits = MotionLimits::new(velocity as T, acceleration as T);
                     if limit_jerk {
                         limits = limits.with_jerk(jerk as T);
                     }
@@ -317,8 +317,8 @@ macro_rules! generator_suite {
                     velocity in prop::array::uniform3(0.01..0.2f64), acceleration in prop::array::uniform3(0.1..10.0f64),
                     jerk in prop::array::uniform3(10.0..1000.0f64), at in 0.0..1.0f64,
                 ) {
-                    let limits: [Limits<T>; 3] = core::array::from_fn(|i| {
-                        Limits::new(velocity[i] as T, acceleration[i] as T).with_jerk(jerk[i] as T)
+                    let limits: [MotionLimits<T>; 3] = core::array::from_fn(|i| {
+                        MotionLimits::new(velocity[i] as T, acceleration[i] as T).with_jerk(jerk[i] as T)
                     });
                     let (a, b) = (v3(Vector3::from(start)), v3(Vector3::from(end)));
                     let mv = Synchronized::new(a, b, limits).unwrap();
@@ -359,8 +359,8 @@ macro_rules! generator_suite {
                         let shape = match (k % 2, smooth) {
                             (0, true) => Shape::MinimumJerk { duration: duration as T },
                             (0, false) => Shape::Cubic { duration: duration as T },
-                            (_, true) => Shape::Limited(Limits::new(v_max as T, a_max as T).with_jerk(j_max as T)),
-                            (_, false) => Shape::Limited(Limits::new(v_max as T, a_max as T)),
+                            (_, true) => Shape::Limited(MotionLimits::new(v_max as T, a_max as T).with_jerk(j_max as T)),
+                            (_, false) => Shape::Limited(MotionLimits::new(v_max as T, a_max as T)),
                         };
                         if k % 2 == 0 {
                             a_bound = a_bound.max(6.0 * length / (duration * duration));
@@ -415,7 +415,7 @@ macro_rules! generator_suite {
             #[test]
             fn s_curve_cases_match_hand_computed_values() {
                 // V = A = J = 1 and D = 10: full acceleration and a cruise of 8 s.
-                let lim = Limits::new(1.0 as T, 1.0).with_jerk(1.0);
+                let lim = MotionLimits::new(1.0 as T, 1.0).with_jerk(1.0);
                 let mv = Profile::new(0.0, 10.0, lim).unwrap();
                 approx::assert_relative_eq!(mv.duration().unwrap(), 12.0, max_relative = 8.0 * T::EPSILON);
                 approx::assert_relative_eq!(mv.cruise_time(), 8.0, max_relative = 8.0 * T::EPSILON);
@@ -426,21 +426,21 @@ macro_rules! generator_suite {
                 approx::assert_relative_eq!(mv.peak_acceleration(), tj, max_relative = 8.0 * T::EPSILON);
                 approx::assert_relative_eq!(mv.cruise_time(), 0.0);
                 // A = 1, J = 10, V = 1, D = 0.5: the acceleration limit is reached, not V.
-                let mv = Profile::new(0.0, -0.5, Limits::new(1.0 as T, 1.0).with_jerk(10.0)).unwrap();
+                let mv = Profile::new(0.0, -0.5, MotionLimits::new(1.0 as T, 1.0).with_jerk(10.0)).unwrap();
                 let v = 1.0 / (0.1 + (2.01 as T).sqrt());
                 approx::assert_relative_eq!(mv.peak_velocity(), v, max_relative = 8.0 * T::EPSILON);
                 approx::assert_relative_eq!(mv.peak_acceleration(), 1.0, max_relative = 8.0 * T::EPSILON);
                 approx::assert_relative_eq!(mv.duration().unwrap(), 2.0 * (v + 0.1), max_relative = 8.0 * T::EPSILON);
                 assert!(mv.sample(0.3).velocity < 0.0);
                 // Trapezoid, triangular: D = 1, V = 2, A = 1 gives 2 s up to 1 m/s and back.
-                let mv = Profile::new(1.0, 2.0, Limits::new(2.0 as T, 1.0)).unwrap();
+                let mv = Profile::new(1.0, 2.0, MotionLimits::new(2.0 as T, 1.0)).unwrap();
                 approx::assert_relative_eq!(mv.duration().unwrap(), 2.0, max_relative = 8.0 * T::EPSILON);
                 approx::assert_relative_eq!(mv.peak_velocity(), 1.0, max_relative = 8.0 * T::EPSILON);
             }
 
             #[test]
             fn stretching_slows_a_move_down_uniformly() {
-                let lim = Limits::new(0.1 as T, 1.0).with_jerk(50.0);
+                let lim = MotionLimits::new(0.1 as T, 1.0).with_jerk(50.0);
                 let fast = Profile::new(0.0, 0.05, lim).unwrap();
                 let slow = Profile::with_duration(0.0, 0.05, lim, 3.0 * fast.duration().unwrap()).unwrap();
                 approx::assert_relative_eq!(slow.duration().unwrap(), 3.0 * fast.duration().unwrap(), max_relative = 8.0 * T::EPSILON);
@@ -532,11 +532,11 @@ macro_rules! generator_suite {
                     (Circle::builder(Vector3::zeros(), 1.0 as T, T::INFINITY).build().map(drop), "period", ErrorKind::NotFinite),
                     (Polynomial::minimum_jerk(0.0, 1.0, 0.0 as T).map(drop), "duration", ErrorKind::NotPositive),
                     (Polynomial::cubic(0.0, nan, 1.0, 0.0, 1.0 as T).map(drop), "v0", ErrorKind::NotFinite),
-                    (Profile::new(0.0, 1.0, Limits::new(0.0 as T, 1.0)).map(drop), "velocity", ErrorKind::NotPositive),
-                    (Profile::new(0.0, 1.0, Limits::new(1.0 as T, -1.0)).map(drop), "acceleration", ErrorKind::NotPositive),
-                    (Profile::new(0.0, 1.0, Limits::new(1.0 as T, 1.0).with_jerk(0.0)).map(drop), "jerk", ErrorKind::NotPositive),
-                    (Profile::new(0.0, T::INFINITY, Limits::new(1.0 as T, 1.0)).map(drop), "end", ErrorKind::NotFinite),
-                    (Synchronized::with_duration(Vector3::zeros(), Vector3::new(1.0 as T, 0.0, 0.0), [Limits::new(1.0, 1.0); 3], 1.0).map(drop),
+                    (Profile::new(0.0, 1.0, MotionLimits::new(0.0 as T, 1.0)).map(drop), "velocity", ErrorKind::NotPositive),
+                    (Profile::new(0.0, 1.0, MotionLimits::new(1.0 as T, -1.0)).map(drop), "acceleration", ErrorKind::NotPositive),
+                    (Profile::new(0.0, 1.0, MotionLimits::new(1.0 as T, 1.0).with_jerk(0.0)).map(drop), "jerk", ErrorKind::NotPositive),
+                    (Profile::new(0.0, T::INFINITY, MotionLimits::new(1.0 as T, 1.0)).map(drop), "end", ErrorKind::NotFinite),
+                    (Synchronized::with_duration(Vector3::zeros(), Vector3::new(1.0 as T, 0.0, 0.0), [MotionLimits::new(1.0, 1.0); 3], 1.0).map(drop),
                         "duration", ErrorKind::Infeasible { minimum_duration: 2.0 }),
                     (Sequence::<T, 2>::new(0.0).unwrap().dwell(-1.0).map(drop), "duration", ErrorKind::Negative),
                     (Sequence::<T, 1>::new(0.0).unwrap().dwell(1.0).unwrap().dwell(1.0).map(drop), "segments", ErrorKind::CapacityExceeded { capacity: 1 }),

@@ -7,8 +7,8 @@ use common::grid;
 use nalgebra::Vector3;
 use proptest::prelude::*;
 use stiction_trajectories::{
-    Circle, Limits, Polynomial, Profile, Reversals, Sample, Sequence, Shape, Sine, Synchronized,
-    Trajectory,
+    Circle, MotionLimits, Polynomial, Profile, Reversals, Sample, Sequence, Shape, Sine,
+    Synchronized, Trajectory,
 };
 
 macro_rules! reversal_suite {
@@ -193,8 +193,8 @@ macro_rules! reversal_suite {
             fn rest_to_rest_moves_have_no_reversals() {
                 let mj = Polynomial::minimum_jerk(0.0, 1.0 as T, 1.0).unwrap();
                 let cubic = Polynomial::cubic(0.0, 0.0, -1.0 as T, 0.0, 1.0).unwrap();
-                let profile = Profile::new(0.0, 1.0 as T, Limits::new(1.0, 1.0).with_jerk(5.0)).unwrap();
-                let sync = Synchronized::new(Vector3::zeros(), Vector3::new(1.0 as T, -1.0, 0.5), [Limits::new(1.0, 1.0); 3]).unwrap();
+                let profile = Profile::new(0.0, 1.0 as T, MotionLimits::new(1.0, 1.0).with_jerk(5.0)).unwrap();
+                let sync = Synchronized::new(Vector3::zeros(), Vector3::new(1.0 as T, -1.0, 0.5), [MotionLimits::new(1.0, 1.0); 3]).unwrap();
                 assert_eq!(mj.reversals(0, -1.0, 5.0).count(), 0);
                 assert_eq!(cubic.reversals(0, -1.0, 5.0).count(), 0);
                 assert_eq!(profile.reversals(0, -1.0, 5.0).count(), 0);
@@ -221,7 +221,7 @@ macro_rules! reversal_suite {
                     .move_to(2e-3, mj(0.5)).unwrap()      // 0.75 .. 1.25 forwards again: no event
                     .move_to(0.0, mj(0.5)).unwrap()       // 1.25 back: event
                     .dwell(0.5).unwrap()
-                    .move_to(-1e-3, Shape::Limited(Limits::new(0.01, 0.1))).unwrap() // 2.25 back: none
+                    .move_to(-1e-3, Shape::Limited(MotionLimits::new(0.01, 0.1))).unwrap() // 2.25 back: none
                     .move_to(1e-3, mj(0.5)).unwrap();     // forwards: event
                 let events: Vec<T> = seq.reversals(0, 0.0, 10.0).collect();
                 let last_start = seq.segment_starts().last().unwrap();

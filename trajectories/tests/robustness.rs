@@ -168,17 +168,17 @@ macro_rules! robustness {
                         }
                         cases += 1;
                     }
-                    let limits = Limits::new(0.1, 1.0);
+                    let limits = MotionLimits::new(0.1, 1.0);
                     for (names, p) in [
                         (&["start", "end"][..], Profile::new(x, 1e-2, limits)),
                         (&["end"][..], Profile::new(0.0, x, limits)),
                         (
                             &["velocity", "acceleration", "end"][..],
-                            Profile::new(0.0, 1e-2, Limits::new(x, 1.0)),
+                            Profile::new(0.0, 1e-2, MotionLimits::new(x, 1.0)),
                         ),
                         (
                             &["acceleration", "end"][..],
-                            Profile::new(0.0, 1e-2, Limits::new(0.1, x)),
+                            Profile::new(0.0, 1e-2, MotionLimits::new(0.1, x)),
                         ),
                         (&["jerk", "end"][..], Profile::new(0.0, 1e-2, limits.with_jerk(x))),
                         (&["duration"][..], Profile::with_duration(0.0, 1e-2, limits, x)),
