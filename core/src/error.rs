@@ -42,6 +42,14 @@ pub enum ErrorKind {
         /// The largest acceptable value.
         maximum: f64,
     },
+    /// With this value the component would need more integration sub-steps per period than it
+    /// allows (a friction model too stiff for the sample time): no sub-step count will do.
+    TooStiff {
+        /// The sub-steps per period the value needs.
+        needed: f64,
+        /// The most sub-steps per period allowed.
+        maximum: f64,
+    },
     /// The value is finite, but a quantity derived from it (a reciprocal, a product with another
     /// parameter) overflows or vanishes, so the component could not compute with it.
     Overflow,
@@ -106,17 +114,25 @@ impl fmt::Display for ErrorKind {
             Self::BelowOther { other } => write!(f, "must be at least `{other}`"),
             Self::Mismatch { other } => write!(f, "must equal `{other}`"),
             Self::TooSmall { minimum } => {
-                write!(f, "must be at least {minimum} for this configuration")
+                write!(f, "must be at least {} for this configuration", Compact(minimum))
             }
             Self::TooLarge { maximum } => {
-                write!(f, "must be at most {maximum} for this configuration")
+                write!(f, "must be at most {} for this configuration", Compact(maximum))
             }
+            Self::TooStiff { needed, maximum } => write!(
+                f,
+                "needs {} integration sub-steps per period, more than the {} allowed",
+                Compact(needed),
+                Compact(maximum)
+            ),
             Self::Overflow => write!(f, "is too extreme: a quantity derived from it overflows"),
             Self::HomeUnreachable => write!(f, "puts the home pose out of reach of the strokes"),
             Self::HomeSingular => write!(f, "makes the home pose singular"),
-            Self::Infeasible { minimum_duration } => {
-                write!(f, "is shorter than the {minimum_duration} s the limits allow at the least")
-            }
+            Self::Infeasible { minimum_duration } => write!(
+                f,
+                "is shorter than the {} s the limits allow at the least",
+                Compact(minimum_duration)
+            ),
             Self::VelocityStep => {
                 write!(
                     f,
@@ -127,6 +143,29 @@ impl fmt::Display for ErrorKind {
             Self::CapacityExceeded { capacity } => {
                 write!(f, "the capacity of {capacity} is exhausted")
             }
+        }
+    }
+}
+
+/// A number as the crates print it in messages: plain notation when it is of ordinary size,
+/// scientific notation with four significant digits otherwise (a bound of 9.09e177 would
+/// otherwise print 178 digits).
+///
+/// ```
+/// use stiction_core::Compact;
+/// assert_eq!(Compact(0.256).to_string(), "0.256");
+/// assert_eq!(Compact(9.0909e177).to_string(), "9.091e177");
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Compact(pub f64);
+
+impl fmt::Display for Compact {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let x = self.0;
+        if x == 0.0 || !x.is_finite() || (1e-4..1e6).contains(&x.abs()) {
+            write!(f, "{x}")
+        } else {
+            write!(f, "{x:.3e}")
         }
     }
 }

@@ -31,7 +31,7 @@ mod period;
 mod real;
 pub mod validate;
 
-pub use error::{ConfigError, ErrorKind};
+pub use error::{Compact, ConfigError, ErrorKind};
 pub use period::Period;
 pub use real::{Real, lit, sign, sign_beyond};
 

@@ -123,10 +123,16 @@ impl std::error::Error for OptionError {}
 /// Which option each library parameter the examples can get wrong comes from, and whether the
 /// parameter is the option's value itself (`true`) or derived from it. The library names its
 /// parameters as its configurations spell them (`ki`, `noise_std`); the user gave options.
-const OPTION_OF_PARAMETER: [(&str, &str, bool); 9] = [
+const OPTION_OF_PARAMETER: [(&str, &str, bool); 14] = [
     ("coulomb", "--coulomb", true),
-    // The plant's sub-steps follow from the friction level (Karnopp's band on the mass).
+    // The plant's sub-steps follow from the friction level (Karnopp's band on the mass), and so
+    // do the presets' other friction parameters (stiction, viscous friction, LuGre's bristles).
     ("substeps", "--coulomb", false),
+    ("stiction", "--coulomb", false),
+    ("viscous", "--coulomb", false),
+    ("stiffness", "--coulomb", false),
+    ("damping", "--coulomb", false),
+    ("band", "--coulomb", false),
     // The gains follow from the pole placement.
     ("kp", "--bandwidth-hz", false),
     ("ki", "--bandwidth-hz", false),
@@ -165,13 +171,9 @@ fn describe(e: &ConfigError) -> String {
 }
 
 /// `x` in plain notation when it is of ordinary size, in scientific notation otherwise (an
-/// option of 1e300 would fill the terminal).
+/// option of 1e300 would fill the terminal), as the library prints numbers in its messages.
 pub fn number(x: f64) -> String {
-    if x == 0.0 || !x.is_finite() || (1e-4..1e6).contains(&x.abs()) {
-        format!("{x}")
-    } else {
-        format!("{x:e}")
-    }
+    stiction_core::Compact(x).to_string()
 }
 
 /// `value` checked by one of the library's validators, the error naming `option`.

@@ -113,7 +113,7 @@ impl<T: Real, F: FrictionModel<T>> Actuator<T, F> {
     /// is longer than [`friction.max_substep`](FrictionModel::max_substep) allows: `substeps`
     /// with the smallest acceptable count if that count is at most
     /// [`MAX_SUBSTEPS`](ActuatorConfig::MAX_SUBSTEPS), and otherwise
-    /// [`ErrorKind::OutOfRange`] naming the friction (or actuator) parameter that sets the limit
+    /// [`ErrorKind::TooStiff`] naming the friction (or actuator) parameter that sets the limit
     /// ([`SubstepLimit::parameter`](crate::SubstepLimit::parameter)), since then no sub-step
     /// count the user could set would do.
     pub fn new(config: ActuatorConfig<T>, friction: F) -> Result<Self, ConfigError> {
@@ -125,7 +125,8 @@ impl<T: Real, F: FrictionModel<T>> Actuator<T, F> {
                 return Err(if needed <= most {
                     too_small("substeps", needed)
                 } else {
-                    ConfigError::new(limit.parameter, ErrorKind::OutOfRange)
+                    let (needed, maximum) = (needed.to_f64(), most.to_f64());
+                    ConfigError::new(limit.parameter, ErrorKind::TooStiff { needed, maximum })
                 });
             }
         }

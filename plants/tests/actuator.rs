@@ -178,15 +178,18 @@ fn a_model_needing_more_sub_steps_than_allowed_names_its_own_parameter() {
     // named: the viscous coefficient (4e299 N s/m) dominates the damping limit m / c.
     let lugre = LuGreConfig::paper(1e300).build().unwrap();
     let err = Actuator::new(ActuatorConfig::paper(), lugre).unwrap_err();
-    assert_eq!(err, ConfigError::new("viscous", ErrorKind::OutOfRange));
+    assert_eq!(err.parameter, "viscous");
+    assert!(matches!(err.kind, ErrorKind::TooStiff { needed, maximum } if needed > maximum));
     // A stiff Dahl bristle: the oscillation limit sqrt(m / sigma_0) names the stiffness.
     let dahl = DahlConfig { coulomb: 1.0, stiffness: 1e300 }.build().unwrap();
     let err = Actuator::new(ActuatorConfig::paper(), dahl).unwrap_err();
-    assert_eq!(err, ConfigError::new("stiffness", ErrorKind::OutOfRange));
+    assert_eq!(err.parameter, "stiffness");
+    assert!(matches!(err.kind, ErrorKind::TooStiff { needed, maximum } if needed > maximum));
     // Karnopp's band, far too narrow: the band.
     let karnopp = KarnoppConfig { band: 1e-200, ..KarnoppConfig::paper(0.4) }.build().unwrap();
     let err = Actuator::new(ActuatorConfig::paper(), karnopp).unwrap_err();
-    assert_eq!(err, ConfigError::new("band", ErrorKind::OutOfRange));
+    assert_eq!(err.parameter, "band");
+    assert!(matches!(err.kind, ErrorKind::TooStiff { needed, maximum } if needed > maximum));
     // The actuator's own damping on a plain Coulomb map.
     let coulomb = CoulombConfig::paper(0.4).build().unwrap();
     let damped = ActuatorConfig { damping: 1e300, ..ActuatorConfig::paper() };
