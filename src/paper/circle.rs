@@ -97,8 +97,8 @@ impl CircleScenario {
         self.measure_from() + self.circle_period * self.measured_revolutions
     }
 
-    /// The design of every method's controller on this scenario's axis: [`pid_config`]
-    /// (Self::pid_config) and the compensators for this scenario's friction (see
+    /// The design of every method's controller on this scenario's axis:
+    /// [`pid_config`](Self::pid_config) and the compensators for this scenario's friction (see
     /// [`MethodDesign::paper`]).
     #[must_use]
     pub fn design(&self) -> MethodDesign {

@@ -44,7 +44,7 @@ impl<C: Controller<f64>, F: FrictionModel<f64>> Drive<C, F> {
     ///
     /// # Errors
     /// An invalid sensor configuration, or a velocity estimate whose sample period is not the
-    /// actuator's control period (a [`ConfigError`](crate::ConfigError) naming `period`).
+    /// actuator's control period (a [`ConfigError`] naming `period`).
     pub fn new(
         controller: C,
         mut actuator: Actuator<f64, F>,
