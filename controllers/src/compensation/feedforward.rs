@@ -2,8 +2,8 @@
 
 use crate::{
     ConfigError, Measurement, Period, Real, Reference, SignShape, VelocitySource,
-    compensation::{Compensator, FrictionMap},
-    validate::{finite_rate, non_negative, positive},
+    compensation::{Compensator, FrictionMap, force_constant},
+    validate::non_negative,
 };
 
 /// Configuration of [`FrictionFeedforward`], checked once by [`FrictionFeedforward::new`].
@@ -39,9 +39,7 @@ impl<T: Real> FeedforwardConfig<T> {
     pub fn validate(self) -> Result<Self, ConfigError> {
         self.friction.validate()?;
         non_negative("mass", self.mass)?;
-        positive("force_constant", self.force_constant)?;
-        // The command is the force times `1 / K_t`.
-        finite_rate("force_constant", self.force_constant)?;
+        force_constant(self.force_constant)?;
         self.sign.validate()?;
         Ok(self)
     }

@@ -2,8 +2,8 @@
 
 use crate::{
     ConfigError, Measurement, Period, Real, Reference, VelocitySource,
-    compensation::{Compensator, FrictionMap},
-    validate::{derived, finite_rate, non_negative, positive},
+    compensation::{Compensator, FrictionMap, force_constant},
+    validate::{derived, non_negative, positive},
 };
 
 /// Configuration of [`LuGreObserver`], checked once by [`LuGreObserver::new`].
@@ -57,8 +57,7 @@ impl<T: Real> LuGreObserverConfig<T> {
         derived("stiffness", self.stiffness, self.stiffness / self.friction.coulomb)?;
         non_negative("damping", self.damping)?;
         non_negative("gain", self.gain)?;
-        positive("force_constant", self.force_constant)?;
-        finite_rate("force_constant", self.force_constant)?;
+        force_constant(self.force_constant)?;
         Ok(self)
     }
 }

@@ -51,7 +51,17 @@ pub use lugre::{LuGreObserver, LuGreObserverConfig};
 pub use map::FrictionMap;
 pub use observer::{DisturbanceObserver, DisturbanceObserverConfig};
 
-use crate::{Controller, Limits, Measurement, Output, Period, Real, Reference, Terms};
+use crate::{
+    ConfigError, Controller, Limits, Measurement, Output, Period, Real, Reference, Terms,
+    validate::{finite_rate, positive},
+};
+
+/// Checks a force constant `K_t` (N/U): positive, and with a finite reciprocal, since every
+/// compensator divides its force by it to get a command.
+fn force_constant<T: Real>(value: T) -> Result<T, ConfigError> {
+    positive("force_constant", value)?;
+    finite_rate("force_constant", value)
+}
 
 /// A friction or disturbance compensator: per sample, a command (U) to add to a feedback law's.
 ///

@@ -2,8 +2,8 @@
 
 use crate::{
     ConfigError, Limits, Measurement, Period, Real, Reference,
-    compensation::Compensator,
-    validate::{finite_rate, positive},
+    compensation::{Compensator, force_constant},
+    validate::positive,
 };
 
 /// Configuration of [`DisturbanceObserver`], checked once by [`DisturbanceObserver::new`].
@@ -30,9 +30,7 @@ impl<T: Real> DisturbanceObserverConfig<T> {
     /// Checks every parameter; the error names the first one that is wrong.
     pub fn validate(self) -> Result<Self, ConfigError> {
         positive("mass", self.mass)?;
-        positive("force_constant", self.force_constant)?;
-        // The command is the estimate divided by `K_t`.
-        finite_rate("force_constant", self.force_constant)?;
+        force_constant(self.force_constant)?;
         positive("bandwidth", self.bandwidth)?;
         Ok(self)
     }
