@@ -2,7 +2,7 @@
 
 use core::f64::consts::FRAC_PI_2;
 
-use nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector2, Vector3};
+use nalgebra::{Isometry3, Vector2, Vector3};
 
 use crate::pose::{check_pose, set_line_row};
 use crate::real::{deg, lit};
@@ -169,10 +169,7 @@ impl<T: Real> ThreePrps<T> {
 impl<T: Real> ParallelMechanism<T> for ThreePrps<T> {
     /// `p = (0, 0, h_0)`, `R = I`.
     fn home(&self) -> Isometry3<T> {
-        Isometry3::from_parts(
-            Translation3::new(T::zero(), T::zero(), self.params.home_height),
-            UnitQuaternion::identity(),
-        )
+        Isometry3::translation(T::zero(), T::zero(), self.params.home_height)
     }
 
     fn joint_limits(&self) -> &JointLimits<T> {

@@ -2,7 +2,7 @@
 
 use core::cmp::Ordering;
 
-use nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3};
+use nalgebra::{Isometry3, Vector3};
 
 use crate::forward::DEFAULT_SINGULARITY_THRESHOLD;
 use crate::pose::{check_pose, set_line_row};
@@ -151,10 +151,7 @@ impl<T: Real> StewartGough<T> {
 impl<T: Real> ParallelMechanism<T> for StewartGough<T> {
     /// The plate level and centred, its joint plane `home_height` above the base joint plane.
     fn home(&self) -> Isometry3<T> {
-        Isometry3::from_parts(
-            Translation3::new(T::zero(), T::zero(), self.params.home_height),
-            UnitQuaternion::identity(),
-        )
+        Isometry3::translation(T::zero(), T::zero(), self.params.home_height)
     }
 
     fn joint_limits(&self) -> &JointLimits<T> {
