@@ -22,7 +22,7 @@
 use crate::{
     ConfigError, Controller, DirectionLatch, Limits, Measurement, Output, Period, Real, Reference,
     SignShape, Terms, VelocitySource,
-    signal::finite_or,
+    signal::{finite_or, skipped},
     validate::{derived, finite, non_negative, positive},
 };
 
@@ -183,7 +183,7 @@ impl<T: Real> Controller<T> for SlotineLi<T> {
         measurement: &Measurement<T>,
         period: Period<T>,
     ) -> Output<T> {
-        if !(reference.is_finite() && measurement.is_finite()) {
+        if skipped(reference, measurement) {
             return self.last;
         }
         let c = &self.config;

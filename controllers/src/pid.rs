@@ -25,7 +25,7 @@
 use crate::{
     ConfigError, Controller, DirectionLatch, Limits, Measurement, Output, Period, Real, Reference,
     Terms, VelocitySource,
-    signal::finite_or,
+    signal::{finite_or, skipped},
     validate::{derived, non_negative, unit_interval},
 };
 
@@ -503,7 +503,7 @@ impl<T: Real, R: IntegratorReversal<T>> Controller<T> for Pid<T, R> {
         measurement: &Measurement<T>,
         period: Period<T>,
     ) -> Output<T> {
-        if !(reference.is_finite() && measurement.is_finite()) {
+        if skipped(reference, measurement) {
             return self.state.last;
         }
         let coefficients = self.coefficients(period);

@@ -52,6 +52,13 @@ impl<T: Real> Measurement<T> {
     }
 }
 
+/// Whether a sample is to be skipped: a non-finite input, which every controller and
+/// compensator ignores, returning its last output and keeping its state.
+#[inline]
+pub(crate) fn skipped<T: Real>(reference: &Reference<T>, measurement: &Measurement<T>) -> bool {
+    !(reference.is_finite() && measurement.is_finite())
+}
+
 /// Each term's contribution to the command, in command units, before the output limits.
 ///
 /// The terms add up to the unlimited command; [`Output::command`] is that sum clamped to the output

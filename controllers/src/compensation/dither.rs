@@ -3,6 +3,7 @@
 use crate::{
     ConfigError, Measurement, Period, Real, Reference,
     compensation::Compensator,
+    signal::skipped,
     validate::{derived, finite, non_negative, positive},
 };
 
@@ -104,7 +105,7 @@ impl<T: Real> Compensator<T> for Dither<T> {
         period: Period<T>,
     ) -> T {
         // The signal does not depend on the inputs, but a skipped sample must not advance it.
-        if !(reference.is_finite() && measurement.is_finite()) {
+        if skipped(reference, measurement) {
             return self.last;
         }
         let command = self.config.amplitude * self.phase.sin();

@@ -3,6 +3,7 @@
 use crate::{
     ConfigError, Measurement, Period, Real, Reference, SignShape, VelocitySource,
     compensation::{Compensator, FrictionMap, force_constant},
+    signal::skipped,
     validate::non_negative,
 };
 
@@ -116,7 +117,7 @@ impl<T: Real> Compensator<T> for FrictionFeedforward<T> {
         _applied: T,
         _period: Period<T>,
     ) -> T {
-        if !(reference.is_finite() && measurement.is_finite()) {
+        if skipped(reference, measurement) {
             return self.last;
         }
         let command = self.force(reference, measurement) * self.inverse_force_constant;

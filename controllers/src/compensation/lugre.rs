@@ -3,6 +3,7 @@
 use crate::{
     ConfigError, Measurement, Period, Real, Reference, VelocitySource,
     compensation::{Compensator, FrictionMap, force_constant},
+    signal::skipped,
     validate::{derived, non_negative, positive},
 };
 
@@ -164,7 +165,7 @@ impl<T: Real> Compensator<T> for LuGreObserver<T> {
         _applied: T,
         period: Period<T>,
     ) -> T {
-        if !(reference.is_finite() && measurement.is_finite()) {
+        if skipped(reference, measurement) {
             return self.last;
         }
         let c = &self.config;

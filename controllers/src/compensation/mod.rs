@@ -53,6 +53,7 @@ pub use observer::{DisturbanceObserver, DisturbanceObserverConfig};
 
 use crate::{
     ConfigError, Controller, Limits, Measurement, Output, Period, Real, Reference, Terms,
+    signal::skipped,
     validate::{finite_rate, positive},
 };
 
@@ -184,7 +185,7 @@ impl<T: Real, C: Controller<T>, K: Compensator<T>> Controller<T> for Compensated
         measurement: &Measurement<T>,
         period: Period<T>,
     ) -> Output<T> {
-        if !(reference.is_finite() && measurement.is_finite()) {
+        if skipped(reference, measurement) {
             return self.last;
         }
         let feedback = self.controller.step(reference, measurement, period);

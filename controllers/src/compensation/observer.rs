@@ -3,6 +3,7 @@
 use crate::{
     ConfigError, Limits, Measurement, Period, Real, Reference,
     compensation::{Compensator, force_constant},
+    signal::skipped,
     validate::positive,
 };
 
@@ -133,7 +134,7 @@ impl<T: Real> Compensator<T> for DisturbanceObserver<T> {
         applied: T,
         period: Period<T>,
     ) -> T {
-        if !(reference.is_finite() && measurement.is_finite() && applied.is_finite()) {
+        if skipped(reference, measurement) || !applied.is_finite() {
             return self.last;
         }
         if period.seconds() != self.period {
