@@ -141,6 +141,15 @@ fn heun<T: Real, F: FrictionModel<T> + ?Sized>(
     (k1, predicted, velocity + h * (k1 + k2) * lit(0.5))
 }
 
+/// Ends a sub-step of `h`: the position advances by the trapezoid of the current velocity and
+/// `end`, and the velocity becomes `velocity` (for Heun, `end` is the predicted velocity and
+/// `velocity` the corrected one).
+#[inline]
+fn advance<T: Real>(state: &mut State<T>, end: T, velocity: T, h: T) {
+    state.position += h * (state.velocity + end) * lit(0.5);
+    state.velocity = velocity;
+}
+
 /// A static map with exact stick/slip: Heun's method within each sliding phase; a velocity that
 /// would reach or cross zero stops exactly at zero at the interpolated instant, and the rest of
 /// the sub-step starts from rest, where the mass stays put unless `|applied| > breakaway`.
@@ -176,8 +185,7 @@ fn exact<T: Real, F: FrictionModel<T> + ?Sized>(
             // The corrector reaches zero: interpolate the velocity linearly over the step.
             left * v0 / (v0 - v1)
         } else {
-            state.position += left * (v0 + predicted) * half;
-            state.velocity = v1;
+            advance(state, predicted, v1, left);
             return;
         };
         // A linear velocity from v0 to 0 travels v0 t / 2.
@@ -208,8 +216,7 @@ fn band<T: Real, F: FrictionModel<T> + ?Sized>(
         return;
     }
     let (_, predicted, v1) = heun(v0, friction, body, applied, h);
-    state.position += h * (v0 + predicted) * lit(0.5);
-    state.velocity = v1;
+    advance(state, predicted, v1, h);
 }
 
 /// A bristle model: an explicit half step gives the midpoint velocity, the bristle state is
@@ -232,6 +239,5 @@ fn bristles<T: Real, F: FrictionModel<T> + ?Sized>(
     let midpoint = v0 + h * half * a0;
     let mean = friction.advance(midpoint, h);
     let v1 = v0 + h * body.acceleration(midpoint, applied, mean);
-    state.position += h * (v0 + v1) * half;
-    state.velocity = v1;
+    advance(state, v1, v1, h);
 }
