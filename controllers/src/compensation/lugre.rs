@@ -2,7 +2,7 @@
 
 use crate::{
     ConfigError, Measurement, Period, Real, Reference, VelocitySource,
-    compensation::{Compensator, FrictionMap, force_constant},
+    compensation::{Compensator, FrictionMap, force_constant, observed::Observed},
     signal::skipped,
     validate::{derived, non_negative, positive},
 };
@@ -107,25 +107,29 @@ impl<T: Real> LuGreObserverConfig<T> {
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct LuGreObserver<T> {
     config: LuGreObserverConfig<T>,
+    observed: Observed<Bristles<T>, T>,
+}
+
+/// The observed bristle state.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Bristles<T> {
     /// The observed bristle deflection `ẑ`, m.
     deflection: T,
     /// The estimated friction force `F̂`, N.
     force: T,
-    last: T,
-    /// Whether the latest sample reset the observer after an overflow.
-    recovered: bool,
+}
+
+impl<T: Real> Bristles<T> {
+    /// Relaxed: no deflection, no force.
+    fn relaxed() -> Self {
+        Self { deflection: T::zero(), force: T::zero() }
+    }
 }
 
 impl<T: Real> LuGreObserver<T> {
     /// The observer for a checked configuration, bristles relaxed.
     pub fn new(config: LuGreObserverConfig<T>) -> Result<Self, ConfigError> {
-        Ok(Self {
-            config: config.validate()?,
-            deflection: T::zero(),
-            force: T::zero(),
-            last: T::zero(),
-            recovered: false,
-        })
+        Ok(Self { config: config.validate()?, observed: Observed::new(Bristles::relaxed()) })
     }
 
     /// The configuration in use.
@@ -137,13 +141,13 @@ impl<T: Real> LuGreObserver<T> {
     /// The observed bristle deflection `ẑ`, m.
     #[must_use]
     pub fn deflection(&self) -> T {
-        self.deflection
+        self.observed.state.deflection
     }
 
     /// The estimated friction force `F̂`, N.
     #[must_use]
     pub fn force(&self) -> T {
-        self.force
+        self.observed.state.force
     }
 }
 
@@ -166,7 +170,7 @@ impl<T: Real> Compensator<T> for LuGreObserver<T> {
         period: Period<T>,
     ) -> T {
         if skipped(reference, measurement) {
-            return self.last;
+            return self.observed.last;
         }
         let c = &self.config;
         let h = period.seconds();
@@ -175,37 +179,24 @@ impl<T: Real> Compensator<T> for LuGreObserver<T> {
         let rate = c.stiffness * velocity.abs() / c.friction.level(velocity);
         let drive = velocity + c.gain * error;
         let (decay, fraction) = relaxation(rate * h);
-        let deflection = self.deflection * decay + drive * h * fraction;
+        let deflection = self.observed.state.deflection * decay + drive * h * fraction;
         let deflection_rate = drive - rate * deflection;
         let force =
             c.stiffness * deflection + c.damping * deflection_rate + c.friction.viscous * velocity;
         let command = force / c.force_constant;
-        if !(deflection.is_finite() && force.is_finite() && command.is_finite()) {
-            // Extreme finite samples overflowed the bristle state: restart relaxed rather than
-            // keep a deflection whose force every later sample would overflow again.
-            Compensator::reset(self);
-            self.recovered = true;
-            return self.last;
-        }
-        self.deflection = deflection;
-        self.force = force;
-        self.last = command;
-        self.recovered = false;
-        command
+        let finite = deflection.is_finite() && force.is_finite() && command.is_finite();
+        self.observed.commit(finite, Bristles { deflection, force }, command, Bristles::relaxed())
     }
 
     fn compensation(&self) -> T {
-        self.last
+        self.observed.last
     }
 
     fn reset(&mut self) {
-        self.deflection = T::zero();
-        self.force = T::zero();
-        self.last = T::zero();
-        self.recovered = false;
+        self.observed = Observed::new(Bristles::relaxed());
     }
 
     fn recovered(&self) -> bool {
-        self.recovered
+        self.observed.recovered
     }
 }

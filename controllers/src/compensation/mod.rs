@@ -43,6 +43,7 @@ mod dither;
 mod feedforward;
 mod lugre;
 mod map;
+mod observed;
 mod observer;
 
 pub use dither::{Dither, DitherConfig};

@@ -2,7 +2,7 @@
 
 use crate::{
     ConfigError, Limits, Measurement, Period, Real, Reference,
-    compensation::{Compensator, force_constant},
+    compensation::{Compensator, force_constant, observed::Observed},
     signal::skipped,
     validate::positive,
 };
@@ -82,12 +82,23 @@ pub struct DisturbanceObserver<T> {
     period: T,
     /// `a = exp(-g h)` for that period.
     pole: T,
+    observed: Observed<Estimate<T>, T>,
+}
+
+/// The observer's dynamic state.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Estimate<T> {
     /// The last finite velocity, m/s; `None` after a reset.
     previous_velocity: Option<T>,
+    /// The disturbance estimate `d̂`, N.
     estimate: T,
-    last: T,
-    /// Whether the latest sample reset the observer after an overflow.
-    recovered: bool,
+}
+
+impl<T: Real> Estimate<T> {
+    /// As after a reset: no velocity to difference, no disturbance estimated.
+    fn initial() -> Self {
+        Self { previous_velocity: None, estimate: T::zero() }
+    }
 }
 
 impl<T: Real> DisturbanceObserver<T> {
@@ -99,10 +110,7 @@ impl<T: Real> DisturbanceObserver<T> {
             config,
             period: T::one(),
             pole: T::zero(),
-            previous_velocity: None,
-            estimate: T::zero(),
-            last: T::zero(),
-            recovered: false,
+            observed: Observed::new(Estimate::initial()),
         };
         observer.set_period(T::one());
         Ok(observer)
@@ -117,7 +125,7 @@ impl<T: Real> DisturbanceObserver<T> {
     /// The disturbance estimate `d̂`, N (positive: a force pushing against positive motion).
     #[must_use]
     pub fn estimate(&self) -> T {
-        self.estimate
+        self.observed.state.estimate
     }
 
     fn set_period(&mut self, period: T) {
@@ -135,49 +143,39 @@ impl<T: Real> Compensator<T> for DisturbanceObserver<T> {
         period: Period<T>,
     ) -> T {
         if skipped(reference, measurement) || !applied.is_finite() {
-            return self.last;
+            return self.observed.last;
         }
         if period.seconds() != self.period {
             self.set_period(period.seconds());
         }
         let c = &self.config;
         let velocity = measurement.velocity;
-        let estimate = match self.previous_velocity {
+        let state = self.observed.state;
+        let estimate = match state.previous_velocity {
             // The first sample has no velocity change to attribute yet.
-            None => self.estimate,
+            None => state.estimate,
             Some(previous) => {
                 let needed =
                     c.force_constant * applied - c.mass * (velocity - previous) / self.period;
-                c.estimate_limits.clamp(self.pole * self.estimate + (T::one() - self.pole) * needed)
+                c.estimate_limits
+                    .clamp(self.pole * state.estimate + (T::one() - self.pole) * needed)
             }
         };
         let command = estimate / c.force_constant;
-        if !(estimate.is_finite() && command.is_finite()) {
-            // Extreme finite samples overflowed the estimate: restart as after a reset rather
-            // than keep a state that every later sample would overflow again.
-            Compensator::reset(self);
-            self.recovered = true;
-            return self.last;
-        }
-        self.previous_velocity = Some(velocity);
-        self.estimate = estimate;
-        self.last = command;
-        self.recovered = false;
-        command
+        let finite = estimate.is_finite() && command.is_finite();
+        let next = Estimate { previous_velocity: Some(velocity), estimate };
+        self.observed.commit(finite, next, command, Estimate::initial())
     }
 
     fn compensation(&self) -> T {
-        self.last
+        self.observed.last
     }
 
     fn reset(&mut self) {
-        self.previous_velocity = None;
-        self.estimate = T::zero();
-        self.last = T::zero();
-        self.recovered = false;
+        self.observed = Observed::new(Estimate::initial());
     }
 
     fn recovered(&self) -> bool {
-        self.recovered
+        self.observed.recovered
     }
 }
