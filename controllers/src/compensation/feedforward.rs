@@ -2,8 +2,9 @@
 
 use crate::{
     ConfigError, Measurement, Period, Real, Reference, SignShape, VelocitySource,
-    compensation::{Compensator, FrictionMap},
-    validate::{finite_rate, non_negative, positive},
+    compensation::{Compensator, FrictionMap, force_constant},
+    signal::skipped,
+    validate::non_negative,
 };
 
 /// Configuration of [`FrictionFeedforward`], checked once by [`FrictionFeedforward::new`].
@@ -39,9 +40,7 @@ impl<T: Real> FeedforwardConfig<T> {
     pub fn validate(self) -> Result<Self, ConfigError> {
         self.friction.validate()?;
         non_negative("mass", self.mass)?;
-        positive("force_constant", self.force_constant)?;
-        // The command is the force times `1 / K_t`.
-        finite_rate("force_constant", self.force_constant)?;
+        force_constant(self.force_constant)?;
         self.sign.validate()?;
         Ok(self)
     }
@@ -118,7 +117,7 @@ impl<T: Real> Compensator<T> for FrictionFeedforward<T> {
         _applied: T,
         _period: Period<T>,
     ) -> T {
-        if !(reference.is_finite() && measurement.is_finite()) {
+        if skipped(reference, measurement) {
             return self.last;
         }
         let command = self.force(reference, measurement) * self.inverse_force_constant;

@@ -43,6 +43,7 @@ mod dither;
 mod feedforward;
 mod lugre;
 mod map;
+mod observed;
 mod observer;
 
 pub use dither::{Dither, DitherConfig};
@@ -51,7 +52,18 @@ pub use lugre::{LuGreObserver, LuGreObserverConfig};
 pub use map::FrictionMap;
 pub use observer::{DisturbanceObserver, DisturbanceObserverConfig};
 
-use crate::{Controller, Limits, Measurement, Output, Period, Real, Reference, Terms};
+use crate::{
+    ConfigError, Controller, Limits, Measurement, Output, Period, Real, Reference, Terms,
+    signal::skipped,
+    validate::{finite_rate, positive},
+};
+
+/// Checks a force constant `K_t` (N/U): positive, and with a finite reciprocal, since every
+/// compensator divides its force by it to get a command.
+fn force_constant<T: Real>(value: T) -> Result<T, ConfigError> {
+    positive("force_constant", value)?;
+    finite_rate("force_constant", value)
+}
 
 /// A friction or disturbance compensator: per sample, a command (U) to add to a feedback law's.
 ///
@@ -174,7 +186,7 @@ impl<T: Real, C: Controller<T>, K: Compensator<T>> Controller<T> for Compensated
         measurement: &Measurement<T>,
         period: Period<T>,
     ) -> Output<T> {
-        if !(reference.is_finite() && measurement.is_finite()) {
+        if skipped(reference, measurement) {
             return self.last;
         }
         let feedback = self.controller.step(reference, measurement, period);
