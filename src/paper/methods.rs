@@ -125,7 +125,7 @@ impl MethodDesign {
     /// Slotine-Li from [`slotine_li`] within the PID's limits, and for the compensators:
     ///
     /// - feed-forward of the [`NominalFriction`] map and the mass, at the command velocity with
-    ///   a hard sign;
+    ///   a hard sign beyond the band;
     /// - disturbance observer on the nominal mass at `g = 2π · 80 Hz` (`g h = 0.5` at 1 kHz),
     ///   four times the loop's 20 Hz: fast enough to relearn friction soon after a reversal,
     ///   while the velocity noise it passes on (with the 5 µm sensor) stays about twice the
