@@ -5,6 +5,14 @@
 
 use stiction_plants::*;
 
+/// The one-parameter-at-a-time variants of `base`: `value` in each listed field in turn, paired
+/// with the field's name.
+macro_rules! each_field {
+    ($base:expr, $value:expr => $($field:ident),+) => {
+        [$((stringify!($field), { let mut changed = $base; changed.$field = $value; changed })),+]
+    };
+}
+
 macro_rules! robustness {
     ($t:ident) => {
         mod $t {
@@ -67,41 +75,43 @@ macro_rules! robustness {
             /// actuator may give: sub-steps, or a parameter that sets the sub-step limit.
             const LIMITS: [&str; 5] = ["substeps", "viscous", "damping", "stiffness", "band"];
 
+            /// A model through an actuator: an error names one of `LIMITS`, and the actuator is
+            /// exercised. Returns the cases run.
+            fn actuated<F: FrictionModel<T> + Copy>(base: ActuatorConfig<T>, model: F) -> usize {
+                named(&Actuator::new(base, model), &LIMITS);
+                exercise(base, model)
+            }
+
+            /// A model's build: an error names one of `names`, an accepted model is `actuated`.
+            /// Returns the cases run, the build counted as one.
+            fn built<F: FrictionModel<T> + Copy>(
+                base: ActuatorConfig<T>,
+                result: Result<F, ConfigError>,
+                names: &[&str],
+            ) -> usize {
+                named(&result, names);
+                1 + result.map_or(0, |model| actuated(base, model))
+            }
+
             #[test]
             fn friction_configs() {
                 let mut cases = 0;
                 let base = ActuatorConfig::<T>::paper();
                 for x in EDGES {
                     let c = CoulombConfig::<T>::paper(0.4);
-                    for (name, config) in [
-                        ("coulomb", CoulombConfig { coulomb: x, ..c }),
-                        ("viscous", CoulombConfig { viscous: x, ..c }),
-                    ] {
-                        let built = config.build();
-                        named(&built, &[name]);
-                        if let Ok(model) = built {
-                            named(&Actuator::new(base, model), &LIMITS);
-                            cases += exercise(base, model);
-                        }
-                        cases += 1;
+                    for (name, config) in each_field!(c, x => coulomb, viscous) {
+                        cases += built(base, config.build(), &[name]);
                     }
                     let s = StribeckConfig::<T>::paper(0.4);
-                    for (name, config) in [
-                        ("coulomb", StribeckConfig { coulomb: x, ..s }),
-                        ("stiction", StribeckConfig { stiction: x, ..s }),
-                        ("stribeck_velocity", StribeckConfig { stribeck_velocity: x, ..s }),
-                        ("exponent", StribeckConfig { exponent: x, ..s }),
-                        ("viscous", StribeckConfig { viscous: x, ..s }),
-                    ] {
+                    let fields = each_field!(s, x => coulomb, stiction, stribeck_velocity, exponent, viscous);
+                    for (name, config) in fields {
                         let built = config.build();
                         // A Coulomb level above the unchanged stiction is `stiction`'s fault.
                         named(&built, &[name, "stiction"]);
                         if let Ok(model) = built {
-                            named(&Actuator::new(base, model), &LIMITS);
-                            cases += exercise(base, model);
+                            cases += actuated(base, model);
                             let k = KarnoppConfig { map: config, band: 2e-3 }.build().unwrap();
-                            named(&Actuator::new(base, k), &LIMITS);
-                            cases += exercise(base, k);
+                            cases += actuated(base, k);
                         }
                         let band = KarnoppConfig { map: s, band: x }.build();
                         named(&band, &["band"]);
@@ -111,35 +121,14 @@ macro_rules! robustness {
                         cases += 2;
                     }
                     let d = DahlConfig::<T>::paper(0.4);
-                    for (name, config) in [
-                        ("coulomb", DahlConfig { coulomb: x, ..d }),
-                        ("stiffness", DahlConfig { stiffness: x, ..d }),
-                    ] {
-                        let built = config.build();
-                        named(&built, &[name]);
-                        if let Ok(model) = built {
-                            named(&Actuator::new(base, model), &LIMITS);
-                            cases += exercise(base, model);
-                        }
-                        cases += 1;
+                    for (name, config) in each_field!(d, x => coulomb, stiffness) {
+                        cases += built(base, config.build(), &[name]);
                     }
                     let l = LuGreConfig::<T>::paper(0.4);
-                    for (name, config) in [
-                        ("coulomb", LuGreConfig { coulomb: x, ..l }),
-                        ("stiction", LuGreConfig { stiction: x, ..l }),
-                        ("stribeck_velocity", LuGreConfig { stribeck_velocity: x, ..l }),
-                        ("stiffness", LuGreConfig { stiffness: x, ..l }),
-                        ("damping", LuGreConfig { damping: x, ..l }),
-                        ("viscous", LuGreConfig { viscous: x, ..l }),
-                        ("damping_cutoff", LuGreConfig { damping_cutoff: Some(x), ..l }),
-                    ] {
-                        let built = config.build();
-                        named(&built, &[name, "stiction"]);
-                        if let Ok(model) = built {
-                            named(&Actuator::new(base, model), &LIMITS);
-                            cases += exercise(base, model);
-                        }
-                        cases += 1;
+                    let fields = each_field!(l, x => coulomb, stiction, stribeck_velocity, stiffness, damping, viscous);
+                    let cutoff = ("damping_cutoff", LuGreConfig { damping_cutoff: Some(x), ..l });
+                    for (name, config) in fields.into_iter().chain([cutoff]) {
+                        cases += built(base, config.build(), &[name, "stiction"]);
                     }
                 }
                 println!("{}: friction_configs ran {cases} cases", stringify!($t));
@@ -157,14 +146,9 @@ macro_rules! robustness {
                 for x in EDGES {
                     let period = Period::new(x);
                     named(&period, &["period"]);
-                    for (name, config) in [
-                        ("mass", ActuatorConfig { mass: x, ..p }),
-                        ("force_constant", ActuatorConfig { force_constant: x, ..p }),
-                        ("damping", ActuatorConfig { damping: x, ..p }),
-                        ("current_limit", ActuatorConfig { current_limit: x, ..p }),
-                        ("load", ActuatorConfig { load: x, ..p }),
-                        ("period", ActuatorConfig { period: period.unwrap_or(p.period), ..p }),
-                    ] {
+                    let fields = each_field!(p, x => mass, force_constant, damping, current_limit, load);
+                    let period = ("period", ActuatorConfig { period: period.unwrap_or(p.period), ..p });
+                    for (name, config) in fields.into_iter().chain([period]) {
                         for model in models {
                             // K_t i_max overflowing names the limit, whichever factor changed.
                             let names = [&[name, "current_limit"][..], &LIMITS].concat();
