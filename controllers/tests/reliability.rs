@@ -96,20 +96,24 @@ fn behaves_like_fresh<C: Controller<f64>>(law: &mut C, mut twin: C, skip: usize)
     }
 }
 
-/// Steps `law` with `extreme` until the state term that overflowed has been reset (`reset`
-/// says when), asserting every command finite and the recovery reported; returns how many
-/// samples that took.
-fn overflow<C: Controller<f64>>(
-    law: &mut C,
-    extreme: (Reference<f64>, Measurement<f64>),
+/// Steps a copy of `fresh` at rest with the setpoint `extreme` until the state term that
+/// overflowed has been reset (`reset` says when), asserting every command finite and the
+/// recovery reported, then checks that it `behaves_like_fresh` from sample `skip` on; returns
+/// how many extreme samples the recovery took.
+fn recovers_from_overflow<C: Controller<f64> + Copy>(
+    fresh: C,
+    extreme: f64,
     reset: impl Fn(&C) -> bool,
+    skip: usize,
 ) -> usize {
+    let mut law = fresh;
     let mut reported = false;
     for k in 1..10_000 {
-        let out = law.step(&extreme.0, &extreme.1, period());
+        let out = law.step(&Reference::setpoint(extreme), &at_rest(), period());
         assert!(out.command.is_finite());
         reported |= out.recovered;
-        if reported && reset(law) {
+        if reported && reset(&law) {
+            behaves_like_fresh(&mut law, fresh, skip);
             return k;
         }
     }
@@ -123,11 +127,8 @@ fn pid_driven_into_overflow_returns_to_normal_control() {
     // then kept the integral near 1.75e308 A for ever, commanding that from normal samples.
     let config = PidConfig::new(2606.0, 1.09e5, 20.7);
     let fresh = Pid::new(config).unwrap();
-    let mut pid = fresh;
-    let samples =
-        overflow(&mut pid, (Reference::setpoint(1.5e303), at_rest()), |pid| pid.integral() == 0.0);
+    let samples = recovers_from_overflow(fresh, 1.5e303, |pid| pid.integral() == 0.0, 2);
     assert!(samples > 1000, "{samples}");
-    behaves_like_fresh(&mut pid, fresh, 2);
 }
 
 #[test]
@@ -138,11 +139,8 @@ fn reversed_pid_driven_into_overflow_returns_to_normal_control() {
         let config = PidConfig { output_limits: Limits::unbounded(), ..*fresh.config() };
         ReversedPid::reversed(config, VelocitySource::Command, 0.0).unwrap()
     };
-    let mut pid = fresh;
-    let samples =
-        overflow(&mut pid, (Reference::setpoint(1.5e303), at_rest()), |pid| pid.integral() == 0.0);
+    let samples = recovers_from_overflow(fresh, 1.5e303, |pid| pid.integral() == 0.0, 2);
     assert!(samples > 1000, "{samples}");
-    behaves_like_fresh(&mut pid, fresh, 2);
 }
 
 #[test]
@@ -164,11 +162,8 @@ fn slotine_li_driven_into_overflow_returns_to_normal_control() {
     // P term after about 1200 samples, then itself. Before the fix it stayed near 1.8e308 A (no
     // leakage), commanding that for ever.
     let fresh = SlotineLi::new(SlotineLiConfig::new(0.055, 20.7, 100.0, 1000.0)).unwrap();
-    let mut law = fresh;
-    let samples =
-        overflow(&mut law, (Reference::setpoint(1.5e303), at_rest()), |law| law.estimate() == 0.0);
+    let samples = recovers_from_overflow(fresh, 1.5e303, |law| law.estimate() == 0.0, 0);
     assert!(samples > 1000, "{samples}");
-    behaves_like_fresh(&mut law, fresh, 0);
 }
 
 #[test]
@@ -192,11 +187,9 @@ fn lugre_observer_driven_into_overflow_returns_to_normal_control() {
     let friction = FrictionMap::stribeck(0.4, 0.6, 1e-3, 0.16);
     let config = LuGreObserverConfig::new(friction, 4e4, 41.9, 1e6, 0.8);
     let fresh = Compensated::alone(LuGreObserver::new(config).unwrap());
-    let mut observer = fresh;
     let relaxed = |o: &Compensated<f64, _, LuGreObserver<f64>>| o.compensator().deflection() == 0.0;
-    let samples = overflow(&mut observer, (Reference::setpoint(1e300), at_rest()), relaxed);
+    let samples = recovers_from_overflow(fresh, 1e300, relaxed, 0);
     assert!(samples > 1, "{samples}");
-    behaves_like_fresh(&mut observer, fresh, 0);
 }
 
 #[test]
