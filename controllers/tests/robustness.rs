@@ -41,6 +41,37 @@ fn report(test: &str) {
     );
 }
 
+/// A `Field` that stores the value in `c.$place`; an error names `$name` or one of `$related`.
+macro_rules! field {
+    ($name:literal $(, $related:literal)* => $($place:ident).+) => {
+        ($name, &[$($related),*], |c, v| {
+            c.$($place).+ = v;
+            Ok(())
+        })
+    };
+}
+
+/// A `Field` that sets the lower end of the `Limits` in `c.$limits`, keeping the upper one.
+macro_rules! min_of {
+    ($limits:ident $(, $related:literal)*) => {
+        ("min", &[$($related),*], |c, v| {
+            c.$limits = Limits::new(v, c.$limits.max())?;
+            Ok(())
+        })
+    };
+}
+
+/// A `Field` that sets the upper end of the `Limits` in `c.$limits`, keeping the lower one: an
+/// upper end below the lower one is reported on `min`.
+macro_rules! max_of {
+    ($limits:ident $(, $related:literal)*) => {
+        ("max", &["min", $($related),*], |c, v| {
+            c.$limits = Limits::new(c.$limits.min(), v)?;
+            Ok(())
+        })
+    };
+}
+
 macro_rules! suite {
     ($name:ident, $t:ty, subnormal: $sub:expr, huge: $huge:expr, tiny: $tiny:expr) => {
         mod $name {
@@ -237,19 +268,19 @@ macro_rules! suite {
             }
 
             const PID_FIELDS: [Field<PidConfig<T>>; 14] = [
-                ("kp", &[], |c, v| { c.gains.kp = v; Ok(()) }),
-                ("ki", &[], |c, v| { c.gains.ki = v; Ok(()) }),
-                ("kd", &[], |c, v| { c.gains.kd = v; Ok(()) }),
-                ("proportional_weight", &[], |c, v| { c.proportional_weight = v; Ok(()) }),
-                ("derivative_weight", &[], |c, v| { c.derivative_weight = v; Ok(()) }),
-                ("derivative_filter", &[], |c, v| { c.derivative_filter = v; Ok(()) }),
-                ("velocity_feedforward", &[], |c, v| { c.velocity_feedforward = v; Ok(()) }),
-                ("acceleration_feedforward", &[], |c, v| { c.acceleration_feedforward = v; Ok(()) }),
+                field!("kp" => gains.kp),
+                field!("ki" => gains.ki),
+                field!("kd" => gains.kd),
+                field!("proportional_weight" => proportional_weight),
+                field!("derivative_weight" => derivative_weight),
+                field!("derivative_filter" => derivative_filter),
+                field!("velocity_feedforward" => velocity_feedforward),
+                field!("acceleration_feedforward" => acceleration_feedforward),
                 ("tracking_gain", &[], |c, v| { c.anti_windup = AntiWindup::BackCalculation { tracking_gain: v }; Ok(()) }),
-                ("min", &[], |c, v| { c.output_limits = Limits::new(v, c.output_limits.max())?; Ok(()) }),
-                ("max", &["min"], |c, v| { c.output_limits = Limits::new(c.output_limits.min(), v)?; Ok(()) }),
-                ("min", &[], |c, v| { c.integrator_limits = Limits::new(v, c.integrator_limits.max())?; Ok(()) }),
-                ("max", &["min"], |c, v| { c.integrator_limits = Limits::new(c.integrator_limits.min(), v)?; Ok(()) }),
+                min_of!(output_limits),
+                max_of!(output_limits),
+                min_of!(integrator_limits),
+                max_of!(integrator_limits),
                 ("bound", &[], |c, v| { c.output_limits = Limits::symmetric(v)?; Ok(()) }),
             ];
 
@@ -380,21 +411,21 @@ macro_rules! suite {
             }
 
             const SLOTINE_FIELDS: [Field<SlotineLiConfig<T>>; 13] = [
-                ("mass", &[], |c, v| { c.mass = v; Ok(()) }),
-                ("kd", &[], |c, v| { c.kd = v; Ok(()) }),
+                field!("mass" => mass),
+                field!("kd" => kd),
                 // K_D Λ is checked as a derived quantity of `kd`.
-                ("lambda", &["kd"], |c, v| { c.lambda = v; Ok(()) }),
-                ("gamma", &[], |c, v| { c.gamma = v; Ok(()) }),
-                ("initial_estimate", &[], |c, v| { c.initial_estimate = v; Ok(()) }),
+                field!("lambda", "kd" => lambda),
+                field!("gamma" => gamma),
+                field!("initial_estimate" => initial_estimate),
                 ("hysteresis", &[], |c, v| { c.velocity = VelocitySource::Measured; c.hysteresis = v; Ok(()) }),
                 ("width", &[], |c, v| { c.sign = Some(SignShape::BoundaryLayer { width: v }); Ok(()) }),
                 // A projection that excludes the initial estimate names the estimate.
-                ("min", &["initial_estimate"], |c, v| { c.projection = Limits::new(v, c.projection.max())?; Ok(()) }),
-                ("max", &["min", "initial_estimate"], |c, v| { c.projection = Limits::new(c.projection.min(), v)?; Ok(()) }),
-                ("leakage", &[], |c, v| { c.leakage = v; Ok(()) }),
-                ("dead_zone", &[], |c, v| { c.dead_zone = v; Ok(()) }),
-                ("min", &[], |c, v| { c.output_limits = Limits::new(v, c.output_limits.max())?; Ok(()) }),
-                ("max", &["min"], |c, v| { c.output_limits = Limits::new(c.output_limits.min(), v)?; Ok(()) }),
+                min_of!(projection, "initial_estimate"),
+                max_of!(projection, "initial_estimate"),
+                field!("leakage" => leakage),
+                field!("dead_zone" => dead_zone),
+                min_of!(output_limits),
+                max_of!(output_limits),
             ];
 
             #[test]
@@ -418,40 +449,40 @@ macro_rules! suite {
 
             const FEEDFORWARD_FIELDS: [Field<FeedforwardConfig<T>>; 8] = [
                 // `stiction >= coulomb` is reported on `stiction`.
-                ("coulomb", &["stiction"], |c, v| { c.friction.coulomb = v; Ok(()) }),
-                ("stiction", &[], |c, v| { c.friction.stiction = v; Ok(()) }),
-                ("stribeck_velocity", &[], |c, v| { c.friction.stribeck_velocity = v; Ok(()) }),
-                ("viscous", &[], |c, v| { c.friction.viscous = v; Ok(()) }),
-                ("mass", &[], |c, v| { c.mass = v; Ok(()) }),
-                ("force_constant", &[], |c, v| { c.force_constant = v; Ok(()) }),
+                field!("coulomb", "stiction" => friction.coulomb),
+                field!("stiction" => friction.stiction),
+                field!("stribeck_velocity" => friction.stribeck_velocity),
+                field!("viscous" => friction.viscous),
+                field!("mass" => mass),
+                field!("force_constant" => force_constant),
                 ("width", &[], |c, v| { c.sign = SignShape::Tanh { width: v }; Ok(()) }),
                 ("width", &[], |c, v| { c.sign = SignShape::DeadBand { width: v }; Ok(()) }),
             ];
 
             const OBSERVER_FIELDS: [Field<DisturbanceObserverConfig<T>>; 5] = [
-                ("mass", &[], |c, v| { c.mass = v; Ok(()) }),
-                ("force_constant", &[], |c, v| { c.force_constant = v; Ok(()) }),
-                ("bandwidth", &[], |c, v| { c.bandwidth = v; Ok(()) }),
-                ("min", &[], |c, v| { c.estimate_limits = Limits::new(v, c.estimate_limits.max())?; Ok(()) }),
-                ("max", &["min"], |c, v| { c.estimate_limits = Limits::new(c.estimate_limits.min(), v)?; Ok(()) }),
+                field!("mass" => mass),
+                field!("force_constant" => force_constant),
+                field!("bandwidth" => bandwidth),
+                min_of!(estimate_limits),
+                max_of!(estimate_limits),
             ];
 
             const LUGRE_FIELDS: [Field<LuGreObserverConfig<T>>; 8] = [
                 // F_c also divides the stiffness (the relaxation rate), reported on `stiffness`.
-                ("coulomb", &["stiction", "stiffness"], |c, v| { c.friction.coulomb = v; Ok(()) }),
-                ("stiction", &[], |c, v| { c.friction.stiction = v; Ok(()) }),
-                ("stribeck_velocity", &[], |c, v| { c.friction.stribeck_velocity = v; Ok(()) }),
-                ("viscous", &[], |c, v| { c.friction.viscous = v; Ok(()) }),
-                ("stiffness", &[], |c, v| { c.stiffness = v; Ok(()) }),
-                ("damping", &[], |c, v| { c.damping = v; Ok(()) }),
-                ("gain", &[], |c, v| { c.gain = v; Ok(()) }),
-                ("force_constant", &[], |c, v| { c.force_constant = v; Ok(()) }),
+                field!("coulomb", "stiction", "stiffness" => friction.coulomb),
+                field!("stiction" => friction.stiction),
+                field!("stribeck_velocity" => friction.stribeck_velocity),
+                field!("viscous" => friction.viscous),
+                field!("stiffness" => stiffness),
+                field!("damping" => damping),
+                field!("gain" => gain),
+                field!("force_constant" => force_constant),
             ];
 
             const DITHER_FIELDS: [Field<DitherConfig<T>>; 3] = [
-                ("amplitude", &[], |c, v| { c.amplitude = v; Ok(()) }),
-                ("frequency", &[], |c, v| { c.frequency = v; Ok(()) }),
-                ("phase", &[], |c, v| { c.phase = v; Ok(()) }),
+                field!("amplitude" => amplitude),
+                field!("frequency" => frequency),
+                field!("phase" => phase),
             ];
 
             fn feedforward_nominal() -> FeedforwardConfig<T> {
