@@ -7,6 +7,14 @@
 use nalgebra::{Isometry3, Quaternion, Translation3, UnitQuaternion};
 use stiction_kinematics::*;
 
+/// The one-parameter-at-a-time variants of `base`: `value` in each listed field in turn, paired
+/// with the field's name.
+macro_rules! each_field {
+    ($base:expr, $value:expr => $($field:ident),+) => {
+        [$((stringify!($field), { let mut changed = $base; changed.$field = $value; changed })),+]
+    };
+}
+
 macro_rules! robustness {
     ($t:ident) => {
         mod $t {
@@ -149,53 +157,49 @@ macro_rules! robustness {
                 "stroke",
             ];
 
-            #[test]
-            fn three_prps_params_and_calls() {
+            /// Every edge value in every parameter of a mechanism: `vary` gives the variants for
+            /// one value, `build` the mechanism, whose error names the changed parameter (or one
+            /// of `fields`) and which, when accepted, goes through all the `calls`. Returns the
+            /// cases run.
+            fn params_and_calls<P, M: ParallelMechanism<T>, const N: usize>(
+                vary: impl Fn(T) -> [(&'static str, P); N],
+                build: impl Fn(P) -> Result<M, ConfigError>,
+                fields: &[&str],
+            ) -> usize {
                 let mut cases = 0;
-                let p = ThreePrpsParams::<T>::default();
                 for x in EDGES {
-                    for (name, params) in [
-                        ("base_radius", ThreePrpsParams { base_radius: x, ..p }),
-                        ("platform_radius", ThreePrpsParams { platform_radius: x, ..p }),
-                        ("arm_length", ThreePrpsParams { arm_length: x, ..p }),
-                        ("home_height", ThreePrpsParams { home_height: x, ..p }),
-                        ("horizontal_stroke", ThreePrpsParams { horizontal_stroke: x, ..p }),
-                        ("vertical_stroke", ThreePrpsParams { vertical_stroke: x, ..p }),
-                        ("first_leg_angle", ThreePrpsParams { first_leg_angle: x, ..p }),
-                    ] {
-                        let built = ThreePrps::new(params);
+                    for (name, params) in vary(x) {
+                        let built = build(params);
                         // The home pose's reach depends on the dimensions together.
-                        named_mechanism(&built, name, &PRPS_FIELDS);
+                        named_mechanism(&built, name, fields);
                         if let Ok(m) = built {
                             cases += calls(&m);
                         }
                         cases += 1;
                     }
                 }
+                cases
+            }
+
+            #[test]
+            fn three_prps_params_and_calls() {
+                let p = ThreePrpsParams::<T>::default();
+                let vary = |x| {
+                    each_field!(p, x => base_radius, platform_radius, arm_length, home_height,
+                        horizontal_stroke, vertical_stroke, first_leg_angle)
+                };
+                let cases = params_and_calls(vary, ThreePrps::new, &PRPS_FIELDS);
                 println!("{}: three_prps ran {cases} cases", stringify!($t));
             }
 
             #[test]
             fn stewart_params_and_calls() {
-                let mut cases = 0;
                 let p = StewartParams::<T>::default();
-                for x in EDGES {
-                    for (name, params) in [
-                        ("base_radius", StewartParams { base_radius: x, ..p }),
-                        ("platform_radius", StewartParams { platform_radius: x, ..p }),
-                        ("base_half_angle", StewartParams { base_half_angle: x, ..p }),
-                        ("platform_half_angle", StewartParams { platform_half_angle: x, ..p }),
-                        ("home_height", StewartParams { home_height: x, ..p }),
-                        ("stroke", StewartParams { stroke: x, ..p }),
-                    ] {
-                        let built = StewartGough::new(params);
-                        named_mechanism(&built, name, &STEWART_FIELDS);
-                        if let Ok(m) = built {
-                            cases += calls(&m);
-                        }
-                        cases += 1;
-                    }
-                }
+                let vary = |x| {
+                    each_field!(p, x => base_radius, platform_radius, base_half_angle,
+                        platform_half_angle, home_height, stroke)
+                };
+                let cases = params_and_calls(vary, StewartGough::new, &STEWART_FIELDS);
                 println!("{}: stewart ran {cases} cases", stringify!($t));
             }
 
