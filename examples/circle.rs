@@ -41,7 +41,7 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
     let written = write_figures(&args.out, &comparison)?;
     let mut out = common::stdout();
     if args.json {
-        common::write_json(&mut out, &summary(&scenario, &comparison, &written))?;
+        common::write_json(&mut out, &summary(&scenario, &comparison, &written)?)?;
     } else {
         print_table(&mut out, &scenario, &comparison, &written)?;
     }
@@ -60,15 +60,15 @@ fn print_table(
 ) -> io::Result<()> {
     writeln!(
         out,
-        "3-PRPS circle: radius {:.1} mm, {:.1} s per revolution, {:?} friction F_c = {} N, sensor {} um / noise {} um",
+        "3-PRPS circle: radius {:.1} mm, {:.1} s per revolution, {} friction F_c = {} N, sensor {} um / noise {} um",
         mm(paper::CIRCLE_RADIUS),
         scenario.circle_period,
-        scenario.friction,
-        scenario.coulomb,
+        scenario.axis.friction_name(),
+        scenario.axis.coulomb(),
         scenario.resolution * 1e6,
         scenario.noise_std * 1e6,
     )?;
-    let gains = scenario.pid_config().gains;
+    let gains = scenario.pid_config().map_err(io::Error::other)?.gains;
     writeln!(
         out,
         "gains (both laws): K_P = {:.0} A/m, K_I = {:.3e} A/(m s), K_D = {:.2} A s/m\n",
@@ -115,7 +115,12 @@ fn angles(run: &CircleRun) -> String {
     run.peak_angles.iter().map(|a| format!("{a:.1}")).collect::<Vec<_>>().join(", ")
 }
 
-fn summary(scenario: &CircleScenario, c: &Comparison, written: &[PathBuf]) -> serde_json::Value {
+fn summary(
+    scenario: &CircleScenario,
+    c: &Comparison,
+    written: &[PathBuf],
+) -> Result<serde_json::Value, stiction::Error> {
+    let gains = scenario.pid_config()?.gains;
     let run = |r: &CircleRun| {
         serde_json::json!({
             "max_radial_error_m": r.radial.max,
@@ -127,15 +132,15 @@ fn summary(scenario: &CircleScenario, c: &Comparison, written: &[PathBuf]) -> se
             "travel_m": r.travel,
         })
     };
-    serde_json::json!({
-        "scenario": scenario,
-        "gains": { "kp": scenario.pid_config().gains.kp, "ki": scenario.pid_config().gains.ki, "kd": scenario.pid_config().gains.kd },
+    Ok(serde_json::json!({
+        "scenario": common::scenario_json(scenario),
+        "gains": { "kp": gains.kp, "ki": gains.ki, "kd": gains.kd },
         "pid": run(&c.pid),
         "reversed_integral": run(&c.reversed),
         "ratio": { "max": c.max_ratio(), "rms": c.rms_ratio() },
         "paper_ratio": { "max": paper::reported::MAX_RATIO, "rms": paper::reported::RMS_RATIO },
         "figures": written,
-    })
+    }))
 }
 
 fn write_figures(

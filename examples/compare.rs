@@ -65,8 +65,9 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
     progress.finish_and_clear();
     let elapsed = start.elapsed().as_secs_f64();
 
+    let design = comparison.design(&cases[0]).map_err(common::explain)?;
     let mut out = common::stdout();
-    writeln!(out, "{}\n", design_line(&comparison.design(&cases[0])))?;
+    writeln!(out, "{}\n", design_line(&design))?;
     writeln!(out, "{}", markdown_table(&results))?;
     let failures: usize = results.iter().map(|r| r.forward_failures).sum();
     writeln!(
@@ -79,8 +80,8 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
     std::fs::write(&csv, csv_table(&results))?;
     let json = args.out.join("compare.json");
     let summary = serde_json::json!({
-        "settings": comparison,
-        "design": design_summary(&comparison.design(&cases[0])),
+        "settings": settings_json(&comparison),
+        "design": design_summary(&design),
         "results": results,
     });
     std::fs::write(&json, serde_json::to_string_pretty(&summary)?)?;
@@ -103,6 +104,16 @@ fn revolutions(
     let scenario = stiction::CircleScenario { measured_revolutions: revolutions, ..*circle };
     common::check_duration("--revolutions", revolutions, scenario.duration())?;
     Ok(revolutions)
+}
+
+/// The comparison's settings for the JSON summary.
+fn settings_json(c: &MethodComparison) -> serde_json::Value {
+    serde_json::json!({
+        "circle": common::scenario_json(&c.circle),
+        "point_to_point": c.point_to_point,
+        "sensor_resolution": c.sensor_resolution,
+        "sensor_noise": c.sensor_noise,
+    })
 }
 
 /// The design parameters shared by every case (the friction models differ per case).

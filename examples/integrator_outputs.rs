@@ -39,7 +39,9 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
         return Err(common::OptionError { option: "--joint", message }.into());
     }
     common::check_out(&args.out)?;
-    let scenario = CircleScenario { coulomb: args.coulomb, ..CircleScenario::paper() };
+    let scenario = CircleScenario::paper()
+        .with_friction(stiction::FrictionKind::Stribeck, args.coulomb)
+        .map_err(common::explain)?;
     let comparison = scenario.compare().map_err(common::explain)?;
     if let Some(why) = common::not_tracked(&comparison, &given) {
         return Err(common::Message(why).into());

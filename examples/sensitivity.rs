@@ -50,7 +50,7 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
         return Err(common::Message(why).into());
     }
     let mut rows = Vec::new();
-    for (label, scenario) in variations(&base) {
+    for (label, scenario) in variations(&base, args.circle.friction.into())? {
         let comparison = scenario.compare().map_err(common::explain)?;
         let tracked = common::not_tracked(&comparison, &[]).is_none();
         if !tracked {
@@ -71,8 +71,12 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
     Ok(())
 }
 
-/// The rows: each setting the paper leaves open, varied alone about `base`.
-fn variations(base: &CircleScenario) -> Vec<(String, CircleScenario)> {
+/// The rows: each setting the paper leaves open, varied alone about `base`, whose friction is
+/// the preset of `kind`.
+fn variations(
+    base: &CircleScenario,
+    kind: FrictionKind,
+) -> Result<Vec<(String, CircleScenario)>, Box<dyn std::error::Error>> {
     let base = *base;
     let mut rows: Vec<(String, CircleScenario)> = Vec::new();
     for hz in [10.0, 15.0, 20.0, 30.0] {
@@ -82,10 +86,11 @@ fn variations(base: &CircleScenario) -> Vec<(String, CircleScenario)> {
         ));
     }
     for coulomb in [0.2, 0.4, 0.8, 1.2] {
-        rows.push((format!("friction F_c = {coulomb} N"), CircleScenario { coulomb, ..base }));
+        rows.push((format!("friction F_c = {coulomb} N"), base.with_friction(kind, coulomb)?));
     }
     for friction in FrictionKind::ALL {
-        rows.push((format!("model {friction:?}"), CircleScenario { friction, ..base }));
+        let level = base.axis.coulomb();
+        rows.push((format!("model {friction:?}"), base.with_friction(friction, level)?));
     }
     for period in [0.5, 1.0, 2.0, 4.0] {
         rows.push((
@@ -97,18 +102,18 @@ fn variations(base: &CircleScenario) -> Vec<(String, CircleScenario)> {
         "sensor 5 um + 1 um noise".into(),
         base.with_sensor(paper::SENSOR_RESOLUTION, 1e-6),
     ));
-    rows
+    Ok(rows)
 }
 
 fn print_table(out: &mut impl Write, base: &CircleScenario, rows: &[Row]) -> io::Result<()> {
     writeln!(
         out,
-        "PID / reversed-integral radial error, max and rms (paper: {:.2}, {:.2}); base: {:?}, \
+        "PID / reversed-integral radial error, max and rms (paper: {:.2}, {:.2}); base: {}, \
          F_c = {} N, {:.1} Hz, {} s per revolution\n",
         paper::reported::MAX_RATIO,
         paper::reported::RMS_RATIO,
-        base.friction,
-        base.coulomb,
+        base.axis.friction_name(),
+        base.axis.coulomb(),
         base.bandwidth / (2.0 * std::f64::consts::PI),
         base.circle_period
     )?;
@@ -145,13 +150,13 @@ fn summary(base: &CircleScenario, rows: &[Row]) -> serde_json::Value {
         });
         serde_json::json!({
             "varied": r.label,
-            "scenario": r.scenario,
+            "scenario": common::scenario_json(&r.scenario),
             "tracked": r.comparison.is_some(),
             "result": result,
         })
     };
     serde_json::json!({
-        "base": base,
+        "base": common::scenario_json(base),
         "paper_ratio": { "max": paper::reported::MAX_RATIO, "rms": paper::reported::RMS_RATIO },
         "rows": rows.iter().map(row).collect::<Vec<_>>(),
     })

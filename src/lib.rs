@@ -8,7 +8,8 @@
 //! - [`kinematics`]: the 3-PRPS manipulator and a Stewart-Gough platform;
 //! - [`trajectories`]: reference generators and fine interpolation;
 //! - here: a [`Drive`] (controller + actuator + sensors), the multi-rate [`ClosedLoop`] of the
-//!   manipulator, the paper's constants ([`paper`]), gain design ([`tuning`]), the circle
+//!   manipulator, gain design for any axis ([`design`]), the paper's constants ([`paper`]) and
+//!   its gains ([`tuning`]), the circle
 //!   experiment ([`CircleScenario`]), the integrator as a friction estimator
 //!   ([`EstimateScenario`], Fig. 2), figures of merit ([`ErrorStats`], [`radial_errors`]),
 //!   and plots ([`figures`]);
@@ -28,6 +29,7 @@ pub use stiction_kinematics as kinematics;
 pub use stiction_plants as plants;
 pub use stiction_trajectories as trajectories;
 
+pub mod design;
 mod error;
 pub mod paper;
 pub mod simulation;
@@ -36,13 +38,13 @@ pub use error::Error;
 pub use paper::{
     Case, CaseResult, CircleRun, CircleScenario, Comparison, Condition, EstimateRun,
     EstimateScenario, FrictionKind, Method, MethodComparison, MethodController, MethodDesign,
-    NominalFriction, PathKind, PointToPoint, slotine_li, tuning,
+    NominalFriction, PathKind, PointToPoint, tuning,
 };
 #[cfg(feature = "figures")]
 pub use simulation::figures;
 pub use simulation::{
-    ClosedLoop, Drive, ErrorStats, PlateSample, RadialSample, Rates, Record, SensingConfig, Tick,
-    Travel, angular_distance, distance_to_multiple, peak_angles, radial_errors,
+    Axis, ClosedLoop, Drive, ErrorStats, PlateSample, RadialSample, Rates, Record, SensingConfig,
+    Tick, Travel, angular_distance, distance_to_multiple, peak_angles, radial_errors,
 };
 
 /// The README's Rust examples, compiled and run as doc tests.

@@ -116,7 +116,7 @@ fn the_command_band_leaves_exactly_the_real_reversals() {
         condition: Condition::Nominal,
         method: Method::Pid,
     };
-    let design = comparison.design(&case);
+    let design = comparison.design(&case).unwrap();
     let record = comparison.record(&case, &design).unwrap();
     let mut raw_spurious = 0;
     for joint in 0..3 {

@@ -11,9 +11,14 @@ use stiction::{CircleScenario, EstimateScenario, FrictionKind, distance_to_multi
 const STICTION_MODELS: [FrictionKind; 3] =
     [FrictionKind::Stribeck, FrictionKind::Karnopp, FrictionKind::LuGre];
 
+/// The paper's scenario with the preset `friction` at the paper's 0.4 N.
+fn with_friction(friction: FrictionKind) -> CircleScenario {
+    CircleScenario::paper().with_friction(friction, 0.4).unwrap()
+}
+
 fn assert_beats_paper_ratios(scenario: &CircleScenario) {
     let c = scenario.compare().unwrap();
-    let label = format!("{:?}, {} m noise", scenario.friction, scenario.noise_std);
+    let label = format!("{}, {} m noise", scenario.axis.friction_name(), scenario.noise_std);
     assert!(
         c.max_ratio() >= paper::reported::MAX_RATIO,
         "{label}: max ratio {:.2} < {:.2} (PID {:.4} mm, reversed {:.4} mm)",
@@ -34,15 +39,14 @@ fn assert_beats_paper_ratios(scenario: &CircleScenario) {
 #[test]
 fn reversed_integral_beats_pid_by_the_papers_ratios() {
     for friction in STICTION_MODELS {
-        assert_beats_paper_ratios(&CircleScenario { friction, ..CircleScenario::paper() });
+        assert_beats_paper_ratios(&with_friction(friction));
     }
 }
 
 #[test]
 fn the_ratios_hold_with_quantization_and_noise() {
     for friction in STICTION_MODELS {
-        let scenario = CircleScenario { friction, ..CircleScenario::paper() }
-            .with_sensor(paper::SENSOR_RESOLUTION, 1e-6);
+        let scenario = with_friction(friction).with_sensor(paper::SENSOR_RESOLUTION, 1e-6);
         assert_beats_paper_ratios(&scenario);
     }
 }
@@ -53,9 +57,7 @@ fn pid_error_peaks_recur_every_60_degrees() {
     // grows after its reversal until the controller breaks it away, so each peak follows its
     // reversal by the same lag. Six peaks, one per reversal, on a 60-degree comb.
     for friction in STICTION_MODELS {
-        let run = CircleScenario { friction, ..CircleScenario::paper() }
-            .run(stiction::Method::Pid)
-            .unwrap();
+        let run = with_friction(friction).run(stiction::Method::Pid).unwrap();
         let peaks = &run.peak_angles;
         assert_eq!(peaks.len(), 6);
         let lags: Vec<f64> = peaks.iter().map(|a| a.rem_euclid(60.0)).collect();

@@ -266,12 +266,6 @@ pub fn min_measured_time() -> f64 {
     MIN_MEASURED_HOST_SAMPLES * stiction::paper::rates().coarse_period()
 }
 
-/// The pole placement is designed in continuous time; sampled at `h` its poles stay close to
-/// the design while the bandwidth is at most this fraction of the sample rate (`ω h <= 2π / 20
-/// ≈ 0.31`; the default 20 Hz at 1 kHz gives 0.13). Beyond, the sampled loop's delay and zero-
-/// order hold dominate and the comparison says more about sampling than about friction.
-pub const MAX_BANDWIDTH_FRACTION: f64 = 1.0 / 20.0;
-
 /// Checks that a circle run of `duration` (s) fits in one record (`stiction::Rates::max_duration`).
 ///
 /// # Errors
@@ -344,41 +338,41 @@ impl CircleArgs {
     /// range. The library validates the friction level and the sensor when it builds them.
     ///
     /// # Errors
-    /// A period too short or too long, a bandwidth that is not positive.
-    pub fn scenario(&self) -> Result<CircleScenario, OptionError> {
+    /// A period too short or too long, a bandwidth that is not positive, an invalid friction
+    /// level.
+    pub fn scenario(&self) -> Result<CircleScenario, Box<dyn std::error::Error>> {
         let base = CircleScenario::paper();
         let period = checked("--period", self.period, validate::positive)?;
         let shortest = min_measured_time() / base.measured_revolutions;
         check_measured("--period", period, shortest, " s")?;
         let bandwidth_hz = checked("--bandwidth-hz", self.bandwidth_hz, validate::positive)?;
         let scenario = CircleScenario {
-            friction: self.friction.into(),
-            coulomb: self.coulomb,
             circle_period: period,
             resolution: self.sensor.resolution,
             noise_std: self.sensor.noise,
             seed: self.sensor.seed,
             bandwidth: 2.0 * std::f64::consts::PI * bandwidth_hz,
-            ..base
+            ..base.with_friction(self.friction.into(), self.coulomb).map_err(explain)?
         };
         check_duration("--period", period, scenario.duration())?;
-        warn_bandwidth(bandwidth_hz);
+        warn_design(&scenario)?;
         Ok(scenario)
     }
 }
 
-/// Warns on stderr when `bandwidth_hz` lies beyond [`MAX_BANDWIDTH_FRACTION`] of the sample rate.
-pub fn warn_bandwidth(bandwidth_hz: f64) {
-    let rate = 1.0 / stiction::paper::rates().control_period().seconds();
-    let limit = MAX_BANDWIDTH_FRACTION * rate;
-    if bandwidth_hz > limit {
-        eprintln!(
-            "warning: --bandwidth-hz: {bandwidth_hz} Hz is above 1/{} of the {rate} Hz sample \
-             rate ({limit} Hz), where the continuous pole placement no longer describes the \
-             sampled loop; the results are not comparable with the paper's",
-            1.0 / MAX_BANDWIDTH_FRACTION
-        );
+/// Warns on stderr, naming `--bandwidth-hz`, about what the sampled loop of the scenario's
+/// pole placement does not deliver (see `stiction::design`): a bandwidth beyond a twentieth of
+/// the sample rate, where the comparison says more about sampling than about friction, or an
+/// unstable loop.
+///
+/// # Errors
+/// An invalid axis or bandwidth.
+pub fn warn_design(scenario: &CircleScenario) -> Result<(), Box<dyn std::error::Error>> {
+    let design = scenario.pole_placement().map_err(explain)?;
+    for warning in design.warnings(Some(scenario.velocity_filter)) {
+        eprintln!("warning: --bandwidth-hz: {warning}");
     }
+    Ok(())
 }
 
 /// Why a comparison is not a result: the plate did not follow the circle under one of the laws
@@ -421,4 +415,24 @@ pub fn write_paths(out: &mut impl Write, paths: &[PathBuf]) -> io::Result<()> {
         writeln!(out, "wrote {}", path.display())?;
     }
     Ok(())
+}
+
+/// The scenario's settings for a JSON summary.
+pub fn scenario_json(s: &CircleScenario) -> serde_json::Value {
+    serde_json::json!({
+        "friction": s.axis.friction_name().to_lowercase(),
+        "coulomb": s.axis.coulomb(),
+        "mass": s.axis.actuator.mass,
+        "force_constant": s.axis.actuator.force_constant,
+        "current_limit": s.axis.actuator.current_limit,
+        "substeps": s.axis.actuator_config().substeps,
+        "circle_period": s.circle_period,
+        "warmup_revolutions": s.warmup_revolutions,
+        "measured_revolutions": s.measured_revolutions,
+        "resolution": s.resolution,
+        "noise_std": s.noise_std,
+        "seed": s.seed,
+        "bandwidth": s.bandwidth,
+        "velocity_filter": s.velocity_filter,
+    })
 }

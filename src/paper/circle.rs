@@ -6,29 +6,26 @@
 //! PID with the same gains; the radial error of the measured plate centre is compared.
 
 use nalgebra::Vector3;
-use serde::Serialize;
 use stiction_controllers::{Controller, PidConfig};
 use stiction_kinematics::{ParallelMechanism, ThreePrps, ThreePrpsParams};
 use stiction_plants::{
-    Actuator, ActuatorConfig, Friction, FrictionModel, PositionSensorConfig,
-    VelocityEstimatorConfig, VelocityFilter,
+    PositionSensorConfig, StribeckConfig, VelocityEstimatorConfig, VelocityFilter,
 };
 use stiction_trajectories::{Circle, Trajectory};
 
-use super::{FrictionKind, Method, MethodDesign, constants as paper, tuning::PolePlacement};
+use super::{FrictionKind, Method, MethodDesign, constants as paper, tuning};
 use crate::Error;
+use crate::design::PolePlacement;
 use crate::simulation::{
-    ClosedLoop, Drive, ErrorStats, RadialSample, Record, SensingConfig, Travel, peak_angles,
+    Axis, ClosedLoop, Drive, ErrorStats, RadialSample, Record, SensingConfig, Travel, peak_angles,
     radial_errors,
 };
 
 /// Everything the circle experiment can vary; [`CircleScenario::paper`] gives the defaults.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub struct CircleScenario {
-    /// Friction model of every joint.
-    pub friction: FrictionKind,
-    /// Coulomb level `F_c`, N.
-    pub coulomb: f64,
+    /// The plant of every joint: actuator and friction.
+    pub axis: Axis,
     /// Period of one revolution at full speed, s.
     pub circle_period: f64,
     /// Full-speed revolutions run before measuring (after the ramp-in), so that the
@@ -46,29 +43,38 @@ pub struct CircleScenario {
     pub bandwidth: f64,
     /// Time constant of the velocity estimate's low-pass filter, s.
     pub velocity_filter: f64,
-    /// Plant integration sub-steps per control period.
-    pub substeps: u32,
 }
 
 impl CircleScenario {
-    /// The paper's experiment as reconstructed here: Stribeck friction with stiction at 0.4 N,
-    /// a 1 s circle, one warm-up and one measured revolution, an ideal sensor, a 20 Hz pole
-    /// placement and a 1 ms velocity filter.
+    /// The paper's experiment as reconstructed here: the paper's coil with Stribeck friction
+    /// (`F_c` = 0.4 N, stiction at 0.6 N) and 10 sub-steps per period, a 1 s circle, one
+    /// warm-up and one measured revolution, an ideal sensor, a 20 Hz pole placement and a 1 ms
+    /// velocity filter.
     #[must_use]
     pub fn paper() -> Self {
         Self {
-            friction: FrictionKind::Stribeck,
-            coulomb: 0.4,
+            axis: Axis {
+                actuator: paper::actuator(),
+                friction: StribeckConfig::paper(0.4).build().expect("the preset is valid").into(),
+            },
             circle_period: paper::CIRCLE_PERIOD,
             warmup_revolutions: 1.0,
             measured_revolutions: 1.0,
             resolution: 0.0,
             noise_std: 0.0,
             seed: 1,
-            bandwidth: PolePlacement::PAPER_BANDWIDTH,
+            bandwidth: tuning::PAPER_BANDWIDTH,
             velocity_filter: 1e-3,
-            substeps: 10,
         }
+    }
+
+    /// The same scenario with the preset model of `kind` at Coulomb level `coulomb` (N) on every
+    /// joint, on the same actuator.
+    ///
+    /// # Errors
+    /// An invalid level (negative or not finite).
+    pub fn with_friction(self, kind: FrictionKind, coulomb: f64) -> Result<Self, Error> {
+        Ok(Self { axis: Axis { friction: kind.build(coulomb)?, ..self.axis }, ..self })
     }
 
     /// The same scenario with the paper's 5 µm sensor resolution and `noise_std` (m) of noise.
@@ -77,12 +83,21 @@ impl CircleScenario {
         Self { resolution, noise_std, ..self }
     }
 
+    /// The gain design on this scenario's axis at its bandwidth.
+    ///
+    /// # Errors
+    /// A non-positive mass, force constant or bandwidth.
+    pub fn pole_placement(&self) -> Result<PolePlacement, Error> {
+        Ok(PolePlacement::of(&self.axis.actuator, self.bandwidth)?)
+    }
+
     /// The PID configuration shared by both laws: pole-placement gains, derivative from the
     /// command and estimated velocities, the actuator's current limit, clamping anti-windup.
-    #[must_use]
-    pub fn pid_config(&self) -> PidConfig<f64> {
-        let limit = ActuatorConfig::<f64>::paper().current_limit;
-        PolePlacement::paper_axis().with_bandwidth(self.bandwidth).pid_config(limit)
+    ///
+    /// # Errors
+    /// As [`pole_placement`](Self::pole_placement).
+    pub fn pid_config(&self) -> Result<PidConfig<f64>, Error> {
+        Ok(self.pole_placement()?.pid_config(self.axis.actuator.current_limit))
     }
 
     /// The time of the ramp-in plus the warm-up, after which errors are measured, s.
@@ -98,12 +113,14 @@ impl CircleScenario {
     }
 
     /// The design of every method's controller on this scenario's axis:
-    /// [`pid_config`](Self::pid_config) and the compensators for this scenario's friction (see
+    /// [`pid_config`](Self::pid_config) and the compensators for the axis's friction (see
     /// [`MethodDesign::paper`]).
-    #[must_use]
-    pub fn design(&self) -> MethodDesign {
-        let pole = PolePlacement::paper_axis().with_bandwidth(self.bandwidth);
-        MethodDesign::paper(self.pid_config(), &pole, self.friction, self.coulomb)
+    ///
+    /// # Errors
+    /// As [`pole_placement`](Self::pole_placement).
+    pub fn design(&self) -> Result<MethodDesign, Error> {
+        let pole = self.pole_placement()?;
+        Ok(MethodDesign::paper(&pole, self.axis.actuator.current_limit, &self.axis.friction))
     }
 
     /// Runs the experiment under `method`, designed by [`design`](Self::design).
@@ -111,7 +128,7 @@ impl CircleScenario {
     /// # Errors
     /// An invalid option (a negative friction level, a non-positive period, ...).
     pub fn run(&self, method: Method) -> Result<CircleRun, Error> {
-        let design = self.design();
+        let design = self.design()?;
         let record = self.simulate(|| design.build(method))?;
         Ok(CircleRun::new(method, self, record))
     }
@@ -169,26 +186,16 @@ impl CircleScenario {
         C: Controller<f64>,
         P: Trajectory<Scalar = f64, Point = Vector3<f64>>,
     {
-        let friction = self.friction.build(self.coulomb)?;
-        let actuator = self.actuator(&friction);
-        let mut closed_loop = ClosedLoop::new(mechanism, path, paper::rates(), |joint, start| {
-            let drive_actuator = Actuator::new(actuator, friction)?;
-            Drive::new(controller()?, drive_actuator, &self.sensing(joint), start)
+        let mut closed_loop = ClosedLoop::new(mechanism, path, self.rates(), |joint, start| {
+            Drive::new(controller()?, self.axis.build()?, &self.sensing(joint), start)
         })?;
         closed_loop.run(duration)
     }
 
-    /// The paper's actuator with at least this scenario's sub-steps: more when the friction
-    /// model needs them on this mass (Karnopp's band needs 7 at 0.4 N, 11 at 0.6 N).
-    fn actuator(&self, friction: &Friction<f64>) -> ActuatorConfig<f64> {
-        let config = ActuatorConfig { substeps: self.substeps, ..ActuatorConfig::paper() };
-        let needed = friction
-            .max_substep(config.mass, config.damping)
-            .map_or(1.0, |limit| (config.period.seconds() / limit.seconds).ceil());
-        // At most the bound, so that a model needing more is rejected by `Actuator::new` naming
-        // its friction parameter, not the sub-steps the user never set.
-        let needed = needed.min(f64::from(ActuatorConfig::<f64>::MAX_SUBSTEPS));
-        ActuatorConfig { substeps: config.substeps.max(needed as u32), ..config }
+    /// The paper's multi-rate schedule ([`paper::rates`]) at this axis's control period.
+    fn rates(&self) -> crate::simulation::Rates {
+        let ticks = paper::CONTROL_TICKS_PER_HOST_PERIOD;
+        crate::simulation::Rates::new(self.axis.actuator.period, ticks, ticks)
     }
 
     fn sensing(&self, joint: usize) -> SensingConfig {
@@ -200,7 +207,7 @@ impl CircleScenario {
                 seed: self.seed + joint as u64,
             },
             velocity: VelocityEstimatorConfig {
-                period: paper::actuator().period.seconds(),
+                period: self.axis.actuator.period.seconds(),
                 filter: VelocityFilter::FirstOrder { time_constant: self.velocity_filter },
             },
         }

@@ -21,9 +21,7 @@ use serde::Serialize;
 use stiction_kinematics::{ParallelMechanism, ThreePrps, ThreePrpsParams};
 use stiction_trajectories::{Sequence, Shape, Trajectory};
 
-use super::{
-    CircleScenario, FrictionKind, Method, MethodDesign, constants as paper, tuning::PolePlacement,
-};
+use super::{CircleScenario, FrictionKind, Method, MethodDesign, constants as paper};
 use crate::Error;
 use crate::simulation::{ErrorStats, Record, radial_errors};
 
@@ -202,10 +200,11 @@ pub struct CaseResult {
 /// assert!(feedforward.error.max < 0.1 * pid.error.max);
 /// # Ok::<(), stiction::Error>(())
 /// ```
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub struct MethodComparison {
-    /// The circle experiment: its nominal friction level, timing, sensor seed, bandwidth, filter
-    /// and sub-steps apply to both paths (its friction kind and sensor are set per case).
+    /// The circle experiment: its actuator, nominal friction level (its friction's Coulomb
+    /// level), timing, sensor seed, bandwidth and filter apply to both paths (the friction
+    /// model and the sensor are set per case).
     pub circle: CircleScenario,
     /// The point-to-point path.
     pub point_to_point: PointToPoint,
@@ -249,25 +248,32 @@ impl MethodComparison {
     }
 
     /// The circle scenario of `case`: its friction kind, the plant's level and the sensor.
-    #[must_use]
-    pub fn scenario(&self, case: &Case) -> CircleScenario {
+    ///
+    /// # Errors
+    /// An invalid nominal friction level.
+    pub fn scenario(&self, case: &Case) -> Result<CircleScenario, Error> {
         let (resolution, noise_std) = match case.condition {
             Condition::Sensor => (self.sensor_resolution, self.sensor_noise),
             _ => (0.0, 0.0),
         };
-        CircleScenario {
-            friction: case.friction,
-            coulomb: self.circle.coulomb * case.condition.friction_scale(),
-            ..self.circle
-        }
-        .with_sensor(resolution, noise_std)
+        let level = self.nominal_coulomb() * case.condition.friction_scale();
+        Ok(self.circle.with_friction(case.friction, level)?.with_sensor(resolution, noise_std))
+    }
+
+    /// The nominal Coulomb level, N: that of the circle's friction.
+    #[must_use]
+    pub fn nominal_coulomb(&self) -> f64 {
+        self.circle.axis.coulomb()
     }
 
     /// The design of `case`'s controllers: nominal friction of its kind, whatever the plant's.
-    #[must_use]
-    pub fn design(&self, case: &Case) -> MethodDesign {
-        let pole = PolePlacement::paper_axis().with_bandwidth(self.circle.bandwidth);
-        MethodDesign::paper(self.circle.pid_config(), &pole, case.friction, self.circle.coulomb)
+    ///
+    /// # Errors
+    /// An invalid axis, bandwidth or nominal friction level.
+    pub fn design(&self, case: &Case) -> Result<MethodDesign, Error> {
+        let pole = self.circle.pole_placement()?;
+        let nominal = case.friction.build(self.nominal_coulomb())?;
+        Ok(MethodDesign::paper(&pole, self.circle.axis.actuator.current_limit, &nominal))
     }
 
     /// Runs one case with its [`design`](Self::design).
@@ -276,7 +282,7 @@ impl MethodComparison {
     /// An invalid setting (a negative friction level, a non-positive period, ...) or a path out
     /// of reach.
     pub fn run(&self, case: &Case) -> Result<CaseResult, Error> {
-        let record = self.record(case, &self.design(case))?;
+        let record = self.record(case, &self.design(case)?)?;
         Ok(CaseResult {
             case: *case,
             error: self.evaluate(case, &record),
@@ -290,7 +296,7 @@ impl MethodComparison {
     /// # Errors
     /// As [`run`](Self::run).
     pub fn record(&self, case: &Case, design: &MethodDesign) -> Result<Record, Error> {
-        let scenario = self.scenario(case);
+        let scenario = self.scenario(case)?;
         let mechanism = CircleScenario::mechanism()?;
         match case.path {
             PathKind::Circle => {
@@ -312,7 +318,7 @@ impl MethodComparison {
         let home = Vector3::new(0.0, 0.0, ThreePrpsParams::<f64>::default().home_height);
         match case.path {
             PathKind::Circle => {
-                let from = self.scenario(case).measure_from();
+                let from = self.circle.measure_from();
                 let radial = radial_errors(&record.plate, home, paper::CIRCLE_RADIUS, from);
                 ErrorStats::of(radial.iter().map(|s| s.error))
             }

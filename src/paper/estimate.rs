@@ -10,8 +10,9 @@ use stiction_plants::{Actuator, ActuatorConfig, CoulombConfig, PositionSensorCon
 use stiction_plants::{VelocityEstimatorConfig, VelocityFilter};
 use stiction_trajectories::{Reversals, Sine, Trajectory};
 
-use super::{constants as paper, tuning::PolePlacement};
+use super::{constants as paper, tuning};
 use crate::Error;
+use crate::design::PolePlacement;
 use crate::simulation::{Drive, SensingConfig};
 
 /// One axis of the paper's actuator with pure Coulomb friction (Eq. 1) following a sine under a
@@ -46,7 +47,7 @@ impl EstimateScenario {
             amplitude: paper::CIRCLE_RADIUS,
             frequency: paper::FIG2_SINE_FREQUENCY,
             duration: 6.0,
-            bandwidth: PolePlacement::PAPER_BANDWIDTH,
+            bandwidth: tuning::PAPER_BANDWIDTH,
             resolution: 0.0,
             noise_std: 0.0,
             seed: 1,
@@ -60,7 +61,7 @@ impl EstimateScenario {
     pub fn run(&self) -> Result<EstimateRun, Error> {
         let sine = Sine::builder(self.amplitude, 1.0 / self.frequency).build()?;
         let actuator = ActuatorConfig::paper();
-        let pole = PolePlacement::paper_axis().with_bandwidth(self.bandwidth);
+        let pole = PolePlacement::of(&actuator, self.bandwidth)?;
         let config = pole.pid_config(actuator.current_limit);
         let friction = CoulombConfig::new(self.coulomb).build()?;
         let sensing = SensingConfig {

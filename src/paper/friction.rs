@@ -5,6 +5,7 @@ use stiction_controllers::FrictionMap;
 use stiction_plants::{CoulombConfig, Friction, KarnoppConfig, LuGreConfig, StribeckConfig};
 
 use crate::Error;
+use crate::simulation::Axis;
 
 /// The friction model of every joint.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
@@ -37,6 +38,15 @@ impl FrictionKind {
             Self::LuGre => LuGreConfig::paper(coulomb).build()?.into(),
         })
     }
+
+    /// The paper's axis ([`actuator`](super::actuator)) with this model at Coulomb level
+    /// `coulomb` (N).
+    ///
+    /// # Errors
+    /// An invalid level (negative or not finite).
+    pub fn axis(self, coulomb: f64) -> Result<Axis, Error> {
+        Ok(Axis { actuator: super::actuator(), friction: self.build(coulomb)? })
+    }
 }
 
 /// The friction a model-based compensator assumes for a joint: the plant's friction kind at its
@@ -56,25 +66,41 @@ pub struct NominalFriction {
 }
 
 impl NominalFriction {
-    /// The nominal friction of `kind` at Coulomb level `coulomb` (N).
+    /// The nominal friction of `kind` at Coulomb level `coulomb` (N): that of its preset model.
+    ///
+    /// # Errors
+    /// An invalid level (negative or not finite).
+    pub fn of(kind: FrictionKind, coulomb: f64) -> Result<Self, Error> {
+        Ok(Self::of_model(&kind.build(coulomb)?))
+    }
+
+    /// The friction a compensator assumes for a joint with `friction`: its static (or
+    /// steady-state) map, and the bristle parameters of the LuGre model, or for any other
+    /// model those of the LuGre preset at its Coulomb level.
     #[must_use]
-    pub fn of(kind: FrictionKind, coulomb: f64) -> Self {
-        let lugre = LuGreConfig::<f64>::paper(coulomb);
-        let map = match kind {
-            FrictionKind::Coulomb => {
-                let c = CoulombConfig::<f64>::paper(coulomb);
-                FrictionMap::coulomb(c.coulomb, c.viscous)
+    pub fn of_model(friction: &Friction<f64>) -> Self {
+        let stribeck = |s: StribeckConfig<f64>| {
+            FrictionMap::stribeck(s.coulomb, s.stiction, s.stribeck_velocity, s.viscous)
+        };
+        let (map, lugre) = match friction {
+            Friction::Coulomb(m) => {
+                let c = m.config();
+                (FrictionMap::coulomb(c.coulomb, c.viscous), LuGreConfig::paper(c.coulomb))
             }
-            FrictionKind::Stribeck | FrictionKind::Karnopp => {
-                let s = StribeckConfig::<f64>::paper(coulomb);
-                FrictionMap::stribeck(s.coulomb, s.stiction, s.stribeck_velocity, s.viscous)
+            Friction::Stribeck(m) => (stribeck(m.config()), LuGreConfig::paper(m.config().coulomb)),
+            Friction::Karnopp(m) => {
+                let s = m.config().map;
+                (stribeck(s), LuGreConfig::paper(s.coulomb))
             }
-            FrictionKind::LuGre => FrictionMap::stribeck(
-                lugre.coulomb,
-                lugre.stiction,
-                lugre.stribeck_velocity,
-                lugre.viscous,
-            ),
+            Friction::Dahl(m) => {
+                let d = m.config();
+                let lugre = LuGreConfig { stiffness: d.stiffness, ..LuGreConfig::paper(d.coulomb) };
+                (FrictionMap::coulomb(d.coulomb, 0.0), lugre)
+            }
+            Friction::LuGre(m) => {
+                let l = m.config();
+                (FrictionMap::stribeck(l.coulomb, l.stiction, l.stribeck_velocity, l.viscous), l)
+            }
         };
         Self { map, stiffness: lugre.stiffness, damping: lugre.damping }
     }

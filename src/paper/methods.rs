@@ -7,7 +7,7 @@
 //! | --- | --- |
 //! | [`Method::Pid`] | the conventional PID |
 //! | [`Method::ReversedIntegral`] | the same PID with a reversed integrator (Eqs. 11-16), command-velocity sign |
-//! | [`Method::SlotineLi`] | the adaptive law of Eqs. 2 and 8, parameters from [`slotine_li`] |
+//! | [`Method::SlotineLi`] | the adaptive law of Eqs. 2 and 8, parameters from [`PolePlacement::slotine_li`] |
 //! | [`Method::FrictionFeedforward`] | PID + model-based feed-forward of the nominal friction map and mass |
 //! | [`Method::DisturbanceObserver`] | PID + Ohnishi's disturbance observer on the nominal mass |
 //! | [`Method::LuGreObserver`] | PID + LuGre-observer compensation with the nominal LuGre model |
@@ -24,8 +24,11 @@ use stiction_controllers::{
     VelocitySource,
 };
 
-use super::{FrictionKind, NominalFriction, tuning::PolePlacement};
+use stiction_plants::Friction;
+
+use super::NominalFriction;
 use crate::Error;
+use crate::design::PolePlacement;
 
 /// A friction-compensation method: a feedback law, possibly with a compensator.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]
@@ -74,30 +77,6 @@ impl Method {
     }
 }
 
-/// The Slotine-Li parameters that match the pole-placement PID.
-///
-/// Away from reversals the law of Eq. 2 with the adaptation of Eq. 8 is linear:
-/// `u = m̂ x_d'' + (K_D + m̂ Λ) e' + (K_D Λ + Γ) e + Γ Λ ∫e` (Eq. 10's expansion, with the
-/// `m̂ Λ e'` part of `m̂ x_r''` written out). With `m̂ = m / K_t` the closed loop's characteristic
-/// polynomial is `m s³ + (m Λ + K_t K_D) s² + K_t (K_D Λ + Γ) s + K_t Γ Λ`; placing its three
-/// roots at `-ω` like the PID's gives the unique solution
-///
-/// ```text
-/// Λ = ω,   K_D = 2 m ω / K_t,   Γ = m ω² / K_t
-/// ```
-///
-/// so that `K_P = K_D Λ + Γ = 3 m ω² / K_t` and `K_I = Γ Λ = m ω³ / K_t` are the PID's (Eq. 10,
-/// and Eq. 16's reversed integral has the PID's `K_I`), and the total derivative gain
-/// `K_D + m̂ Λ = 3 m ω / K_t` is the PID's `K_D`. (Taking `K_D` equal to the PID's instead leaves
-/// `K_D Λ² - K_P Λ + K_I = 0` without a real root for these gains.) The sign is the command
-/// velocity's, as for the reversed integral.
-#[must_use]
-pub fn slotine_li(pole: &PolePlacement) -> SlotineLiConfig<f64> {
-    let scale = pole.mass / pole.force_constant;
-    let w = pole.bandwidth;
-    SlotineLiConfig::new(scale, 2.0 * scale * w, w, scale * w * w)
-}
-
 /// Everything the seven methods are built from; [`MethodDesign::paper`] gives the comparison's.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct MethodDesign {
@@ -120,9 +99,10 @@ pub struct MethodDesign {
 }
 
 impl MethodDesign {
-    /// The comparison's design for an axis of `pole`'s mass and force constant whose friction is
-    /// nominally of `kind` at level `coulomb` (N): `pid` (the scenario's pole-placement PID),
-    /// Slotine-Li from [`slotine_li`] within the PID's limits, and for the compensators:
+    /// The comparison's design for an axis of `pole`'s mass and force constant, a current limit
+    /// of `current_limit` (A) and nominally the given `friction`: the pole-placement PID
+    /// ([`PolePlacement::pid_config`]), Slotine-Li from [`PolePlacement::slotine_li`] within the
+    /// PID's limits, and for the compensators:
     ///
     /// - feed-forward of the [`NominalFriction`] map and the mass, at the command velocity with
     ///   a hard sign beyond the band;
@@ -133,7 +113,7 @@ impl MethodDesign {
     /// - LuGre observer of the nominal LuGre model, driven by the measured velocity as published,
     ///   with `k = 100 /s`: an error of 20 µm (twice the presliding length `F_c / σ₀`) swings the
     ///   stuck bristle estimate across its whole range, `±F_c / σ₀`, in 10 ms;
-    /// - dither of `F_c / K_t` (0.5 A at 0.4 N) at 100 Hz, five times the loop's bandwidth;
+    /// - dither of the nominal `F_c / K_t` (0.5 A at 0.4 N) at 100 Hz, five times the loop's bandwidth;
     /// - [`COMMAND_BAND`] for every law that takes the command velocity's sign: the reversed
     ///   integral's and Slotine-Li's direction latch, the feed-forward's sign.
     ///
@@ -144,21 +124,17 @@ impl MethodDesign {
     /// (above the breakaway force) lowers errors further, with a current ripple of 0.5 A rms from
     /// sample to sample.
     #[must_use]
-    pub fn paper(
-        pid: PidConfig<f64>,
-        pole: &PolePlacement,
-        kind: FrictionKind,
-        coulomb: f64,
-    ) -> Self {
-        let friction = NominalFriction::of(kind, coulomb);
-        let (mass, force_constant) = (pole.mass, pole.force_constant);
+    pub fn paper(pole: &PolePlacement, current_limit: f64, friction: &Friction<f64>) -> Self {
+        let pid = pole.pid_config(current_limit);
+        let friction = NominalFriction::of_model(friction);
+        let (mass, force_constant) = (pole.mass(), pole.force_constant());
         Self {
             pid,
             slotine_li: SlotineLiConfig {
                 output_limits: pid.output_limits,
                 velocity: VelocitySource::Command,
                 hysteresis: COMMAND_BAND,
-                ..slotine_li(pole)
+                ..pole.slotine_li()
             },
             feedforward: FeedforwardConfig {
                 mass,
@@ -177,7 +153,7 @@ impl MethodDesign {
                 100.0,
                 force_constant,
             ),
-            dither: DitherConfig::new(coulomb / force_constant, 100.0),
+            dither: DitherConfig::new(friction.map.coulomb / force_constant, 100.0),
             reversal_hysteresis: COMMAND_BAND,
         }
     }
@@ -286,58 +262,26 @@ impl Controller<f64> for MethodController {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::tuning::least_damping_ratio;
+    use crate::FrictionKind;
     use approx::assert_relative_eq;
-    use stiction_controllers::Gains;
-
-    #[test]
-    fn slotine_li_matches_the_pole_placement_pid() {
-        for hz in [10.0, 20.0, 40.0] {
-            let pole = PolePlacement::paper_axis().with_bandwidth(2.0 * core::f64::consts::PI * hz);
-            let pid = pole.gains();
-            let c = slotine_li(&pole);
-            // Eq. 10's mapping, and the derivative gain including m̂ Λ; rounding only.
-            assert_relative_eq!(c.kd * c.lambda + c.gamma, pid.kp, max_relative = 1e-12);
-            assert_relative_eq!(c.gamma * c.lambda, pid.ki, max_relative = 1e-12);
-            assert_relative_eq!(c.kd + c.mass * c.lambda, pid.kd, max_relative = 1e-12);
-            assert_relative_eq!(c.mass, pole.mass / pole.force_constant, max_relative = 1e-15);
-            // So the linear closed loop is the PID's critically damped triple pole (the eigen
-            // solver splits a triple root by about eps^(1/3): damping within 1e-4 of 1).
-            let linear = Gains {
-                kp: c.kd * c.lambda + c.gamma,
-                ki: c.gamma * c.lambda,
-                kd: c.kd + c.mass * c.lambda,
-            };
-            let zeta = least_damping_ratio(pole.mass, pole.force_constant, &linear);
-            assert_relative_eq!(zeta, 1.0, epsilon = 1e-4);
-        }
-    }
-
-    #[test]
-    fn the_pid_derivative_gain_alone_leaves_no_real_solution() {
-        // Why K_D is not taken equal to the PID's: K_D Λ² - K_P Λ + K_I = 0 has a negative
-        // discriminant for the pole-placement gains (9 - 12 in units of (m ω² / K_t)²).
-        let g = PolePlacement::paper_axis().gains();
-        assert!(g.kp * g.kp - 4.0 * g.kd * g.ki < 0.0);
-    }
 
     #[test]
     fn nominal_friction_follows_the_plant_presets() {
-        let coulomb = NominalFriction::of(FrictionKind::Coulomb, 0.4);
+        let coulomb = NominalFriction::of(FrictionKind::Coulomb, 0.4).unwrap();
         assert_eq!((coulomb.map.coulomb, coulomb.map.stiction), (0.4, 0.4));
-        let stribeck = NominalFriction::of(FrictionKind::Karnopp, 0.4);
+        let stribeck = NominalFriction::of(FrictionKind::Karnopp, 0.4).unwrap();
         assert_relative_eq!(stribeck.map.stiction, 0.6, max_relative = 1e-15); // 1.5 * 0.4, rounded
         assert_relative_eq!(stribeck.map.viscous, 0.16, max_relative = 1e-15);
-        let lugre = NominalFriction::of(FrictionKind::LuGre, 0.4);
+        let lugre = NominalFriction::of(FrictionKind::LuGre, 0.4).unwrap();
         assert_relative_eq!(lugre.stiffness, 4e4, max_relative = 1e-12);
         assert_eq!(lugre.map, stribeck.map);
     }
 
     #[test]
     fn every_method_builds_and_reports_its_own_kind() {
-        let pole = PolePlacement::paper_axis();
-        let pid = crate::CircleScenario::paper().pid_config();
-        let design = MethodDesign::paper(pid, &pole, FrictionKind::LuGre, 0.4);
+        let pole = crate::tuning::paper_design();
+        let lugre = FrictionKind::LuGre.build(0.4).unwrap();
+        let design = MethodDesign::paper(&pole, 3.0, &lugre);
         for method in Method::ALL {
             let built = design.build(method).unwrap();
             let kind = match built {

@@ -1,13 +1,7 @@
 //! Choosing PID gains for the paper's voice-coil axis, and why the paper's own gains are not used.
 //!
-//! # The loop
-//!
-//! A current-driven axis of mass `m` and force constant `K_t` under a parallel PID has the
-//! characteristic polynomial of Eq. 17's denominator (damping `b` neglected, as in the paper):
-//!
-//! ```text
-//! m s³ + K_t K_D s² + K_t K_P s + K_t K_I
-//! ```
+//! The loop and its gain design for any axis are in [`crate::design`]; this module is about the
+//! paper's axis.
 //!
 //! # The paper's gains
 //!
@@ -28,67 +22,24 @@
 //!
 //! [`PolePlacement`] puts all three closed-loop poles at `-ω` (critical damping):
 //! `K_D = 3 m ω / K_t`, `K_P = 3 m ω² / K_t`, `K_I = m ω³ / K_t`. The reproduction uses
-//! `ω = 2π · 20 Hz` ([`PolePlacement::paper_axis()`]): `ω h ≈ 0.13` keeps the sampled loop close to
+//! `ω = 2π · 20 Hz` ([`paper_design`]): `ω h ≈ 0.13` keeps the sampled loop close to
 //! the continuous design, and the resulting PD stiffness (≈ 2.1 kN/m) lets 0.4 N of Coulomb
 //! friction deflect the axis by ≈ 0.19 mm, the size of the errors the paper reports (0.223 mm).
 //! Since the paper's claims are ratios between two controllers sharing these gains, the examples
 //! also show how the ratios move with the bandwidth.
 
-use stiction_controllers::{AntiWindup, DerivativeSource, Gains, Limits, PidConfig};
+use stiction_controllers::Gains;
 
-/// PID gains that place the three closed-loop poles of a current-driven mass at `-ω`.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct PolePlacement {
-    /// Moving mass, kg.
-    pub mass: f64,
-    /// Force constant, N/A.
-    pub force_constant: f64,
-    /// Closed-loop bandwidth `ω`, rad/s.
-    pub bandwidth: f64,
-}
+use crate::design::PolePlacement;
 
-impl PolePlacement {
-    /// The reproduction's bandwidth: a 20 Hz triple pole, rad/s.
-    pub const PAPER_BANDWIDTH: f64 = 2.0 * core::f64::consts::PI * 20.0;
+/// The reproduction's bandwidth: a 20 Hz triple pole, rad/s.
+pub const PAPER_BANDWIDTH: f64 = 2.0 * core::f64::consts::PI * 20.0;
 
-    /// The paper's voice-coil axis ([`actuator`](super::actuator): 0.044 kg, 0.8 N/A) with
-    /// [`PAPER_BANDWIDTH`](Self::PAPER_BANDWIDTH).
-    #[must_use]
-    pub fn paper_axis() -> Self {
-        let axis = super::actuator();
-        Self {
-            mass: axis.mass,
-            force_constant: axis.force_constant,
-            bandwidth: Self::PAPER_BANDWIDTH,
-        }
-    }
-
-    /// The same axis with another bandwidth `ω` (rad/s).
-    #[must_use]
-    pub fn with_bandwidth(self, bandwidth: f64) -> Self {
-        Self { bandwidth, ..self }
-    }
-
-    /// The PID every method of the paper layer starts from: these [`gains`](Self::gains), the
-    /// derivative from the command and estimated velocities, output limits of `±current_limit`
-    /// (A; unlimited if it is not a positive number), and clamping anti-windup.
-    #[must_use]
-    pub fn pid_config(&self, current_limit: f64) -> PidConfig<f64> {
-        let gains = self.gains();
-        PidConfig {
-            derivative_source: DerivativeSource::Velocities,
-            output_limits: Limits::symmetric(current_limit).unwrap_or_else(|_| Limits::unbounded()),
-            anti_windup: AntiWindup::Clamping,
-            ..PidConfig::new(gains.kp, gains.ki, gains.kd)
-        }
-    }
-
-    /// `K_P` (A/m), `K_I` (A/(m·s)) and `K_D` (A·s/m) of `(s + ω)³`.
-    #[must_use]
-    pub fn gains(&self) -> Gains<f64> {
-        let (m, kt, w) = (self.mass, self.force_constant, self.bandwidth);
-        Gains { kp: 3.0 * m * w * w / kt, ki: m * w * w * w / kt, kd: 3.0 * m * w / kt }
-    }
+/// The design of the paper's voice-coil axis ([`actuator`](super::actuator): 0.044 kg,
+/// 0.8 N/A, 1 ms) at [`PAPER_BANDWIDTH`].
+#[must_use]
+pub fn paper_design() -> PolePlacement {
+    PolePlacement::of(&super::actuator(), PAPER_BANDWIDTH).expect("the paper's axis is valid")
 }
 
 /// One reading of the paper's unitless gains, and what it implies for the loop.
@@ -164,9 +115,9 @@ mod tests {
 
     #[test]
     fn pole_placement_gives_a_critically_damped_triple_pole() {
-        let g = PolePlacement::paper_axis().gains();
+        let g = paper_design().gains();
         // Closed forms of (s + ω)³ scaled by m / K_t; rounding only.
-        let w = PolePlacement::PAPER_BANDWIDTH;
+        let w = PAPER_BANDWIDTH;
         assert_relative_eq!(g.kd * 0.8 / 0.044, 3.0 * w, max_relative = 1e-12);
         assert_relative_eq!(g.kp * 0.8 / 0.044, 3.0 * w * w, max_relative = 1e-12);
         assert_relative_eq!(g.ki * 0.8 / 0.044, w * w * w, max_relative = 1e-12);

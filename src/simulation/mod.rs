@@ -3,6 +3,7 @@
 //!
 //! Nothing here knows the paper: every number comes from the caller's configuration.
 
+mod axis;
 mod closed_loop;
 mod drive;
 #[cfg(feature = "figures")]
@@ -10,6 +11,7 @@ pub mod figures;
 mod metrics;
 mod record;
 
+pub use axis::Axis;
 pub use closed_loop::{ClosedLoop, Rates};
 pub use drive::{Drive, SensingConfig, Tick};
 pub use metrics::{

@@ -1,0 +1,242 @@
+//! Gain design for a current-driven axis: from its mass, force constant and sample period to the
+//! gains of every law here, with a check of the sampled closed loop.
+//!
+//! # The loop
+//!
+//! A current-driven axis of mass `m` and force constant `K_t` under a parallel PID has the
+//! characteristic polynomial (viscous damping neglected, as in the paper's Eq. 17)
+//!
+//! ```text
+//! m s³ + K_t K_D s² + K_t K_P s + K_t K_I
+//! ```
+//!
+//! [`PolePlacement`] puts its three roots at `-ω` (critical damping, no overshoot from the
+//! poles): `K_D = 3 m ω / K_t`, `K_P = 3 m ω² / K_t`, `K_I = m ω³ / K_t`.
+//!
+//! - The **reversed-integral PID** uses the same gains: Eq. 16 maps the Slotine-Li parameters
+//!   onto `K_P + Γ`, `K_I = Γ Λ` and `K_D`, and with the parameters below (keeping the `m̂ Λ e'`
+//!   part of the inertia feed-forward as feedback, since it is not a feed-forward at all) those
+//!   are the PID's, so the two laws differ only in the integrator's reversal.
+//! - The **Slotine-Li law** (Eqs. 2 and 8) is linear away from reversals; matching its
+//!   characteristic polynomial to `(s + ω)³` gives `Λ = ω`, `K_D = 2 m ω / K_t`,
+//!   `Γ = m ω² / K_t`, `m̂ = m / K_t` (see [`PolePlacement::slotine_li`]).
+//!
+//! # The sampled loop
+//!
+//! The design is continuous; the controller runs at the sample period `h`. [`SampledLoop`]
+//! builds the exact discrete closed loop (zero-order hold of the current, the PID as
+//! `stiction-controllers` computes it, the velocity from the backward difference of the
+//! positions through an optional first-order filter) and reports its poles. The design is
+//! close to its continuous intent while the sample rate is at least 20 times the bandwidth,
+//! `ω h <= 2π / 20` (the rule of thumb of Franklin, Powell and Workman, *Digital Control of
+//! Dynamic Systems*, ch. 11); beyond that [`PolePlacement::warnings`] says so, and it says when
+//! the sampled loop is unstable outright.
+//!
+//! ```
+//! use stiction::design::{DesignWarning, PolePlacement};
+//! use stiction::plants::ActuatorConfig;
+//!
+//! # fn main() -> Result<(), stiction::Error> {
+//! let axis = ActuatorConfig::<f64>::paper(); // 0.044 kg, 0.8 N/A, 1 ms
+//! let design = PolePlacement::of(&axis, 2.0 * std::f64::consts::PI * 20.0)?;
+//! let gains = design.gains();
+//! assert!((gains.kp - 3.0 * 0.044 * design.bandwidth().powi(2) / 0.8).abs() < 1e-9);
+//! assert!(design.warnings(None).is_empty());
+//!
+//! // 400 Hz of bandwidth on a 1 kHz loop: the sampled loop is unstable.
+//! let fast = PolePlacement::of(&axis, 2.0 * std::f64::consts::PI * 400.0)?;
+//! assert!(matches!(fast.warnings(None)[..], [_, DesignWarning::Unstable { .. }]));
+//! # Ok(())
+//! # }
+//! ```
+
+mod sampled;
+
+pub use sampled::SampledLoop;
+
+use stiction_controllers::{
+    AntiWindup, DerivativeSource, Gains, Limits, PidConfig, SlotineLiConfig,
+};
+use stiction_core::validate::positive;
+use stiction_core::{ConfigError, Period};
+use stiction_plants::ActuatorConfig;
+
+/// The largest `ω h` (bandwidth times sample period) the design trusts: a sample rate of 20
+/// times the bandwidth.
+pub const MAX_BANDWIDTH_PER_SAMPLE: f64 = 2.0 * core::f64::consts::PI / 20.0;
+
+/// Gains that place the closed-loop poles of a current-driven axis at `-ω`; validated.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PolePlacement {
+    mass: f64,
+    force_constant: f64,
+    period: Period<f64>,
+    bandwidth: f64,
+}
+
+/// Something the sampled loop of a design does not deliver.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum DesignWarning {
+    /// The bandwidth is beyond what the sample rate supports: `ω h` above
+    /// [`MAX_BANDWIDTH_PER_SAMPLE`], so the sampled poles drift from the design.
+    BandwidthBeyondSampleRate {
+        /// The design's bandwidth, rad/s.
+        bandwidth: f64,
+        /// The largest bandwidth this sample period supports, rad/s.
+        supported: f64,
+    },
+    /// The sampled closed loop is unstable: a pole on or outside the unit circle.
+    Unstable {
+        /// The largest pole magnitude.
+        spectral_radius: f64,
+    },
+}
+
+impl core::fmt::Display for DesignWarning {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        match *self {
+            Self::BandwidthBeyondSampleRate { bandwidth, supported } => write!(
+                f,
+                "bandwidth {bandwidth:.1} rad/s is beyond the {supported:.1} rad/s the sample rate supports (20 samples per radian of bandwidth)"
+            ),
+            Self::Unstable { spectral_radius } => write!(
+                f,
+                "the sampled closed loop is unstable (largest pole magnitude {spectral_radius:.3})"
+            ),
+        }
+    }
+}
+
+impl PolePlacement {
+    /// A design for an axis of `mass` (kg, `> 0`) and `force_constant` (N/A, `> 0`) sampled
+    /// every `period`, at `bandwidth` `ω` (rad/s, `> 0`).
+    ///
+    /// # Errors
+    /// A [`ConfigError`] naming `mass`, `force_constant` or `bandwidth`.
+    pub fn new(
+        mass: f64,
+        force_constant: f64,
+        period: Period<f64>,
+        bandwidth: f64,
+    ) -> Result<Self, ConfigError> {
+        Ok(Self {
+            mass: positive("mass", mass)?,
+            force_constant: positive("force_constant", force_constant)?,
+            period,
+            bandwidth: positive("bandwidth", bandwidth)?,
+        })
+    }
+
+    /// A design for `actuator`'s mass, force constant and period at `bandwidth` (rad/s).
+    ///
+    /// # Errors
+    /// As [`new`](Self::new).
+    pub fn of(actuator: &ActuatorConfig<f64>, bandwidth: f64) -> Result<Self, ConfigError> {
+        Self::new(actuator.mass, actuator.force_constant, actuator.period, bandwidth)
+    }
+
+    /// The same axis at another bandwidth (rad/s).
+    ///
+    /// # Errors
+    /// A [`ConfigError`] naming `bandwidth` unless it is positive and finite.
+    pub fn with_bandwidth(self, bandwidth: f64) -> Result<Self, ConfigError> {
+        Ok(Self { bandwidth: positive("bandwidth", bandwidth)?, ..self })
+    }
+
+    /// The moving mass, kg.
+    #[must_use]
+    pub fn mass(&self) -> f64 {
+        self.mass
+    }
+
+    /// The force constant, N/A.
+    #[must_use]
+    pub fn force_constant(&self) -> f64 {
+        self.force_constant
+    }
+
+    /// The sample period.
+    #[must_use]
+    pub fn period(&self) -> Period<f64> {
+        self.period
+    }
+
+    /// The bandwidth `ω`, rad/s.
+    #[must_use]
+    pub fn bandwidth(&self) -> f64 {
+        self.bandwidth
+    }
+
+    /// The PID's `K_P` (A/m), `K_I` (A/(m·s)) and `K_D` (A·s/m) of `(s + ω)³`.
+    #[must_use]
+    pub fn gains(&self) -> Gains<f64> {
+        let (m, kt, w) = (self.mass, self.force_constant, self.bandwidth);
+        Gains { kp: 3.0 * m * w * w / kt, ki: m * w * w * w / kt, kd: 3.0 * m * w / kt }
+    }
+
+    /// The reversed-integral PID's gains: Eq. 16 applied to [`slotine_li`](Self::slotine_li)'s
+    /// parameters, `K_P + Γ`, `Γ Λ` and `K_D + m̂ Λ` (the derivative part of the inertia
+    /// feed-forward kept as feedback); equal to [`gains`](Self::gains).
+    #[must_use]
+    pub fn reversed_gains(&self) -> Gains<f64> {
+        let law = self.slotine_li();
+        let eq16 = Gains::from_adaptive(law.kd, law.lambda, law.gamma);
+        Gains { kd: eq16.kd + law.mass * law.lambda, ..eq16 }
+    }
+
+    /// The Slotine-Li parameters whose linear part is the PID: `m̂ = m / K_t` (A·s²/m),
+    /// `Λ = ω`, `K_D = 2 m ω / K_t`, `Γ = m ω² / K_t`.
+    ///
+    /// Away from reversals the law of Eqs. 2 and 8 is `u = m̂ x_d'' + (K_D + m̂ Λ) e' +
+    /// (K_D Λ + Γ) e + Γ Λ ∫e`; with `m̂ = m / K_t` the loop's characteristic polynomial is
+    /// `m s³ + (m Λ + K_t K_D) s² + K_t (K_D Λ + Γ) s + K_t Γ Λ`, and these are its unique
+    /// parameters with three roots at `-ω`. (Taking `K_D` equal to the PID's leaves
+    /// `K_D Λ² - K_P Λ + K_I = 0` without a real root.) The sign is the command velocity's.
+    #[must_use]
+    pub fn slotine_li(&self) -> SlotineLiConfig<f64> {
+        let scale = self.mass / self.force_constant;
+        let w = self.bandwidth;
+        SlotineLiConfig::new(scale, 2.0 * scale * w, w, scale * w * w)
+    }
+
+    /// A PID with these [`gains`](Self::gains), the derivative from the command and estimated
+    /// velocities, output limits of `±current_limit` (A; unlimited if it is not a positive
+    /// number) and clamping anti-windup: the configuration every method here starts from.
+    #[must_use]
+    pub fn pid_config(&self, current_limit: f64) -> PidConfig<f64> {
+        let gains = self.gains();
+        PidConfig {
+            derivative_source: DerivativeSource::Velocities,
+            output_limits: Limits::symmetric(current_limit).unwrap_or_else(|_| Limits::unbounded()),
+            anti_windup: AntiWindup::Clamping,
+            ..PidConfig::new(gains.kp, gains.ki, gains.kd)
+        }
+    }
+
+    /// The sampled closed loop of the PID on this axis, with the velocity estimated by the
+    /// backward difference through a first-order filter of `velocity_filter` (s; `None`: the
+    /// plain difference).
+    #[must_use]
+    pub fn sampled(&self, velocity_filter: Option<f64>) -> SampledLoop {
+        SampledLoop::new(self, velocity_filter)
+    }
+
+    /// What the sampled loop (see [`sampled`](Self::sampled)) does not deliver: a bandwidth
+    /// beyond the sample rate, an unstable loop. Empty for a sound design.
+    #[must_use]
+    pub fn warnings(&self, velocity_filter: Option<f64>) -> Vec<DesignWarning> {
+        let supported = MAX_BANDWIDTH_PER_SAMPLE / self.period.seconds();
+        let mut warnings = Vec::new();
+        if self.bandwidth > supported {
+            warnings.push(DesignWarning::BandwidthBeyondSampleRate {
+                bandwidth: self.bandwidth,
+                supported,
+            });
+        }
+        let sampled = self.sampled(velocity_filter);
+        if !sampled.is_stable() {
+            warnings.push(DesignWarning::Unstable { spectral_radius: sampled.spectral_radius() });
+        }
+        warnings
+    }
+}
