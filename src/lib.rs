@@ -43,8 +43,9 @@ pub use paper::{
 #[cfg(feature = "figures")]
 pub use simulation::figures;
 pub use simulation::{
-    Axis, ClosedLoop, Drive, ErrorStats, PlateSample, RadialSample, Rates, Record, SensingConfig,
-    Tick, Travel, angular_distance, distance_to_multiple, peak_angles, radial_errors,
+    AXIS_CSV_HEADER, Axis, AxisRecord, AxisSample, ClosedLoop, Drive, ErrorStats, PlateSample,
+    RadialSample, Rates, Record, SensingConfig, Tick, Travel, angular_distance,
+    distance_to_multiple, peak_angles, radial_errors, simulate_axis,
 };
 
 /// The README's Rust examples, compiled and run as doc tests.

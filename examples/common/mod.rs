@@ -195,7 +195,22 @@ pub fn checked(
 /// # Errors
 /// The folder cannot be created or written, naming `--out`.
 pub fn check_out(folder: &Path) -> Result<(), OptionError> {
-    let fail = |e: io::Error| OptionError::new("--out", format!("{}: {e}", folder.display()));
+    check_folder("--out", folder)
+}
+
+/// Creates the folder of the file `file` given by `option` and checks that it can be written.
+///
+/// # Errors
+/// The folder cannot be created or written, naming `option`.
+pub fn check_file_folder(option: &'static str, file: &Path) -> Result<(), OptionError> {
+    match file.parent() {
+        Some(folder) if !folder.as_os_str().is_empty() => check_folder(option, folder),
+        _ => check_folder(option, Path::new(".")),
+    }
+}
+
+fn check_folder(option: &'static str, folder: &Path) -> Result<(), OptionError> {
+    let fail = |e: io::Error| OptionError::new(option, format!("{}: {e}", folder.display()));
     std::fs::create_dir_all(folder).map_err(fail)?;
     let probe = folder.join(format!(".write-test-{}", std::process::id()));
     std::fs::File::create(&probe).map_err(fail)?;

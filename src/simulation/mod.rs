@@ -10,6 +10,7 @@ mod drive;
 pub mod figures;
 mod metrics;
 mod record;
+mod single_axis;
 
 pub use axis::Axis;
 pub use closed_loop::{ClosedLoop, Rates};
@@ -19,3 +20,4 @@ pub use metrics::{
     radial_errors,
 };
 pub use record::{PlateSample, Record};
+pub use single_axis::{AXIS_CSV_HEADER, AxisRecord, AxisSample, simulate_axis};

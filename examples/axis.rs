@@ -1,0 +1,311 @@
+//! One axis, yours or the paper's, under any of the methods along a path of your choice: prints
+//! the tracking-error table, writes a figure and, with `--csv`, the time series.
+//!
+//! `cargo run --release --example axis -- --help` lists the options.
+
+mod common;
+
+use std::io::{self, Write};
+use std::path::{Path, PathBuf};
+
+use clap::{Parser, ValueEnum};
+use stiction::design::PolePlacement;
+use stiction::figures::{self, Panel, Series, colours};
+use stiction::plants::{PositionSensorConfig, VelocityEstimatorConfig, VelocityFilter};
+use stiction::trajectories::{Sequence, Shape, Sine};
+use stiction::{Axis, AxisRecord, ErrorStats, Method, MethodDesign, SensingConfig, simulate_axis};
+use stiction_core::validate;
+
+/// One axis under each chosen method along one path.
+#[derive(Debug, Parser)]
+#[command(version, allow_negative_numbers = true)]
+struct Args {
+    /// Methods to run (repeat the option, or separate with commas).
+    #[arg(long, value_enum, value_delimiter = ',', default_values = ["pid", "reversed-integral"])]
+    method: Vec<MethodArg>,
+    /// The path: a sine, or moves out and back with dwells.
+    #[arg(long, value_enum, default_value = "sine")]
+    path: PathArg,
+    /// Amplitude of the path, m.
+    #[arg(long, default_value_t = 1.5e-3)]
+    amplitude: f64,
+    /// Period of the sine, or duration of each move, s.
+    #[arg(long, default_value_t = 1.0)]
+    path_period: f64,
+    /// Simulated time, s; errors are measured over its second half.
+    #[arg(long, default_value_t = 4.0)]
+    duration: f64,
+    /// Friction model of the axis.
+    #[arg(long, value_enum, default_value = "stribeck")]
+    friction: common::FrictionArg,
+    /// Coulomb friction level F_c, N.
+    #[arg(long, default_value_t = 0.4)]
+    coulomb: f64,
+    #[command(flatten)]
+    sensor: common::SensorArgs,
+    /// Closed-loop bandwidth of the pole placement, Hz.
+    #[arg(long, default_value_t = 20.0)]
+    bandwidth_hz: f64,
+    /// Time constant of the velocity estimate's low-pass filter, s.
+    #[arg(long, default_value_t = 1e-3)]
+    velocity_filter: f64,
+    /// Write the time series as CSV: to this file for one method, to FILE-METHOD.csv for several.
+    #[arg(long)]
+    csv: Option<PathBuf>,
+    /// Folder for the figure.
+    #[arg(long, default_value = "out/axis")]
+    out: PathBuf,
+    /// Print the summary as one JSON object instead of the table.
+    #[arg(long)]
+    json: bool,
+}
+
+/// The paths, as options.
+#[derive(Debug, Clone, Copy, ValueEnum)]
+enum PathArg {
+    /// A sine of the amplitude, ramped in from rest.
+    Sine,
+    /// Minimum-jerk moves to +amplitude, to -amplitude and back to 0, each followed by a dwell
+    /// as long as the move.
+    Moves,
+}
+
+/// The methods, as options.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+enum MethodArg {
+    /// The conventional PID.
+    Pid,
+    /// The reversed-integral PID.
+    ReversedIntegral,
+    /// The Slotine-Li adaptive law.
+    SlotineLi,
+    /// PID plus friction feed-forward.
+    FrictionFeedforward,
+    /// PID plus a disturbance observer.
+    DisturbanceObserver,
+    /// PID plus a LuGre observer.
+    LugreObserver,
+    /// PID plus dither.
+    Dither,
+}
+
+impl From<MethodArg> for Method {
+    fn from(m: MethodArg) -> Self {
+        match m {
+            MethodArg::Pid => Self::Pid,
+            MethodArg::ReversedIntegral => Self::ReversedIntegral,
+            MethodArg::SlotineLi => Self::SlotineLi,
+            MethodArg::FrictionFeedforward => Self::FrictionFeedforward,
+            MethodArg::DisturbanceObserver => Self::DisturbanceObserver,
+            MethodArg::LugreObserver => Self::LuGreObserver,
+            MethodArg::Dither => Self::Dither,
+        }
+    }
+}
+
+/// One method's run.
+struct Run {
+    method: Method,
+    error: ErrorStats,
+    record: AxisRecord,
+}
+
+fn main() -> std::process::ExitCode {
+    common::main_with(run)
+}
+
+fn run() -> Result<(), Box<dyn std::error::Error>> {
+    let args = common::parse::<Args>()?.args;
+    let setup = Setup::from_args(&args)?;
+    common::check_out(&args.out)?;
+    if let Some(csv) = &args.csv {
+        common::check_file_folder("--csv", csv)?;
+    }
+    let mut methods: Vec<Method> = args.method.iter().map(|&m| m.into()).collect();
+    methods.dedup();
+    let runs = methods.iter().map(|&m| setup.run(m)).collect::<Result<Vec<_>, _>>()?;
+    let mut written = figures_of(&args.out, &runs)?;
+    if let Some(csv) = &args.csv {
+        written.extend(write_csv(csv, &runs)?);
+    }
+    let mut out = common::stdout();
+    if args.json {
+        common::write_json(&mut out, &summary(&setup, &runs, &written))?;
+    } else {
+        print_table(&mut out, &setup, &runs)?;
+        common::write_paths(&mut out, &written)?;
+    }
+    Ok(())
+}
+
+/// Everything a run needs, checked.
+struct Setup {
+    axis: Axis,
+    sensing: SensingConfig,
+    design: PolePlacement,
+    path: PathArg,
+    amplitude: f64,
+    path_period: f64,
+    duration: f64,
+}
+
+impl Setup {
+    fn from_args(args: &Args) -> Result<Self, Box<dyn std::error::Error>> {
+        let axis = stiction::FrictionKind::from(args.friction)
+            .axis(args.coulomb)
+            .map_err(common::explain)?;
+        let amplitude = common::checked("--amplitude", args.amplitude, validate::finite)?;
+        let path_period = common::checked("--path-period", args.path_period, validate::positive)?;
+        let duration = common::checked("--duration", args.duration, validate::positive)?;
+        let longest = stiction::Rates::MAX_TICKS as f64 * axis.actuator.period.seconds();
+        if duration > longest {
+            let message = format!("must be at most {longest} s (a record holds that much)");
+            return Err(common::OptionError { option: "--duration", message }.into());
+        }
+        let bandwidth_hz =
+            common::checked("--bandwidth-hz", args.bandwidth_hz, validate::positive)?;
+        let velocity_filter =
+            common::checked("--velocity-filter", args.velocity_filter, validate::positive)?;
+        let design = PolePlacement::of(&axis.actuator, 2.0 * std::f64::consts::PI * bandwidth_hz)?;
+        for warning in design.warnings(Some(velocity_filter)) {
+            eprintln!("warning: --bandwidth-hz: {warning}");
+        }
+        let sensing = SensingConfig {
+            position: PositionSensorConfig {
+                resolution: args.sensor.resolution,
+                noise_std: args.sensor.noise,
+                delayed: false,
+                seed: args.sensor.seed,
+            },
+            velocity: VelocityEstimatorConfig {
+                period: axis.actuator.period.seconds(),
+                filter: VelocityFilter::FirstOrder { time_constant: velocity_filter },
+            },
+        };
+        sensing.position.build().map_err(|e| common::explain(e.into()))?;
+        Ok(Self { axis, sensing, design, path: args.path, amplitude, path_period, duration })
+    }
+
+    fn run(&self, method: Method) -> Result<Run, Box<dyn std::error::Error>> {
+        let design = MethodDesign::paper(
+            &self.design,
+            self.axis.actuator.current_limit,
+            &self.axis.friction,
+        );
+        let controller = design.build(method).map_err(common::explain)?;
+        let (a, t) = (self.amplitude, self.path_period);
+        let record = match self.path {
+            PathArg::Sine => {
+                let sine = Sine::builder(a, t).build()?;
+                simulate_axis(&self.axis, &self.sensing, controller, &sine, self.duration)
+            }
+            PathArg::Moves => {
+                let shape = Shape::MinimumJerk { duration: t };
+                let moves = Sequence::<f64, 6>::new(0.0)?
+                    .move_to(a, shape)?
+                    .dwell(t)?
+                    .move_to(-a, shape)?
+                    .dwell(t)?
+                    .move_to(0.0, shape)?
+                    .dwell(t)?;
+                simulate_axis(&self.axis, &self.sensing, controller, &moves, self.duration)
+            }
+        }
+        .map_err(common::explain)?;
+        let error = record.tracking(self.duration / 2.0);
+        Ok(Run { method, error, record })
+    }
+}
+
+fn print_table(out: &mut impl Write, setup: &Setup, runs: &[Run]) -> io::Result<()> {
+    let a = &setup.axis.actuator;
+    writeln!(
+        out,
+        "one axis: {} kg, {} N/A, {} friction F_c = {} N; {} path of {} mm, {} s; bandwidth {:.1} Hz",
+        a.mass,
+        a.force_constant,
+        setup.axis.friction_name(),
+        setup.axis.coulomb(),
+        setup.path.to_possible_value().map(|v| v.get_name().to_owned()).unwrap_or_default(),
+        setup.amplitude * 1e3,
+        setup.path_period,
+        setup.design.bandwidth() / (2.0 * std::f64::consts::PI),
+    )?;
+    writeln!(out, "tracking error over the second half ({} s):\n", setup.duration / 2.0)?;
+    writeln!(out, "{:<22} {:>12} {:>12}", "method", "max mm", "rms mm")?;
+    for r in runs {
+        writeln!(
+            out,
+            "{:<22} {:>12.4} {:>12.4}",
+            r.method.label(),
+            r.error.max * 1e3,
+            r.error.rms * 1e3
+        )?;
+    }
+    Ok(())
+}
+
+fn summary(setup: &Setup, runs: &[Run], written: &[PathBuf]) -> serde_json::Value {
+    let rows: Vec<_> = runs
+        .iter()
+        .map(|r| {
+            serde_json::json!({
+                "method": r.method,
+                "max_tracking_error_m": r.error.max,
+                "rms_tracking_error_m": r.error.rms,
+            })
+        })
+        .collect();
+    serde_json::json!({
+        "mass_kg": setup.axis.actuator.mass,
+        "force_constant_n_per_a": setup.axis.actuator.force_constant,
+        "friction": setup.axis.friction_name().to_lowercase(),
+        "coulomb_n": setup.axis.coulomb(),
+        "bandwidth_rad_s": setup.design.bandwidth(),
+        "duration_s": setup.duration,
+        "runs": rows,
+        "files": written,
+    })
+}
+
+/// The tracking error of every run against time.
+fn figures_of(out: &Path, runs: &[Run]) -> Result<Vec<PathBuf>, figures::PlotError> {
+    let palette = [colours::PID, colours::REVERSED, colours::OTHER, colours::COMMAND];
+    let series = runs
+        .iter()
+        .zip(palette.iter().cycle())
+        .map(|(r, &colour)| {
+            let points = r.record.samples.iter().map(|s| (s.time, s.error() * 1e3)).collect();
+            Series::line(r.method.label(), points, colour)
+        })
+        .collect();
+    let panel = Panel {
+        title: "Tracking error of the axis".into(),
+        x_label: "time (s)".into(),
+        y_label: "error (mm)".into(),
+        series,
+    };
+    Ok(figures::write(&out.join("tracking_error"), &[panel])?.to_vec())
+}
+
+/// Writes each run's time series (see `stiction::AXIS_CSV_HEADER`).
+fn write_csv(path: &Path, runs: &[Run]) -> Result<Vec<PathBuf>, Box<dyn std::error::Error>> {
+    let fail = |e: &dyn std::fmt::Display, file: &Path| common::OptionError {
+        option: "--csv",
+        message: format!("{}: {e}", file.display()),
+    };
+    let mut written = Vec::new();
+    for r in runs {
+        let file = if runs.len() == 1 {
+            path.to_path_buf()
+        } else {
+            let stem = path.file_stem().and_then(|s| s.to_str()).unwrap_or("axis");
+            let slug = serde_json::to_value(r.method)?.as_str().unwrap_or("method").to_owned();
+            path.with_file_name(format!("{stem}-{slug}.csv"))
+        };
+        let writer = std::fs::File::create(&file).map_err(|e| fail(&e, &file))?;
+        r.record.write_csv(io::BufWriter::new(writer)).map_err(|e| fail(&e, &file))?;
+        written.push(file);
+    }
+    Ok(written)
+}

@@ -1,0 +1,211 @@
+//! One axis under one controller along any scalar path: the experiment for a user's own axis.
+
+use std::io::Write;
+
+use stiction_controllers::{Controller, Reference, Terms};
+use stiction_core::validate::{at_most, non_negative};
+use stiction_trajectories::Trajectory;
+
+use super::{Axis, Drive, ErrorStats, Rates, SensingConfig};
+use crate::Error;
+
+/// One control period of a single-axis run.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct AxisSample {
+    /// Time at the start of the period, s.
+    pub time: f64,
+    /// The commanded position, m.
+    pub reference: f64,
+    /// The commanded velocity, m/s.
+    pub reference_velocity: f64,
+    /// The sensor's reading, m.
+    pub measured: f64,
+    /// The velocity estimate the controller saw, m/s.
+    pub velocity_estimate: f64,
+    /// The true position at the end of the period, m.
+    pub position: f64,
+    /// The true velocity at the end of the period, m/s.
+    pub velocity: f64,
+    /// The command, A.
+    pub command: f64,
+    /// The controller's terms, A.
+    pub terms: Terms<f64>,
+    /// The mean friction force over the period, N (opposing motion).
+    pub friction: f64,
+}
+
+impl AxisSample {
+    /// The tracking error of the true position against the command at the period's end, m.
+    #[must_use]
+    pub fn error(&self) -> f64 {
+        self.reference - self.position
+    }
+}
+
+/// Everything a single-axis run recorded, one [`AxisSample`] per control period.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct AxisRecord {
+    /// The samples, in time order.
+    pub samples: Vec<AxisSample>,
+}
+
+/// The CSV header of [`AxisRecord::write_csv`], units in the names.
+pub const AXIS_CSV_HEADER: [&str; 13] = [
+    "time_s",
+    "reference_m",
+    "reference_velocity_m_s",
+    "measured_m",
+    "velocity_estimate_m_s",
+    "position_m",
+    "velocity_m_s",
+    "command_a",
+    "proportional_a",
+    "integral_a",
+    "derivative_a",
+    "feedforward_a",
+    "friction_n",
+];
+
+impl AxisRecord {
+    /// Statistics of the tracking error from `from` (s) on, m.
+    #[must_use]
+    pub fn tracking(&self, from: f64) -> ErrorStats {
+        ErrorStats::of(self.samples.iter().filter(|s| s.time >= from).map(AxisSample::error))
+    }
+
+    /// Writes the record as CSV with the header [`AXIS_CSV_HEADER`]; numbers in Rust's shortest
+    /// round-trip form, so reading the file back gives the same values bit for bit.
+    ///
+    /// # Errors
+    /// The writer's.
+    pub fn write_csv(&self, writer: impl Write) -> Result<(), csv::Error> {
+        let mut csv = csv::Writer::from_writer(writer);
+        csv.write_record(AXIS_CSV_HEADER)?;
+        for s in &self.samples {
+            let t = s.terms;
+            csv.write_record(
+                [
+                    s.time,
+                    s.reference,
+                    s.reference_velocity,
+                    s.measured,
+                    s.velocity_estimate,
+                    s.position,
+                    s.velocity,
+                    s.command,
+                    t.proportional,
+                    t.integral,
+                    t.derivative,
+                    t.feedforward,
+                    s.friction,
+                ]
+                .map(|x| x.to_string()),
+            )?;
+        }
+        csv.flush()?;
+        Ok(())
+    }
+}
+
+/// Runs `controller` on a fresh actuator of `axis` sensed by `sensing` along `path` for
+/// `duration` (s), from rest at the path's start, and records every period.
+///
+/// # Errors
+/// An invalid axis or sensing configuration, a velocity estimate at another period than the
+/// actuator's, or a `duration` that is negative or longer than a record holds
+/// ([`Rates::MAX_TICKS`] periods), naming `duration`.
+pub fn simulate_axis<C, P>(
+    axis: &Axis,
+    sensing: &SensingConfig,
+    controller: C,
+    path: &P,
+    duration: f64,
+) -> Result<AxisRecord, Error>
+where
+    C: Controller<f64>,
+    P: Trajectory<Scalar = f64, Point = f64>,
+{
+    let h = axis.actuator.period.seconds();
+    non_negative("duration", duration)?;
+    let longest = Rates::MAX_TICKS as f64 * h;
+    at_most("duration", duration, longest)?;
+    let ticks = (duration / h).round() as usize;
+    let start = path.sample(0.0).position;
+    let mut drive = Drive::new(controller, axis.build()?, sensing, start)?;
+    let mut samples = Vec::with_capacity(ticks);
+    for k in 0..ticks {
+        let time = k as f64 * h;
+        let wanted = path.sample(time);
+        let reference = Reference::new(wanted.position, wanted.velocity, wanted.acceleration);
+        let tick = drive.tick(&reference);
+        samples.push(AxisSample {
+            time,
+            reference: wanted.position,
+            reference_velocity: wanted.velocity,
+            measured: tick.measurement.position,
+            velocity_estimate: tick.measurement.velocity,
+            position: tick.state.position,
+            velocity: tick.state.velocity,
+            command: tick.output.command,
+            terms: tick.output.terms,
+            friction: drive.actuator().friction_force(),
+        });
+    }
+    Ok(AxisRecord { samples })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::FrictionKind;
+    use crate::tuning::paper_design;
+    use stiction_controllers::Pid;
+    use stiction_plants::{PositionSensorConfig, VelocityEstimatorConfig, VelocityFilter};
+    use stiction_trajectories::Sine;
+
+    fn sensing() -> SensingConfig {
+        SensingConfig {
+            position: PositionSensorConfig::ideal(),
+            velocity: VelocityEstimatorConfig {
+                period: 1e-3,
+                filter: VelocityFilter::FirstOrder { time_constant: 1e-3 },
+            },
+        }
+    }
+
+    #[test]
+    fn a_sine_is_tracked_and_written_with_units() {
+        let axis = FrictionKind::Stribeck.axis(0.4).unwrap();
+        let pid = Pid::new(paper_design().pid_config(3.0)).unwrap();
+        let sine = Sine::builder(1.5e-3, 1.0).build().unwrap();
+        let record = simulate_axis(&axis, &sensing(), pid, &sine, 2.0).unwrap();
+        assert_eq!(record.samples.len(), 2000);
+        // The PID's friction error on the paper's axis is a few tenths of a millimetre at most
+        // (the circle's joints see the same: 0.13 mm of radial error).
+        let error = record.tracking(1.0);
+        assert!(error.max > 1e-6 && error.max < 0.5e-3, "{error:?}");
+        let mut csv = Vec::new();
+        record.write_csv(&mut csv).unwrap();
+        let text = String::from_utf8(csv).unwrap();
+        assert_eq!(text.lines().count(), 2001);
+        assert_eq!(text.lines().next().unwrap(), AXIS_CSV_HEADER.join(","));
+        let last: Vec<f64> =
+            text.lines().last().unwrap().split(',').map(|x| x.parse().unwrap()).collect();
+        let s = record.samples[1999];
+        assert_eq!(last[..3], [s.time, s.reference, s.reference_velocity]);
+        assert_eq!(last[12], s.friction);
+    }
+
+    #[test]
+    fn a_run_too_long_to_record_is_refused() {
+        let axis = FrictionKind::Coulomb.axis(0.4).unwrap();
+        let pid = Pid::new(paper_design().pid_config(3.0)).unwrap();
+        let sine = Sine::builder(1.5e-3, 1.0).build().unwrap();
+        for duration in [-1.0, f64::NAN, 1e9] {
+            match simulate_axis(&axis, &sensing(), pid.clone(), &sine, duration) {
+                Err(Error::Config(e)) => assert_eq!(e.parameter, "duration"),
+                other => panic!("{duration}: {:?}", other.map(|r| r.samples.len())),
+            }
+        }
+    }
+}
