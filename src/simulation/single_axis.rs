@@ -202,7 +202,7 @@ mod tests {
         let pid = Pid::new(paper_design().pid_config(3.0)).unwrap();
         let sine = Sine::builder(1.5e-3, 1.0).build().unwrap();
         for duration in [-1.0, f64::NAN, 1e9] {
-            match simulate_axis(&axis, &sensing(), pid.clone(), &sine, duration) {
+            match simulate_axis(&axis, &sensing(), pid, &sine, duration) {
                 Err(Error::Config(e)) => assert_eq!(e.parameter, "duration"),
                 other => panic!("{duration}: {:?}", other.map(|r| r.samples.len())),
             }
