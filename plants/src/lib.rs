@@ -99,6 +99,7 @@
 
 mod actuator;
 mod axes;
+mod coupled;
 mod friction;
 mod integrate;
 mod sensor;
@@ -106,6 +107,7 @@ mod state;
 
 pub use actuator::{Actuator, ActuatorConfig};
 pub use axes::Axes;
+pub use coupled::{CoupledConfig, CoupledPlant, IndependentMasses, JointConfig, RigidBody};
 pub use friction::{
     Coulomb, CoulombConfig, Dahl, DahlConfig, Friction, FrictionModel, Karnopp, KarnoppConfig,
     LuGre, LuGreConfig, Stiction, Stribeck, StribeckConfig, SubstepLimit,

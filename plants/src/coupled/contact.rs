@@ -1,0 +1,203 @@
+//! Which joints at rest stick: a small complementarity problem, solved exactly by a primal
+//! active-set iteration.
+//!
+//! # The problem
+//!
+//! Let `Z` be the joints at rest (`q'_j = 0`), `r` the generalized force on all joints except
+//! the friction of `Z` (`r = tau - C q' - g - F_sliding`), and `f_Z` the friction of `Z`, each
+//! bounded by its breakaway force, `|f_j| <= F_s,j`. Then `M q'' = r - f`, so the accelerations
+//! of `Z` are `q''_Z = a_0 - G f_Z` with `G = (M^-1)_ZZ` symmetric positive definite. The contact
+//! law asks, for each `j` in `Z`: `q''_j = 0` if `|f_j| < F_s,j` (stuck), `q''_j >= 0` if
+//! `f_j = F_s,j` and `q''_j <= 0` if `f_j = -F_s,j` (sliding away, friction opposing). These are
+//! the optimality conditions of the strictly convex problem
+//!
+//! `minimize phi(f) = 1/2 f^T G f - a_0^T f over the box |f_j| <= F_s,j`
+//!
+//! (maximal dissipation), which therefore has exactly one solution: which joints stick is not
+//! `|Z|` independent decisions but this one problem.
+//!
+//! # The iteration
+//!
+//! A primal active-set method (Nocedal and Wright, *Numerical Optimization*, 2nd ed., Sec. 16.5)
+//! in the joints' own terms. The iterate `f` always lies in the box; the working set is the
+//! joints released at `f_j = d_j F_s,j` (direction `d_j = +-1`); the others are held.
+//!
+//! 1. Start with every joint of `Z` held and `f = 0`.
+//! 2. Solve the reduced dynamics: `q''_j = 0` for the held joints, `f_j = d_j F_s,j` for the
+//!    released ones. This gives the other joints' accelerations and each held joint's holding
+//!    force `lambda_j` (the minimizer of `phi` on the working set's face).
+//! 3. If some `|lambda_j| > F_s,j`, move `f` toward `lambda` until the first held joint reaches
+//!    its bound, and release that joint in the direction of its holding force. (From `f = 0`,
+//!    this releases the joint whose holding force exceeds its `F_s` by the largest factor.)
+//!    Go to 2.
+//! 4. Otherwise `f = lambda`. If a released joint would accelerate against its direction
+//!    (`d_j q''_j < 0`: its friction would push it backwards), hold it again, the one with the
+//!    most negative `d_j q''_j` first, and go to 2. Otherwise `f` solves the problem: done. A
+//!    released joint with `q''_j = 0` exactly is consistent as held too, and is reported held.
+//!
+//! # Termination
+//!
+//! `phi` never increases along the iteration (each move is toward the minimizer of the strictly
+//! convex `phi` on the current face), and after step 4 holds a joint again the next move is a
+//! strict descent (the bound constraints are linearly independent: Nocedal and Wright,
+//! Theorem 16.5). So every time step 4 is reached, `phi` is the minimum of its face and lower
+//! than at every earlier arrival: no working set recurs there, and between two arrivals at most
+//! `|Z|` joints are released (step 3 only adds to the working set). With `3^|Z|` working sets
+//! (each joint held, or released either way) the iteration ends within `(|Z| + 1) 3^|Z|`
+//! solves. The argument needs each move to be of positive length; a holding force exactly at
+//! `+-F_s` can make a move of length zero and, in principle, cycle. The iteration is therefore
+//! bounded by [`iteration_bound`]: reaching it returns the last solution of step 2 marked
+//! unresolved (the plant counts it), whose held joints may then carry slightly more than
+//! their `F_s` for one phase.
+
+use nalgebra::{SMatrix, SVector};
+
+use crate::Real;
+use stiction_core::sign;
+
+/// The joints' motion over a phase: which are held at rest, and in which direction the others
+/// move.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct Contact<T, const N: usize> {
+    /// The accelerations (exactly zero for the held joints).
+    pub(crate) acceleration: SVector<T, N>,
+    /// The held joints.
+    pub(crate) held: [bool; N],
+    /// The release direction `+-1` of the released joints of `Z` (zero for the others).
+    pub(crate) release: [T; N],
+    /// The friction forces of the joints at rest: holding forces and `d_j F_s,j`.
+    pub(crate) friction: SVector<T, N>,
+}
+
+/// The most solves [`resolve`] may take for `N` joints: `(N + 1) 3^N` (see the module docs),
+/// saturating.
+pub(crate) fn iteration_bound(n: usize) -> usize {
+    let n32 = u32::try_from(n).unwrap_or(u32::MAX);
+    3usize.saturating_pow(n32).saturating_mul(n.saturating_add(1))
+}
+
+/// The accelerations `a` with `M a = rhs - f` for the free joints and `a_j = 0` for the held
+/// ones, and the force `rhs - M a` (on the held joints: the force that holds them). `None` if
+/// `mass` is not positive definite on the free joints or the result is not finite.
+pub(crate) fn solve<T: Real, const N: usize>(
+    mass: &SMatrix<T, N, N>,
+    rhs: &SVector<T, N>,
+    held: &[bool; N],
+) -> Option<(SVector<T, N>, SVector<T, N>)> {
+    // Replacing a held joint's row and column by the identity (and its force by zero) leaves
+    // the free joints' block, still positive definite, and pins that joint's acceleration.
+    let mut reduced = *mass;
+    let mut force = *rhs;
+    for j in (0..N).filter(|&j| held[j]) {
+        reduced.row_mut(j).fill(T::zero());
+        reduced.column_mut(j).fill(T::zero());
+        reduced[(j, j)] = T::one();
+        force[j] = T::zero();
+    }
+    let mut a = reduced.cholesky()?.solve(&force);
+    for j in (0..N).filter(|&j| held[j]) {
+        a[j] = T::zero();
+    }
+    let holding = rhs - mass * a;
+    (a.iter().chain(holding.iter()).all(|x| x.is_finite())).then_some((a, holding))
+}
+
+/// Solves the contact problem of the joints `at_rest` with breakaway forces `breakaway` (N),
+/// given the mass matrix and the force `rhs` on every joint except the friction of the joints
+/// at rest. Returns the contact and whether it was resolved within `bound` solves (`false`: the
+/// fallback of the module docs); `None` if a solve fails.
+pub(crate) fn resolve<T: Real, const N: usize>(
+    mass: &SMatrix<T, N, N>,
+    rhs: &SVector<T, N>,
+    at_rest: &[bool; N],
+    breakaway: &[T; N],
+    bound: usize,
+) -> Option<(Contact<T, N>, bool)> {
+    let mut held = *at_rest;
+    let mut release = [T::zero(); N];
+    let mut f = SVector::<T, N>::zeros();
+    let mut last = None;
+    for _ in 0..bound {
+        let pinned = SVector::from_fn(|j, _| release[j] * breakaway[j]);
+        let (a, holding) = solve(mass, &(rhs - pinned), &held)?;
+        let friction = SVector::from_fn(|j, _| if held[j] { holding[j] } else { pinned[j] });
+        last = Some(Contact { acceleration: a, held, release, friction });
+        if let Some((j, alpha)) = blocking(&held, &f, &holding, breakaway) {
+            for k in (0..N).filter(|&k| held[k]) {
+                let step = alpha * (holding[k] - f[k]);
+                f[k] += step;
+            }
+            held[j] = false;
+            release[j] = sign(holding[j]);
+            f[j] = pinned_force(release[j], breakaway[j]);
+            continue;
+        }
+        for k in (0..N).filter(|&k| held[k]) {
+            f[k] = holding[k];
+        }
+        match backward(at_rest, &held, &release, &a) {
+            Some(j) => {
+                held[j] = true; // f_j stays at its bound: feasible
+                release[j] = T::zero();
+            }
+            None => return last.map(|contact| (settle(contact, at_rest), true)),
+        }
+    }
+    last.map(|contact| (contact, false))
+}
+
+/// `d F_s`: the friction of a joint released in direction `d` (`+-1`).
+fn pinned_force<T: Real>(direction: T, breakaway: T) -> T {
+    direction * breakaway
+}
+
+/// The first held joint to reach its bound on the way from `f` to `holding`, with the fraction
+/// of the way; `None` if every holding force is within its bound.
+fn blocking<T: Real, const N: usize>(
+    held: &[bool; N],
+    f: &SVector<T, N>,
+    holding: &SVector<T, N>,
+    breakaway: &[T; N],
+) -> Option<(usize, T)> {
+    let mut first: Option<(usize, T)> = None;
+    for j in (0..N).filter(|&j| held[j] && holding[j].abs() > breakaway[j]) {
+        // |f_j| <= F_s < |holding_j|: the denominator is not zero and alpha lies in [0, 1).
+        let bound = pinned_force(sign(holding[j]), breakaway[j]);
+        let alpha = (bound - f[j]) / (holding[j] - f[j]);
+        if first.is_none_or(|(_, best)| alpha < best) {
+            first = Some((j, alpha));
+        }
+    }
+    first
+}
+
+/// The released joint of `Z` that accelerates most against its release direction, if any.
+fn backward<T: Real, const N: usize>(
+    at_rest: &[bool; N],
+    held: &[bool; N],
+    release: &[T; N],
+    a: &SVector<T, N>,
+) -> Option<usize> {
+    let mut worst: Option<(usize, T)> = None;
+    for j in (0..N).filter(|&j| at_rest[j] && !held[j]) {
+        let multiplier = release[j] * a[j];
+        if multiplier < T::zero() && worst.is_none_or(|(_, m)| multiplier < m) {
+            worst = Some((j, multiplier));
+        }
+    }
+    worst.map(|(j, _)| j)
+}
+
+/// Reports released joints with exactly zero acceleration as held (consistent either way).
+fn settle<T: Real, const N: usize>(
+    mut contact: Contact<T, N>,
+    at_rest: &[bool; N],
+) -> Contact<T, N> {
+    for j in (0..N).filter(|&j| at_rest[j] && !contact.held[j]) {
+        if contact.acceleration[j] == T::zero() {
+            contact.held[j] = true;
+            contact.release[j] = T::zero();
+        }
+    }
+    contact
+}

@@ -1,0 +1,278 @@
+//! A rigid body driven by `N` joints, each with its own actuator and friction, with the joints'
+//! stick-slip solved together.
+//!
+//! # The plant
+//!
+//! `M(q) q'' + C(q, q') q' + g(q) = K_t clamp(i, -i_max, i_max) - F_f`
+//!
+//! with the body behind [`RigidBody`] (conventions there), each joint's actuator a
+//! [`JointConfig`] and each joint's friction `F_f,j` a static map: [`Coulomb`](crate::Coulomb)
+//! or [`Stribeck`](crate::Stribeck) ([`Stiction::Exact`]), or a [`Friction`](crate::Friction)
+//! holding one. Karnopp's band and the bristle models (Dahl, LuGre) are rejected by
+//! [`CoupledPlant::new`] (`friction`, [`ErrorKind::OutOfRange`]): a band or a bristle state is
+//! a per-joint approximation of sticking, which the coupled contact below makes exact.
+//!
+//! # Integration
+//!
+//! The currents are held over each period, split into [`CoupledConfig::substeps`] sub-steps.
+//! Each sub-step is a sequence of phases, as in the single-axis [`Actuator`](crate::Actuator):
+//!
+//! - At the start of a phase, the joints at rest solve their contact problem together (see
+//!   below): each is held (velocity exactly zero, position unchanged bit for bit) or released
+//!   in a direction.
+//! - The phase is Heun's method (second order) with the held joints' accelerations fixed at
+//!   zero. When a moving joint's velocity would reach zero inside it, the phase ends at that
+//!   instant (located as in the single-axis integrator: at the initial deceleration if even
+//!   the predicted velocity reaches zero, else by linear interpolation of the corrected one),
+//!   every joint is advanced to it by Heun's method, the stopping joint comes to rest exactly,
+//!   and the next phase starts there.
+//!
+//! Breakaway is decided at the start of every phase, so a held joint whose holding force grows
+//! beyond its `F_s` (through the other joints' motion) breaks away at the next sub-step at the
+//! latest.
+//!
+//! # Stick-slip in coupled joints
+//!
+//! While some joints are at rest, the force each needs to stay at rest depends on how the
+//! others move, which depends on which of them stick: the joints at rest solve one small
+//! complementarity problem per phase (equivalently a strictly convex quadratic program with a
+//! unique solution), by a finite active-set iteration. The algorithm and its termination bound
+//! are documented in `plants/src/coupled/contact.rs`: the iteration ends after at most
+//! `(N + 1) 3^N` linear solves (one Cholesky factorization of the reduced `N x N` mass matrix
+//! each; in practice one to three), and if degenerate data ever made it reach the bound it
+//! returns its last solution, counted in [`CoupledPlant::unresolved`].
+//!
+//! # Against independent axes
+//!
+//! On [`IndependentMasses`] (constant diagonal `M`, no `C`, no `g`) the joints decouple, and each
+//! behaves as an [`Actuator`](crate::Actuator) with that mass, the same friction and no damping
+//! or load, to rounding: the accelerations come from a Cholesky solve (`r / sqrt(m) / sqrt(m)`)
+//! instead of `r * (1 / m)`, a last-bit difference. Whether a joint sticks is decided bit for
+//! bit alike (its holding force is its applied force exactly). One structural difference
+//! remains: a joint's stop inside a sub-step splits the sub-step of the joints still moving
+//! at that instant into two Heun steps (the joints share one clock), where independent axes
+//! take one; the difference is of the order of Heun's local error.
+
+mod body;
+mod config;
+mod contact;
+mod independent;
+mod phase;
+
+pub use body::RigidBody;
+pub use config::{CoupledConfig, JointConfig};
+pub use independent::IndependentMasses;
+
+use nalgebra::SVector;
+
+use crate::friction::{FrictionModel, Stiction};
+use crate::state::State;
+use crate::{ConfigError, ErrorKind, Real};
+use phase::Dynamics;
+
+/// A rigid body of `N` joints with per-joint actuators and static-map friction, stepped one
+/// control period at a time (see the [module docs](self)).
+///
+/// A non-finite current is a fault: that joint gets zero current for the period, and
+/// [`faults`](CoupledPlant::faults) counts it. A period the body's model cannot integrate (a
+/// mass matrix that is not positive definite, a non-finite force or state) is refused: the
+/// state stays and it counts as a fault.
+#[derive(Clone, Debug)]
+pub struct CoupledPlant<T, B, F, const N: usize> {
+    config: CoupledConfig<T, N>,
+    body: B,
+    friction: [F; N],
+    /// Each joint's breakaway force `F_s` (N), from its friction model.
+    breakaway: [T; N],
+    q: SVector<T, N>,
+    v: SVector<T, N>,
+    current: SVector<T, N>,
+    faults: u64,
+    unresolved: u64,
+}
+
+impl<T: Real, B: RigidBody<T, N>, F: FrictionModel<T>, const N: usize> CoupledPlant<T, B, F, N> {
+    /// A plant at rest at `q = 0`.
+    ///
+    /// # Errors
+    /// A [`ConfigError`] naming the first invalid parameter of `config` (joints in order), or
+    /// `friction` ([`ErrorKind::OutOfRange`]) for a model that is not a static map
+    /// ([`Stiction::Exact`]).
+    pub fn new(
+        config: CoupledConfig<T, N>,
+        body: B,
+        friction: [F; N],
+    ) -> Result<Self, ConfigError> {
+        let config = config.validate()?;
+        let mut breakaway = [T::zero(); N];
+        for (f, model) in breakaway.iter_mut().zip(&friction) {
+            match model.stiction() {
+                Stiction::Exact { breakaway } => *f = breakaway,
+                Stiction::Band { .. } | Stiction::Bristles => {
+                    return Err(ConfigError::new("friction", ErrorKind::OutOfRange));
+                }
+            }
+        }
+        Ok(Self {
+            config,
+            body,
+            friction,
+            breakaway,
+            q: SVector::zeros(),
+            v: SVector::zeros(),
+            current: SVector::zeros(),
+            faults: 0,
+            unresolved: 0,
+        })
+    }
+
+    /// Advances one control period with the joints' `currents` (A) held, and returns the
+    /// joints' states.
+    pub fn step(&mut self, currents: &[T; N]) -> [State<T>; N] {
+        for (j, &i) in currents.iter().enumerate() {
+            let limit = self.config.joints[j].current_limit;
+            let clamped = i.clamp(-limit, limit);
+            // A huge current under an unlimited limit can overflow the force: also a fault.
+            self.current[j] = if i.is_finite() && (self.force_constant(j) * clamped).is_finite() {
+                clamped
+            } else {
+                self.faults += 1;
+                T::zero()
+            };
+        }
+        let dynamics = self.dynamics();
+        let h = self.config.substep();
+        let mut joints = (self.q, self.v);
+        let mut unresolved = 0;
+        let mut ok = true;
+        for _ in 0..self.config.substeps {
+            match dynamics.substep(&mut joints, h) {
+                Some(n) => unresolved += n,
+                None => {
+                    ok = false;
+                    break;
+                }
+            }
+        }
+        let finite = joints.0.iter().chain(joints.1.iter()).all(|x| x.is_finite());
+        if ok && finite {
+            (self.q, self.v) = joints;
+            self.unresolved += unresolved;
+        } else {
+            self.faults += 1;
+        }
+        self.states()
+    }
+
+    fn force_constant(&self, j: usize) -> T {
+        self.config.joints[j].force_constant
+    }
+
+    /// The phase integrator's view of the plant under the current currents.
+    fn dynamics(&self) -> Dynamics<'_, T, B, F, N> {
+        Dynamics {
+            body: &self.body,
+            friction: &self.friction,
+            breakaway: &self.breakaway,
+            tau: self.applied_forces(),
+        }
+    }
+
+    /// The joints' states (position, velocity).
+    #[must_use]
+    pub fn states(&self) -> [State<T>; N] {
+        core::array::from_fn(|j| State { position: self.q[j], velocity: self.v[j] })
+    }
+
+    /// The joint coordinates `q`.
+    #[must_use]
+    pub fn positions(&self) -> SVector<T, N> {
+        self.q
+    }
+
+    /// The joint velocities `q'`.
+    #[must_use]
+    pub fn velocities(&self) -> SVector<T, N> {
+        self.v
+    }
+
+    /// Places the body at `(q, q')`; non-finite components are replaced by zero.
+    pub fn reset(&mut self, q: &SVector<T, N>, qd: &SVector<T, N>) {
+        let clean = |x: T| if x.is_finite() { x } else { T::zero() };
+        self.q = q.map(clean);
+        self.v = qd.map(clean);
+        self.current = SVector::zeros();
+    }
+
+    /// The currents (A) applied in the last period, after clamping (zero after a fault).
+    #[must_use]
+    pub fn currents(&self) -> SVector<T, N> {
+        self.current
+    }
+
+    /// The actuator forces `K_t i` (N) of the last period.
+    #[must_use]
+    pub fn applied_forces(&self) -> SVector<T, N> {
+        SVector::from_fn(|j, _| self.force_constant(j) * self.current[j])
+    }
+
+    /// The joints' friction forces (N) at the present state under the last period's currents:
+    /// a sliding joint's map force; for a joint at rest the solution of the contact problem,
+    /// the force that holds it (within `+-F_s`) or `+-F_s` if it breaks away. `None` if the
+    /// body's model fails at the present state.
+    #[must_use]
+    pub fn friction_forces(&self) -> Option<SVector<T, N>> {
+        let (contact, _) = self.dynamics().contact(&self.q, &self.v)?;
+        Some(SVector::from_fn(|j, _| {
+            if self.v[j] == T::zero() {
+                contact.friction[j]
+            } else {
+                self.friction[j].force(self.v[j], T::zero())
+            }
+        }))
+    }
+
+    /// Which joints are held at rest at the present state under the last period's currents
+    /// (`None` if the body's model fails there).
+    #[must_use]
+    pub fn held(&self) -> Option<[bool; N]> {
+        self.dynamics().contact(&self.q, &self.v).map(|(contact, _)| contact.held)
+    }
+
+    /// The total energy `1/2 q'^T M q' + U` (J) of the present state.
+    #[must_use]
+    pub fn energy(&self) -> T {
+        self.body.energy(&self.q, &self.v)
+    }
+
+    /// How many periods were faulty (a non-finite current on a joint, or a refused period).
+    #[must_use]
+    pub fn faults(&self) -> u64 {
+        self.faults
+    }
+
+    /// How many contact problems reached the active-set iteration's bound (see the module
+    /// docs); zero unless the data are degenerate.
+    #[must_use]
+    pub fn unresolved(&self) -> u64 {
+        self.unresolved
+    }
+
+    /// The validated configuration.
+    #[must_use]
+    pub fn config(&self) -> &CoupledConfig<T, N> {
+        &self.config
+    }
+
+    /// The rigid body.
+    #[must_use]
+    pub fn body(&self) -> &B {
+        &self.body
+    }
+
+    /// The joints' friction models.
+    #[must_use]
+    pub fn friction(&self) -> &[F; N] {
+        &self.friction
+    }
+}

@@ -1,0 +1,156 @@
+//! One sub-step of the coupled plant: Heun's method between events, exact stops at velocity
+//! zero crossings, and the contact problem at the start of every phase.
+//!
+//! This is the single-axis scheme of `integrate.rs` on `N` joints that share a clock: a phase
+//! ends when the first moving joint reaches velocity zero; everything is advanced to that
+//! instant and the next phase starts there, with that joint at rest.
+
+use nalgebra::SVector;
+
+use super::RigidBody;
+use super::contact::{self, Contact};
+use crate::Real;
+use crate::friction::FrictionModel;
+use stiction_core::{lit, sign};
+
+/// What a phase needs besides the state: the body, the joints' friction and the held forces.
+pub(crate) struct Dynamics<'a, T, B, F, const N: usize> {
+    pub(crate) body: &'a B,
+    pub(crate) friction: &'a [F; N],
+    /// Each joint's breakaway force `F_s` (N).
+    pub(crate) breakaway: &'a [T; N],
+    /// The actuator forces `K_t i` (N), held over the period.
+    pub(crate) tau: SVector<T, N>,
+}
+
+/// The joint coordinates and velocities.
+pub(crate) type Joints<T, const N: usize> = (SVector<T, N>, SVector<T, N>);
+
+impl<T: Real, B: RigidBody<T, N>, F: FrictionModel<T>, const N: usize> Dynamics<'_, T, B, F, N> {
+    /// The most phases a sub-step may have: each ends with a joint coming to rest, and a joint
+    /// stops at most twice (sliding to rest, then breaking away and reversing); one more for
+    /// the last phase and one to absorb rounding. Time left after them is dropped.
+    const MAX_PHASES: usize = 2 * N + 2;
+
+    /// The force on every joint except the friction of the joints at rest, at `(q, v)`:
+    /// `tau - C(q, q') q' - g(q) - F(q')` with each moving joint's friction `F_j`, at velocity
+    /// zero the limit `d_j F_s` of its `direction`.
+    fn rhs(&self, q: &SVector<T, N>, v: &SVector<T, N>, direction: &[T; N]) -> SVector<T, N> {
+        let moving = SVector::from_fn(|j, _| {
+            if v[j] != T::zero() {
+                self.friction[j].force(v[j], T::zero())
+            } else {
+                direction[j] * self.breakaway[j]
+            }
+        });
+        self.tau - self.body.coriolis(q, v) - self.body.gravity(q) - moving
+    }
+
+    /// The contact at `(q, v)`: which joints at rest hold, and the accelerations (see
+    /// [`contact::resolve`]); the flag is `false` if the iteration hit its bound.
+    pub(crate) fn contact(
+        &self,
+        q: &SVector<T, N>,
+        v: &SVector<T, N>,
+    ) -> Option<(Contact<T, N>, bool)> {
+        let at_rest = core::array::from_fn(|j| v[j] == T::zero());
+        let mass = self.body.mass_matrix(q);
+        let rhs = self.rhs(q, v, &[T::zero(); N]);
+        contact::resolve(&mass, &rhs, &at_rest, self.breakaway, contact::iteration_bound(N))
+    }
+
+    /// Heun over `h` from `(q, v)` with initial acceleration `k1` and the `held` joints
+    /// fixed: the predicted and the corrected velocity.
+    fn heun(
+        &self,
+        (q, v): &Joints<T, N>,
+        k1: &SVector<T, N>,
+        held: &[bool; N],
+        direction: &[T; N],
+        h: T,
+    ) -> Option<Joints<T, N>> {
+        let predicted = *v + k1 * h;
+        let at = *q + *v * h;
+        let mass = self.body.mass_matrix(&at);
+        let (k2, _) = contact::solve(&mass, &self.rhs(&at, &predicted, direction), held)?;
+        Some((predicted, *v + (k1 + k2) * h * lit::<T>(0.5)))
+    }
+
+    /// Advances `(q, v)` by one sub-step of `h` (s). Returns how many contact problems hit the
+    /// iteration bound, or `None` if the body's model failed (a mass matrix that is not
+    /// positive definite, a non-finite force); the state is then partly advanced.
+    pub(crate) fn substep(&self, joints: &mut Joints<T, N>, h: T) -> Option<u64> {
+        let mut unresolved = 0;
+        let mut left = h;
+        for _ in 0..Self::MAX_PHASES {
+            let (contact, resolved) = self.contact(&joints.0, &joints.1)?;
+            unresolved += u64::from(!resolved);
+            let Contact { acceleration: k1, held, release, .. } = contact;
+            if held.iter().all(|&h| h) {
+                return Some(unresolved); // everything held: the state stays as it is, bit for bit
+            }
+            let v = joints.1;
+            let direction =
+                core::array::from_fn(|j| if v[j] != T::zero() { sign(v[j]) } else { release[j] });
+            let (predicted, corrected) = self.heun(joints, &k1, &held, &direction, left)?;
+            let stops: [Option<T>; N] = core::array::from_fn(|j| {
+                let moving = !held[j];
+                moving
+                    .then(|| to_rest(v[j], k1[j], predicted[j], corrected[j], direction[j], left))?
+            });
+            let Some(first) = stops.iter().flatten().copied().reduce(T::min) else {
+                advance(joints, &held, &predicted, &corrected, left);
+                return Some(unresolved);
+            };
+            let t = first.clamp(T::zero(), left);
+            let (predicted, corrected) = self.heun(joints, &k1, &held, &direction, t)?;
+            let start = *joints;
+            advance(joints, &held, &predicted, &corrected, t);
+            for j in 0..N {
+                if stops[j] == Some(first) {
+                    // As the single-axis integrator: a linear velocity from v0 to 0 travels v0 t / 2.
+                    joints.0[j] = start.0[j] + t * start.1[j] * lit(0.5);
+                    joints.1[j] = T::zero();
+                } else if !held[j] && direction[j] * joints.1[j] <= T::zero() {
+                    joints.1[j] = T::zero(); // reached rest at the same instant, within rounding
+                }
+            }
+            left -= t;
+            if left <= T::zero() {
+                return Some(unresolved);
+            }
+        }
+        Some(unresolved)
+    }
+}
+
+/// When a moving joint reaches velocity zero within a phase of `left` (s), as in the
+/// single-axis integrator: at the constant deceleration `k1` if even the predicted velocity
+/// reaches zero, else by linear interpolation of the corrected one. A joint released from
+/// rest (`v0 = 0`) is not stopped by its corrector (it would stop at once and lose the phase):
+/// if the coupling reverses it, it slides back and stops in a later phase.
+fn to_rest<T: Real>(v0: T, k1: T, predicted: T, corrected: T, direction: T, left: T) -> Option<T> {
+    if direction * predicted <= T::zero() {
+        Some(if v0 == T::zero() { T::zero() } else { -v0 / k1 })
+    } else if v0 != T::zero() && direction * corrected <= T::zero() {
+        Some(left * v0 / (v0 - corrected))
+    } else {
+        None
+    }
+}
+
+/// Ends a (part of a) phase of `h`: each moving joint's position advances by the trapezoid of
+/// its velocity and the predicted one, its velocity becomes the corrected one; held joints are
+/// not touched.
+fn advance<T: Real, const N: usize>(
+    (q, v): &mut Joints<T, N>,
+    held: &[bool; N],
+    predicted: &SVector<T, N>,
+    corrected: &SVector<T, N>,
+    h: T,
+) {
+    for j in (0..N).filter(|&j| !held[j]) {
+        q[j] += h * (v[j] + predicted[j]) * lit(0.5);
+        v[j] = corrected[j];
+    }
+}
