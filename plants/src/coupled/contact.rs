@@ -193,7 +193,8 @@ fn settle<T: Real, const N: usize>(
     mut contact: Contact<T, N>,
     at_rest: &[bool; N],
 ) -> Contact<T, N> {
-    for j in (0..N).filter(|&j| at_rest[j] && !contact.held[j]) {
+    let released = contact.held.map(|h| !h);
+    for j in (0..N).filter(|&j| at_rest[j] && released[j]) {
         if contact.acceleration[j] == T::zero() {
             contact.held[j] = true;
             contact.release[j] = T::zero();
