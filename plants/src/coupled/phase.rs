@@ -93,9 +93,12 @@ impl<T: Real, B: RigidBody<T, N>, F: FrictionModel<T>, const N: usize> Dynamics<
             let direction =
                 core::array::from_fn(|j| if v[j] != T::zero() { sign(v[j]) } else { release[j] });
             let (predicted, corrected) = self.heun(joints, &k1, &held, &direction, left)?;
+            // With F_s = 0 the friction is continuous at rest (viscous at most): Heun's method
+            // passes through zero at second order, and a stop would only add error.
+            let stops_at_rest: [bool; N] =
+                core::array::from_fn(|j| !held[j] && self.breakaway[j] > T::zero());
             let stops: [Option<T>; N] = core::array::from_fn(|j| {
-                let moving = !held[j];
-                moving
+                stops_at_rest[j]
                     .then(|| to_rest(v[j], k1[j], predicted[j], corrected[j], direction[j], left))?
             });
             let Some(first) = stops.iter().flatten().copied().reduce(T::min) else {
@@ -111,7 +114,7 @@ impl<T: Real, B: RigidBody<T, N>, F: FrictionModel<T>, const N: usize> Dynamics<
                     // As the single-axis integrator: a linear velocity from v0 to 0 travels v0 t / 2.
                     joints.0[j] = start.0[j] + t * start.1[j] * lit(0.5);
                     joints.1[j] = T::zero();
-                } else if !held[j] && direction[j] * joints.1[j] <= T::zero() {
+                } else if stops_at_rest[j] && direction[j] * joints.1[j] <= T::zero() {
                     joints.1[j] = T::zero(); // reached rest at the same instant, within rounding
                 }
             }
