@@ -82,28 +82,69 @@ fn arm_plant(
     CoupledPlant::new(config, arm, friction).unwrap()
 }
 
-/// The energy drift `|E(T) - E(0)|` (J) of the frictionless, undriven arm released at rest from
-/// `(0.3, 0.8)` rad, over `T = 1 s` in periods of 1 ms with `substeps` sub-steps.
+/// The largest energy error `|E(t) - E(0)|` (J) of the frictionless, undriven arm released at
+/// rest from `(0.3, 0.8)` rad, over 1 s in periods of 1 ms with `substeps` sub-steps.
 fn drift(substeps: u32) -> f64 {
     let mut plant = arm_plant(Arm::rods(9.81), [coulomb(0.0), coulomb(0.0)], 1e-3, substeps);
     plant.reset(&Vector2::new(0.3, 0.8), &Vector2::zeros());
     let start = plant.energy();
     let mut worst: f64 = 0.0;
-    let mut crossings = 0;
     for _ in 0..1000 {
-        let v = plant.velocities();
         plant.step(&[0.0; 2]);
-        crossings += (0..2).filter(|&j| v[j] * plant.velocities()[j] <= 0.0).count();
         worst = worst.max((plant.energy() - start).abs());
     }
-    println!("signed {:e} worst {worst:e} crossings {crossings}", plant.energy() - start);
     worst
 }
 
+/// Halving the sub-step divides the drift by 4: Heun's method is second order.
+///
+/// Measured (1 to 16 sub-steps of 1 ms): drifts 3.6e-4, 9.1e-5, 2.3e-5, 5.7e-6, 1.4e-6 J of
+/// about 14 J swinging; ratios 3.9897, 3.9946, 3.9973, 3.9987. The drift is `c_2 h^2 + c_3 h^3`,
+/// so the ratio is `4 + 2 (c_3 / c_2) h + O(h^2)`: its deviation from 4 halves with `h` (0.010
+/// at 1 ms). The tolerance 0.05 is five times the largest deviation, and excludes orders 1 and
+/// 3 (ratios 2 and 8) by far.
 #[test]
 fn frictionless_energy_is_conserved_at_second_order() {
     let drifts: Vec<f64> = [1, 2, 4, 8, 16].iter().map(|&n| drift(n)).collect();
-    let ratios: Vec<f64> = drifts.windows(2).map(|w| w[0] / w[1]).collect();
-    println!("drifts {drifts:?} ratios {ratios:?}");
-    panic!();
+    for pair in drifts.windows(2) {
+        let ratio = pair[0] / pair[1];
+        assert!((ratio - 4.0).abs() < 0.05, "drifts {drifts:?}: ratio {ratio}");
+    }
+}
+
+/// The arm with friction on both joints, undriven, released at rest from `q0`: the energy
+/// after each sub-step (one per period).
+fn energies(q0: Vector2<f64>, friction: [Friction<f64>; 2], h: f64) -> Vec<f64> {
+    let mut plant = arm_plant(Arm::rods(9.81), friction, h, 1);
+    plant.reset(&q0, &Vector2::zeros());
+    let mut e = vec![plant.energy()];
+    for _ in 0..(2.0 / h) as usize {
+        plant.step(&[0.0; 2]);
+        e.push(plant.energy());
+    }
+    assert_eq!(plant.unresolved(), 0);
+    e
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(32))]
+
+    /// With friction the energy never increases, sub-step by sub-step, not even by rounding:
+    /// friction from 1 mN m (far below the 15 N m of gravity) to 5 N m, through swings,
+    /// stops, coupled sticking and breakaway. A stop takes out its joint's residual velocity by
+    /// an impulse on that joint, which can only remove kinetic energy (see the plant's docs);
+    /// held phases keep the state, and so the energy, bit for bit.
+    #[test]
+    fn friction_never_adds_energy(
+        q1 in -1.5..1.5f64,
+        q2 in -2.5..2.5f64,
+        fc1 in 0.001..5.0f64,
+        fc2 in 0.001..5.0f64,
+        ratio in 1.0..1.5f64,
+    ) {
+        let friction = [stribeck(fc1, ratio * fc1), coulomb(fc2)];
+        let e = energies(Vector2::new(q1, q2), friction, 1e-4);
+        let worst = e.windows(2).map(|w| w[1] - w[0]).fold(f64::NEG_INFINITY, f64::max);
+        prop_assert!(worst <= 0.0, "worst increase {worst:e}");
+    }
 }

@@ -33,17 +33,22 @@ impl<T: Real, B: RigidBody<T, N>, F: FrictionModel<T>, const N: usize> Dynamics<
     const MAX_PHASES: usize = 2 * N + 2;
 
     /// The force on every joint except the friction of the joints at rest, at `(q, v)`:
-    /// `tau - C(q, q') q' - g(q) - F(q')` with each moving joint's friction `F_j`, at velocity
-    /// zero the limit `d_j F_s` of its `direction`.
+    /// `tau - C(q, q') q' - g(q) - F(q')` with each moving joint's friction `F_j`.
+    ///
+    /// Within a phase a joint's friction stays on the branch of its `direction` (the phase ends
+    /// when it reaches zero): at or past zero it is the branch's limit `d_j F_s`, so that a
+    /// predicted velocity a rounding error past zero does not flip the friction. A joint
+    /// without stiction (`F_s = 0`) is continuous and evaluated as is.
     fn rhs(&self, q: &SVector<T, N>, v: &SVector<T, N>, direction: &[T; N]) -> SVector<T, N> {
-        let moving = SVector::from_fn(|j, _| {
-            if v[j] != T::zero() {
+        let friction = SVector::from_fn(|j, _| {
+            let (d, limit) = (direction[j], self.breakaway[j]);
+            if d * v[j] > T::zero() || limit == T::zero() {
                 self.friction[j].force(v[j], T::zero())
             } else {
-                direction[j] * self.breakaway[j]
+                d * limit
             }
         });
-        self.tau - self.body.coriolis(q, v) - self.body.gravity(q) - moving
+        self.tau - self.body.coriolis(q, v) - self.body.gravity(q) - friction
     }
 
     /// The contact at `(q, v)`: which joints at rest hold, and the accelerations (see
@@ -55,7 +60,7 @@ impl<T: Real, B: RigidBody<T, N>, F: FrictionModel<T>, const N: usize> Dynamics<
     ) -> Option<(Contact<T, N>, bool)> {
         let at_rest = core::array::from_fn(|j| v[j] == T::zero());
         let mass = self.body.mass_matrix(q);
-        let rhs = self.rhs(q, v, &[T::zero(); N]);
+        let rhs = self.rhs(q, v, &v.map(sign).into());
         contact::resolve(&mass, &rhs, &at_rest, self.breakaway, contact::iteration_bound(N))
     }
 
@@ -74,6 +79,18 @@ impl<T: Real, B: RigidBody<T, N>, F: FrictionModel<T>, const N: usize> Dynamics<
         let mass = self.body.mass_matrix(&at);
         let (k2, _) = contact::solve(&mass, &self.rhs(&at, &predicted, direction), held)?;
         Some((predicted, *v + (k1 + k2) * h * lit::<T>(0.5)))
+    }
+
+    /// The velocities after the `stopped` joints come to rest: the residual velocity of a
+    /// stopping joint (the stop is located to first order) is taken out by an impulse on that
+    /// joint alone, as its friction would, which moves the coupled joints too. That is the
+    /// projection of `q'` onto `q'_stopped = 0` in the kinetic-energy metric (`M v^+ = M v`
+    /// on the other joints), so it never adds kinetic energy, where zeroing the velocity alone
+    /// would change the cross terms `M_ij q'_i q'_j` either way. On a diagonal `M` it zeroes
+    /// the stopping joints alone, as the single-axis integrator does.
+    fn stop(&self, (q, v): &Joints<T, N>, stopped: &[bool; N]) -> Option<SVector<T, N>> {
+        let mass = self.body.mass_matrix(q);
+        contact::solve(&mass, &(mass * v), stopped).map(|(v, _)| v)
     }
 
     /// Advances `(q, v)` by one sub-step of `h` (s). Returns how many contact problems hit the
@@ -109,15 +126,17 @@ impl<T: Real, B: RigidBody<T, N>, F: FrictionModel<T>, const N: usize> Dynamics<
             let (predicted, corrected) = self.heun(joints, &k1, &held, &direction, t)?;
             let start = *joints;
             advance(joints, &held, &predicted, &corrected, t);
+            let mut stopped = held;
             for j in 0..N {
                 if stops[j] == Some(first) {
                     // As the single-axis integrator: a linear velocity from v0 to 0 travels v0 t / 2.
                     joints.0[j] = start.0[j] + t * start.1[j] * lit(0.5);
-                    joints.1[j] = T::zero();
+                    stopped[j] = true;
                 } else if stops_at_rest[j] && direction[j] * joints.1[j] <= T::zero() {
-                    joints.1[j] = T::zero(); // reached rest at the same instant, within rounding
+                    stopped[j] = true; // reached rest at the same instant, within rounding
                 }
             }
+            joints.1 = self.stop(joints, &stopped)?;
             left -= t;
             if left <= T::zero() {
                 return Some(unresolved);
