@@ -148,3 +148,116 @@ proptest! {
         prop_assert!(worst <= 0.0, "worst increase {worst:e}");
     }
 }
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(256))]
+
+    /// `M(q)` is symmetric (exactly, as built) and positive definite over all configurations:
+    /// its smallest eigenvalue is at least that of the closed form, `det / trace` bounds it
+    /// from below (for a 2x2 SPD matrix `lambda_min = det / lambda_max >= det / trace`), with
+    /// `det = ad - d^2 - b^2 cos^2 q_2 >= ad - d^2 - b^2 > 0` for the rods and `trace <= a + 2b + d`.
+    #[test]
+    fn mass_matrix_is_symmetric_positive_definite(q1 in -10.0..10.0f64, q2 in -10.0..10.0f64) {
+        let arm = Arm::rods(9.81);
+        let m = arm.mass_matrix(&Vector2::new(q1, q2));
+        prop_assert_eq!(m, m.transpose());
+        let eigen = m.symmetric_eigenvalues();
+        let floor = (arm.a * arm.d - arm.d * arm.d - arm.b * arm.b) / (arm.a + 2.0 * arm.b + arm.d);
+        prop_assert!(eigen.min() > 0.0 && eigen.min() >= floor * (1.0 - 1e-12), "{eigen:?}");
+        prop_assert!(m.cholesky().is_some());
+    }
+
+    /// `M' - 2C` is skew-symmetric, `M'` by a central difference of `M` along `q'`:
+    /// `M' = (M(q + eps q') - M(q - eps q')) / (2 eps)`. With `eps = 1e-5`, `|q'| <= 5 rad/s`
+    /// and entries of `M` below 3 kg m^2 with derivatives of order `b = 0.5`: the truncation
+    /// error is `eps^2 |q'|^3 b / 6 ~ 1e-9`, the rounding error `2 ulp(3) / (2 eps) ~ 1e-10`;
+    /// the tolerance `1e-8` covers both with a margin of ten.
+    #[test]
+    fn m_dot_minus_two_c_is_skew_symmetric(
+        q1 in -4.0..4.0f64, q2 in -4.0..4.0f64, v1 in -5.0..5.0f64, v2 in -5.0..5.0f64,
+    ) {
+        let arm = Arm::rods(9.81);
+        let (q, qd) = (Vector2::new(q1, q2), Vector2::new(v1, v2));
+        let eps = 1e-5;
+        let m_dot = (arm.mass_matrix(&(q + qd * eps)) - arm.mass_matrix(&(q - qd * eps))) / (2.0 * eps);
+        let s = m_dot - 2.0 * arm.coriolis_matrix(&q, &qd);
+        let symmetric_part = s + s.transpose();
+        prop_assert!(symmetric_part.amax() < 1e-8, "{symmetric_part}");
+        // And the test does not pass for want of a Coriolis term: M' itself is not skew.
+        prop_assume!(v2.abs() > 0.1 && q2.sin().abs() > 0.1);
+        prop_assert!((m_dot + m_dot.transpose()).amax() > 1e-3);
+    }
+
+    /// `g = dU/dq` (central differences, `eps = 1e-6`: truncation `eps^2 |U'''| / 6 ~ 1e-12`,
+    /// rounding `2 ulp(15) / (2 eps) ~ 2e-9`; tolerance 1e-7).
+    #[test]
+    fn gravity_is_the_gradient_of_the_potential(q1 in -4.0..4.0f64, q2 in -4.0..4.0f64) {
+        let arm = Arm::rods(9.81);
+        let q = Vector2::new(q1, q2);
+        let eps = 1e-6;
+        let gradient = Vector2::from_fn(|j, _| {
+            let e = Vector2::from_fn(|k, _| if k == j { eps } else { 0.0 });
+            (arm.potential(&(q + e)) - arm.potential(&(q - e))) / (2.0 * eps)
+        });
+        prop_assert!((gradient - arm.gravity(&q)).amax() < 1e-7);
+    }
+}
+
+/// The elbow's holding force with the elbow at rest, by hand: with `q'_2 = 0` the Coriolis
+/// force is `(0, h q'_1^2)`, `h = b sin q_2`, so the shoulder row gives
+/// `a_1 = (tau_1 - f_1 - g_1) / M_11` and the elbow row the force that keeps `q''_2 = 0`:
+/// `lambda_2 = tau_2 - M_21 a_1 - h q'_1^2 - g_2`.
+fn elbow_holding_force(arm: &Arm, q: Vector2<f64>, v1: f64, tau: Vector2<f64>, f1: f64) -> f64 {
+    let c = q[1].cos();
+    let (m11, m21) = (arm.a + 2.0 * arm.b * c, arm.d + arm.b * c);
+    let g = arm.gravity(&q);
+    let a1 = (tau[0] - f1 - g[0]) / m11;
+    tau[1] - m21 * a1 - arm.b * q[1].sin() * v1 * v1 - g[1]
+}
+
+/// Coupled stick-slip on a horizontal arm: the shoulder is driven from rest by 1 N m against
+/// 0.1 N m of Coulomb friction; the elbow, at a right angle, is undriven with Stribeck
+/// friction breaking away at 0.5 N m. The shoulder's acceleration and then its centrifugal
+/// force load the elbow (`lambda_2 = -M_21 a_1 - b q'_1^2`): the elbow stays exactly at rest
+/// while that is within 0.5 N m and breaks away in the step after it exceeds it, at
+/// `q'_1 = sqrt((F_s - M_21 a_1) / b)`.
+#[test]
+fn coupled_stick_slip_holds_until_the_coupling_exceeds_breakaway() {
+    let arm = Arm::rods(0.0);
+    let (fc1, fs2, h) = (0.1, 0.5, 1e-3);
+    let mut plant = arm_plant(arm, [coulomb(fc1), stribeck(0.4, fs2)], h, 1);
+    let q0 = Vector2::new(0.0, core::f64::consts::FRAC_PI_2);
+    plant.reset(&q0, &Vector2::zeros());
+    let tau = Vector2::new(1.0, 0.0);
+    plant.step(&[1.0, 0.0]); // the first period: both at rest, the shoulder breaks away
+    let mut breakaway = None;
+    for k in 1..3000 {
+        let (q, v) = (plant.positions(), plant.velocities());
+        assert_eq!(v[1], 0.0);
+        assert_eq!(q[1].to_bits(), q0[1].to_bits(), "the held elbow has not moved by a bit");
+        assert!(v[0] > 0.0);
+        let hand = elbow_holding_force(&arm, q, v[0], tau, fc1);
+        // Hand and solver round differently: a few ulp of the 0.5 N m terms.
+        let solver = plant.friction_forces().unwrap()[1];
+        assert_eq!(plant.held().unwrap()[1], hand.abs() <= fs2);
+        // Held: the solver's holding force is the hand one; breaking away: the full F_s.
+        let expected = if hand.abs() <= fs2 { hand } else { fs2 * hand.signum() };
+        assert!((solver - expected).abs() < 1e-13, "step {k}: {solver} vs {expected}");
+        // Decisions within rounding of the threshold are not the test's to judge.
+        assert!((hand.abs() - fs2).abs() > 1e-9);
+        plant.step(&[1.0, 0.0]);
+        if hand.abs() > fs2 {
+            assert!(plant.velocities()[1] * hand > 0.0, "slides the way the load pushes it");
+            breakaway = Some((k, v[0]));
+            break;
+        }
+    }
+    let (k, v1) = breakaway.expect("the elbow breaks away");
+    let m21 = arm.d + arm.b * q0[1].cos();
+    let a1 = (1.0 - fc1) / (arm.a + 2.0 * arm.b * q0[1].cos());
+    let expected = ((fs2 - m21 * a1) / arm.b).sqrt();
+    // One step of shoulder acceleration: a_1 h = 0.5 mrad/s.
+    assert!((v1 - expected).abs() <= a1 * h, "broke away at {v1} rad/s, expected {expected}");
+    println!("breakaway at step {k}, {v1} rad/s (expected {expected})");
+    assert_eq!(plant.unresolved(), 0);
+}
