@@ -1,7 +1,7 @@
 //! The coupled rigid-body plant: the test body's model, energy, the contact problem of coupled
 //! stick-slip, and the reduction to independent actuators.
 
-use approx::assert_relative_eq;
+use approx::assert_abs_diff_eq;
 use nalgebra::{Matrix2, SMatrix, SVector, Vector2};
 use proptest::prelude::*;
 use stiction_plants::*;
@@ -199,7 +199,10 @@ proptest! {
             let e = Vector2::from_fn(|k, _| if k == j { eps } else { 0.0 });
             (arm.potential(&(q + e)) - arm.potential(&(q - e))) / (2.0 * eps)
         });
-        prop_assert!((gradient - arm.gravity(&q)).amax() < 1e-7);
+        let g = arm.gravity(&q);
+        for j in 0..2 {
+            assert_abs_diff_eq!(gradient[j], g[j], epsilon = 1e-7);
+        }
     }
 }
 
@@ -242,7 +245,7 @@ fn coupled_stick_slip_holds_until_the_coupling_exceeds_breakaway() {
         assert_eq!(plant.held().unwrap()[1], hand.abs() <= fs2);
         // Held: the solver's holding force is the hand one; breaking away: the full F_s.
         let expected = if hand.abs() <= fs2 { hand } else { fs2 * hand.signum() };
-        assert!((solver - expected).abs() < 1e-13, "step {k}: {solver} vs {expected}");
+        assert_abs_diff_eq!(solver, expected, epsilon = 1e-13);
         // Decisions within rounding of the threshold are not the test's to judge.
         assert!((hand.abs() - fs2).abs() > 1e-9);
         plant.step(&[1.0, 0.0]);
@@ -260,4 +263,177 @@ fn coupled_stick_slip_holds_until_the_coupling_exceeds_breakaway() {
     assert!((v1 - expected).abs() <= a1 * h, "broke away at {v1} rad/s, expected {expected}");
     println!("breakaway at step {k}, {v1} rad/s (expected {expected})");
     assert_eq!(plant.unresolved(), 0);
+}
+
+/// Three decoupled joints (the paper's coil with three masses and friction models) as a
+/// coupled plant and as three actuators, under currents that drive each joint in turn
+/// through stick, slip and reversals while the others are held.
+fn decoupled_run(offset: f64) -> (Vec<[State<f64>; 3]>, Vec<[State<f64>; 3]>) {
+    let masses = [0.044, 0.05, 0.03];
+    let friction: [Friction<f64>; 3] = [
+        CoulombConfig::paper(0.2).build().unwrap().into(),
+        StribeckConfig::paper(0.3).build().unwrap().into(),
+        CoulombConfig::new(0.15).build().unwrap().into(),
+    ];
+    let config = CoupledConfig::paper();
+    let body = IndependentMasses::new(masses).unwrap();
+    let mut coupled = CoupledPlant::new(config, body, friction).unwrap();
+    let mut axes = Axes::new(core::array::from_fn(|j| {
+        let config = ActuatorConfig { mass: masses[j], ..ActuatorConfig::paper() };
+        Actuator::new(config, friction[j]).unwrap()
+    }));
+    let (mut a, mut b) = (Vec::new(), Vec::new());
+    for k in 0..1500 {
+        let t = f64::from(k) * 1e-3;
+        let currents = core::array::from_fn(|j| {
+            let turn = t - offset * j as f64;
+            if (0.0..0.3).contains(&turn) {
+                0.9 * (2.0 * core::f64::consts::PI * 5.0 * turn).sin() + 0.05
+            } else {
+                0.1
+            }
+        });
+        a.push(coupled.step(&currents));
+        b.push(axes.step(&currents));
+    }
+    (a, b)
+}
+
+/// The largest position (m) and velocity (m/s) difference between the two runs, and whether
+/// every joint was at rest (velocity exactly zero) in the same periods in both.
+fn differences(offset: f64) -> (f64, f64, bool) {
+    let (coupled, axes) = decoupled_run(offset);
+    let mut worst = (0.0f64, 0.0f64, true);
+    for (a, b) in coupled.iter().flatten().zip(axes.iter().flatten()) {
+        worst.0 = worst.0.max((a.position - b.position).abs());
+        worst.1 = worst.1.max((a.velocity - b.velocity).abs());
+        worst.2 &= (a.velocity == 0.0) == (b.velocity == 0.0);
+    }
+    worst
+}
+
+/// One joint moving at a time: the same trajectories to rounding, and the same stick/slip
+/// decisions in every period. Not bit for bit: the plant's accelerations come from a Cholesky
+/// solve, `r / sqrt(m) / sqrt(m)`, the actuator's from `r * (1 / m)`, and a stop projects the
+/// velocities through `M`: a few ulp per sub-step (1 ulp of 0.5 m/s is 1.1e-16 m/s). Over the
+/// 15 000 sub-steps these could add up to `15 000 * 1e-16 = 1.5e-12` at the most (the
+/// trajectories are re-synchronized at every stop, velocity exactly zero in both); the
+/// tolerance is that linear bound. Measured: 2.8e-17 m and 1.7e-16 m/s.
+#[test]
+fn decoupled_joints_are_independent_actuators_to_rounding() {
+    let (position, velocity, same_rests) = differences(0.5);
+    assert!(same_rests);
+    assert!(position < 1.5e-12 && velocity < 1.5e-12, "{position:e} m, {velocity:e} m/s");
+}
+
+/// All joints moving at once: a stop of one joint splits the sub-step of the others into two
+/// Heun steps (the joints share one clock), each split changing them by at most Heun's local
+/// error `h^3 |v'''| / 6`. With `h = 0.1 ms` and `|v'''|` of order `(2 pi 5 Hz)^2 0.72 N /
+/// 0.03 kg = 2.4e4 m/s^4` from the 5 Hz drive that is 4e-9 m/s per split, and the run has
+/// fewer than 30 stops (three joints, 1.5 cycles of the drive each): the tolerance 1e-7 m/s
+/// (and 1e-7 m over the 1.5 s) is that bound.
+/// Measured: 1.8e-10 m and 1.4e-9 m/s, against travels of 0.38 m.
+#[test]
+fn decoupled_joints_moving_together_differ_by_heun_splits() {
+    let (position, velocity, same_rests) = differences(0.0);
+    assert!(same_rests);
+    assert!(position < 1e-7 && velocity < 1e-7, "{position:e} m, {velocity:e} m/s");
+}
+
+/// The plant of the decoupled tests, for the configuration checks.
+fn two_coils(
+    config: CoupledConfig<f64, 2>,
+    friction: [Friction<f64>; 2],
+) -> Result<CoupledPlant<f64, IndependentMasses<f64, 2>, Friction<f64>, 2>, ConfigError> {
+    CoupledPlant::new(config, IndependentMasses::new([0.044; 2]).unwrap(), friction)
+}
+
+#[test]
+fn configuration_errors_name_the_parameter() {
+    let ok = CoupledConfig::<f64, 2>::paper();
+    let friction = [coulomb(0.2), coulomb(0.2)];
+    assert!(two_coils(ok, friction).is_ok());
+    let mut bad = ok;
+    bad.joints[1].force_constant = -1.0;
+    let err = two_coils(bad, friction).unwrap_err();
+    assert_eq!(err, ConfigError::new("force_constant", ErrorKind::NotPositive));
+    let mut bad = ok;
+    bad.joints[0].current_limit = f64::NAN;
+    assert_eq!(two_coils(bad, friction).unwrap_err().parameter, "current_limit");
+    let mut bad = ok;
+    bad.joints[0] = JointConfig { force_constant: 1e300, current_limit: 1e10 };
+    assert_eq!(two_coils(bad, friction).unwrap_err().kind, ErrorKind::Overflow);
+    let err = two_coils(CoupledConfig { substeps: 0, ..ok }, friction).unwrap_err();
+    assert_eq!(err.parameter, "substeps");
+    let err = two_coils(CoupledConfig { substeps: u32::MAX, ..ok }, friction).unwrap_err();
+    assert_eq!(err.parameter, "substeps");
+    assert_eq!(IndependentMasses::new([0.044, 0.0]).unwrap_err().parameter, "masses");
+    assert_eq!(
+        IndependentMasses::new([f64::MIN_POSITIVE / 4.0]).unwrap_err().kind,
+        ErrorKind::Overflow
+    );
+}
+
+#[test]
+fn only_static_maps_are_supported() {
+    let ok = CoupledConfig::<f64, 2>::paper();
+    let map = StribeckConfig::paper(0.2);
+    let band: Friction<f64> = KarnoppConfig { map, band: 1e-3 }.build().unwrap().into();
+    let lugre: Friction<f64> = LuGreConfig::paper(0.2).build().unwrap().into();
+    let dahl: Friction<f64> = DahlConfig::paper(0.2).build().unwrap().into();
+    for unsupported in [band, lugre, dahl] {
+        let err = two_coils(ok, [coulomb(0.2), unsupported]).unwrap_err();
+        assert_eq!(err, ConfigError::new("friction", ErrorKind::OutOfRange));
+    }
+    assert!(two_coils(ok, [coulomb(0.2), map.build().unwrap().into()]).is_ok());
+}
+
+#[test]
+fn non_finite_currents_are_faults_with_zero_current() {
+    let friction = [coulomb(0.2), coulomb(0.2)];
+    let mut faulty = two_coils(CoupledConfig::paper(), friction).unwrap();
+    let mut twin = faulty.clone();
+    for i in [[1.0, f64::NAN], [f64::INFINITY, 0.5], [-2.0, 1.0], [f64::NEG_INFINITY, f64::NAN]] {
+        let a = faulty.step(&i);
+        let b = twin.step(&i.map(|x| if x.is_finite() { x } else { 0.0 }));
+        assert_eq!(a, b);
+        assert!(a.iter().all(|s| s.position.is_finite() && s.velocity.is_finite()));
+    }
+    assert_eq!(faulty.faults(), 4);
+    assert_eq!(twin.faults(), 0);
+    // Clamped to the limit.
+    faulty.step(&[10.0, -10.0]);
+    assert_eq!(faulty.currents(), Vector2::new(3.0, -3.0));
+}
+
+/// A body whose mass matrix is not positive definite: the period is refused, not NaN.
+struct Broken;
+
+impl RigidBody<f64, 1> for Broken {
+    fn mass_matrix(&self, q: &SVector<f64, 1>) -> SMatrix<f64, 1, 1> {
+        SMatrix::<f64, 1, 1>::new(if q[0] > 1e-3 { -1.0 } else { 1.0 })
+    }
+    fn coriolis_matrix(&self, _: &SVector<f64, 1>, _: &SVector<f64, 1>) -> SMatrix<f64, 1, 1> {
+        SMatrix::zeros()
+    }
+    fn gravity(&self, _: &SVector<f64, 1>) -> SVector<f64, 1> {
+        SVector::zeros()
+    }
+    fn potential(&self, _: &SVector<f64, 1>) -> f64 {
+        0.0
+    }
+}
+
+#[test]
+fn a_failing_body_model_refuses_the_period() {
+    let config = CoupledConfig::<f64, 1>::paper();
+    let mut plant = CoupledPlant::new(config, Broken, [coulomb(0.0)]).unwrap();
+    let mut last = plant.states();
+    for _ in 0..100 {
+        let now = plant.step(&[3.0]);
+        assert!(now[0].position.is_finite() && now[0].velocity.is_finite());
+        last = now;
+    }
+    assert!(last[0].position <= 1e-3 + 1e-3, "stopped where the model breaks: {last:?}");
+    assert!(plant.faults() > 0);
 }
