@@ -265,10 +265,15 @@ fn coupled_stick_slip_holds_until_the_coupling_exceeds_breakaway() {
     assert_eq!(plant.unresolved(), 0);
 }
 
+/// The three joints' states, period by period.
+type Run = Vec<[State<f64>; 3]>;
+
 /// Three decoupled joints (the paper's coil with three masses and friction models) as a
-/// coupled plant and as three actuators, under currents that drive each joint in turn
-/// through stick, slip and reversals while the others are held.
-fn decoupled_run(offset: f64) -> (Vec<[State<f64>; 3]>, Vec<[State<f64>; 3]>) {
+/// coupled plant and as three actuators, under 5 Hz currents through stick, slip and
+/// reversals that drive joint `j` from `offset * j` s on for 0.3 s, holding it before and
+/// after (0.08 N, below every breakaway force).
+
+fn decoupled_run(offset: f64) -> (Run, Run) {
     let masses = [0.044, 0.05, 0.03];
     let friction: [Friction<f64>; 3] = [
         CoulombConfig::paper(0.2).build().unwrap().into(),

@@ -21,15 +21,29 @@
 //!   below): each is held (velocity exactly zero, position unchanged bit for bit) or released
 //!   in a direction.
 //! - The phase is Heun's method (second order) with the held joints' accelerations fixed at
-//!   zero. When a moving joint's velocity would reach zero inside it, the phase ends at that
+//!   zero; each moving joint's friction stays on the branch of its direction of motion. When
+//!   a moving joint's velocity would reach zero inside the phase, the phase ends at that
 //!   instant (located as in the single-axis integrator: at the initial deceleration if even
 //!   the predicted velocity reaches zero, else by linear interpolation of the corrected one),
-//!   every joint is advanced to it by Heun's method, the stopping joint comes to rest exactly,
-//!   and the next phase starts there.
+//!   every joint is advanced to it by Heun's method and the stopping joint's position by the
+//!   single-axis rule, and the next phase starts there.
+//! - A stop is located to first order, so the stopping joint arrives with a small residual
+//!   velocity. Zeroing it alone would change the kinetic energy's cross terms
+//!   `M_ij q'_i q'_j` either way; instead an impulse on that joint alone (what its friction
+//!   does) takes it out, and moves the joints coupled to it: the velocities are projected onto
+//!   `q'_stopped = 0` in the kinetic-energy metric, which can only remove energy. On a
+//!   diagonal `M` that zeroes the stopping joint's velocity alone.
+//! - A joint without stiction (`F_s = 0`: no friction, or viscous only) is continuous at
+//!   rest: it passes through velocity zero within a phase, without a stop.
 //!
 //! Breakaway is decided at the start of every phase, so a held joint whose holding force grows
 //! beyond its `F_s` (through the other joints' motion) breaks away at the next sub-step at the
 //! latest.
+//!
+//! Measured (the two-link arm of `plants/tests/coupled.rs`, frictionless, swinging under
+//! gravity for 1 s): the largest energy error falls by 3.990, 3.995, 3.997 and 3.999 per
+//! halving of the sub-step from 1 ms to 62.5 us (second order), and with friction the
+//! energy never increases from one sub-step to the next.
 //!
 //! # Stick-slip in coupled joints
 //!
@@ -39,19 +53,23 @@
 //! unique solution), by a finite active-set iteration. The algorithm and its termination bound
 //! are documented in `plants/src/coupled/contact.rs`: the iteration ends after at most
 //! `(N + 1) 3^N` linear solves (one Cholesky factorization of the reduced `N x N` mass matrix
-//! each; in practice one to three), and if degenerate data ever made it reach the bound it
-//! returns its last solution, counted in [`CoupledPlant::unresolved`].
+//! each; one when no joint breaks away, one more per joint that does), and if degenerate data
+//! ever made it reach the bound it returns its last solution, counted in
+//! [`CoupledPlant::unresolved`].
 //!
 //! # Against independent axes
 //!
 //! On [`IndependentMasses`] (constant diagonal `M`, no `C`, no `g`) the joints decouple, and each
 //! behaves as an [`Actuator`](crate::Actuator) with that mass, the same friction and no damping
 //! or load, to rounding: the accelerations come from a Cholesky solve (`r / sqrt(m) / sqrt(m)`)
-//! instead of `r * (1 / m)`, a last-bit difference. Whether a joint sticks is decided bit for
+//! instead of `r * (1 / m)`, and a stop's projection recomputes the other velocities as
+//! `(m v) / sqrt(m) / sqrt(m)`: last-bit differences. Whether a joint sticks is decided bit for
 //! bit alike (its holding force is its applied force exactly). One structural difference
 //! remains: a joint's stop inside a sub-step splits the sub-step of the joints still moving
 //! at that instant into two Heun steps (the joints share one clock), where independent axes
-//! take one; the difference is of the order of Heun's local error.
+//! take one; the difference is of the order of Heun's local error (measured: 1e-9 m/s on the
+//! paper's coils driven together at 5 Hz). Independent axes of zero stiction also differ: they
+//! stop at zero velocity, the plant's pass through (above).
 
 mod body;
 mod config;
