@@ -130,8 +130,10 @@ proptest! {
     #![proptest_config(ProptestConfig::with_cases(32))]
 
     /// With friction the energy never increases, sub-step by sub-step, not even by rounding:
-    /// friction from 1 mN m (far below the 15 N m of gravity) to 5 N m, through swings,
-    /// stops, coupled sticking and breakaway. A stop takes out its joint's residual velocity by
+    /// friction on both joints from 1 mN m (far below the 15 N m of gravity) to 5 N m, through
+    /// swings, stops, coupled sticking and breakaway. (With a frictionless joint swinging while
+    /// the other is held, Heun's own energy error, 4e-11 J per sub-step, can show: the
+    /// conservative case is the order test's.) A stop takes out its joint's residual velocity by
     /// an impulse on that joint, which can only remove kinetic energy (see the plant's docs);
     /// held phases keep the state, and so the energy, bit for bit.
     #[test]

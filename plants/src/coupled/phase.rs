@@ -176,3 +176,66 @@ fn advance<T: Real, const N: usize>(
         v[j] = corrected[j];
     }
 }
+
+#[cfg(test)]
+mod tests {
+    //! The stop's projection: an impulse on the stopping joints alone that leaves them at rest
+    //! and never adds kinetic energy.
+
+    use nalgebra::{SMatrix, SVector};
+    use proptest::prelude::*;
+
+    use super::Dynamics;
+    use crate::coupled::RigidBody;
+    use crate::friction::{Coulomb, CoulombConfig};
+
+    const N: usize = 3;
+
+    /// A body with a constant, full mass matrix.
+    struct Constant(SMatrix<f64, N, N>);
+
+    impl RigidBody<f64, N> for Constant {
+        fn mass_matrix(&self, _: &SVector<f64, N>) -> SMatrix<f64, N, N> {
+            self.0
+        }
+        fn coriolis_matrix(&self, _: &SVector<f64, N>, _: &SVector<f64, N>) -> SMatrix<f64, N, N> {
+            SMatrix::zeros()
+        }
+        fn gravity(&self, _: &SVector<f64, N>) -> SVector<f64, N> {
+            SVector::zeros()
+        }
+        fn potential(&self, _: &SVector<f64, N>) -> f64 {
+            0.0
+        }
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(256))]
+
+        #[test]
+        fn a_stop_is_an_impulse_on_the_stopping_joints_that_removes_energy(
+            entries in proptest::collection::vec(-1.0..1.0f64, N * N),
+            velocity in proptest::collection::vec(-1.0..1.0f64, N),
+            stopped in proptest::collection::vec(proptest::bool::ANY, N),
+        ) {
+            let a = SMatrix::<f64, N, N>::from_iterator(entries);
+            let body = Constant(a * a.transpose() + SMatrix::identity() * 0.05);
+            let friction: [Coulomb<f64>; N] = [CoulombConfig::new(0.1).build().unwrap(); N];
+            let dynamics = Dynamics { body: &body, friction: &friction, breakaway: &[0.1; N], tau: SVector::zeros() };
+            let stopped: [bool; N] = core::array::from_fn(|j| stopped[j]);
+            let (q, v) = (SVector::zeros(), SVector::from_iterator(velocity));
+            let after = dynamics.stop(&(q, v), &stopped).unwrap();
+            let impulse = body.0 * (after - v);
+            for j in 0..N {
+                if stopped[j] {
+                    prop_assert_eq!(after[j], 0.0);
+                } else {
+                    // Rounding of a Cholesky solve, condition number up to about 100.
+                    prop_assert!(impulse[j].abs() < 1e-13, "impulse {impulse}");
+                }
+            }
+            // Kinetic energy: never more, up to rounding of the quadratic forms.
+            prop_assert!(body.kinetic(&q, &after) <= body.kinetic(&q, &v) + 1e-15);
+        }
+    }
+}
