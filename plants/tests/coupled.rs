@@ -274,7 +274,6 @@ type Run = Vec<[State<f64>; 3]>;
 /// coupled plant and as three actuators, under 5 Hz currents through stick, slip and
 /// reversals that drive joint `j` from `offset * j` s on for 0.3 s, holding it before and
 /// after (0.08 N, below every breakaway force).
-
 fn decoupled_run(offset: f64) -> (Run, Run) {
     let masses = [0.044, 0.05, 0.03];
     let friction: [Friction<f64>; 3] = [
