@@ -65,6 +65,16 @@
 //! A non-finite current is a fault: the period runs with zero current and is counted in
 //! [`Actuator::faults`]; the state never becomes NaN.
 //!
+//! # Coupled joints
+//!
+//! [`CoupledPlant`] integrates a rigid body driven by `N` joints,
+//! `M(q) q'' + C(q, q') q' + g(q) = K_t i - F_f`, with the body behind [`RigidBody`], each
+//! joint's actuator a [`JointConfig`] and each joint's friction a static map. The joints at
+//! rest decide together which of them stick (a small complementarity problem, solved exactly
+//! by an active-set iteration), so a joint held by its friction stays exactly at rest while the
+//! force its neighbours' motion puts on it is within its breakaway force. On
+//! [`IndependentMasses`] it reduces to independent [`Actuator`]s.
+//!
 //! # Sensors
 //!
 //! [`PositionSensor`] quantizes (5 um for the paper), adds seeded Gaussian noise and can delay

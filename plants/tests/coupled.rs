@@ -443,3 +443,19 @@ fn a_failing_body_model_refuses_the_period() {
     assert!(last[0].position <= 1e-3 + 1e-3, "stopped where the model breaks: {last:?}");
     assert!(plant.faults() > 0);
 }
+
+/// The plant is generic over the scalar: in `f32`, joints below breakaway stay exactly put
+/// and one above it slides.
+#[test]
+fn runs_in_f32() {
+    let friction = [CoulombConfig::new(0.2f32).build().unwrap(); 2];
+    let body = IndependentMasses::new([0.044f32, 0.05]).unwrap();
+    let mut plant = CoupledPlant::new(CoupledConfig::paper(), body, friction).unwrap();
+    for _ in 0..100 {
+        let states = plant.step(&[0.2, -0.24]); // 0.16 N and 0.192 N < 0.2 N
+        assert_eq!(states, [State::default(); 2]);
+    }
+    let states = plant.step(&[0.3, -0.2]); // 0.24 N > 0.2 N
+    assert!(states[0].velocity > 0.0);
+    assert_eq!(states[1], State::default());
+}

@@ -1,5 +1,6 @@
 //! Which joints at rest stick: a small complementarity problem, solved exactly by a primal
-//! active-set iteration.
+//! active-set iteration (summarized for users in [`CoupledPlant`](crate::CoupledPlant)'s
+//! docs; the details and the termination argument are here, next to the code).
 //!
 //! # The problem
 //!

@@ -1,75 +1,5 @@
 //! A rigid body driven by `N` joints, each with its own actuator and friction, with the joints'
 //! stick-slip solved together.
-//!
-//! # The plant
-//!
-//! `M(q) q'' + C(q, q') q' + g(q) = K_t clamp(i, -i_max, i_max) - F_f`
-//!
-//! with the body behind [`RigidBody`] (conventions there), each joint's actuator a
-//! [`JointConfig`] and each joint's friction `F_f,j` a static map: [`Coulomb`](crate::Coulomb)
-//! or [`Stribeck`](crate::Stribeck) ([`Stiction::Exact`]), or a [`Friction`](crate::Friction)
-//! holding one. Karnopp's band and the bristle models (Dahl, LuGre) are rejected by
-//! [`CoupledPlant::new`] (`friction`, [`ErrorKind::OutOfRange`]): a band or a bristle state is
-//! a per-joint approximation of sticking, which the coupled contact below makes exact.
-//!
-//! # Integration
-//!
-//! The currents are held over each period, split into [`CoupledConfig::substeps`] sub-steps.
-//! Each sub-step is a sequence of phases, as in the single-axis [`Actuator`](crate::Actuator):
-//!
-//! - At the start of a phase, the joints at rest solve their contact problem together (see
-//!   below): each is held (velocity exactly zero, position unchanged bit for bit) or released
-//!   in a direction.
-//! - The phase is Heun's method (second order) with the held joints' accelerations fixed at
-//!   zero; each moving joint's friction stays on the branch of its direction of motion. When
-//!   a moving joint's velocity would reach zero inside the phase, the phase ends at that
-//!   instant (located as in the single-axis integrator: at the initial deceleration if even
-//!   the predicted velocity reaches zero, else by linear interpolation of the corrected one),
-//!   every joint is advanced to it by Heun's method and the stopping joint's position by the
-//!   single-axis rule, and the next phase starts there.
-//! - A stop is located to first order, so the stopping joint arrives with a small residual
-//!   velocity. Zeroing it alone would change the kinetic energy's cross terms
-//!   `M_ij q'_i q'_j` either way; instead an impulse on that joint alone (what its friction
-//!   does) takes it out, and moves the joints coupled to it: the velocities are projected onto
-//!   `q'_stopped = 0` in the kinetic-energy metric, which can only remove energy. On a
-//!   diagonal `M` that zeroes the stopping joint's velocity alone.
-//! - A joint without stiction (`F_s = 0`: no friction, or viscous only) is continuous at
-//!   rest: it passes through velocity zero within a phase, without a stop.
-//!
-//! Breakaway is decided at the start of every phase, so a held joint whose holding force grows
-//! beyond its `F_s` (through the other joints' motion) breaks away at the next sub-step at the
-//! latest.
-//!
-//! Measured (the two-link arm of `plants/tests/coupled.rs`, frictionless, swinging under
-//! gravity for 1 s): the largest energy error falls by 3.990, 3.995, 3.997 and 3.999 per
-//! halving of the sub-step from 1 ms to 62.5 us (second order), and with friction the
-//! energy never increases from one sub-step to the next.
-//!
-//! # Stick-slip in coupled joints
-//!
-//! While some joints are at rest, the force each needs to stay at rest depends on how the
-//! others move, which depends on which of them stick: the joints at rest solve one small
-//! complementarity problem per phase (equivalently a strictly convex quadratic program with a
-//! unique solution), by a finite active-set iteration. The algorithm and its termination bound
-//! are documented in `plants/src/coupled/contact.rs`: the iteration ends after at most
-//! `(N + 1) 3^N` linear solves (one Cholesky factorization of the reduced `N x N` mass matrix
-//! each; one when no joint breaks away, one more per joint that does), and if degenerate data
-//! ever made it reach the bound it returns its last solution, counted in
-//! [`CoupledPlant::unresolved`].
-//!
-//! # Against independent axes
-//!
-//! On [`IndependentMasses`] (constant diagonal `M`, no `C`, no `g`) the joints decouple, and each
-//! behaves as an [`Actuator`](crate::Actuator) with that mass, the same friction and no damping
-//! or load, to rounding: the accelerations come from a Cholesky solve (`r / sqrt(m) / sqrt(m)`)
-//! instead of `r * (1 / m)`, and a stop's projection recomputes the other velocities as
-//! `(m v) / sqrt(m) / sqrt(m)`: last-bit differences. Whether a joint sticks is decided bit for
-//! bit alike (its holding force is its applied force exactly). One structural difference
-//! remains: a joint's stop inside a sub-step splits the sub-step of the joints still moving
-//! at that instant into two Heun steps (the joints share one clock), where independent axes
-//! take one; the difference is of the order of Heun's local error (measured: 1e-9 m/s on the
-//! paper's coils driven together at 5 Hz). Independent axes of zero stiction also differ: they
-//! stop at zero velocity, the plant's pass through (above).
 
 mod body;
 mod config;
@@ -89,7 +19,101 @@ use crate::{ConfigError, ErrorKind, Real};
 use phase::Dynamics;
 
 /// A rigid body of `N` joints with per-joint actuators and static-map friction, stepped one
-/// control period at a time (see the [module docs](self)).
+/// control period at a time.
+///
+/// # The plant
+///
+/// `M(q) q'' + C(q, q') q' + g(q) = K_t clamp(i, -i_max, i_max) - F_f`
+///
+/// with the body behind [`RigidBody`] (conventions there), each joint's actuator a
+/// [`JointConfig`] and each joint's friction `F_f,j` a static map: [`Coulomb`](crate::Coulomb)
+/// or [`Stribeck`](crate::Stribeck) ([`Stiction::Exact`]), or a [`Friction`](crate::Friction)
+/// holding one. Karnopp's band and the bristle models (Dahl, LuGre) are rejected by
+/// [`CoupledPlant::new`] (`friction`, [`ErrorKind::OutOfRange`]): a band or a bristle state is
+/// a per-joint approximation of sticking, which the coupled contact below makes exact.
+///
+/// # Integration
+///
+/// The currents are held over each period, split into [`CoupledConfig::substeps`] sub-steps.
+/// Each sub-step is a sequence of phases, as in the single-axis [`Actuator`](crate::Actuator):
+///
+/// - At the start of a phase, the joints at rest solve their contact problem together (see
+///   below): each is held (velocity exactly zero, position unchanged bit for bit) or released
+///   in a direction.
+/// - The phase is Heun's method (second order) with the held joints' accelerations fixed at
+///   zero; each moving joint's friction stays on the branch of its direction of motion. When
+///   a moving joint's velocity would reach zero inside the phase, the phase ends at that
+///   instant (located as in the single-axis integrator: at the initial deceleration if even
+///   the predicted velocity reaches zero, else by linear interpolation of the corrected one),
+///   every joint is advanced to it by Heun's method and the stopping joint's position by the
+///   single-axis rule, and the next phase starts there.
+/// - A stop is located to first order, so the stopping joint arrives with a small residual
+///   velocity. Zeroing it alone would change the kinetic energy's cross terms
+///   `M_ij q'_i q'_j` either way; instead an impulse on that joint alone (what its friction
+///   does) takes it out, and moves the joints coupled to it: the velocities are projected onto
+///   `q'_stopped = 0` in the kinetic-energy metric, which can only remove energy. On a
+///   diagonal `M` that zeroes the stopping joint's velocity alone.
+/// - A joint without stiction (`F_s = 0`: no friction, or viscous only) is continuous at
+///   rest: it passes through velocity zero within a phase, without a stop.
+///
+/// Friction's viscous part is explicit, as in the single-axis integrator: keep `F_v h` well
+/// below each joint's effective mass `1 / (M^-1)_jj` (the plant does not check it, since `M`
+/// varies with `q`; [`FrictionModel::max_substep`] gives the limit for a given mass).
+///
+/// Breakaway is decided at the start of every phase, so a held joint whose holding force grows
+/// beyond its `F_s` (through the other joints' motion) breaks away at the next sub-step at the
+/// latest.
+///
+/// Measured (the two-link arm of `plants/tests/coupled.rs`, frictionless, swinging under
+/// gravity for 1 s): the largest energy error falls by 3.990, 3.995, 3.997 and 3.999 per
+/// halving of the sub-step from 1 ms to 62.5 us (second order), and with friction the
+/// energy never increases from one sub-step to the next.
+///
+/// # Stick-slip in coupled joints
+///
+/// While some joints are at rest, the force each needs to stay at rest depends on how the
+/// others move, which depends on which of them stick. With `r` the force on every joint except
+/// the friction `f_Z` of the joints at rest `Z`, the accelerations are `q''_Z = a_0 - G f_Z`
+/// with `G = (M^-1)_ZZ` positive definite, and the contact law (stuck with `|f_j| < F_s,j`
+/// and `q''_j = 0`, or sliding away with `f_j = +-F_s,j` opposing it) is the optimality
+/// condition of the strictly convex problem `min 1/2 f^T G f - a_0^T f` over the box
+/// `|f_j| <= F_s,j` (maximal dissipation): one problem with exactly one solution, not `|Z|`
+/// independent decisions.
+///
+/// The plant solves it exactly at the start of every phase by a primal active-set iteration
+/// (Nocedal and Wright, *Numerical Optimization*, Sec. 16.5) in the joints' terms: starting
+/// with every joint of `Z` held, solve the reduced dynamics (`q''_j = 0` for the held joints,
+/// `f_j = +-F_s,j` for the released ones) for the other accelerations and the holding forces;
+/// if a holding force exceeds its `F_s`, move the friction iterate toward the holding forces
+/// until the first joint reaches its bound and release that joint (from rest: the joint whose
+/// holding force exceeds its `F_s` by the largest factor); if a released joint would
+/// accelerate against its release direction, hold it again; otherwise done.
+///
+/// Termination: the objective never increases and strictly decreases after each re-hold, so
+/// no working set (each joint held, or released either way: `3^|Z|` of them) recurs at a
+/// face minimum, and at most `|Z|` releases separate two of those: at most `(N + 1) 3^N`
+/// solves (one Cholesky factorization of the reduced `N x N` mass matrix each). Typically one
+/// solve when no joint breaks away and one more per joint that does; on random 4-joint
+/// problems the median was 3 and the most 11 (the bound is 405). A holding force exactly at
+/// `+-F_s` could make a step of length zero and, in principle, cycle: the iteration is bounded,
+/// and at the bound returns its last solution (held joints may then carry slightly more than
+/// their `F_s` for one phase), counted in [`CoupledPlant::unresolved`].
+///
+/// # Against independent axes
+///
+/// On [`IndependentMasses`] (constant diagonal `M`, no `C`, no `g`) the joints decouple, and each
+/// behaves as an [`Actuator`](crate::Actuator) with that mass, the same friction and no damping
+/// or load, to rounding: the accelerations come from a Cholesky solve (`r / sqrt(m) / sqrt(m)`)
+/// instead of `r * (1 / m)`, and a stop's projection recomputes the other velocities as
+/// `(m v) / sqrt(m) / sqrt(m)`: last-bit differences. Whether a joint sticks is decided bit for
+/// bit alike (its holding force is its applied force exactly). One structural difference
+/// remains: a joint's stop inside a sub-step splits the sub-step of the joints still moving
+/// at that instant into two Heun steps (the joints share one clock), where independent axes
+/// take one; the difference is of the order of Heun's local error (measured: 1e-9 m/s on the
+/// paper's coils driven together at 5 Hz). Independent axes of zero stiction also differ: they
+/// stop at zero velocity, the plant's pass through (above).
+///
+/// # Faults
 ///
 /// A non-finite current is a fault: that joint gets zero current for the period, and
 /// [`faults`](CoupledPlant::faults) counts it. A period the body's model cannot integrate (a
@@ -269,8 +293,8 @@ impl<T: Real, B: RigidBody<T, N>, F: FrictionModel<T>, const N: usize> CoupledPl
         self.faults
     }
 
-    /// How many contact problems reached the active-set iteration's bound (see the module
-    /// docs); zero unless the data are degenerate.
+    /// How many contact problems reached the active-set iteration's bound (see "Stick-slip in
+    /// coupled joints" above); zero unless the data are degenerate.
     #[must_use]
     pub fn unresolved(&self) -> u64 {
         self.unresolved
