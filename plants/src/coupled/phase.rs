@@ -112,10 +112,10 @@ impl<T: Real, B: RigidBody<T, N>, F: FrictionModel<T>, const N: usize> Dynamics<
             let (predicted, corrected) = self.heun(joints, &k1, &held, &direction, left)?;
             // With F_s = 0 the friction is continuous at rest (viscous at most): Heun's method
             // passes through zero at second order, and a stop would only add error.
-            let stops_at_rest: [bool; N] =
+            let can_stop: [bool; N] =
                 core::array::from_fn(|j| !held[j] && self.breakaway[j] > T::zero());
             let stops: [Option<T>; N] = core::array::from_fn(|j| {
-                stops_at_rest[j]
+                can_stop[j]
                     .then(|| to_rest(v[j], k1[j], predicted[j], corrected[j], direction[j], left))?
             });
             let Some(first) = stops.iter().flatten().copied().reduce(T::min) else {
@@ -132,7 +132,7 @@ impl<T: Real, B: RigidBody<T, N>, F: FrictionModel<T>, const N: usize> Dynamics<
                     // As the single-axis integrator: a linear velocity from v0 to 0 travels v0 t / 2.
                     joints.0[j] = start.0[j] + t * start.1[j] * lit(0.5);
                     stopped[j] = true;
-                } else if stops_at_rest[j] && direction[j] * joints.1[j] <= T::zero() {
+                } else if can_stop[j] && direction[j] * joints.1[j] <= T::zero() {
                     stopped[j] = true; // reached rest at the same instant, within rounding
                 }
             }
