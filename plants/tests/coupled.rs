@@ -459,3 +459,42 @@ fn runs_in_f32() {
     assert!(states[0].velocity > 0.0);
     assert_eq!(states[1], State::default());
 }
+
+/// Two joints with a constant coupled mass matrix `[[1, c], [c, 1]]` (kg), nothing else.
+struct Coupled(f64);
+
+impl RigidBody<f64, 2> for Coupled {
+    fn mass_matrix(&self, _: &Vector2<f64>) -> Matrix2<f64> {
+        Matrix2::new(1.0, self.0, self.0, 1.0)
+    }
+    fn coriolis_matrix(&self, _: &Vector2<f64>, _: &Vector2<f64>) -> Matrix2<f64> {
+        Matrix2::zeros()
+    }
+    fn gravity(&self, _: &Vector2<f64>) -> Vector2<f64> {
+        Vector2::zeros()
+    }
+    fn potential(&self, _: &Vector2<f64>) -> f64 {
+        0.0
+    }
+}
+
+/// Sticking is one decision, not two: both joints at rest, each pushed beyond its own
+/// breakaway force (1 N > 0.5 N, 0.6 N > 0.55 N). Releasing joint 0 (the larger excess)
+/// accelerates it at `(1 - 0.5) / 1 = 0.5 m/s^2` while joint 1 is held, and through the
+/// coupling `c = 0.9` that leaves joint 1 needing only `0.6 - 0.9 * 0.5 = 0.15 N`: it holds.
+/// Deciding per joint would have released both.
+#[test]
+fn which_joints_stick_is_decided_together() {
+    let joint = JointConfig { force_constant: 1.0, current_limit: f64::INFINITY };
+    let config = CoupledConfig { joints: [joint; 2], ..CoupledConfig::paper() };
+    let friction = [coulomb(0.5), coulomb(0.55)];
+    let mut plant = CoupledPlant::new(config, Coupled(0.9), friction).unwrap();
+    for k in 1..=100 {
+        let states = plant.step(&[1.0, 0.6]);
+        assert_eq!(states[1], State::default(), "joint 1 held exactly");
+        // Constant acceleration 0.5 m/s^2 over k ms, to the rounding of a Cholesky solve.
+        assert_abs_diff_eq!(states[0].velocity, 0.5e-3 * f64::from(k), epsilon = 1e-14);
+        let holding = plant.friction_forces().unwrap()[1];
+        assert_abs_diff_eq!(holding, 0.6 - 0.9 * 0.5, epsilon = 1e-15);
+    }
+}
