@@ -165,6 +165,7 @@ proptest! {
         prop_assert_eq!(m, m.transpose());
         let eigen = m.symmetric_eigenvalues();
         let floor = (arm.a * arm.d - arm.d * arm.d - arm.b * arm.b) / (arm.a + 2.0 * arm.b + arm.d);
+        prop_assert!(floor > 0.05); // 0.065 kg m^2 for the rods
         prop_assert!(eigen.min() > 0.0 && eigen.min() >= floor * (1.0 - 1e-12), "{eigen:?}");
         prop_assert!(m.cholesky().is_some());
     }
