@@ -4,6 +4,8 @@ use core::fmt;
 
 use stiction_kinematics::KinematicsError;
 
+use crate::LogError;
+
 pub use stiction_controllers::ConfigError;
 
 /// What can go wrong assembling or running a simulation from the crates.
@@ -15,6 +17,8 @@ pub enum Error {
     Kinematics(KinematicsError<f64>),
     /// A scenario option outside what the scenario supports.
     Scenario(&'static str),
+    /// A measured log that cannot be read or is not a valid log, naming the line and column.
+    Log(LogError),
 }
 
 impl fmt::Display for Error {
@@ -23,6 +27,7 @@ impl fmt::Display for Error {
             Self::Config(e) => write!(f, "{e}"),
             Self::Kinematics(e) => write!(f, "kinematics: {e}"),
             Self::Scenario(e) => write!(f, "scenario: {e}"),
+            Self::Log(e) => write!(f, "log: {e}"),
         }
     }
 }
@@ -38,5 +43,11 @@ impl From<ConfigError> for Error {
 impl From<KinematicsError<f64>> for Error {
     fn from(e: KinematicsError<f64>) -> Self {
         Self::Kinematics(e)
+    }
+}
+
+impl From<LogError> for Error {
+    fn from(e: LogError) -> Self {
+        Self::Log(e)
     }
 }

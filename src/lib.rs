@@ -12,6 +12,7 @@
 //!   experiment ([`CircleScenario`]), the integrator as a friction estimator
 //!   ([`EstimateScenario`], Fig. 2), figures of merit ([`ErrorStats`], [`radial_errors`]),
 //!   and plots ([`figures`]);
+//! - logs of one axis in and out: [`MeasuredLog`] reads and writes a recording as CSV;
 //! - the method comparison: seven controllers ([`Method`], built by [`MethodDesign`]) against
 //!   three friction models and four plant conditions on two paths ([`MethodComparison`]).
 //!
@@ -28,11 +29,14 @@ pub use stiction_kinematics as kinematics;
 pub use stiction_plants as plants;
 pub use stiction_trajectories as trajectories;
 
+mod csv_number;
 mod error;
+pub mod measured_log;
 pub mod paper;
 pub mod simulation;
 
 pub use error::Error;
+pub use measured_log::{LogColumns, LogError, MeasuredLog};
 pub use paper::{
     Case, CaseResult, CircleRun, CircleScenario, Comparison, Condition, EstimateRun,
     EstimateScenario, FrictionKind, Method, MethodComparison, MethodController, MethodDesign,
