@@ -24,6 +24,11 @@ struct Args {
     /// Print the summary as one JSON object instead of the table.
     #[arg(long)]
     json: bool,
+    /// Also write every tick of both runs to this CSV file: a `method` column, `time_s`, and per
+    /// joint j the reference, measured position and velocity, command, controller terms and
+    /// friction force (`j0_reference_m`, ..., `j5_friction_n`).
+    #[arg(long, value_name = "FILE")]
+    csv: Option<PathBuf>,
 }
 
 fn main() -> std::process::ExitCode {
@@ -34,11 +39,18 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
     let common::Parsed { args, given } = common::parse::<Args>()?;
     let scenario = args.circle.scenario()?;
     common::check_out(&args.out)?;
+    // Created before the run, so that a bad path fails at once, not after the simulation.
+    let csv = args.csv.as_ref().map(|path| create_csv(path)).transpose()?;
     let comparison = scenario.compare().map_err(common::explain)?;
     if let Some(why) = common::not_tracked(&comparison, &given) {
         return Err(common::Message(why).into());
     }
-    let written = write_figures(&args.out, &comparison)?;
+    let mut written = write_figures(&args.out, &comparison)?;
+    if let (Some(file), Some(path)) = (csv, &args.csv) {
+        let runs = [&comparison.pid, &comparison.reversed].map(|r| (r.method.label(), &r.record));
+        stiction::write_time_series(io::BufWriter::new(file), runs)?;
+        written.push(path.clone());
+    }
     let mut out = common::stdout();
     if args.json {
         common::write_json(&mut out, &summary(&scenario, &comparison, &written))?;
@@ -46,6 +58,14 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
         print_table(&mut out, &scenario, &comparison, &written)?;
     }
     Ok(())
+}
+
+/// The `--csv` file, created (or truncated) before anything is simulated.
+fn create_csv(path: &std::path::Path) -> Result<std::fs::File, common::OptionError> {
+    std::fs::File::create(path).map_err(|e| common::OptionError {
+        option: "--csv",
+        message: format!("{}: {e}", path.display()),
+    })
 }
 
 fn mm(x: f64) -> f64 {

@@ -46,7 +46,8 @@ pub use paper::{
 pub use simulation::figures;
 pub use simulation::{
     ClosedLoop, Drive, ErrorStats, PlateSample, RadialSample, Rates, Record, SensingConfig, Tick,
-    Travel, angular_distance, distance_to_multiple, peak_angles, radial_errors,
+    Travel, angular_distance, distance_to_multiple, peak_angles, radial_errors, time_series_header,
+    write_time_series,
 };
 
 /// The README's Rust examples, compiled and run as doc tests.

@@ -72,7 +72,8 @@ impl Rates {
     }
 
     /// The most control ticks one [`ClosedLoop::run`] records: 600 000, ten minutes at 1 kHz.
-    /// Each tick keeps about 250 bytes of record, so a run stays below about 150 MB.
+    /// Each tick keeps about 490 bytes of joint record (see [`Record`]), so a run stays below
+    /// about 300 MB.
     pub const MAX_TICKS: usize = 600_000;
 
     /// The longest duration one [`ClosedLoop::run`] accepts, s: [`MAX_TICKS`](Self::MAX_TICKS)
@@ -190,7 +191,8 @@ where
             );
             self.drives[joint].tick(&reference)
         });
-        record.push_joints(time, &command, &ticks);
+        let friction = core::array::from_fn(|joint| self.drives[joint].actuator().friction_force());
+        record.push_joints(time, &command, &ticks, friction);
         if self.tick % rates.control_ticks_per_forward == 0 {
             let measured = Joints::from(ticks.map(|t| t.measurement.position));
             self.record_plate(record, time, &measured);

@@ -9,6 +9,7 @@ mod drive;
 pub mod figures;
 mod metrics;
 mod record;
+mod time_series;
 
 pub use closed_loop::{ClosedLoop, Rates};
 pub use drive::{Drive, SensingConfig, Tick};
@@ -17,3 +18,4 @@ pub use metrics::{
     radial_errors,
 };
 pub use record::{PlateSample, Record};
+pub use time_series::{time_series_header, write_time_series};

@@ -18,6 +18,10 @@ pub struct PlateSample {
 
 /// Joint-space and task-space histories of a run, one entry per control tick (joints) or per
 /// forward-kinematics evaluation (plate).
+///
+/// Each per-tick joint series costs 48 bytes a tick (six `f64`), 48 kB per second of a 1 kHz
+/// run; the ten series and the time cost 488 bytes a tick (the plate samples come on top,
+/// 56 bytes each).
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct Record {
     /// Time of each control tick, s.
@@ -28,10 +32,20 @@ pub struct Record {
     pub joint_reference_velocity: Vec<[f64; 6]>,
     /// Measured joint positions, m.
     pub joint_measured: Vec<[f64; 6]>,
+    /// The velocity each controller measured (the drive's estimate from the readings), m/s.
+    pub joint_velocity: Vec<[f64; 6]>,
+    /// Each controller's proportional term, A.
+    pub joint_proportional: Vec<[f64; 6]>,
     /// Each controller's integral term (the plain `u_I` or the reversed `u_Irev`), A.
     pub joint_integral: Vec<[f64; 6]>,
+    /// Each controller's derivative term, A.
+    pub joint_derivative: Vec<[f64; 6]>,
+    /// Each controller's feed-forward term, A.
+    pub joint_feedforward: Vec<[f64; 6]>,
     /// Each controller's command, A.
     pub joint_command: Vec<[f64; 6]>,
+    /// The mean friction force on each joint over the tick, N (the plant's truth).
+    pub joint_friction: Vec<[f64; 6]>,
     /// The plate's centre, commanded and measured.
     pub plate: Vec<PlateSample>,
     /// Forward-kinematics evaluations that did not converge (the last pose was kept).
@@ -47,8 +61,13 @@ impl Record {
             joint_reference: Vec::with_capacity(ticks),
             joint_reference_velocity: Vec::with_capacity(ticks),
             joint_measured: Vec::with_capacity(ticks),
+            joint_velocity: Vec::with_capacity(ticks),
+            joint_proportional: Vec::with_capacity(ticks),
             joint_integral: Vec::with_capacity(ticks),
+            joint_derivative: Vec::with_capacity(ticks),
+            joint_feedforward: Vec::with_capacity(ticks),
             joint_command: Vec::with_capacity(ticks),
+            joint_friction: Vec::with_capacity(ticks),
             plate: Vec::with_capacity(plates),
             forward_failures: 0,
         }
@@ -59,13 +78,19 @@ impl Record {
         time: f64,
         command: &Sample<Vector6<f64>>,
         ticks: &[Tick; 6],
+        friction: [f64; 6],
     ) {
         self.time.push(time);
         self.joint_reference.push(command.position.into());
         self.joint_reference_velocity.push(command.velocity.into());
         self.joint_measured.push(ticks.map(|t| t.measurement.position));
+        self.joint_velocity.push(ticks.map(|t| t.measurement.velocity));
+        self.joint_proportional.push(ticks.map(|t| t.output.terms.proportional));
         self.joint_integral.push(ticks.map(|t| t.output.terms.integral));
+        self.joint_derivative.push(ticks.map(|t| t.output.terms.derivative));
+        self.joint_feedforward.push(ticks.map(|t| t.output.terms.feedforward));
         self.joint_command.push(ticks.map(|t| t.output.command));
+        self.joint_friction.push(friction);
     }
 
     pub(crate) fn push_plate(
