@@ -13,6 +13,8 @@
 //!   ([`EstimateScenario`], Fig. 2), figures of merit ([`ErrorStats`], [`radial_errors`]),
 //!   and plots ([`figures`]);
 //! - logs of one axis in and out: [`MeasuredLog`] reads and writes a recording as CSV;
+//!   [`identification`] gives the experiment to record one on a real axis, and records it (or a
+//!   sum of sines) on the built-in plant;
 //! - the method comparison: seven controllers ([`Method`], built by [`MethodDesign`]) against
 //!   three friction models and four plant conditions on two paths ([`MethodComparison`]).
 //!
@@ -31,6 +33,7 @@ pub use stiction_trajectories as trajectories;
 
 mod csv_number;
 mod error;
+pub mod identification;
 pub mod measured_log;
 pub mod paper;
 pub mod simulation;

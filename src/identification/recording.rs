@@ -1,0 +1,178 @@
+//! Recording a log on the built-in plant, so that identification can be tried without hardware
+//! and checked against known parameters: the identification experiment (with its open-loop
+//! ramps) or any other excitation, under a PID.
+
+use stiction_controllers::{
+    Controller, Measurement, Output, Period, Pid, PidConfig, Reference, Terms,
+};
+use stiction_core::validate;
+use stiction_plants::{
+    Actuator, ActuatorConfig, Friction, PositionSensorConfig, VelocityEstimatorConfig,
+    VelocityFilter,
+};
+use stiction_trajectories::Trajectory;
+
+use super::Experiment;
+use crate::paper::tuning::PolePlacement;
+use crate::simulation::{Drive, Rates, SensingConfig};
+use crate::{Error, LogColumns, MeasuredLog};
+
+/// One simulated axis under a PID: what [`record`](Self::record) and
+/// [`record_experiment`](Self::record_experiment) run.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct AxisSimulation {
+    /// The actuator (mass, force constant, current limit, control period, sub-steps).
+    pub actuator: ActuatorConfig<f64>,
+    /// Its friction.
+    pub friction: Friction<f64>,
+    /// The position sensor and the velocity estimate the PID reads.
+    pub sensing: SensingConfig,
+    /// The PID.
+    pub pid: PidConfig<f64>,
+}
+
+impl AxisSimulation {
+    /// The paper's actuator ([`ActuatorConfig::paper`]: 0.044 kg, 0.8 N/A, 3 A, 1 ms, 10
+    /// sub-steps) with `friction` and the position sensor `sensor`, a velocity estimate
+    /// filtered over 1 ms, and the 20 Hz pole-placement PID ([`PolePlacement::paper_axis`]).
+    #[must_use]
+    pub fn paper(friction: Friction<f64>, sensor: PositionSensorConfig<f64>) -> Self {
+        let actuator = ActuatorConfig::paper();
+        let velocity = VelocityEstimatorConfig {
+            period: actuator.period.seconds(),
+            filter: VelocityFilter::FirstOrder { time_constant: 1e-3 },
+        };
+        Self {
+            actuator,
+            friction,
+            sensing: SensingConfig { position: sensor, velocity },
+            pid: PolePlacement::paper_axis().pid_config(actuator.current_limit),
+        }
+    }
+
+    /// The axis following `path` from rest at its start for `duration` (s) under the PID,
+    /// logged every control period: see [`record_experiment`](Self::record_experiment) for the
+    /// columns.
+    ///
+    /// # Errors
+    /// An invalid configuration (a [`ConfigError`](crate::controllers::ConfigError) naming its
+    /// parameter), or a `duration` that is negative, not finite, or longer than
+    /// [`Rates::MAX_TICKS`] control periods (naming `duration`).
+    pub fn record(
+        &self,
+        path: &impl Trajectory<Scalar = f64, Point = f64>,
+        duration: f64,
+    ) -> Result<MeasuredLog, Error> {
+        self.run(Pid::new(self.pid)?, path, duration)
+    }
+
+    /// The axis running `experiment` under the PID, the PID's command replaced by the ramp's
+    /// current during the ramps until the axis has moved `breakaway_travel` (then the PID,
+    /// reset, holds it again), logged every control period from 0 to the experiment's end.
+    ///
+    /// Row `k` of the log: `time_s` = `k h`; `position_m` the sensor's reading at that time;
+    /// `current_a` the current applied (after the current limit) from then to the next row;
+    /// `velocity_m_s` the *true* velocity at that time and `force_n` the *true* mean friction
+    /// force over the same interval as the current: the plant's truth, for checking an
+    /// identification (a real axis's log has neither, or its own estimates).
+    ///
+    /// # Errors
+    /// As [`record`](Self::record).
+    pub fn record_experiment(&self, experiment: &Experiment) -> Result<MeasuredLog, Error> {
+        let controller = RampOverride::new(Pid::new(self.pid)?, experiment);
+        self.run(controller, experiment, experiment.duration())
+    }
+
+    fn run<C: Controller<f64>>(
+        &self,
+        controller: C,
+        path: &impl Trajectory<Scalar = f64, Point = f64>,
+        duration: f64,
+    ) -> Result<MeasuredLog, Error> {
+        let h = self.actuator.period.seconds();
+        validate::non_negative("duration", duration)?;
+        validate::at_most("duration", duration, Rates::MAX_TICKS as f64 * h)?;
+        // Rows at 0, h, ..., up to the duration; at most MAX_TICKS + 1.
+        let rows = (duration / h + 1e-9).floor() as usize + 1;
+        let actuator = Actuator::new(self.actuator, self.friction)?;
+        let mut drive = Drive::new(controller, actuator, &self.sensing, path.sample(0.0).position)?;
+        let mut log = LogColumns {
+            time: Vec::with_capacity(rows),
+            position: Vec::with_capacity(rows),
+            current: Vec::with_capacity(rows),
+            velocity: Some(Vec::with_capacity(rows)),
+            force: Some(Vec::with_capacity(rows)),
+        };
+        for k in 0..rows {
+            let t = k as f64 * h;
+            let s = path.sample(t);
+            let before = drive.actuator().state();
+            let tick = drive.tick(&Reference::new(s.position, s.velocity, s.acceleration));
+            log.time.push(t);
+            log.position.push(tick.measurement.position);
+            log.current.push(drive.actuator().current());
+            if let (Some(v), Some(f)) = (log.velocity.as_mut(), log.force.as_mut()) {
+                v.push(before.velocity);
+                f.push(drive.actuator().friction_force());
+            }
+        }
+        Ok(MeasuredLog::new(log, 2)?)
+    }
+}
+
+/// A controller that plays the experiment's open-loop ramps in place of `inner`'s command and
+/// hands back to `inner` (reset, so that it starts from the axis where it is rather than from
+/// state it gathered before the ramp) once the axis has moved `breakaway_travel` or the ramp has
+/// ended. It counts its own steps to know the time: step `k` is at `k h`, as in the drive's loop.
+struct RampOverride<'a, C> {
+    inner: C,
+    experiment: &'a Experiment,
+    step: u64,
+    /// The ramp segment under way, where it began, and whether the axis has broken away.
+    ramp: Option<(usize, f64, bool)>,
+}
+
+impl<'a, C: Controller<f64>> RampOverride<'a, C> {
+    fn new(inner: C, experiment: &'a Experiment) -> Self {
+        Self { inner, experiment, step: 0, ramp: None }
+    }
+}
+
+impl<C: Controller<f64>> Controller<f64> for RampOverride<'_, C> {
+    fn step(
+        &mut self,
+        reference: &Reference<f64>,
+        measurement: &Measurement<f64>,
+        period: Period<f64>,
+    ) -> Output<f64> {
+        let t = self.step as f64 * period.seconds();
+        self.step += 1;
+        let (index, segment) = self.experiment.segment_at(t);
+        let index = index.filter(|_| segment.is_ramp());
+        let was_open = matches!(self.ramp, Some((_, _, false)));
+        self.ramp = index.map(|index| match self.ramp {
+            Some((i, origin, broke)) if i == index => (i, origin, broke),
+            _ => (index, measurement.position, false),
+        });
+        if let Some((_, origin, broke)) = self.ramp.as_mut() {
+            *broke |=
+                (measurement.position - *origin).abs() > self.experiment.config().breakaway_travel;
+        }
+        let open = matches!(self.ramp, Some((_, _, false)));
+        if open {
+            let current = self.experiment.sample(t).ramp_current;
+            let terms = Terms { feedforward: current, ..Terms::default() };
+            return Output { command: current, terms, ..Output::default() };
+        }
+        if was_open {
+            self.inner.reset();
+        }
+        self.inner.step(reference, measurement, period)
+    }
+
+    fn reset(&mut self) {
+        self.inner.reset();
+        self.step = 0;
+        self.ramp = None;
+    }
+}
