@@ -5,8 +5,11 @@ use std::io::{self, Write};
 use super::Record;
 use crate::csv_number::CsvNumber;
 
+/// One per-tick series of a [`Record`], all six joints.
+type Series = fn(&Record) -> &[[f64; 6]];
+
 /// The series of one joint written for each tick, as `j{joint}_{suffix}` (the unit last).
-const JOINT_SERIES: [(&str, fn(&Record) -> &[[f64; 6]]); 10] = [
+const JOINT_SERIES: [(&str, Series); 10] = [
     ("reference_m", |r| &r.joint_reference),
     ("reference_velocity_m_s", |r| &r.joint_reference_velocity),
     ("position_m", |r| &r.joint_measured),
