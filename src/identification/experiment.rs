@@ -103,7 +103,7 @@ impl ExperimentConfig {
     /// of the presets) to 50 mm/s, accelerating at 5 m/s² (0.22 N); 0.5 s dwells; ramps of
     /// 0.5 A/s (0.4 N/s) to 1.5 A (1.2 N, twice the 0.6 N breakaway of the presets at
     /// `F_c = 0.4 N`), ended after 20 µm of motion (four counts of the paper's 5 µm sensor).
-    /// About 106 s in all.
+    /// About 105 s in all.
     #[must_use]
     pub fn paper_axis() -> Self {
         Self {
@@ -165,6 +165,18 @@ impl ExperimentConfig {
 /// feed-forward with zero gains, or in current mode), until the axis has moved
 /// `breakaway_travel` from where the ramp began; then it closes the loop again for the rest of
 /// the segment (the reference holds at `start`).
+///
+/// ```
+/// use stiction::controllers::Period;
+/// use stiction::identification::{Experiment, ExperimentConfig};
+/// let experiment = Experiment::new(ExperimentConfig::paper_axis())?;
+/// assert!((experiment.duration() - 104.6).abs() < 0.1);
+/// // The file a drive plays, sampled at 1 kHz: a header and one row per millisecond.
+/// let mut csv = Vec::new();
+/// experiment.write_csv(Period::new(1e-3)?, &mut csv)?;
+/// assert_eq!(csv.iter().filter(|&&b| b == b'\n').count(), 1 + 104_587);
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct Experiment {
     config: ExperimentConfig,

@@ -21,6 +21,19 @@
 //! [`MeasuredLog::write_csv`] writes the same format with the log's columns in the order above
 //! and every number in the shortest form that reads back to the same `f64`, so a log
 //! round-trips exactly.
+//!
+//! ```
+//! use stiction::{LogError, MeasuredLog};
+//! let csv = "time_s,position_m,current_a\n0,0,0.1\n0.001,1e-6,0.2\n0.002,3e-6,0.2\n";
+//! let log = MeasuredLog::read(csv.as_bytes(), 3)?;
+//! assert_eq!(log.position(), [0.0, 1e-6, 3e-6]);
+//! // A dropped sample is a gap, named by its line and column.
+//! let gap = "time_s,position_m,current_a\n0,0,0\n0.001,0,0\n0.002,0,0\n0.004,0,0\n";
+//! let error = MeasuredLog::read(gap.as_bytes(), 3).unwrap_err();
+//! assert!(matches!(error, LogError::IrregularSpacing { line: 5, .. }));
+//! assert!(error.to_string().starts_with("line 5, column `time_s`"));
+//! # Ok::<(), LogError>(())
+//! ```
 
 mod error;
 
