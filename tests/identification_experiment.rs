@@ -272,4 +272,7 @@ fn a_sum_of_sines_under_the_pid_moves_both_ways_over_a_range_of_speeds() {
     assert_eq!(Rates::MAX_TICKS, 600_000);
     let error = simulation(PositionSensorConfig::ideal()).record(&sines, 601.0).unwrap_err();
     assert!(matches!(error, stiction::Error::Config(e) if e.parameter == "duration"));
+    let bad = PositionSensorConfig { resolution: -1e-6, ..PositionSensorConfig::ideal() };
+    let error = simulation(bad).record(&sines, 1.0).unwrap_err();
+    assert!(matches!(error, stiction::Error::Config(e) if e.parameter == "resolution"), "{error}");
 }

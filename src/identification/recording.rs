@@ -35,6 +35,8 @@ impl AxisSimulation {
     /// The paper's actuator ([`ActuatorConfig::paper`]: 0.044 kg, 0.8 N/A, 3 A, 1 ms, 10
     /// sub-steps) with `friction` and the position sensor `sensor`, a velocity estimate
     /// filtered over 1 ms, and the 20 Hz pole-placement PID ([`PolePlacement::paper_axis`]).
+    /// A friction model that needs more sub-steps on this mass (Karnopp's band) is refused when
+    /// recording, naming `substeps` with the count it needs: raise `actuator.substeps`.
     #[must_use]
     pub fn paper(friction: Friction<f64>, sensor: PositionSensorConfig<f64>) -> Self {
         let actuator = ActuatorConfig::paper();
@@ -128,13 +130,42 @@ struct RampOverride<'a, C> {
     inner: C,
     experiment: &'a Experiment,
     step: u64,
-    /// The ramp segment under way, where it began, and whether the axis has broken away.
-    ramp: Option<(usize, f64, bool)>,
+    /// The ramp under way.
+    ramp: Option<Ramp>,
+}
+
+/// A ramp under way.
+#[derive(Clone, Copy)]
+struct Ramp {
+    /// Its segment of the experiment.
+    segment: usize,
+    /// The position measured as it began, m.
+    origin: f64,
+    /// Whether the axis has moved `breakaway_travel` from there (the loop is closed again).
+    broke_away: bool,
 }
 
 impl<'a, C: Controller<f64>> RampOverride<'a, C> {
     fn new(inner: C, experiment: &'a Experiment) -> Self {
         Self { inner, experiment, step: 0, ramp: None }
+    }
+
+    /// Whether the loop is open: a ramp under way and the axis not yet broken away.
+    fn open(&self) -> bool {
+        self.ramp.is_some_and(|r| !r.broke_away)
+    }
+
+    /// The ramp at time `t` with the axis measured at `position`.
+    fn ramp_at(&self, t: f64, position: f64) -> Option<Ramp> {
+        let (index, kind) = self.experiment.segment_at(t);
+        let segment = index.filter(|_| kind.is_ramp())?;
+        let ramp = match self.ramp {
+            Some(ramp) if ramp.segment == segment => ramp,
+            _ => Ramp { segment, origin: position, broke_away: false },
+        };
+        let travel = self.experiment.config().breakaway_travel;
+        let broke_away = ramp.broke_away || (position - ramp.origin).abs() > travel;
+        Some(Ramp { broke_away, ..ramp })
     }
 }
 
@@ -147,19 +178,9 @@ impl<C: Controller<f64>> Controller<f64> for RampOverride<'_, C> {
     ) -> Output<f64> {
         let t = self.step as f64 * period.seconds();
         self.step += 1;
-        let (index, segment) = self.experiment.segment_at(t);
-        let index = index.filter(|_| segment.is_ramp());
-        let was_open = matches!(self.ramp, Some((_, _, false)));
-        self.ramp = index.map(|index| match self.ramp {
-            Some((i, origin, broke)) if i == index => (i, origin, broke),
-            _ => (index, measurement.position, false),
-        });
-        if let Some((_, origin, broke)) = self.ramp.as_mut() {
-            *broke |=
-                (measurement.position - *origin).abs() > self.experiment.config().breakaway_travel;
-        }
-        let open = matches!(self.ramp, Some((_, _, false)));
-        if open {
+        let was_open = self.open();
+        self.ramp = self.ramp_at(t, measurement.position);
+        if self.open() {
             let current = self.experiment.sample(t).ramp_current;
             let terms = Terms { feedforward: current, ..Terms::default() };
             return Output { command: current, terms, ..Output::default() };
