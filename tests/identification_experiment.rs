@@ -183,7 +183,16 @@ fn simulation(sensor: PositionSensorConfig<f64>) -> AxisSimulation {
 
 #[test]
 fn the_recorded_experiment_moves_both_ways_and_the_ramps_break_away() {
-    let experiment = Experiment::new(short()).unwrap();
+    check_recording(short());
+}
+
+#[test]
+fn the_paper_axis_s_experiment_records_as_well() {
+    check_recording(ExperimentConfig::paper_axis());
+}
+
+fn check_recording(config: ExperimentConfig) {
+    let experiment = Experiment::new(config).unwrap();
     let sensor =
         PositionSensorConfig { resolution: 5e-6, noise_std: 1e-6, delayed: false, seed: 7 };
     let log = simulation(sensor).record_experiment(&experiment).unwrap();
@@ -193,8 +202,8 @@ fn the_recorded_experiment_moves_both_ways_and_the_ramps_break_away() {
     let velocity = log.velocity().unwrap();
 
     // The breakaway: in each ramp the axis sticks until K_t |i| passes F_s = 0.6 N, i.e.
-    // |i| = 0.75 A, and slides from the first period after. The ramp rises 1 mA per period, so
-    // the current of the first moving row is within 1 mA of 0.75 A.
+    // |i| = 0.75 A, and slides from the first period after. The ramp rises `ramp_rate h` per
+    // period, so the current of the first moving row is within that of 0.75 A.
     for (segment, sign) in [(Segment::RampPositive, 1.0), (Segment::RampNegative, -1.0)] {
         let rows: Vec<usize> = (0..log.rows())
             .filter(|&k| experiment.sample(log.time()[k]).segment == segment)
@@ -206,7 +215,7 @@ fn the_recorded_experiment_moves_both_ways_and_the_ramps_break_away() {
             .expect("the axis breaks away");
         let current = log.current()[first_moving];
         assert!(current * sign > 0.0);
-        approx::assert_abs_diff_eq!(current.abs(), 0.75, epsilon = 1e-3);
+        approx::assert_abs_diff_eq!(current.abs(), 0.75, epsilon = config.ramp_rate * 1e-3);
         // Until then the axis stood still under the open-loop ramp.
         let start = rows[0];
         assert!(velocity[start + 10..=first_moving].iter().all(|&v| v == 0.0));
@@ -236,10 +245,11 @@ fn the_recorded_experiment_moves_both_ways_and_the_ramps_break_away() {
                 })
                 .collect();
             let (first, last) = (rows[0], rows[rows.len() - 1]);
-            let settled = row_at(times[last] + speed / 5.0 + 0.3 - 1e-3); // the dwell's end
-            let start = row_at(times[first] - speed / 5.0); // the acceleration before the cruise
+            let braking = speed / config.acceleration;
+            let settled = row_at(times[last] + braking + config.dwell - 1e-3); // the dwell's end
+            let start = row_at(times[first] - braking); // the acceleration before the cruise
             let travel = log.position()[settled] - log.position()[start];
-            assert!((travel - sign * 2e-3).abs() < 0.35e-3, "{speed} {sign}: {travel}");
+            assert!((travel - sign * config.stroke).abs() < 0.35e-3, "{speed} {sign}: {travel}");
             let (a, b) = (rows[rows.len() / 4], rows[3 * rows.len() / 4]);
             let mean = (log.position()[b] - log.position()[a]) / (times[b] - times[a]);
             assert!((0.5..1.5).contains(&(mean / (sign * speed))), "{speed} {sign}: {mean}");

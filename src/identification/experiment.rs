@@ -4,6 +4,8 @@
 
 use std::io::{self, Write};
 
+use serde::Serialize;
+
 use stiction_core::validate::{
     at_least, at_most, derived, finite, non_negative, positive, too_small,
 };
@@ -57,8 +59,8 @@ impl Segment {
 }
 
 /// The parameters of an [`Experiment`]; [`ExperimentConfig::paper_axis`] gives one for the
-/// paper's axis.
-#[derive(Debug, Clone, Copy, PartialEq)]
+/// paper's axis. Serialised (for an example's JSON summary) under the field names, in SI units.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct ExperimentConfig {
     /// Where the axis rests, ramps and starts every move out, m (finite).
     pub start: f64,
