@@ -112,12 +112,10 @@ fn the_timeline_ramps_at_rest_then_moves_both_ways_at_log_spaced_speeds() {
         for s in &ramp {
             assert_eq!(s.reference.position, -1e-3);
             assert_eq!(s.reference.velocity, 0.0);
-            // Rounding of the times only.
-            approx::assert_abs_diff_eq!(
-                s.ramp_current,
-                sign * (s.time - t0 + 1e-3).min(1.2),
-                epsilon = 1e-3 + 1e-12
-            );
+            // 1 A/s from the segment's start, which lies within one 1 ms sample before the
+            // first sample: the current leads `t - t0` by 0 to 1 mA (1e-12 for rounding).
+            let lead = sign * s.ramp_current - (s.time - t0).min(1.2);
+            assert!((-1e-12..=1e-3 + 1e-12).contains(&lead), "{lead}");
         }
     }
     assert!(samples.iter().filter(|s| !s.segment.is_ramp()).all(|s| s.ramp_current == 0.0));
