@@ -13,6 +13,9 @@
 //!   experiment ([`CircleScenario`]), the integrator as a friction estimator
 //!   ([`EstimateScenario`], Fig. 2), figures of merit ([`ErrorStats`], [`radial_errors`]),
 //!   and plots ([`figures`]);
+//! - logs of one axis in and out: [`MeasuredLog`] reads and writes a recording as CSV;
+//!   [`identification`] gives the experiment to record one on a real axis, and records it (or a
+//!   sum of sines) on the built-in plant;
 //! - the method comparison: seven controllers ([`Method`], built by [`MethodDesign`]) against
 //!   three friction models and four plant conditions on two paths ([`MethodComparison`]).
 //!
@@ -29,12 +32,16 @@ pub use stiction_kinematics as kinematics;
 pub use stiction_plants as plants;
 pub use stiction_trajectories as trajectories;
 
+mod csv_number;
 pub mod design;
 mod error;
+pub mod identification;
+pub mod measured_log;
 pub mod paper;
 pub mod simulation;
 
 pub use error::Error;
+pub use measured_log::{LogColumns, LogError, MeasuredLog};
 pub use paper::{
     Case, CaseResult, CircleRun, CircleScenario, Comparison, Condition, EstimateRun,
     EstimateScenario, FrictionKind, Method, MethodComparison, MethodController, MethodDesign,
@@ -45,7 +52,8 @@ pub use simulation::figures;
 pub use simulation::{
     AXIS_CSV_HEADER, Axis, AxisRecord, AxisSample, ClosedLoop, Drive, ErrorStats, PlateSample,
     RadialSample, Rates, Record, SensingConfig, Tick, Travel, angular_distance,
-    distance_to_multiple, peak_angles, radial_errors, simulate_axis,
+    distance_to_multiple, peak_angles, radial_errors, simulate_axis, time_series_header,
+    write_time_series,
 };
 
 /// The README's Rust examples, compiled and run as doc tests.

@@ -152,3 +152,36 @@ fn a_short_circle_runs_and_a_closed_pipe_ends_it_quietly() {
     let outcome = run("sensitivity", &["--help"]);
     assert!(outcome.status.success() && outcome.stdout.contains("--bandwidth-hz"));
 }
+
+#[test]
+fn axis_rejects_bad_options_and_writes_what_it_says() {
+    for (option, value) in [
+        ("--coulomb", "-1"),
+        ("--amplitude", "nan"),
+        ("--path-period", "0"),
+        ("--duration", "-1"),
+        ("--duration", "1e9"),
+        ("--bandwidth-hz", "0"),
+        ("--velocity-filter", "-1"),
+        ("--resolution", "-1"),
+        ("--noise", "-1"),
+        ("--method", "all"),
+        ("--path", "circle"),
+    ] {
+        assert_rejected("axis", &[option, value], option);
+    }
+    let line = assert_rejected("axis", &["--csv", &format!("{}/log.csv", unwritable())], "--csv");
+    assert!(line.starts_with("error: --csv: "), "{line}");
+
+    let out = scratch("axis");
+    let csv = out.join("log.csv");
+    let args = ["--duration", "1", "--method", "pid", "--csv", csv.to_str().expect("utf-8")];
+    let outcome = run("axis", &[&args[..], &["--out", out.to_str().expect("utf-8")]].concat());
+    assert!(outcome.status.success(), "stderr {:?}", outcome.stderr);
+    assert!(outcome.stdout.contains("PID"), "{}", outcome.stdout);
+    let text = std::fs::read_to_string(&csv).expect("the CSV it reports");
+    // One header and one row per 1 ms sample of the 1 s run, both ends included.
+    assert_eq!(text.lines().count(), 1002);
+    assert!(text.starts_with("time_s,reference_m,"));
+    assert!(out.join("tracking_error.svg").is_file());
+}

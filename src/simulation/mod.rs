@@ -11,6 +11,7 @@ pub mod figures;
 mod metrics;
 mod record;
 mod single_axis;
+mod time_series;
 
 pub use axis::Axis;
 pub use closed_loop::{ClosedLoop, Rates};
@@ -21,3 +22,4 @@ pub use metrics::{
 };
 pub use record::{PlateSample, Record};
 pub use single_axis::{AXIS_CSV_HEADER, AxisRecord, AxisSample, simulate_axis};
+pub use time_series::{time_series_header, write_time_series};

@@ -8,6 +8,7 @@ use stiction_trajectories::Trajectory;
 
 use super::{Axis, Drive, ErrorStats, Rates, SensingConfig};
 use crate::Error;
+use crate::csv_number::CsvNumber;
 
 /// One control period of a single-axis run.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -22,12 +23,15 @@ pub struct AxisSample {
     pub measured: f64,
     /// The velocity estimate the controller saw, m/s.
     pub velocity_estimate: f64,
-    /// The true position at the end of the period, m.
+    /// The true position at `time`, m.
     pub position: f64,
-    /// The true velocity at the end of the period, m/s.
+    /// The true velocity at `time`, m/s.
     pub velocity: f64,
-    /// The command, A.
+    /// The controller's command, A.
     pub command: f64,
+    /// The current the actuator applies from `time` to the next sample (the command within the
+    /// actuator's current limit; zero for a non-finite command), A.
+    pub current: f64,
     /// The controller's terms, A.
     pub terms: Terms<f64>,
     /// The mean friction force over the period, N (opposing motion).
@@ -35,7 +39,7 @@ pub struct AxisSample {
 }
 
 impl AxisSample {
-    /// The tracking error of the true position against the command at the period's end, m.
+    /// The tracking error of the true position against the reference at `time`, m.
     #[must_use]
     pub fn error(&self) -> f64 {
         self.reference - self.position
@@ -50,7 +54,7 @@ pub struct AxisRecord {
 }
 
 /// The CSV header of [`AxisRecord::write_csv`], units in the names.
-pub const AXIS_CSV_HEADER: [&str; 13] = [
+pub const AXIS_CSV_HEADER: [&str; 14] = [
     "time_s",
     "reference_m",
     "reference_velocity_m_s",
@@ -59,6 +63,7 @@ pub const AXIS_CSV_HEADER: [&str; 13] = [
     "position_m",
     "velocity_m_s",
     "command_a",
+    "current_a",
     "proportional_a",
     "integral_a",
     "derivative_a",
@@ -73,34 +78,37 @@ impl AxisRecord {
         ErrorStats::of(self.samples.iter().filter(|s| s.time >= from).map(AxisSample::error))
     }
 
-    /// Writes the record as CSV with the header [`AXIS_CSV_HEADER`]; numbers in Rust's shortest
-    /// round-trip form, so reading the file back gives the same values bit for bit.
+    /// Writes the record as CSV with the header [`AXIS_CSV_HEADER`]; every number in its
+    /// shortest round-trip form, so reading the file back gives the same values bit for bit.
     ///
     /// # Errors
     /// The writer's.
     pub fn write_csv(&self, writer: impl Write) -> Result<(), csv::Error> {
         let mut csv = csv::Writer::from_writer(writer);
         csv.write_record(AXIS_CSV_HEADER)?;
+        let mut number = CsvNumber::default();
         for s in &self.samples {
             let t = s.terms;
-            csv.write_record(
-                [
-                    s.time,
-                    s.reference,
-                    s.reference_velocity,
-                    s.measured,
-                    s.velocity_estimate,
-                    s.position,
-                    s.velocity,
-                    s.command,
-                    t.proportional,
-                    t.integral,
-                    t.derivative,
-                    t.feedforward,
-                    s.friction,
-                ]
-                .map(|x| x.to_string()),
-            )?;
+            let row = [
+                s.time,
+                s.reference,
+                s.reference_velocity,
+                s.measured,
+                s.velocity_estimate,
+                s.position,
+                s.velocity,
+                s.command,
+                s.current,
+                t.proportional,
+                t.integral,
+                t.derivative,
+                t.feedforward,
+                s.friction,
+            ];
+            for x in row {
+                csv.write_field(number.format(x))?;
+            }
+            csv.write_record(None::<&[u8]>)?;
         }
         csv.flush()?;
         Ok(())
@@ -108,7 +116,8 @@ impl AxisRecord {
 }
 
 /// Runs `controller` on a fresh actuator of `axis` sensed by `sensing` along `path` for
-/// `duration` (s), from rest at the path's start, and records every period.
+/// `duration` (s), from rest at the path's start, and records every period: samples at
+/// `0, h, ..., ` up to `duration`.
 ///
 /// # Errors
 /// An invalid axis or sensing configuration, a velocity estimate at another period than the
@@ -129,7 +138,9 @@ where
     non_negative("duration", duration)?;
     let longest = Rates::MAX_TICKS as f64 * h;
     at_most("duration", duration, longest)?;
-    let ticks = (duration / h).round() as usize;
+    // Samples at 0, h, ..., up to the duration (1e-9 of a period absorbs the rounding of the
+    // division); at most MAX_TICKS + 1.
+    let ticks = (duration / h + 1e-9).floor() as usize + 1;
     let start = path.sample(0.0).position;
     let mut drive = Drive::new(controller, axis.build()?, sensing, start)?;
     let mut samples = Vec::with_capacity(ticks);
@@ -137,6 +148,7 @@ where
         let time = k as f64 * h;
         let wanted = path.sample(time);
         let reference = Reference::new(wanted.position, wanted.velocity, wanted.acceleration);
+        let before = drive.actuator().state();
         let tick = drive.tick(&reference);
         samples.push(AxisSample {
             time,
@@ -144,9 +156,10 @@ where
             reference_velocity: wanted.velocity,
             measured: tick.measurement.position,
             velocity_estimate: tick.measurement.velocity,
-            position: tick.state.position,
-            velocity: tick.state.velocity,
+            position: before.position,
+            velocity: before.velocity,
             command: tick.output.command,
+            current: drive.actuator().current(),
             terms: tick.output.terms,
             friction: drive.actuator().friction_force(),
         });
@@ -179,7 +192,7 @@ mod tests {
         let pid = Pid::new(paper_design().pid_config(3.0)).unwrap();
         let sine = Sine::builder(1.5e-3, 1.0).build().unwrap();
         let record = simulate_axis(&axis, &sensing(), pid, &sine, 2.0).unwrap();
-        assert_eq!(record.samples.len(), 2000);
+        assert_eq!(record.samples.len(), 2001);
         // The PID's friction error on the paper's axis is a few tenths of a millimetre at most
         // (the circle's joints see the same: 0.13 mm of radial error).
         let error = record.tracking(1.0);
@@ -187,13 +200,13 @@ mod tests {
         let mut csv = Vec::new();
         record.write_csv(&mut csv).unwrap();
         let text = String::from_utf8(csv).unwrap();
-        assert_eq!(text.lines().count(), 2001);
+        assert_eq!(text.lines().count(), 2002);
         assert_eq!(text.lines().next().unwrap(), AXIS_CSV_HEADER.join(","));
         let last: Vec<f64> =
             text.lines().last().unwrap().split(',').map(|x| x.parse().unwrap()).collect();
-        let s = record.samples[1999];
+        let s = record.samples[2000];
         assert_eq!(last[..3], [s.time, s.reference, s.reference_velocity]);
-        assert_eq!(last[12], s.friction);
+        assert_eq!(last[13], s.friction);
     }
 
     #[test]

@@ -1,0 +1,176 @@
+//! Recording a log on the built-in plant, so that identification can be tried without hardware
+//! and checked against known parameters: the identification experiment (with its open-loop
+//! ramps) or any other excitation, under a PID.
+
+use stiction_controllers::{
+    Controller, Measurement, Output, Period, Pid, PidConfig, Reference, Terms,
+};
+use stiction_plants::{
+    ActuatorConfig, Friction, PositionSensorConfig, VelocityEstimatorConfig, VelocityFilter,
+};
+use stiction_trajectories::Trajectory;
+
+use super::Experiment;
+use crate::simulation::{Axis, AxisSample, SensingConfig, simulate_axis};
+use crate::tuning::paper_design;
+use crate::{Error, LogColumns, MeasuredLog};
+
+/// One simulated axis under a PID: what [`record`](Self::record) and
+/// [`record_experiment`](Self::record_experiment) run.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct AxisSimulation {
+    /// The plant: actuator (mass, force constant, current limit, control period, sub-steps)
+    /// and friction.
+    pub axis: Axis,
+    /// The position sensor and the velocity estimate the PID reads.
+    pub sensing: SensingConfig,
+    /// The PID.
+    pub pid: PidConfig<f64>,
+}
+
+impl AxisSimulation {
+    /// The paper's actuator ([`ActuatorConfig::paper`]: 0.044 kg, 0.8 N/A, 3 A, 1 ms, 10
+    /// sub-steps, more if the friction model needs them) with `friction` and the position
+    /// sensor `sensor`, a velocity estimate filtered over 1 ms, and the 20 Hz pole-placement
+    /// PID ([`paper_design`](crate::tuning::paper_design)).
+    #[must_use]
+    pub fn paper(friction: Friction<f64>, sensor: PositionSensorConfig<f64>) -> Self {
+        let actuator = ActuatorConfig::paper();
+        let velocity = VelocityEstimatorConfig {
+            period: actuator.period.seconds(),
+            filter: VelocityFilter::FirstOrder { time_constant: 1e-3 },
+        };
+        Self {
+            axis: Axis { actuator, friction },
+            sensing: SensingConfig { position: sensor, velocity },
+            pid: paper_design().pid_config(actuator.current_limit),
+        }
+    }
+
+    /// The axis following `path` from rest at its start for `duration` (s) under the PID,
+    /// logged every control period: see [`record_experiment`](Self::record_experiment) for the
+    /// columns.
+    ///
+    /// # Errors
+    /// An invalid configuration (a [`ConfigError`](crate::controllers::ConfigError) naming its
+    /// parameter), or a `duration` that is negative, not finite, or longer than
+    /// [`Rates::MAX_TICKS`](crate::Rates::MAX_TICKS) control periods (naming `duration`).
+    pub fn record(
+        &self,
+        path: &impl Trajectory<Scalar = f64, Point = f64>,
+        duration: f64,
+    ) -> Result<MeasuredLog, Error> {
+        self.run(Pid::new(self.pid)?, path, duration)
+    }
+
+    /// The axis running `experiment` under the PID, the PID's command replaced by the ramp's
+    /// current during the ramps until the axis has moved `breakaway_travel` (then the PID,
+    /// reset, holds it again), logged every control period from 0 to the experiment's end.
+    ///
+    /// Row `k` of the log: `time_s` = `k h`; `position_m` the sensor's reading at that time;
+    /// `current_a` the current applied (after the current limit) from then to the next row;
+    /// `velocity_m_s` the *true* velocity at that time and `force_n` the *true* mean friction
+    /// force over the same interval as the current: the plant's truth, for checking an
+    /// identification (a real axis's log has neither, or its own estimates).
+    ///
+    /// # Errors
+    /// As [`record`](Self::record).
+    pub fn record_experiment(&self, experiment: &Experiment) -> Result<MeasuredLog, Error> {
+        let controller = RampOverride::new(Pid::new(self.pid)?, experiment);
+        self.run(controller, experiment, experiment.duration())
+    }
+
+    fn run<C: Controller<f64>>(
+        &self,
+        controller: C,
+        path: &impl Trajectory<Scalar = f64, Point = f64>,
+        duration: f64,
+    ) -> Result<MeasuredLog, Error> {
+        let record = simulate_axis(&self.axis, &self.sensing, controller, path, duration)?;
+        let column = |f: fn(&AxisSample) -> f64| record.samples.iter().map(f).collect();
+        let log = LogColumns {
+            time: column(|s| s.time),
+            position: column(|s| s.measured),
+            current: column(|s| s.current),
+            velocity: Some(column(|s| s.velocity)),
+            force: Some(column(|s| s.friction)),
+        };
+        Ok(MeasuredLog::new(log, 2)?)
+    }
+}
+
+/// A controller that plays the experiment's open-loop ramps in place of `inner`'s command and
+/// hands back to `inner` (reset, so that it starts from the axis where it is rather than from
+/// state it gathered before the ramp) once the axis has moved `breakaway_travel` or the ramp has
+/// ended. It counts its own steps to know the time: step `k` is at `k h`, as in the drive's loop.
+struct RampOverride<'a, C> {
+    inner: C,
+    experiment: &'a Experiment,
+    step: u64,
+    /// The ramp under way.
+    ramp: Option<Ramp>,
+}
+
+/// A ramp under way.
+#[derive(Clone, Copy)]
+struct Ramp {
+    /// Its segment of the experiment.
+    segment: usize,
+    /// The position measured as it began, m.
+    origin: f64,
+    /// Whether the axis has moved `breakaway_travel` from there (the loop is closed again).
+    broke_away: bool,
+}
+
+impl<'a, C: Controller<f64>> RampOverride<'a, C> {
+    fn new(inner: C, experiment: &'a Experiment) -> Self {
+        Self { inner, experiment, step: 0, ramp: None }
+    }
+
+    /// Whether the loop is open: a ramp under way and the axis not yet broken away.
+    fn open(&self) -> bool {
+        self.ramp.is_some_and(|r| !r.broke_away)
+    }
+
+    /// The ramp at time `t` with the axis measured at `position`.
+    fn ramp_at(&self, t: f64, position: f64) -> Option<Ramp> {
+        let (index, kind) = self.experiment.segment_at(t);
+        let segment = index.filter(|_| kind.is_ramp())?;
+        let ramp = match self.ramp {
+            Some(ramp) if ramp.segment == segment => ramp,
+            _ => Ramp { segment, origin: position, broke_away: false },
+        };
+        let travel = self.experiment.config().breakaway_travel;
+        let broke_away = ramp.broke_away || (position - ramp.origin).abs() > travel;
+        Some(Ramp { broke_away, ..ramp })
+    }
+}
+
+impl<C: Controller<f64>> Controller<f64> for RampOverride<'_, C> {
+    fn step(
+        &mut self,
+        reference: &Reference<f64>,
+        measurement: &Measurement<f64>,
+        period: Period<f64>,
+    ) -> Output<f64> {
+        let t = self.step as f64 * period.seconds();
+        self.step += 1;
+        let was_open = self.open();
+        self.ramp = self.ramp_at(t, measurement.position);
+        if self.open() {
+            let current = self.experiment.sample(t).ramp_current;
+            let terms = Terms { feedforward: current, ..Terms::default() };
+            return Output { command: current, terms, ..Output::default() };
+        }
+        if was_open {
+            self.inner.reset();
+        }
+        self.inner.step(reference, measurement, period)
+    }
+
+    fn reset(&mut self) {
+        self.inner.reset();
+        self.step = 0;
+        self.ramp = None;
+    }
+}
