@@ -4,7 +4,10 @@ use nalgebra::Isometry3;
 
 use crate::forward::{self, ForwardConfig, ForwardSolution};
 use crate::linear::Equilibrated;
-use crate::{Jacobian, JointLimits, Joints, KinematicsError, Real, pose_from_xyz_rpy};
+use crate::pose::check_twist;
+use crate::{
+    Jacobian, JointLimits, Joints, KinematicsError, Real, Twist, apply_twist, pose_from_xyz_rpy,
+};
 
 /// A six-degree-of-freedom parallel mechanism: a moving plate whose pose (an [`Isometry3`]
 /// from the plate frame to the base frame) is set by six actuated joints.
@@ -62,6 +65,69 @@ pub trait ParallelMechanism<T: Real> {
     /// As [`inverse_geometric`](Self::inverse_geometric).
     fn jacobian(&self, pose: &Isometry3<T>) -> Result<Jacobian<T>, KinematicsError<T>> {
         self.inverse_with_jacobian(pose).map(|(_, jacobian)| jacobian)
+    }
+
+    /// The Jacobian at `pose` and its time derivative `J' = dJ/dt` while the plate moves with
+    /// `twist` (`[v; omega]`, base frame, as in [`Twist`]): the term a rigid-body model needs
+    /// for its velocity-product (Coriolis and centrifugal) forces, since
+    /// `q'' = J [v'; omega'] + J' [v; omega]` (see [`joint_acceleration`](Self::joint_acceleration)).
+    /// `J'` is linear in `twist`. For a joint-space model
+    /// `M(q) = J^-T Lambda(x) J^-1 + M_joints`, the derivative of the inverse is
+    /// `(J^-1)' = -J^-1 J' J^-1`.
+    ///
+    /// Both mechanisms of this crate override this with the closed form (see theirs). The
+    /// default, for any other implementor, is the central difference of the analytic Jacobian
+    /// along the twist, `J' ~ (J(x + delta u) - J(x - delta u)) / (2 delta) * |twist|` with
+    /// `u = twist / |twist|` (the norm is the largest component, rotations weighed by
+    /// [`length_scale`](Self::length_scale) `L`; the steps are made by
+    /// [`apply_twist`](crate::apply_twist)) and the displacement `delta = cbrt(eps) L` (about
+    /// 6e-6 L in `f64`, 5e-3 L in `f32`). That step balances the truncation error
+    /// `delta^2 |J^(3)| / 6` against the rounding error `eps |J| / delta`: for a Jacobian that
+    /// varies on the length scale `L` (third derivative `|J^(3)| ~ |J| / L^3`) both are then
+    /// about `eps^(2/3) |J|`, a relative error near 4e-11 in `f64` (2e-5 in `f32`). Features
+    /// on a smaller length `l` raise the truncation part by `(L / l)^2`.
+    ///
+    /// # Errors
+    /// [`KinematicsError::NonFinite`] for a non-finite pose or twist; otherwise as
+    /// [`inverse_geometric`](Self::inverse_geometric) (for the default, also at the two
+    /// displaced poses).
+    fn jacobian_with_rate(
+        &self,
+        pose: &Isometry3<T>,
+        twist: &Twist<T>,
+    ) -> Result<(Jacobian<T>, Jacobian<T>), KinematicsError<T>> {
+        let jacobian = self.jacobian(pose)?;
+        check_twist(twist)?;
+        let length = self.length_scale();
+        let size = (0..6).fold(T::zero(), |size, i| {
+            size.max(if i < 3 { twist[i].abs() } else { twist[i].abs() * length })
+        });
+        if size == T::zero() {
+            return Ok((jacobian, Jacobian::zeros()));
+        }
+        let delta = T::default_epsilon().cbrt() * length;
+        let step = twist * (delta / size);
+        let ahead = self.jacobian(&apply_twist(pose, &step))?;
+        let behind = self.jacobian(&apply_twist(pose, &-step))?;
+        Ok((jacobian, (ahead - behind) * (size / (delta + delta))))
+    }
+
+    /// The joint accelerations `q'' = J [v'; omega'] + J' [v; omega]` (m/s^2) of the plate at
+    /// `pose` moving with `twist` and accelerating with `acceleration` (`[v'; omega']`: the
+    /// time derivatives of the twist's components, m/s^2 and rad/s^2, base frame).
+    ///
+    /// # Errors
+    /// [`KinematicsError::NonFinite`] for a non-finite input; otherwise as
+    /// [`jacobian_with_rate`](Self::jacobian_with_rate).
+    fn joint_acceleration(
+        &self,
+        pose: &Isometry3<T>,
+        twist: &Twist<T>,
+        acceleration: &Twist<T>,
+    ) -> Result<Joints<T>, KinematicsError<T>> {
+        check_twist(acceleration)?;
+        let (jacobian, rate) = self.jacobian_with_rate(pose, twist)?;
+        Ok(jacobian * acceleration + rate * twist)
     }
 
     /// How far `pose` is from a singularity, in `[0, 1]` (dimensionless): 1 for perfectly

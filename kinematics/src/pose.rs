@@ -19,6 +19,10 @@ pub type Twist<T> = SVector<T, 6>;
 
 /// Joint rates per plate twist: `q' = J [v; omega]` (see [`Twist`]). Columns 0-2 are in
 /// m/m, columns 3-5 in m/rad.
+///
+/// Its time derivative along a twist, `J' = dJ/dt` while the plate moves with that twist (see
+/// [`ParallelMechanism::jacobian_with_rate`](crate::ParallelMechanism::jacobian_with_rate)),
+/// has the same type: columns in 1/s and m/(rad s).
 pub type Jacobian<T> = SMatrix<T, JOINTS, 6>;
 
 /// The pose with translation `(x, y, z)` (m) and orientation from roll, pitch and yaw (rad),
@@ -51,6 +55,22 @@ pub fn apply_twist<T: Real>(pose: &Isometry3<T>, step: &Twist<T>) -> Isometry3<T
     Isometry3::from_parts(Translation3::from(pose.translation.vector + dp), rotation)
 }
 
+/// `Ok` if every component of the twist is finite.
+pub(crate) fn check_twist<T: Real>(twist: &Twist<T>) -> Result<(), KinematicsError<T>> {
+    if twist.iter().all(|c| c.is_finite()) { Ok(()) } else { Err(KinematicsError::NonFinite) }
+}
+
+/// The velocity `v + omega x lever` (base frame) of the plate point at `lever` from the plate
+/// origin, and the rate `omega x lever` of the lever itself, for the plate moving with `twist`.
+pub(crate) fn point_velocity<T: Real>(
+    twist: &Twist<T>,
+    lever: &Vector3<T>,
+) -> (Vector3<T>, Vector3<T>) {
+    let omega = Vector3::new(twist[3], twist[4], twist[5]);
+    let lever_rate = omega.cross(lever);
+    (Vector3::new(twist[0], twist[1], twist[2]) + lever_rate, lever_rate)
+}
+
 /// `Ok` if every component of the pose is finite.
 pub(crate) fn check_pose<T: Real>(pose: &Isometry3<T>) -> Result<(), KinematicsError<T>> {
     let finite = |c: &T| c.is_finite();
@@ -74,5 +94,20 @@ pub(crate) fn set_line_row<T: Real>(
     for c in 0..3 {
         jacobian[(row, c)] = direction[c];
         jacobian[(row, 3 + c)] = moment[c];
+    }
+}
+
+/// Writes row `row` of `J'` for the row of [`set_line_row`]: the time derivative of
+/// `[direction; lever x direction]` is `[direction'; lever' x direction + lever x direction']`.
+pub(crate) fn set_line_row_rate<T: Real>(
+    rate: &mut Jacobian<T>,
+    row: usize,
+    (direction, direction_rate): (&Vector3<T>, &Vector3<T>),
+    (lever, lever_rate): (&Vector3<T>, &Vector3<T>),
+) {
+    set_line_row(rate, row, direction_rate, lever);
+    let moment_rate = lever_rate.cross(direction);
+    for c in 0..3 {
+        rate[(row, 3 + c)] += moment_rate[c];
     }
 }

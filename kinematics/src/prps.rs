@@ -4,10 +4,10 @@ use core::f64::consts::FRAC_PI_2;
 
 use nalgebra::{Isometry3, Vector2, Vector3};
 
-use crate::pose::{check_pose, set_line_row};
+use crate::pose::{check_pose, check_twist, point_velocity, set_line_row, set_line_row_rate};
 use crate::real::{deg, lit};
 use crate::{ConfigError, ErrorKind};
-use crate::{Jacobian, JointLimits, Joints, KinematicsError, ParallelMechanism, Real};
+use crate::{Jacobian, JointLimits, Joints, KinematicsError, ParallelMechanism, Real, Twist};
 use stiction_core::validate::positive;
 
 /// Dimensions and strokes of a [`ThreePrps`]. The defaults are the reconstruction's.
@@ -128,6 +128,13 @@ impl<T: Real> ThreePrps<T> {
         &self.params
     }
 
+    /// `n_i = t_i + tan(psi_i) e_i`: the direction along which the spherical joint's velocity
+    /// drives carriage `i` (`q_i' = n_i . S_i'`).
+    fn carriage_direction(&self, i: usize, leg: &Leg<T>) -> Vector3<T> {
+        let n = self.tangential[i] + self.radial[i] * (leg.radial / leg.axial);
+        Vector3::new(n.x, n.y, T::zero())
+    }
+
     /// The closed-form inverse kinematics of each leg (crate docs, "Inverse kinematics").
     fn legs(&self, pose: &Isometry3<T>) -> Result<[Leg<T>; 3], KinematicsError<T>> {
         check_pose(pose)?;
@@ -197,12 +204,41 @@ impl<T: Real> ParallelMechanism<T> for ThreePrps<T> {
         let mut joints = Joints::zeros();
         let mut jacobian = Jacobian::zeros();
         for (i, leg) in legs.iter().enumerate() {
-            let n = self.tangential[i] + self.radial[i] * (leg.radial / leg.axial);
-            set_line_row(&mut jacobian, i, &Vector3::new(n.x, n.y, T::zero()), &leg.lever);
+            set_line_row(&mut jacobian, i, &self.carriage_direction(i, leg), &leg.lever);
             set_line_row(&mut jacobian, 3 + i, &Vector3::z(), &leg.lever);
             joints[i] = leg.carriage;
             joints[3 + i] = leg.vertical;
         }
         Ok((joints, jacobian))
+    }
+
+    /// Closed form. With `S_i' = v + omega x lever_i` and `lever_i' = omega x lever_i`: the
+    /// carriage direction `n_i = t_i + e_i r_i / c_i` (`r_i = e_i . d_i`,
+    /// `c_i = l cos psi_i = sqrt(l^2 - r_i^2)`) turns at `n_i' = e_i (e_i . S_i') l^2 / c_i^3`,
+    /// and the vertical direction is constant; each row `[n; lever x n]` then has the rate
+    /// `[n'; lever' x n + lever x n']`.
+    fn jacobian_with_rate(
+        &self,
+        pose: &Isometry3<T>,
+        twist: &Twist<T>,
+    ) -> Result<(Jacobian<T>, Jacobian<T>), KinematicsError<T>> {
+        check_twist(twist)?;
+        let legs = self.legs(pose)?;
+        let l = self.params.arm_length;
+        let mut jacobian = Jacobian::zeros();
+        let mut rate = Jacobian::zeros();
+        for (i, leg) in legs.iter().enumerate() {
+            let (velocity, lever_rate) = point_velocity(twist, &leg.lever);
+            let e = Vector3::new(self.radial[i].x, self.radial[i].y, T::zero());
+            let n = self.carriage_direction(i, leg);
+            // l^2 / c^3 as (l / c)^2 / c: no overflow of l^2 or c^3 for tiny dimensions.
+            let turn = e.dot(&velocity) * (l / leg.axial) * (l / leg.axial) / leg.axial;
+            let levers = (&leg.lever, &lever_rate);
+            set_line_row(&mut jacobian, i, &n, &leg.lever);
+            set_line_row(&mut jacobian, 3 + i, &Vector3::z(), &leg.lever);
+            set_line_row_rate(&mut rate, i, (&n, &(e * turn)), levers);
+            set_line_row_rate(&mut rate, 3 + i, (&Vector3::z(), &Vector3::zeros()), levers);
+        }
+        Ok((jacobian, rate))
     }
 }

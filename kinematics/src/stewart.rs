@@ -5,10 +5,10 @@ use core::cmp::Ordering;
 use nalgebra::{Isometry3, Vector3};
 
 use crate::forward::DEFAULT_SINGULARITY_THRESHOLD;
-use crate::pose::{check_pose, set_line_row};
+use crate::pose::{check_pose, check_twist, point_velocity, set_line_row, set_line_row_rate};
 use crate::real::{deg, lit};
 use crate::{ConfigError, ErrorKind};
-use crate::{Jacobian, JointLimits, Joints, KinematicsError, ParallelMechanism, Real};
+use crate::{Jacobian, JointLimits, Joints, KinematicsError, ParallelMechanism, Real, Twist};
 use stiction_core::validate::{inside, positive};
 
 /// Dimensions and strokes of a [`StewartGough`] platform. The defaults describe a small
@@ -182,5 +182,27 @@ impl<T: Real> ParallelMechanism<T> for StewartGough<T> {
             set_line_row(&mut jacobian, k, &(leg / length), lever);
         })?;
         Ok((joints, jacobian))
+    }
+
+    /// Closed form. The leg vector grows at `leg' = v + omega x lever` and the lever turns at
+    /// `lever' = omega x lever`, so the unit leg vector `u = leg / |leg|` turns at
+    /// `u' = (leg' - u (u . leg')) / |leg|`, and row `[u; lever x u]` has the rate
+    /// `[u'; lever' x u + lever x u']`.
+    fn jacobian_with_rate(
+        &self,
+        pose: &Isometry3<T>,
+        twist: &Twist<T>,
+    ) -> Result<(Jacobian<T>, Jacobian<T>), KinematicsError<T>> {
+        check_twist(twist)?;
+        let mut jacobian = Jacobian::zeros();
+        let mut rate = Jacobian::zeros();
+        self.legs(pose, |k, leg, lever, length| {
+            let (velocity, lever_rate) = point_velocity(twist, lever);
+            let u = leg / length;
+            let turn = (velocity - u * u.dot(&velocity)) / length;
+            set_line_row(&mut jacobian, k, &u, lever);
+            set_line_row_rate(&mut rate, k, (&u, &turn), (lever, &lever_rate));
+        })?;
+        Ok((jacobian, rate))
     }
 }
