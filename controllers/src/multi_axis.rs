@@ -1,18 +1,44 @@
-//! The general n-axis Slotine-Li adaptive controller, of which Eq. 2 is the one-axis case.
+//! The general n-axis Slotine-Li adaptive controller (the manipulator form), of which Eq. 2 is
+//! the one-axis case.
 //!
-//! For `N` axes and `P` unknown parameters `a` that enter the dynamics linearly,
-//! `Y(x, x', x_r', x_r'') a = M x_r'' + (friction, gravity, ...)`:
+//! For `N` coupled joints `q` with rigid-body dynamics `M(q) q'' + C(q, q') q' + g(q) + F(q') = u`
+//! whose `P` unknown parameters `a` enter linearly,
+//! `Y(q, q', q_r', q_r'') a = M(q) q_r'' + C(q, q') q_r' + g(q) + F(q')`:
 //!
 //! ```text
-//! e = x_d - x,   s = e' + Λ e,   x_r' = x_d' + Λ e,   x_r'' = x_d'' + Λ e'
+//! e = q_d - q,   s = e' + Λ e = q_r' - q',   q_r' = q_d' + Λ e,   q_r'' = q_d'' + Λ e'
 //! u  = Y â + K_D s
 //! â' = Γ (Yᵀ s) - σ â          (then projected onto [lower, upper] per parameter)
 //! ```
 //!
-//! With `V = ½ sᵀ M s + ½ ãᵀ Γ⁻¹ ã`, an exact regressor and `σ = 0`, `V' = -sᵀ K_D s`. The
-//! one-axis law of the paper has `Y = [x_r'', sgn(x')]` and `a = (m, δ)`. The regressor is supplied
-//! by the user through [`Regressor`]; [`MassCoulombViscous`] covers independent axes with mass,
-//! Coulomb and viscous friction each.
+//! # Sign convention
+//!
+//! As in the paper (Eqs. 2-8), the error is `e = q_d - q` and the sliding variable is
+//! `s = φ = q_r' - q'`. Slotine and Li's own papers write `ẽ = q - q_d = -e` and
+//! `s_SL = q' - q_r' = -s` (so `q_r' = q_d' - Λ ẽ`), and then `u = Y â - K_D s_SL`,
+//! `â' = -Γ Yᵀ s_SL`: the same law. The Lyapunov function below is even in `s`, so it reads
+//! the same in both conventions.
+//!
+//! # Stability
+//!
+//! With `V = ½ sᵀ M s + ½ ãᵀ Γ⁻¹ ã` (`ã = a - â`), an exact regressor and `σ = 0`, the closed
+//! loop `M s' + C s = Y ã - K_D s` and the skew-symmetry of `M' - 2C` (Christoffel `C`) give
+//! `V' = -sᵀ K_D s`. The one-axis law of the paper has `Y = [x_r'', sgn(x')]` and `a = (m, δ)`.
+//! The regressor is supplied by the user through [`Regressor`], from all four signals of
+//! [`RegressorSignals`]; [`MassCoulombViscous`] covers the decoupled case, independent axes with
+//! mass, Coulomb and viscous friction each.
+//!
+//! # Projection
+//!
+//! After each update every estimate is clamped to its `[lower, upper]` (either may be
+//! infinite). `Γ` is diagonal, so this clamp is the orthogonal projection onto the box in the
+//! metric `ãᵀ Γ⁻¹ ã` (the box and the metric are both axis-aligned, so the nearest point is
+//! found coordinate by coordinate). A projection onto a convex set never moves a point further
+//! from any point of the set; if the true parameters lie within their bounds, the projection
+//! can therefore only lower the adaptation term `½ ãᵀ Γ⁻¹ ã` of `V`, and `V' <= -sᵀ K_D s` still
+//! holds, while the estimates stay bounded whatever the disturbance. A parameter with
+//! `Γ_i = 0` is frozen and never projected away from its (in-bounds) initial value.
+//! A full (non-diagonal) `Γ` would need the projection in its own metric, not a clamp.
 
 use nalgebra::{SMatrix, SVector};
 
@@ -21,7 +47,9 @@ use crate::{
     validate::{finite, non_negative, positive},
 };
 
-/// The signals a regressor may depend on, all per axis.
+/// The signals a regressor may depend on, all per axis (joint): the measured state `q`, `q'`,
+/// and the reference `q_r'`, `q_r''`, so a coupled model can form `M(q) q_r''` and
+/// `C(q, q') q_r'`.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct RegressorSignals<T, const N: usize> {
     /// Measured position `x`, m.
@@ -37,9 +65,15 @@ pub struct RegressorSignals<T, const N: usize> {
 }
 
 /// The regressor `Y` of a model that is linear in its `P` parameters: `Y a` is the force (or
-/// command) the model needs to follow `x_r''`.
+/// command) the model needs to follow `q_r''`,
+/// `Y(q, q', q_r', q_r'') a = M(q) q_r'' + C(q, q') q_r' + g(q) + F(q')`.
+///
+/// For [`MultiAxisSlotineLi`]'s Lyapunov argument, `C` must be the one for which `M' - 2C` is
+/// skew-symmetric (from the Christoffel symbols).
 pub trait Regressor<T: Real, const N: usize, const P: usize> {
-    /// Evaluates `Y` (an `N x P` matrix). Must not panic or allocate.
+    /// Evaluates `Y` (an `N x P` matrix). Must not panic or allocate. A regressor that cannot be
+    /// evaluated at these signals (e.g. its forward kinematics fail) returns a matrix with a
+    /// non-finite entry: the controller then skips the sample, as it does a non-finite input.
     fn regressor(&self, signals: &RegressorSignals<T, N>) -> SMatrix<T, N, P>;
 }
 
@@ -207,8 +241,10 @@ impl<T: Real, R: Regressor<T, N, P>, const N: usize, const P: usize>
         self.last = None;
     }
 
-    /// Runs one sample. A non-finite input holds the last output (zero before the first sample)
-    /// and leaves the estimates untouched.
+    /// Runs one sample. A non-finite input, or a regressor with a non-finite entry, holds the
+    /// last output (zero before the first sample) and leaves the estimates untouched; the latter
+    /// is reported as [`MultiAxisOutput::recovered`], since the command it would have given
+    /// is not finite.
     pub fn step(
         &mut self,
         reference: &Reference<SVector<T, N>>,
@@ -234,6 +270,9 @@ impl<T: Real, R: Regressor<T, N, P>, const N: usize, const P: usize>
             reference_acceleration: reference.acceleration + c.lambda.component_mul(&error_rate),
         };
         let y = self.regressor.regressor(&signals);
+        if !y.iter().all(|x| x.is_finite()) {
+            return MultiAxisOutput { recovered: true, ..self.held() };
+        }
         let mut estimate = self.adapt(&y, &s, period.seconds());
         // Estimates that would overflow restart from their initial values (never stay frozen):
         // all of them, as they were fitted together.

@@ -327,3 +327,35 @@ fn multi_axis_slotine_li_driven_into_overflow_returns_to_normal_control() {
         );
     }
 }
+
+/// A regressor with a non-finite entry at finite inputs (here `x_r'' = x_d'' + Λ e'` overflows:
+/// `MAX + 50 * 1e307`) skips the sample: the last output is held, flagged as recovered, and the
+/// learnt estimates are kept. Before the fix the non-finite update reset every estimate to its
+/// initial value, losing what had been learnt.
+#[test]
+fn multi_axis_slotine_li_skips_a_non_finite_regressor_keeping_its_estimates() {
+    use nalgebra::Vector1;
+    let regressor = MassCoulombViscous::new(VelocitySource::Command, SignShape::Hard).unwrap();
+    let config = MultiAxisConfig::<f64, 1, 3>::uniform(20.0, 50.0, 10.0);
+    let mut law = MultiAxisSlotineLi::new(config, regressor).unwrap();
+    let reference = |acceleration: f64| Reference {
+        position: Vector1::new(1e-4),
+        velocity: Vector1::new(1e-3),
+        acceleration: Vector1::new(acceleration),
+    };
+    let at = |velocity: f64| Measurement {
+        position: Vector1::zeros(),
+        velocity: Vector1::new(velocity),
+    };
+    let mut last = law.step(&reference(0.1), &at(1e-4), period());
+    for _ in 0..10 {
+        last = law.step(&reference(0.1), &at(1e-4), period());
+    }
+    let learnt = *law.estimate();
+    assert!(learnt.iter().all(|&x| x != 0.0), "{learnt}");
+    let twin = law;
+    let out = law.step(&reference(f64::MAX), &at(-1e307), period());
+    assert!(out.recovered);
+    assert_eq!((out.command, out.model, out.feedback), (last.command, last.model, last.feedback));
+    assert_eq!(law, twin);
+}

@@ -25,6 +25,11 @@
 //!   A finite twist is applied with [`apply_twist`] (`p' = p + dp`, `R' = exp([dtheta]x) R`).
 //!   Near `R = I`, roll, pitch and yaw rates equal `omega`, so the columns read as
 //!   `(x, y, z, roll, pitch, yaw)`.
+//! - **Jacobian rate**: [`ParallelMechanism::jacobian_with_rate`] gives `J' = dJ/dt` while the
+//!   plate moves with a twist (closed form for both mechanisms), and
+//!   [`ParallelMechanism::joint_acceleration`] the joint accelerations
+//!   `q'' = J [v'; omega'] + J' [v; omega]`: what a rigid-body model needs for its
+//!   velocity-product terms.
 //!
 //! # The 3-PRPS manipulator (a reconstruction)
 //!
