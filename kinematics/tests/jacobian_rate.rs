@@ -234,7 +234,10 @@ fn case() -> impl Strategy<Value = ([f64; 6], f64, [f64; 6])> {
     (unit6(), 0.0f64..=1.0, unit6())
 }
 
-fn path() -> impl Strategy<Value = (([f64; 3], [f64; 3]), ([f64; 3], f64, f64))> {
+/// A path's translation `(amplitude, phase)` and rotation `(axis, angle, phase)` parameters.
+type PathParams = (([f64; 3], [f64; 3]), ([f64; 3], f64, f64));
+
+fn path() -> impl Strategy<Value = PathParams> {
     let unit3 = prop::array::uniform3(-1.0f64..=1.0);
     let phase3 = prop::array::uniform3(0.0f64..6.3);
     ((unit3.clone(), phase3), (unit3, -1.0f64..=1.0, 0.0f64..6.3))
