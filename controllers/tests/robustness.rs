@@ -41,6 +41,39 @@ fn report(test: &str) {
     );
 }
 
+/// A coupled regressor over all four signals, shaped like a two-link arm's (inertia coupled
+/// through `cos q1`, Coriolis products `sin q1 q' q_r'`, gravity, Coulomb and viscous friction):
+/// with extreme finite samples its products overflow, which the law must survive.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Coupled;
+
+impl<T: Real> Regressor<T, 2, 6> for Coupled {
+    fn regressor(&self, x: &RegressorSignals<T, 2>) -> nalgebra::SMatrix<T, 2, 6> {
+        let (q, v, vr, ar) =
+            (x.position, x.velocity, x.reference_velocity, x.reference_acceleration);
+        let (c, s1) = (q[1].cos(), q[1].sin());
+        let two = T::one() + T::one();
+        let inertia0 = c * (two * ar[0] + ar[1]) - s1 * (v[1] * vr[0] + (v[0] + v[1]) * vr[1]);
+        let inertia1 = c * ar[0] + s1 * v[0] * vr[0];
+        let sign = |v: T| SignShape::Hard.sign(v);
+        let zero = T::zero();
+        nalgebra::SMatrix::<T, 2, 6>::from_row_slice(&[
+            ar[0],
+            ar[1],
+            inertia0,
+            q[0].cos(),
+            sign(v[0]),
+            v[0],
+            zero,
+            ar[0] + ar[1],
+            inertia1,
+            zero,
+            sign(v[1]),
+            v[1],
+        ])
+    }
+}
+
 /// A `Field` that stores the value in `c.$place`; an error names `$name` or one of `$related`.
 macro_rules! field {
     ($name:literal $(, $related:literal)* => $($place:ident).+) => {
@@ -529,7 +562,7 @@ macro_rules! suite {
 
             // --- Multi-axis Slotine-Li ----------------------------------------------------------
 
-            fn multi_check(law: MultiAxisSlotineLi<T, MassCoulombViscous<T>, 2, 6>) -> usize {
+            fn multi_check<R: Regressor<T, 2, 6> + Copy + PartialEq + Debug>(law: MultiAxisSlotineLi<T, R, 2, 6>) -> usize {
                 let h = Period::new(1e-3).unwrap();
                 let vector = |(r, m): (Reference<T>, Measurement<T>)| {
                     (
@@ -598,6 +631,10 @@ macro_rules! suite {
                                     // at one value: enough to cover both, in a tenth the time.
                                     if width == 1.0 || value == 0.5 {
                                         multi_check(law);
+                                    }
+                                    // The coupled regressor, once per configuration.
+                                    if width == 1.0 {
+                                        multi_check(MultiAxisSlotineLi::new(config, Coupled).unwrap());
                                     }
                                 }
                             }
