@@ -57,20 +57,12 @@ impl<T: Real> Regressor<T, 2, 6> for Coupled {
         let inertia1 = c * ar[0] + s1 * v[0] * vr[0];
         let sign = |v: T| SignShape::Hard.sign(v);
         let zero = T::zero();
-        nalgebra::SMatrix::<T, 2, 6>::from_row_slice(&[
-            ar[0],
-            ar[1],
-            inertia0,
-            q[0].cos(),
-            sign(v[0]),
-            v[0],
-            zero,
-            ar[0] + ar[1],
-            inertia1,
-            zero,
-            sign(v[1]),
-            v[1],
-        ])
+        #[rustfmt::skip]
+        let y = nalgebra::SMatrix::<T, 2, 6>::from_row_slice(&[
+            ar[0], ar[1],         inertia0, q[0].cos(), sign(v[0]), v[0],
+            zero,  ar[0] + ar[1], inertia1, zero,       sign(v[1]), v[1],
+        ]);
+        y
     }
 }
 

@@ -76,7 +76,7 @@ fn finite_difference<M: ParallelMechanism<f64>>(
 }
 
 /// Tolerance on `J'` against the finite difference, per m/s of twist size: ten times the
-/// rounding estimate above (the truncation is negligible).
+/// rounding estimate above (the truncation is negligible). Observed: at most 9.9e-11.
 const FD_TOLERANCE: f64 = 1e-9;
 
 /// A workspace pose and a twist from proptest's unit arrays; the twist spans the workspace box
@@ -136,8 +136,9 @@ fn check_default_against_closed_form<M: ParallelMechanism<f64>>(
     Ok(())
 }
 
-/// `J'` is linear in the twist: `J'(a x + b y) = a J'(x) + b J'(y)`. Entries up to ~50 /m times
-/// twist sizes up to ~0.1 m/s, each a few roundings: 1e-13 absolute is ample.
+/// `J'` is linear in the twist: `J'(a x + b y) = a J'(x) + b J'(y)`. Entries up to ~60 /m times
+/// twist sizes up to 0.012 m/s times `|a|, |b| <= 2`, so up to ~3, each side a dozen roundings
+/// of 1e-16 relative: 1e-14 absolute (observed: 2.2e-16).
 fn check_linearity<M: ParallelMechanism<f64>>(
     m: &M,
     (unit, fraction, rate): ([f64; 6], f64, [f64; 6]),
@@ -148,7 +149,7 @@ fn check_linearity<M: ParallelMechanism<f64>>(
     let y = direction(m, other);
     let rate_of = |twist: &Twist<f64>| m.jacobian_with_rate(&pose, twist).unwrap().1;
     let error = (rate_of(&(x * a + y * b)) - (rate_of(&x) * a + rate_of(&y) * b)).amax();
-    prop_assert!(error <= 1e-13, "error {error:e}");
+    prop_assert!(error <= 1e-14, "error {error:e}");
     prop_assert_eq!(rate_of(&Twist::zeros()), Jacobian::zeros());
     Ok(())
 }
@@ -191,8 +192,8 @@ impl Path {
 /// 1 rad/s), so `q'''' ` is of the order of the joint excursions (<= 1e-2 m/s^4, the
 /// kinematics' curvature adding `A^2 / l` terms of the same order): truncation
 /// `h^2 |q''''| / 12 ~ 1e-9` m/s^2. Rounding: joints (and the poses they come from) good to
-/// ~1e-17 m, times `4 / h^2`: 4e-11 m/s^2. Tolerance 1e-8 m/s^2 against accelerations of
-/// ~1e-3 m/s^2.
+/// ~1e-17 m, times `4 / h^2`: 4e-11 m/s^2. Tolerance 1e-8 m/s^2 (observed: at most 2.7e-10)
+/// against accelerations of ~1e-3 m/s^2.
 fn check_joint_acceleration<M: ParallelMechanism<f64>>(
     m: &M,
     (unit, fraction): ([f64; 6], f64),
