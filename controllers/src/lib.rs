@@ -26,7 +26,7 @@
 //! | paper | here |
 //! | --- | --- |
 //! | Eqs. 2, 8, 9: one-axis adaptive law | [`SlotineLi`] |
-//! | general `u = Y â + K_D s`, `â' = Γ Yᵀ s` | [`MultiAxisSlotineLi`], [`Regressor`] |
+//! | general (manipulator) form `u = Y(q, q', q_r', q_r'') â + K_D s`, `â' = Γ Yᵀ s`, projected | [`MultiAxisSlotineLi`], [`Regressor`] |
 //! | Eqs. 11-14: reversed integral | [`ReversedPid`] (integrator), [`DirectionLatch`] (sign; see [`sign`] for the vocabulary) |
 //! | Eq. 16: PD + reversed integral | [`ReversedPid`] with [`Gains::from_adaptive`] |
 //! | conventional PID of Fig. 1 | [`Pid`] |

@@ -229,6 +229,12 @@ impl<T: Real, R: Regressor<T, N, P>, const N: usize, const P: usize>
         Ok(Self { config, regressor, estimate: config.initial_estimate, last: None })
     }
 
+    /// The configuration in use.
+    #[must_use]
+    pub fn config(&self) -> &MultiAxisConfig<T, N, P> {
+        &self.config
+    }
+
     /// The parameter estimates `â`.
     #[must_use]
     pub fn estimate(&self) -> &SVector<T, P> {

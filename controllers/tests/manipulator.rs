@@ -220,22 +220,29 @@ fn rk4(x: &State, u: &Vector2<f64>, dt: f64) -> State {
 }
 
 /// The sliding variable `s = q_r' - q'`, `q_r'` and `q_r''` for the arm at `x` at time `t`.
-fn sliding(path: &Path, lambda: f64, t: f64, x: &State) -> [Vector2<f64>; 3] {
+fn sliding(path: &Path, lambda: &Vector2<f64>, t: f64, x: &State) -> [Vector2<f64>; 3] {
     let [qd, vd, ad] = path.at(t);
-    let vr = vd + (qd - x.q) * lambda;
-    let ar = ad + (vd - x.v) * lambda;
+    let vr = vd + (qd - x.q).component_mul(lambda);
+    let ar = ad + (vd - x.v).component_mul(lambda);
     [vr - x.v, vr, ar]
 }
 
 /// `dS/dt` for `S = ½ sᵀ M s` under the held torque `u`: `sᵀ (M q_r'' + C q_r' + g + F - u)`
 /// (the skew-symmetry of `M' - 2C` removes `½ sᵀ (M' - 2C) s`).
-fn power(path: &Path, lambda: f64, t: f64, x: &State, u: &Vector2<f64>) -> f64 {
+fn power(path: &Path, lambda: &Vector2<f64>, t: f64, x: &State, u: &Vector2<f64>) -> f64 {
     let [s, vr, ar] = sliding(path, lambda, t, x);
     s.dot(&(needed(&truth(), &x.q, &x.v, &vr, &ar) - u))
 }
 
 /// `V = ½ sᵀ M s + ½ ãᵀ Γ⁻¹ ã`.
-fn lyapunov(path: &Path, lambda: f64, t: f64, x: &State, estimate: &Params, gamma: &Params) -> f64 {
+fn lyapunov(
+    path: &Path,
+    lambda: &Vector2<f64>,
+    t: f64,
+    x: &State,
+    estimate: &Params,
+    gamma: &Params,
+) -> f64 {
     let [s, ..] = sliding(path, lambda, t, x);
     let error = truth() - estimate;
     0.5 * (s.transpose() * mass(&truth(), &x.q) * s)[0]
@@ -260,14 +267,13 @@ struct Period1 {
 /// position), calling `each` after every period with the law and the period's accounting.
 fn run(
     path: &Path,
-    gamma: Params,
     law: &mut MultiAxisSlotineLi<f64, Arm, 2, P>,
     offset: Vector2<f64>,
     steps: usize,
     mut each: impl FnMut(&MultiAxisSlotineLi<f64, Arm, 2, P>, &Period1),
 ) {
-    let lambda = 10.0;
-    let kd = Vector2::new(2.0, 0.5);
+    let MultiAxisConfig { kd, lambda, gamma, .. } = *law.config();
+    let lambda = &lambda;
     let period = Period::new(H).unwrap();
     let [q0, v0, _] = path.at(0.0);
     let mut x = State { q: q0 + offset, v: v0 };
@@ -333,8 +339,13 @@ fn run(
 /// for the roundings of the test's own `V` (a few dozen operations on values up to `V`).
 /// A wrong sign or gain in the law, or a regressor that is not the model, would leave a
 /// first-order term `h sᵀ Y (a - a_model)` or `h sᵀ ΔK s` there, orders above the bound.
-/// Over the run, `V(0) - V(T)` is checked against `D = Σ h sᵀ K_D s` within the summed
-/// explicit terms and bounds.
+/// Over the run, `V` falls by `D = Σ h sᵀ K_D s` (the rectangle rule for `∫ sᵀ K_D s`) up to
+/// the summed discretisation terms, and those are small against `D`: they are first order in
+/// `h` times the loop's rates (`Λ = 10 /s`, `K_D M⁻¹` up to ~8 /s, the path's frequencies up to
+/// 5.3 rad/s), so at most about `h * 20 /s = 2 %` of `D`. Observed over 3 s: `D = 0.152 J`,
+/// the explicit terms sum to 0.9 % of it, `V(0) - V(T)` is within 0.3 % of `D`, and the worst
+/// period uses half its bound (the trapezoid remainder is nearly `h³/12 f''` itself; the factor
+/// 2 is the margin).
 #[test]
 fn lyapunov_function_decreases_as_sv_predicts() {
     let gamma = Params::from([0.5, 0.1, 0.1, 5.0, 2.0, 1.0, 1.0, 0.5, 0.5]);
@@ -345,23 +356,24 @@ fn lyapunov_function_decreases_as_sv_predicts() {
         Arm,
     )
     .unwrap();
-    let (mut worst, mut balance, mut bound, mut dissipated, mut excess) =
+    let (mut worst, mut bound, mut dissipated, mut excess, mut explicit) =
         (0.0f64, 0.0, 0.0, 0.0, 0.0);
-    let mut explicit = 0.0f64;
-    run(&exciting(), gamma, &mut law, Vector2::new(0.05, -0.05), 3000, |_, p| {
+    run(&exciting(), &mut law, Vector2::new(0.05, -0.05), 3000, |_, p| {
         let residual = p.excess - p.predicted;
         worst = worst.max(residual.abs() / (2.0 * p.remainder + p.rounding));
-        balance += residual;
         bound += 2.0 * p.remainder + p.rounding;
         dissipated += p.dissipated;
         excess += p.excess;
         explicit += p.predicted.abs();
     });
     assert!(worst <= 1.0, "a period exceeded its bound {worst}x");
-    assert!(balance.abs() <= bound, "summed residual {balance:e}, bound {bound:e}");
-    // V(0) - V(T) = D - sum(excess); the excess is the discretisation's, small against D.
-    assert!(excess.abs() <= explicit + bound, "{excess:e} vs {explicit:e}");
-    assert!(explicit <= 0.05 * dissipated, "discretisation {explicit:e} against D {dissipated:e}");
+    // V(0) - V(T) = D - sum(excess), and |sum(excess)| <= explicit + bound by the per-period
+    // checks: the energy balance holds to within the discretisation, which is small.
+    assert!(
+        explicit + bound <= 0.02 * dissipated,
+        "{explicit:e} + {bound:e} against {dissipated:e}"
+    );
+    assert!(excess < dissipated, "V did not fall: excess {excess:e}, D {dissipated:e}");
 }
 
 /// Under the persistently exciting path the estimates converge to the true parameters.
@@ -384,7 +396,7 @@ fn estimates_converge_under_persistent_excitation() {
     let mut k = 0;
     let relative = |e: &Params| (e - truth()).component_div(&truth()).amax();
     let mut halfway = f64::NAN;
-    run(&exciting(), gamma, &mut law, Vector2::zeros(), steps, |law, _| {
+    run(&exciting(), &mut law, Vector2::zeros(), steps, |law, _| {
         k += 1;
         if k == steps / 2 {
             halfway = relative(law.estimate());
@@ -416,7 +428,7 @@ fn projection_keeps_estimates_within_bounds() {
     )
     .unwrap();
     let mut on_bound = [false; P];
-    run(&exciting(), gamma, &mut law, Vector2::new(0.1, 0.1), 5000, |law, _| {
+    run(&exciting(), &mut law, Vector2::new(0.1, 0.1), 5000, |law, _| {
         let e = law.estimate();
         for i in 0..P {
             assert!(e[i] >= lower[i] && e[i] <= upper[i], "estimate {i} = {} out of bounds", e[i]);

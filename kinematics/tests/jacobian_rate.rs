@@ -116,7 +116,7 @@ fn check_against_finite_differences<M: ParallelMechanism<f64>>(
 /// `c >= 0.019` m), and `r` moving at most `2 sqrt(3)` m per m of unit twist (`v` and
 /// `omega x lever` each up to `sqrt(3)` in max-norm units): `delta^2 / 6 * 6 / l^3 * 42 ~
 /// 5e-7` per m/s of twist size. Rounding adds `5e-16 / delta ~ 2e-9`. Tolerance 6e-7 size;
-/// observed about 1e-8 size (the bound takes every worst case at once), against entries of
+/// observed at most 1.4e-8 size (the bound takes every worst case at once), against entries of
 /// `J'` up to ~60 size: the default must agree with the closed form to 1e-8 relative.
 fn check_default_against_closed_form<M: ParallelMechanism<f64>>(
     m: M,
