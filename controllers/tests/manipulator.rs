@@ -33,7 +33,8 @@ const P: usize = 9;
 type Params = SVector<f64, P>;
 /// Width of the smooth Coulomb friction (rad/s).
 const WIDTH: f64 = 0.05;
-/// The control period (s) and the plant's RK4 sub-steps per period.
+/// The control period (s), unless a test says otherwise, and the plant's RK4 sub-steps per
+/// period.
 const H: f64 = 1e-3;
 const SUBSTEPS: usize = 10;
 
@@ -250,7 +251,7 @@ fn lyapunov(
 }
 
 /// What one period of the closed loop did.
-struct Period1 {
+struct Accounting {
     /// `V_(k+1) - V_k + h sᵀ K_D s_k`: the departure from Eq. (6)'s decrease.
     excess: f64,
     /// The explicit discretisation terms `h/2 (f(t_(k+1)-) - f_k) - h²/2 |Yᵀ s|²_Γ`.
@@ -263,31 +264,32 @@ struct Period1 {
     dissipated: f64,
 }
 
-/// Runs the closed loop for `steps` periods from the path's start (offset by `offset` in
+/// Runs the closed loop for `steps` periods of `h` from the path's start (offset by `offset` in
 /// position), calling `each` after every period with the law and the period's accounting.
 fn run(
     path: &Path,
     law: &mut MultiAxisSlotineLi<f64, Arm, 2, P>,
     offset: Vector2<f64>,
-    steps: usize,
-    mut each: impl FnMut(&MultiAxisSlotineLi<f64, Arm, 2, P>, &Period1),
+    (h, steps): (f64, usize),
+    mut each: impl FnMut(&MultiAxisSlotineLi<f64, Arm, 2, P>, &Accounting),
 ) {
     let MultiAxisConfig { kd, lambda, gamma, .. } = *law.config();
     let lambda = &lambda;
-    let period = Period::new(H).unwrap();
+    let period = Period::new(h).unwrap();
     let [q0, v0, _] = path.at(0.0);
     let mut x = State { q: q0 + offset, v: v0 };
-    let dt = H / SUBSTEPS as f64;
+    let dt = h / SUBSTEPS as f64;
     for k in 0..steps {
-        let t = k as f64 * H;
+        let t = k as f64 * h;
         let [qd, vd, ad] = path.at(t);
         let estimate_before = *law.estimate();
         let v_before = lyapunov(path, lambda, t, &x, &estimate_before, &gamma);
         let reference = Reference { position: qd, velocity: vd, acceleration: ad };
         let out = law.step(&reference, &Measurement { position: x.q, velocity: x.v }, period);
         let u = out.command;
-        let [s, vr, ar] = sliding(path, lambda, t, &x);
-        let ys = Arm.regressor(&signals(x.q, x.v, vr, ar)).transpose() * s;
+        let [s, ..] = sliding(path, lambda, t, &x);
+        // The law's own increment `h Γ Yᵀ s`: `½ h² |Yᵀ s|²_Γ` is `½ dᵀ Γ⁻¹ d`.
+        let increment = law.estimate() - estimate_before;
         // f = dS/dt at every sub-step point, the held torque throughout.
         let mut f = [0.0; SUBSTEPS + 1];
         f[0] = power(path, lambda, t, &x, &u);
@@ -298,16 +300,16 @@ fn run(
         let curvature = (1..SUBSTEPS)
             .map(|j| ((f[j + 1] - 2.0 * f[j] + f[j - 1]) / (dt * dt)).abs())
             .fold(0.0, f64::max);
-        let v_after = lyapunov(path, lambda, t + H, &x, law.estimate(), &gamma);
-        let dissipated = H * s.dot(&kd.component_mul(&s));
-        let scale = v_before + v_after + H * f.iter().map(|x| x.abs()).fold(0.0, f64::max);
+        let v_after = lyapunov(path, lambda, t + h, &x, law.estimate(), &gamma);
+        let dissipated = h * s.dot(&kd.component_mul(&s));
+        let scale = v_before + v_after + h * f.iter().map(|x| x.abs()).fold(0.0, f64::max);
         each(
             law,
-            &Period1 {
+            &Accounting {
                 excess: v_after - v_before + dissipated,
-                predicted: 0.5 * H * (f[SUBSTEPS] - f[0])
-                    - 0.5 * H * H * ys.dot(&gamma.component_mul(&ys)),
-                remainder: H.powi(3) / 12.0 * curvature,
+                predicted: 0.5 * h * (f[SUBSTEPS] - f[0])
+                    - 0.5 * increment.component_div(&gamma).dot(&increment),
+                remainder: h.powi(3) / 12.0 * curvature,
                 rounding: 64.0 * f64::EPSILON * scale,
                 dissipated,
             },
@@ -315,65 +317,120 @@ fn run(
     }
 }
 
-/// The Lyapunov identity of the sampled loop (see below), checked per period over 3 s.
-///
-/// # The sampled identity
-///
-/// Over period `k` the torque `u_k = Y_k â_(k+1) + K_D s_k` is held and `â` has taken its Euler
-/// step `â_(k+1) = â_k + h Γ Y_kᵀ s_k`. With `f(t) = dS/dt = sᵀ (N(t) - u_k)` for
-/// `S = ½ sᵀ M s` and `N = M q_r'' + C q_r' + g + F = Y a` (the skew-symmetry of `M' - 2C`
-/// gives this), `f_k = s_kᵀ (Y_k ã_(k+1) - K_D s_k)`, and the adaptation term changes by exactly
-/// `-h ã_(k+1)ᵀ Y_kᵀ s_k - h²/2 |Y_kᵀ s_k|²_Γ`. Hence, exactly,
-///
-/// `V_(k+1) - V_k = -h s_kᵀ K_D s_k + ∫_0^h (f(t) - f_k) dt - h²/2 |Y_kᵀ s_k|²_Γ`,
-///
-/// Eq. (6) plus two discretisation terms. The trapezoid rule gives the integral as
-/// `h/2 (f(t_(k+1)-) - f_k)` with remainder `-h³/12 f''(ξ)`. So the test asserts
-///
-/// `|V_(k+1) - V_k + h s_kᵀ K_D s_k - [h/2 (f(t_(k+1)-) - f_k) - h²/2 |Y_kᵀ s_k|²_Γ]|
-///   <= 2 h³/12 max|f''| + r_k`,
-///
-/// with `max|f''|` over the period taken from the second differences of `f` at the plant's
-/// ten RK4 sub-steps (a factor 2 for the sampling of the maximum; RK4's own error,
-/// `O((h/10)^4)` per sub-step, is far below), and `r_k = 64 eps (V_k + V_(k+1) + h max|f|)`
-/// for the roundings of the test's own `V` (a few dozen operations on values up to `V`).
-/// A wrong sign or gain in the law, or a regressor that is not the model, would leave a
-/// first-order term `h sᵀ Y (a - a_model)` or `h sᵀ ΔK s` there, orders above the bound.
-/// Over the run, `V` falls by `D = Σ h sᵀ K_D s` (the rectangle rule for `∫ sᵀ K_D s`) up to
-/// the summed discretisation terms, and those are small against `D`: they are first order in
-/// `h` times the loop's rates (`Λ = 10 /s`, `K_D M⁻¹` up to ~8 /s, the path's frequencies up to
-/// 5.3 rad/s), so at most about `h * 20 /s = 2 %` of `D`. Observed over 3 s: `D = 0.152 J`,
-/// the explicit terms sum to 0.9 % of it, `V(0) - V(T)` is within 0.3 % of `D`, and the worst
-/// period uses half its bound (the trapezoid remainder is nearly `h³/12 f''` itself; the factor
-/// 2 is the margin).
-#[test]
-fn lyapunov_function_decreases_as_sv_predicts() {
-    let gamma = Params::from([0.5, 0.1, 0.1, 5.0, 2.0, 1.0, 1.0, 0.5, 0.5]);
-    let initial =
-        truth().component_mul(&Params::from([0.5, 1.5, 0.0, 0.7, 1.3, 0.2, 1.8, 0.5, 1.5]));
-    let mut law = MultiAxisSlotineLi::new(
-        MultiAxisConfig { initial_estimate: initial, ..config(gamma) },
-        Arm,
+/// A random closed loop: gains, adaptation rates, initial estimates, initial error and the
+/// path's phases.
+#[derive(Clone, Copy, Debug)]
+struct Case {
+    kd: [f64; 2],
+    lambda: [f64; 2],
+    /// `Γ` per parameter, relative to [`BASE_GAMMA`].
+    gamma: [f64; P],
+    /// The initial estimates relative to the true parameters.
+    initial: [f64; P],
+    offset: [f64; 2],
+    phases: [f64; 6],
+}
+
+/// The adaptation gains the cases scale: larger for the parameters with small regressor
+/// columns relative to their value.
+const BASE_GAMMA: [f64; P] = [0.5, 0.1, 0.1, 5.0, 2.0, 1.0, 1.0, 0.5, 0.5];
+
+fn case() -> impl Strategy<Value = Case> {
+    (
+        (1.0f64..4.0, 0.2f64..0.6, 5.0f64..15.0, 5.0f64..15.0),
+        prop::array::uniform9(0.25f64..4.0),
+        prop::array::uniform9(0.5f64..1.5),
+        prop::array::uniform2(-0.1f64..0.1),
+        prop::array::uniform6(0.0f64..6.3),
     )
-    .unwrap();
-    let (mut worst, mut bound, mut dissipated, mut excess, mut explicit) =
-        (0.0f64, 0.0, 0.0, 0.0, 0.0);
-    run(&exciting(), &mut law, Vector2::new(0.05, -0.05), 3000, |_, p| {
-        let residual = p.excess - p.predicted;
-        worst = worst.max(residual.abs() / (2.0 * p.remainder + p.rounding));
-        bound += 2.0 * p.remainder + p.rounding;
-        dissipated += p.dissipated;
-        excess += p.excess;
-        explicit += p.predicted.abs();
-    });
-    assert!(worst <= 1.0, "a period exceeded its bound {worst}x");
-    // V(0) - V(T) = D - sum(excess), and |sum(excess)| <= explicit + bound by the per-period
-    // checks: the energy balance holds to within the discretisation, which is small.
-    assert!(
-        explicit + bound <= 0.02 * dissipated,
-        "{explicit:e} + {bound:e} against {dissipated:e}"
-    );
-    assert!(excess < dissipated, "V did not fall: excess {excess:e}, D {dissipated:e}");
+        .prop_map(|((kd0, kd1, l0, l1), gamma, initial, offset, phases)| Case {
+            kd: [kd0, kd1],
+            lambda: [l0, l1],
+            gamma,
+            initial,
+            offset,
+            phases,
+        })
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(24))]
+
+    /// The Lyapunov identity of the sampled loop (see below), checked per period over 3 s, at
+    /// `h = 1 ms` and at `h / 2`.
+    ///
+    /// # The sampled identity
+    ///
+    /// Over period `k` the torque `u_k = Y_k â_(k+1) + K_D s_k` is held and `â` has taken its
+    /// Euler step `â_(k+1) = â_k + h Γ Y_kᵀ s_k`. With `f(t) = dS/dt = sᵀ (N(t) - u_k)` for
+    /// `S = ½ sᵀ M s` and `N = M q_r'' + C q_r' + g + F = Y a` (the skew-symmetry of `M' - 2C`
+    /// gives this), `f_k = s_kᵀ (Y_k ã_(k+1) - K_D s_k)`, and the adaptation term changes by
+    /// exactly `-h ã_(k+1)ᵀ Y_kᵀ s_k - h²/2 |Y_kᵀ s_k|²_Γ`. Hence, exactly,
+    ///
+    /// `V_(k+1) - V_k = -h s_kᵀ K_D s_k + ∫_0^h (f(t) - f_k) dt - h²/2 |Y_kᵀ s_k|²_Γ`,
+    ///
+    /// Eq. (6) plus two discretisation terms. The trapezoid rule gives the integral as
+    /// `h/2 (f(t_(k+1)-) - f_k)` with remainder `-h³/12 f''(ξ)`. So the test asserts
+    ///
+    /// `|V_(k+1) - V_k + h s_kᵀ K_D s_k - [h/2 (f(t_(k+1)-) - f_k) - h²/2 |Y_kᵀ s_k|²_Γ]|
+    ///   <= 2 h³/12 max|f''| + r_k`,
+    ///
+    /// with `max|f''|` over the period taken from the second differences of `f` at the plant's
+    /// ten RK4 sub-steps (a factor 2 for the sampling of the maximum; RK4's own error,
+    /// `O((h/10)^4)` per sub-step, is far below), and `r_k = 64 eps (V_k + V_(k+1) + h max|f|)`
+    /// for the roundings of the test's own `V` (a few dozen operations on values up to `V`).
+    /// `f` comes from the model's matrices, not from the regressor, and `h Γ Y_kᵀ s_k` is the
+    /// law's own increment of `â`.
+    /// A wrong sign or gain in the law, or a regressor that is not the model, would leave a
+    /// first-order term `h sᵀ Y (a - a_model)` or `h sᵀ ΔK s` there, orders above the bound.
+    ///
+    /// Over the run, `V` falls by `D = Σ h sᵀ K_D s` (the rectangle rule for `∫ sᵀ K_D s`) up
+    /// to the summed discretisation terms. Their share of `D` is first order in `h` (each
+    /// period's terms are `O(h²)`, against `h sᵀ K_D s`), but its size depends on how large
+    /// `sᵀ Y ã` is against `sᵀ K_D s`, so instead of a fixed percentage the test runs every case
+    /// again at `h / 2` and asserts the share at most 0.6 times that at `h` (0.5 to first
+    /// order; the margin covers the second-order part). Observed over the cases: the worst
+    /// period uses 0.49999 of its bound (the trapezoid remainder is nearly `h³/12 f''` itself;
+    /// the factor 2 is the margin), the share is 0.6 % to 6.3 % of `D` at `h = 1 ms`, and
+    /// halving `h` scales it by 0.495 to 0.501; `V(0) - V(T)` is within 1.6 % of `D`.
+    #[test]
+    fn lyapunov_function_decreases_as_sv_predicts(c in case()) {
+        let gamma = Params::from(BASE_GAMMA).component_mul(&Params::from(c.gamma));
+        let config = MultiAxisConfig {
+            kd: Vector2::from(c.kd),
+            lambda: Vector2::from(c.lambda),
+            gamma,
+            initial_estimate: truth().component_mul(&Params::from(c.initial)),
+            ..MultiAxisConfig::uniform(0.0, 1.0, 0.0)
+        };
+        let mut path = exciting();
+        for (k, wave) in path.waves.iter_mut().flatten().enumerate() {
+            wave.2 = c.phases[k];
+        }
+        // (worst share of a period's bound, explicit terms / D, V(T) - V(0) + D = excess)
+        let measure = |h: f64| {
+            let mut law = MultiAxisSlotineLi::new(config, Arm).unwrap();
+            let (mut worst, mut bound, mut dissipated, mut excess, mut explicit) =
+                (0.0f64, 0.0, 0.0, 0.0, 0.0);
+            let steps = (3.0 / h).round() as usize;
+            run(&path, &mut law, Vector2::from(c.offset), (h, steps), |_, p| {
+                let residual = p.excess - p.predicted;
+                worst = worst.max(residual.abs() / (2.0 * p.remainder + p.rounding));
+                bound += 2.0 * p.remainder + p.rounding;
+                dissipated += p.dissipated;
+                excess += p.excess;
+                explicit += p.predicted.abs();
+            });
+            (worst, (explicit + bound) / dissipated, excess / dissipated)
+        };
+        let (worst, share, excess) = measure(H);
+        let (worst_half, share_half, _) = measure(H / 2.0);
+        prop_assert!(worst <= 1.0 && worst_half <= 1.0, "a period exceeded its bound {worst}x");
+        // V(0) - V(T) = D - sum(excess), and |sum(excess)| <= explicit + bound by the
+        // per-period checks: the departure from Eq. (6) is the discretisation's, first order.
+        prop_assert!(share_half <= 0.6 * share, "{share} at h, {share_half} at h / 2");
+        prop_assert!(excess < 1.0, "V did not fall: V(T) - V(0) = ({excess} - 1) D");
+    }
 }
 
 /// Under the persistently exciting path the estimates converge to the true parameters.
@@ -396,7 +453,7 @@ fn estimates_converge_under_persistent_excitation() {
     let mut k = 0;
     let relative = |e: &Params| (e - truth()).component_div(&truth()).amax();
     let mut halfway = f64::NAN;
-    run(&exciting(), &mut law, Vector2::zeros(), steps, |law, _| {
+    run(&exciting(), &mut law, Vector2::zeros(), (H, steps), |law, _| {
         k += 1;
         if k == steps / 2 {
             halfway = relative(law.estimate());
@@ -428,7 +485,7 @@ fn projection_keeps_estimates_within_bounds() {
     )
     .unwrap();
     let mut on_bound = [false; P];
-    run(&exciting(), &mut law, Vector2::new(0.1, 0.1), 5000, |law, _| {
+    run(&exciting(), &mut law, Vector2::new(0.1, 0.1), (H, 5000), |law, _| {
         let e = law.estimate();
         for i in 0..P {
             assert!(e[i] >= lower[i] && e[i] <= upper[i], "estimate {i} = {} out of bounds", e[i]);
