@@ -11,7 +11,8 @@ use crate::Real;
 /// solution to within the stated tolerance, one of these is returned instead.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum KinematicsError<T> {
-    /// An input (pose, joint vector or warm start) contains NaN or an infinity.
+    /// An input (pose, joint vector, warm start or twist) contains NaN or an infinity, or a
+    /// finite twist is so large that the rates it gives overflow.
     NonFinite,
     /// Leg `leg` cannot geometrically reach its joint on the plate (for the 3-PRPS: the plate
     /// joint is `l` or more away from the guide line, radially; for the Stewart platform: the leg

@@ -4,7 +4,7 @@ use nalgebra::Isometry3;
 
 use crate::forward::{self, ForwardConfig, ForwardSolution};
 use crate::linear::Equilibrated;
-use crate::pose::check_twist;
+use crate::pose::{check_twist, finite};
 use crate::{
     Jacobian, JointLimits, Joints, KinematicsError, Real, Twist, apply_twist, pose_from_xyz_rpy,
 };
@@ -88,7 +88,8 @@ pub trait ParallelMechanism<T: Real> {
     /// on a smaller length `l` raise the truncation part by `(L / l)^2`.
     ///
     /// # Errors
-    /// [`KinematicsError::NonFinite`] for a non-finite pose or twist; otherwise as
+    /// [`KinematicsError::NonFinite`] for a non-finite pose or twist, or a twist so large that
+    /// `J'` overflows; otherwise as
     /// [`inverse_geometric`](Self::inverse_geometric) (for the default, also at the two
     /// displaced poses).
     fn jacobian_with_rate(
@@ -109,7 +110,7 @@ pub trait ParallelMechanism<T: Real> {
         let step = twist * (delta / size);
         let ahead = self.jacobian(&apply_twist(pose, &step))?;
         let behind = self.jacobian(&apply_twist(pose, &-step))?;
-        Ok((jacobian, (ahead - behind) * (size / (delta + delta))))
+        Ok((jacobian, finite((ahead - behind) * (size / (delta + delta)))?))
     }
 
     /// The joint accelerations `q'' = J [v'; omega'] + J' [v; omega]` (m/s^2) of the plate at
@@ -117,8 +118,8 @@ pub trait ParallelMechanism<T: Real> {
     /// time derivatives of the twist's components, m/s^2 and rad/s^2, base frame).
     ///
     /// # Errors
-    /// [`KinematicsError::NonFinite`] for a non-finite input; otherwise as
-    /// [`jacobian_with_rate`](Self::jacobian_with_rate).
+    /// [`KinematicsError::NonFinite`] for a non-finite input or an overflowing result;
+    /// otherwise as [`jacobian_with_rate`](Self::jacobian_with_rate).
     fn joint_acceleration(
         &self,
         pose: &Isometry3<T>,
@@ -127,7 +128,7 @@ pub trait ParallelMechanism<T: Real> {
     ) -> Result<Joints<T>, KinematicsError<T>> {
         check_twist(acceleration)?;
         let (jacobian, rate) = self.jacobian_with_rate(pose, twist)?;
-        Ok(jacobian * acceleration + rate * twist)
+        finite(jacobian * acceleration + rate * twist)
     }
 
     /// How far `pose` is from a singularity, in `[0, 1]` (dimensionless): 1 for perfectly

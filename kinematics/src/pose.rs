@@ -60,6 +60,14 @@ pub(crate) fn check_twist<T: Real>(twist: &Twist<T>) -> Result<(), KinematicsErr
     if twist.iter().all(|c| c.is_finite()) { Ok(()) } else { Err(KinematicsError::NonFinite) }
 }
 
+/// `Ok(value)` if every entry of `value` is finite: a finite but huge twist can overflow a
+/// rate, which is then reported as [`KinematicsError::NonFinite`] rather than returned.
+pub(crate) fn finite<T: Real, const R: usize, const C: usize>(
+    value: SMatrix<T, R, C>,
+) -> Result<SMatrix<T, R, C>, KinematicsError<T>> {
+    if value.iter().all(|c| c.is_finite()) { Ok(value) } else { Err(KinematicsError::NonFinite) }
+}
+
 /// The velocity `v + omega x lever` (base frame) of the plate point at `lever` from the plate
 /// origin, and the rate `omega x lever` of the lever itself, for the plate moving with `twist`.
 pub(crate) fn point_velocity<T: Real>(

@@ -4,7 +4,9 @@ use core::f64::consts::FRAC_PI_2;
 
 use nalgebra::{Isometry3, Vector2, Vector3};
 
-use crate::pose::{check_pose, check_twist, point_velocity, set_line_row, set_line_row_rate};
+use crate::pose::{
+    check_pose, check_twist, finite, point_velocity, set_line_row, set_line_row_rate,
+};
 use crate::real::{deg, lit};
 use crate::{ConfigError, ErrorKind};
 use crate::{Jacobian, JointLimits, Joints, KinematicsError, ParallelMechanism, Real, Twist};
@@ -239,6 +241,6 @@ impl<T: Real> ParallelMechanism<T> for ThreePrps<T> {
             set_line_row_rate(&mut rate, i, (&n, &(e * turn)), levers);
             set_line_row_rate(&mut rate, 3 + i, (&Vector3::z(), &Vector3::zeros()), levers);
         }
-        Ok((jacobian, rate))
+        Ok((jacobian, finite(rate)?))
     }
 }

@@ -5,7 +5,9 @@ use core::cmp::Ordering;
 use nalgebra::{Isometry3, Vector3};
 
 use crate::forward::DEFAULT_SINGULARITY_THRESHOLD;
-use crate::pose::{check_pose, check_twist, point_velocity, set_line_row, set_line_row_rate};
+use crate::pose::{
+    check_pose, check_twist, finite, point_velocity, set_line_row, set_line_row_rate,
+};
 use crate::real::{deg, lit};
 use crate::{ConfigError, ErrorKind};
 use crate::{Jacobian, JointLimits, Joints, KinematicsError, ParallelMechanism, Real, Twist};
@@ -203,6 +205,6 @@ impl<T: Real> ParallelMechanism<T> for StewartGough<T> {
             set_line_row(&mut jacobian, k, &u, lever);
             set_line_row_rate(&mut rate, k, (&u, &turn), (lever, &lever_rate));
         })?;
-        Ok((jacobian, rate))
+        Ok((jacobian, finite(rate)?))
     }
 }

@@ -1,6 +1,6 @@
 //! Edge values into every public constructor and call of the kinematics (issue 10): no panic; a
-//! rejected parameter is a `ConfigError` naming it; every `Ok` from IK, FK, the Jacobian and the
-//! conditioning holds finite numbers (bad poses and joints give a typed `KinematicsError`), and
+//! rejected parameter is a `ConfigError` naming it; every `Ok` from IK, FK, the Jacobian, its
+//! rate, the joint accelerations and the conditioning holds finite numbers (bad poses and joints give a typed `KinematicsError`), and
 //! FK never returns a pose below its singularity threshold. Each test prints its number of cases
 //! (`cargo test -p stiction-kinematics --test robustness -- --nocapture`).
 
@@ -99,6 +99,7 @@ macro_rules! robustness {
                     if let Ok(c) = m.conditioning(&pose) {
                         assert!(c.is_finite() && c >= 0.0, "{pose:?}");
                     }
+                    cases += rates(m, &pose);
                     let _ = m.inverse(&pose);
                     cases += 4;
                 }
@@ -116,6 +117,30 @@ macro_rules! robustness {
                             }
                             cases += 1;
                         }
+                    }
+                }
+                cases
+            }
+
+            /// `J'` and `q''` at `pose` for twists and accelerations with an edge value in one
+            /// component (a translation and a rotation one): an `Ok` is finite. Returns the
+            /// cases run.
+            fn rates<M: ParallelMechanism<T>>(m: &M, pose: &Isometry3<T>) -> usize {
+                let mut cases = 0;
+                for x in EDGES {
+                    for k in [1, 5] {
+                        let mut twist = Twist::<T>::repeat(0.5);
+                        twist[k] = x;
+                        if let Ok((j, rate)) = m.jacobian_with_rate(pose, &twist) {
+                            let all = j.iter().chain(rate.iter());
+                            assert!(all.copied().all(T::is_finite), "{pose:?} {twist:?}");
+                        }
+                        for (velocity, acceleration) in [(twist, Twist::repeat(0.5)), (Twist::repeat(0.5), twist)] {
+                            if let Ok(q) = m.joint_acceleration(pose, &velocity, &acceleration) {
+                                assert!(q.iter().all(|x| x.is_finite()), "{pose:?} {twist:?}");
+                            }
+                        }
+                        cases += 3;
                     }
                 }
                 cases
