@@ -50,7 +50,9 @@ pub enum KinematicsError<T> {
 impl<T: Real> fmt::Display for KinematicsError<T> {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match *self {
-            Self::NonFinite => write!(f, "input contains NaN or an infinity"),
+            Self::NonFinite => {
+                write!(f, "input contains NaN or an infinity, or its rates overflow")
+            }
             Self::Unreachable { leg } => write!(f, "leg {leg} cannot reach the plate"),
             Self::JointLimit { joint, value, lower, upper } => {
                 write!(f, "joint {joint} at {value} m is outside its stroke [{lower}, {upper}] m")
