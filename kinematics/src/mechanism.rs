@@ -107,7 +107,8 @@ pub trait ParallelMechanism<T: Real> {
             return Ok((jacobian, Jacobian::zeros()));
         }
         let delta = T::default_epsilon().cbrt() * length;
-        let step = twist * (delta / size);
+        // Scaled to the unit twist first: `delta / size` would overflow for a subnormal size.
+        let step = (twist / size) * delta;
         let ahead = self.jacobian(&apply_twist(pose, &step))?;
         let behind = self.jacobian(&apply_twist(pose, &-step))?;
         Ok((jacobian, finite((ahead - behind) * (size / (delta + delta)))?))

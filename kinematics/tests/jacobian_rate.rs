@@ -304,6 +304,17 @@ fn prps_rate_at_home_along_x() {
     }
 }
 
+/// The default scales a tiny twist up to its displacement before dividing: a subnormal twist
+/// gives a (subnormal) rate, not an overflowing step. The closed form's entry is
+/// `e_x^2 / l * 5e-324` (see above), at most 50 times the smallest subnormal.
+#[test]
+fn default_rate_of_a_subnormal_twist_is_tiny() {
+    let twist = Twist::from([5e-324, 0.0, 0.0, 0.0, 0.0, 0.0]);
+    let m = DefaultRate(prps());
+    let (_, rate) = m.jacobian_with_rate(&m.home(), &twist).unwrap();
+    assert!(rate.amax() <= 1e-321, "{rate}");
+}
+
 #[test]
 fn rate_rejects_bad_input() {
     let nan = Twist::from([0.0, f64::NAN, 0.0, 0.0, 0.0, 0.0]);
