@@ -118,9 +118,11 @@ proptest! {
     #![proptest_config(ProptestConfig::with_cases(256))]
 
     /// `Y a` is the model's `M q_r'' + C q_r' + g + F` for random arguments and parameters
-    /// (linear in `a`: the regressor does not depend on it). Terms of magnitude up to ~50
-    /// (parameters up to 2, signals up to 3, products of two signals), each a few roundings:
-    /// 1e-12 relative to that scale.
+    /// (linear in `a`: the regressor does not depend on it). With parameters up to 2 and
+    /// signals up to 3, each row sums about ten terms of at most `2 * 3 * 3 * 2 = 36` (the
+    /// Coriolis products), `Σ|terms| <= ~200`, and each side's rounding error is at most
+    /// about (the depth of its sums and products, ~5) `* eps * Σ|terms|` = 1.1e-13: 1e-13
+    /// absolute (observed: at most 4.4e-15; the bound assumes every rounding at its worst).
     #[test]
     fn regressor_times_parameters_is_the_model(
         q in vector2(), v in vector2(), vr in vector2(), ar in vector2(),
@@ -129,7 +131,7 @@ proptest! {
         let a = Params::from(a);
         let y = Arm.regressor(&signals(q, v, vr, ar));
         let error = (y * a - needed(&a, &q, &v, &vr, &ar)).amax();
-        prop_assert!(error <= 50.0 * 1e-12, "error {error:e}");
+        prop_assert!(error <= 1e-13, "error {error:e}");
     }
 
     /// The test model's own premise: `M' - 2C` is skew-symmetric, with `M'` by a central
