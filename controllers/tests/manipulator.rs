@@ -43,6 +43,10 @@ fn truth() -> Params {
     Params::from([0.35, 0.06, 0.05, 2.0, 0.5, 0.3, 0.2, 0.1, 0.05])
 }
 
+/// The adaptation gains the tests scale (`Γ` per parameter): larger for the parameters whose
+/// regressor columns are small against their value.
+const BASE_GAMMA: [f64; P] = [0.5, 0.1, 0.1, 5.0, 2.0, 1.0, 1.0, 0.5, 0.5];
+
 fn mass(a: &Params, q: &Vector2<f64>) -> Matrix2<f64> {
     let c = q[1].cos();
     Matrix2::new(a[0] + 2.0 * a[2] * c, a[1] + a[2] * c, a[1] + a[2] * c, a[1])
@@ -333,10 +337,6 @@ struct Case {
     phases: [f64; 6],
 }
 
-/// The adaptation gains the cases scale: larger for the parameters with small regressor
-/// columns relative to their value.
-const BASE_GAMMA: [f64; P] = [0.5, 0.1, 0.1, 5.0, 2.0, 1.0, 1.0, 0.5, 0.5];
-
 fn case() -> impl Strategy<Value = Case> {
     (
         (1.0f64..4.0, 0.2f64..0.6, 5.0f64..15.0, 5.0f64..15.0),
@@ -396,7 +396,7 @@ proptest! {
     /// the factor 2 is the margin), the share is 0.6 % to 6.3 % of `D` at `h = 1 ms`, and
     /// halving `h` scales it by 0.495 to 0.501; `V(0) - V(T)` is within 1.6 % of `D`.
     #[test]
-    fn lyapunov_function_decreases_as_sv_predicts(c in case()) {
+    fn lyapunov_function_decreases_as_eq_6_predicts(c in case()) {
         let gamma = Params::from(BASE_GAMMA).component_mul(&Params::from(c.gamma));
         let config = MultiAxisConfig {
             kd: Vector2::from(c.kd),
@@ -409,7 +409,8 @@ proptest! {
         for (k, wave) in path.waves.iter_mut().flatten().enumerate() {
             wave.2 = c.phases[k];
         }
-        // (worst share of a period's bound, explicit terms / D, V(T) - V(0) + D = excess)
+        // (the worst period's share of its bound, the discretisation's share of D, and
+        // sum(excess) / D, where V(T) - V(0) = sum(excess) - D)
         let measure = |h: f64| {
             let mut law = MultiAxisSlotineLi::new(config, Arm).unwrap();
             let (mut worst, mut bound, mut dissipated, mut excess, mut explicit) =
@@ -443,7 +444,7 @@ proptest! {
 /// the estimates converge rather than settle at a bias of the sampled loop.
 #[test]
 fn estimates_converge_under_persistent_excitation() {
-    let gamma = Params::from([0.5, 0.1, 0.1, 5.0, 2.0, 1.0, 1.0, 0.5, 0.5]) * 4.0;
+    let gamma = Params::from(BASE_GAMMA) * 4.0;
     let initial =
         truth().component_mul(&Params::from([0.5, 1.5, 0.5, 0.5, 1.5, 0.5, 1.5, 0.5, 1.5]));
     let mut law = MultiAxisSlotineLi::new(
@@ -473,7 +474,7 @@ fn estimates_converge_under_persistent_excitation() {
 /// would overshoot them; and the bounds are active (the test would fail without projection).
 #[test]
 fn projection_keeps_estimates_within_bounds() {
-    let gamma = Params::from([0.5, 0.1, 0.1, 5.0, 2.0, 1.0, 1.0, 0.5, 0.5]) * 20.0;
+    let gamma = Params::from(BASE_GAMMA) * 20.0;
     let a = truth();
     // Gravity moment a3 bounded below its true value; the rest in +-10 % of theirs.
     let mut lower = a * 0.9;
