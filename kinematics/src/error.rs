@@ -11,7 +11,8 @@ use crate::Real;
 /// solution to within the stated tolerance, one of these is returned instead.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum KinematicsError<T> {
-    /// An input (pose, joint vector or warm start) contains NaN or an infinity.
+    /// An input (pose, joint vector, warm start or twist) contains NaN or an infinity, or a
+    /// finite twist is so large that the rates it gives overflow.
     NonFinite,
     /// Leg `leg` cannot geometrically reach its joint on the plate (for the 3-PRPS: the plate
     /// joint is `l` or more away from the guide line, radially; for the Stewart platform: the leg
@@ -49,7 +50,9 @@ pub enum KinematicsError<T> {
 impl<T: Real> fmt::Display for KinematicsError<T> {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match *self {
-            Self::NonFinite => write!(f, "input contains NaN or an infinity"),
+            Self::NonFinite => {
+                write!(f, "input contains NaN or an infinity, or its rates overflow")
+            }
             Self::Unreachable { leg } => write!(f, "leg {leg} cannot reach the plate"),
             Self::JointLimit { joint, value, lower, upper } => {
                 write!(f, "joint {joint} at {value} m is outside its stroke [{lower}, {upper}] m")
