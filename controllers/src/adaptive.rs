@@ -36,6 +36,10 @@ use crate::{
 ///     ..SlotineLiConfig::new(0.044 / 0.8, 25.0, 100.0, 500.0)
 /// };
 /// ```
+///
+/// In files: `mass_a_s2_per_m`, `kd_a_s_per_m`, `lambda_per_s`, `gamma_a_per_m`,
+/// `initial_estimate_a`, `velocity`, `hysteresis_m_s`, `sign` (optional), `projection_a` and
+/// `output_limits_a` (each a [`Limits`] table), `leakage_per_s`, `dead_zone_m_s`.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SlotineLiConfig<T> {
     /// Mass estimate `m̂`, U·s²/m, `>= 0`.

@@ -65,11 +65,17 @@
 //!
 //! - `std` (default): use the standard library's math. Without it the crate is `no_std` and uses
 //!   `libm`.
+//! - `serde`: configuration files. Every configuration type (and [`Limits`], [`Period`]) implements
+//!   `Serialize` and `Deserialize`; reading validates it, so a bad file gives the same
+//!   [`ConfigError`] as in code, and each dimensional field is named by its unit (`kp_a_per_m`,
+//!   `derivative_filter_s`; each type's docs list them). Without `std`, too.
 #![no_std]
 
 mod adaptive;
 pub mod compensation;
 mod controller;
+#[cfg(feature = "serde")]
+mod files;
 mod limits;
 mod multi_axis;
 mod pid;

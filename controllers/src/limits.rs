@@ -15,6 +15,9 @@ use crate::{ConfigError, ErrorKind, Real, real::is_nan, validate::finite};
 /// assert_eq!(current.clamp(3.0), 2.0);
 /// assert!(Limits::new(1.0, -1.0).is_err());
 /// ```
+///
+/// In files: a table `{ min = ..., max = ... }` in the unit of the key that holds it; a bound
+/// left out is infinite (no limit on that side).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Limits<T> {
     min: T,

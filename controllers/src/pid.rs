@@ -30,7 +30,11 @@ use crate::{
 };
 
 /// Where the derivative term gets its rate from.
+///
+/// In files: `"differenced"` or `"velocities"`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "kebab-case"))]
 pub enum DerivativeSource {
     /// Backward difference of the weighted error `c x_d - x` between samples (classic PID). The
     /// first sample after a reset contributes no derivative, so there is no kick.
@@ -42,7 +46,12 @@ pub enum DerivativeSource {
 }
 
 /// How the integrator is kept from winding up while the output is limited.
+///
+/// In files: `"none"`, `"clamping"` or `{ back-calculation = { tracking_gain_per_s = ... } }`
+/// (checked by [`PidConfig::validate`]; externally tagged, which needs no allocator).
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "kebab-case", deny_unknown_fields))]
 pub enum AntiWindup<T> {
     /// None beyond the integrator limits.
     None,
@@ -63,6 +72,7 @@ pub enum AntiWindup<T> {
     BackCalculation {
         /// Tracking gain `K_b`, 1/s, finite and `>= 0`; a common choice is `1 / sqrt(T_i T_d)` or
         /// `K_I / K_P`.
+        #[cfg_attr(feature = "serde", serde(rename = "tracking_gain_per_s"))]
         tracking_gain: T,
     },
 }
@@ -113,6 +123,9 @@ impl<T: Real> IntegratorReversal<T> for DirectionLatch<T> {
 ///
 /// Units, for a position loop whose command is in `U` (A for a current-driven actuator, N for a
 /// force): `kp` in U/m, `ki` in U/(m·s), `kd` in U·s/m.
+///
+/// In files: `kp_a_per_m`, `ki_a_per_m_s`, `kd_a_s_per_m` (the command unit written `a`, see
+/// `stiction_core::files`).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Gains<T> {
     /// Proportional gain `K_P`, U/m.
@@ -159,6 +172,11 @@ impl<T: Real> Gains<T> {
 ///     ..PidConfig::new(2000.0, 2.0e5, 20.0)            // A/m, A/(m s), A s/m
 /// };
 /// ```
+///
+/// In files: `gains` (a [`Gains`] table), `proportional_weight`, `derivative_weight`,
+/// `derivative_source`, `derivative_filter_s`, `velocity_feedforward_a_s_per_m`,
+/// `acceleration_feedforward_a_s2_per_m`, `output_limits_a`, `integrator_limits_a` (each a
+/// [`Limits`] table) and `anti_windup`.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct PidConfig<T> {
     /// The gains.

@@ -38,7 +38,11 @@ use crate::{
 };
 
 /// The velocity a law reads: to evaluate friction at, or to take the sign of.
+///
+/// In files: `"command"` or `"measured"`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "kebab-case"))]
 pub enum VelocitySource {
     /// The command (reference) velocity `x_d'`: noise-free, and ahead of the motion (friction is
     /// compensated as the command asks to move, before the axis breaks away); the paper's choice
@@ -75,7 +79,13 @@ impl VelocitySource {
 /// A hard sign cancels Coulomb friction exactly when the velocity it reads is the true one, but
 /// flips at once on noise around zero; the other shapes trade some compensation at low speed for
 /// a command that noise below `width` cannot flip.
+///
+/// In files: `"hard"`, or `{ tanh = { width_m_s = ... } }` and likewise `dead-band` and
+/// `boundary-layer` (checked by the configuration that holds it; externally tagged, which needs
+/// no allocator).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "kebab-case", deny_unknown_fields))]
 pub enum SignShape<T> {
     /// `sgn(v)`: `+1`, `-1`, and `0` at exactly zero (so a dwell of the command adds nothing).
     /// The default.
@@ -85,17 +95,20 @@ pub enum SignShape<T> {
     /// `>= 0`).
     DeadBand {
         /// Half-width of the band, m/s.
+        #[cfg_attr(feature = "serde", serde(rename = "width_m_s"))]
         width: T,
     },
     /// `tanh(v / width)`, `width` in m/s, `> 0`.
     Tanh {
         /// Velocity scale of the transition, m/s.
+        #[cfg_attr(feature = "serde", serde(rename = "width_m_s"))]
         width: T,
     },
     /// `clamp(v / width, -1, 1)`: a boundary layer of half-width `width` (m/s, `> 0`), the
     /// adaptive-control way to avoid the chattering a hard sign causes at rest.
     BoundaryLayer {
         /// Half-width of the layer, m/s.
+        #[cfg_attr(feature = "serde", serde(rename = "width_m_s"))]
         width: T,
     },
 }

@@ -9,7 +9,9 @@
 //!   parameter, that flows through `?` from every crate;
 //! - [`validate`]: the checks that produce it, applied once when a configuration is built;
 //! - [`Period`]: a validated sample time;
-//! - [`sign`](crate::sign()) and [`sign_beyond`]: the velocity sign with zero (or a band) mapped to zero.
+//! - [`sign`](crate::sign()) and [`sign_beyond`]: the velocity sign with zero (or a band) mapped to zero;
+//! - `files` (feature `serde`): configuration files, the unit-bearing field names and the macros
+//!   that declare a configuration's file form.
 //!
 //! It holds vocabulary, never behaviour: every leaf crate re-exports these items, so a user of one
 //! crate never has to name this one.
@@ -27,6 +29,8 @@
 #![no_std]
 
 mod error;
+#[cfg(feature = "serde")]
+pub mod files;
 mod period;
 mod real;
 pub mod validate;

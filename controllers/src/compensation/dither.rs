@@ -8,6 +8,8 @@ use crate::{
 };
 
 /// Configuration of [`Dither`], checked once by [`Dither::new`].
+///
+/// In files: `amplitude_a`, `frequency_hz`, `phase_rad`.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct DitherConfig<T> {
     /// Amplitude `A`, U, `>= 0`.

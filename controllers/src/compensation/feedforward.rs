@@ -8,6 +8,9 @@ use crate::{
 };
 
 /// Configuration of [`FrictionFeedforward`], checked once by [`FrictionFeedforward::new`].
+///
+/// In files: `friction` (a [`FrictionMap`] table), `mass_kg`, `force_constant_n_per_a`,
+/// `velocity`, `sign`.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct FeedforwardConfig<T> {
     /// The friction the axis is assumed to have, N.

@@ -8,6 +8,9 @@ use crate::{
 };
 
 /// Configuration of [`LuGreObserver`], checked once by [`LuGreObserver::new`].
+///
+/// In files: `friction` (a [`FrictionMap`](crate::FrictionMap) table), `stiffness_n_per_m`,
+/// `damping_n_s_per_m`, `gain_per_s`, `velocity`, `force_constant_n_per_a`.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct LuGreObserverConfig<T> {
     /// The steady-state map: `F_c` (N, `> 0`), `F_s` (N), `v_s` (m/s) give `g(v)`; its viscous

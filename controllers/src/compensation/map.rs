@@ -25,6 +25,8 @@ use crate::{
 /// assert!((map.level(0.01) - 0.4).abs() < 1e-12);
 /// assert!(FrictionMap::stribeck(0.4, 0.3, 1e-3, 0.0).validate().is_err()); // F_s < F_c
 /// ```
+///
+/// In files: `coulomb_n`, `stiction_n`, `stribeck_velocity_m_s`, `viscous_n_s_per_m`.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct FrictionMap<T> {
     /// Coulomb (sliding) level `F_c`, N, `>= 0`.

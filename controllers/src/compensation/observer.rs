@@ -8,6 +8,9 @@ use crate::{
 };
 
 /// Configuration of [`DisturbanceObserver`], checked once by [`DisturbanceObserver::new`].
+///
+/// In files: `mass_kg`, `force_constant_n_per_a`, `bandwidth_rad_s`, `estimate_limits_n` (a
+/// [`Limits`](crate::Limits) table).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct DisturbanceObserverConfig<T> {
     /// Nominal moving mass `M_n`, kg, `> 0`.

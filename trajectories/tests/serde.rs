@@ -1,0 +1,1 @@
+//! Configuration files: round trips and rejections (feature `serde`).
