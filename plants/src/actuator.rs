@@ -12,6 +12,10 @@ use stiction_core::validate::{
 
 /// Parameters of an [`Actuator`]:
 /// `m x'' = K_t clamp(i, -i_max, i_max) + F_load - b x' - F_friction`.
+///
+/// In files: `mass_kg`, `force_constant_n_per_a`, `damping_n_s_per_m`, `current_limit_a` (left
+/// out for no limit), `load_n`, `period_s`, `substeps`. Reading one checks it as
+/// [`Actuator::new`] does, except for the sub-step limit of the friction model.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ActuatorConfig<T> {
     /// Moving mass `m` (kg), `> 0`.
@@ -64,7 +68,7 @@ impl<T: Real> ActuatorConfig<T> {
 
     /// Checks every parameter, and the quantities derived from them that the steps compute
     /// with: `1 / mass`, the largest force `K_t i_max`, and the rate of the sub-step.
-    fn validate(self) -> Result<Self, ConfigError> {
+    pub(crate) fn validate(self) -> Result<Self, ConfigError> {
         finite_rate("mass", positive("mass", self.mass)?)?;
         let force_constant = positive("force_constant", self.force_constant)?;
         non_negative("damping", self.damping)?;

@@ -96,9 +96,18 @@
 //! # Ok(())
 //! # }
 //! ```
+//!
+//! # Features
+//!
+//! - `serde`: configuration files. Every configuration type, every friction model and the
+//!   [`Friction`] enum implement `Serialize` and `Deserialize`; reading validates (a model is
+//!   built), so a bad file gives the same [`ConfigError`] as in code, and each dimensional field
+//!   is named by its unit (`mass_kg`, `coulomb_n`; each type's docs list them).
 
 mod actuator;
 mod axes;
+#[cfg(feature = "serde")]
+mod files;
 mod friction;
 mod integrate;
 mod sensor;

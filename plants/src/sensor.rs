@@ -12,6 +12,8 @@ use stiction_core::lit;
 use stiction_core::validate::{non_negative, positive};
 
 /// Parameters of a [`PositionSensor`].
+///
+/// In files: `resolution_m`, `noise_std_m`, `delayed`, `seed`.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct PositionSensorConfig<T> {
     /// Quantization step (m), `>= 0`; zero for none. Readings are rounded to the nearest
@@ -114,7 +116,11 @@ impl<T: Real> PositionSensor<T> {
 }
 
 /// How [`VelocityEstimator`] turns positions into a velocity.
+///
+/// In files: `"difference"` or `{ first-order = { time_constant_s = ... } }`.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "kebab-case", deny_unknown_fields))]
 pub enum VelocityFilter<T> {
     /// The backward difference `(y_k - y_(k-1)) / T`.
     Difference,
@@ -123,11 +129,14 @@ pub enum VelocityFilter<T> {
     /// `v_k = a v_(k-1) + (1 - a) (y_k - y_(k-1)) / T`, `a = exp(-T / tau)`.
     FirstOrder {
         /// Filter time constant `tau` (s).
+        #[cfg_attr(feature = "serde", serde(rename = "time_constant_s"))]
         time_constant: T,
     },
 }
 
 /// Parameters of a [`VelocityEstimator`].
+///
+/// In files: `period_s`, `filter`.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct VelocityEstimatorConfig<T> {
     /// Sample period `T` (s), `> 0`.

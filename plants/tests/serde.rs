@@ -1,1 +1,246 @@
-//! Configuration files: round trips and rejections (feature `serde`).
+//! Configuration files (feature `serde`): every configuration and friction model survives a round
+//! trip through TOML and JSON exactly, and a bad file is rejected with the parameter named.
+
+use proptest::prelude::*;
+use serde::{Deserialize, Serialize, de::DeserializeOwned};
+use stiction_plants::*;
+
+/// `value` written as TOML and read back; also checks JSON the same way, and returns the TOML.
+fn round_trip<C: Serialize + DeserializeOwned + PartialEq + core::fmt::Debug>(value: &C) -> String {
+    let toml = toml::to_string(value).expect("writes TOML");
+    let from_toml: C = toml::from_str(&toml).unwrap_or_else(|e| panic!("reads {toml}: {e}"));
+    assert_eq!(&from_toml, value, "TOML:\n{toml}");
+    let json = serde_json::to_string(value).expect("writes JSON");
+    let from_json: C = serde_json::from_str(&json).unwrap_or_else(|e| panic!("reads {json}: {e}"));
+    assert_eq!(&from_json, value, "JSON: {json}");
+    toml
+}
+
+/// The message of reading `toml` as a `C`, which must fail.
+fn rejection<C: DeserializeOwned + core::fmt::Debug>(toml: &str) -> String {
+    toml::from_str::<C>(toml).expect_err("must be rejected").to_string()
+}
+
+/// Every finite `f64` `>= 0`, subnormals and huge values included (exactness is about bits).
+fn non_negative() -> impl Strategy<Value = f64> {
+    use prop::num::f64::{NORMAL, POSITIVE, SUBNORMAL, ZERO};
+    POSITIVE | ZERO | NORMAL | SUBNORMAL
+}
+
+/// Every finite `f64`.
+fn finite() -> impl Strategy<Value = f64> {
+    use prop::num::f64::{NEGATIVE, NORMAL, POSITIVE, SUBNORMAL, ZERO};
+    POSITIVE | NEGATIVE | ZERO | NORMAL | SUBNORMAL
+}
+
+/// Every finite `f64` `> 0`.
+fn positive() -> impl Strategy<Value = f64> {
+    use prop::num::f64::{NORMAL, POSITIVE, SUBNORMAL};
+    POSITIVE | NORMAL | SUBNORMAL
+}
+
+/// Ordinary positive values, for parameters with derived quantities that must stay finite.
+fn moderate() -> impl Strategy<Value = f64> {
+    1e-6..1e6
+}
+
+fn stribeck() -> impl Strategy<Value = StribeckConfig<f64>> {
+    (non_negative(), non_negative(), positive(), positive(), non_negative())
+        .prop_map(|(coulomb, extra, stribeck_velocity, exponent, viscous)| StribeckConfig {
+            coulomb,
+            stiction: coulomb + extra,
+            stribeck_velocity,
+            exponent,
+            viscous,
+        })
+        .prop_filter("finite stiction", |c| c.stiction.is_finite())
+        // With `F_c = F_s = 0` the model holds a NaN (its saturation threshold is `ln(0 / 0)`), so it
+        // is not equal to itself, however it was made; its behaviour is fine (zero force).
+        .prop_filter("not both levels zero", |c| c.stiction > 0.0)
+}
+
+fn lugre() -> impl Strategy<Value = LuGreConfig<f64>> {
+    let levels = (moderate(), non_negative(), positive());
+    let bristles = (positive(), non_negative(), non_negative(), prop::option::of(positive()));
+    (levels, bristles).prop_map(|((coulomb, extra, vs), (stiffness, damping, viscous, cutoff))| {
+        LuGreConfig {
+            coulomb,
+            stiction: coulomb + extra.min(1e300),
+            stribeck_velocity: vs,
+            stiffness,
+            damping,
+            viscous,
+            damping_cutoff: cutoff,
+        }
+    })
+}
+
+fn friction() -> impl Strategy<Value = Friction<f64>> {
+    prop_oneof![
+        (non_negative(), non_negative()).prop_map(|(coulomb, viscous)| CoulombConfig {
+            coulomb,
+            viscous
+        }
+        .build()
+        .unwrap()
+        .into()),
+        stribeck().prop_map(|c| c.build().unwrap().into()),
+        (stribeck(), positive())
+            .prop_map(|(map, band)| KarnoppConfig { map, band }.build().unwrap().into()),
+        (positive(), positive()).prop_map(|(coulomb, stiffness)| DahlConfig { coulomb, stiffness }
+            .build()
+            .unwrap()
+            .into()),
+        lugre().prop_map(|c| c.build().unwrap().into()),
+    ]
+}
+
+fn actuator() -> impl Strategy<Value = ActuatorConfig<f64>> {
+    let plant = (moderate(), moderate(), non_negative(), prop::option::of(moderate()), finite());
+    (plant, 1e-6..1.0, 1u32..=ActuatorConfig::<f64>::MAX_SUBSTEPS).prop_map(
+        |((mass, force_constant, damping, limit, load), period, substeps)| ActuatorConfig {
+            mass,
+            force_constant,
+            damping,
+            current_limit: limit.unwrap_or(f64::INFINITY),
+            load,
+            period: Period::new(period).unwrap(),
+            substeps,
+        },
+    )
+}
+
+/// What a user's axis file holds: an actuator and its friction.
+#[derive(Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct Axis {
+    actuator: ActuatorConfig<f64>,
+    friction: Friction<f64>,
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(64))]
+
+    #[test]
+    fn friction_configs_and_models_round_trip(friction in friction()) {
+        round_trip(&friction);
+        // Each model alone, and its configuration, too.
+        match friction {
+            Friction::Coulomb(m) => { round_trip(&m); round_trip(&m.config()); }
+            Friction::Stribeck(m) => { round_trip(&m); round_trip(&m.config()); }
+            Friction::Karnopp(m) => { round_trip(&m); round_trip(&m.config()); }
+            Friction::Dahl(m) => { round_trip(&m); round_trip(&m.config()); }
+            Friction::LuGre(m) => { round_trip(&m); round_trip(&m.config()); }
+        }
+    }
+
+    #[test]
+    fn actuator_config_round_trips(config in actuator()) {
+        // Reading validates, so the round trip also shows the configuration is valid.
+        let toml = round_trip(&config);
+        prop_assert_eq!(toml.contains("current_limit_a"), config.current_limit.is_finite());
+    }
+
+    #[test]
+    fn axis_file_round_trips(actuator in actuator(), friction in friction()) {
+        round_trip(&Axis { actuator, friction });
+    }
+
+    #[test]
+    fn sensor_configs_round_trip(resolution in non_negative(), noise_std in non_negative(),
+                                 delayed in any::<bool>(), seed in any::<u64>(),
+                                 period in 1e-6..1.0, tau in prop::option::of(positive())) {
+        round_trip(&PositionSensorConfig { resolution, noise_std, delayed, seed });
+        let filter = tau.map_or(VelocityFilter::Difference,
+                                |time_constant| VelocityFilter::FirstOrder { time_constant });
+        let estimator = VelocityEstimatorConfig { period, filter };
+        prop_assert!(estimator.build().is_ok());
+        round_trip(&estimator);
+    }
+}
+
+/// Beyond `i64::MAX`, which TOML 1.0 integers stop at: toml (spec 1.1) writes and reads it.
+#[test]
+fn the_largest_seed_round_trips() {
+    round_trip(&PositionSensorConfig { seed: u64::MAX, ..PositionSensorConfig::<f64>::paper() });
+}
+
+/// The axis file as a user writes it, and as it is written.
+const AXIS: &str = r#"[actuator]
+mass_kg = 0.044
+force_constant_n_per_a = 0.8
+damping_n_s_per_m = 0.0
+current_limit_a = 3.0
+load_n = 0.0
+period_s = 0.001
+substeps = 10
+
+[friction]
+model = "stribeck"
+coulomb_n = 0.4
+stiction_n = 0.6
+stribeck_velocity_m_s = 0.001
+exponent = 2.0
+viscous_n_s_per_m = 0.16
+"#;
+
+#[test]
+fn an_axis_file_reads_and_writes_the_paper_axis() {
+    let paper = Axis {
+        actuator: ActuatorConfig::paper(),
+        friction: StribeckConfig { stiction: 0.6, viscous: 0.16, ..StribeckConfig::paper(0.4) }
+            .build()
+            .unwrap()
+            .into(),
+    };
+    assert_eq!(toml::from_str::<Axis>(AXIS).unwrap(), paper);
+    assert_eq!(toml::to_string(&paper).unwrap(), AXIS);
+}
+
+#[test]
+fn an_invalid_value_is_rejected_naming_the_parameter() {
+    let message = rejection::<Axis>(&AXIS.replace("mass_kg = 0.044", "mass_kg = -0.044"));
+    assert!(message.contains("invalid `mass`: must be greater than zero"), "{message}");
+
+    let message = rejection::<Axis>(&AXIS.replace("period_s = 0.001", "period_s = 0.0"));
+    assert!(message.contains("invalid `period`: must be greater than zero"), "{message}");
+
+    let message = rejection::<Axis>(&AXIS.replace("substeps = 10", "substeps = 0"));
+    assert!(message.contains("invalid `substeps`: must be at least 1"), "{message}");
+
+    // A model is built as it is read: the Stribeck map's own check.
+    let message = rejection::<Axis>(&AXIS.replace("stiction_n = 0.6", "stiction_n = 0.3"));
+    assert!(message.contains("invalid `stiction`: must be at least `coulomb`"), "{message}");
+
+    let lugre = "model = \"lugre\"\ncoulomb_n = 0.4\nstiction_n = 0.6\nstribeck_velocity_m_s = 1e-3\n\
+                 stiffness_n_per_m = -4e4\ndamping_n_s_per_m = 0.0\nviscous_n_s_per_m = 0.0\n";
+    let message = rejection::<Friction<f64>>(lugre);
+    assert!(message.contains("invalid `stiffness`: must be greater than zero"), "{message}");
+
+    let sensor = "resolution_m = -5e-6\nnoise_std_m = 0.0\ndelayed = false\nseed = 0\n";
+    let message = rejection::<PositionSensorConfig<f64>>(sensor);
+    assert!(message.contains("invalid `resolution`: must not be negative"), "{message}");
+
+    let json = r#"{"period_s": 1e-3, "filter": {"first-order": {"time_constant_s": 0.0}}}"#;
+    let message =
+        serde_json::from_str::<VelocityEstimatorConfig<f64>>(json).unwrap_err().to_string();
+    assert!(message.contains("invalid `time_constant`: must be greater than zero"), "{message}");
+}
+
+#[test]
+fn an_unknown_key_a_wrong_unit_or_an_unknown_model_is_rejected() {
+    let message = rejection::<Axis>(&AXIS.replace("mass_kg", "mass_g"));
+    assert!(message.contains("unknown field `mass_g`"), "{message}");
+
+    let message = rejection::<Axis>(&AXIS.replace("coulomb_n", "coulomb_mn"));
+    assert!(message.contains("unknown field `coulomb_mn`"), "{message}");
+
+    let message = rejection::<Axis>(&format!("{AXIS}colour = \"red\"\n"));
+    assert!(message.contains("unknown field `colour`"), "{message}");
+
+    let message = rejection::<Axis>(&AXIS.replace("\"stribeck\"", "\"tustin\""));
+    assert!(message.contains("unknown variant `tustin`"), "{message}");
+
+    let message = rejection::<Axis>(&AXIS.replace("model = \"stribeck\"\n", ""));
+    assert!(message.contains("missing field `model`"), "{message}");
+}

@@ -7,6 +7,8 @@ use stiction_core::validate::non_negative;
 use stiction_core::{lit, sign};
 
 /// Parameters of [`Coulomb`] friction.
+///
+/// In files: `coulomb_n`, `viscous_n_s_per_m`.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct CoulombConfig<T> {
     /// Coulomb (sliding) friction level `F_c` (N), `>= 0`. It is also the breakaway force.
@@ -46,6 +48,8 @@ impl<T: Real> CoulombConfig<T> {
 /// Coulomb plus viscous friction, a static map with exact sticking at `|applied| < F_c`.
 ///
 /// Built from a [`CoulombConfig`].
+///
+/// In files (feature `serde`) it is its [`CoulombConfig`], built as it is read.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Coulomb<T> {
     coulomb: T,

@@ -8,6 +8,8 @@ use stiction_core::lit;
 use stiction_core::validate::positive;
 
 /// Parameters of [`Dahl`] friction.
+///
+/// In files: `coulomb_n`, `stiffness_n_per_m`.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct DahlConfig<T> {
     /// Coulomb level `F_c` (N), `> 0`: the force reached in steady sliding.
@@ -43,6 +45,9 @@ impl<T: Real> DahlConfig<T> {
 /// A held mass sticks through the bristle: under a constant force below `F_c` it settles at a
 /// presliding deflection `F / sigma_0` (a few micrometres), which is physical elastic
 /// deformation, not numerical creep. Built from a [`DahlConfig`].
+///
+/// In files (feature `serde`) it is its [`DahlConfig`], built as it is read; a bristle state is
+/// not written, so a model read back starts relaxed.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Dahl<T> {
     coulomb: T,

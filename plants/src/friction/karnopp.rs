@@ -7,6 +7,8 @@ use stiction_core::lit;
 use stiction_core::validate::positive;
 
 /// Parameters of [`Karnopp`] friction.
+///
+/// In files: `map` (a [`StribeckConfig`] table), `band_m_s`.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct KarnoppConfig<T> {
     /// The sliding map used outside the band.
@@ -45,6 +47,8 @@ impl<T: Real> KarnoppConfig<T> {
 /// `F v >= 0` holds outside the band only; the integrator resets the velocity to exactly zero
 /// when the contact holds, so a held mass neither creeps nor does work. Built from a
 /// [`KarnoppConfig`].
+///
+/// In files (feature `serde`) it is its [`KarnoppConfig`], built as it is read.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Karnopp<T> {
     map: Stribeck<T>,

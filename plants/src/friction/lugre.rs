@@ -14,6 +14,9 @@ use stiction_core::validate::{at_least, non_negative, positive};
 const PUBLISHED_DAMPING_RATIO: f64 = 0.499_639_870_306_603_9;
 
 /// Parameters of [`LuGre`] friction.
+///
+/// In files: `coulomb_n`, `stiction_n`, `stribeck_velocity_m_s`, `stiffness_n_per_m`,
+/// `damping_n_s_per_m`, `viscous_n_s_per_m`, `damping_cutoff_m_s` (left out for none).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct LuGreConfig<T> {
     /// Coulomb level `F_c` (N), `> 0` (so that `g(v) > 0` at every speed).
@@ -135,6 +138,9 @@ impl<T: Real> LuGreConfig<T> {
 /// makes it passive at every speed.
 ///
 /// Built from a [`LuGreConfig`].
+///
+/// In files (feature `serde`) it is its [`LuGreConfig`], built as it is read; a bristle state is
+/// not written, so a model read back starts relaxed.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct LuGre<T> {
     map: Stribeck<T>,

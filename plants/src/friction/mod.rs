@@ -138,7 +138,32 @@ fn bristle_limit<T: Real>(
 
 /// Any of the crate's friction models, for choosing one at run time or mixing models in one
 /// [`Axes`](crate::Axes) bundle.
+///
+/// In files (feature `serde`): the model's configuration, tagged by `model`, one of `coulomb`,
+/// `stribeck`, `karnopp`, `dahl`, `lugre`:
+///
+/// ```toml
+/// [friction]
+/// model = "stribeck"
+/// coulomb_n = 0.4
+/// stiction_n = 0.6
+/// stribeck_velocity_m_s = 0.001
+/// exponent = 2.0
+/// viscous_n_s_per_m = 0.16
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(
+    feature = "serde",
+    serde(
+        tag = "model",
+        rename_all = "kebab-case",
+        bound(
+            serialize = "T: Real + serde::Serialize",
+            deserialize = "T: Real + serde::Deserialize<'de>"
+        )
+    )
+)]
 pub enum Friction<T> {
     /// [`Coulomb`] plus viscous.
     Coulomb(Coulomb<T>),
@@ -149,6 +174,7 @@ pub enum Friction<T> {
     /// [`Dahl`]'s bristle model.
     Dahl(Dahl<T>),
     /// The [`LuGre`] bristle model.
+    #[cfg_attr(feature = "serde", serde(rename = "lugre"))]
     LuGre(LuGre<T>),
 }
 

@@ -8,6 +8,9 @@ use stiction_core::validate::{at_least, non_negative, positive};
 use stiction_core::{lit, sign};
 
 /// Parameters of the [`Stribeck`] map.
+///
+/// In files: `coulomb_n`, `stiction_n`, `stribeck_velocity_m_s`, `exponent`,
+/// `viscous_n_s_per_m`.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct StribeckConfig<T> {
     /// Coulomb (sliding) level `F_c` (N), `>= 0`.
@@ -62,6 +65,8 @@ impl<T: Real> StribeckConfig<T> {
 /// The Stribeck static map, with exact sticking at `|applied| < F_s`.
 ///
 /// Built from a [`StribeckConfig`].
+///
+/// In files (feature `serde`) it is its [`StribeckConfig`], built as it is read.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Stribeck<T> {
     coulomb: T,
