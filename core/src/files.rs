@@ -90,7 +90,8 @@ pub fn is_negative_infinity<T: Real>(value: &T) -> bool {
 /// }
 /// ```
 ///
-/// lists every field of the (all-`pub`) configuration with its type and its name in files;
+/// lists every field of the configuration (visible where the macro is called) with its type and
+/// its name in files; a bound on `T` (`for SineBuilder<T: Scalar>`) adds to `T: Real`;
 /// `#[serde(...)]` attributes before a field apply to it in the form. Deserialising builds the
 /// configuration from the form and runs the check (an expression of the configuration bound to the
 /// given name, `Result<Self, ConfigError>`); its error becomes the deserialiser's, so the message
@@ -99,7 +100,8 @@ pub fn is_negative_infinity<T: Real>(value: &T) -> bool {
 #[macro_export]
 macro_rules! file_form {
     (
-        $file:ident for $config:ident<$t:ident>, checked by |$checked:ident| $check:expr;
+        $file:ident for $config:ident<$t:ident $(: $bound:path)?>,
+        checked by |$checked:ident| $check:expr;
         $( $(#[$attr:meta])* $field:ident : $ty:ty => $name:literal ),+ $(,)?
     ) => {
         #[derive(::serde::Serialize, ::serde::Deserialize)]
@@ -114,15 +116,17 @@ macro_rules! file_form {
             $( $(#[$attr])* #[serde(rename = $name)] $field: $ty, )+
         }
 
-        impl<$t: ::stiction_core::Real + ::serde::Serialize> ::serde::Serialize for $config<$t> {
+        impl<$t: ::stiction_core::Real $(+ $bound)? + ::serde::Serialize> ::serde::Serialize
+            for $config<$t>
+        {
             fn serialize<S: ::serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
                 let config = *self;
                 ::serde::Serialize::serialize(&$file { $( $field: config.$field, )+ }, serializer)
             }
         }
 
-        impl<'de, $t: ::stiction_core::Real + ::serde::Deserialize<'de>> ::serde::Deserialize<'de>
-            for $config<$t>
+        impl<'de, $t: ::stiction_core::Real $(+ $bound)? + ::serde::Deserialize<'de>>
+            ::serde::Deserialize<'de> for $config<$t>
         {
             fn deserialize<D: ::serde::Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
                 let file: $file<$t> = ::serde::Deserialize::deserialize(deserializer)?;

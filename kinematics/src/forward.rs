@@ -23,6 +23,8 @@ const MAX_HALVINGS: usize = 8;
 pub(crate) const DEFAULT_SINGULARITY_THRESHOLD: f64 = 1e-3;
 
 /// Settings of forward kinematics, validated once.
+///
+/// In files: `tolerance_m`, `max_iterations`, `singularity_threshold`.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ForwardConfig<T: Real> {
     tolerance: T,

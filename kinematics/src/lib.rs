@@ -121,9 +121,14 @@
 //!
 //! - `std` (default): use the standard library's math. Without it the crate is `no_std` and uses
 //!   `libm`.
+//! - `serde`: configuration files: [`ThreePrpsParams`], [`StewartParams`] and [`ForwardConfig`]
+//!   implement `Serialize` and `Deserialize`, read through the same validation (the mechanism is
+//!   built), each length named `..._m` and each angle `..._rad`. Without `std`, too.
 #![no_std]
 
 mod error;
+#[cfg(feature = "serde")]
+mod files;
 mod forward;
 mod limits;
 mod linear;

@@ -11,6 +11,10 @@ use crate::{Jacobian, JointLimits, Joints, KinematicsError, ParallelMechanism, R
 use stiction_core::validate::positive;
 
 /// Dimensions and strokes of a [`ThreePrps`]. The defaults are the reconstruction's.
+///
+/// In files: `base_radius_m`, `platform_radius_m`, `arm_length_m`, `home_height_m`,
+/// `horizontal_stroke_m`, `vertical_stroke_m`, `first_leg_angle_rad`; read through
+/// [`ThreePrps::new`], so a file with an unreachable home is rejected.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ThreePrpsParams<T> {
     /// `r_b`: radius of the circle on which the vertical actuators stand when the carriages are

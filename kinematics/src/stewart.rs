@@ -20,6 +20,9 @@ use stiction_core::validate::{inside, positive};
 /// on the plate circle: base pairs are centred on 0, 120 and 240 deg, plate pairs on 60, 180 and
 /// 300 deg, and each plate pair is shared by two neighbouring base pairs (the classic 6-6
 /// layout with crossing legs).
+///
+/// In files: `base_radius_m`, `platform_radius_m`, `base_half_angle_rad`,
+/// `platform_half_angle_rad`, `home_height_m`, `stroke_m`; read through [`StewartGough::new`].
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct StewartParams<T> {
     /// Radius of the circle of base joints (m). Default 0.1.
