@@ -41,6 +41,10 @@ pub struct Circle<T: Scalar> {
 }
 
 /// Configures a [`Circle`]; see [`Circle::builder`].
+///
+/// In files (feature `serde`): `centre_m`, `radius_m`, `period_s`, `start_angle_rad`,
+/// `ramp_time_s`, `plane_u` and `plane_v` (unit vectors), `clockwise`, `accept_velocity_step`;
+/// read through [`build`](Self::build), so a file that does not build is rejected.
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[must_use]
 pub struct CircleBuilder<T: Scalar> {
@@ -218,5 +222,68 @@ impl<T: Scalar> Reversals for Circle<T> {
             *a = T::one();
         }
         self.reversals_along(axis, t0, t1)
+    }
+}
+
+/// The file form of [`CircleBuilder`] (feature `serde`): the direction as `clockwise`, so that a
+/// file cannot give a direction other than the two the builder offers.
+#[cfg(feature = "serde")]
+mod file {
+    use nalgebra::Vector3;
+    use serde::{Deserialize, Deserializer, Serialize, Serializer, de::Error as _};
+
+    use super::CircleBuilder;
+    use crate::Scalar;
+
+    #[derive(Serialize, Deserialize)]
+    #[serde(
+        deny_unknown_fields,
+        bound(serialize = "T: Scalar + Serialize", deserialize = "T: Scalar + Deserialize<'de>")
+    )]
+    struct CircleFile<T> {
+        centre_m: Vector3<T>,
+        radius_m: T,
+        period_s: T,
+        start_angle_rad: T,
+        ramp_time_s: T,
+        plane_u: Vector3<T>,
+        plane_v: Vector3<T>,
+        clockwise: bool,
+        accept_velocity_step: bool,
+    }
+
+    impl<T: Scalar + Serialize> Serialize for CircleBuilder<T> {
+        fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+            CircleFile {
+                centre_m: self.centre,
+                radius_m: self.radius,
+                period_s: self.period,
+                start_angle_rad: self.start_angle,
+                ramp_time_s: self.ramp_time,
+                plane_u: self.u,
+                plane_v: self.v,
+                clockwise: self.direction < T::zero(),
+                accept_velocity_step: self.accept_velocity_step,
+            }
+            .serialize(serializer)
+        }
+    }
+
+    impl<'de, T: Scalar + Deserialize<'de>> Deserialize<'de> for CircleBuilder<T> {
+        fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
+            let file = CircleFile::<T>::deserialize(deserializer)?;
+            let builder = CircleBuilder {
+                centre: file.centre_m,
+                radius: file.radius_m,
+                period: file.period_s,
+                start_angle: file.start_angle_rad,
+                ramp_time: file.ramp_time_s,
+                u: file.plane_u,
+                v: file.plane_v,
+                direction: if file.clockwise { -T::one() } else { T::one() },
+                accept_velocity_step: file.accept_velocity_step,
+            };
+            builder.build().map(|_| builder).map_err(D::Error::custom)
+        }
     }
 }

@@ -65,6 +65,9 @@
 //!
 //! - `std` (default): use the standard library's math. Without it the crate is `no_std` and uses
 //!   `libm`.
+//! - `serde`: configuration files: [`MotionLimits`], [`SineBuilder`] and [`CircleBuilder`]
+//!   implement `Serialize` and `Deserialize`; reading validates (a builder is built), each
+//!   dimensional field named by its unit (`period_s`, `velocity_m_s`). Without `std`, too.
 #![no_std]
 
 mod circle;

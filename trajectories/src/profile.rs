@@ -9,6 +9,8 @@ use stiction_core::validate::{derived, positive};
 
 /// Kinematic limits of a move; all positive and finite. Without a jerk limit a move has a
 /// trapezoidal velocity profile (the acceleration jumps), with one an S-curve.
+///
+/// In files: `velocity_m_s`, `acceleration_m_s2`, `jerk_m_s3` (left out for unlimited jerk).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct MotionLimits<T> {
     /// The largest speed (m/s).
@@ -366,4 +368,13 @@ impl<T: Scalar> Reversals for Profile<T> {
     fn reversals(&self, _component: usize, _t0: T, _t1: T) -> impl Iterator<Item = T> {
         core::iter::empty()
     }
+}
+
+#[cfg(feature = "serde")]
+stiction_core::file_form! {
+    MotionLimitsFile for MotionLimits<T: Scalar>, checked by |limits| limits.validated();
+    velocity: T => "velocity_m_s",
+    acceleration: T => "acceleration_m_s2",
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    jerk: Option<T> => "jerk_m_s3",
 }

@@ -26,6 +26,10 @@ pub struct Sine<T> {
 }
 
 /// Configures a [`Sine`]; see [`Sine::builder`].
+///
+/// In files (feature `serde`): `amplitude_m`, `period_s`, `offset_m`, `phase_rad`,
+/// `ramp_time_s`, `accept_velocity_step` (for a rotary axis read `_m` as rad); read through
+/// [`build`](Self::build), so a file that does not build is rejected.
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[must_use]
 pub struct SineBuilder<T> {
@@ -140,4 +144,15 @@ impl<T: Scalar> Reversals for Sine<T> {
         let moving = component == 0 && self.amplitude != T::zero();
         moving.then(|| self.phase.crossings(T::zero(), t0, t1)).into_iter().flatten()
     }
+}
+
+#[cfg(feature = "serde")]
+stiction_core::file_form! {
+    SineBuilderFile for SineBuilder<T: Scalar>, checked by |builder| builder.build().map(|_| builder);
+    amplitude: T => "amplitude_m",
+    period: T => "period_s",
+    offset: T => "offset_m",
+    phase: T => "phase_rad",
+    ramp_time: T => "ramp_time_s",
+    accept_velocity_step: bool => "accept_velocity_step",
 }
