@@ -91,8 +91,9 @@ impl<T: Real, const N: usize, const P: usize> Regressor<T, N, P> for MassCoulomb
 /// Configuration of [`MultiAxisSlotineLi`]; all gains are diagonal.
 ///
 /// In files: `kd_a_s_per_m` and `lambda_per_s` (arrays of `N`), `gamma` and `initial_estimate`
-/// (arrays of `P`, in each parameter's own unit), `projection` (an array of `P` [`Limits`]
-/// tables: `lower[i]` and `upper[i]`, a bound left out infinite), `leakage_per_s`, `dead_zone_m_s`.
+/// (arrays of `P`, in each parameter's own unit), `projection` (an array of `P`
+/// [`Limits`](crate::Limits) tables: `lower[i]` and `upper[i]`, a bound left out infinite),
+/// `leakage_per_s`, `dead_zone_m_s`.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct MultiAxisConfig<T, const N: usize, const P: usize> {
     /// `K_D` per axis, the sliding-surface gain, U·s/m, `>= 0`.
