@@ -182,7 +182,8 @@ proptest! {
     fn feedforward_config_round_trips(friction in friction_map(), mass in non_negative(),
                                       kt in moderate(), velocity in velocity_source(),
                                       sign in sign_shape()) {
-        let config = FeedforwardConfig { mass, velocity, sign, ..FeedforwardConfig::new(friction, kt) };
+        let config =
+            FeedforwardConfig { mass, velocity, sign, ..FeedforwardConfig::new(friction, kt) };
         prop_assert!(valid(config, FeedforwardConfig::validate));
         round_trip(&config);
     }
@@ -295,7 +296,8 @@ fn an_invalid_value_is_rejected_naming_the_parameter() {
 
 #[test]
 fn an_invalid_nested_value_is_rejected_naming_the_parameter() {
-    let file = "kd_a_s_per_m = [1.0, 1.0]\nlambda_per_s = [50.0, -50.0]\ngamma = [0, 0, 0, 0, 0, 0]\n\
+    let file = "kd_a_s_per_m = [1.0, 1.0]\nlambda_per_s = [50.0, -50.0]\n\
+                gamma = [0, 0, 0, 0, 0, 0]\n\
                 initial_estimate = [0, 0, 0, 0, 0, 0]\nprojection = [{}, {}, {}, {}, {}, {}]\n\
                 leakage_per_s = 0.0\ndead_zone_m_s = 0.0\n";
     let message = rejection::<MultiAxisConfig<f64, 2, 6>>(file);

@@ -128,7 +128,9 @@ macro_rules! file_form {
         impl<'de, $t: ::stiction_core::Real $(+ $bound)? + ::serde::Deserialize<'de>>
             ::serde::Deserialize<'de> for $config<$t>
         {
-            fn deserialize<D: ::serde::Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
+            fn deserialize<D: ::serde::Deserializer<'de>>(
+                deserializer: D,
+            ) -> Result<Self, D::Error> {
                 let file: $file<$t> = ::serde::Deserialize::deserialize(deserializer)?;
                 let $checked = Self { $( $field: file.$field, )+ };
                 let checked: Result<Self, $crate::ConfigError> = $check;
@@ -144,7 +146,8 @@ macro_rules! file_form {
 ///
 /// ```ignore
 /// stiction_core::file_form_as! {
-///     Stribeck<T> as StribeckConfig<T>, read by |model| model.config(), built by |config| config.build()
+///     Stribeck<T> as StribeckConfig<T>,
+///     read by |model| model.config(), built by |config| config.build()
 /// }
 /// ```
 #[macro_export]

@@ -9,7 +9,8 @@
 //!   parameter, that flows through `?` from every crate;
 //! - [`validate`]: the checks that produce it, applied once when a configuration is built;
 //! - [`Period`]: a validated sample time;
-//! - [`sign`](crate::sign()) and [`sign_beyond`]: the velocity sign with zero (or a band) mapped to zero;
+//! - [`sign`](crate::sign()) and [`sign_beyond`]: the velocity sign with zero (or a band) mapped to
+//!   zero;
 //! - `files` (feature `serde`): configuration files, the unit-bearing field names and the macros
 //!   that declare a configuration's file form.
 //!

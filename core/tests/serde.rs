@@ -9,7 +9,9 @@ proptest! {
 
     /// Every valid period, subnormal-adjacent and huge ones included, comes back bit for bit.
     #[test]
-    fn a_period_round_trips_through_json(seconds in prop::num::f64::POSITIVE | prop::num::f64::NORMAL) {
+    fn a_period_round_trips_through_json(
+        seconds in prop::num::f64::POSITIVE | prop::num::f64::NORMAL,
+    ) {
         if let Ok(period) = Period::new(seconds) {
             let json = serde_json::to_string(&period).unwrap();
             prop_assert_eq!(json.parse::<f64>().unwrap(), seconds);

@@ -83,21 +83,26 @@ file_form! {
 }
 
 file_form_as! {
-    Coulomb<T> as CoulombConfig<T>, read by |model| model.config(), built by |config| config.build()
+    Coulomb<T> as CoulombConfig<T>,
+    read by |model| model.config(), built by |config| config.build()
 }
 
 file_form_as! {
-    Stribeck<T> as StribeckConfig<T>, read by |model| model.config(), built by |config| config.build()
+    Stribeck<T> as StribeckConfig<T>,
+    read by |model| model.config(), built by |config| config.build()
 }
 
 file_form_as! {
-    Karnopp<T> as KarnoppConfig<T>, read by |model| model.config(), built by |config| config.build()
+    Karnopp<T> as KarnoppConfig<T>,
+    read by |model| model.config(), built by |config| config.build()
 }
 
 file_form_as! {
-    Dahl<T> as DahlConfig<T>, read by |model| model.config(), built by |config| config.build()
+    Dahl<T> as DahlConfig<T>,
+    read by |model| model.config(), built by |config| config.build()
 }
 
 file_form_as! {
-    LuGre<T> as LuGreConfig<T>, read by |model| model.config(), built by |config| config.build()
+    LuGre<T> as LuGreConfig<T>,
+    read by |model| model.config(), built by |config| config.build()
 }

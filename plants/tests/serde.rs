@@ -54,8 +54,9 @@ fn stribeck() -> impl Strategy<Value = StribeckConfig<f64>> {
             viscous,
         })
         .prop_filter("finite stiction", |c| c.stiction.is_finite())
-        // With `F_c = F_s = 0` the model holds a NaN (its saturation threshold is `ln(0 / 0)`), so it
-        // is not equal to itself, however it was made; its behaviour is fine (zero force).
+        // With `F_c = F_s = 0` the model holds a NaN (its saturation threshold is
+        // `ln(0 / 0)`), so it is not equal to itself, however it was made; its behaviour is fine
+        // (zero force).
         .prop_filter("not both levels zero", |c| c.stiction > 0.0)
 }
 
@@ -212,7 +213,8 @@ fn an_invalid_value_is_rejected_naming_the_parameter() {
     let message = rejection::<Axis>(&AXIS.replace("stiction_n = 0.6", "stiction_n = 0.3"));
     assert!(message.contains("invalid `stiction`: must be at least `coulomb`"), "{message}");
 
-    let lugre = "model = \"lugre\"\ncoulomb_n = 0.4\nstiction_n = 0.6\nstribeck_velocity_m_s = 1e-3\n\
+    let lugre = "model = \"lugre\"\ncoulomb_n = 0.4\nstiction_n = 0.6\n\
+                 stribeck_velocity_m_s = 1e-3\n\
                  stiffness_n_per_m = -4e4\ndamping_n_s_per_m = 0.0\nviscous_n_s_per_m = 0.0\n";
     let message = rejection::<Friction<f64>>(lugre);
     assert!(message.contains("invalid `stiffness`: must be greater than zero"), "{message}");

@@ -148,7 +148,8 @@ impl<T: Scalar> Reversals for Sine<T> {
 
 #[cfg(feature = "serde")]
 stiction_core::file_form! {
-    SineBuilderFile for SineBuilder<T: Scalar>, checked by |builder| builder.build().map(|_| builder);
+    SineBuilderFile for SineBuilder<T: Scalar>,
+        checked by |builder| builder.build().map(|_| builder);
     amplitude: T => "amplitude_m",
     period: T => "period_s",
     offset: T => "offset_m",

@@ -31,7 +31,8 @@ proptest! {
     #![proptest_config(ProptestConfig::with_cases(64))]
 
     #[test]
-    fn motion_limits_round_trip(v in moderate(), a in moderate(), j in prop::option::of(moderate())) {
+    fn motion_limits_round_trip(v in moderate(), a in moderate(),
+                                j in prop::option::of(moderate())) {
         let limits = MotionLimits { jerk: j, ..MotionLimits::new(v, a) };
         prop_assert!(Profile::new(0.0, 1.0, limits).is_ok());
         let toml = round_trip(&limits);
