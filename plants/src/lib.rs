@@ -65,6 +65,12 @@
 //! A non-finite current is a fault: the period runs with zero current and is counted in
 //! [`Actuator::faults`]; the state never becomes NaN.
 //!
+//! # Identification
+//!
+//! [`identify`] fits the mass and the friction of an axis to a logged run (positions and coil
+//! currents), with standard errors and warnings for what the log does not excite; the
+//! [`identify::Report`] converts into the configurations above.
+//!
 //! # Sensors
 //!
 //! [`PositionSensor`] quantizes (5 um for the paper), adds seeded Gaussian noise and can delay
@@ -100,6 +106,7 @@
 mod actuator;
 mod axes;
 mod friction;
+pub mod identify;
 mod integrate;
 mod sensor;
 mod state;

@@ -1,0 +1,150 @@
+//! Breakaway forces from the starts of motion out of rest, and LuGre's presliding stiffness
+//! from the force-displacement curve at rest before each.
+
+use super::log::Samples;
+use super::report::{Direction, Directions, Estimate};
+
+/// One start of motion from rest: the samples `start..=end` at rest, then sliding in
+/// `direction`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Start {
+    start: usize,
+    end: usize,
+    direction: Direction,
+}
+
+/// The breakaway forces, the presliding stiffness (if the positions resolve it) and the number
+/// of starts found.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(super) struct Breakaway {
+    pub forces: Directions,
+    pub stiffness: Option<Estimate>,
+    pub starts: usize,
+    pub rest: usize,
+}
+
+/// Finds every start from rest in `samples` and estimates from them.
+///
+/// At rest the acceleration is zero, so the force that the contact holds is the applied one,
+/// `K_t i` (the smoothed acceleration would mix in the motion that follows).
+pub(super) fn estimate(samples: &Samples, sliding: &[Option<f64>], rest_speed: f64) -> Breakaway {
+    let starts = starts(samples, sliding, rest_speed);
+    let rest = samples.velocity.iter().filter(|v| v.abs() <= rest_speed).count();
+    let mut forces = Directions::default();
+    for d in Direction::BOTH {
+        let mine: Vec<(f64, f64)> =
+            starts.iter().filter(|s| s.direction == d).map(|s| holding(samples, s)).collect();
+        if let Some(e) = mean_of(&mine) {
+            forces.set(d, e);
+        }
+    }
+    let slopes: Vec<(f64, f64)> = starts
+        .iter()
+        .filter_map(|s| {
+            let breakaway = forces.get(s.direction)?.value;
+            presliding(samples, s, breakaway)
+        })
+        .collect();
+    Breakaway { forces, stiffness: mean_of(&slopes), starts: starts.len(), rest }
+}
+
+/// The starts from rest: runs of at least a window's samples with `|v| <= rest_speed`,
+/// followed within a window by sliding. The run is extended over the samples whose position
+/// has not left the rest position by more than the resolution, since the smoothed velocity
+/// rises about half a window before the position does.
+fn starts(samples: &Samples, sliding: &[Option<f64>], rest_speed: f64) -> Vec<Start> {
+    let window = 2 * samples.half_width + 1;
+    let n = samples.len();
+    let tolerance = if samples.resolution.is_finite() { samples.resolution } else { 0.0 };
+    let mut found = Vec::new();
+    let mut k = 0;
+    while k < n {
+        if samples.velocity[k].abs() > rest_speed {
+            k += 1;
+            continue;
+        }
+        let start = k;
+        while k < n && samples.velocity[k].abs() <= rest_speed {
+            k += 1;
+        }
+        let sliding_after = (k..(k + window).min(n)).find_map(|j| sliding[j]);
+        if let (true, Some(sign)) = (k - start >= window, sliding_after) {
+            let direction = if sign > 0.0 { Direction::Positive } else { Direction::Negative };
+            let rest_position = samples.position[k - 1];
+            let mut end = k - 1;
+            while end + 1 < n && sign * (samples.position[end + 1] - rest_position) <= tolerance {
+                end += 1;
+            }
+            found.push(Start { start, end, direction });
+        }
+    }
+    found
+}
+
+/// The largest force held in the start's direction at rest, and its last increment (which
+/// brackets the breakaway).
+fn holding(samples: &Samples, s: &Start) -> (f64, f64) {
+    let sign = s.direction.sign();
+    let held = &samples.force[s.start..=s.end];
+    let largest = held.iter().map(|f| sign * f).fold(f64::NEG_INFINITY, f64::max);
+    let last = held.len() - 1;
+    let increment = if last > 0 { (held[last] - held[last - 1]).abs() } else { 0.0 };
+    (largest, increment)
+}
+
+/// The presliding stiffness `sigma_0` (N/m) of one start, and its standard error, or `None`
+/// when the positions do not resolve the displacement.
+///
+/// LuGre's bristle under a slowly increasing force (`v -> 0`, `g(v) -> F_s`) deflects as
+/// `F_s - F = (F_s - F_0) exp(-sigma_0 (x - x_0) / F_s)`, whatever the deflection `F_0` it
+/// starts from, so `ln(F_s - d F)` is linear in `d x` with slope `-sigma_0 / F_s`. The fit
+/// takes the last stretch of monotone loading before the start, below 90 % of the breakaway
+/// force `F_s` (closer to it the logarithm amplifies the force's noise).
+fn presliding(samples: &Samples, s: &Start, breakaway: f64) -> Option<(f64, f64)> {
+    let sign = s.direction.sign();
+    let force = |k: usize| sign * samples.force[k];
+    let mut first = s.end;
+    while first > s.start && force(first - 1) <= force(first) {
+        first -= 1;
+    }
+    let (x, y): (Vec<f64>, Vec<f64>) = (first..=s.end)
+        .filter(|&k| force(k) < 0.9 * breakaway)
+        .map(|k| (sign * samples.position[k], (breakaway - force(k)).ln()))
+        .unzip();
+    let span = x.iter().fold(f64::NEG_INFINITY, |a, &b| a.max(b))
+        - x.iter().fold(f64::INFINITY, |a, &b| a.min(b));
+    // Four resolution steps at least, so that the staircase of the readings does not set the
+    // slope.
+    if x.len() < 10 || !(span > 4.0 * samples.resolution) {
+        return None;
+    }
+    let (slope, slope_error) = line(&x, &y);
+    let stiffness = -slope * breakaway;
+    (stiffness > 0.0).then_some((stiffness, slope_error * breakaway))
+}
+
+/// The least-squares slope of `y` on `x` and its standard error.
+fn line(x: &[f64], y: &[f64]) -> (f64, f64) {
+    let n = x.len() as f64;
+    let (mx, my) = (x.iter().sum::<f64>() / n, y.iter().sum::<f64>() / n);
+    let sxx: f64 = x.iter().map(|a| (a - mx).powi(2)).sum();
+    let sxy: f64 = x.iter().zip(y).map(|(a, b)| (a - mx) * (b - my)).sum();
+    let slope = sxy / sxx;
+    let rss: f64 = x.iter().zip(y).map(|(a, b)| (b - my - slope * (a - mx)).powi(2)).sum();
+    (slope, (rss / (n - 2.0) / sxx).sqrt())
+}
+
+/// The mean of the values with the standard error of the mean; for one value, its own
+/// uncertainty.
+fn mean_of(values: &[(f64, f64)]) -> Option<Estimate> {
+    let n = values.len();
+    let mean = values.iter().map(|v| v.0).sum::<f64>() / n as f64;
+    match n {
+        0 => None,
+        1 => Some(Estimate { value: mean, std_error: values[0].1 }),
+        _ => {
+            let var = values.iter().map(|v| (v.0 - mean).powi(2)).sum::<f64>() / (n - 1) as f64;
+            Some(Estimate { value: mean, std_error: (var / n as f64).sqrt() })
+        }
+    }
+}

@@ -1,0 +1,85 @@
+//! The identification's settings, validated once.
+
+use stiction_core::ConfigError;
+use stiction_core::validate::{positive, unit_interval};
+
+use super::IdentifyError;
+use super::differentiate::SavitzkyGolay;
+
+/// How the logged current relates to the sample times.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum CurrentTiming {
+    /// `current[k]` was commanded at `time[k]` and held until `time[k + 1]`: what a
+    /// sampled-data controller logs (measure, compute, apply). The force acting about sample
+    /// `k` is then the mean `(i_(k-1) + i_k) / 2`, which makes the central second difference of
+    /// the positions exact for a held force.
+    Held,
+    /// `current[k]` is an instantaneous measurement at `time[k]` (a current sensor).
+    Sampled,
+}
+
+/// Settings of an identification. Build with [`IdentifyConfig::new`] and change fields as
+/// needed; [`identify`](super::identify) validates them.
+///
+/// The defaults are chosen for logs at 1 kHz with a position resolution of about 5 um:
+///
+/// - `window = 31`, `order = 3`: 31 ms. With 5 um steps (1.44 um rms as noise) the velocity
+///   noise is 0.14 mm/s rms and the acceleration noise 0.025 m/s^2 (1.1 mN on 0.044 kg), while
+///   a cubic through 31 ms follows the transients of a position loop of up to about 20 Hz
+///   bandwidth. A longer window smooths more and smears faster transients (and more of the data
+///   near each stop is lost); a shorter one passes more quantization noise (the velocity noise
+///   grows as `window^-1.5`).
+/// - `rest_speed = 0.5 mm/s`: above the velocity noise (3.5 sigma) and above the transient
+///   of one 5 um step through the window (5 um / 31 ms = 0.16 mm/s).
+/// - `sliding_speed = 5 mm/s`: five Stribeck velocities of a typical 1 mm/s, where
+///   `exp(-(v / v_s)^2)` is below 1e-10: the linear fit sees Coulomb and viscous friction only.
+/// - `bristle_damping_ratio = 0.5`: that of the published LuGre example (0.4996).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct IdentifyConfig {
+    /// Force constant `K_t` (N/A), `> 0`: the force is `K_t i`.
+    pub force_constant: f64,
+    /// Savitzky-Golay window (samples), odd, `>= 3`.
+    pub window: usize,
+    /// Savitzky-Golay polynomial order, `2 <= order < window`.
+    pub order: usize,
+    /// Speed (m/s, `> 0`) below which the axis counts as at rest; a sample slides when every
+    /// speed in its window exceeds it with one sign.
+    pub rest_speed: f64,
+    /// Speed (m/s, `> rest_speed`) above which a sliding sample enters the linear fit (outside
+    /// the Stribeck region).
+    pub sliding_speed: f64,
+    /// Damping ratio `zeta` (in `[0, 1]`) of the bristle-mass oscillation from which LuGre's
+    /// `sigma_1` is set (see [`Report::damping`](super::Report::damping)).
+    pub bristle_damping_ratio: f64,
+    /// How the current is timed (see [`CurrentTiming`]).
+    pub current_timing: CurrentTiming,
+}
+
+impl IdentifyConfig {
+    /// The defaults (see the type's docs) for force constant `force_constant` (N/A).
+    #[must_use]
+    pub fn new(force_constant: f64) -> Self {
+        Self {
+            force_constant,
+            window: 31,
+            order: 3,
+            rest_speed: 5e-4,
+            sliding_speed: 5e-3,
+            bristle_damping_ratio: 0.5,
+            current_timing: CurrentTiming::Held,
+        }
+    }
+
+    /// Checks every field and builds the differentiator.
+    pub(super) fn validate(&self) -> Result<SavitzkyGolay, IdentifyError> {
+        positive("force_constant", self.force_constant)?;
+        let rest = positive("rest_speed", self.rest_speed)?;
+        let sliding = positive("sliding_speed", self.sliding_speed)?;
+        if sliding <= rest {
+            let kind = stiction_core::ErrorKind::BelowOther { other: "rest_speed" };
+            return Err(ConfigError::new("sliding_speed", kind).into());
+        }
+        unit_interval("bristle_damping_ratio", self.bristle_damping_ratio)?;
+        SavitzkyGolay::new(self.window, self.order)
+    }
+}

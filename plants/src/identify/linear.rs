@@ -1,0 +1,122 @@
+//! The linear fit of `K_t i = m a + F_c,d d + F_v,d v` (direction `d = sign(v)`) over samples
+//! sliding outside the Stribeck region, and the least-squares statistics shared with the
+//! nonlinear fit.
+
+use nalgebra::{DMatrix, DVector};
+
+use super::IdentifyError;
+use super::report::{Direction, Directions, Estimate, LinearFit};
+
+/// One sample of the dynamics: acceleration (m/s^2), velocity (m/s), direction (`+-1`) and the
+/// force `K_t i` (N).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(super) struct Point {
+    pub acceleration: f64,
+    pub velocity: f64,
+    pub direction: f64,
+    pub force: f64,
+}
+
+impl Point {
+    /// Whether the point moves in `direction`.
+    pub fn moves(&self, direction: Direction) -> bool {
+        self.direction == direction.sign()
+    }
+}
+
+/// The fitted parameters' standard errors from the Jacobian `j` (one row per residual) and the
+/// residuals: `sqrt(diag(s^2 (J^T J)^-1))` with `s^2 = RSS / (n - p)`.
+///
+/// # Errors
+/// [`IdentifyError::SingularFit`] naming the parameter that the data do not separate from the
+/// others: the largest component of the right singular vector of the smallest singular value,
+/// when that value is below `1e-9` of the largest (columns scaled to unit norm first, so that
+/// units do not matter).
+pub(super) fn standard_errors(
+    j: &DMatrix<f64>,
+    residuals: &DVector<f64>,
+    names: &[&'static str],
+) -> Result<Vec<f64>, IdentifyError> {
+    let (n, p) = j.shape();
+    let norms: Vec<f64> = j.column_iter().map(|c| c.norm()).collect();
+    if let Some(k) = norms.iter().position(|&x| !(x > 0.0)) {
+        return Err(IdentifyError::SingularFit { parameter: names[k] });
+    }
+    let scaled = DMatrix::from_fn(n, p, |r, c| j[(r, c)] / norms[c]);
+    let svd = scaled.svd(false, true);
+    let v_t = svd.v_t.as_ref().expect("requested");
+    let (largest, smallest) = (svd.singular_values.max(), svd.singular_values.min());
+    if !(smallest > 1e-9 * largest) {
+        let k = svd.singular_values.imin();
+        let row = v_t.row(k);
+        return Err(IdentifyError::SingularFit { parameter: names[row.transpose().iamax()] });
+    }
+    let s2 = residuals.norm_squared() / (n.saturating_sub(p).max(1)) as f64;
+    // (J^T J)^-1 = D^-1 V S^-2 V^T D^-1 for J = U S V^T D.
+    Ok((0..p)
+        .map(|c| {
+            let var: f64 = (0..p).map(|k| (v_t[(k, c)] / svd.singular_values[k]).powi(2)).sum();
+            (s2 * var).sqrt() / norms[c]
+        })
+        .collect())
+}
+
+/// The root mean square of `residuals` (N).
+pub(super) fn rms(residuals: &DVector<f64>) -> f64 {
+    (residuals.norm_squared() / residuals.len().max(1) as f64).sqrt()
+}
+
+/// The parameter names of the dynamics fits, in the order of their columns: the mass, then per
+/// present direction Coulomb and viscous.
+pub(super) fn linear_names(directions: &[Direction]) -> Vec<&'static str> {
+    let mut names = vec!["mass"];
+    for d in directions {
+        names.extend([d.name("coulomb"), d.name("viscous")]);
+    }
+    names
+}
+
+/// The regressors of one point for `directions`: `a`, then per direction `d` (zero for points
+/// moving the other way) the Coulomb term `d` and the viscous term `v`.
+pub(super) fn regressors(point: &Point, directions: &[Direction]) -> Vec<f64> {
+    let mut row = vec![point.acceleration];
+    for &d in directions {
+        let on = if point.moves(d) { 1.0 } else { 0.0 };
+        row.extend([on * point.direction, on * point.velocity]);
+    }
+    row
+}
+
+/// The least-squares fit over `points` (each sliding faster than the Stribeck region), with
+/// the `directions` that have data.
+///
+/// # Errors
+/// [`IdentifyError::SingularFit`] when the data do not separate a parameter.
+pub(super) fn fit(points: &[Point], directions: &[Direction]) -> Result<LinearFit, IdentifyError> {
+    let names = linear_names(directions);
+    let p = names.len();
+    let rows = points.iter().flat_map(|q| regressors(q, directions));
+    let x = DMatrix::from_row_iterator(points.len(), p, rows);
+    let y = DVector::from_iterator(points.len(), points.iter().map(|q| q.force));
+    // SVD: robust to the poor conditioning of a barely accelerating log, whose mass column is
+    // small; `standard_errors` rejects a singular one with its name.
+    let svd = x.clone().svd(true, true);
+    let theta =
+        svd.solve(&y, 1e-12).map_err(|_| IdentifyError::SingularFit { parameter: "mass" })?;
+    let residuals = &x * &theta - &y;
+    let errors = standard_errors(&x, &residuals, &names)?;
+    let estimate = |k: usize| Estimate { value: theta[k], std_error: errors[k] };
+    let mut coulomb = Directions::default();
+    let mut viscous = Directions::default();
+    for (i, &d) in directions.iter().enumerate() {
+        coulomb.set(d, estimate(1 + 2 * i));
+        viscous.set(d, estimate(2 + 2 * i));
+    }
+    Ok(LinearFit {
+        mass: estimate(0),
+        coulomb,
+        viscous,
+        rms_residual: rms(&residuals),
+        samples: points.len(),
+    })
+}

@@ -1,0 +1,272 @@
+//! Friction identification: from one axis's sampled log (time, position, coil current) and
+//! its force constant, the moving mass, the static friction map per direction, the breakaway
+//! forces and LuGre's presliding parameters, with standard errors and warnings for what the
+//! data do not excite.
+//!
+//! # Method
+//!
+//! 1. [Savitzky-Golay](SavitzkyGolay) differentiation of the positions gives velocity and
+//!    acceleration at each sample with a full window (zero lag; the first and last `M`
+//!    samples are dropped). The force `K_t i` is smoothed by the same window, so that both
+//!    sides of the dynamics are seen through one filter.
+//! 2. A sample *slides* when every speed in its window exceeds
+//!    [`rest_speed`](IdentifyConfig::rest_speed) with one sign: stops and reversals, whose
+//!    force jumps no smoothing can follow, are left out.
+//! 3. Linear least squares (SVD) of `K_t i = m a + d F_c,d + F_v,d v` over the samples sliding
+//!    faster than [`sliding_speed`](IdentifyConfig::sliding_speed), per direction `d`.
+//! 4. Nonlinear least squares (Levenberg-Marquardt) of the whole map,
+//!    `K_t i = m a + d (F_c,d + (F_s,d - F_c,d) exp(-|v / v_s|^a)) + F_v,d v`, over all
+//!    sliding samples, started from step 3 (when the Stribeck region has data).
+//! 5. Breakaway: at each start of motion from rest, the largest force held at rest before it;
+//!    presliding: the force-displacement curve at rest gives `sigma_0`.
+//!
+//! Standard errors are `sqrt(diag(s^2 (J^T J)^-1))` with the residual variance `s^2`; they
+//! assume independent residuals, which the smoothing makes optimistic by about the square root
+//! of the window for noise-dominated fits.
+//!
+//! # What the data must contain
+//!
+//! Motion both ways over a range of speeds with accelerations (for the mass); speeds between
+//! `rest_speed` and a few Stribeck velocities for `v_s`; rests followed by slow force ramps for
+//! the breakaway; a position sensor fine enough to see micrometres of presliding for `sigma_0`.
+//! What is missing is a [`Warning`] in the [`Report`], naming the parameter.
+//!
+//! A caution on the Stribeck region: where the map falls with speed, steady sliding is
+//! unstable (the slope of -170 N s/m at 0.7 mm/s of a 0.2 N drop over `v_s = 1 mm/s` on
+//! 0.044 kg grows as `exp(3900 t)`), so a sampled position loop there stick-slips and the axis
+//! crosses that region within a sample or two. The log then shows the curve's tail only, and
+//! the standard errors of `F_s`, `v_s` and `a` say how little that determines them.
+//!
+//! # Example
+//!
+//! ```
+//! use stiction_plants::identify::{identify, IdentifyConfig, Log};
+//!
+//! // A 0.05 kg axis with 0.3 N Coulomb and 1.5 N s/m viscous friction, driven by a sine of
+//! // force through a 0.8 N/A coil, logged at 1 kHz (positions in closed form).
+//! let (m, fc, fv, kt) = (0.05, 0.3, 1.5, 0.8);
+//! let n = 4000;
+//! let time: Vec<f64> = (0..n).map(|k| k as f64 * 1e-3).collect();
+//! let velocity = |t: f64| 0.02 * (2.0 * t).sin() + 0.03 * (7.0 * t).cos();
+//! let acceleration = |t: f64| 0.04 * (2.0 * t).cos() - 0.21 * (7.0 * t).sin();
+//! let position: Vec<f64> = time
+//!     .iter()
+//!     .map(|&t| -0.01 * (2.0 * t).cos() + 0.03 / 7.0 * (7.0 * t).sin())
+//!     .collect();
+//! let current: Vec<f64> = time
+//!     .iter()
+//!     .map(|&t| (m * acceleration(t) + fc * velocity(t).signum() + fv * velocity(t)) / kt)
+//!     .collect();
+//! let log = Log { time: &time, position: &position, current: &current, velocity: None };
+//! let mut config = IdentifyConfig::new(kt);
+//! config.current_timing = stiction_plants::identify::CurrentTiming::Sampled;
+//! let report = identify(&log, &config).unwrap();
+//! assert!((report.mass.value - m).abs() < 1e-3 * m);
+//! let coulomb = report.coulomb_config().unwrap();
+//! assert!((coulomb.coulomb - fc).abs() < 1e-3 * fc);
+//! // No rest periods in this log: no breakaway force, and the report says so.
+//! assert!(report.warns("breakaway_positive"));
+//! ```
+
+mod breakaway;
+mod config;
+mod differentiate;
+mod error;
+mod linear;
+mod log;
+mod report;
+mod stribeck;
+
+pub use config::{CurrentTiming, IdentifyConfig};
+pub use differentiate::SavitzkyGolay;
+pub use error::IdentifyError;
+pub use log::Log;
+pub use report::{
+    Direction, Directions, Estimate, LinearFit, Report, SampleCounts, Warning, WarningKind,
+};
+
+use linear::Point;
+use log::Samples;
+
+/// Relative standard error above which an estimate is [`WarningKind::PoorlyDetermined`].
+const POORLY_DETERMINED: f64 = 0.1;
+
+/// Identifies the axis logged in `log`.
+///
+/// # Errors
+/// [`IdentifyError::Config`] for an invalid `config`; the other variants when the log is
+/// malformed or lacks the motion the linear fit needs (see [`IdentifyError`]).
+pub fn identify(log: &Log<'_>, config: &IdentifyConfig) -> Result<Report, IdentifyError> {
+    let filter = config.validate()?;
+    let samples = Samples::new(log, config, &filter)?;
+    let sliding = samples.sliding(config.rest_speed);
+    let points: Vec<Point> = (0..samples.len())
+        .filter_map(|k| {
+            Some(Point {
+                acceleration: samples.acceleration[k],
+                velocity: samples.velocity[k],
+                direction: sliding[k]?,
+                force: samples.smoothed_force[k],
+            })
+        })
+        .collect();
+    let fast: Vec<Point> =
+        points.iter().copied().filter(|q| q.velocity.abs() > config.sliding_speed).collect();
+    // A direction needs a couple of windows of fast sliding to enter the fit.
+    let needed = 2 * config.window;
+    let directions: Vec<Direction> = Direction::BOTH
+        .into_iter()
+        .filter(|&d| fast.iter().filter(|q| q.moves(d)).count() >= needed)
+        .collect();
+    if directions.is_empty() {
+        return Err(IdentifyError::NotEnoughMotion { got: fast.len(), needed });
+    }
+    let fast: Vec<Point> =
+        fast.into_iter().filter(|q| directions.iter().any(|&d| q.moves(d))).collect();
+    let points: Vec<Point> =
+        points.into_iter().filter(|q| directions.iter().any(|&d| q.moves(d))).collect();
+    let linear = linear::fit(&fast, &directions)?;
+    let slow = points.len() - fast.len();
+
+    let mut warnings = Vec::new();
+    let mut report = Report {
+        force_constant: config.force_constant,
+        period: samples.period,
+        mass: linear.mass,
+        coulomb: linear.coulomb,
+        viscous: linear.viscous,
+        stiction: Directions::default(),
+        stribeck_velocity: None,
+        exponent: None,
+        breakaway: Directions::default(),
+        stiffness: None,
+        damping: None,
+        rms_residual: linear.rms_residual,
+        linear,
+        samples: SampleCounts {
+            total: log.time.len(),
+            differentiated: samples.len(),
+            sliding: points.len(),
+            fast: fast.len(),
+            slow,
+            ..SampleCounts::default()
+        },
+        warnings: Vec::new(),
+    };
+    fit_stribeck(&mut report, &points, &directions, config, &mut warnings);
+    let breakaway = breakaway::estimate(&samples, &sliding, config.rest_speed);
+    report.breakaway = breakaway.forces;
+    report.samples.rest = breakaway.rest;
+    report.samples.breakaways = breakaway.starts;
+    report.stiffness = breakaway.stiffness;
+    set_damping(&mut report, config.bristle_damping_ratio, &mut warnings);
+    excitation_warnings(&report, &samples, &mut warnings);
+    report.warnings = warnings;
+    Ok(report)
+}
+
+/// Step 4: the Stribeck fit, when the Stribeck region has data.
+fn fit_stribeck(
+    report: &mut Report,
+    points: &[Point],
+    directions: &[Direction],
+    config: &IdentifyConfig,
+    warnings: &mut Vec<Warning>,
+) {
+    let stribeck_names = |warnings: &mut Vec<Warning>, kind: WarningKind| {
+        let names = directions.iter().map(|d| d.name("stiction"));
+        for parameter in names.chain(["stribeck_velocity", "exponent"]) {
+            warnings.push(Warning { parameter, kind });
+        }
+    };
+    let slow = report.samples.slow;
+    if slow < 2 * config.window {
+        stribeck_names(warnings, WarningKind::NoLowSpeedData { samples: slow });
+        return;
+    }
+    // Starts for v_s spread over the slow speeds, log-spaced (the fit is least sure of where
+    // the curve sits).
+    let ratio = config.sliding_speed / config.rest_speed;
+    let starts: Vec<f64> =
+        (0..5).map(|k| config.rest_speed * ratio.powf(f64::from(k) / 4.0)).collect();
+    match stribeck::fit(points, directions, &report.linear, &starts) {
+        None => stribeck_names(warnings, WarningKind::NotConverged),
+        Some(Err(IdentifyError::SingularFit { parameter })) => warnings.push(Warning {
+            parameter,
+            kind: WarningKind::PoorlyDetermined { relative_error: f64::INFINITY },
+        }),
+        Some(Err(_)) => stribeck_names(warnings, WarningKind::NotConverged),
+        Some(Ok(fit)) => {
+            report.mass = fit.mass;
+            report.coulomb = fit.coulomb;
+            report.viscous = fit.viscous;
+            report.stiction = fit.stiction;
+            report.stribeck_velocity = Some(fit.stribeck_velocity);
+            report.exponent = Some(fit.exponent);
+            report.rms_residual = fit.rms_residual;
+        }
+    }
+}
+
+/// LuGre's `sigma_1 = 2 zeta sqrt(sigma_0 m) - F_v` (see [`Report::damping`]).
+fn set_damping(report: &mut Report, zeta: f64, warnings: &mut Vec<Warning>) {
+    let Some(stiffness) = report.stiffness else { return };
+    let viscous = report.viscous.mean().map_or(0.0, |e| e.value);
+    let value = 2.0 * zeta * (stiffness.value * report.mass.value).sqrt() - viscous;
+    if value < 0.0 {
+        warnings.push(Warning { parameter: "damping", kind: WarningKind::Clamped { value } });
+    }
+    report.damping = Some(value.max(0.0));
+}
+
+/// The warnings for missing directions, rests and presliding, poorly determined estimates
+/// and asymmetry.
+fn excitation_warnings(report: &Report, samples: &Samples, warnings: &mut Vec<Warning>) {
+    let mut push = |parameter, kind| warnings.push(Warning { parameter, kind });
+    let per_direction = [
+        ("coulomb", &report.coulomb),
+        ("viscous", &report.viscous),
+        ("stiction", &report.stiction),
+        ("breakaway", &report.breakaway),
+    ];
+    for d in Direction::BOTH {
+        if report.coulomb.get(d).is_none() {
+            for name in ["coulomb", "viscous", "stiction"] {
+                push(d.name(name), WarningKind::OneDirection);
+            }
+        }
+        if report.breakaway.get(d).is_none() {
+            push(d.name("breakaway"), WarningKind::NoRestPeriods);
+        }
+    }
+    if report.stiffness.is_none() {
+        for name in ["stiffness", "damping"] {
+            push(name, WarningKind::NoPresliding { resolution: samples.resolution });
+        }
+    }
+    let mut estimates = vec![("mass", Some(report.mass))];
+    for (name, values) in per_direction {
+        estimates.extend(Direction::BOTH.map(|d| (d.name(name), values.get(d))));
+    }
+    estimates.extend([
+        ("stribeck_velocity", report.stribeck_velocity),
+        ("exponent", report.exponent),
+        ("stiffness", report.stiffness),
+    ]);
+    for (name, estimate) in estimates {
+        if let Some(e) = estimate {
+            let relative_error = e.relative_error();
+            if !(relative_error <= POORLY_DETERMINED) {
+                push(name, WarningKind::PoorlyDetermined { relative_error });
+            }
+        }
+    }
+    for (name, values) in per_direction {
+        if let (Some(p), Some(n)) = (values.positive, values.negative) {
+            let (difference, std_error) = (p.value - n.value, p.std_error.hypot(n.std_error));
+            if difference.abs() > 2.0 * std_error {
+                push(name, WarningKind::Asymmetric { difference, std_error });
+            }
+        }
+    }
+}

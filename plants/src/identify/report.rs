@@ -1,0 +1,371 @@
+//! The identification's result: every estimate with its standard error, the fit's quality,
+//! what the data do not excite, and the plants' configurations.
+
+use core::fmt;
+
+use crate::{ActuatorConfig, CoulombConfig, LuGreConfig, StribeckConfig};
+
+use super::IdentifyError;
+
+/// An estimate and its standard error (same unit).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Estimate {
+    /// The estimate.
+    pub value: f64,
+    /// Its standard error, from the residual variance and `(J^T J)^-1` (`+inf` when the data
+    /// cannot bound it).
+    pub std_error: f64,
+}
+
+impl Estimate {
+    /// `std_error / |value|`.
+    #[must_use]
+    pub fn relative_error(&self) -> f64 {
+        self.std_error / self.value.abs()
+    }
+}
+
+/// A direction of motion.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Direction {
+    /// Toward positive positions.
+    Positive,
+    /// Toward negative positions.
+    Negative,
+}
+
+impl Direction {
+    /// Both directions.
+    pub const BOTH: [Self; 2] = [Self::Positive, Self::Negative];
+
+    /// `+1` or `-1`.
+    #[must_use]
+    pub fn sign(self) -> f64 {
+        match self {
+            Self::Positive => 1.0,
+            Self::Negative => -1.0,
+        }
+    }
+
+    /// The name of a per-direction parameter: `coulomb` gives `coulomb_positive` or
+    /// `coulomb_negative`.
+    #[must_use]
+    pub fn name(self, parameter: &'static str) -> &'static str {
+        const NAMES: [(&str, &str, &str); 4] = [
+            ("coulomb", "coulomb_positive", "coulomb_negative"),
+            ("viscous", "viscous_positive", "viscous_negative"),
+            ("stiction", "stiction_positive", "stiction_negative"),
+            ("breakaway", "breakaway_positive", "breakaway_negative"),
+        ];
+        let (_, positive, negative) = NAMES
+            .iter()
+            .find(|(p, _, _)| *p == parameter)
+            .copied()
+            .unwrap_or((parameter, parameter, parameter));
+        match self {
+            Self::Positive => positive,
+            Self::Negative => negative,
+        }
+    }
+}
+
+/// A parameter estimated per direction; a direction without data has `None`. Magnitudes: the
+/// friction at a negative velocity is `-F_c,negative + F_v,negative v`.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Directions {
+    /// Moving toward positive positions.
+    pub positive: Option<Estimate>,
+    /// Moving toward negative positions.
+    pub negative: Option<Estimate>,
+}
+
+impl Directions {
+    /// The estimate for `direction`.
+    #[must_use]
+    pub fn get(&self, direction: Direction) -> Option<Estimate> {
+        match direction {
+            Direction::Positive => self.positive,
+            Direction::Negative => self.negative,
+        }
+    }
+
+    pub(super) fn set(&mut self, direction: Direction, estimate: Estimate) {
+        match direction {
+            Direction::Positive => self.positive = Some(estimate),
+            Direction::Negative => self.negative = Some(estimate),
+        }
+    }
+
+    /// The symmetric value: the mean of the two directions (equal weights: a symmetric model
+    /// should not favour the direction that happened to be logged more), or the one there is.
+    /// Its standard error is that of the mean, `sqrt(s+^2 + s-^2) / 2`.
+    #[must_use]
+    pub fn mean(&self) -> Option<Estimate> {
+        match (self.positive, self.negative) {
+            (Some(p), Some(n)) => Some(Estimate {
+                value: 0.5 * (p.value + n.value),
+                std_error: 0.5 * p.std_error.hypot(n.std_error),
+            }),
+            (one, other) => one.or(other),
+        }
+    }
+}
+
+/// The linear fit outside the Stribeck region, which starts the nonlinear one.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LinearFit {
+    /// Moving mass `m` (kg).
+    pub mass: Estimate,
+    /// Coulomb level `F_c` (N) per direction.
+    pub coulomb: Directions,
+    /// Viscous coefficient `F_v` (N s/m) per direction.
+    pub viscous: Directions,
+    /// Residual rms (N).
+    pub rms_residual: f64,
+    /// Samples fitted.
+    pub samples: usize,
+}
+
+/// How many samples went where.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct SampleCounts {
+    /// Samples in the log.
+    pub total: usize,
+    /// Samples with a full differentiation window (the log less `2M`).
+    pub differentiated: usize,
+    /// Sliding samples (every speed in the window above `rest_speed`, one sign): the
+    /// nonlinear fit's.
+    pub sliding: usize,
+    /// Sliding samples above `sliding_speed`: the linear fit's.
+    pub fast: usize,
+    /// Sliding samples below `sliding_speed`: the Stribeck region's.
+    pub slow: usize,
+    /// Samples at rest.
+    pub rest: usize,
+    /// Starts of motion from rest (breakaway events), both directions.
+    pub breakaways: usize,
+}
+
+/// What the data say too little about, and about which parameter.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Warning {
+    /// The parameter, as named in the report's JSON keys without the unit (`mass`,
+    /// `coulomb_negative`, `stribeck_velocity`, `stiffness`, ...).
+    pub parameter: &'static str,
+    /// Why.
+    pub kind: WarningKind,
+}
+
+/// Why a parameter is poorly determined.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[non_exhaustive]
+pub enum WarningKind {
+    /// The axis never slid this way: the parameter is missing (the symmetric configurations
+    /// use the other direction's value).
+    OneDirection,
+    /// Too few sliding samples below `sliding_speed`: the Stribeck curve is not seen (the
+    /// parameter is missing, or, for the static level, taken from the breakaway).
+    NoLowSpeedData {
+        /// Sliding samples below `sliding_speed`.
+        samples: usize,
+    },
+    /// No start of motion from rest this way: no breakaway force.
+    NoRestPeriods,
+    /// The position did not change measurably at rest before breakaway: no presliding
+    /// stiffness (a static map, or a sensor too coarse for micrometre deflections).
+    NoPresliding {
+        /// The resolution the data show (m): the smallest non-zero position step.
+        resolution: f64,
+    },
+    /// The standard error is a large part of the estimate (more than 10 %).
+    PoorlyDetermined {
+        /// `std_error / |value|`.
+        relative_error: f64,
+    },
+    /// The two directions differ by more than twice the standard error of their difference:
+    /// the symmetric configurations' mean hides a real asymmetry.
+    Asymmetric {
+        /// `positive - negative`.
+        difference: f64,
+        /// The standard error of the difference.
+        std_error: f64,
+    },
+    /// The nonlinear fit did not converge: the Stribeck parameters are missing and the rest
+    /// are the linear fit's.
+    NotConverged,
+    /// A derived value came out negative and was set to zero (for `damping`: the viscous
+    /// friction already exceeds the damping of the chosen ratio).
+    Clamped {
+        /// The value before clamping.
+        value: f64,
+    },
+}
+
+impl fmt::Display for Warning {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let p = self.parameter;
+        match self.kind {
+            WarningKind::OneDirection => write!(f, "`{p}`: the axis never slid this way"),
+            WarningKind::NoLowSpeedData { samples } => write!(
+                f,
+                "`{p}`: only {samples} sliding samples below `sliding_speed`: no Stribeck curve"
+            ),
+            WarningKind::NoRestPeriods => {
+                write!(f, "`{p}`: no start of motion from rest this way")
+            }
+            WarningKind::NoPresliding { resolution } => write!(
+                f,
+                "`{p}`: no measurable presliding displacement before breakaway (resolution {resolution:e} m)"
+            ),
+            WarningKind::PoorlyDetermined { relative_error } => {
+                write!(f, "`{p}`: standard error {:.0} % of the estimate", 100.0 * relative_error)
+            }
+            WarningKind::Asymmetric { difference, std_error } => write!(
+                f,
+                "`{p}`: the directions differ by {difference:e} (standard error {std_error:e}); the symmetric value is their mean"
+            ),
+            WarningKind::NotConverged => write!(f, "`{p}`: the nonlinear fit did not converge"),
+            WarningKind::Clamped { value } => {
+                write!(f, "`{p}`: came out as {value:e}, set to zero")
+            }
+        }
+    }
+}
+
+/// An identified axis.
+///
+/// The dynamics are `K_t i = m a + F(v)` with, per direction `d = sign(v)`,
+/// `F(v) = d (F_c,d + (F_s,d - F_c,d) exp(-|v / v_s|^a)) + F_v,d v`. The estimates come from
+/// the nonlinear fit over all sliding samples, started from the [`linear`](Report::linear) fit
+/// (they are the linear fit's when the Stribeck region has no data).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Report {
+    /// Force constant `K_t` (N/A), as given.
+    pub force_constant: f64,
+    /// Sample period (s): the log's mean interval.
+    pub period: f64,
+    /// Moving mass `m` (kg).
+    pub mass: Estimate,
+    /// Coulomb level `F_c` (N) per direction.
+    pub coulomb: Directions,
+    /// Viscous coefficient `F_v` (N s/m) per direction.
+    pub viscous: Directions,
+    /// Static level `F_s` (N) of the Stribeck curve per direction (its limit at `v -> 0`).
+    pub stiction: Directions,
+    /// Stribeck velocity `v_s` (m/s), both directions.
+    pub stribeck_velocity: Option<Estimate>,
+    /// Stribeck exponent `a`, both directions.
+    pub exponent: Option<Estimate>,
+    /// Breakaway force (N) per direction: the mean over the starts from rest of the largest
+    /// force at rest before each; its standard error is that of the mean (for a single start:
+    /// the force's last increment before it, which brackets the breakaway).
+    pub breakaway: Directions,
+    /// LuGre's bristle stiffness `sigma_0` (N/m) from the presliding displacement before
+    /// breakaway, if the position resolution shows it.
+    pub stiffness: Option<Estimate>,
+    /// LuGre's bristle damping `sigma_1` (N s/m): `2 zeta sqrt(sigma_0 m) - F_v` for the
+    /// configured damping ratio `zeta` of the bristle-mass oscillation `m x'' + (sigma_1 + F_v)
+    /// x' + sigma_0 x = 0` (the linearized presliding dynamics), clamped at zero.
+    pub damping: Option<f64>,
+    /// Residual rms of the final fit (N).
+    pub rms_residual: f64,
+    /// The linear fit outside the Stribeck region.
+    pub linear: LinearFit,
+    /// Sample counts.
+    pub samples: SampleCounts,
+    /// What the data do not excite, one entry per parameter and reason.
+    pub warnings: Vec<Warning>,
+}
+
+impl Report {
+    /// Whether some warning names `parameter`.
+    #[must_use]
+    pub fn warns(&self, parameter: &str) -> bool {
+        self.warnings.iter().any(|w| w.parameter == parameter)
+    }
+
+    /// The symmetric Coulomb friction: the means of the two directions (see
+    /// [`Directions::mean`]; a [`WarningKind::Asymmetric`] says when they differ).
+    ///
+    /// # Errors
+    /// [`IdentifyError::Config`] when the estimates do not validate (a negative viscous
+    /// coefficient from a poor fit).
+    pub fn coulomb_config(&self) -> Result<CoulombConfig<f64>, IdentifyError> {
+        let config = CoulombConfig { coulomb: mean(&self.coulomb)?, viscous: mean(&self.viscous)? };
+        config.build()?;
+        Ok(config)
+    }
+
+    /// The symmetric Stribeck map: each level the mean of the two directions. Without a
+    /// Stribeck fit (no low-speed data) the static level is the mean breakaway force.
+    ///
+    /// # Errors
+    /// [`IdentifyError::NotIdentified`] naming `stribeck_velocity` or `exponent` when the
+    /// data do not give them; [`IdentifyError::Config`] when the estimates do not validate.
+    pub fn stribeck_config(&self) -> Result<StribeckConfig<f64>, IdentifyError> {
+        let config = StribeckConfig {
+            coulomb: mean(&self.coulomb)?,
+            stiction: self.static_level()?,
+            stribeck_velocity: required(self.stribeck_velocity, "stribeck_velocity")?,
+            exponent: required(self.exponent, "exponent")?,
+            viscous: mean(&self.viscous)?,
+        };
+        config.build()?;
+        Ok(config)
+    }
+
+    /// LuGre friction on the symmetric Stribeck map, with the presliding stiffness and the
+    /// damping. LuGre's curve has the exponent 2 whatever the fitted one.
+    ///
+    /// # Errors
+    /// [`IdentifyError::NotIdentified`] naming `stiffness` or `stribeck_velocity` when the
+    /// data do not give them; [`IdentifyError::Config`] when the estimates do not validate.
+    pub fn lugre_config(&self) -> Result<LuGreConfig<f64>, IdentifyError> {
+        let config = LuGreConfig {
+            coulomb: mean(&self.coulomb)?,
+            stiction: self.static_level()?,
+            stribeck_velocity: required(self.stribeck_velocity, "stribeck_velocity")?,
+            stiffness: required(self.stiffness, "stiffness")?,
+            damping: self.damping.ok_or(IdentifyError::NotIdentified { parameter: "damping" })?,
+            viscous: mean(&self.viscous)?,
+            damping_cutoff: None,
+        };
+        config.build()?;
+        Ok(config)
+    }
+
+    /// `base` with the identified mass and the given force constant.
+    ///
+    /// # Errors
+    /// [`IdentifyError::Config`] when the result does not validate (a non-positive mass from
+    /// a poor fit).
+    pub fn actuator_config(
+        &self,
+        base: ActuatorConfig<f64>,
+    ) -> Result<ActuatorConfig<f64>, IdentifyError> {
+        let config =
+            ActuatorConfig { mass: self.mass.value, force_constant: self.force_constant, ..base };
+        stiction_core::validate::positive("mass", config.mass)?;
+        Ok(config)
+    }
+
+    /// The Stribeck static level: the fitted one, or else the breakaway force.
+    fn static_level(&self) -> Result<f64, IdentifyError> {
+        self.stiction
+            .mean()
+            .or(self.breakaway.mean())
+            .map(|e| e.value)
+            .ok_or(IdentifyError::NotIdentified { parameter: "stiction" })
+    }
+}
+
+/// The mean of both directions' values.
+fn mean(directions: &Directions) -> Result<f64, IdentifyError> {
+    // The linear fit always has at least one direction.
+    Ok(directions.mean().map_or(0.0, |e| e.value))
+}
+
+/// The value of an estimate the data may not have given.
+fn required(estimate: Option<Estimate>, parameter: &'static str) -> Result<f64, IdentifyError> {
+    estimate.map(|e| e.value).ok_or(IdentifyError::NotIdentified { parameter })
+}
