@@ -34,8 +34,10 @@ pub(super) fn estimate(samples: &Samples, sliding: &[Option<f64>], rest_speed: f
     for d in Direction::BOTH {
         let mine: Vec<(f64, f64)> =
             starts.iter().filter(|s| s.direction == d).map(|s| holding(samples, s)).collect();
-        if let Some(e) = mean_of(&mine) {
-            forces.set(d, e);
+        // At rest a static contact holds at most its breakaway force, so the largest force
+        // held before any start is the tightest bound.
+        if let Some(&(value, std_error)) = mine.iter().max_by(|a, b| a.0.total_cmp(&b.0)) {
+            forces.set(d, Estimate { value, std_error });
         }
     }
     let slopes: Vec<(f64, f64)> = starts

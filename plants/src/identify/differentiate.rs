@@ -95,6 +95,32 @@ impl SavitzkyGolay {
         sum.sqrt() / period.powi(derivative as i32)
     }
 
+    /// The curvature filter written as a smoothing of second differences: the kernel `h`
+    /// (`2M - 1` taps, summing to 1) with `c_2 = h * [1, -2, 1]`, so that the curvature
+    /// estimate is `sum_i h_i (y_(k+i+1) - 2 y_k+i + y_(k+i-1)) / T^2`.
+    ///
+    /// Why: the second difference of positions sampled under a force held over each period is
+    /// exactly the mean of the two periods' accelerations, so smoothing the force, and the
+    /// central difference of the positions (the velocity), with this same `h` keeps every
+    /// linear term of `K_t i = m a + F_v v + ...` exact through the filter, however fast the
+    /// motion changes within the window.
+    #[must_use]
+    pub fn curvature_kernel(&self) -> Vec<f64> {
+        // c_2 sums to zero and has a zero first moment, so the double cumulative sum ends at
+        // zero and the deconvolution is exact.
+        let mut first = 0.0;
+        let mut second = 0.0;
+        let c = &self.coefficients[2];
+        c[..c.len() - 2]
+            .iter()
+            .map(|x| {
+                first += x;
+                second += first;
+                second
+            })
+            .collect()
+    }
+
     /// Derivative `derivative` (0, 1 or 2) of `samples` taken `period` (s) apart, at each
     /// sample with a full window: `samples.len() - 2M` values (none if fewer samples), the
     /// first at sample `M`.
@@ -178,6 +204,25 @@ mod tests {
             let out = filter.apply(&noise, d, 1e-3);
             let rms = (out.iter().map(|y| y * y).sum::<f64>() / out.len() as f64).sqrt();
             assert_relative_eq!(rms, sigma * filter.noise_gain(d, 1e-3), max_relative = 0.03);
+        }
+    }
+
+    /// The curvature kernel reproduces the curvature coefficients and sums to 1.
+    #[test]
+    fn curvature_kernel_deconvolves() {
+        for (window, order) in [(5, 2), (31, 3), (21, 4)] {
+            let filter = SavitzkyGolay::new(window, order).unwrap();
+            let h = filter.curvature_kernel();
+            assert_eq!(h.len(), window - 2);
+            assert_relative_eq!(h.iter().sum::<f64>(), 1.0, max_relative = 1e-12);
+            let c = filter.coefficients(2);
+            for (j, cj) in c.iter().enumerate() {
+                let at =
+                    |i: isize| if (0..h.len() as isize).contains(&i) { h[i as usize] } else { 0.0 };
+                let j = j as isize;
+                let convolved = at(j) - 2.0 * at(j - 1) + at(j - 2);
+                assert_relative_eq!(convolved, *cj, epsilon = 1e-12);
+            }
         }
     }
 

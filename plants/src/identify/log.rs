@@ -25,12 +25,14 @@ pub(super) struct Samples {
     pub period: f64,
     /// Position (m), as logged.
     pub position: Vec<f64>,
+    /// The whole logged position column (m).
+    pub log_position: Vec<f64>,
     /// The force `K_t i` (N) acting about the sample, unsmoothed (see [`CurrentTiming`]).
     pub force: Vec<f64>,
     /// The force smoothed by the window (N), for the dynamics fit: smoothing it as the
     /// positions are keeps both sides of `K_t i = m a + F(v)` seen through the same filter.
     pub smoothed_force: Vec<f64>,
-    /// Velocity (m/s).
+    /// Velocity (m/s): the smoothed central difference (or measured velocity).
     pub velocity: Vec<f64>,
     /// Acceleration (m/s^2).
     pub acceleration: Vec<f64>,
@@ -59,9 +61,21 @@ impl Samples {
         let force: Vec<f64> = held.iter().map(|i| config.force_constant * i).collect();
         let m = filter.half_width();
         let centre = |x: &[f64]| x[m..x.len() - m].to_vec();
+        // Everything through the curvature kernel (see `SavitzkyGolay::curvature_kernel`),
+        // whose `2M - 1` taps centred on the interior samples `1..n-1` give the centres
+        // `M..n-M`.
+        let h = filter.curvature_kernel();
+        let smooth = |x: &[f64]| -> Vec<f64> {
+            x.windows(h.len()).map(|w| w.iter().zip(&h).map(|(a, b)| a * b).sum()).collect()
+        };
+        let x = log.position;
+        let differences =
+            |f: &dyn Fn(usize) -> f64| -> Vec<f64> { (1..x.len() - 1).map(f).collect() };
+        let central = differences(&|k| (x[k + 1] - x[k - 1]) / (2.0 * period));
+        let second = differences(&|k| (x[k + 1] - 2.0 * x[k] + x[k - 1]) / (period * period));
         let velocity = match log.velocity {
-            Some(v) => filter.apply(v, 0, period),
-            None => filter.apply(log.position, 1, period),
+            Some(v) => smooth(&v[1..v.len() - 1]),
+            None => smooth(&central),
         };
         let resolution = log
             .position
@@ -72,10 +86,11 @@ impl Samples {
         Ok(Self {
             period,
             position: centre(log.position),
-            smoothed_force: filter.apply(&force, 0, period),
+            log_position: log.position.to_vec(),
+            smoothed_force: smooth(&force[1..force.len() - 1]),
             force: centre(&force),
             velocity,
-            acceleration: filter.apply(log.position, 2, period),
+            acceleration: smooth(&second),
             resolution,
             half_width: m,
         })
@@ -86,30 +101,44 @@ impl Samples {
         self.velocity.len()
     }
 
-    /// Whether each sample slides, and which way: `Some(+1.0)` or `Some(-1.0)` when every
-    /// speed in its window exceeds `rest_speed` with that sign (so that no stop is smoothed
-    /// into it), `None` otherwise.
-    pub(super) fn sliding(&self, rest_speed: f64) -> Vec<Option<f64>> {
+    /// Each sample's direction and a bound on the slowest speed in its window: `(+-1, speed)`
+    /// when every velocity in the window has the sign of the sample's, `(0, 0)` otherwise. A
+    /// sample slides at `speed` when the bound exceeds it, so that no slower motion (a stop,
+    /// a reversal, the Stribeck region) is smoothed into it.
+    ///
+    /// The bound is the smallest smoothed speed in the window, and, when the readings stay
+    /// equal over `L` consecutive intervals of the window's positions, at most
+    /// `resolution / (L T)`: smoothing hides a stop after fast motion (the window's mean
+    /// speed stays high), the unchanged readings of a held mass do not.
+    pub(super) fn window_speeds(&self) -> Vec<(f64, f64)> {
         let m = self.half_width;
         let n = self.len();
-        let direction = |v: f64| {
-            if v > rest_speed {
-                1
-            } else if v < -rest_speed {
-                -1
-            } else {
-                0
-            }
-        };
-        let signs: Vec<i8> = self.velocity.iter().map(|&v| direction(v)).collect();
         (0..n)
             .map(|k| {
-                let window = &signs[k.saturating_sub(m)..(k + m + 1).min(n)];
-                let s = signs[k];
-                (s != 0 && window.iter().all(|&w| w == s)).then_some(f64::from(s))
+                let s = self.velocity[k].signum();
+                let window = &self.velocity[k.saturating_sub(m)..(k + m + 1).min(n)];
+                let smoothed = window.iter().map(|v| s * v).fold(f64::INFINITY, f64::min);
+                // The window's positions are the log's k..=k + 2M.
+                let held = longest_flat(&self.log_position[k..=k + 2 * m]);
+                let slowest = if held > 0 {
+                    smoothed.min(self.resolution / (held as f64 * self.period))
+                } else {
+                    smoothed
+                };
+                if slowest > 0.0 { (s, slowest) } else { (0.0, 0.0) }
             })
             .collect()
     }
+}
+
+/// The longest run of consecutive equal values, in intervals.
+fn longest_flat(x: &[f64]) -> usize {
+    let (mut longest, mut run) = (0, 0);
+    for w in x.windows(2) {
+        run = if w[1] == w[0] { run + 1 } else { 0 };
+        longest = longest.max(run);
+    }
+    longest
 }
 
 /// Checks the columns and returns the mean period.

@@ -99,19 +99,19 @@ const POORLY_DETERMINED: f64 = 0.1;
 pub fn identify(log: &Log<'_>, config: &IdentifyConfig) -> Result<Report, IdentifyError> {
     let filter = config.validate()?;
     let samples = Samples::new(log, config, &filter)?;
-    let sliding = samples.sliding(config.rest_speed);
-    let points: Vec<Point> = (0..samples.len())
-        .filter_map(|k| {
-            Some(Point {
-                acceleration: samples.acceleration[k],
-                velocity: samples.velocity[k],
-                direction: sliding[k]?,
-                force: samples.smoothed_force[k],
-            })
-        })
-        .collect();
+    let speeds = samples.window_speeds();
+    let sliding: Vec<Option<f64>> =
+        speeds.iter().map(|&(d, v)| (v > config.rest_speed).then_some(d)).collect();
+    let point = |k: usize| Point {
+        acceleration: samples.acceleration[k],
+        velocity: samples.velocity[k],
+        direction: speeds[k].0,
+        force: samples.smoothed_force[k],
+    };
+    let points: Vec<Point> =
+        (0..samples.len()).filter(|&k| speeds[k].1 > config.rest_speed).map(point).collect();
     let fast: Vec<Point> =
-        points.iter().copied().filter(|q| q.velocity.abs() > config.sliding_speed).collect();
+        (0..samples.len()).filter(|&k| speeds[k].1 > config.sliding_speed).map(point).collect();
     // A direction needs a couple of windows of fast sliding to enter the fit.
     let needed = 2 * config.window;
     let directions: Vec<Direction> = Direction::BOTH
