@@ -4,6 +4,9 @@
 use super::log::Samples;
 use super::report::{Direction, Directions, Estimate};
 
+/// The fewest samples of a rest (a stop shorter than this is a reversal, not a rest).
+const MIN_REST: usize = 5;
+
 /// One start of motion from rest: the samples `start..=end` at rest, then sliding in
 /// `direction`.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -27,8 +30,8 @@ pub(super) struct Breakaway {
 ///
 /// At rest the acceleration is zero, so the force that the contact holds is the applied one,
 /// `K_t i` (the smoothed acceleration would mix in the motion that follows).
-pub(super) fn estimate(samples: &Samples, sliding: &[Option<f64>], rest_speed: f64) -> Breakaway {
-    let starts = starts(samples, sliding, rest_speed);
+pub(super) fn estimate(samples: &Samples, rest_speed: f64) -> Breakaway {
+    let starts = starts(samples, rest_speed);
     let rest = samples.velocity.iter().filter(|v| v.abs() <= rest_speed).count();
     let mut forces = Directions::default();
     for d in Direction::BOTH {
@@ -50,34 +53,40 @@ pub(super) fn estimate(samples: &Samples, sliding: &[Option<f64>], rest_speed: f
     Breakaway { forces, stiffness: mean_of(&slopes), starts: starts.len(), rest }
 }
 
-/// The starts from rest: runs of at least a window's samples with `|v| <= rest_speed`,
-/// followed within a window by sliding. The run is extended over the samples whose position
-/// has not left the rest position by more than the resolution, since the smoothed velocity
-/// rises about half a window before the position does.
-fn starts(samples: &Samples, sliding: &[Option<f64>], rest_speed: f64) -> Vec<Start> {
+/// The starts from rest: runs of at least `MIN_REST` samples with `|v| <= rest_speed` whose
+/// readings stay within one resolution step of each other (the flicker of a reading at a step
+/// boundary), after which the readings leave that band and move on, in the same direction, by
+/// at least two more steps within a window (so that a flicker is no start).
+fn starts(samples: &Samples, rest_speed: f64) -> Vec<Start> {
     let window = 2 * samples.half_width + 1;
     let n = samples.len();
-    let tolerance = if samples.resolution.is_finite() { samples.resolution } else { 0.0 };
+    let x = &samples.position;
+    // Half a step of slack for the rounding of the readings themselves.
+    let band = if samples.resolution.is_finite() { 1.5 * samples.resolution } else { 0.0 };
+    let at_rest = |k: usize| samples.velocity[k].abs() <= rest_speed;
     let mut found = Vec::new();
     let mut k = 0;
     while k < n {
-        if samples.velocity[k].abs() > rest_speed {
+        if !at_rest(k) {
             k += 1;
             continue;
         }
         let start = k;
-        while k < n && samples.velocity[k].abs() <= rest_speed {
+        let (mut low, mut high) = (x[k], x[k]);
+        while k < n && at_rest(k) && x[k].max(high) - x[k].min(low) <= band {
+            (low, high) = (low.min(x[k]), high.max(x[k]));
             k += 1;
         }
-        let sliding_after = (k..(k + window).min(n)).find_map(|j| sliding[j]);
-        if let (true, Some(sign)) = (k - start >= window, sliding_after) {
+        if k - start < MIN_REST || k >= n {
+            continue;
+        }
+        let sign =
+            if x[k] > high || (x[k] >= low && samples.velocity[k] > 0.0) { 1.0 } else { -1.0 };
+        let edge = if sign > 0.0 { high } else { low };
+        let moves_on = (k..(k + window).min(n)).any(|j| sign * (x[j] - edge) > 2.0 * band);
+        if moves_on {
             let direction = if sign > 0.0 { Direction::Positive } else { Direction::Negative };
-            let rest_position = samples.position[k - 1];
-            let mut end = k - 1;
-            while end + 1 < n && sign * (samples.position[end + 1] - rest_position) <= tolerance {
-                end += 1;
-            }
-            found.push(Start { start, end, direction });
+            found.push(Start { start, end: k - 1, direction });
         }
     }
     found

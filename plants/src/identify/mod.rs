@@ -100,8 +100,6 @@ pub fn identify(log: &Log<'_>, config: &IdentifyConfig) -> Result<Report, Identi
     let filter = config.validate()?;
     let samples = Samples::new(log, config, &filter)?;
     let speeds = samples.window_speeds();
-    let sliding: Vec<Option<f64>> =
-        speeds.iter().map(|&(d, v)| (v > config.rest_speed).then_some(d)).collect();
     let point = |k: usize| Point {
         acceleration: samples.acceleration[k],
         velocity: samples.velocity[k],
@@ -153,9 +151,9 @@ pub fn identify(log: &Log<'_>, config: &IdentifyConfig) -> Result<Report, Identi
         },
         warnings: Vec::new(),
     };
-    fit_stribeck(&mut report, &points, &directions, config, &mut warnings);
-    let breakaway = breakaway::estimate(&samples, &sliding, config.rest_speed);
+    let breakaway = breakaway::estimate(&samples, config.rest_speed);
     report.breakaway = breakaway.forces;
+    fit_stribeck(&mut report, &points, &directions, config, &mut warnings);
     report.samples.rest = breakaway.rest;
     report.samples.breakaways = breakaway.starts;
     report.stiffness = breakaway.stiffness;
@@ -189,7 +187,7 @@ fn fit_stribeck(
     let ratio = config.sliding_speed / config.rest_speed;
     let starts: Vec<f64> =
         (0..5).map(|k| config.rest_speed * ratio.powf(f64::from(k) / 4.0)).collect();
-    match stribeck::fit(points, directions, &report.linear, &starts) {
+    match stribeck::fit(points, directions, &report.linear, &report.breakaway, &starts) {
         None => stribeck_names(warnings, WarningKind::NotConverged),
         Some(Err(IdentifyError::SingularFit { parameter })) => warnings.push(Warning {
             parameter,
@@ -197,9 +195,6 @@ fn fit_stribeck(
         }),
         Some(Err(_)) => stribeck_names(warnings, WarningKind::NotConverged),
         Some(Ok(fit)) => {
-            report.mass = fit.mass;
-            report.coulomb = fit.coulomb;
-            report.viscous = fit.viscous;
             report.stiction = fit.stiction;
             report.stribeck_velocity = Some(fit.stribeck_velocity);
             report.exponent = Some(fit.exponent);

@@ -1,74 +1,75 @@
-//! The nonlinear fit of the whole static map over every sliding sample:
-//! `K_t i = m a + d (F_c,d + (F_s,d - F_c,d) exp(-|v / v_s|^a)) + F_v,d v`, by the
-//! `levenberg-marquardt` crate (MINPACK's algorithm), started from the linear fit.
+//! The Stribeck curve's nonlinear fit: with the mass, Coulomb and viscous friction of the
+//! linear fit held, the excess force of every sliding sample over them,
+//! `d (K_t i - m a - d F_c,d - F_v,d v) = (F_s,d - F_c,d) exp(-|v / v_s|^a)`, is fitted for
+//! `v_s`, `a` and, for each direction without a measured breakaway force, `F_s,d`, by the
+//! `levenberg-marquardt` crate (MINPACK's algorithm).
 //!
-//! The optimiser works on `ln v_s` and `ln a`, which keeps both positive and makes the problem
-//! better scaled (the speeds span decades); the reported standard errors are mapped back:
-//! `s(v_s) = v_s s(ln v_s)`.
+//! A direction with a breakaway force takes it as `F_s,d`: a static map sticks until the force
+//! exceeds `F_s`, so the breakaway is a direct measurement of it, where the curve's limit at
+//! `v -> 0` is an extrapolation (the slowest sliding samples are at `rest_speed`). The
+//! optimiser works on `ln v_s` and `ln a`, which keeps both positive and scales the problem
+//! (the speeds span decades); the standard errors are mapped back, `s(v_s) = v_s s(ln v_s)`,
+//! and are conditional on the held parameters.
 
 use levenberg_marquardt::{LeastSquaresProblem, LevenbergMarquardt};
 use nalgebra_lm::{DMatrix as LmMatrix, DVector as LmVector, Dyn, storage::Owned};
 
 use super::IdentifyError;
-use super::linear::{Point, linear_names, regressors, rms, standard_errors};
+use super::linear::{Point, rms, standard_errors};
 use super::report::{Direction, Directions, Estimate, LinearFit};
 
 /// The Stribeck fit's estimates.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub(super) struct StribeckFit {
-    pub mass: Estimate,
-    pub coulomb: Directions,
-    pub viscous: Directions,
+    /// `F_s` per direction: fitted, or the breakaway force given.
     pub stiction: Directions,
     pub stribeck_velocity: Estimate,
     pub exponent: Estimate,
+    /// The rms (N) of the whole map's residuals over the sliding samples.
     pub rms_residual: f64,
 }
 
-/// The problem for the optimiser. Parameters: `m`, per direction `F_c, F_v`, then per
-/// direction `F_s`, then `ln v_s`, `ln a`.
+/// One sliding sample for the curve: speed, direction index, excess force (N).
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Excess {
+    speed: f64,
+    direction: usize,
+    force: f64,
+}
+
+/// The problem for the optimiser. Parameters: `F_s,d` of each direction without a breakaway
+/// (in `free` order), then `ln v_s`, `ln a`.
 struct Problem<'a> {
-    points: &'a [Point],
-    directions: &'a [Direction],
+    samples: &'a [Excess],
+    /// Per direction: `F_c,d`, and `Some(F_s,d)` if held, `None` if fitted.
+    levels: &'a [(f64, Option<f64>)],
     theta: LmVector<f64>,
 }
 
 impl Problem<'_> {
-    fn linear_len(&self) -> usize {
-        1 + 2 * self.directions.len()
+    /// The parameter index of direction `d`'s `F_s`, if fitted.
+    fn free_index(&self, d: usize) -> Option<usize> {
+        self.levels[d]
+            .1
+            .is_none()
+            .then(|| self.levels[..d].iter().filter(|l| l.1.is_none()).count())
     }
 
-    /// `(F_s - F_c, v_s, a)` of the point's direction (index into `directions`).
-    fn curve(&self, d: usize) -> (f64, f64, f64, f64) {
-        let n = self.linear_len();
-        let coulomb = self.theta[1 + 2 * d];
-        let stiction = self.theta[n + d];
+    fn stiction(&self, d: usize) -> f64 {
+        self.levels[d].1.unwrap_or_else(|| self.theta[self.free_index(d).expect("fitted")])
+    }
+
+    fn curve(&self) -> (f64, f64) {
         let p = self.theta.len();
-        (stiction, stiction - coulomb, self.theta[p - 2].exp(), self.theta[p - 1].exp())
+        (self.theta[p - 2].exp(), self.theta[p - 1].exp())
     }
 
-    /// The index of the point's direction among `directions`.
-    fn direction(&self, point: &Point) -> usize {
-        self.directions
-            .iter()
-            .position(|&d| point.moves(d))
-            .expect("fitted points move a fitted way")
-    }
-
-    /// `(ln(|v| / v_s), u = (|v| / v_s)^a, e = exp(-u))` of a point.
-    fn decay(point: &Point, stribeck_velocity: f64, exponent: f64) -> (f64, f64, f64) {
-        let log_ratio = (point.velocity.abs() / stribeck_velocity).ln();
-        let u = (exponent * log_ratio).exp();
+    /// `(ln(|v| / v_s), u = (|v| / v_s)^a, e = exp(-u))`.
+    fn decay(&self, q: &Excess) -> (f64, f64, f64) {
+        let (v_s, a) = self.curve();
+        let log_ratio = (q.speed / v_s).ln();
+        let u = (a * log_ratio).exp();
         (log_ratio, u, (-u).exp())
-    }
-
-    fn prediction(&self, point: &Point) -> f64 {
-        let d = self.direction(point);
-        let row = regressors(point, self.directions);
-        let linear: f64 = row.iter().zip(self.theta.iter()).map(|(x, t)| x * t).sum();
-        let (_, excess, v_s, a) = self.curve(d);
-        let (_, _, e) = Self::decay(point, v_s, a);
-        linear + point.direction * excess * e
     }
 }
 
@@ -86,116 +87,127 @@ impl LeastSquaresProblem<f64, Dyn, Dyn> for Problem<'_> {
     }
 
     fn residuals(&self) -> Option<LmVector<f64>> {
-        let r = LmVector::from_iterator(
-            self.points.len(),
-            self.points.iter().map(|q| self.prediction(q) - q.force),
-        );
+        let r = self.samples.iter().map(|q| {
+            let drop = self.stiction(q.direction) - self.levels[q.direction].0;
+            drop * self.decay(q).2 - q.force
+        });
+        let r = LmVector::from_iterator(self.samples.len(), r);
         r.iter().all(|x| x.is_finite()).then_some(r)
     }
 
     fn jacobian(&self) -> Option<LmMatrix<f64>> {
-        let (n, p) = (self.linear_len(), self.theta.len());
-        let mut j = LmMatrix::zeros(self.points.len(), p);
-        for (r, q) in self.points.iter().enumerate() {
-            let d = self.direction(q);
-            let (_, excess, v_s, a) = self.curve(d);
-            let (log_ratio, u, e) = Self::decay(q, v_s, a);
-            for (c, x) in regressors(q, self.directions).into_iter().enumerate() {
-                j[(r, c)] = x;
+        let p = self.theta.len();
+        let (_, a) = self.curve();
+        let mut j = LmMatrix::zeros(self.samples.len(), p);
+        for (r, q) in self.samples.iter().enumerate() {
+            let drop = self.stiction(q.direction) - self.levels[q.direction].0;
+            let (log_ratio, u, e) = self.decay(q);
+            if let Some(c) = self.free_index(q.direction) {
+                j[(r, c)] = e;
             }
-            // F_c also scales the decaying part: d (F_c (1 - e) + F_s e).
-            j[(r, 1 + 2 * d)] *= 1.0 - e;
-            j[(r, n + d)] = q.direction * e;
-            j[(r, p - 2)] = q.direction * excess * e * a * u;
-            j[(r, p - 1)] = -q.direction * excess * e * a * log_ratio * u;
+            j[(r, p - 2)] = drop * e * a * u;
+            j[(r, p - 1)] = -drop * e * a * log_ratio * u;
         }
         j.iter().all(|x| x.is_finite()).then_some(j)
     }
 }
 
-/// The fit over all sliding `points`, started from `linear` with each Stribeck velocity of
-/// `starts` (the best objective wins: the curve's position is the one poorly known start).
+/// The curve's fit over all sliding `points` of the fitted `directions`, with the linear fit
+/// held and the `breakaway` forces as the static levels where there are any; each Stribeck
+/// velocity of `starts` starts a fit and the best objective wins (where the curve sits is what
+/// the start knows least).
 ///
 /// Returns `None` when no start converges.
 pub(super) fn fit(
     points: &[Point],
     directions: &[Direction],
     linear: &LinearFit,
+    breakaway: &Directions,
     starts: &[f64],
 ) -> Option<Result<StribeckFit, IdentifyError>> {
+    let level = |d: Direction, e: &Directions| e.get(d).map_or(0.0, |e| e.value);
+    let samples: Vec<Excess> = points
+        .iter()
+        .map(|q| {
+            let i = directions.iter().position(|&d| q.moves(d)).expect("fitted directions");
+            let d = directions[i];
+            let held = linear.mass.value * q.acceleration
+                + q.direction * level(d, &linear.coulomb)
+                + level(d, &linear.viscous) * q.velocity;
+            Excess { speed: q.velocity.abs(), direction: i, force: q.direction * (q.force - held) }
+        })
+        .collect();
+    let levels: Vec<(f64, Option<f64>)> = directions
+        .iter()
+        .map(|&d| (level(d, &linear.coulomb), breakaway.get(d).map(|e| e.value)))
+        .collect();
     let initial = |v_s: f64| {
-        let mut theta = vec![linear.mass.value];
-        for &d in directions {
-            theta.push(linear.coulomb.get(d).map_or(0.0, |e| e.value));
-            theta.push(linear.viscous.get(d).map_or(0.0, |e| e.value));
-        }
-        for &d in directions {
-            theta.push(excess_start(points, d, linear));
-        }
+        let mut theta: Vec<f64> = levels
+            .iter()
+            .enumerate()
+            .filter(|(_, l)| l.1.is_none())
+            .map(|(i, l)| l.0 + slowest_excess(&samples, i))
+            .collect();
         theta.extend([v_s.ln(), 2f64.ln()]);
         LmVector::from_vec(theta)
     };
     let best = starts
         .iter()
         .filter_map(|&v_s| {
-            let problem = Problem { points, directions, theta: initial(v_s) };
+            let problem = Problem { samples: &samples, levels: &levels, theta: initial(v_s) };
             let (problem, report) = LevenbergMarquardt::new().minimize(problem);
             report.termination.was_successful().then_some((report.objective_function, problem))
         })
         .min_by(|a, b| a.0.total_cmp(&b.0))?;
-    Some(statistics(&best.1))
+    Some(statistics(&best.1, directions, breakaway))
 }
 
-/// A start for `F_s` in direction `d`: the Coulomb level plus the mean excess force of the
-/// slowest tenth of the sliding points over the linear fit's prediction.
-fn excess_start(points: &[Point], d: Direction, linear: &LinearFit) -> f64 {
-    let coulomb = linear.coulomb.get(d).map_or(0.0, |e| e.value);
-    let viscous = linear.viscous.get(d).map_or(0.0, |e| e.value);
-    let mut excess: Vec<(f64, f64)> = points
-        .iter()
-        .filter(|q| q.moves(d))
-        .map(|q| {
-            let predicted =
-                linear.mass.value * q.acceleration + q.direction * coulomb + viscous * q.velocity;
-            (q.velocity.abs(), q.direction * (q.force - predicted))
-        })
-        .collect();
-    excess.sort_by(|a, b| a.0.total_cmp(&b.0));
-    let slowest = &excess[..excess.len().div_ceil(10)];
-    let mean = slowest.iter().map(|e| e.1).sum::<f64>() / slowest.len().max(1) as f64;
-    coulomb + mean.max(0.0)
+/// A start for a fitted `F_s - F_c`: the mean excess of the slowest tenth of the direction's
+/// samples, at least zero.
+fn slowest_excess(samples: &[Excess], direction: usize) -> f64 {
+    let mut mine: Vec<&Excess> = samples.iter().filter(|q| q.direction == direction).collect();
+    mine.sort_by(|a, b| a.speed.total_cmp(&b.speed));
+    let slowest = &mine[..mine.len().div_ceil(10)];
+    (slowest.iter().map(|q| q.force).sum::<f64>() / slowest.len().max(1) as f64).max(0.0)
 }
 
 /// The estimates and their standard errors at the optimum.
-fn statistics(problem: &Problem<'_>) -> Result<StribeckFit, IdentifyError> {
+fn statistics(
+    problem: &Problem<'_>,
+    directions: &[Direction],
+    breakaway: &Directions,
+) -> Result<StribeckFit, IdentifyError> {
     let residuals = problem.residuals().expect("finite at the optimum");
     let jacobian = problem.jacobian().expect("finite at the optimum");
     // From the optimiser's nalgebra to the workspace's.
     let r = nalgebra::DVector::from_column_slice(residuals.as_slice());
     let (rows, cols) = jacobian.shape();
     let j = nalgebra::DMatrix::from_column_slice(rows, cols, jacobian.as_slice());
-    let mut names = linear_names(problem.directions);
-    names.extend(problem.directions.iter().map(|d| d.name("stiction")));
+    let free: Vec<Direction> = directions
+        .iter()
+        .enumerate()
+        .filter(|&(i, _)| problem.free_index(i).is_some())
+        .map(|(_, &d)| d)
+        .collect();
+    let mut names: Vec<&'static str> = free.iter().map(|d| d.name("stiction")).collect();
     names.extend(["stribeck_velocity", "exponent"]);
     let errors = standard_errors(&j, &r, &names)?;
     let theta = &problem.theta;
-    let estimate = |k: usize| Estimate { value: theta[k], std_error: errors[k] };
-    let (n, p) = (problem.linear_len(), theta.len());
-    let mut fit = StribeckFit {
-        mass: estimate(0),
-        coulomb: Directions::default(),
-        viscous: Directions::default(),
-        stiction: Directions::default(),
+    let p = theta.len();
+    let mut stiction = Directions::default();
+    for (i, &d) in directions.iter().enumerate() {
+        let estimate = match problem.free_index(i) {
+            Some(c) => Estimate { value: theta[c], std_error: errors[c] },
+            None => breakaway.get(d).expect("held directions have a breakaway"),
+        };
+        stiction.set(d, estimate);
+    }
+    Ok(StribeckFit {
+        stiction,
         stribeck_velocity: exp_estimate(theta[p - 2], errors[p - 2]),
         exponent: exp_estimate(theta[p - 1], errors[p - 1]),
         rms_residual: rms(&r),
-    };
-    for (i, &d) in problem.directions.iter().enumerate() {
-        fit.coulomb.set(d, estimate(1 + 2 * i));
-        fit.viscous.set(d, estimate(2 + 2 * i));
-        fit.stiction.set(d, estimate(n + i));
-    }
-    Ok(fit)
+    })
 }
 
 /// `exp(x)` with the standard error of `x` carried to first order.
