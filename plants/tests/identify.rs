@@ -145,6 +145,25 @@ fn experiment(sensor: PositionSensorConfig<f64>) -> Run {
     run
 }
 
+/// The PD loop tracking a sum of three sines (0.7, 2.3 and 5.1 Hz; 8, 3 and 1 mm) for 6 s:
+/// motion both ways at every speed up to about 0.1 m/s, reversals, no dwells and no ramps.
+fn sum_of_sines(sensor: PositionSensorConfig<f64>) -> Run {
+    let mut run = Run::new(friction().build().unwrap().into(), sensor);
+    let parts = [(0.7, 8e-3), (2.3, 3e-3), (5.1, 1e-3)];
+    run.track(6.0, |t| {
+        parts.iter().fold((0.0, 0.0), |(x, v), &(f, a)| {
+            let w = 2.0 * std::f64::consts::PI * f;
+            (x + a * (w * t).sin(), v + a * w * (w * t).cos())
+        })
+    });
+    run
+}
+
+/// The quantized, noisy sensor: 5 um steps, 1 um rms noise, seeded.
+fn coarse() -> PositionSensorConfig<f64> {
+    PositionSensorConfig { resolution: 5e-6, noise_std: 1e-6, delayed: false, seed: 3 }
+}
+
 /// The relative error of an estimate.
 fn relative(estimate: Option<Estimate>, truth: f64) -> f64 {
     estimate.map_or(f64::NAN, |e| (e.value - truth).abs() / truth)
@@ -165,52 +184,121 @@ fn errors(report: &Report) -> Vec<(&'static str, f64)> {
     out
 }
 
-#[test]
-fn print_experiment() {
-    for sensor in [
-        PositionSensorConfig::ideal(),
-        PositionSensorConfig { resolution: 5e-6, noise_std: 1e-6, delayed: false, seed: 3 },
-    ] {
-        let run = experiment(sensor);
-        let report = identify(&run.log(), &IdentifyConfig::new(FORCE_CONSTANT)).unwrap();
-        println!("{} samples; {:?}", run.time.len(), report.samples);
-        for (name, e) in errors(&report) {
-            println!("{name}: {:.2} %", 100.0 * e);
+/// The kinds of warning about `parameter`.
+fn warnings_about(report: &Report, parameter: &str) -> Vec<WarningKind> {
+    report.warnings.iter().filter(|w| w.parameter == parameter).map(|w| w.kind).collect()
+}
+
+/// Asserts the parameters the experiment excites are within `tolerance` (relative) and prints
+/// every error (for the record: `cargo test -p stiction-plants --test identify -- --nocapture`).
+fn check(report: &Report, tolerance: f64, excited: &[&str]) {
+    for (name, e) in errors(report) {
+        println!("{name}: {:.3} %", 100.0 * e);
+        if excited.contains(&name) {
+            assert!(e <= tolerance, "{name}: {:.3} % > {} %", 100.0 * e, 100.0 * tolerance);
         }
-        println!("{report:#?}");
     }
 }
 
-#[test]
-fn print_coulomb() {
-    let c = stiction_plants::CoulombConfig { coulomb: 0.4, viscous: 0.0 }.build().unwrap();
-    let mut run = Run::new(c.into(), PositionSensorConfig::ideal());
-    run.dwell(0.2);
-    for k in 6..12 {
-        let speed = 2e-4 * (250f64).powf(f64::from(k) / 11.0);
-        let distance = (0.3 * speed).max(1e-4);
-        run.move_by(distance, speed);
-        run.dwell(0.15);
-        run.move_by(-distance, speed);
-        run.dwell(0.15);
+/// The parameters of the static map a log under the PD loop determines well: the mass, and
+/// per direction Coulomb, viscous, and the breakaway (equal to `F_s` here).
+const WELL_DETERMINED: [&str; 9] = [
+    "mass",
+    "coulomb_positive",
+    "coulomb_negative",
+    "viscous_positive",
+    "viscous_negative",
+    "stiction_positive",
+    "stiction_negative",
+    "breakaway_positive",
+    "breakaway_negative",
+];
+
+/// `v_s` and `a` lie within three of their standard errors of the truth, and the report warns
+/// that they are poorly determined.
+///
+/// Why not 2 %: where the Stribeck curve falls, steady sliding is unstable (its slope, down to
+/// -170 N s/m at 0.7 mm/s, makes the mass's own pole 3900 1/s, far beyond any 1 kHz loop), so
+/// at every reference speed below about 2 mm/s the axis stick-slips, crossing the curve within
+/// a sample or two, and the log holds only the curve's tail above 2 mm/s, where
+/// `(F_s - F_c) exp(-(v / v_s)^2)` is below 4 mN. That tail fixes `v_s` and `a` only loosely,
+/// and the report's standard errors say so: what can be tested is that they do.
+fn check_curve(report: &Report) {
+    let f = friction();
+    for (name, estimate, truth) in [
+        ("stribeck_velocity", report.stribeck_velocity, f.stribeck_velocity),
+        ("exponent", report.exponent, f.exponent),
+    ] {
+        let e = estimate.expect(name);
+        assert!((e.value - truth).abs() <= 3.0 * e.std_error, "{name}: {e:?}");
+        assert!(
+            warnings_about(report, name)
+                .iter()
+                .any(|k| matches!(k, WarningKind::PoorlyDetermined { .. })),
+            "{name}: {:?}",
+            report.warnings
+        );
     }
-    let report = identify(&run.log(), &IdentifyConfig::new(FORCE_CONSTANT)).unwrap();
-    println!("{:?} {:?}", report.linear.mass, report.samples);
-    let mut config = IdentifyConfig::new(FORCE_CONSTANT);
-    config.current_timing = stiction_plants::identify::CurrentTiming::Sampled;
-    let report = identify(&run.log(), &config).unwrap();
-    println!("sampled {:?}", report.linear.mass);
 }
 
+/// Noise-free, the experiment gives the mass, Coulomb, viscous and breakaway within 2 %.
+///
+/// Why 2 % holds with margin (measured: 0.16 % for the mass, below 0.1 % for the rest): the
+/// force, velocity and acceleration pass through one kernel, which keeps the linear terms exact
+/// for a current held over each period (the remaining error is the variation of the viscous
+/// force within a period and the integrator's own error); the breakaway is bracketed by the
+/// ramp's 0.2 mN per sample.
 #[test]
-fn print_frictionless() {
-    let c = stiction_plants::CoulombConfig { coulomb: 0.4, viscous: 2.0 }.build().unwrap();
-    let mut run = Run::new(c.into(), PositionSensorConfig::ideal());
-    run.axis.reset(stiction_plants::State { position: 0.0, velocity: 0.1 });
-    for k in 0..3000 {
-        let i = 0.5 + 0.3 * ((k as f64) * 0.37).sin() + 0.2 * ((k as f64) * 0.05).sin();
-        run.step(|_, _| i);
-    }
+fn experiment_noise_free() {
+    let run = experiment(PositionSensorConfig::ideal());
     let report = identify(&run.log(), &IdentifyConfig::new(FORCE_CONSTANT)).unwrap();
-    println!("{:?} {:?} {:?}", report.linear.mass, report.linear.coulomb, report.samples);
+    check(&report, 0.02, &WELL_DETERMINED);
+    check_curve(&report);
+    // A static map has no presliding: the report says so.
+    for name in ["stiffness", "damping"] {
+        assert!(matches!(warnings_about(&report, name)[..], [WarningKind::NoPresliding { .. }]));
+    }
+    assert!(matches!(
+        report.lugre_config(),
+        Err(IdentifyError::NotIdentified { parameter: "stribeck_velocity" | "stiffness" })
+    ));
+    // The configurations: the symmetric map is the directions' mean.
+    let map = report.stribeck_config().unwrap();
+    let truth = friction();
+    for (got, want) in
+        [(map.coulomb, truth.coulomb), (map.stiction, truth.stiction), (map.viscous, truth.viscous)]
+    {
+        assert!((got - want).abs() <= 0.02 * want, "{map:?}");
+    }
+    let coulomb = report.coulomb_config().unwrap();
+    assert_eq!((coulomb.coulomb, coulomb.viscous), (map.coulomb, map.viscous));
+    let actuator = report.actuator_config(ActuatorConfig::paper()).unwrap();
+    assert_eq!(actuator.mass, report.mass.value);
+    assert_eq!(actuator.force_constant, FORCE_CONSTANT);
+}
+
+/// With 5 um steps and 1 um noise, within 10 %.
+///
+/// Why 10 % holds (measured: 0.31 % for the mass, below 0.1 % for the rest): the quantization
+/// noise, 1.7 um rms with the noise, passes the 31-sample kernel as 0.025 m/s^2 (1.1 mN on the
+/// mass) and about 0.1 mm/s; over some 2 000 fast samples the fitted levels average it down to
+/// well below a percent, and the held readings bound each rest to one step.
+#[test]
+fn experiment_quantized_and_noisy() {
+    let run = experiment(coarse());
+    let report = identify(&run.log(), &IdentifyConfig::new(FORCE_CONSTANT)).unwrap();
+    check(&report, 0.1, &WELL_DETERMINED);
+    check_curve(&report);
+}
+
+/// The sum of sines gives the mass, Coulomb and viscous friction within the same tolerances
+/// (2 % noise-free, 10 % quantized and noisy), and warns of what it does not excite.
+#[test]
+fn sum_of_sines_gives_mass_coulomb_and_viscous() {
+    for (sensor, tolerance) in [(PositionSensorConfig::ideal(), 0.02), (coarse(), 0.1)] {
+        let run = sum_of_sines(sensor);
+        let report = identify(&run.log(), &IdentifyConfig::new(FORCE_CONSTANT)).unwrap();
+        println!("{:?}\n{:#?}", report.samples, report.warnings);
+        check(&report, tolerance, &WELL_DETERMINED[..5]);
+    }
 }

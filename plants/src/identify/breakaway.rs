@@ -53,8 +53,8 @@ pub(super) fn estimate(samples: &Samples, rest_speed: f64) -> Breakaway {
     Breakaway { forces, stiffness: mean_of(&slopes), starts: starts.len(), rest }
 }
 
-/// The starts from rest: runs of at least `MIN_REST` samples with `|v| <= rest_speed` whose
-/// readings stay within one resolution step of each other (the flicker of a reading at a step
+/// The starts from rest: runs of at least `MIN_REST` samples from one with `|v| <= rest_speed`
+/// whose readings stay within one resolution step of each other (the flicker of a reading at a step
 /// boundary), after which the readings leave that band and move on, in the same direction, by
 /// at least two more steps within a window (so that a flicker is no start).
 fn starts(samples: &Samples, rest_speed: f64) -> Vec<Start> {
@@ -73,7 +73,9 @@ fn starts(samples: &Samples, rest_speed: f64) -> Vec<Start> {
         }
         let start = k;
         let (mut low, mut high) = (x[k], x[k]);
-        while k < n && at_rest(k) && x[k].max(high) - x[k].min(low) <= band {
+        // Once at rest, the readings alone say how long: the smoothed velocity rises half a
+        // window before the motion does, and a force rising fast would be cut off early.
+        while k < n && x[k].max(high) - x[k].min(low) <= band {
             (low, high) = (low.min(x[k]), high.max(x[k]));
             k += 1;
         }

@@ -91,6 +91,10 @@ use log::Samples;
 /// Relative standard error above which an estimate is [`WarningKind::PoorlyDetermined`].
 const POORLY_DETERMINED: f64 = 0.1;
 
+/// Relative difference between the directions below which no [`WarningKind::Asymmetric`] is
+/// given.
+const ASYMMETRY_FLOOR: f64 = 0.01;
+
 /// Identifies the axis logged in `log`.
 ///
 /// # Errors
@@ -259,7 +263,10 @@ fn excitation_warnings(report: &Report, samples: &Samples, warnings: &mut Vec<Wa
     for (name, values) in per_direction {
         if let (Some(p), Some(n)) = (values.positive, values.negative) {
             let (difference, std_error) = (p.value - n.value, p.std_error.hypot(n.std_error));
-            if difference.abs() > 2.0 * std_error {
+            // Differences below 1 % of the level are no reason to keep the directions apart,
+            // however well determined (a noise-free log's standard errors are tiny).
+            let level = 0.5 * (p.value.abs() + n.value.abs());
+            if difference.abs() > (2.0 * std_error).max(ASYMMETRY_FLOOR * level) {
                 push(name, WarningKind::Asymmetric { difference, std_error });
             }
         }

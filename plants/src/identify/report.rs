@@ -182,8 +182,9 @@ pub enum WarningKind {
         /// `std_error / |value|`.
         relative_error: f64,
     },
-    /// The two directions differ by more than twice the standard error of their difference:
-    /// the symmetric configurations' mean hides a real asymmetry.
+    /// The two directions differ by more than twice the standard error of their difference,
+    /// and by more than 1 % of their mean: the symmetric configurations' mean hides a real
+    /// asymmetry.
     Asymmetric {
         /// `positive - negative`.
         difference: f64,
@@ -235,9 +236,11 @@ impl fmt::Display for Warning {
 /// An identified axis.
 ///
 /// The dynamics are `K_t i = m a + F(v)` with, per direction `d = sign(v)`,
-/// `F(v) = d (F_c,d + (F_s,d - F_c,d) exp(-|v / v_s|^a)) + F_v,d v`. The estimates come from
-/// the nonlinear fit over all sliding samples, started from the [`linear`](Report::linear) fit
-/// (they are the linear fit's when the Stribeck region has no data).
+/// `F(v) = d (F_c,d + (F_s,d - F_c,d) exp(-|v / v_s|^a)) + F_v,d v`. The mass, Coulomb and
+/// viscous estimates are the [`linear`](Report::linear) fit's (outside the Stribeck region);
+/// the curve's (`F_s`, `v_s`, `a`) come from the nonlinear fit over all sliding samples with
+/// those held, and `F_s` is the breakaway force where there is one (see the `stribeck` module
+/// notes in [`identify`](super)).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Report {
     /// Force constant `K_t` (N/A), as given.
@@ -267,7 +270,8 @@ pub struct Report {
     /// configured damping ratio `zeta` of the bristle-mass oscillation `m x'' + (sigma_1 + F_v)
     /// x' + sigma_0 x = 0` (the linearized presliding dynamics), clamped at zero.
     pub damping: Option<f64>,
-    /// Residual rms of the final fit (N).
+    /// Residual rms (N) of the whole map over all sliding samples (of the linear fit over its
+    /// samples when there is no Stribeck fit).
     pub rms_residual: f64,
     /// The linear fit outside the Stribeck region.
     pub linear: LinearFit,
