@@ -13,6 +13,8 @@ const MIN_REST: usize = 5;
 struct Start {
     start: usize,
     end: usize,
+    /// The first sample whose reading has left the rest's band.
+    left: usize,
     direction: Direction,
 }
 
@@ -38,7 +40,7 @@ pub(super) fn estimate(samples: &Samples, rest_speed: f64) -> Breakaway {
         let mine: Vec<(f64, f64)> =
             starts.iter().filter(|s| s.direction == d).map(|s| holding(samples, s)).collect();
         // At rest a static contact holds at most its breakaway force, so the largest force
-        // held before any start is the tightest bound.
+        // held before any start is the tightest lower bound; it comes with its own bracket.
         if let Some(&(value, std_error)) = mine.iter().max_by(|a, b| a.0.total_cmp(&b.0)) {
             forces.set(d, Estimate { value, std_error });
         }
@@ -73,9 +75,7 @@ fn starts(samples: &Samples, rest_speed: f64) -> Vec<Start> {
         }
         let start = k;
         let (mut low, mut high) = (x[k], x[k]);
-        // Once at rest, the readings alone say how long: the smoothed velocity rises half a
-        // window before the motion does, and a force rising fast would be cut off early.
-        while k < n && x[k].max(high) - x[k].min(low) <= band {
+        while k < n && at_rest(k) && x[k].max(high) - x[k].min(low) <= band {
             (low, high) = (low.min(x[k]), high.max(x[k]));
             k += 1;
         }
@@ -86,23 +86,26 @@ fn starts(samples: &Samples, rest_speed: f64) -> Vec<Start> {
             if x[k] > high || (x[k] >= low && samples.velocity[k] > 0.0) { 1.0 } else { -1.0 };
         let edge = if sign > 0.0 { high } else { low };
         let moves_on = (k..(k + window).min(n)).any(|j| sign * (x[j] - edge) > 2.0 * band);
-        if moves_on {
+        // The smoothed velocity rises about half a window before the motion does: the start
+        // is bracketed by the run's end and the first reading out of the band.
+        let left = (k..n).find(|&j| x[j].max(high) - x[j].min(low) > band);
+        if let (true, Some(left)) = (moves_on, left) {
             let direction = if sign > 0.0 { Direction::Positive } else { Direction::Negative };
-            found.push(Start { start, end: k - 1, direction });
+            found.push(Start { start, end: k - 1, left, direction });
         }
     }
     found
 }
 
-/// The largest force held in the start's direction at rest, and its last increment (which
-/// brackets the breakaway).
+/// The largest force held in the start's direction at rest (a lower bound of the breakaway
+/// force), and the rise from it to the force when the reading left the rest (the bracket's
+/// width, its uncertainty).
 fn holding(samples: &Samples, s: &Start) -> (f64, f64) {
     let sign = s.direction.sign();
     let held = &samples.force[s.start..=s.end];
     let largest = held.iter().map(|f| sign * f).fold(f64::NEG_INFINITY, f64::max);
-    let last = held.len() - 1;
-    let increment = if last > 0 { (held[last] - held[last - 1]).abs() } else { 0.0 };
-    (largest, increment)
+    let upper = samples.force[s.start..=s.left].iter().map(|f| sign * f).fold(largest, f64::max);
+    (largest, upper - largest)
 }
 
 /// The presliding stiffness `sigma_0` (N/m) of one start, and its standard error, or `None`

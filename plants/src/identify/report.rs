@@ -259,9 +259,10 @@ pub struct Report {
     pub stribeck_velocity: Option<Estimate>,
     /// Stribeck exponent `a`, both directions.
     pub exponent: Option<Estimate>,
-    /// Breakaway force (N) per direction: the mean over the starts from rest of the largest
-    /// force at rest before each; its standard error is that of the mean (for a single start:
-    /// the force's last increment before it, which brackets the breakaway).
+    /// Breakaway force (N) per direction: the largest force held at rest before any start
+    /// from rest (each is a lower bound: a static contact holds at most its breakaway force).
+    /// Its "standard error" is the width of that start's bracket: the rise of the force until
+    /// the reading left the rest (small for a slow ramp, large for a fast-rising force).
     pub breakaway: Directions,
     /// LuGre's bristle stiffness `sigma_0` (N/m) from the presliding displacement before
     /// breakaway, if the position resolution shows it.
