@@ -4,7 +4,8 @@ use stiction_plants::identify::{
     Direction, Estimate, IdentifyConfig, IdentifyError, Log, Report, WarningKind, identify,
 };
 use stiction_plants::{
-    Actuator, ActuatorConfig, Friction, PositionSensor, PositionSensorConfig, StribeckConfig,
+    Actuator, ActuatorConfig, Friction, LuGreConfig, PositionSensor, PositionSensorConfig,
+    StribeckConfig,
 };
 
 /// The true plant: Stribeck friction with viscous 2 N s/m on the paper's 0.044 kg coil.
@@ -301,4 +302,60 @@ fn sum_of_sines_gives_mass_coulomb_and_viscous() {
         println!("{:?}\n{:#?}", report.samples, report.warnings);
         check(&report, tolerance, &WELL_DETERMINED[..5]);
     }
+}
+
+/// The experiment on LuGre friction (the crate's preset at 0.4 N: `sigma_0 = 4e4 N/m`, a
+/// presliding length of 10 um).
+fn lugre_experiment(sensor: PositionSensorConfig<f64>) -> Run {
+    let mut run = Run::new(LuGreConfig::paper(0.4).build().unwrap().into(), sensor);
+    run.dwell(0.2);
+    for speed in [5e-3, 2e-2, 5e-2] {
+        run.move_by(0.3 * speed, speed);
+        run.dwell(0.15);
+        run.move_by(-0.3 * speed, speed);
+        run.dwell(0.15);
+    }
+    run.breakaway_ramp(1.0, 0.25);
+    run.breakaway_ramp(-1.0, 0.25);
+    run
+}
+
+/// LuGre's presliding stiffness from the slow force ramp, noise-free: within 10 % of
+/// `sigma_0` (measured: 2.5 % low). Why 10 %: the slope is fitted over the first 30 % of the
+/// loading, over which the bristle's stiffness `sigma_0 (1 - sigma_0 z / F_s)` falls by up to
+/// about 10 % (see the presliding notes); and `sigma_1 = 2 zeta sqrt(sigma_0 m) - F_v` follows.
+/// With the 5 um sensor the 10 um presliding spans two steps: the report has no stiffness and
+/// says why.
+#[test]
+fn lugre_presliding_stiffness() {
+    let truth = LuGreConfig::paper(0.4);
+    let run = lugre_experiment(PositionSensorConfig::ideal());
+    let report = identify(&run.log(), &IdentifyConfig::new(FORCE_CONSTANT)).unwrap();
+    let stiffness = report.stiffness.expect("resolved");
+    println!("sigma_0 {stiffness:?}, sigma_1 {:?}", report.damping);
+    assert!((stiffness.value - truth.stiffness).abs() <= 0.1 * truth.stiffness);
+    let viscous = report.viscous.mean().unwrap().value;
+    let expected = 2.0 * 0.5 * (stiffness.value * report.mass.value).sqrt() - viscous;
+    assert!((report.damping.unwrap() - expected).abs() <= 1e-12 * expected);
+    assert!(!report.warns("stiffness"));
+
+    let run = lugre_experiment(coarse());
+    let report = identify(&run.log(), &IdentifyConfig::new(FORCE_CONSTANT)).unwrap();
+    assert_eq!(report.stiffness, None);
+    for name in ["stiffness", "damping"] {
+        assert_eq!(
+            warnings_about(&report, name),
+            [WarningKind::NoPresliding { resolution: report_resolution(&run) }]
+        );
+    }
+    assert!(matches!(report.lugre_config(), Err(IdentifyError::NotIdentified { .. })));
+}
+
+/// The quantization step of a run's readings (the coarse sensor's 5 um, as the data show it).
+fn report_resolution(run: &Run) -> f64 {
+    run.position
+        .windows(2)
+        .map(|w| (w[1] - w[0]).abs())
+        .filter(|&d| d > 0.0)
+        .fold(f64::INFINITY, f64::min)
 }

@@ -36,8 +36,8 @@ pub(super) struct Samples {
     pub velocity: Vec<f64>,
     /// Acceleration (m/s^2).
     pub acceleration: Vec<f64>,
-    /// The smallest non-zero step between consecutive positions (m): the resolution the data
-    /// show (`+inf` if the position never changes).
+    /// The quantization step of the readings (m), if they are quantized (see [`quantum`]);
+    /// zero if not.
     pub resolution: f64,
     /// `M`.
     pub half_width: usize,
@@ -77,12 +77,7 @@ impl Samples {
             Some(v) => smooth(&v[1..v.len() - 1]),
             None => smooth(&central),
         };
-        let resolution = log
-            .position
-            .windows(2)
-            .map(|w| (w[1] - w[0]).abs())
-            .filter(|&d| d > 0.0)
-            .fold(f64::INFINITY, f64::min);
+        let resolution = quantum(log.position);
         Ok(Self {
             period,
             position: centre(log.position),
@@ -129,6 +124,17 @@ impl Samples {
             })
             .collect()
     }
+}
+
+/// The step of quantized readings: the smallest non-zero step between consecutive readings,
+/// if at least 99 % of the non-zero steps are whole multiples of it (to 0.1 %), and otherwise
+/// zero (readings of a continuous sensor, or quantized too finely to tell). A log that never
+/// moves gives zero too.
+fn quantum(x: &[f64]) -> f64 {
+    let steps: Vec<f64> = x.windows(2).map(|w| (w[1] - w[0]).abs()).filter(|&d| d > 0.0).collect();
+    let q = steps.iter().copied().fold(f64::INFINITY, f64::min);
+    let whole = steps.iter().filter(|&&d| ((d / q).round() - d / q).abs() < 1e-3).count();
+    if q.is_finite() && whole as f64 >= 0.99 * steps.len() as f64 { q } else { 0.0 }
 }
 
 /// The longest run of consecutive equal values, in intervals.

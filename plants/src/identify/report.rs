@@ -174,7 +174,7 @@ pub enum WarningKind {
     /// The position did not change measurably at rest before breakaway: no presliding
     /// stiffness (a static map, or a sensor too coarse for micrometre deflections).
     NoPresliding {
-        /// The resolution the data show (m): the smallest non-zero position step.
+        /// The quantization step the readings show (m); zero if they are not quantized.
         resolution: f64,
     },
     /// The standard error is a large part of the estimate (more than 10 %).
@@ -259,10 +259,11 @@ pub struct Report {
     pub stribeck_velocity: Option<Estimate>,
     /// Stribeck exponent `a`, both directions.
     pub exponent: Option<Estimate>,
-    /// Breakaway force (N) per direction: the largest force held at rest before any start
-    /// from rest (each is a lower bound: a static contact holds at most its breakaway force).
-    /// Its "standard error" is the width of that start's bracket: the rise of the force until
-    /// the reading left the rest (small for a slow ramp, large for a fast-rising force).
+    /// Breakaway force (N) per direction. Each start from rest brackets it, between the largest
+    /// force held at rest before it and the largest force until the axis slides; the estimate
+    /// is the largest lower bound, and its "standard error" the distance to the smallest upper
+    /// bound (small for a slow force ramp, large for fast-rising forces only, or where a
+    /// coarse sensor ends the rest at the first step of presliding).
     pub breakaway: Directions,
     /// LuGre's bristle stiffness `sigma_0` (N/m) from the presliding displacement before
     /// breakaway, if the position resolution shows it.
