@@ -281,9 +281,9 @@ fn experiment_noise_free() {
 /// With 5 um steps and 1 um noise, within 10 %.
 ///
 /// Why 10 % holds (measured: 0.31 % for the mass, below 0.1 % for the rest): the quantization
-/// noise, 1.7 um rms with the noise, passes the 31-sample kernel as 0.025 m/s^2 (1.1 mN on the
-/// mass) and about 0.1 mm/s; over some 2 000 fast samples the fitted levels average it down to
-/// well below a percent, and the held readings bound each rest to one step.
+/// error with the noise, 1.76 um rms, passes the 31-sample kernel as 0.009 m/s^2 (0.4 mN on
+/// the mass) and 0.04 mm/s; over some 2 000 fast samples the fitted levels average it down to
+/// well below a percent, and the readings bound each rest to one step of the slow ramp.
 #[test]
 fn experiment_quantized_and_noisy() {
     let run = experiment(coarse());
@@ -338,6 +338,12 @@ fn lugre_presliding_stiffness() {
     let expected = 2.0 * 0.5 * (stiffness.value * report.mass.value).sqrt() - viscous;
     assert!((report.damping.unwrap() - expected).abs() <= 1e-12 * expected);
     assert!(!report.warns("stiffness"));
+    // A damping ratio of zero asks for less damping than the viscous friction gives: clamped.
+    let config =
+        IdentifyConfig { bristle_damping_ratio: 0.0, ..IdentifyConfig::new(FORCE_CONSTANT) };
+    let undamped = identify(&run.log(), &config).unwrap();
+    assert_eq!(undamped.damping, Some(0.0));
+    assert_eq!(warnings_about(&undamped, "damping"), [WarningKind::Clamped { value: -viscous }]);
 
     let run = lugre_experiment(coarse());
     let report = identify(&run.log(), &IdentifyConfig::new(FORCE_CONSTANT)).unwrap();
@@ -358,4 +364,190 @@ fn report_resolution(run: &Run) -> f64 {
         .map(|w| (w[1] - w[0]).abs())
         .filter(|&d| d > 0.0)
         .fold(f64::INFINITY, f64::min)
+}
+
+/// A log in closed form: velocity `v(t)`, acceleration `a(t)`, position `x(t)`, Coulomb
+/// 0.3 N and viscous 1.5 N s/m on 0.05 kg, the current sampled (not held).
+fn closed_form(
+    n: usize,
+    x: impl Fn(f64) -> f64,
+    v: impl Fn(f64) -> f64,
+    a: impl Fn(f64) -> f64,
+) -> (Vec<f64>, Vec<f64>, Vec<f64>) {
+    let time: Vec<f64> = (0..n).map(|k| k as f64 * PERIOD).collect();
+    let position = time.iter().map(|&t| x(t)).collect();
+    let current = time
+        .iter()
+        .map(|&t| (0.05 * a(t) + 0.3 * v(t).signum() + 1.5 * v(t)) / FORCE_CONSTANT)
+        .collect();
+    (time, position, current)
+}
+
+fn sampled() -> IdentifyConfig {
+    IdentifyConfig {
+        current_timing: stiction_plants::identify::CurrentTiming::Sampled,
+        ..IdentifyConfig::new(FORCE_CONSTANT)
+    }
+}
+
+/// Motion one way only, always faster than `sliding_speed`, never at rest: the report names
+/// the other direction's parameters, the Stribeck curve's and the breakaway's, and the
+/// symmetric configurations use the one direction there is (the map's cannot be built).
+#[test]
+fn one_direction_no_low_speeds_no_rests() {
+    let (time, position, current) = closed_form(
+        3000,
+        |t| 0.02 * t - 0.01 / 3.0 * (3.0 * t).cos(),
+        |t| 0.02 + 0.01 * (3.0 * t).sin(),
+        |t| 0.03 * (3.0 * t).cos(),
+    );
+    let log = Log { time: &time, position: &position, current: &current, velocity: None };
+    let report = identify(&log, &sampled()).unwrap();
+    for name in ["coulomb_negative", "viscous_negative", "stiction_negative"] {
+        assert_eq!(warnings_about(&report, name), [WarningKind::OneDirection], "{name}");
+    }
+    for name in ["breakaway_positive", "breakaway_negative"] {
+        assert_eq!(warnings_about(&report, name), [WarningKind::NoRestPeriods], "{name}");
+    }
+    for name in ["stiction_positive", "stribeck_velocity", "exponent"] {
+        assert_eq!(
+            warnings_about(&report, name),
+            [WarningKind::NoLowSpeedData { samples: 0 }],
+            "{name}"
+        );
+    }
+    assert_eq!(report.coulomb.negative, None);
+    let coulomb = report.coulomb_config().unwrap();
+    // Exact data: to rounding (the Savitzky-Golay kernel is exact on the cubic-free parts
+    // here only to its order, 1e-6 relative for these slow sines over 31 ms).
+    assert!((coulomb.coulomb - 0.3).abs() < 1e-5 && (coulomb.viscous - 1.5).abs() < 1e-4);
+    assert_eq!(
+        report.stribeck_config(),
+        Err(IdentifyError::NotIdentified { parameter: "stiction" })
+    );
+}
+
+/// A constant load makes the directions' Coulomb levels differ by twice the load: the report
+/// warns that the symmetric mean hides it.
+#[test]
+fn asymmetry_is_warned() {
+    let mut run = Run::new(friction().build().unwrap().into(), PositionSensorConfig::ideal());
+    run.axis.set_load(0.05).unwrap();
+    for speed in [5e-3, 1e-2, 2e-2, 5e-2] {
+        run.move_by(0.3 * speed, speed);
+        run.dwell(0.15);
+        run.move_by(-0.3 * speed, speed);
+        run.dwell(0.15);
+    }
+    let report = identify(&run.log(), &IdentifyConfig::new(FORCE_CONSTANT)).unwrap();
+    let difference = warnings_about(&report, "coulomb")
+        .into_iter()
+        .find_map(|k| match k {
+            WarningKind::Asymmetric { difference, .. } => Some(difference),
+            _ => None,
+        })
+        .expect("warned");
+    // F_c+ = 0.4 - 0.05, F_c- = 0.4 + 0.05; 2 % as for the experiment's Coulomb levels.
+    assert!((difference + 0.1).abs() <= 0.02 * 0.1, "{difference}");
+    assert!(!report.warns("viscous"));
+}
+
+/// Each configuration error names its parameter.
+#[test]
+fn configuration_errors_name_the_parameter() {
+    let (time, position, current) = closed_form(500, |t| t, |_| 1.0, |_| 0.0);
+    let log = Log { time: &time, position: &position, current: &current, velocity: None };
+    let base = IdentifyConfig::new(FORCE_CONSTANT);
+    let cases = [
+        ("force_constant", IdentifyConfig { force_constant: 0.0, ..base }),
+        ("force_constant", IdentifyConfig { force_constant: f64::NAN, ..base }),
+        ("window", IdentifyConfig { window: 30, ..base }),
+        ("window", IdentifyConfig { window: 1, ..base }),
+        ("order", IdentifyConfig { order: 1, ..base }),
+        ("order", IdentifyConfig { window: 5, order: 5, ..base }),
+        ("rest_speed", IdentifyConfig { rest_speed: -1e-3, ..base }),
+        ("sliding_speed", IdentifyConfig { sliding_speed: 1e-4, ..base }),
+        ("bristle_damping_ratio", IdentifyConfig { bristle_damping_ratio: 1.5, ..base }),
+    ];
+    for (parameter, config) in cases {
+        match identify(&log, &config) {
+            Err(IdentifyError::Config(e)) => assert_eq!(e.parameter, parameter),
+            other => panic!("{parameter}: {other:?}"),
+        }
+    }
+}
+
+/// Each fault of the data is its own error, naming the column and sample.
+#[test]
+fn data_errors_name_what_is_wrong() {
+    let (time, position, current) = closed_form(500, |t| t, |_| 1.0, |_| 0.0);
+    let config = IdentifyConfig::new(FORCE_CONSTANT);
+    let run = |time: &[f64], position: &[f64], current: &[f64], velocity: Option<&[f64]>| {
+        identify(&Log { time, position, current, velocity }, &config).unwrap_err()
+    };
+    assert_eq!(
+        run(&time, &position[1..], &current, None),
+        IdentifyError::LengthMismatch { column: "position", len: 499, expected: 500 }
+    );
+    assert_eq!(
+        run(&time, &position, &current, Some(&current[..10])),
+        IdentifyError::LengthMismatch { column: "velocity", len: 10, expected: 500 }
+    );
+    let mut bad = current.clone();
+    bad[5] = f64::NAN;
+    assert_eq!(
+        run(&time, &position, &bad, None),
+        IdentifyError::NotFinite { column: "current", index: 5 }
+    );
+    let mut bad = time.clone();
+    bad[7] = f64::INFINITY;
+    assert_eq!(
+        run(&bad, &position, &current, None),
+        IdentifyError::NotFinite { column: "time", index: 7 }
+    );
+    assert_eq!(
+        run(&time[..50], &position[..50], &current[..50], None),
+        IdentifyError::TooFewSamples { got: 50, needed: 124 }
+    );
+    let mut bad = time.clone();
+    bad[10] = bad[9];
+    assert_eq!(
+        run(&bad, &position, &current, None),
+        IdentifyError::TimeNotIncreasing { index: 10 }
+    );
+    let mut bad = time.clone();
+    bad[10] += 0.02 * PERIOD;
+    assert!(matches!(
+        run(&bad, &position, &current, None),
+        IdentifyError::NotUniform { index: 10, .. }
+    ));
+    // At rest throughout: nothing slides.
+    let still = vec![0.0; 500];
+    assert_eq!(
+        run(&time, &still, &still, None),
+        IdentifyError::NotEnoughMotion { got: 0, needed: 62 }
+    );
+}
+
+/// Constant speeds without a single acceleration cannot give the mass. The positions are
+/// dyadic (2^-16 m steps every 2^-10 s) so that their second differences are exactly zero.
+#[test]
+fn no_acceleration_is_a_singular_fit() {
+    let period = 2f64.powi(-10);
+    let step = 2f64.powi(-16);
+    // Triangle: 200 samples at one step per sample, then back (a change of speed would be an
+    // acceleration).
+    let mut position = vec![0.0];
+    for (count, steps) in [(200, 1.0), (200, -1.0)].repeat(3) {
+        for _ in 0..count {
+            position.push(position.last().unwrap() + steps * step);
+        }
+    }
+    let time: Vec<f64> = (0..position.len()).map(|k| k as f64 * period).collect();
+    let current = vec![0.5; position.len()];
+    let log = Log { time: &time, position: &position, current: &current, velocity: None };
+    assert_eq!(
+        identify(&log, &IdentifyConfig::new(FORCE_CONSTANT)),
+        Err(IdentifyError::SingularFit { parameter: "mass" })
+    );
 }

@@ -23,14 +23,15 @@ pub enum CurrentTiming {
 ///
 /// The defaults are chosen for logs at 1 kHz with a position resolution of about 5 um:
 ///
-/// - `window = 31`, `order = 3`: 31 ms. With 5 um steps (1.44 um rms as noise) the velocity
-///   noise is 0.14 mm/s rms and the acceleration noise 0.025 m/s^2 (1.1 mN on 0.044 kg), while
-///   a cubic through 31 ms follows the transients of a position loop of up to about 20 Hz
-///   bandwidth. A longer window smooths more and smears faster transients (and more of the data
-///   near each stop is lost); a shorter one passes more quantization noise (the velocity noise
-///   grows as `window^-1.5`).
-/// - `rest_speed = 0.5 mm/s`: above the velocity noise (3.5 sigma) and above the transient
-///   of one 5 um step through the window (5 um / 31 ms = 0.16 mm/s).
+/// - `window = 31`, `order = 3`: 31 ms. With 5 um steps (1.44 um rms as white noise) the
+///   acceleration noise is 0.0073 m/s^2 rms (0.3 mN on 0.044 kg; the gain is 5030 s^-2 for
+///   unit noise) and the velocity noise 0.035 mm/s (the kernel applied to central
+///   differences), while a cubic through 31 ms follows the transients of a position loop of up
+///   to about 20 Hz bandwidth. A longer window smooths more but loses more data at each stop
+///   and reversal; a shorter one passes more noise (the acceleration noise grows as
+///   `window^-2.5`).
+/// - `rest_speed = 0.5 mm/s`: far above that velocity noise, and above the transient of one
+///   5 um step through the window (5 um / 31 ms = 0.16 mm/s).
 /// - `sliding_speed = 5 mm/s`: five Stribeck velocities of a typical 1 mm/s, where
 ///   `exp(-(v / v_s)^2)` is below 1e-10: the linear fit sees Coulomb and viscous friction only.
 /// - `bristle_damping_ratio = 0.5`: that of the published LuGre example (0.4996).
