@@ -293,14 +293,26 @@ fn experiment_quantized_and_noisy() {
 }
 
 /// The sum of sines gives the mass, Coulomb and viscous friction within the same tolerances
-/// (2 % noise-free, 10 % quantized and noisy), and warns of what it does not excite.
+/// (2 % noise-free, 10 % quantized and noisy; measured: below 0.02 %, the loop's accelerations
+/// determining the mass far better than the experiment's moves do), and warns of what it does
+/// not excite: it has no slow force ramp (its stops at reversals bracket the breakaway only
+/// loosely: measured 6.6 % low noise-free, 10 % with the coarse sensor, with brackets wider
+/// than 10 %), no presliding, and crosses the Stribeck region too fast.
 #[test]
 fn sum_of_sines_gives_mass_coulomb_and_viscous() {
     for (sensor, tolerance) in [(PositionSensorConfig::ideal(), 0.02), (coarse(), 0.1)] {
         let run = sum_of_sines(sensor);
         let report = identify(&run.log(), &IdentifyConfig::new(FORCE_CONSTANT)).unwrap();
-        println!("{:?}\n{:#?}", report.samples, report.warnings);
         check(&report, tolerance, &WELL_DETERMINED[..5]);
+        let poorly = |name| {
+            warnings_about(&report, name)
+                .iter()
+                .any(|k| matches!(k, WarningKind::PoorlyDetermined { .. }))
+        };
+        for name in ["breakaway_positive", "breakaway_negative", "stribeck_velocity", "exponent"] {
+            assert!(poorly(name), "{name}: {:?}", report.warnings);
+        }
+        assert!(report.warns("stiffness"));
     }
 }
 

@@ -4,9 +4,6 @@
 use super::log::Samples;
 use super::report::{Direction, Directions, Estimate};
 
-/// The fewest samples of a rest (a stop shorter than this is a reversal, not a rest).
-const MIN_REST: usize = 5;
-
 /// One start of motion from rest: the samples `start..=end` at rest, then sliding in
 /// `direction`.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -59,7 +56,8 @@ pub(super) fn estimate(samples: &Samples, rest_speed: f64) -> Breakaway {
     Breakaway { forces, stiffness, starts: starts.len(), rest }
 }
 
-/// The starts from rest: runs of at least `MIN_REST` samples with `|v| <= rest_speed` whose
+/// The starts from rest: runs of at least a window's samples (a slower passage through zero is
+/// a reversal, not a rest) with `|v| <= rest_speed` whose
 /// readings, if quantized, stay within one step of each other (the flicker of a reading at a
 /// step boundary), followed by sliding: a speed above `rest_speed` and, within a window, a
 /// displacement beyond the rest of more than two steps and more than `rest_speed` covers in a
@@ -85,7 +83,7 @@ fn starts(samples: &Samples, rest_speed: f64) -> Vec<Start> {
             (low, high) = (low.min(x[k]), high.max(x[k]));
             k += 1;
         }
-        if k - start < MIN_REST {
+        if k - start < window {
             continue;
         }
         // The slide begins where the speed exceeds `rest_speed` (at `k`, or later if the run
@@ -137,7 +135,7 @@ fn presliding(samples: &Samples, s: &Start, breakaway: f64) -> Option<(f64, f64,
         - x.iter().fold(f64::INFINITY, |a, &b| a.min(b));
     // Four quantization steps at least, so that the staircase of the readings does not set
     // the slope.
-    if x.len() < 10 || !(span > 4.0 * samples.resolution) || !(span > 0.0) {
+    if x.len() < 10 || span <= 4.0 * samples.resolution || span <= 0.0 {
         return None;
     }
     let (slope, slope_error) = line(&x, &y);

@@ -198,8 +198,12 @@ mod tests {
         let filter = SavitzkyGolay::new(31, 3).unwrap();
         let mut rng = Pcg64::seed_from_u64(7);
         let sigma = 2e-6;
-        let noise: Vec<f64> =
-            (0..100_030).map(|_| sigma * StandardNormal.sample(&mut rng) as f64).collect();
+        let noise: Vec<f64> = (0..100_030)
+            .map(|_| {
+                let n: f64 = StandardNormal.sample(&mut rng);
+                sigma * n
+            })
+            .collect();
         for d in 0..=2 {
             let out = filter.apply(&noise, d, 1e-3);
             let rms = (out.iter().map(|y| y * y).sum::<f64>() / out.len() as f64).sqrt();

@@ -39,14 +39,14 @@ pub(super) fn standard_errors(
 ) -> Result<Vec<f64>, IdentifyError> {
     let (n, p) = j.shape();
     let norms: Vec<f64> = j.column_iter().map(|c| c.norm()).collect();
-    if let Some(k) = norms.iter().position(|&x| !(x > 0.0)) {
+    if let Some(k) = norms.iter().position(|&x| !(x.is_finite() && x > 0.0)) {
         return Err(IdentifyError::SingularFit { parameter: names[k] });
     }
     let scaled = DMatrix::from_fn(n, p, |r, c| j[(r, c)] / norms[c]);
     let svd = scaled.svd(false, true);
     let v_t = svd.v_t.as_ref().expect("requested");
     let (largest, smallest) = (svd.singular_values.max(), svd.singular_values.min());
-    if !(smallest > 1e-9 * largest) {
+    if smallest.is_nan() || smallest <= 1e-9 * largest {
         let k = svd.singular_values.imin();
         let row = v_t.row(k);
         return Err(IdentifyError::SingularFit { parameter: names[row.transpose().iamax()] });

@@ -255,7 +255,7 @@ fn excitation_warnings(report: &Report, samples: &Samples, warnings: &mut Vec<Wa
     for (name, estimate) in estimates {
         if let Some(e) = estimate {
             let relative_error = e.relative_error();
-            if !(relative_error <= POORLY_DETERMINED) {
+            if relative_error.is_nan() || relative_error > POORLY_DETERMINED {
                 push(name, WarningKind::PoorlyDetermined { relative_error });
             }
         }
