@@ -563,3 +563,30 @@ fn no_acceleration_is_a_singular_fit() {
         Err(IdentifyError::SingularFit { parameter: "mass" })
     );
 }
+
+/// A measured velocity column replaces the differentiated positions: with an exact one, and
+/// positions deliberately useless for velocity (a constant offset does not matter, but every
+/// velocity comes from the column), the fit is as exact as with positions alone. Tolerance
+/// 1e-4 relative: the kernel is exact to its order on these slow sines, to about 1e-6.
+#[test]
+fn measured_velocity_is_used() {
+    let (x, v, a) = (
+        |t: f64| -0.01 * (2.0 * t).cos() + 0.03 / 7.0 * (7.0 * t).sin(),
+        |t: f64| 0.02 * (2.0 * t).sin() + 0.03 * (7.0 * t).cos(),
+        |t: f64| 0.04 * (2.0 * t).cos() - 0.21 * (7.0 * t).sin(),
+    );
+    let (time, position, current) = closed_form(4000, x, v, a);
+    let velocity: Vec<f64> = time.iter().map(|&t| v(t)).collect();
+    let with =
+        Log { time: &time, position: &position, current: &current, velocity: Some(&velocity) };
+    let report = identify(&with, &sampled()).unwrap();
+    let map = report.coulomb_config().unwrap();
+    assert!((map.coulomb - 0.3).abs() <= 1e-4 * 0.3, "{map:?}");
+    assert!((map.viscous - 1.5).abs() <= 1e-4 * 1.5, "{map:?}");
+    assert!((report.mass.value - 0.05).abs() <= 1e-4 * 0.05, "{:?}", report.mass);
+    // A wrong velocity column is used, and shows: twice the speed halves the viscous level.
+    let doubled: Vec<f64> = velocity.iter().map(|v| 2.0 * v).collect();
+    let wrong = Log { velocity: Some(&doubled), ..with };
+    let map = identify(&wrong, &sampled()).unwrap().coulomb_config().unwrap();
+    assert!((map.viscous - 0.75).abs() <= 1e-2 * 0.75, "{map:?}");
+}

@@ -26,10 +26,10 @@ pub enum CurrentTiming {
 /// - `window = 31`, `order = 3`: 31 ms. With 5 um steps (1.44 um rms as white noise) the
 ///   acceleration noise is 0.0073 m/s^2 rms (0.3 mN on 0.044 kg; the gain is 5030 s^-2 for
 ///   unit noise) and the velocity noise 0.035 mm/s (the kernel applied to central
-///   differences), while a cubic through 31 ms follows the transients of a position loop of up
-///   to about 20 Hz bandwidth. A longer window smooths more but loses more data at each stop
-///   and reversal; a shorter one passes more noise (the acceleration noise grows as
-///   `window^-2.5`).
+///   differences). The force passes the same kernel, which keeps the dynamics' linear terms
+///   exact however fast the motion (see [`SavitzkyGolay::curvature_kernel`]), so a longer
+///   window costs the samples lost around each stop and reversal, and blurs the Stribeck
+///   curve; a shorter one passes more noise (the acceleration noise grows as `window^-2.5`).
 /// - `rest_speed = 0.5 mm/s`: far above that velocity noise, and above the transient of one
 ///   5 um step through the window (5 um / 31 ms = 0.16 mm/s).
 /// - `sliding_speed = 5 mm/s`: five Stribeck velocities of a typical 1 mm/s, where

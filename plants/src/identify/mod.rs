@@ -12,17 +12,22 @@
 //! 2. A sample *slides* when every speed in its window exceeds
 //!    [`rest_speed`](IdentifyConfig::rest_speed) with one sign: stops and reversals, whose
 //!    force jumps no smoothing can follow, are left out.
-//! 3. Linear least squares (SVD) of `K_t i = m a + d F_c,d + F_v,d v` over the samples sliding
-//!    faster than [`sliding_speed`](IdentifyConfig::sliding_speed), per direction `d`.
-//! 4. Nonlinear least squares (Levenberg-Marquardt) of the whole map,
-//!    `K_t i = m a + d (F_c,d + (F_s,d - F_c,d) exp(-|v / v_s|^a)) + F_v,d v`, over all
-//!    sliding samples, started from step 3 (when the Stribeck region has data).
-//! 5. Breakaway: at each start of motion from rest, the largest force held at rest before it;
-//!    presliding: the force-displacement curve at rest gives `sigma_0`.
+//! 3. Linear least squares (SVD) of `K_t i = m a + d F_c,d + F_v,d v` over the samples whose
+//!    whole window slides faster than [`sliding_speed`](IdentifyConfig::sliding_speed), per
+//!    direction `d`: the mass, Coulomb and viscous friction.
+//! 4. Breakaway: each start of motion from rest brackets the breakaway force between the
+//!    largest force held at rest and the largest until the slide; presliding: the
+//!    force-displacement slope at rest gives `sigma_0`, and a damping ratio `sigma_1`.
+//! 5. Nonlinear least squares (Levenberg-Marquardt, the `levenberg-marquardt` crate) of the
+//!    Stribeck curve: with step 3 held, the excess force of every sliding sample,
+//!    `d (K_t i - m a - d F_c,d - F_v,d v) = (F_s,d - F_c,d) exp(-|v / v_s|^a)`, for `v_s`,
+//!    `a`, and `F_s,d` where step 4 found no breakaway (a static map sticks until the force
+//!    exceeds `F_s`, so the breakaway measures it; the curve's limit at `v -> 0` would be an
+//!    extrapolation). The optimiser works on `ln v_s` and `ln a`.
 //!
 //! Standard errors are `sqrt(diag(s^2 (J^T J)^-1))` with the residual variance `s^2`; they
 //! assume independent residuals, which the smoothing makes optimistic by about the square root
-//! of the window for noise-dominated fits.
+//! of the window for noise-dominated fits, and the curve's are conditional on step 3.
 //!
 //! # What the data must contain
 //!

@@ -239,8 +239,8 @@ impl fmt::Display for Warning {
 /// `F(v) = d (F_c,d + (F_s,d - F_c,d) exp(-|v / v_s|^a)) + F_v,d v`. The mass, Coulomb and
 /// viscous estimates are the [`linear`](Report::linear) fit's (outside the Stribeck region);
 /// the curve's (`F_s`, `v_s`, `a`) come from the nonlinear fit over all sliding samples with
-/// those held, and `F_s` is the breakaway force where there is one (see the `stribeck` module
-/// notes in [`identify`](super)).
+/// those held, and `F_s` is the breakaway force where there is one (see the
+/// [method](super#method)).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Report {
     /// Force constant `K_t` (N/A), as given.
@@ -297,7 +297,7 @@ impl Report {
     /// [`IdentifyError::Config`] when the estimates do not validate (a negative viscous
     /// coefficient from a poor fit).
     pub fn coulomb_config(&self) -> Result<CoulombConfig<f64>, IdentifyError> {
-        let config = CoulombConfig { coulomb: mean(&self.coulomb)?, viscous: mean(&self.viscous)? };
+        let config = CoulombConfig { coulomb: mean(&self.coulomb), viscous: mean(&self.viscous) };
         config.build()?;
         Ok(config)
     }
@@ -310,11 +310,11 @@ impl Report {
     /// data do not give them; [`IdentifyError::Config`] when the estimates do not validate.
     pub fn stribeck_config(&self) -> Result<StribeckConfig<f64>, IdentifyError> {
         let config = StribeckConfig {
-            coulomb: mean(&self.coulomb)?,
+            coulomb: mean(&self.coulomb),
             stiction: self.static_level()?,
             stribeck_velocity: required(self.stribeck_velocity, "stribeck_velocity")?,
             exponent: required(self.exponent, "exponent")?,
-            viscous: mean(&self.viscous)?,
+            viscous: mean(&self.viscous),
         };
         config.build()?;
         Ok(config)
@@ -328,12 +328,12 @@ impl Report {
     /// data do not give them; [`IdentifyError::Config`] when the estimates do not validate.
     pub fn lugre_config(&self) -> Result<LuGreConfig<f64>, IdentifyError> {
         let config = LuGreConfig {
-            coulomb: mean(&self.coulomb)?,
+            coulomb: mean(&self.coulomb),
             stiction: self.static_level()?,
             stribeck_velocity: required(self.stribeck_velocity, "stribeck_velocity")?,
             stiffness: required(self.stiffness, "stiffness")?,
             damping: self.damping.ok_or(IdentifyError::NotIdentified { parameter: "damping" })?,
-            viscous: mean(&self.viscous)?,
+            viscous: mean(&self.viscous),
             damping_cutoff: None,
         };
         config.build()?;
@@ -365,10 +365,9 @@ impl Report {
     }
 }
 
-/// The mean of both directions' values.
-fn mean(directions: &Directions) -> Result<f64, IdentifyError> {
-    // The linear fit always has at least one direction.
-    Ok(directions.mean().map_or(0.0, |e| e.value))
+/// The mean of both directions' values (the linear fit always has at least one direction).
+fn mean(directions: &Directions) -> f64 {
+    directions.mean().map_or(0.0, |e| e.value)
 }
 
 /// The value of an estimate the data may not have given.

@@ -155,7 +155,9 @@ pub(super) fn fit(
         .iter()
         .filter_map(|&v_s| {
             let problem = Problem { samples: &samples, levels: &levels, theta: initial(v_s) };
-            let (problem, report) = LevenbergMarquardt::new().minimize(problem);
+            // At most 30 (p + 1) evaluations: a curve the data show converges in a few dozen,
+            // and one they do not show (no excess force) would wander for the default 100.
+            let (problem, report) = LevenbergMarquardt::new().with_patience(30).minimize(problem);
             report.termination.was_successful().then_some((report.objective_function, problem))
         })
         .min_by(|a, b| a.0.total_cmp(&b.0))?;
