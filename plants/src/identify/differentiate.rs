@@ -41,8 +41,8 @@ impl SavitzkyGolay {
     /// the curvature is estimated, and `< window`).
     ///
     /// # Errors
-    /// [`IdentifyError::Config`] naming `window` (even or below 3) or `order` (below 2, or not
-    /// below the window).
+    /// [`IdentifyError::Config`] naming `window` (even or below 3) or `order` (below 2, not
+    /// below the window, or so high that the fit's normal equations are singular).
     pub fn new(window: usize, order: usize) -> Result<Self, IdentifyError> {
         use stiction_core::{ConfigError, ErrorKind};
         if window < 3 || window % 2 == 0 {
@@ -61,10 +61,12 @@ impl SavitzkyGolay {
         // abscissae are scaled by M so that A^T A stays well conditioned at high orders.
         let m = half_width as f64;
         let a = DMatrix::from_fn(window, order + 1, |row, n| ((row as f64 - m) / m).powi(n as i32));
-        let pseudo = (a.transpose() * &a)
+        // Full column rank for distinct abscissae; only an extreme order could make the normal
+        // equations numerically singular.
+        let normal = (a.transpose() * &a)
             .try_inverse()
-            .expect("the Vandermonde matrix of distinct abscissae has full column rank")
-            * a.transpose();
+            .ok_or_else(|| IdentifyError::from(ConfigError::new("order", ErrorKind::Overflow)))?;
+        let pseudo = normal * a.transpose();
         let row = |d: usize| -> Vec<f64> {
             let factorial = [1.0, 1.0, 2.0][d];
             pseudo.row(d).iter().map(|c| c * factorial / m.powi(d as i32)).collect()

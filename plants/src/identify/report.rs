@@ -321,7 +321,10 @@ impl Report {
     }
 
     /// LuGre friction on the symmetric Stribeck map, with the presliding stiffness and the
-    /// damping. LuGre's curve has the exponent 2 whatever the fitted one.
+    /// damping. LuGre's curve has the exponent 2 whatever the fitted one. Its `F_s` is the
+    /// breakaway force where one was measured: a bristle contact creeps under a slow ramp and
+    /// breaks away below its `F_s` (0.43 N for the crate's 0.6 N preset at 0.2 N/s), so for
+    /// such a contact this level is low.
     ///
     /// # Errors
     /// [`IdentifyError::NotIdentified`] naming `stiffness` or `stribeck_velocity` when the
