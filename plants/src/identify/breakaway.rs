@@ -1,0 +1,154 @@
+//! Breakaway forces from the starts of motion out of rest, and LuGre's presliding stiffness
+//! from the force-displacement curve at rest before each.
+
+use super::log::Samples;
+use super::report::{Direction, Directions, Estimate};
+
+/// One start of motion from rest: the samples `start..=end` at rest, then sliding in
+/// `direction`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Start {
+    start: usize,
+    end: usize,
+    /// The first sample sliding after the rest.
+    left: usize,
+    direction: Direction,
+}
+
+/// The breakaway forces, the presliding stiffness (if the positions resolve it) and the number
+/// of starts found.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(super) struct Breakaway {
+    pub forces: Directions,
+    pub stiffness: Option<Estimate>,
+    pub starts: usize,
+    pub rest: usize,
+}
+
+/// Finds every start from rest in `samples` and estimates from them.
+///
+/// At rest the acceleration is zero, so the force that the contact holds is the applied one,
+/// `K_t i` (the smoothed acceleration would mix in the motion that follows).
+pub(super) fn estimate(samples: &Samples, rest_speed: f64) -> Breakaway {
+    let starts = starts(samples, rest_speed);
+    let rest = samples.velocity.iter().filter(|v| v.abs() <= rest_speed).count();
+    let mut forces = Directions::default();
+    for d in Direction::BOTH {
+        let brackets: Vec<(f64, f64)> =
+            starts.iter().filter(|s| s.direction == d).map(|s| holding(samples, s)).collect();
+        // At rest a static contact holds at most its breakaway force and slides above it, so
+        // every start brackets it: it is at least the largest lower bound and at most the
+        // smallest upper one. The estimate is the former, the distance to the latter its
+        // uncertainty (large when the brackets disagree, as for a rate-dependent breakaway).
+        let lower = brackets.iter().map(|b| b.0).fold(f64::NEG_INFINITY, f64::max);
+        let upper = brackets.iter().map(|b| b.1).fold(f64::INFINITY, f64::min);
+        if !brackets.is_empty() {
+            forces.set(d, Estimate { value: lower, std_error: (upper - lower).abs() });
+        }
+    }
+    // The start with the longest presliding displacement is the best resolved (a stop under
+    // the position loop deflects the bristle by nanometres, a slow force ramp by micrometres).
+    let stiffness = starts
+        .iter()
+        .filter_map(|s| presliding(samples, s, forces.get(s.direction)?.value))
+        .max_by(|a, b| a.2.total_cmp(&b.2))
+        .map(|(value, std_error, _)| Estimate { value, std_error });
+    Breakaway { forces, stiffness, starts: starts.len(), rest }
+}
+
+/// The starts from rest: runs of at least a window's samples (a slower passage through zero is
+/// a reversal, not a rest) with `|v| <= rest_speed` whose
+/// readings, if quantized, stay within one step of each other (the flicker of a reading at a
+/// step boundary), followed by sliding: a speed above `rest_speed` and, within a window, a
+/// displacement beyond the rest of more than two steps and more than `rest_speed` covers in a
+/// window (so that neither a flicker nor presliding creep is a start).
+fn starts(samples: &Samples, rest_speed: f64) -> Vec<Start> {
+    let window = 2 * samples.half_width + 1;
+    let n = samples.len();
+    let (x, v) = (&samples.position, &samples.velocity);
+    // Half a step of slack for the rounding of the readings themselves; no band for readings
+    // that are not quantized (a bristle's presliding moves them at rest).
+    let band = if samples.resolution > 0.0 { 1.5 * samples.resolution } else { f64::INFINITY };
+    let beyond = (2.0 * samples.resolution).max(rest_speed * window as f64 * samples.period);
+    let mut found = Vec::new();
+    let mut k = 0;
+    while k < n {
+        if v[k].abs() > rest_speed {
+            k += 1;
+            continue;
+        }
+        let start = k;
+        let (mut low, mut high) = (x[k], x[k]);
+        while k < n && v[k].abs() <= rest_speed && x[k].max(high) - x[k].min(low) <= band {
+            (low, high) = (low.min(x[k]), high.max(x[k]));
+            k += 1;
+        }
+        if k - start < window {
+            continue;
+        }
+        // The slide begins where the speed exceeds `rest_speed` (at `k`, or later if the run
+        // ended on a reading out of the band: presliding, or a creep).
+        let Some(left) = (k..n).find(|&j| v[j].abs() > rest_speed) else { break };
+        let sign = v[left].signum();
+        let rest = x[k - 1];
+        let moves_on = (left..(left + window).min(n)).any(|j| sign * (x[j] - rest) > beyond);
+        if moves_on {
+            let direction = if sign > 0.0 { Direction::Positive } else { Direction::Negative };
+            found.push(Start { start, end: k - 1, left, direction });
+        }
+    }
+    found
+}
+
+/// The bracket of one start: the largest force held in its direction at rest (a lower bound
+/// of the breakaway force) and the largest force until the slide (an upper bound).
+fn holding(samples: &Samples, s: &Start) -> (f64, f64) {
+    let sign = s.direction.sign();
+    let largest = |to: usize| {
+        samples.force[s.start..=to].iter().map(|f| sign * f).fold(f64::NEG_INFINITY, f64::max)
+    };
+    (largest(s.end), largest(s.left))
+}
+
+/// The presliding stiffness `sigma_0` (N/m) of one start, its standard error and the
+/// displacement (m) it is fitted over, or `None` when the positions do not resolve the
+/// displacement.
+///
+/// The slope of force on displacement over the first 30 % of the last stretch of monotone
+/// loading before the start. Why only the first part: LuGre's bristle stiffens as
+/// `sigma_0 (1 - sigma_0 z / F_s)` under a slowly rising force, so the slope falls toward
+/// breakaway; over the first 30 % of a load up to `0.7 F_s` it is within about 10 % of
+/// `sigma_0` (low).
+fn presliding(samples: &Samples, s: &Start, breakaway: f64) -> Option<(f64, f64, f64)> {
+    let sign = s.direction.sign();
+    let force = |k: usize| sign * samples.force[k];
+    let mut first = s.end;
+    while first > s.start && force(first - 1) <= force(first) {
+        first -= 1;
+    }
+    let limit = force(first) + 0.3 * (breakaway - force(first));
+    let (x, y): (Vec<f64>, Vec<f64>) = (first..=s.end)
+        .filter(|&k| force(k) <= limit)
+        .map(|k| (sign * samples.position[k], force(k)))
+        .unzip();
+    let span = x.iter().fold(f64::NEG_INFINITY, |a, &b| a.max(b))
+        - x.iter().fold(f64::INFINITY, |a, &b| a.min(b));
+    // Four quantization steps at least, so that the staircase of the readings does not set
+    // the slope.
+    if x.len() < 10 || span <= 4.0 * samples.resolution || span <= 0.0 {
+        return None;
+    }
+    let (slope, slope_error) = line(&x, &y);
+    (slope > 0.0).then_some((slope, slope_error, span))
+}
+
+/// The least-squares slope of `y` on `x` and its standard error.
+fn line(x: &[f64], y: &[f64]) -> (f64, f64) {
+    let n = x.len() as f64;
+    let (mx, my) = (x.iter().sum::<f64>() / n, y.iter().sum::<f64>() / n);
+    let sxx: f64 = x.iter().map(|a| (a - mx).powi(2)).sum();
+    let sxy: f64 = x.iter().zip(y).map(|(a, b)| (a - mx) * (b - my)).sum();
+    let slope = sxy / sxx;
+    let rss: f64 = x.iter().zip(y).map(|(a, b)| (b - my - slope * (a - mx)).powi(2)).sum();
+    (slope, (rss / (n - 2.0) / sxx).sqrt())
+}

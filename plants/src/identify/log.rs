@@ -1,0 +1,186 @@
+//! The logged samples of one axis, checked, and their derivatives at each full window.
+
+use super::differentiate::SavitzkyGolay;
+use super::{CurrentTiming, IdentifyConfig, IdentifyError};
+
+/// One axis's sampled log. All columns have the length of `time`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Log<'a> {
+    /// Sample times (s): strictly increasing, each interval within 1 % of the mean.
+    pub time: &'a [f64],
+    /// Measured position (m).
+    pub position: &'a [f64],
+    /// Coil current (A), timed as [`IdentifyConfig::current_timing`] says.
+    pub current: &'a [f64],
+    /// Measured velocity (m/s), if the axis has a velocity sensor: then it replaces the
+    /// differentiated position (smoothed by the same window, to stay aligned with the force).
+    pub velocity: Option<&'a [f64]>,
+}
+
+/// The log at the centres of the full windows (indices `M..n-M` of the log), with every
+/// quantity aligned in time.
+#[derive(Clone, Debug, PartialEq)]
+pub(super) struct Samples {
+    /// Sample period (s): the mean interval.
+    pub period: f64,
+    /// Position (m), as logged.
+    pub position: Vec<f64>,
+    /// The whole logged position column (m).
+    pub log_position: Vec<f64>,
+    /// The force `K_t i` (N) acting about the sample, unsmoothed (see [`CurrentTiming`]).
+    pub force: Vec<f64>,
+    /// The force smoothed by the window (N), for the dynamics fit: smoothing it as the
+    /// positions are keeps both sides of `K_t i = m a + F(v)` seen through the same filter.
+    pub smoothed_force: Vec<f64>,
+    /// Velocity (m/s): the smoothed central difference (or measured velocity).
+    pub velocity: Vec<f64>,
+    /// Acceleration (m/s^2).
+    pub acceleration: Vec<f64>,
+    /// The quantization step of the readings (m), if they are quantized (see [`quantum`]);
+    /// zero if not.
+    pub resolution: f64,
+    /// `M`.
+    pub half_width: usize,
+}
+
+impl Samples {
+    /// Checks `log` and differentiates it.
+    pub(super) fn new(
+        log: &Log<'_>,
+        config: &IdentifyConfig,
+        filter: &SavitzkyGolay,
+    ) -> Result<Self, IdentifyError> {
+        let period = check(log, filter)?;
+        let held: Vec<f64> = match config.current_timing {
+            // The first sample has no earlier current: its own stands in.
+            CurrentTiming::Held => (0..log.current.len())
+                .map(|k| 0.5 * (log.current[k.saturating_sub(1)] + log.current[k]))
+                .collect(),
+            CurrentTiming::Sampled => log.current.to_vec(),
+        };
+        let force: Vec<f64> = held.iter().map(|i| config.force_constant * i).collect();
+        let m = filter.half_width();
+        let centre = |x: &[f64]| x[m..x.len() - m].to_vec();
+        // Everything through the curvature kernel (see `SavitzkyGolay::curvature_kernel`),
+        // whose `2M - 1` taps centred on the interior samples `1..n-1` give the centres
+        // `M..n-M`.
+        let h = filter.curvature_kernel();
+        let smooth = |x: &[f64]| -> Vec<f64> {
+            x.windows(h.len()).map(|w| w.iter().zip(&h).map(|(a, b)| a * b).sum()).collect()
+        };
+        let x = log.position;
+        let differences =
+            |f: &dyn Fn(usize) -> f64| -> Vec<f64> { (1..x.len() - 1).map(f).collect() };
+        let central = differences(&|k| (x[k + 1] - x[k - 1]) / (2.0 * period));
+        let second = differences(&|k| (x[k + 1] - 2.0 * x[k] + x[k - 1]) / (period * period));
+        let velocity = match log.velocity {
+            Some(v) => smooth(&v[1..v.len() - 1]),
+            None => smooth(&central),
+        };
+        let resolution = quantum(log.position);
+        Ok(Self {
+            period,
+            position: centre(log.position),
+            log_position: log.position.to_vec(),
+            smoothed_force: smooth(&force[1..force.len() - 1]),
+            force: centre(&force),
+            velocity,
+            acceleration: smooth(&second),
+            resolution,
+            half_width: m,
+        })
+    }
+
+    /// The number of samples (centres of full windows).
+    pub(super) fn len(&self) -> usize {
+        self.velocity.len()
+    }
+
+    /// Each sample's direction and a bound on the slowest speed in its window: `(+-1, speed)`
+    /// when every velocity in the window has the sign of the sample's, `(0, 0)` otherwise. A
+    /// sample slides at `speed` when the bound exceeds it, so that no slower motion (a stop,
+    /// a reversal, the Stribeck region) is smoothed into it.
+    ///
+    /// The bound is the smallest smoothed speed in the window, and, when the readings stay
+    /// equal over `L` consecutive intervals of the window's positions, at most
+    /// `resolution / (L T)`: smoothing hides a stop after fast motion (the window's mean
+    /// speed stays high), the unchanged readings of a held mass do not.
+    pub(super) fn window_speeds(&self) -> Vec<(f64, f64)> {
+        let m = self.half_width;
+        let n = self.len();
+        (0..n)
+            .map(|k| {
+                let s = self.velocity[k].signum();
+                let window = &self.velocity[k.saturating_sub(m)..(k + m + 1).min(n)];
+                let smoothed = window.iter().map(|v| s * v).fold(f64::INFINITY, f64::min);
+                // The window's positions are the log's k..=k + 2M.
+                let held = longest_flat(&self.log_position[k..=k + 2 * m]);
+                let slowest = if held > 0 {
+                    smoothed.min(self.resolution / (held as f64 * self.period))
+                } else {
+                    smoothed
+                };
+                if slowest > 0.0 { (s, slowest) } else { (0.0, 0.0) }
+            })
+            .collect()
+    }
+}
+
+/// The step of quantized readings: the smallest non-zero step between consecutive readings,
+/// if at least 99 % of the non-zero steps are whole multiples of it (to 0.1 %), and otherwise
+/// zero (readings of a continuous sensor, or quantized too finely to tell). A log that never
+/// moves gives zero too.
+fn quantum(x: &[f64]) -> f64 {
+    let steps: Vec<f64> = x.windows(2).map(|w| (w[1] - w[0]).abs()).filter(|&d| d > 0.0).collect();
+    let q = steps.iter().copied().fold(f64::INFINITY, f64::min);
+    let whole = steps.iter().filter(|&&d| ((d / q).round() - d / q).abs() < 1e-3).count();
+    if q.is_finite() && whole as f64 >= 0.99 * steps.len() as f64 { q } else { 0.0 }
+}
+
+/// The longest run of consecutive equal values, in intervals.
+fn longest_flat(x: &[f64]) -> usize {
+    let (mut longest, mut run) = (0, 0);
+    for w in x.windows(2) {
+        run = if w[1] == w[0] { run + 1 } else { 0 };
+        longest = longest.max(run);
+    }
+    longest
+}
+
+/// Checks the columns and returns the mean period.
+fn check(log: &Log<'_>, filter: &SavitzkyGolay) -> Result<f64, IdentifyError> {
+    let n = log.time.len();
+    let columns = [
+        ("position", Some(log.position)),
+        ("current", Some(log.current)),
+        ("velocity", log.velocity),
+    ];
+    for (column, values) in columns {
+        let Some(values) = values else { continue };
+        if values.len() != n {
+            return Err(IdentifyError::LengthMismatch { column, len: values.len(), expected: n });
+        }
+        if let Some(index) = values.iter().position(|x| !x.is_finite()) {
+            return Err(IdentifyError::NotFinite { column, index });
+        }
+    }
+    if let Some(index) = log.time.iter().position(|x| !x.is_finite()) {
+        return Err(IdentifyError::NotFinite { column: "time", index });
+    }
+    // Enough for a few windows of sliding data beyond the edges.
+    let needed = 4 * (2 * filter.half_width() + 1);
+    if n < needed {
+        return Err(IdentifyError::TooFewSamples { got: n, needed });
+    }
+    if let Some(k) = log.time.windows(2).position(|w| w[1] <= w[0]) {
+        return Err(IdentifyError::TimeNotIncreasing { index: k + 1 });
+    }
+    let period = (log.time[n - 1] - log.time[0]) / (n - 1) as f64;
+    for (k, w) in log.time.windows(2).enumerate() {
+        let interval = w[1] - w[0];
+        if (interval - period).abs() > 0.01 * period {
+            return Err(IdentifyError::NotUniform { index: k + 1, interval, period });
+        }
+    }
+    Ok(period)
+}
