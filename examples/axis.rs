@@ -11,7 +11,7 @@ use std::path::{Path, PathBuf};
 use clap::{Parser, ValueEnum};
 use stiction::design::PolePlacement;
 use stiction::figures::{self, Panel, Series, colours};
-use stiction::plants::{PositionSensorConfig, VelocityEstimatorConfig, VelocityFilter};
+use stiction::plants::{VelocityEstimatorConfig, VelocityFilter};
 use stiction::trajectories::{Sequence, Shape, Sine};
 use stiction::{Axis, AxisRecord, ErrorStats, Method, MethodDesign, SensingConfig, simulate_axis};
 use stiction_core::validate;
@@ -171,12 +171,7 @@ impl Setup {
             eprintln!("warning: --bandwidth-hz: {warning}");
         }
         let sensing = SensingConfig {
-            position: PositionSensorConfig {
-                resolution: args.sensor.resolution,
-                noise_std: args.sensor.noise,
-                delayed: false,
-                seed: args.sensor.seed,
-            },
+            position: args.sensor.config(),
             velocity: VelocityEstimatorConfig {
                 period: axis.actuator.period.seconds(),
                 filter: VelocityFilter::FirstOrder { time_constant: velocity_filter },

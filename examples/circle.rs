@@ -85,8 +85,8 @@ fn print_table(
         scenario.circle_period,
         scenario.axis.friction_name(),
         scenario.axis.coulomb(),
-        scenario.resolution * 1e6,
-        scenario.noise_std * 1e6,
+        scenario.sensor.resolution * 1e6,
+        scenario.sensor.noise_std * 1e6,
     )?;
     let gains = scenario.pid_config().map_err(io::Error::other)?.gains;
     writeln!(

@@ -44,7 +44,7 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
     let args = common::parse::<Args>()?.args;
     let mut comparison = MethodComparison::paper();
     comparison.circle.measured_revolutions = revolutions(&comparison.circle, args.revolutions)?;
-    comparison.circle.seed = args.seed;
+    comparison.circle.sensor.seed = args.seed;
     common::check_out(&args.out)?;
     let cases = comparison.cases();
 

@@ -6,6 +6,7 @@
 //! - the PID's error peaks recur every 60 degrees, one per joint reversal;
 //! - Fig. 2: just before each reversal `K_t u_I` is within 2 % of the Coulomb level.
 
+use stiction::plants::PositionSensorConfig;
 use stiction::{CircleScenario, EstimateScenario, FrictionKind, distance_to_multiple, paper};
 
 const STICTION_MODELS: [FrictionKind; 3] =
@@ -18,7 +19,7 @@ fn with_friction(friction: FrictionKind) -> CircleScenario {
 
 fn assert_beats_paper_ratios(scenario: &CircleScenario) {
     let c = scenario.compare().unwrap();
-    let label = format!("{}, {} m noise", scenario.axis.friction_name(), scenario.noise_std);
+    let label = format!("{}, {} m noise", scenario.axis.friction_name(), scenario.sensor.noise_std);
     assert!(
         c.max_ratio() >= paper::reported::MAX_RATIO,
         "{label}: max ratio {:.2} < {:.2} (PID {:.4} mm, reversed {:.4} mm)",
@@ -105,7 +106,7 @@ fn same_seed_same_result_other_seed_other_noise() {
         CircleScenario { circle_period: 0.5, ..CircleScenario::paper() }.with_sensor(5e-6, 2e-6);
     let a = noisy.run(stiction::Method::ReversedIntegral).unwrap();
     let b = noisy.run(stiction::Method::ReversedIntegral).unwrap();
-    let c = CircleScenario { seed: 7, ..noisy }.run(stiction::Method::ReversedIntegral).unwrap();
+    let c = CircleScenario { sensor: PositionSensorConfig { seed: 7, ..noisy.sensor }, ..noisy }.run(stiction::Method::ReversedIntegral).unwrap();
     assert_eq!(a.record, b.record);
     assert_ne!(a.record.joint_measured, c.record.joint_measured);
 }

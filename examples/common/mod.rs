@@ -246,6 +246,18 @@ pub struct SensorArgs {
     pub seed: u64,
 }
 
+impl SensorArgs {
+    /// The position sensor of these options (validated where it is built).
+    pub fn config(&self) -> stiction::plants::PositionSensorConfig<f64> {
+        stiction::plants::PositionSensorConfig {
+            resolution: self.resolution,
+            noise_std: self.noise,
+            delayed: false,
+            seed: self.seed,
+        }
+    }
+}
+
 /// The friction models, as options.
 #[derive(Debug, Clone, Copy, ValueEnum)]
 pub enum FrictionArg {
@@ -363,9 +375,7 @@ impl CircleArgs {
         let bandwidth_hz = checked("--bandwidth-hz", self.bandwidth_hz, validate::positive)?;
         let scenario = CircleScenario {
             circle_period: period,
-            resolution: self.sensor.resolution,
-            noise_std: self.sensor.noise,
-            seed: self.sensor.seed,
+            sensor: self.sensor.config(),
             bandwidth: 2.0 * std::f64::consts::PI * bandwidth_hz,
             ..base.with_friction(self.friction.into(), self.coulomb).map_err(explain)?
         };
@@ -444,9 +454,9 @@ pub fn scenario_json(s: &CircleScenario) -> serde_json::Value {
         "circle_period": s.circle_period,
         "warmup_revolutions": s.warmup_revolutions,
         "measured_revolutions": s.measured_revolutions,
-        "resolution": s.resolution,
-        "noise_std": s.noise_std,
-        "seed": s.seed,
+        "resolution": s.sensor.resolution,
+        "noise_std": s.sensor.noise_std,
+        "seed": s.sensor.seed,
         "bandwidth": s.bandwidth,
         "velocity_filter": s.velocity_filter,
     })

@@ -6,7 +6,7 @@
 //! PID with the same gains; the radial error of the measured plate centre is compared.
 
 use nalgebra::Vector3;
-use stiction_controllers::{Controller, PidConfig};
+use stiction_controllers::{Controller, Gains, PidConfig};
 use stiction_kinematics::{ParallelMechanism, ThreePrps, ThreePrpsParams};
 use stiction_plants::{
     PositionSensorConfig, StribeckConfig, VelocityEstimatorConfig, VelocityFilter,
@@ -33,14 +33,13 @@ pub struct CircleScenario {
     pub warmup_revolutions: f64,
     /// Revolutions measured.
     pub measured_revolutions: f64,
-    /// Position-sensor resolution, m (0: ideal).
-    pub resolution: f64,
-    /// Standard deviation of the position-sensor noise, m.
-    pub noise_std: f64,
-    /// Seed of the sensor noise (joint `i` uses `seed + i`).
-    pub seed: u64,
+    /// Every joint's position sensor (joint `i` seeds its noise with `seed + i`).
+    pub sensor: PositionSensorConfig<f64>,
     /// Closed-loop bandwidth of the pole placement, rad/s.
     pub bandwidth: f64,
+    /// PID gains to use instead of the pole placement's, for the PID and the reversed integral
+    /// (the other methods keep the pole placement's design).
+    pub gains: Option<Gains<f64>>,
     /// Time constant of the velocity estimate's low-pass filter, s.
     pub velocity_filter: f64,
 }
@@ -60,10 +59,9 @@ impl CircleScenario {
             circle_period: paper::CIRCLE_PERIOD,
             warmup_revolutions: 1.0,
             measured_revolutions: 1.0,
-            resolution: 0.0,
-            noise_std: 0.0,
-            seed: 1,
+            sensor: PositionSensorConfig { seed: 1, ..PositionSensorConfig::ideal() },
             bandwidth: tuning::PAPER_BANDWIDTH,
+            gains: None,
             velocity_filter: 1e-3,
         }
     }
@@ -80,7 +78,7 @@ impl CircleScenario {
     /// The same scenario with the paper's 5 µm sensor resolution and `noise_std` (m) of noise.
     #[must_use]
     pub fn with_sensor(self, resolution: f64, noise_std: f64) -> Self {
-        Self { resolution, noise_std, ..self }
+        Self { sensor: PositionSensorConfig { resolution, noise_std, ..self.sensor }, ..self }
     }
 
     /// The gain design on this scenario's axis at its bandwidth.
@@ -91,13 +89,14 @@ impl CircleScenario {
         Ok(PolePlacement::of(&self.axis.actuator, self.bandwidth)?)
     }
 
-    /// The PID configuration shared by both laws: pole-placement gains, derivative from the
-    /// command and estimated velocities, the actuator's current limit, clamping anti-windup.
+    /// The PID configuration shared by both laws: pole-placement gains (or the scenario's
+    /// [`gains`](Self::gains)), derivative from the command and estimated velocities, the
+    /// actuator's current limit, clamping anti-windup.
     ///
     /// # Errors
     /// As [`pole_placement`](Self::pole_placement).
     pub fn pid_config(&self) -> Result<PidConfig<f64>, Error> {
-        Ok(self.pole_placement()?.pid_config(self.axis.actuator.current_limit))
+        Ok(self.design()?.pid)
     }
 
     /// The time of the ramp-in plus the warm-up, after which errors are measured, s.
@@ -120,7 +119,12 @@ impl CircleScenario {
     /// As [`pole_placement`](Self::pole_placement).
     pub fn design(&self) -> Result<MethodDesign, Error> {
         let pole = self.pole_placement()?;
-        Ok(MethodDesign::paper(&pole, self.axis.actuator.current_limit, &self.axis.friction))
+        let mut design =
+            MethodDesign::paper(&pole, self.axis.actuator.current_limit, &self.axis.friction);
+        if let Some(gains) = self.gains {
+            design.pid.gains = gains.validate()?;
+        }
+        Ok(design)
     }
 
     /// Runs the experiment under `method`, designed by [`design`](Self::design).
@@ -201,10 +205,8 @@ impl CircleScenario {
     fn sensing(&self, joint: usize) -> SensingConfig {
         SensingConfig {
             position: PositionSensorConfig {
-                resolution: self.resolution,
-                noise_std: self.noise_std,
-                delayed: false,
-                seed: self.seed + joint as u64,
+                seed: self.sensor.seed.wrapping_add(joint as u64),
+                ..self.sensor
             },
             velocity: VelocityEstimatorConfig {
                 period: self.axis.actuator.period.seconds(),
