@@ -81,13 +81,36 @@ pub fn is_negative_infinity<T: Real>(value: &T) -> bool {
 /// Declares the file form of a configuration type generic over one scalar `T: Real`, and its
 /// `Serialize` and `Deserialize` through that form.
 ///
-/// ```ignore
-/// stiction_core::file_form! {
-///     GainsFile for Gains<T>, checked by |gains| gains.validate();
-///     kp: T => "kp_a_per_m",
-///     ki: T => "ki_a_per_m_s",
-///     kd: T => "kd_a_s_per_m",
+/// ```
+/// use stiction_core::{ConfigError, Real, file_form, validate};
+///
+/// /// A low-pass filter's configuration. In files: `time_constant_s`.
+/// #[derive(Debug, Clone, Copy, PartialEq)]
+/// pub struct LowPassConfig<T> {
+///     /// Time constant (s), `> 0`.
+///     pub time_constant: T,
 /// }
+///
+/// impl<T: Real> LowPassConfig<T> {
+///     /// Checks the time constant.
+///     pub fn validate(self) -> Result<Self, ConfigError> {
+///         validate::positive("time_constant", self.time_constant)?;
+///         Ok(self)
+///     }
+/// }
+///
+/// file_form! {
+///     LowPassConfigFile for LowPassConfig<T>, checked by |config| config.validate();
+///     time_constant: T => "time_constant_s",
+/// }
+///
+/// let config: LowPassConfig<f64> = serde_json::from_str(r#"{"time_constant_s": 4e-3}"#).unwrap();
+/// assert_eq!(config, LowPassConfig { time_constant: 4e-3 });
+/// assert_eq!(serde_json::to_string(&config).unwrap(), r#"{"time_constant_s":0.004}"#);
+/// let bad = serde_json::from_str::<LowPassConfig<f64>>(r#"{"time_constant_s": -1.0}"#);
+/// assert!(bad.unwrap_err().to_string().contains("invalid `time_constant`: must be greater than zero"));
+/// let unit = serde_json::from_str::<LowPassConfig<f64>>(r#"{"time_constant_ms": 4.0}"#);
+/// assert!(unit.unwrap_err().to_string().contains("unknown field `time_constant_ms`"));
 /// ```
 ///
 /// lists every field of the configuration (visible where the macro is called) with its type and
@@ -144,11 +167,40 @@ macro_rules! file_form {
 /// `T: Real` (a built model) as those of its configuration: it writes the configuration it was
 /// built from (`read`) and reads one, building it (`build`, a `Result<Self, ConfigError>`).
 ///
-/// ```ignore
-/// stiction_core::file_form_as! {
-///     Stribeck<T> as StribeckConfig<T>,
-///     read by |model| model.config(), built by |config| config.build()
+/// ```
+/// use stiction_core::{ConfigError, Real, file_form, file_form_as, validate};
+///
+/// /// A gain's configuration.
+/// #[derive(Debug, Clone, Copy, PartialEq)]
+/// pub struct GainConfig<T> {
+///     /// The gain, `>= 0`.
+///     pub gain: T,
 /// }
+///
+/// /// A validated gain, built from a [`GainConfig`].
+/// #[derive(Debug, Clone, Copy, PartialEq)]
+/// pub struct Gain<T>(T);
+///
+/// impl<T: Real> GainConfig<T> {
+///     /// The validated gain.
+///     pub fn build(self) -> Result<Gain<T>, ConfigError> {
+///         Ok(Gain(validate::non_negative("gain", self.gain)?))
+///     }
+/// }
+///
+/// file_form! {
+///     GainConfigFile for GainConfig<T>, checked by |config| config.build().map(|_| config);
+///     gain: T => "gain",
+/// }
+/// file_form_as! {
+///     Gain<T> as GainConfig<T>,
+///     read by |model| GainConfig { gain: model.0 }, built by |config| config.build()
+/// }
+///
+/// let gain: Gain<f64> = serde_json::from_str(r#"{"gain": 2.0}"#).unwrap();
+/// assert_eq!(gain, Gain(2.0));
+/// assert_eq!(serde_json::to_string(&gain).unwrap(), r#"{"gain":2.0}"#);
+/// assert!(serde_json::from_str::<Gain<f64>>(r#"{"gain": -2.0}"#).is_err());
 /// ```
 #[macro_export]
 macro_rules! file_form_as {
