@@ -108,7 +108,8 @@ pub fn is_negative_infinity<T: Real>(value: &T) -> bool {
 /// assert_eq!(config, LowPassConfig { time_constant: 4e-3 });
 /// assert_eq!(serde_json::to_string(&config).unwrap(), r#"{"time_constant_s":0.004}"#);
 /// let bad = serde_json::from_str::<LowPassConfig<f64>>(r#"{"time_constant_s": -1.0}"#);
-/// assert!(bad.unwrap_err().to_string().contains("invalid `time_constant`: must be greater than zero"));
+/// let message = bad.unwrap_err().to_string();
+/// assert!(message.contains("invalid `time_constant`: must be greater than zero"));
 /// let unit = serde_json::from_str::<LowPassConfig<f64>>(r#"{"time_constant_ms": 4.0}"#);
 /// assert!(unit.unwrap_err().to_string().contains("unknown field `time_constant_ms`"));
 /// ```
