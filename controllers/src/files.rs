@@ -9,8 +9,8 @@ use stiction_core::files::{infinity, is_infinity, is_negative_infinity, negative
 
 use crate::{
     AntiWindup, DerivativeSource, DisturbanceObserverConfig, DitherConfig, FeedforwardConfig,
-    FrictionMap, Gains, Limits, LuGreObserverConfig, MultiAxisConfig, PidConfig, Real, SignShape,
-    SlotineLiConfig, VelocitySource,
+    FrictionMap, Gains, Limits, LuGreObserverConfig, MassCoulombViscous, MultiAxisConfig,
+    PidConfig, Real, SignShape, SlotineLiConfig, VelocitySource,
 };
 
 /// The file form of [`Limits`]: a bound left out is infinite, which JSON cannot write.
@@ -173,5 +173,27 @@ impl<'de, T: Real + Deserialize<'de>, const N: usize, const P: usize> Deserializ
         }
         .validate()
         .map_err(D::Error::custom)
+    }
+}
+
+/// The file form of [`MassCoulombViscous`], whose fields are private.
+#[derive(Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct MassCoulombViscousFile<T> {
+    velocity: VelocitySource,
+    sign: SignShape<T>,
+}
+
+impl<T: Real + Serialize> Serialize for MassCoulombViscous<T> {
+    fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        MassCoulombViscousFile { velocity: self.velocity(), sign: self.sign() }
+            .serialize(serializer)
+    }
+}
+
+impl<'de, T: Real + Deserialize<'de>> Deserialize<'de> for MassCoulombViscous<T> {
+    fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
+        let file = MassCoulombViscousFile::<T>::deserialize(deserializer)?;
+        MassCoulombViscous::new(file.velocity, file.sign).map_err(D::Error::custom)
     }
 }

@@ -48,6 +48,8 @@ pub trait Regressor<T: Real, const N: usize, const P: usize> {
 ///
 /// The Coulomb column is the [`SignShape`] of the chosen [`VelocitySource`]: the textbook form is
 /// the hard sign of the measured velocity.
+///
+/// In files: `velocity`, `sign`.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct MassCoulombViscous<T> {
     velocity: VelocitySource,

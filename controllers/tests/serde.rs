@@ -238,6 +238,11 @@ proptest! {
         prop_assert!(valid(config, MultiAxisConfig::validate));
         round_trip(&config);
     }
+
+    #[test]
+    fn mass_coulomb_viscous_round_trips(velocity in velocity_source(), sign in sign_shape()) {
+        round_trip(&MassCoulombViscous::new(velocity, sign).unwrap());
+    }
 }
 
 /// A file as a user writes it: every key named by its unit.
@@ -284,6 +289,10 @@ fn an_invalid_value_is_rejected_naming_the_parameter() {
                     estimate_limits_n = {}\n";
     let message = rejection::<DisturbanceObserverConfig<f64>>(observer);
     assert!(message.contains("invalid `mass`: must be greater than zero"), "{message}");
+
+    let regressor = "velocity = \"measured\"\nsign = { tanh = { width_m_s = 0.0 } }\n";
+    let message = rejection::<MassCoulombViscous<f64>>(regressor);
+    assert!(message.contains("invalid `width`: must be greater than zero"), "{message}");
 
     let message = rejection::<Limits<f64>>("min = 1.0\nmax = -1.0\n");
     assert!(message.contains("invalid `min`: has its minimum above its maximum"), "{message}");
