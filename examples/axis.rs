@@ -11,9 +11,8 @@ use std::path::{Path, PathBuf};
 use clap::{Parser, ValueEnum};
 use stiction::design::PolePlacement;
 use stiction::figures::{self, Panel, Series, colours};
-use stiction::plants::{VelocityEstimatorConfig, VelocityFilter};
-use stiction::trajectories::{Sequence, Shape, Sine};
-use stiction::{Axis, AxisRecord, ErrorStats, Method, MethodDesign, SensingConfig, simulate_axis};
+use stiction::setup::PathShape;
+use stiction::{AxisRecord, ErrorStats, Method, MethodDesign, Setup};
 use stiction_core::validate;
 
 /// One axis under each chosen method along one path.
@@ -58,6 +57,8 @@ struct Args {
     /// Print the summary as one JSON object instead of the table.
     #[arg(long)]
     json: bool,
+    #[command(flatten)]
+    config: common::ConfigArgs,
 }
 
 /// The paths, as options.
@@ -89,6 +90,15 @@ enum MethodArg {
     Dither,
 }
 
+impl From<PathArg> for PathShape {
+    fn from(p: PathArg) -> Self {
+        match p {
+            PathArg::Sine => Self::Sine,
+            PathArg::Moves => Self::Moves,
+        }
+    }
+}
+
 impl From<MethodArg> for Method {
     fn from(m: MethodArg) -> Self {
         match m {
@@ -115,118 +125,114 @@ fn main() -> std::process::ExitCode {
 }
 
 fn run() -> Result<(), Box<dyn std::error::Error>> {
-    let args = common::parse::<Args>()?.args;
-    let setup = Setup::from_args(&args)?;
+    let common::Parsed { args, given } = common::parse::<Args>()?;
+    let setup = settings(&args, &given)?;
+    if args.config.print(&setup)? {
+        return Ok(());
+    }
+    let design = PolePlacement::of(&setup.actuator, setup.bandwidth())
+        .map_err(|e| common::explain(e.into()))?;
+    for warning in design.warnings(Some(setup.velocity_estimate.time_constant)) {
+        eprintln!("warning: --bandwidth-hz: {warning}");
+    }
+    setup.sensor.build().map_err(|e| common::explain(e.into()))?;
     common::check_out(&args.out)?;
     if let Some(csv) = &args.csv {
         common::check_file_folder("--csv", csv)?;
     }
     let mut methods: Vec<Method> = args.method.iter().map(|&m| m.into()).collect();
     methods.dedup();
-    let runs = methods.iter().map(|&m| setup.run(m)).collect::<Result<Vec<_>, _>>()?;
+    let runs = methods
+        .iter()
+        .map(|&method| {
+            let mut design =
+                MethodDesign::paper(&design, setup.actuator.current_limit, &setup.friction);
+            if let Some(gains) = setup.controller.gains {
+                design.pid.gains = gains;
+            }
+            let controller = design.build(method).map_err(common::explain)?;
+            let record = setup.run_axis(controller).map_err(common::explain)?;
+            let error = record.tracking(setup.path.duration / 2.0);
+            Ok(Run { method, error, record })
+        })
+        .collect::<Result<Vec<_>, Box<dyn std::error::Error>>>()?;
     let mut written = figures_of(&args.out, &runs)?;
     if let Some(csv) = &args.csv {
         written.extend(write_csv(csv, &runs)?);
     }
     let mut out = common::stdout();
     if args.json {
-        common::write_json(&mut out, &summary(&setup, &runs, &written))?;
+        common::write_json(&mut out, &summary(&setup, &design, &runs, &written))?;
     } else {
-        print_table(&mut out, &setup, &runs)?;
+        print_table(&mut out, &setup, &design, &runs)?;
         common::write_paths(&mut out, &written)?;
     }
     Ok(())
 }
 
-/// Everything a run needs, checked.
-struct Setup {
-    axis: Axis,
-    sensing: SensingConfig,
-    design: PolePlacement,
-    path: PathArg,
-    amplitude: f64,
-    path_period: f64,
-    duration: f64,
-}
-
-impl Setup {
-    fn from_args(args: &Args) -> Result<Self, Box<dyn std::error::Error>> {
-        let axis = stiction::FrictionKind::from(args.friction)
-            .axis(args.coulomb)
-            .map_err(common::explain)?;
-        let amplitude = common::checked("--amplitude", args.amplitude, validate::finite)?;
-        let path_period = common::checked("--path-period", args.path_period, validate::positive)?;
-        let duration = common::checked("--duration", args.duration, validate::positive)?;
-        let longest = stiction::Rates::MAX_TICKS as f64 * axis.actuator.period.seconds();
-        if duration > longest {
-            let message = format!("must be at most {longest} s (a record holds that much)");
-            return Err(common::OptionError { option: "--duration", message }.into());
-        }
-        let bandwidth_hz =
+/// The setup: the paper's or the file's, with the options that apply.
+fn settings(args: &Args, given: &[String]) -> Result<Setup, Box<dyn std::error::Error>> {
+    let config = &args.config;
+    let mut setup = config.setup()?;
+    let set = |option| config.applies(given, option);
+    if set("--friction") || set("--coulomb") {
+        let kind = stiction::FrictionKind::from(args.friction);
+        setup.friction = kind.build(args.coulomb).map_err(common::explain)?;
+    }
+    if set("--path") {
+        setup.path.shape = args.path.into();
+    }
+    if set("--amplitude") {
+        setup.path.amplitude = common::checked("--amplitude", args.amplitude, validate::finite)?;
+    }
+    if set("--path-period") {
+        setup.path.period = common::checked("--path-period", args.path_period, validate::positive)?;
+    }
+    if set("--duration") {
+        setup.path.duration = common::checked("--duration", args.duration, validate::positive)?;
+    }
+    let longest = stiction::Rates::MAX_TICKS as f64 * setup.actuator.period.seconds();
+    if setup.path.duration > longest {
+        let message = format!("must be at most {longest} s (a record holds that much)");
+        return Err(common::OptionError { option: "--duration", message }.into());
+    }
+    args.sensor.apply(config, given, &mut setup);
+    if set("--bandwidth-hz") {
+        setup.controller.bandwidth =
             common::checked("--bandwidth-hz", args.bandwidth_hz, validate::positive)?;
-        let velocity_filter =
+    }
+    if set("--velocity-filter") {
+        setup.velocity_estimate.time_constant =
             common::checked("--velocity-filter", args.velocity_filter, validate::positive)?;
-        let design = PolePlacement::of(&axis.actuator, 2.0 * std::f64::consts::PI * bandwidth_hz)?;
-        for warning in design.warnings(Some(velocity_filter)) {
-            eprintln!("warning: --bandwidth-hz: {warning}");
-        }
-        let sensing = SensingConfig {
-            position: args.sensor.config(),
-            velocity: VelocityEstimatorConfig {
-                period: axis.actuator.period.seconds(),
-                filter: VelocityFilter::FirstOrder { time_constant: velocity_filter },
-            },
-        };
-        sensing.position.build().map_err(|e| common::explain(e.into()))?;
-        Ok(Self { axis, sensing, design, path: args.path, amplitude, path_period, duration })
     }
-
-    fn run(&self, method: Method) -> Result<Run, Box<dyn std::error::Error>> {
-        let design = MethodDesign::paper(
-            &self.design,
-            self.axis.actuator.current_limit,
-            &self.axis.friction,
-        );
-        let controller = design.build(method).map_err(common::explain)?;
-        let (a, t) = (self.amplitude, self.path_period);
-        let record = match self.path {
-            PathArg::Sine => {
-                let sine = Sine::builder(a, t).build()?;
-                simulate_axis(&self.axis, &self.sensing, controller, &sine, self.duration)
-            }
-            PathArg::Moves => {
-                let shape = Shape::MinimumJerk { duration: t };
-                let moves = Sequence::<f64, 6>::new(0.0)?
-                    .move_to(a, shape)?
-                    .dwell(t)?
-                    .move_to(-a, shape)?
-                    .dwell(t)?
-                    .move_to(0.0, shape)?
-                    .dwell(t)?;
-                simulate_axis(&self.axis, &self.sensing, controller, &moves, self.duration)
-            }
-        }
-        .map_err(common::explain)?;
-        let error = record.tracking(self.duration / 2.0);
-        Ok(Run { method, error, record })
-    }
+    Ok(setup)
 }
 
-fn print_table(out: &mut impl Write, setup: &Setup, runs: &[Run]) -> io::Result<()> {
-    let a = &setup.axis.actuator;
+fn print_table(
+    out: &mut impl Write,
+    setup: &Setup,
+    design: &PolePlacement,
+    runs: &[Run],
+) -> io::Result<()> {
+    let a = &setup.actuator;
+    let axis = setup.axis();
+    let path = &setup.path;
     writeln!(
         out,
         "one axis: {} kg, {} N/A, {} friction F_c = {} N; {} path of {} mm, {} s; bandwidth {:.1} Hz",
         a.mass,
         a.force_constant,
-        setup.axis.friction_name(),
-        setup.axis.coulomb(),
-        setup.path.to_possible_value().map(|v| v.get_name().to_owned()).unwrap_or_default(),
-        setup.amplitude * 1e3,
-        setup.path_period,
-        setup.design.bandwidth() / (2.0 * std::f64::consts::PI),
+        axis.friction_name(),
+        axis.coulomb(),
+        serde_json::to_value(path.shape)
+            .ok()
+            .and_then(|v| v.as_str().map(str::to_owned))
+            .unwrap_or_default(),
+        path.amplitude * 1e3,
+        path.period,
+        design.bandwidth() / (2.0 * std::f64::consts::PI),
     )?;
-    writeln!(out, "tracking error over the second half ({} s):\n", setup.duration / 2.0)?;
+    writeln!(out, "tracking error over the second half ({} s):\n", path.duration / 2.0)?;
     writeln!(out, "{:<22} {:>12} {:>12}", "method", "max mm", "rms mm")?;
     for r in runs {
         writeln!(
@@ -240,7 +246,12 @@ fn print_table(out: &mut impl Write, setup: &Setup, runs: &[Run]) -> io::Result<
     Ok(())
 }
 
-fn summary(setup: &Setup, runs: &[Run], written: &[PathBuf]) -> serde_json::Value {
+fn summary(
+    setup: &Setup,
+    design: &PolePlacement,
+    runs: &[Run],
+    written: &[PathBuf],
+) -> serde_json::Value {
     let rows: Vec<_> = runs
         .iter()
         .map(|r| {
@@ -252,12 +263,8 @@ fn summary(setup: &Setup, runs: &[Run], written: &[PathBuf]) -> serde_json::Valu
         })
         .collect();
     serde_json::json!({
-        "mass_kg": setup.axis.actuator.mass,
-        "force_constant_n_per_a": setup.axis.actuator.force_constant,
-        "friction": setup.axis.friction_name().to_lowercase(),
-        "coulomb_n": setup.axis.coulomb(),
-        "bandwidth_rad_s": setup.design.bandwidth(),
-        "duration_s": setup.duration,
+        "setup": setup,
+        "bandwidth_rad_s": design.bandwidth(),
         "runs": rows,
         "files": written,
     })

@@ -18,6 +18,8 @@ use stiction::{CircleRun, CircleScenario, Comparison, paper};
 struct Args {
     #[command(flatten)]
     circle: common::CircleArgs,
+    #[command(flatten)]
+    config: common::ConfigArgs,
     /// Folder for the figures.
     #[arg(long, default_value = "out/circle")]
     out: PathBuf,
@@ -37,7 +39,11 @@ fn main() -> std::process::ExitCode {
 
 fn run() -> Result<(), Box<dyn std::error::Error>> {
     let common::Parsed { args, given } = common::parse::<Args>()?;
-    let scenario = args.circle.scenario()?;
+    let setup = args.circle.apply(&args.config, &given, args.config.setup()?)?;
+    if args.config.print(&setup)? {
+        return Ok(());
+    }
+    let scenario = common::circle_scenario(&setup, common::period_from_file(&args.config, &given))?;
     common::check_out(&args.out)?;
     // Created before the run, so that a bad path fails at once, not after the simulation.
     let csv = args.csv.as_ref().map(|path| create_csv(path)).transpose()?;

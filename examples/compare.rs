@@ -34,6 +34,11 @@ struct Args {
     /// Seed of the sensor noise.
     #[arg(long, default_value_t = 1)]
     seed: u64,
+    /// With a file, the comparison runs on its axis: its actuator, sensor seed, controller
+    /// design, circle, and its own friction model (scaled by the friction conditions) in place
+    /// of the three presets.
+    #[command(flatten)]
+    config: common::ConfigArgs,
 }
 
 fn main() -> std::process::ExitCode {
@@ -41,12 +46,27 @@ fn main() -> std::process::ExitCode {
 }
 
 fn run() -> Result<(), Box<dyn std::error::Error>> {
-    let args = common::parse::<Args>()?.args;
-    let mut comparison = MethodComparison::paper();
-    comparison.circle.measured_revolutions = revolutions(&comparison.circle, args.revolutions)?;
-    comparison.circle.sensor.seed = args.seed;
+    let common::Parsed { args, given } = common::parse::<Args>()?;
+    let mut setup = args.config.setup()?;
+    if args.config.applies(&given, "--revolutions") {
+        setup.circle.measured_revolutions = args.revolutions;
+    }
+    if args.config.applies(&given, "--seed") {
+        setup.sensor.seed = args.seed;
+    }
+    if args.config.print(&setup)? {
+        return Ok(());
+    }
+    let circle = common::circle_scenario(&setup, common::period_from_file(&args.config, &given))?;
+    let mut comparison = MethodComparison {
+        circle,
+        own_friction: args.config.config.is_some(),
+        ..MethodComparison::paper()
+    };
+    comparison.circle.measured_revolutions =
+        revolutions(&comparison.circle, comparison.circle.measured_revolutions)?;
     common::check_out(&args.out)?;
-    let cases = comparison.cases();
+    let cases = comparison.cases().map_err(common::explain)?;
 
     let start = Instant::now();
     let progress = ProgressBar::new(cases.len() as u64).with_style(ProgressStyle::with_template(

@@ -42,7 +42,7 @@ fn main() -> std::process::ExitCode {
 
 fn run() -> Result<(), Box<dyn std::error::Error>> {
     let common::Parsed { args, given } = common::parse::<Args>()?;
-    let base = args.circle.scenario()?;
+    let base = common::circle_of(&args.circle)?;
     common::check_out(&args.out)?;
     // The base must track, or every row inherits the failure.
     let comparison = base.compare().map_err(common::explain)?;

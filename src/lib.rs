@@ -38,6 +38,7 @@ mod error;
 pub mod identification;
 pub mod measured_log;
 pub mod paper;
+pub mod setup;
 pub mod simulation;
 
 pub use error::Error;
@@ -47,6 +48,7 @@ pub use paper::{
     EstimateScenario, FrictionKind, Method, MethodComparison, MethodController, MethodDesign,
     NominalFriction, PathKind, PointToPoint, tuning,
 };
+pub use setup::Setup;
 #[cfg(feature = "figures")]
 pub use simulation::figures;
 pub use simulation::{

@@ -185,3 +185,55 @@ fn axis_rejects_bad_options_and_writes_what_it_says() {
     assert!(text.starts_with("time_s,reference_m,"));
     assert!(out.join("tracking_error.svg").is_file());
 }
+
+#[test]
+fn a_configuration_file_is_read_printed_and_checked_by_key() {
+    let folder = scratch("config");
+    // --print-config writes the current settings: the defaults with the options applied.
+    let printed = run("circle", &["--print-config", "--coulomb", "0.3"]);
+    assert!(printed.status.success(), "{}", printed.stderr);
+    let setup = stiction::Setup::from_toml(&printed.stdout).expect("a valid file");
+    assert_eq!(setup.friction, stiction::FrictionKind::Stribeck.build(0.3).unwrap());
+    assert_eq!(printed.stdout, setup.to_commented_toml());
+    let file = folder.join("axis.toml");
+    std::fs::write(&file, &printed.stdout).expect("scratch file");
+    let file = file.to_str().expect("utf-8");
+    // The file's settings reach every example that takes one; an option overrides the file.
+    for example in ["circle", "compare", "axis"] {
+        let reread = run(example, &["--config", file, "--print-config"]);
+        assert!(reread.status.success(), "{example}: {}", reread.stderr);
+        let reread = stiction::Setup::from_toml(&reread.stdout).expect("valid");
+        assert_eq!(reread.friction, setup.friction, "{example}");
+        let overridden = run(example, &["--config", file, "--seed", "9", "--print-config"]);
+        assert!(stiction::Setup::from_toml(&overridden.stdout).unwrap().sensor.seed == 9);
+    }
+    // Each fault names the key's path (or the file), in one line.
+    let bad = |name: &str, text: &str| {
+        let path = folder.join(name);
+        std::fs::write(&path, text).expect("scratch file");
+        path.to_str().expect("utf-8").to_owned()
+    };
+    for (text, key) in [
+        ("[actuator]\nmass_g = 1.0\n", "actuator.mass_g: unknown field"),
+        ("[controller]\nbandwidth_hz = -2.0\n", "controller.bandwidth_hz: must be greater"),
+        ("[friction]\nmodel = \"magic\"\n", "friction.model: unknown variant"),
+        (
+            "[friction]\nmodel = \"coulomb\"\ncoulomb_n = -1.0\nviscous_n_s_per_m = 0.0\n",
+            "invalid `coulomb`",
+        ),
+        ("[sensor]\nnoise_std_m = 1.0\n", "sensor: missing field"),
+        ("[circle]\nperiod_s = 0.01\n", "circle.period_s: must be at least"),
+        ("not toml [\n", "not TOML"),
+    ] {
+        let path = bad("bad.toml", text);
+        for example in ["circle", "axis", "compare"] {
+            if key.starts_with("circle.") && example == "axis" {
+                continue; // the axis example has no circle
+            }
+            let line = assert_rejected(example, &["--config", &path], "--config");
+            assert!(line.contains(key), "{example} {text:?}: {line}");
+        }
+    }
+    let missing = folder.join("missing.toml");
+    assert_rejected("circle", &["--config", missing.to_str().expect("utf-8")], "--config");
+}

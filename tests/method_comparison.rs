@@ -22,7 +22,7 @@ use stiction::{
 
 #[test]
 fn the_matrix_holds_every_case_once() {
-    let cases = MethodComparison::paper().cases();
+    let cases = MethodComparison::paper().cases().unwrap();
     let distinct: HashSet<String> = cases.iter().map(|c| format!("{c:?}")).collect();
     assert_eq!(cases.len(), 2 * 3 * 4 * 7);
     assert_eq!(distinct.len(), cases.len());

@@ -106,7 +106,9 @@ fn same_seed_same_result_other_seed_other_noise() {
         CircleScenario { circle_period: 0.5, ..CircleScenario::paper() }.with_sensor(5e-6, 2e-6);
     let a = noisy.run(stiction::Method::ReversedIntegral).unwrap();
     let b = noisy.run(stiction::Method::ReversedIntegral).unwrap();
-    let c = CircleScenario { sensor: PositionSensorConfig { seed: 7, ..noisy.sensor }, ..noisy }.run(stiction::Method::ReversedIntegral).unwrap();
+    let c = CircleScenario { sensor: PositionSensorConfig { seed: 7, ..noisy.sensor }, ..noisy }
+        .run(stiction::Method::ReversedIntegral)
+        .unwrap();
     assert_eq!(a.record, b.record);
     assert_ne!(a.record.joint_measured, c.record.joint_measured);
 }

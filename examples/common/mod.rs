@@ -49,6 +49,68 @@ pub struct Parsed<T> {
     pub given: Vec<String>,
 }
 
+impl<T> Parsed<T> {
+    /// Whether the command line gave `option` (`--name`).
+    pub fn gave(&self, option: &str) -> bool {
+        gave(&self.given, option)
+    }
+}
+
+/// Whether `given` (as in [`Parsed::given`]) holds `option` (`--name`).
+pub fn gave(given: &[String], option: &str) -> bool {
+    given.iter().any(|g| g == option || g.strip_prefix(option).is_some_and(|r| r.starts_with(' ')))
+}
+
+/// `--config FILE` and `--print-config`: the settings from a file, and the settings as one.
+#[derive(Debug, Clone, Default, clap::Args)]
+pub struct ConfigArgs {
+    /// Read the settings from this TOML file (write a complete one with --print-config);
+    /// options given on the command line override it.
+    #[arg(long, value_name = "FILE.toml")]
+    pub config: Option<PathBuf>,
+    /// Print the settings (defaults, the file, then the options) as a complete, commented TOML
+    /// file and exit.
+    #[arg(long)]
+    pub print_config: bool,
+}
+
+impl ConfigArgs {
+    /// The file's setup, or the paper's without a file.
+    ///
+    /// # Errors
+    /// The file cannot be read or is not a valid setup, naming `--config` and the key.
+    pub fn setup(&self) -> Result<stiction::Setup, OptionError> {
+        match &self.config {
+            None => Ok(stiction::Setup::paper()),
+            Some(path) => stiction::Setup::load(path).map_err(|e| {
+                let message = match e {
+                    stiction::setup::SetupError::Io { .. } => e.to_string(),
+                    _ => format!("{}: {e}", path.display()),
+                };
+                OptionError::new("--config", message)
+            }),
+        }
+    }
+
+    /// Prints `setup` as a commented TOML file when `--print-config` was given; returns whether
+    /// it did (the example then ends).
+    ///
+    /// # Errors
+    /// Writing to stdout.
+    pub fn print(&self, setup: &stiction::Setup) -> io::Result<bool> {
+        if self.print_config {
+            stdout().write_all(setup.to_commented_toml().as_bytes())?;
+        }
+        Ok(self.print_config)
+    }
+
+    /// Whether a command-line option should set its value: always without a file (the option's
+    /// default is the paper's), only when given with one.
+    pub fn applies(&self, given: &[String], option: &str) -> bool {
+        self.config.is_none() || gave(given, option)
+    }
+}
+
 /// Parses the command line. `--help` and `--version` print and exit as usual; a usage error
 /// (unknown option, a value that is not a number) becomes a one-line error.
 ///
@@ -247,6 +309,19 @@ pub struct SensorArgs {
 }
 
 impl SensorArgs {
+    /// Sets `setup`'s sensor from the options that apply (see [`ConfigArgs::applies`]).
+    pub fn apply(&self, config: &ConfigArgs, given: &[String], setup: &mut stiction::Setup) {
+        if config.applies(given, "--resolution") {
+            setup.sensor.resolution = self.resolution;
+        }
+        if config.applies(given, "--noise") {
+            setup.sensor.noise_std = self.noise;
+        }
+        if config.applies(given, "--seed") {
+            setup.sensor.seed = self.seed;
+        }
+    }
+
     /// The position sensor of these options (validated where it is built).
     pub fn config(&self) -> stiction::plants::PositionSensorConfig<f64> {
         stiction::plants::PositionSensorConfig {
@@ -361,28 +436,73 @@ pub struct CircleArgs {
 }
 
 impl CircleArgs {
-    /// The scenario, checked; a warning on stderr for a bandwidth beyond the pole placement's
-    /// range. The library validates the friction level and the sensor when it builds them.
+    /// `setup` with the options the command line gave (all of them without a file: see
+    /// [`ConfigArgs::applies`]) applied. The library validates the friction level and the
+    /// sensor when it builds them.
     ///
     /// # Errors
-    /// A period too short or too long, a bandwidth that is not positive, an invalid friction
-    /// level.
-    pub fn scenario(&self) -> Result<CircleScenario, Box<dyn std::error::Error>> {
-        let base = CircleScenario::paper();
-        let period = checked("--period", self.period, validate::positive)?;
-        let shortest = min_measured_time() / base.measured_revolutions;
-        check_measured("--period", period, shortest, " s")?;
-        let bandwidth_hz = checked("--bandwidth-hz", self.bandwidth_hz, validate::positive)?;
-        let scenario = CircleScenario {
-            circle_period: period,
-            sensor: self.sensor.config(),
-            bandwidth: 2.0 * std::f64::consts::PI * bandwidth_hz,
-            ..base.with_friction(self.friction.into(), self.coulomb).map_err(explain)?
-        };
-        check_duration("--period", period, scenario.duration())?;
-        warn_design(&scenario)?;
-        Ok(scenario)
+    /// A bandwidth or a period that is not positive, an invalid friction level.
+    pub fn apply(
+        &self,
+        config: &ConfigArgs,
+        given: &[String],
+        mut setup: stiction::Setup,
+    ) -> Result<stiction::Setup, Box<dyn std::error::Error>> {
+        let set = |option| config.applies(given, option);
+        if set("--friction") || set("--coulomb") {
+            let kind = FrictionKind::from(self.friction);
+            setup.friction = kind.build(self.coulomb).map_err(explain)?;
+        }
+        if set("--period") {
+            setup.circle.period = checked("--period", self.period, validate::positive)?;
+        }
+        self.sensor.apply(config, given, &mut setup);
+        if set("--bandwidth-hz") {
+            setup.controller.bandwidth =
+                checked("--bandwidth-hz", self.bandwidth_hz, validate::positive)?;
+        }
+        Ok(setup)
     }
+}
+
+/// The circle scenario of `args` alone (the examples without `--config`).
+///
+/// # Errors
+/// As [`CircleArgs::apply`] and [`circle_scenario`].
+pub fn circle_of(args: &CircleArgs) -> Result<CircleScenario, Box<dyn std::error::Error>> {
+    let setup = args.apply(&ConfigArgs::default(), &[], stiction::Setup::paper())?;
+    circle_scenario(&setup, false)
+}
+
+/// Whether the circle's period comes from `--config`'s file (for messages): a file was given and
+/// `--period` was not.
+pub fn period_from_file(config: &ConfigArgs, given: &[String]) -> bool {
+    config.config.is_some() && !gave(given, "--period")
+}
+
+/// The circle scenario of `setup`, checked: the measured stretch long enough, the run short
+/// enough to record; a warning on stderr for a design the sampled loop does not deliver. A
+/// period from the file is named by its key under `--config`.
+///
+/// # Errors
+/// A period too short or too long for the experiment.
+pub fn circle_scenario(
+    setup: &stiction::Setup,
+    from_file: bool,
+) -> Result<CircleScenario, Box<dyn std::error::Error>> {
+    let scenario = setup.circle_scenario();
+    let rename = |e: OptionError| {
+        if from_file {
+            OptionError::new("--config", format!("circle.period_s: {}", e.message))
+        } else {
+            e
+        }
+    };
+    let shortest = min_measured_time() / scenario.measured_revolutions;
+    check_measured("--period", scenario.circle_period, shortest, " s").map_err(rename)?;
+    check_duration("--period", scenario.circle_period, scenario.duration()).map_err(rename)?;
+    warn_design(&scenario)?;
+    Ok(scenario)
 }
 
 /// Warns on stderr, naming `--bandwidth-hz`, about what the sampled loop of the scenario's

@@ -21,8 +21,10 @@ use serde::Serialize;
 use stiction_kinematics::{ParallelMechanism, ThreePrps, ThreePrpsParams};
 use stiction_trajectories::{Sequence, Shape, Trajectory};
 
+use super::friction::scaled;
 use super::{CircleScenario, FrictionKind, Method, MethodDesign, constants as paper};
 use crate::Error;
+use crate::simulation::Axis;
 use crate::simulation::{ErrorStats, Record, radial_errors};
 
 /// The path the plate follows.
@@ -187,7 +189,7 @@ pub struct CaseResult {
 /// ```
 /// use stiction::{Case, Condition, FrictionKind, Method, MethodComparison, PathKind};
 /// let comparison = MethodComparison::paper();
-/// assert_eq!(comparison.cases().len(), 168);
+/// assert_eq!(comparison.cases()?.len(), 168);
 /// let case = |method| Case {
 ///     path: PathKind::Circle,
 ///     friction: FrictionKind::Coulomb,
@@ -212,6 +214,10 @@ pub struct MethodComparison {
     pub sensor_resolution: f64,
     /// Sensor noise (standard deviation) of [`Condition::Sensor`], m.
     pub sensor_noise: f64,
+    /// Compare on the circle axis's own friction model (scaled by the conditions) instead of
+    /// the [`FRICTIONS`](Self::FRICTIONS) presets at its Coulomb level: the comparison of one's
+    /// own, e.g. identified, axis.
+    pub own_friction: bool,
 }
 
 impl MethodComparison {
@@ -228,15 +234,32 @@ impl MethodComparison {
             point_to_point: PointToPoint::paper(),
             sensor_resolution: paper::SENSOR_RESOLUTION,
             sensor_noise: 1e-6,
+            own_friction: false,
         }
     }
 
+    /// The friction models compared: [`FRICTIONS`](Self::FRICTIONS), or the circle axis's own.
+    ///
+    /// # Errors
+    /// An own model the comparison has no kind for (Dahl).
+    pub fn frictions(&self) -> Result<Vec<FrictionKind>, Error> {
+        if !self.own_friction {
+            return Ok(Self::FRICTIONS.to_vec());
+        }
+        let kind = FrictionKind::of(&self.circle.axis.friction)
+            .ok_or(Error::Scenario("the comparison supports no Dahl friction"))?;
+        Ok(vec![kind])
+    }
+
     /// Every case: paths × friction models × conditions × methods.
-    #[must_use]
-    pub fn cases(&self) -> Vec<Case> {
+    ///
+    /// # Errors
+    /// As [`frictions`](Self::frictions).
+    pub fn cases(&self) -> Result<Vec<Case>, Error> {
         let mut cases = Vec::new();
+        let frictions = self.frictions()?;
         for path in PathKind::ALL {
-            for friction in Self::FRICTIONS {
+            for &friction in &frictions {
                 for condition in Condition::ALL {
                     for method in Method::ALL {
                         cases.push(Case { path, friction, condition, method });
@@ -244,7 +267,7 @@ impl MethodComparison {
                 }
             }
         }
-        cases
+        Ok(cases)
     }
 
     /// The circle scenario of `case`: its friction kind, the plant's level and the sensor.
@@ -256,8 +279,14 @@ impl MethodComparison {
             Condition::Sensor => (self.sensor_resolution, self.sensor_noise),
             _ => (0.0, 0.0),
         };
-        let level = self.nominal_coulomb() * case.condition.friction_scale();
-        Ok(self.circle.with_friction(case.friction, level)?.with_sensor(resolution, noise_std))
+        let scale = case.condition.friction_scale();
+        let circle = if self.own_friction {
+            let friction = scaled(&self.circle.axis.friction, scale)?;
+            CircleScenario { axis: Axis { friction, ..self.circle.axis }, ..self.circle }
+        } else {
+            self.circle.with_friction(case.friction, self.nominal_coulomb() * scale)?
+        };
+        Ok(circle.with_sensor(resolution, noise_std))
     }
 
     /// The nominal Coulomb level, N: that of the circle's friction.
@@ -272,7 +301,11 @@ impl MethodComparison {
     /// An invalid axis, bandwidth or nominal friction level.
     pub fn design(&self, case: &Case) -> Result<MethodDesign, Error> {
         let pole = self.circle.pole_placement()?;
-        let nominal = case.friction.build(self.nominal_coulomb())?;
+        let nominal = if self.own_friction {
+            self.circle.axis.friction
+        } else {
+            case.friction.build(self.nominal_coulomb())?
+        };
         Ok(MethodDesign::paper(&pole, self.circle.axis.actuator.current_limit, &nominal))
     }
 

@@ -2,7 +2,9 @@
 
 use serde::Serialize;
 use stiction_controllers::FrictionMap;
-use stiction_plants::{CoulombConfig, Friction, KarnoppConfig, LuGreConfig, StribeckConfig};
+use stiction_plants::{
+    CoulombConfig, DahlConfig, Friction, KarnoppConfig, LuGreConfig, StribeckConfig,
+};
 
 use crate::Error;
 use crate::simulation::Axis;
@@ -39,6 +41,18 @@ impl FrictionKind {
         })
     }
 
+    /// The kind of `friction`'s model; `None` for Dahl's, which has no preset here.
+    #[must_use]
+    pub fn of(friction: &Friction<f64>) -> Option<Self> {
+        match friction {
+            Friction::Coulomb(_) => Some(Self::Coulomb),
+            Friction::Stribeck(_) => Some(Self::Stribeck),
+            Friction::Karnopp(_) => Some(Self::Karnopp),
+            Friction::LuGre(_) => Some(Self::LuGre),
+            Friction::Dahl(_) => None,
+        }
+    }
+
     /// The paper's axis ([`actuator`](super::actuator)) with this model at Coulomb level
     /// `coulomb` (N).
     ///
@@ -47,6 +61,51 @@ impl FrictionKind {
     pub fn axis(self, coulomb: f64) -> Result<Axis, Error> {
         Ok(Axis { actuator: super::actuator(), friction: self.build(coulomb)? })
     }
+}
+
+/// `friction` with every force parameter times `scale` (its levels, its viscous coefficient and
+/// its bristle stiffness and damping; velocities unchanged), as the presets scale with their
+/// level: the comparison's friction conditions.
+///
+/// # Errors
+/// A scale that makes a parameter invalid (negative or not finite).
+pub fn scaled(friction: &Friction<f64>, scale: f64) -> Result<Friction<f64>, Error> {
+    let map = |s: StribeckConfig<f64>| StribeckConfig {
+        coulomb: s.coulomb * scale,
+        stiction: s.stiction * scale,
+        viscous: s.viscous * scale,
+        ..s
+    };
+    Ok(match friction {
+        Friction::Coulomb(m) => {
+            let c = m.config();
+            CoulombConfig { coulomb: c.coulomb * scale, viscous: c.viscous * scale }.build()?.into()
+        }
+        Friction::Stribeck(m) => map(m.config()).build()?.into(),
+        Friction::Karnopp(m) => {
+            let k = m.config();
+            KarnoppConfig { map: map(k.map), ..k }.build()?.into()
+        }
+        Friction::Dahl(m) => {
+            let d = m.config();
+            DahlConfig { coulomb: d.coulomb * scale, stiffness: d.stiffness * scale }
+                .build()?
+                .into()
+        }
+        Friction::LuGre(m) => {
+            let l = m.config();
+            LuGreConfig {
+                coulomb: l.coulomb * scale,
+                stiction: l.stiction * scale,
+                stiffness: l.stiffness * scale,
+                damping: l.damping * scale,
+                viscous: l.viscous * scale,
+                ..l
+            }
+            .build()?
+            .into()
+        }
+    })
 }
 
 /// The friction a model-based compensator assumes for a joint: the plant's friction kind at its
