@@ -13,19 +13,35 @@ pub struct Series {
     pub points: Vec<(f64, f64)>,
     /// Line colour.
     pub colour: RGBColor,
-    /// Dashed (for references and commands) or solid.
-    pub dashed: bool,
+    /// How the points are drawn.
+    pub stroke: Stroke,
+}
+
+/// How a series is drawn.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Stroke {
+    /// A solid line through the points.
+    Solid,
+    /// A dashed line (for references and commands).
+    Dashed,
+    /// A dot at each point (for measured samples).
+    Dots,
 }
 
 impl Series {
     /// A solid line.
     pub fn line(label: impl Into<String>, points: Vec<(f64, f64)>, colour: RGBColor) -> Self {
-        Self { label: label.into(), points, colour, dashed: false }
+        Self { label: label.into(), points, colour, stroke: Stroke::Solid }
     }
 
     /// A dashed line.
     pub fn dashed(label: impl Into<String>, points: Vec<(f64, f64)>, colour: RGBColor) -> Self {
-        Self { dashed: true, ..Self::line(label, points, colour) }
+        Self { stroke: Stroke::Dashed, ..Self::line(label, points, colour) }
+    }
+
+    /// A dot at each point.
+    pub fn dots(label: impl Into<String>, points: Vec<(f64, f64)>, colour: RGBColor) -> Self {
+        Self { stroke: Stroke::Dots, ..Self::line(label, points, colour) }
     }
 }
 
@@ -167,10 +183,11 @@ fn draw_panel<B: DrawingBackend>(
         // Width 1: plotters draws wider, nearly vertical segments with spurious spikes.
         let style = ShapeStyle::from(&series.colour).stroke_width(1);
         let colour = series.colour;
-        let drawn = if series.dashed {
-            chart.draw_series(DashedLineSeries::new(series.points.iter().copied(), 6, 4, style))
-        } else {
-            chart.draw_series(LineSeries::new(series.points.iter().copied(), style))
+        let points = series.points.iter().copied();
+        let drawn = match series.stroke {
+            Stroke::Solid => chart.draw_series(LineSeries::new(points, style)),
+            Stroke::Dashed => chart.draw_series(DashedLineSeries::new(points, 6, 4, style)),
+            Stroke::Dots => chart.draw_series(points.map(|p| Circle::new(p, 1, style.filled()))),
         };
         let drawn = drawn.map_err(plot_error)?;
         // An empty label keeps a line out of the legend (a second line of the same meaning).

@@ -100,6 +100,36 @@ const POORLY_DETERMINED: f64 = 0.1;
 /// given.
 const ASYMMETRY_FLOOR: f64 = 0.01;
 
+/// One differentiated sample of a log as the fit sees it: the velocity and the friction force
+/// `K_t i - m a` for a given mass, both through the fit's smoothing.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FrictionSample {
+    /// Velocity, m/s.
+    pub velocity: f64,
+    /// Friction force, N (positive opposing positive motion).
+    pub force: f64,
+}
+
+/// The friction force against velocity in `log` for a moving mass `mass` (kg), as
+/// [`identify`] differentiates and smooths it: the points a fitted map should pass through.
+///
+/// # Errors
+/// As [`identify`] for the configuration and the log's form.
+pub fn friction_samples(
+    log: &Log<'_>,
+    config: &IdentifyConfig,
+    mass: f64,
+) -> Result<Vec<FrictionSample>, IdentifyError> {
+    let filter = config.validate()?;
+    let samples = Samples::new(log, config, &filter)?;
+    Ok((0..samples.len())
+        .map(|k| FrictionSample {
+            velocity: samples.velocity[k],
+            force: samples.smoothed_force[k] - mass * samples.acceleration[k],
+        })
+        .collect())
+}
+
 /// Identifies the axis logged in `log`.
 ///
 /// # Errors
