@@ -34,6 +34,7 @@ pub use stiction_trajectories as trajectories;
 
 mod csv_number;
 pub mod design;
+pub mod dynamics;
 mod error;
 pub mod identification;
 pub mod measured_log;

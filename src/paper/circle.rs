@@ -16,6 +16,7 @@ use stiction_trajectories::{Circle, Trajectory};
 use super::{FrictionKind, Method, MethodDesign, constants as paper, tuning};
 use crate::Error;
 use crate::design::PolePlacement;
+use crate::dynamics::Dynamics;
 use crate::simulation::{
     Axis, ClosedLoop, Drive, ErrorStats, RadialSample, Record, SensingConfig, Travel, peak_angles,
     radial_errors,
@@ -43,6 +44,9 @@ pub struct CircleScenario {
     pub bandwidth: f64,
     /// Time constant of the velocity estimate's low-pass filter, s.
     pub velocity_filter: f64,
+    /// Six independent axes (the default), or one coupled rigid body (see
+    /// [`coupled_plant`](Self::coupled_plant)).
+    pub dynamics: Dynamics,
 }
 
 impl CircleScenario {
@@ -65,6 +69,7 @@ impl CircleScenario {
             seed: 1,
             bandwidth: tuning::PAPER_BANDWIDTH,
             velocity_filter: 1e-3,
+            dynamics: Dynamics::Decoupled,
         }
     }
 
@@ -186,6 +191,9 @@ impl CircleScenario {
         C: Controller<f64>,
         P: Trajectory<Scalar = f64, Point = Vector3<f64>>,
     {
+        if self.dynamics == Dynamics::Coupled {
+            return self.simulate_coupled(mechanism, path, duration, controller);
+        }
         let mut closed_loop = ClosedLoop::new(mechanism, path, self.rates(), |joint, start| {
             Drive::new(controller()?, self.axis.build()?, &self.sensing(joint), start)
         })?;
@@ -193,12 +201,12 @@ impl CircleScenario {
     }
 
     /// The paper's multi-rate schedule ([`paper::rates`]) at this axis's control period.
-    fn rates(&self) -> crate::simulation::Rates {
+    pub(crate) fn rates(&self) -> crate::simulation::Rates {
         let ticks = paper::CONTROL_TICKS_PER_HOST_PERIOD;
         crate::simulation::Rates::new(self.axis.actuator.period, ticks, ticks)
     }
 
-    fn sensing(&self, joint: usize) -> SensingConfig {
+    pub(crate) fn sensing(&self, joint: usize) -> SensingConfig {
         SensingConfig {
             position: PositionSensorConfig {
                 resolution: self.resolution,

@@ -7,6 +7,7 @@
 mod circle;
 mod comparison;
 mod constants;
+mod coupled;
 mod estimate;
 mod friction;
 mod methods;

@@ -14,14 +14,15 @@
 //! one-period lag (the path is known in advance).
 
 use core::num::NonZeroUsize;
-use nalgebra::{Isometry3, SVector, Translation3, UnitQuaternion, Vector3, Vector6};
-use stiction_controllers::{Controller, Reference};
+use nalgebra::Vector3;
+use stiction_controllers::Controller;
 
-use stiction_core::{ConfigError, ErrorKind, Period, validate};
-use stiction_kinematics::{ForwardConfig, Joints, ParallelMechanism};
+use stiction_core::{ConfigError, ErrorKind, Period};
+use stiction_kinematics::ParallelMechanism;
 use stiction_plants::FrictionModel;
-use stiction_trajectories::{FineInterpolator, HermiteInterpolator, Trajectory};
+use stiction_trajectories::Trajectory;
 
+use super::host::{Host, record_ticks, try_array};
 use super::{Drive, Record};
 use crate::Error;
 
@@ -94,14 +95,7 @@ impl Rates {
 /// at a fixed orientation.
 pub struct ClosedLoop<C, F, M, P> {
     drives: [Drive<C, F>; 6],
-    mechanism: M,
-    path: P,
-    orientation: UnitQuaternion<f64>,
-    interpolator: HermiteInterpolator<Vector6<f64>>,
-    rates: Rates,
-    forward: ForwardConfig<f64>,
-    measured_pose: Isometry3<f64>,
-    tick: usize,
+    host: Host<M, P>,
 }
 
 impl<C, F, M, P> ClosedLoop<C, F, M, P>
@@ -123,31 +117,13 @@ where
         rates: Rates,
         mut make_drive: impl FnMut(usize, f64) -> Result<Drive<C, F>, Error>,
     ) -> Result<Self, Error> {
-        let orientation = mechanism.home().rotation;
-        let start_pose = pose(path.sample(0.0).position, orientation);
-        let start = mechanism.inverse(&start_pose)?;
+        let (host, start) = Host::new(mechanism, path, rates)?;
         let drives = try_array(|joint| {
             let drive = make_drive(joint, start[joint])?;
-            // The loop's clock and each actuator's integration period must be one and the same.
-            if drive.actuator().config().period != rates.control_period {
-                let other = "control_period";
-                return Err(ConfigError::new("period", ErrorKind::Mismatch { other }).into());
-            }
+            check_period(drive.actuator().config().period, rates)?;
             Ok(drive)
         })?;
-        let interpolator = HermiteInterpolator::new(rates.coarse_period(), start)?;
-        let forward = ForwardConfig::new(1e-12, 20)?;
-        Ok(Self {
-            drives,
-            mechanism,
-            path,
-            orientation,
-            interpolator,
-            rates,
-            forward,
-            measured_pose: start_pose,
-            tick: 0,
-        })
+        Ok(Self { drives, host })
     }
 
     /// The drives, joint by joint.
@@ -161,83 +137,27 @@ where
     /// A `duration` that is negative, not finite or above [`Rates::max_duration`] (its record
     /// would not fit in memory); a commanded pose out of reach (the path leaves the workspace).
     pub fn run(&mut self, duration: f64) -> Result<Record, Error> {
-        validate::non_negative("duration", duration)?;
-        validate::at_most("duration", duration, self.rates.max_duration())?;
-        // At most MAX_TICKS (plus rounding): the cast cannot saturate.
-        let ticks = (duration / self.rates.control_period.seconds()).round() as usize;
-        let mut record =
-            Record::with_capacity(ticks, ticks / self.rates.control_ticks_per_forward + 1);
-        for _ in 0..ticks {
-            self.step(&mut record)?;
-        }
-        Ok(record)
+        record_ticks(self.host.rates(), duration, |record| self.step(record))
     }
 
-    /// One control tick, with a coarse update first when one is due.
+    /// One control tick.
     fn step(&mut self, record: &mut Record) -> Result<(), Error> {
-        let rates = self.rates;
-        let phase = self.tick % rates.control_ticks_per_coarse;
-        let time = self.tick as f64 * rates.control_period.seconds();
-        if phase == 0 {
-            self.push_coarse(time + rates.coarse_period())?;
-        }
-        let fraction = phase as f64 / rates.control_ticks_per_coarse as f64;
-        let command = self.interpolator.sample(fraction);
-        let ticks = core::array::from_fn(|joint| {
-            let reference = Reference::new(
-                command.position[joint],
-                command.velocity[joint],
-                command.acceleration[joint],
-            );
-            self.drives[joint].tick(&reference)
-        });
+        let command = self.host.command()?;
+        let ticks =
+            core::array::from_fn(|joint| self.drives[joint].tick(&command.reference(joint)));
         let friction = core::array::from_fn(|joint| self.drives[joint].actuator().friction_force());
-        record.push_joints(time, &command, &ticks, friction);
-        if self.tick % rates.control_ticks_per_forward == 0 {
-            let measured = Joints::from(ticks.map(|t| t.measurement.position));
-            self.record_plate(record, time, &measured);
-        }
-        self.tick += 1;
+        self.host.finish(record, &command, &ticks, friction);
         Ok(())
-    }
-
-    /// Inverse kinematics and joint velocities of the path at `time`, pushed to the interpolator.
-    fn push_coarse(&mut self, time: f64) -> Result<(), Error> {
-        let sample = self.path.sample(time);
-        let (joints, jacobian) =
-            self.mechanism.inverse_with_jacobian(&pose(sample.position, self.orientation))?;
-        self.mechanism.joint_limits().check(&joints)?;
-        let twist = SVector::<f64, 6>::new(
-            sample.velocity.x,
-            sample.velocity.y,
-            sample.velocity.z,
-            0.0,
-            0.0,
-            0.0,
-        );
-        self.interpolator.push(joints, jacobian * twist);
-        Ok(())
-    }
-
-    /// The plate pose from the measured joints, warm-started from the last one. A joint reading
-    /// the forward kinematics cannot resolve keeps the last pose (and is counted).
-    fn record_plate(&mut self, record: &mut Record, time: f64, measured: &Joints<f64>) {
-        match self.mechanism.forward_geometric(measured, &self.measured_pose, &self.forward) {
-            Ok(solution) => self.measured_pose = solution.pose,
-            Err(_) => record.forward_failures += 1,
-        }
-        let reference = self.path.sample(time).position;
-        record.push_plate(time, reference, self.measured_pose.translation.vector);
     }
 }
 
-/// The plate's pose with its centre at `position` and the given orientation.
-fn pose(position: Vector3<f64>, orientation: UnitQuaternion<f64>) -> Isometry3<f64> {
-    Isometry3::from_parts(Translation3::from(position), orientation)
-}
-
-/// Builds `[T; 6]` from a fallible constructor.
-fn try_array<T>(mut make: impl FnMut(usize) -> Result<T, Error>) -> Result<[T; 6], Error> {
-    let items = [make(0)?, make(1)?, make(2)?, make(3)?, make(4)?, make(5)?];
-    Ok(items)
+/// The loop's clock and each actuator's integration period must be one and the same: a
+/// [`ConfigError`] naming `period` otherwise.
+pub(crate) fn check_period(period: Period<f64>, rates: Rates) -> Result<(), Error> {
+    if period == rates.control_period() {
+        Ok(())
+    } else {
+        let other = "control_period";
+        Err(ConfigError::new("period", ErrorKind::Mismatch { other }).into())
+    }
 }

@@ -29,14 +29,68 @@ pub struct Tick {
     pub state: State<f64>,
 }
 
-/// A controller closed around an actuator through sensors, stepped once per control period.
+/// A controller reading its joint through sensors: what a drive is without its actuator, so
+/// that six of them can share one coupled plant
+/// ([`CoupledLoop`](crate::simulation::CoupledLoop)).
 #[derive(Debug, Clone)]
-pub struct Drive<C, F> {
+pub struct Servo<C> {
     controller: C,
-    actuator: Actuator<f64, F>,
     sensor: PositionSensor<f64>,
     velocity: VelocityEstimator<f64>,
     period: Period<f64>,
+}
+
+impl<C: Controller<f64>> Servo<C> {
+    /// A servo running every `period`, its joint at rest at `position` (m).
+    ///
+    /// # Errors
+    /// An invalid sensor configuration, or a velocity estimate whose sample period is not
+    /// `period` (a [`ConfigError`] naming `period`).
+    pub fn new(
+        controller: C,
+        sensing: &SensingConfig,
+        period: Period<f64>,
+        position: f64,
+    ) -> Result<Self, Error> {
+        if sensing.velocity.period != period.seconds() {
+            let other = "control_period";
+            return Err(ConfigError::new("period", ErrorKind::Mismatch { other }).into());
+        }
+        let mut servo = Self {
+            controller,
+            sensor: sensing.position.build()?,
+            velocity: sensing.velocity.build()?,
+            period,
+        };
+        // Prime the velocity estimate so that the first difference starts from rest here.
+        let first = servo.sensor.measure(position);
+        servo.velocity.update(first);
+        Ok(servo)
+    }
+
+    /// Measures the joint at its true `position` (m) and runs the controller: what it measured
+    /// and what it commands for the next period.
+    pub fn control(
+        &mut self,
+        position: f64,
+        reference: &Reference<f64>,
+    ) -> (Measurement<f64>, Output<f64>) {
+        let position = self.sensor.measure(position);
+        let measurement = Measurement::new(position, self.velocity.update(position));
+        (measurement, self.controller.step(reference, &measurement, self.period))
+    }
+
+    /// The controller.
+    pub fn controller(&self) -> &C {
+        &self.controller
+    }
+}
+
+/// A controller closed around an actuator through sensors, stepped once per control period.
+#[derive(Debug, Clone)]
+pub struct Drive<C, F> {
+    servo: Servo<C>,
+    actuator: Actuator<f64, F>,
 }
 
 impl<C: Controller<f64>, F: FrictionModel<f64>> Drive<C, F> {
@@ -52,37 +106,20 @@ impl<C: Controller<f64>, F: FrictionModel<f64>> Drive<C, F> {
         position: f64,
     ) -> Result<Self, Error> {
         actuator.reset(State { position, velocity: 0.0 });
-        let period = actuator.config().period;
-        if sensing.velocity.period != period.seconds() {
-            let other = "control_period";
-            return Err(ConfigError::new("period", ErrorKind::Mismatch { other }).into());
-        }
-        let mut drive = Self {
-            controller,
-            actuator,
-            sensor: sensing.position.build()?,
-            velocity: sensing.velocity.build()?,
-            period,
-        };
-        // Prime the velocity estimate so that the first difference starts from rest here.
-        let first = drive.sensor.measure(position);
-        drive.velocity.update(first);
-        Ok(drive)
+        let servo = Servo::new(controller, sensing, actuator.config().period, position)?;
+        Ok(Self { servo, actuator })
     }
 
     /// Measures, controls, and advances the actuator one period.
     pub fn tick(&mut self, reference: &Reference<f64>) -> Tick {
-        let state = self.actuator.state();
-        let position = self.sensor.measure(state.position);
-        let measurement = Measurement::new(position, self.velocity.update(position));
-        let output = self.controller.step(reference, &measurement, self.period);
+        let (measurement, output) = self.servo.control(self.actuator.state().position, reference);
         let state = self.actuator.step(output.command);
         Tick { measurement, output, state }
     }
 
     /// The controller.
     pub fn controller(&self) -> &C {
-        &self.controller
+        self.servo.controller()
     }
 
     /// The actuator.

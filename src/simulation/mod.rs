@@ -5,9 +5,11 @@
 
 mod axis;
 mod closed_loop;
+mod coupled_loop;
 mod drive;
 #[cfg(feature = "figures")]
 pub mod figures;
+mod host;
 mod metrics;
 mod record;
 mod single_axis;
@@ -15,7 +17,8 @@ mod time_series;
 
 pub use axis::Axis;
 pub use closed_loop::{ClosedLoop, Rates};
-pub use drive::{Drive, SensingConfig, Tick};
+pub use coupled_loop::CoupledLoop;
+pub use drive::{Drive, SensingConfig, Servo, Tick};
 pub use metrics::{
     ErrorStats, RadialSample, Travel, angular_distance, distance_to_multiple, peak_angles,
     radial_errors,

@@ -1,0 +1,71 @@
+//! The circle (and every scenario built on its plant) on the coupled rigid body.
+
+use nalgebra::Vector3;
+use stiction_controllers::Controller;
+use stiction_core::{ConfigError, ErrorKind};
+use stiction_kinematics::ThreePrps;
+use stiction_plants::{CoupledConfig, CoupledPlant, Friction, JointConfig};
+use stiction_trajectories::Trajectory;
+
+use super::CircleScenario;
+use crate::Error;
+use crate::dynamics::{Disc, PrpsBody, PrpsBodyConfig, STANDARD_GRAVITY};
+use crate::simulation::{CoupledLoop, Record, Servo};
+
+impl CircleScenario {
+    /// The coupled plant of this scenario's axis: [`Disc::paper`] on `mechanism`, the joints'
+    /// masses [`matched`](PrpsBodyConfig::matched) to the axis's mass at home, standard
+    /// gravity, every joint with the axis's force constant, current limit and friction, at the
+    /// axis's period and sub-steps.
+    ///
+    /// # Errors
+    /// A [`ConfigError`] naming `damping` or `load` if the axis has either (the coupled plant
+    /// has neither: viscous damping belongs in its friction, the load is gravity's), or naming
+    /// what the body or the plant rejects (a friction model that is not a static map, ...).
+    pub fn coupled_plant(
+        &self,
+        mechanism: &ThreePrps<f64>,
+    ) -> Result<CoupledPlant<f64, PrpsBody, Friction<f64>, 6>, Error> {
+        let actuator = self.axis.actuator_config();
+        if actuator.damping != 0.0 {
+            return Err(ConfigError::new("damping", ErrorKind::OutOfRange).into());
+        }
+        if actuator.load != 0.0 {
+            return Err(ConfigError::new("load", ErrorKind::OutOfRange).into());
+        }
+        let masses =
+            PrpsBodyConfig::matched(mechanism, Disc::paper(), actuator.mass, STANDARD_GRAVITY)?;
+        let body = PrpsBody::new(*mechanism, masses)?;
+        let joint = JointConfig {
+            force_constant: actuator.force_constant,
+            current_limit: actuator.current_limit,
+        };
+        let config = CoupledConfig {
+            joints: [joint; 6],
+            period: actuator.period,
+            substeps: actuator.substeps,
+        };
+        Ok(CoupledPlant::new(config, body, [self.axis.friction; 6])?)
+    }
+
+    /// [`simulate_path`](Self::simulate_path) on the [`coupled_plant`](Self::coupled_plant).
+    pub(crate) fn simulate_coupled<C, P>(
+        &self,
+        mechanism: ThreePrps<f64>,
+        path: P,
+        duration: f64,
+        mut controller: impl FnMut() -> Result<C, Error>,
+    ) -> Result<Record, Error>
+    where
+        C: Controller<f64>,
+        P: Trajectory<Scalar = f64, Point = Vector3<f64>>,
+    {
+        let plant = self.coupled_plant(&mechanism)?;
+        let period = self.axis.actuator.period;
+        let mut coupled =
+            CoupledLoop::new(mechanism, path, self.rates(), plant, |joint, start| {
+                Servo::new(controller()?, &self.sensing(joint), period, start)
+            })?;
+        coupled.run(duration)
+    }
+}
