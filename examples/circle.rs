@@ -9,6 +9,7 @@ use std::io::{self, Write};
 use std::path::PathBuf;
 
 use clap::Parser;
+use stiction::dynamics::Dynamics;
 use stiction::figures::{self, Panel, Series, colours};
 use stiction::{CircleRun, CircleScenario, Comparison, paper};
 
@@ -29,6 +30,10 @@ struct Args {
     /// friction force (`j0_reference_m`, ..., `j5_friction_n`).
     #[arg(long, value_name = "FILE")]
     csv: Option<PathBuf>,
+    /// The joints' plant: six independent axes, or one coupled rigid body (the plate couples
+    /// the joints, gravity loads the vertical ones).
+    #[arg(long, default_value = "decoupled")]
+    dynamics: Dynamics,
 }
 
 fn main() -> std::process::ExitCode {
@@ -37,7 +42,7 @@ fn main() -> std::process::ExitCode {
 
 fn run() -> Result<(), Box<dyn std::error::Error>> {
     let common::Parsed { args, given } = common::parse::<Args>()?;
-    let scenario = args.circle.scenario()?;
+    let scenario = CircleScenario { dynamics: args.dynamics, ..args.circle.scenario()? };
     common::check_out(&args.out)?;
     // Created before the run, so that a bad path fails at once, not after the simulation.
     let csv = args.csv.as_ref().map(|path| create_csv(path)).transpose()?;
@@ -88,6 +93,13 @@ fn print_table(
         scenario.resolution * 1e6,
         scenario.noise_std * 1e6,
     )?;
+    if scenario.dynamics != Dynamics::Decoupled {
+        writeln!(
+            out,
+            "dynamics: {} (one rigid body: the plate couples the joints, gravity loads the vertical ones)",
+            scenario.dynamics
+        )?;
+    }
     let gains = scenario.pid_config().map_err(io::Error::other)?.gains;
     writeln!(
         out,
