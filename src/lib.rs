@@ -51,8 +51,8 @@ pub use paper::{
 #[cfg(feature = "figures")]
 pub use simulation::figures;
 pub use simulation::{
-    AXIS_CSV_HEADER, Axis, AxisRecord, AxisSample, ClosedLoop, Drive, ErrorStats, PlateSample,
-    RadialSample, Rates, Record, SensingConfig, Tick, Travel, angular_distance,
+    AXIS_CSV_HEADER, Axis, AxisRecord, AxisSample, ClosedLoop, CoupledLoop, Drive, ErrorStats,
+    PlateSample, RadialSample, Rates, Record, SensingConfig, Servo, Tick, Travel, angular_distance,
     distance_to_multiple, peak_angles, radial_errors, simulate_axis, time_series_header,
     write_time_series,
 };

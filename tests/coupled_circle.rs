@@ -1,0 +1,140 @@
+//! The circle on the coupled rigid body: the coupled loop against the decoupled one, and
+//! gravity on the vertical joints.
+
+use stiction::controllers::{Pid, PidConfig};
+use stiction::dynamics::{Dynamics, PrpsBody};
+use stiction::plants::{
+    Actuator, CoupledConfig, CoupledPlant, IndependentMasses, JointConfig, PositionSensorConfig,
+    RigidBody, StribeckConfig, VelocityEstimatorConfig, VelocityFilter,
+};
+use stiction::{
+    CircleScenario, ClosedLoop, CoupledLoop, Drive, FrictionKind, Method, Record, SensingConfig,
+    Servo, paper,
+};
+
+fn coupled() -> CircleScenario {
+    CircleScenario { dynamics: Dynamics::Coupled, ..CircleScenario::paper() }
+}
+
+fn column(series: &[[f64; 6]], joint: usize) -> Vec<f64> {
+    Record::joint(series, joint).collect()
+}
+
+fn sensing() -> SensingConfig {
+    SensingConfig {
+        position: PositionSensorConfig::ideal(),
+        velocity: VelocityEstimatorConfig { period: 1e-3, filter: VelocityFilter::Difference },
+    }
+}
+
+fn pid() -> Pid<f64> {
+    Pid::new(PidConfig::new(2606.0, 1.09e5, 20.7)).unwrap()
+}
+
+/// The coupled loop on six independent masses is the decoupled loop: the same host, sensing
+/// and controllers, and a plant that is six actuators up to the plant's documented
+/// differences (rounding, and Heun splits: a joint's stop splits the sub-step of the joints
+/// still moving, a local error of Heun's order each; `plants/tests/coupled.rs` bounds them).
+/// Measured over 500 ms (the ramp-in, carriages reversing): 1.0e-11 m. The tolerance 1e-9 m is
+/// a hundred times that and far below what an error of the loop's assembly would give (a
+/// tick of delay on a carriage at 9 mm/s: 9 um).
+#[test]
+fn the_coupled_loop_on_independent_masses_is_the_decoupled_loop() {
+    let mechanism = CircleScenario::mechanism().unwrap();
+    let scenario = CircleScenario::paper();
+    let circle = || scenario.circle(&mechanism).unwrap();
+    let friction = StribeckConfig::paper(0.4).build().unwrap();
+    let actuator = paper::actuator();
+    let mut decoupled = ClosedLoop::new(mechanism, circle(), paper::rates(), |_, start| {
+        Drive::new(pid(), Actuator::new(actuator, friction)?, &sensing(), start)
+    })
+    .unwrap();
+    let joint = JointConfig::paper();
+    let config = CoupledConfig { joints: [joint; 6], ..CoupledConfig::paper() };
+    let body = IndependentMasses::new([actuator.mass; 6]).unwrap();
+    let plant = CoupledPlant::new(config, body, [friction; 6]).unwrap();
+    let period = actuator.period;
+    let mut coupled = CoupledLoop::new(mechanism, circle(), paper::rates(), plant, |_, start| {
+        Servo::new(pid(), &sensing(), period, start)
+    })
+    .unwrap();
+    let (a, b) = (decoupled.run(0.5).unwrap(), coupled.run(0.5).unwrap());
+    assert_eq!(a.time, b.time);
+    assert_eq!(a.joint_reference, b.joint_reference);
+    let mut worst: f64 = 0.0;
+    for (x, y) in a.joint_measured.iter().zip(&b.joint_measured) {
+        for j in 0..6 {
+            worst = worst.max((x[j] - y[j]).abs());
+        }
+    }
+    let travel = a.joint_measured.iter().map(|x| x[0].abs()).fold(0.0, f64::max);
+    assert!(travel > 1e-3, "the carriages moved: {travel} m");
+    assert!(worst < 1e-9, "joints differ by {worst:e} m");
+    assert_eq!(coupled.plant().faults(), 0);
+}
+
+/// At the paper's friction the plate's weight on a vertical stage, with the stage's own (0.475 N
+/// at home), is below the breakaway force (0.6 N): stiction carries it, the vertical joints never
+/// move and their controllers never act.
+#[test]
+fn stiction_holds_the_vertical_joints_at_the_papers_friction() {
+    let body = PrpsBody::paper();
+    let weight = body.gravity(&nalgebra::SVector::zeros());
+    for j in 3..6 {
+        // The body's masses: 40 g of plate in thirds and 35.1 g of stage, at 9.81 m/s^2.
+        approx::assert_abs_diff_eq!(weight[j], (0.04 / 3.0 + 0.0351) * 9.81, epsilon = 1e-3);
+    }
+    let run = coupled().run(Method::Pid).unwrap();
+    for j in 3..6 {
+        assert!(column(&run.record.joint_measured, j).iter().all(|&w| w == 0.0));
+        assert!(column(&run.record.joint_command, j).iter().all(|&i| i == 0.0));
+    }
+}
+
+/// With lighter friction (F_c = 0.2 N, stiction 0.3 N) the vertical stages sag under their load
+/// until the PID's integrator has learned the holding current (0.594 A at 0.8 N/A, a fifth of
+/// the 3 A limit): they sag about 0.1 mm in the first 20 ms, the integral reaches the lower
+/// edge of the stiction band, `(0.475 - 0.3) N / K_t = 0.22 A`, within 0.1 s, and from the
+/// measured revolution on (after 2 s) the joints hunt within 50 um of the command, their
+/// command inside the band `(0.475 +- 0.3) N / K_t` around the holding current, where friction
+/// can hold them.
+#[test]
+fn the_pid_integrator_learns_the_holding_current() {
+    let scenario = coupled().with_friction(FrictionKind::Stribeck, 0.2).unwrap();
+    let run = scenario.run(Method::Pid).unwrap();
+    let record = &run.record;
+    let measured = scenario.measure_from();
+    let start = record.time.iter().position(|&t| t >= measured).unwrap();
+    let weight = PrpsBody::paper().gravity(&nalgebra::SVector::zeros());
+    for j in 3..6 {
+        let position = column(&record.joint_measured, j);
+        let command = column(&record.joint_command, j);
+        let integral = column(&record.joint_integral, j);
+        let sag = position[..20].iter().copied().fold(0.0, f64::min);
+        assert!(sag < -5e-5, "joint {j} sagged {sag} m");
+        let learned = integral.iter().position(|&i| i >= (weight[j] - 0.3) / 0.8).unwrap();
+        assert!(learned < 100, "joint {j}: {learned} ms to learn");
+        let hunt = position[start..].iter().map(|w| w.abs()).fold(0.0, f64::max);
+        assert!(hunt < 5e-5, "joint {j} hunts {hunt} m");
+        let mean = command[start..].iter().sum::<f64>() / (command.len() - start) as f64;
+        let band = 0.3 / 0.8;
+        assert!((mean - weight[j] / 0.8).abs() < band, "joint {j}: mean command {mean} A");
+    }
+    assert!(run.travel.tracked());
+}
+
+/// The coupled circle's table: the reversed integral's advantage survives the coupling.
+#[test]
+fn the_reversed_integral_beats_the_pid_on_the_coupled_plant() {
+    let comparison = coupled().compare().unwrap();
+    println!(
+        "coupled: PID {:.4} / {:.4} mm, reversed {:.4} / {:.4} mm, ratios {:.2} / {:.2}",
+        comparison.pid.radial.max * 1e3,
+        comparison.pid.radial.rms * 1e3,
+        comparison.reversed.radial.max * 1e3,
+        comparison.reversed.radial.rms * 1e3,
+        comparison.max_ratio(),
+        comparison.rms_ratio()
+    );
+    assert!(comparison.max_ratio() > 2.0 && comparison.rms_ratio() > 2.0);
+}
