@@ -4,7 +4,8 @@
 use approx::assert_abs_diff_eq;
 use nalgebra::{Isometry3, SVector};
 use proptest::prelude::*;
-use stiction::dynamics::{Disc, JointMatrix, PrpsBody, PrpsBodyConfig};
+use stiction::controllers::{Regressor, RegressorSignals};
+use stiction::dynamics::{Disc, JointMatrix, PrpsBody, PrpsBodyConfig, PrpsRegressor};
 use stiction::kinematics::{ParallelMechanism, ThreePrps, apply_twist};
 use stiction::plants::{
     Actuator, ActuatorConfig, Axes, Coulomb, CoulombConfig, CoupledConfig, CoupledPlant,
@@ -255,4 +256,44 @@ fn configuration_errors_name_the_parameter() {
     let heavy = Disc { mass: 0.1, ..Disc::paper() };
     let err = PrpsBodyConfig::matched(&robot, heavy, 0.044, 9.81).unwrap_err();
     assert_eq!(err.parameter, "effective_mass");
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(128))]
+
+    /// The regressor is the model: `Y a = M q_r'' + C q_r' + g + F_c sgn(q') + F_v q'` for a
+    /// random plate, joint masses and friction, at random signals. Both sides are sums of a few
+    /// dozen products of the same terms, rounded differently: a relative 1e-12 of the largest
+    /// term (about 1e3 times the unit roundoff) bounds the difference.
+    #[test]
+    fn the_regressor_is_linear_in_the_models_parameters(
+        offsets in unit(),
+        plate in (0.0..0.1f64, 0.02..0.08f64, 0.0..0.01f64),
+        masses in proptest::array::uniform6(0.01..0.1f64),
+        friction in proptest::array::uniform6(0.0..1.0f64),
+        signals in proptest::array::uniform3(proptest::array::uniform6(-1.0..1.0f64)),
+    ) {
+        let Some((_, q)) = reachable(offsets) else { return Ok(()) };
+        let (mass, radius, thickness) = plate;
+        let config = PrpsBodyConfig { plate: Disc { mass, radius, thickness }, joint_masses: masses, gravity: 9.81 };
+        let body = PrpsBody::new(mechanism(), config).unwrap();
+        let [qd, qr_d, qr_dd] = signals.map(Joints::from);
+        let (qd, qr_d, qr_dd) = (qd * 0.1, qr_d * 0.1, qr_dd * 20.0);
+        let (coulomb, viscous) = (friction, friction.map(|f| 0.4 * f));
+        let a = PrpsRegressor::parameters(&body, coulomb, viscous);
+        let regressor = PrpsRegressor::new(body.clone());
+        let y = regressor.regressor(&RegressorSignals {
+            position: q,
+            velocity: qd,
+            command_velocity: qr_d,
+            reference_velocity: qr_d,
+            reference_acceleration: qr_dd,
+        });
+        let friction = Joints::from_fn(|j, _| coulomb[j] * qd[j].signum() + viscous[j] * qd[j]);
+        let inertial = body.mass_matrix(&q) * qr_dd;
+        let coriolis = body.coriolis_matrix(&q, &qd) * qr_d;
+        let model = inertial + coriolis + body.gravity(&q) + friction;
+        let scale = inertial.amax().max(coriolis.amax()).max(body.gravity(&q).amax()).max(friction.amax());
+        prop_assert!((y * a - model).amax() <= 1e-12 * scale, "{} vs {}", y * a, model);
+    }
 }

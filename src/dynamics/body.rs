@@ -222,6 +222,12 @@ impl PrpsBody {
         self.coriolis_from(pose, &inverse, qd)
     }
 
+    /// The plate's pose and `J^-1` at `q` (forward kinematics as for the model), or `None`
+    /// where forward kinematics fails.
+    pub(crate) fn kinematics(&self, q: &Joints<f64>) -> Option<(Isometry3<f64>, JointMatrix)> {
+        self.frame(q).map(|frame| (frame.pose, frame.inverse))
+    }
+
     /// The frame at `q`: the memo if `q` is the last joint vector solved, else forward
     /// kinematics from the last pose.
     fn frame(&self, q: &Joints<f64>) -> Option<Frame> {
