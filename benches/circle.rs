@@ -1,4 +1,4 @@
-//! The whole circle simulation (six drives with plant sub-steps, 8 ms kinematics, 1 ms forward
+//! The whole circle simulation, decoupled and coupled (six drives with plant sub-steps, 8 ms kinematics, 1 ms forward
 //! kinematics, recording): time per simulated second is the reported time divided by the
 //! simulated duration printed in the benchmark's name.
 //!
@@ -8,6 +8,7 @@ use std::hint::black_box;
 use std::time::Duration;
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
+use stiction::dynamics::Dynamics;
 use stiction::{CircleScenario, Method};
 
 fn circle(c: &mut Criterion) {
@@ -23,6 +24,14 @@ fn circle(c: &mut Criterion) {
         .throughput(Throughput::Elements(simulated_ms));
     for (name, law) in [("pid_2s", Method::Pid), ("reversed_2s", Method::ReversedIntegral)] {
         group.bench_function(name, |b| b.iter(|| black_box(scenario.run(law).unwrap()).radial.max));
+    }
+    // The same runs on one coupled rigid body (forward kinematics and the contact problem in
+    // every sub-step), beside the decoupled ones.
+    let coupled = CircleScenario { dynamics: Dynamics::Coupled, ..scenario };
+    for (name, law) in
+        [("coupled_pid_2s", Method::Pid), ("coupled_reversed_2s", Method::ReversedIntegral)]
+    {
+        group.bench_function(name, |b| b.iter(|| black_box(coupled.run(law).unwrap()).radial.max));
     }
     group.finish();
 }

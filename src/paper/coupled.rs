@@ -1,4 +1,15 @@
 //! The circle (and every scenario built on its plant) on the coupled rigid body.
+//!
+//! What changes against six independent axes: at home every joint still moves 0.044 kg when
+//! the others are held (the masses are matched so), but the plate couples the joints (a
+//! carriage's neighbours feel -6.7 g of its acceleration, and off home the carriages and the
+//! vertical stages couple too), and gravity loads each vertical stage with 0.475 N (its own
+//! 35.1 g and a third of the 40 g plate), a holding current of 0.594 A at 0.8 N/A, a fifth of
+//! the 3 A limit. Under the paper's friction (stiction 0.6 N) stiction carries that load: the
+//! vertical joints never move and need no current. Under lighter friction (F_c = 0.2 N,
+//! stiction 0.3 N) they sag about 0.1 mm in the first 20 ms, the PID's integrator has learned
+//! the holding current within 0.1 s (well inside the circle's ramp-in), and the joints then
+//! hunt within 50 um (tests/coupled_circle.rs).
 
 use nalgebra::Vector3;
 use stiction_controllers::Controller;
