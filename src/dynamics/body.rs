@@ -256,13 +256,13 @@ impl PrpsBody {
         let twist: Twist<f64> = inverse * qd;
         let (_, rate) = self.mechanism.jacobian_with_rate(pose, &twist).ok()?;
         let lambda = self.task_mass(pose);
+        // C_x - Lambda J^-1 J', with C_x = diag(0, [omega]x I_w).
         let mut task = -lambda * inverse * rate;
         let omega = Vector3::new(twist[3], twist[4], twist[5]);
         let euler = omega.cross_matrix() * lambda.fixed_view::<3, 3>(3, 3);
-        let mut block = task.fixed_view_mut::<3, 3>(3, 3);
-        block += euler;
-        task = inverse.transpose() * task * inverse;
-        Some(task)
+        let mut rotational = task.fixed_view_mut::<3, 3>(3, 3);
+        rotational += euler;
+        Some(inverse.transpose() * task * inverse)
     }
 
     /// The generalized weight of the plate on the joints, `J^-T [0, 0, m g, 0, 0, 0]`, and of
