@@ -49,7 +49,8 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
     let common::Parsed { args, given } = common::parse::<Args>()?;
     let mut setup = args.config.setup()?;
     if args.config.applies(&given, "--revolutions") {
-        setup.circle.measured_revolutions = args.revolutions;
+        setup.circle.measured_revolutions =
+            revolutions(&setup.circle_scenario(), args.revolutions)?;
     }
     if args.config.applies(&given, "--seed") {
         setup.sensor.seed = args.seed;
@@ -58,13 +59,11 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
         return Ok(());
     }
     let circle = common::circle_scenario(&setup, common::period_from_file(&args.config, &given))?;
-    let mut comparison = MethodComparison {
+    let comparison = MethodComparison {
         circle,
         own_friction: args.config.config.is_some(),
         ..MethodComparison::paper()
     };
-    comparison.circle.measured_revolutions =
-        revolutions(&comparison.circle, comparison.circle.measured_revolutions)?;
     common::check_out(&args.out)?;
     let cases = comparison.cases().map_err(common::explain)?;
 

@@ -34,6 +34,7 @@ pub use stiction_trajectories as trajectories;
 
 mod csv_number;
 pub mod design;
+pub mod dynamics;
 mod error;
 pub mod identification;
 pub mod measured_log;
@@ -52,8 +53,8 @@ pub use setup::Setup;
 #[cfg(feature = "figures")]
 pub use simulation::figures;
 pub use simulation::{
-    AXIS_CSV_HEADER, Axis, AxisRecord, AxisSample, ClosedLoop, Drive, ErrorStats, PlateSample,
-    RadialSample, Rates, Record, SensingConfig, Tick, Travel, angular_distance,
+    AXIS_CSV_HEADER, Axis, AxisRecord, AxisSample, ClosedLoop, CoupledLoop, Drive, ErrorStats,
+    PlateSample, RadialSample, Rates, Record, SensingConfig, Servo, Tick, Travel, angular_distance,
     distance_to_multiple, peak_angles, radial_errors, simulate_axis, time_series_header,
     write_time_series,
 };

@@ -16,6 +16,7 @@ use stiction_trajectories::{Circle, Trajectory};
 use super::{FrictionKind, Method, MethodDesign, constants as paper, tuning};
 use crate::Error;
 use crate::design::PolePlacement;
+use crate::dynamics::Dynamics;
 use crate::simulation::{
     Axis, ClosedLoop, Drive, ErrorStats, RadialSample, Record, SensingConfig, Travel, peak_angles,
     radial_errors,
@@ -42,6 +43,9 @@ pub struct CircleScenario {
     pub gains: Option<Gains<f64>>,
     /// Time constant of the velocity estimate's low-pass filter, s.
     pub velocity_filter: f64,
+    /// Six independent axes (the default), or one coupled rigid body (see
+    /// [`coupled_plant`](Self::coupled_plant)).
+    pub dynamics: Dynamics,
 }
 
 impl CircleScenario {
@@ -63,6 +67,7 @@ impl CircleScenario {
             bandwidth: tuning::PAPER_BANDWIDTH,
             gains: None,
             velocity_filter: 1e-3,
+            dynamics: Dynamics::Decoupled,
         }
     }
 
@@ -190,6 +195,9 @@ impl CircleScenario {
         C: Controller<f64>,
         P: Trajectory<Scalar = f64, Point = Vector3<f64>>,
     {
+        if self.dynamics == Dynamics::Coupled {
+            return self.simulate_coupled(mechanism, path, duration, controller);
+        }
         let mut closed_loop = ClosedLoop::new(mechanism, path, self.rates(), |joint, start| {
             Drive::new(controller()?, self.axis.build()?, &self.sensing(joint), start)
         })?;
@@ -197,12 +205,12 @@ impl CircleScenario {
     }
 
     /// The paper's multi-rate schedule ([`paper::rates`]) at this axis's control period.
-    fn rates(&self) -> crate::simulation::Rates {
+    pub(crate) fn rates(&self) -> crate::simulation::Rates {
         let ticks = paper::CONTROL_TICKS_PER_HOST_PERIOD;
         crate::simulation::Rates::new(self.axis.actuator.period, ticks, ticks)
     }
 
-    fn sensing(&self, joint: usize) -> SensingConfig {
+    pub(crate) fn sensing(&self, joint: usize) -> SensingConfig {
         SensingConfig {
             position: PositionSensorConfig {
                 seed: self.sensor.seed.wrapping_add(joint as u64),

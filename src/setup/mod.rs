@@ -273,7 +273,8 @@ impl Setup {
         }
     }
 
-    /// The circle experiment of this setup (every joint with this axis and sensor).
+    /// The circle experiment of this setup (every joint with this axis and sensor; the
+    /// decoupled dynamics).
     #[must_use]
     pub fn circle_scenario(&self) -> CircleScenario {
         CircleScenario {
@@ -285,6 +286,7 @@ impl Setup {
             bandwidth: self.bandwidth(),
             gains: self.controller.gains,
             velocity_filter: self.velocity_estimate.time_constant,
+            ..CircleScenario::paper()
         }
     }
 
