@@ -11,9 +11,20 @@ use stiction_plants::{
 use stiction_trajectories::Trajectory;
 
 use super::Experiment;
+use crate::design::PolePlacement;
 use crate::simulation::{Axis, AxisSample, SensingConfig, simulate_axis};
 use crate::tuning::paper_design;
 use crate::{Error, LogColumns, MeasuredLog};
+
+/// The control period of [`AxisSimulation::stiff`], s: 10 kHz.
+pub const STIFF_PERIOD: f64 = 1e-4;
+
+/// The integration sub-steps per period of [`AxisSimulation::stiff`]: 10 us steps, a
+/// fiftieth of the period of the loop's 250 Hz poles.
+pub const STIFF_SUBSTEPS: u32 = 10;
+
+/// The pole-placement bandwidth of [`AxisSimulation::stiff`], rad/s: 250 Hz.
+pub const STIFF_BANDWIDTH: f64 = 2.0 * core::f64::consts::PI * 250.0;
 
 /// One simulated axis under a PID: what [`record`](Self::record) and
 /// [`record_experiment`](Self::record_experiment) run.
@@ -45,6 +56,44 @@ impl AxisSimulation {
             sensing: SensingConfig { position: sensor, velocity },
             pid: paper_design().pid_config(actuator.current_limit),
         }
+    }
+
+    /// The loop an identification needs on the axis of `actuator` (its mass, force constant
+    /// and current limit; its period and sub-steps replaced) with `friction` and the position
+    /// sensor `sensor`: sampled at [`STIFF_PERIOD`] (10 kHz) with [`STIFF_SUBSTEPS`] sub-steps,
+    /// the velocity estimate filtered over one period, and the pole-placement PID at
+    /// [`STIFF_BANDWIDTH`] (250 Hz).
+    ///
+    /// Why so stiff: where the Stribeck curve falls with speed its slope is negative (down to
+    /// -170 N s/m at 0.7 mm/s for `F_s - F_c = 0.2 N` over `v_s = 1 mm/s`, exponent 2), and a
+    /// loop holds a constant speed there only if its damping `K_t K_D` exceeds that slope;
+    /// otherwise the axis stick-slips through the region and the log never samples the curve.
+    /// The pole placement's `K_t K_D = 3 m ω` is 207 N s/m at 250 Hz on 0.044 kg, and 250 Hz
+    /// needs a sample rate of at least 20 times that (5 kHz, see
+    /// [`PolePlacement::warnings`](crate::design::PolePlacement::warnings)): 10 kHz leaves a
+    /// factor of two. Its stiffness `K_t K_P` is 3.3e5 N/m, so the 3 A current limit is reached
+    /// at 7 um of error: fine for a sensor of a micrometre or better.
+    ///
+    /// # Errors
+    /// A [`ConfigError`](crate::controllers::ConfigError) for a non-positive mass or force
+    /// constant of `actuator`.
+    pub fn stiff(
+        actuator: ActuatorConfig<f64>,
+        friction: Friction<f64>,
+        sensor: PositionSensorConfig<f64>,
+    ) -> Result<Self, Error> {
+        let period = Period::new(STIFF_PERIOD)?;
+        let actuator = ActuatorConfig { period, substeps: STIFF_SUBSTEPS, ..actuator };
+        let velocity = VelocityEstimatorConfig {
+            period: STIFF_PERIOD,
+            filter: VelocityFilter::FirstOrder { time_constant: STIFF_PERIOD },
+        };
+        let design = PolePlacement::of(&actuator, STIFF_BANDWIDTH)?;
+        Ok(Self {
+            axis: Axis { actuator, friction },
+            sensing: SensingConfig { position: sensor, velocity },
+            pid: design.pid_config(actuator.current_limit),
+        })
     }
 
     /// The axis following `path` from rest at its start for `duration` (s) under the PID,

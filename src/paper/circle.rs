@@ -128,7 +128,20 @@ impl CircleScenario {
     /// # Errors
     /// An invalid option (a negative friction level, a non-positive period, ...).
     pub fn run(&self, method: Method) -> Result<CircleRun, Error> {
-        let design = self.design()?;
+        self.run_with_design(method, &self.design()?)
+    }
+
+    /// Runs the experiment on this scenario's plant under `method` as `design` gives it: a
+    /// design made for another axis, e.g. one identified from a log
+    /// ([`CircleScenario::design`] of a scenario on the identified axis), run on the true one.
+    ///
+    /// # Errors
+    /// As [`run`](Self::run).
+    pub fn run_with_design(
+        &self,
+        method: Method,
+        design: &MethodDesign,
+    ) -> Result<CircleRun, Error> {
         let record = self.simulate(|| design.build(method))?;
         Ok(CircleRun::new(method, self, record))
     }
@@ -138,9 +151,18 @@ impl CircleScenario {
     /// # Errors
     /// As [`run`](Self::run).
     pub fn compare(&self) -> Result<Comparison, Error> {
+        self.compare_with_design(&self.design()?)
+    }
+
+    /// The paper's two laws as `design` gives them, on this scenario's plant (see
+    /// [`run_with_design`](Self::run_with_design)).
+    ///
+    /// # Errors
+    /// As [`run`](Self::run).
+    pub fn compare_with_design(&self, design: &MethodDesign) -> Result<Comparison, Error> {
         Ok(Comparison {
-            pid: self.run(Method::Pid)?,
-            reversed: self.run(Method::ReversedIntegral)?,
+            pid: self.run_with_design(Method::Pid, design)?,
+            reversed: self.run_with_design(Method::ReversedIntegral, design)?,
         })
     }
 

@@ -18,6 +18,9 @@ pub enum CurrentTiming {
     Sampled,
 }
 
+/// The time the default window spans, s: 31 samples at 1 kHz (see [`IdentifyConfig`]).
+pub const WINDOW_SPAN: f64 = 31e-3;
+
 /// Settings of an identification. Build with [`IdentifyConfig::new`] and change fields as
 /// needed; [`identify`](super::identify) validates them.
 ///
@@ -69,6 +72,25 @@ impl IdentifyConfig {
             bristle_damping_ratio: 0.5,
             current_timing: CurrentTiming::Held,
         }
+    }
+
+    /// The defaults for a log sampled every `period` (s): those of [`new`](Self::new) with the
+    /// window spanning the same [`WINDOW_SPAN`] (31 ms) at this sample rate (the odd number of
+    /// samples nearest to it, at least `order + 2`), so that the velocity and acceleration
+    /// estimates pass the same band of the signal, and average the noise over more samples at
+    /// a faster rate. A non-positive or non-finite `period` keeps the default window (the
+    /// log's own period is checked by [`identify`](super::identify)).
+    #[must_use]
+    pub fn for_period(force_constant: f64, period: f64) -> Self {
+        let config = Self::new(force_constant);
+        let samples = WINDOW_SPAN / period;
+        if !(samples.is_finite() && samples > 0.0) {
+            return config;
+        }
+        // Nearest odd count: 2 round((n - 1) / 2) + 1, capped far beyond any useful window.
+        let half = ((samples - 1.0) / 2.0).round().clamp(0.0, 1e6) as usize;
+        let window = (2 * half + 1).max((config.order + 2) | 1);
+        Self { window, ..config }
     }
 
     /// Checks every field and builds the differentiator.

@@ -82,7 +82,7 @@ mod log;
 mod report;
 mod stribeck;
 
-pub use config::{CurrentTiming, IdentifyConfig};
+pub use config::{CurrentTiming, IdentifyConfig, WINDOW_SPAN};
 pub use differentiate::SavitzkyGolay;
 pub use error::IdentifyError;
 pub use log::Log;
