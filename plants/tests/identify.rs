@@ -590,3 +590,16 @@ fn measured_velocity_is_used() {
     let map = identify(&wrong, &sampled()).unwrap().coulomb_config().unwrap();
     assert!((map.viscous - 0.75).abs() <= 1e-2 * 0.75, "{map:?}");
 }
+
+/// The window for a sample period spans the default's 31 ms: 31 samples at 1 kHz, 311 at 10
+/// kHz (the odd count nearest 310), never below the order allows; a bad period keeps the
+/// default.
+#[test]
+fn the_window_for_a_period_spans_31_ms() {
+    assert_eq!(IdentifyConfig::for_period(0.8, 1e-3), IdentifyConfig::new(0.8));
+    assert_eq!(IdentifyConfig::for_period(0.8, 1e-4).window, 311);
+    assert_eq!(IdentifyConfig::for_period(0.8, 0.1).window, 5);
+    for bad in [0.0, -1e-3, f64::NAN] {
+        assert_eq!(IdentifyConfig::for_period(0.8, bad), IdentifyConfig::new(0.8));
+    }
+}
