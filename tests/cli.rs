@@ -237,3 +237,53 @@ fn a_configuration_file_is_read_printed_and_checked_by_key() {
     let missing = folder.join("missing.toml");
     assert_rejected("circle", &["--config", missing.to_str().expect("utf-8")], "--config");
 }
+
+#[test]
+fn identify_reads_a_log_names_its_faults_and_writes_an_axis_file() {
+    let folder = scratch("identify");
+    let out = folder.to_str().expect("utf-8");
+    assert_rejected("identify", &["--force-constant", "0.8"], "--data");
+    let missing = folder.join("missing.csv");
+    let missing = missing.to_str().expect("utf-8");
+    assert_rejected("identify", &["--data", missing, "--force-constant", "0.8"], "--data");
+    let bad = folder.join("bad.csv");
+    std::fs::write(&bad, "time_s,position_m\n0,0\n0.001,0\n").expect("scratch file");
+    let bad = bad.to_str().expect("utf-8");
+    let line = assert_rejected("identify", &["--data", bad, "--force-constant", "0.8"], "--data");
+    assert!(line.contains("current_a"), "{line}");
+    assert_rejected("identify", &["--simulate", "--noise", "-1"], "--noise");
+
+    // The newcomer's run: the built-in plant's experiment, identified, its axis file read back.
+    let outcome = run("identify", &["--simulate", "--json", "--out", out]);
+    assert!(outcome.status.success(), "stderr {:?}", outcome.stderr);
+    let json: serde_json::Value = serde_json::from_str(&outcome.stdout).expect("JSON");
+    for key in [
+        "mass_kg",
+        "coulomb_n",
+        "stiction_n",
+        "stribeck_velocity_m_s",
+        "viscous_n_s_per_m",
+        "coulomb_positive_n",
+        "coulomb_negative_n",
+        "viscous_positive_n_s_per_m",
+        "rms_residual_n",
+    ] {
+        assert!(json[key].is_number(), "{key}: {json}");
+    }
+    // Noise-free, the mass is the plant's to well within 2 % (the end-to-end test's bound).
+    assert!((json["mass_kg"].as_f64().unwrap() / 0.044 - 1.0).abs() < 0.02, "{json}");
+    let log = folder.join("experiment_log.csv");
+    let reread = run(
+        "identify",
+        &["--data", log.to_str().unwrap(), "--force-constant", "0.8", "--json", "--out", out],
+    );
+    assert!(reread.status.success(), "stderr {:?}", reread.stderr);
+    let again: serde_json::Value = serde_json::from_str(&reread.stdout).expect("JSON");
+    assert_eq!(again["mass_kg"], json["mass_kg"]);
+    let axis = folder.join("axis.toml");
+    let printed = run("circle", &["--config", axis.to_str().unwrap(), "--print-config"]);
+    assert!(printed.status.success(), "stderr {:?}", printed.stderr);
+    let setup = stiction::Setup::from_toml(&printed.stdout).expect("the axis file");
+    assert_eq!(setup.actuator.mass, json["mass_kg"].as_f64().unwrap());
+    assert!(folder.join("friction_map.svg").is_file());
+}

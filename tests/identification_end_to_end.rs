@@ -32,22 +32,9 @@ fn friction() -> Friction<f64> {
     truth().build().unwrap().into()
 }
 
-/// The experiment shortened for the suite (21 s simulated, 2e5 rows at 10 kHz): 1 mm moves at
-/// eight speeds from 0.3 to 20 mm/s (0.55, 1.0, 1.8 and 3.3 mm/s among them, across the
-/// Stribeck region), 0.2 s dwells, ramps at 1 A/s to 1.2 A.
+/// The experiment shortened for the suite and the 10 kHz record (21 s simulated, 2e5 rows).
 fn short() -> ExperimentConfig {
-    ExperimentConfig {
-        start: -0.5e-3,
-        stroke: 1e-3,
-        min_speed: 3e-4,
-        max_speed: 2e-2,
-        speeds: 8,
-        acceleration: 5.0,
-        dwell: 0.2,
-        ramp_rate: 1.0,
-        ramp_peak: 1.2,
-        breakaway_travel: 20e-6,
-    }
+    ExperimentConfig::stiff_axis()
 }
 
 /// `log` written to CSV and read back.

@@ -122,7 +122,12 @@ pub fn parse<T: clap::Parser>() -> Result<Parsed<T>, Message> {
             e.exit(); // --help, --version: stdout and success.
         }
         let text = e.to_string();
-        let first = text.lines().next().unwrap_or_default();
+        let mut lines = text.lines().map(str::trim).take_while(|l| !l.is_empty());
+        let mut first = lines.next().unwrap_or_default().to_owned();
+        // "the following required arguments were not provided:" lists them on the next lines.
+        if first.ends_with(':') {
+            first = format!("{first} {}", lines.collect::<Vec<_>>().join(" "));
+        }
         Message(first.trim_start_matches("error: ").to_owned())
     };
     let command = T::command();

@@ -122,6 +122,26 @@ impl ExperimentConfig {
         }
     }
 
+    /// A short experiment for the stiff 10 kHz loop ([`AxisSimulation::stiff`](super::AxisSimulation::stiff)),
+    /// which a record of 600 000 samples bounds at 60 s: 1 mm moves from -0.5 mm at eight
+    /// speeds from 0.3 to 20 mm/s (0.55, 1.0, 1.8 and 3.3 mm/s among them, across the Stribeck
+    /// region of the presets), 0.2 s dwells, ramps at 1 A/s to 1.2 A. About 21 s.
+    #[must_use]
+    pub fn stiff_axis() -> Self {
+        Self {
+            start: -0.5e-3,
+            stroke: 1e-3,
+            min_speed: 3e-4,
+            max_speed: 2e-2,
+            speeds: 8,
+            acceleration: 5.0,
+            dwell: 0.2,
+            ramp_rate: 1.0,
+            ramp_peak: 1.2,
+            breakaway_travel: 20e-6,
+        }
+    }
+
     /// The validated configuration.
     fn validated(self) -> Result<Self, ConfigError> {
         finite("start", self.start)?;

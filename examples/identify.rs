@@ -1,0 +1,237 @@
+//! Friction identification of one axis from a measured log: the moving mass, Coulomb and
+//! viscous friction per direction, the Stribeck map, the breakaway force and LuGre's bristles,
+//! each with its standard error; a figure of the force-velocity points with the fitted map; and
+//! an `axis.toml` that `circle --config`, `compare --config` and `axis --config` read.
+//!
+//! `cargo run --release --example identify -- --data log.csv --force-constant 0.8`
+//! `cargo run --release --example identify -- --simulate` (no hardware: the built-in plant)
+
+mod common;
+
+use std::io::{self, Write};
+use std::path::{Path, PathBuf};
+
+use clap::Parser;
+use stiction::figures::{self, Panel, Series, colours};
+use stiction::identification::{AxisSimulation, Experiment, ExperimentConfig};
+use stiction::plants::identify::{
+    Directions, Estimate, IdentifyConfig, Log, Report, friction_samples, identify,
+};
+use stiction::plants::{ActuatorConfig, FrictionModel, StribeckConfig};
+use stiction::{MeasuredLog, Setup};
+use stiction_core::validate;
+
+/// Identify an axis's mass and friction from a log of positions and coil currents.
+#[derive(Debug, Parser)]
+#[command(version, allow_negative_numbers = true)]
+struct Args {
+    /// The measured log: CSV with the columns time_s, position_m, current_a (velocity_m_s and
+    /// force_n optional, ignored here), a header row, evenly spaced rows.
+    #[arg(long, value_name = "FILE.csv", required_unless_present = "simulate")]
+    data: Option<PathBuf>,
+    /// The actuator's force constant K_t, N/A (the fit's scale: force = K_t i).
+    #[arg(long, required_unless_present = "simulate")]
+    force_constant: Option<f64>,
+    /// Record the identification experiment on the built-in plant (0.044 kg, 0.8 N/A, Stribeck
+    /// F_c 0.4 N, F_s 0.6 N, v_s 1 mm/s, viscous 2 N s/m) under a 10 kHz, 250 Hz loop, write
+    /// its log to the output folder, and identify that.
+    #[arg(long, conflicts_with = "data")]
+    simulate: bool,
+    #[command(flatten)]
+    sensor: common::SensorArgs,
+    /// Folder for the figure, the simulated log and axis.toml.
+    #[arg(long, default_value = "out/identify")]
+    out: PathBuf,
+    /// Print the result as one JSON object instead of the table.
+    #[arg(long)]
+    json: bool,
+}
+
+fn main() -> std::process::ExitCode {
+    common::main_with(run)
+}
+
+fn run() -> Result<(), Box<dyn std::error::Error>> {
+    let args = common::parse::<Args>()?.args;
+    common::check_out(&args.out)?;
+    let mut written = Vec::new();
+    let (log, force_constant) = if args.simulate {
+        let (log, path) = simulate(&args)?;
+        written.push(path);
+        (log, ActuatorConfig::<f64>::paper().force_constant)
+    } else {
+        let data = args.data.as_ref().expect("clap requires --data without --simulate");
+        let kt = args.force_constant.expect("clap requires --force-constant without --simulate");
+        let kt = common::checked("--force-constant", kt, validate::positive)?;
+        let log = MeasuredLog::from_path(data, 2).map_err(|e| common::OptionError {
+            option: "--data",
+            message: format!("{}: {e}", data.display()),
+        })?;
+        (log, kt)
+    };
+    let c = log.columns();
+    let view = Log { time: &c.time, position: &c.position, current: &c.current, velocity: None };
+    let config = IdentifyConfig::for_period(force_constant, log.median_period());
+    let report = identify(&view, &config).map_err(|e| common::OptionError {
+        option: if args.simulate { "--simulate" } else { "--data" },
+        message: e.to_string(),
+    })?;
+    let samples = friction_samples(&view, &config, report.mass.value)?;
+    written.extend(figure(&args.out, &report, &samples)?);
+    written.push(write_axis(&args.out.join("axis.toml"), &report)?);
+    let mut out = common::stdout();
+    if args.json {
+        common::write_json(&mut out, &summary(&report, &written))?;
+    } else {
+        print_table(&mut out, &report)?;
+        common::write_paths(&mut out, &written)?;
+    }
+    Ok(())
+}
+
+/// The experiment recorded on the built-in plant, and the log's path.
+fn simulate(args: &Args) -> Result<(MeasuredLog, PathBuf), Box<dyn std::error::Error>> {
+    let truth = StribeckConfig {
+        coulomb: 0.4,
+        stiction: 0.6,
+        stribeck_velocity: 1e-3,
+        exponent: 2.0,
+        viscous: 2.0,
+    };
+    let sensor = args.sensor.config();
+    sensor.build().map_err(|e| common::explain(e.into()))?;
+    let axis = AxisSimulation::stiff(ActuatorConfig::paper(), truth.build()?.into(), sensor)
+        .map_err(common::explain)?;
+    let experiment = Experiment::new(ExperimentConfig::stiff_axis())?;
+    let log = axis.record_experiment(&experiment).map_err(common::explain)?;
+    let path = args.out.join("experiment_log.csv");
+    log.write_path(&path)?;
+    Ok((log, path))
+}
+
+/// Each parameter's row: name, JSON key, estimate, unit.
+fn rows(r: &Report) -> Vec<(String, &'static str, Option<Estimate>, &'static str)> {
+    let mut rows = vec![("moving mass".to_owned(), "mass_kg", Some(r.mass), "kg")];
+    let per_direction: [(&str, [&'static str; 3], &Directions, &'static str); 4] = [
+        ("Coulomb F_c", ["coulomb_n", "coulomb_positive_n", "coulomb_negative_n"], &r.coulomb, "N"),
+        (
+            "viscous F_v",
+            ["viscous_n_s_per_m", "viscous_positive_n_s_per_m", "viscous_negative_n_s_per_m"],
+            &r.viscous,
+            "N s/m",
+        ),
+        (
+            "stiction F_s",
+            ["stiction_n", "stiction_positive_n", "stiction_negative_n"],
+            &r.stiction,
+            "N",
+        ),
+        (
+            "breakaway",
+            ["breakaway_n", "breakaway_positive_n", "breakaway_negative_n"],
+            &r.breakaway,
+            "N",
+        ),
+    ];
+    for (name, [mean, positive, negative], d, unit) in per_direction {
+        rows.push((name.to_owned(), mean, d.mean(), unit));
+        rows.push((format!("  {name} +"), positive, d.positive, unit));
+        rows.push((format!("  {name} -"), negative, d.negative, unit));
+    }
+    rows.push((
+        "Stribeck velocity v_s".into(),
+        "stribeck_velocity_m_s",
+        r.stribeck_velocity,
+        "m/s",
+    ));
+    rows.push(("Stribeck exponent".into(), "exponent", r.exponent, ""));
+    rows.push(("bristle stiffness sigma_0".into(), "stiffness_n_per_m", r.stiffness, "N/m"));
+    rows
+}
+
+fn print_table(out: &mut impl Write, r: &Report) -> io::Result<()> {
+    writeln!(
+        out,
+        "identified from {} samples ({} sliding, {} at rest, {} breakaways), period {:.4} ms, K_t = {} N/A\n",
+        r.samples.total,
+        r.samples.sliding,
+        r.samples.rest,
+        r.samples.breakaways,
+        r.period * 1e3,
+        r.force_constant
+    )?;
+    writeln!(out, "{:<28} {:>14} {:>14}  unit", "parameter", "value", "std error")?;
+    for (name, _, estimate, unit) in rows(r) {
+        match estimate {
+            Some(e) => {
+                writeln!(out, "{name:<28} {:>14.6e} {:>14.2e}  {unit}", e.value, e.std_error)?
+            }
+            None => writeln!(out, "{name:<28} {:>14} {:>14}  {unit}", "-", "-")?,
+        }
+    }
+    if let Some(damping) = r.damping {
+        writeln!(out, "{:<28} {damping:>14.6e} {:>14}  N s/m", "bristle damping sigma_1", "")?;
+    }
+    writeln!(out, "{:<28} {:>14.6e} {:>14}  N", "rms residual", r.rms_residual, "")?;
+    for warning in &r.warnings {
+        writeln!(out, "warning: {warning}")?;
+    }
+    Ok(())
+}
+
+fn summary(r: &Report, written: &[PathBuf]) -> serde_json::Value {
+    let mut values = serde_json::Map::new();
+    let mut errors = serde_json::Map::new();
+    for (_, key, estimate, _) in rows(r) {
+        values.insert(key.into(), estimate.map(|e| e.value).into());
+        errors.insert(key.into(), estimate.map(|e| e.std_error).into());
+    }
+    values.insert("damping_n_s_per_m".into(), r.damping.into());
+    values.insert("rms_residual_n".into(), r.rms_residual.into());
+    values.insert("force_constant_n_per_a".into(), r.force_constant.into());
+    values.insert("std_errors".into(), errors.into());
+    let warnings: Vec<String> = r.warnings.iter().map(ToString::to_string).collect();
+    values.insert("warnings".into(), warnings.into());
+    values.insert("files".into(), serde_json::to_value(written).unwrap_or_default());
+    values.into()
+}
+
+/// The measured friction force against velocity, with the fitted Stribeck map.
+fn figure(
+    out: &Path,
+    r: &Report,
+    samples: &[stiction::plants::identify::FrictionSample],
+) -> Result<Vec<PathBuf>, Box<dyn std::error::Error>> {
+    // Every tenth sample: enough to show the cloud, few enough for a readable SVG.
+    let points = samples.iter().step_by(10).map(|s| (s.velocity * 1e3, s.force)).collect();
+    let mut series = vec![Series::dots("measured (K_t i - m a)", points, colours::COMMAND)];
+    if let Ok(map) = r.stribeck_config().and_then(|c| Ok(c.build()?)) {
+        let top = samples.iter().map(|s| s.velocity.abs()).fold(0.0, f64::max);
+        let curve = (-400..=400)
+            .filter(|&k| k != 0)
+            .map(|k| {
+                let v = top * f64::from(k) / 400.0;
+                (v * 1e3, map.force(v, 0.0))
+            })
+            .collect();
+        series.push(Series::line("fitted Stribeck map", curve, colours::PID));
+    }
+    let panel = Panel {
+        title: "Friction force against velocity".into(),
+        x_label: "velocity (mm/s)".into(),
+        y_label: "friction force (N)".into(),
+        series,
+    };
+    Ok(figures::write(&out.join("friction_map"), &[panel])?.to_vec())
+}
+
+/// The identified axis as a configuration file: the paper's setup with the identified mass,
+/// force constant and Stribeck map (the mean of the two directions).
+fn write_axis(path: &Path, r: &Report) -> Result<PathBuf, Box<dyn std::error::Error>> {
+    let paper = Setup::paper();
+    let actuator = r.actuator_config(paper.actuator)?;
+    let friction = r.stribeck_config()?.build()?.into();
+    let setup = Setup { actuator, friction, ..paper };
+    std::fs::write(path, setup.to_commented_toml())?;
+    Ok(path.to_path_buf())
+}
