@@ -1,48 +1,29 @@
 //! One control step of each law over the same 1024-sample batch, beside two baselines: a
-//! hand-written minimal f64 PID (the floor) and the `pid` crate.
+//! hand-written minimal PID (the floor) and the `pid` crate; the PID in its full configuration
+//! (filter, limits, back-calculation) and in a plain one (no filter, no limits), in `f64` and
+//! `f32`.
 //!
 //! `cargo bench -p stiction-controllers --bench controllers`
+//!
+//! The same code runs under callgrind, for instruction counts that do not move with the
+//! machine's load: see `examples/step_counts.rs`.
 
-use std::hint::black_box;
 use std::time::Duration;
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use stiction_controllers::*;
 
 mod common;
-use common::{H, SAMPLES, batch, run};
-
-/// The floor: the least a PID can do per sample (no filter, no limits, no anti-windup).
-struct MinimalPid {
-    kp: f64,
-    ki: f64,
-    kd: f64,
-    integral: f64,
-    previous_error: f64,
-}
-
-impl MinimalPid {
-    #[inline]
-    fn step(&mut self, error: f64) -> f64 {
-        self.integral += self.ki * error * H;
-        let derivative = self.kd * (error - self.previous_error) / H;
-        self.previous_error = error;
-        self.kp * error + self.integral + derivative
-    }
-}
-
-fn full_pid_config() -> PidConfig<f64> {
-    PidConfig {
-        derivative_filter: 0.5e-3,
-        output_limits: Limits::new(-2.0, 2.5).unwrap(),
-        integrator_limits: Limits::symmetric(1.5).unwrap(),
-        anti_windup: AntiWindup::BackCalculation { tracking_gain: 200.0 },
-        ..PidConfig::new(2000.0, 2.0e5, 20.0)
-    }
-}
+use common::{SAMPLES, batch, run};
+#[path = "common/baselines.rs"]
+mod baselines;
+use baselines::{
+    MinimalPid, REVERSAL, full_pid_config, pid_crate, plain_pid_config, run_pid_crate,
+};
 
 fn steps(c: &mut Criterion) {
-    let batch = batch();
+    let batch = batch::<f64>();
+    let batch_f32 = batch::<f32>();
     let mut group = c.benchmark_group("controller_step_1024");
     group
         .throughput(Throughput::Elements(SAMPLES as u64))
@@ -50,36 +31,40 @@ fn steps(c: &mut Criterion) {
         .warm_up_time(Duration::from_millis(500));
 
     group.bench_function("floor_minimal_pid", |b| {
-        let mut pid =
-            MinimalPid { kp: 2000.0, ki: 2.0e5, kd: 20.0, integral: 0.0, previous_error: 0.0 };
-        b.iter(|| {
-            let mut sum = 0.0;
-            for (reference, measured) in &batch {
-                sum += pid.step(black_box(reference.position) - black_box(measured.position));
-            }
-            sum
-        });
+        let mut pid = MinimalPid::<f64>::new();
+        b.iter(|| pid.run(&batch));
     });
     group.bench_function("pid_crate", |b| {
-        let mut pid = pid::Pid::new(0.0, 2.5);
-        pid.p(2000.0, f64::INFINITY).i(2.0e5 * H, 1.5).d(20.0 / H, f64::INFINITY);
-        b.iter(|| {
-            let mut sum = 0.0;
-            for (reference, measured) in &batch {
-                pid.setpoint(black_box(reference.position));
-                sum += pid.next_control_output(black_box(measured.position)).output;
-            }
-            sum
-        });
+        let mut pid = pid_crate();
+        b.iter(|| run_pid_crate(&mut pid, &batch));
     });
     group.bench_function("stiction_pid_filter_limits_backcalc", |b| {
         let mut pid = Pid::new(full_pid_config()).unwrap();
         b.iter(|| run(&mut pid, &batch));
     });
-    group.bench_function("stiction_reversed_pid", |b| {
-        let mut pid =
-            ReversedPid::reversed(full_pid_config(), VelocitySource::Command, 0.0).unwrap();
+    group.bench_function("stiction_pid_plain", |b| {
+        let mut pid = Pid::new(plain_pid_config()).unwrap();
         b.iter(|| run(&mut pid, &batch));
+    });
+    group.bench_function("stiction_reversed_pid", |b| {
+        let mut pid = ReversedPid::reversed(full_pid_config(), REVERSAL, 0.0).unwrap();
+        b.iter(|| run(&mut pid, &batch));
+    });
+    group.bench_function("f32_floor_minimal_pid", |b| {
+        let mut pid = MinimalPid::<f32>::new();
+        b.iter(|| pid.run(&batch_f32));
+    });
+    group.bench_function("f32_stiction_pid_filter_limits_backcalc", |b| {
+        let mut pid = Pid::new(full_pid_config()).unwrap();
+        b.iter(|| run(&mut pid, &batch_f32));
+    });
+    group.bench_function("f32_stiction_pid_plain", |b| {
+        let mut pid = Pid::new(plain_pid_config()).unwrap();
+        b.iter(|| run(&mut pid, &batch_f32));
+    });
+    group.bench_function("f32_stiction_reversed_pid", |b| {
+        let mut pid = ReversedPid::reversed(full_pid_config(), REVERSAL, 0.0).unwrap();
+        b.iter(|| run(&mut pid, &batch_f32));
     });
     group.bench_function("stiction_slotine_li", |b| {
         let config = SlotineLiConfig {
