@@ -88,13 +88,11 @@ impl<T: Real> Limits<T> {
     #[inline]
     #[must_use]
     pub fn clamp(&self, value: T) -> T {
-        if value > self.max {
-            self.max
-        } else if value < self.min {
-            self.min
-        } else {
-            value
-        }
+        // One bound after the other, each a comparison and a select that keeps a NaN (`minsd`
+        // and `maxsd` on x86, `vmaxnm`-free compare-and-select on Arm): no branch. With
+        // `min <= max` this is the nested test `value > max`, `value < min`.
+        let above_min = if value < self.min { self.min } else { value };
+        if above_min > self.max { self.max } else { above_min }
     }
 
     /// Whether `value` lies in the interval.

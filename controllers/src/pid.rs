@@ -219,7 +219,8 @@ impl<T: Real> PidConfig<T> {
     }
 }
 
-/// Coefficients that depend on the period, recomputed only when the period changes.
+/// Coefficients that depend on the period: computed on the first step and again only when the
+/// period changes (on the out-of-line path), so that a step at a steady period only reads them.
 #[derive(Debug, Clone, Copy, PartialEq)]
 struct PeriodCoefficients<T> {
     period: T,
@@ -228,6 +229,9 @@ struct PeriodCoefficients<T> {
     filter_pole: T,
     /// `1 - a`, the filter's input weight.
     filter_gain: T,
+    /// Whether the filter changes anything: without one (`a = 0`, `1 - a = 1`) the step skips
+    /// it, which also keeps the filter's state out of the sample-to-sample dependency chain.
+    filtered: bool,
     /// `1 - exp(-K_b h)`, the fraction of the excess back-calculation removes per sample.
     tracking_fraction: T,
 }
@@ -240,11 +244,14 @@ impl<T: Real> PeriodCoefficients<T> {
         };
         // As ratios, so that no sum of two huge values overflows (`T_f + h` would, and silence
         // the derivative); `T_f = 0` gives `h / T_f = inf`, hence `a = 0` and `1 - a = 1`.
+        let filter_pole = T::one() / (T::one() + period / filter_time_constant);
+        let filter_gain = T::one() / (T::one() + filter_time_constant / period);
         Self {
             period,
             inverse_period: T::one() / period,
-            filter_pole: T::one() / (T::one() + period / filter_time_constant),
-            filter_gain: T::one() / (T::one() + filter_time_constant / period),
+            filter_pole,
+            filter_gain,
+            filtered: filter_pole != T::zero() || filter_gain != T::one(),
             tracking_fraction: -(-tracking_gain * period).exp_m1(),
         }
     }
@@ -413,8 +420,8 @@ impl<T: Real, R: IntegratorReversal<T>> Pid<T, R> {
         Ok(())
     }
 
-    #[inline]
-    fn coefficients(&mut self, period: Period<T>) -> PeriodCoefficients<T> {
+    /// The coefficients for `period`, recomputed if it is not the one they were computed for.
+    fn update_coefficients(&mut self, period: Period<T>) {
         if period.seconds() != self.coefficients.period {
             self.coefficients = PeriodCoefficients::new(
                 period.seconds(),
@@ -422,17 +429,120 @@ impl<T: Real, R: IntegratorReversal<T>> Pid<T, R> {
                 self.config.anti_windup,
             );
         }
-        self.coefficients
     }
 
-    /// The filtered derivative rate for this sample, and the signal to difference next time.
-    #[inline]
+    /// The step for every sample the common path leaves (see [`Controller::step`]), with each
+    /// check of the contract in turn. Out of line and cold, so that the common path stays small
+    /// where the step is inlined.
+    #[cold]
+    #[inline(never)]
+    fn step_exact(
+        &mut self,
+        reference: &Reference<T>,
+        measurement: &Measurement<T>,
+        period: Period<T>,
+    ) -> Output<T> {
+        if skipped(reference, measurement) {
+            return self.state.last;
+        }
+        self.update_coefficients(period);
+        if let Some(state) = self.sample::<true>(reference, measurement) {
+            self.state = state;
+        }
+        self.state.last
+    }
+
+    /// One sample of the law from the current state: the state to keep, the output in it.
+    ///
+    /// `EXACT` applies the recovery rule to each state term in turn (an overflowed filter or
+    /// integrator restarts, an overflowed command is held; see [`Output::recovered`]) and always
+    /// returns a state. Without it, only the common sample is computed (automatic mode, no
+    /// reversal), nothing is checked on the way, and the state is returned only if one test at
+    /// the end finds every input and every value to keep finite: then the two compute the same
+    /// values, operation for operation.
+    #[inline(always)]
+    fn sample<const EXACT: bool>(
+        &self,
+        reference: &Reference<T>,
+        measurement: &Measurement<T>,
+    ) -> Option<PidState<T, R>> {
+        let config = &self.config;
+        let coefficients = &self.coefficients;
+        let mut recovered = false;
+        let mut reversal = self.state.reversal;
+        let reversed = reversal.update(reference, measurement);
+        if !EXACT && (reversed || self.mode != Mode::Automatic) {
+            return None;
+        }
+        let start = if reversed {
+            config.integrator_limits.clamp(-self.state.integral)
+        } else {
+            self.state.integral
+        };
+
+        let error = reference.position - measurement.position;
+        let proportional_error =
+            config.proportional_weight * reference.position - measurement.position;
+        let (rate, signal) = self.derivative_rate(reference, measurement, coefficients);
+        // An overflowing derivative filter restarts as after a reset (no rate, nothing to
+        // difference).
+        let (rate, previous_signal) = if !EXACT || (rate.is_finite() && signal.is_finite()) {
+            (rate, self.next_signal(signal))
+        } else {
+            recovered = true;
+            (T::zero(), None)
+        };
+        let proportional = config.gains.kp * proportional_error;
+        let derivative = config.gains.kd * rate;
+        let feedforward = config.velocity_feedforward * reference.velocity
+            + config.acceleration_feedforward * reference.acceleration;
+        let others = proportional + derivative + feedforward;
+        let (integral, next_integral) = self.integrate(start, error, others);
+        // Likewise an overflowing integrator restarts from zero.
+        let (integral, next_integral) = if EXACT {
+            (
+                finite_or(integral, T::zero(), &mut recovered),
+                finite_or(next_integral, T::zero(), &mut recovered),
+            )
+        } else {
+            (integral, next_integral)
+        };
+
+        let terms = Terms { proportional, integral, derivative, feedforward };
+        let last = if EXACT {
+            self.command(terms, recovered)
+        } else {
+            Output::clamped(terms, terms.sum(), &config.output_limits, false)
+        };
+        let state = PidState {
+            integral: next_integral,
+            rate,
+            previous_signal,
+            proportional_error,
+            reversal,
+            last,
+        };
+        // Every input reaches `others` through a finite factor, so that a non-finite one makes
+        // it non-finite (`0 * inf` is NaN): the positions through the proportional error, the
+        // reference's velocity and acceleration through the feed-forward; so does the rate,
+        // through `K_D`. The measured velocity, which a differenced derivative does not read,
+        // is added itself. A NaN or an infinity carries through the sum; a sum that overflows
+        // from finite values only sends the sample to the exact step, which then recovers
+        // nothing.
+        let probe =
+            others + integral + next_integral + last.command + signal + measurement.velocity;
+        (EXACT || probe.is_finite()).then_some(state)
+    }
+
+    /// The filtered derivative rate for this sample, and the weighted signal it is the rate of
+    /// (`c x_d - x`, or `c x_d' - x'` from the velocities).
+    #[inline(always)]
     fn derivative_rate(
         &self,
         reference: &Reference<T>,
         measurement: &Measurement<T>,
         coefficients: &PeriodCoefficients<T>,
-    ) -> (T, Option<T>) {
+    ) -> (T, T) {
         let c = self.config.derivative_weight;
         let (raw, signal) = match self.config.derivative_source {
             DerivativeSource::Differenced => {
@@ -440,47 +550,59 @@ impl<T: Real, R: IntegratorReversal<T>> Pid<T, R> {
                 let raw = self.state.previous_signal.map_or(T::zero(), |previous| {
                     (signal - previous) * coefficients.inverse_period
                 });
-                (raw, Some(signal))
+                (raw, signal)
             }
-            DerivativeSource::Velocities => (c * reference.velocity - measurement.velocity, None),
+            DerivativeSource::Velocities => {
+                let signal = c * reference.velocity - measurement.velocity;
+                (signal, signal)
+            }
         };
-        (coefficients.filter_pole * self.state.rate + coefficients.filter_gain * raw, signal)
+        if coefficients.filtered {
+            (coefficients.filter_pole * self.state.rate + coefficients.filter_gain * raw, signal)
+        } else {
+            (raw, signal)
+        }
+    }
+
+    /// The signal to difference at the next sample: this one's, for a differenced derivative.
+    #[inline(always)]
+    fn next_signal(&self, signal: T) -> Option<T> {
+        match self.config.derivative_source {
+            DerivativeSource::Differenced => Some(signal),
+            DerivativeSource::Velocities => None,
+        }
     }
 
     /// The integral term used this sample, and the integrator state to keep for the next one.
     /// `others` is the sum of the other terms.
-    #[inline]
-    fn integrate(
-        &self,
-        start: T,
-        error: T,
-        others: T,
-        coefficients: &PeriodCoefficients<T>,
-    ) -> (T, T) {
+    #[inline(always)]
+    fn integrate(&self, start: T, error: T, others: T) -> (T, T) {
         let limits = &self.config.integrator_limits;
         let outputs = &self.config.output_limits;
         if let Mode::Manual(value) = self.mode {
             let tracked = limits.clamp(outputs.clamp(value) - others);
             return (tracked, tracked);
         }
-        let candidate = limits.clamp(start + self.config.gains.ki * error * coefficients.period);
+        let candidate =
+            limits.clamp(start + self.config.gains.ki * error * self.coefficients.period);
         let unlimited = others + candidate;
         let excess = unlimited - outputs.clamp(unlimited);
         // Tested as guards, so that while the output is within its limits (the common case) the
-        // integrator's sample-to-sample dependency is a single addition.
+        // integrator's sample-to-sample dependency is an addition and its clamp.
         match self.config.anti_windup {
             // Integrate only what does not push further into the active limit.
             AntiWindup::Clamping if excess * (candidate - start) > T::zero() => (start, start),
             // An infinite excess (the other terms overflowed) has no finite value to track.
             AntiWindup::BackCalculation { .. } if excess != T::zero() && excess.is_finite() => {
-                (candidate, limits.clamp(candidate - coefficients.tracking_fraction * excess))
+                let tracking = self.coefficients.tracking_fraction;
+                (candidate, limits.clamp(candidate - tracking * excess))
             }
             _ => (candidate, candidate),
         }
     }
 
     /// The output for these terms: the manual value, or their sum within the output limits.
-    #[inline]
+    #[inline(always)]
     fn command(&self, terms: Terms<T>, recovered: bool) -> Output<T> {
         let outputs = &self.config.output_limits;
         match self.mode {
@@ -495,6 +617,10 @@ impl<T: Real, R: IntegratorReversal<T>> Pid<T, R> {
 }
 
 impl<T: Real, R: IntegratorReversal<T>> Controller<T> for Pid<T, R> {
+    /// One sample. The common one (the period of the cached coefficients, automatic mode, no
+    /// reversal, every input and every value to keep finite) is computed inline without a
+    /// check on the way and tested once at the end; any other goes to an exact step out of
+    /// line, from the untouched state.
     // Inlined so that a caller's loop can keep the state in registers.
     #[inline]
     fn step(
@@ -503,53 +629,13 @@ impl<T: Real, R: IntegratorReversal<T>> Controller<T> for Pid<T, R> {
         measurement: &Measurement<T>,
         period: Period<T>,
     ) -> Output<T> {
-        if skipped(reference, measurement) {
-            return self.state.last;
+        if period.seconds() == self.coefficients.period {
+            if let Some(state) = self.sample::<false>(reference, measurement) {
+                self.state = state;
+                return state.last;
+            }
         }
-        let coefficients = self.coefficients(period);
-        let mut recovered = false;
-        let config = &self.config;
-        let mut reversal = self.state.reversal;
-        let start = if reversal.update(reference, measurement) {
-            config.integrator_limits.clamp(-self.state.integral)
-        } else {
-            self.state.integral
-        };
-
-        let error = reference.position - measurement.position;
-        let proportional_error =
-            config.proportional_weight * reference.position - measurement.position;
-        let (rate, previous_signal) = self.derivative_rate(reference, measurement, &coefficients);
-        // An overflowing derivative filter restarts as after a reset (no rate, nothing to
-        // difference); see `Output::recovered`.
-        let (rate, previous_signal) =
-            if rate.is_finite() && previous_signal.is_none_or(|signal| signal.is_finite()) {
-                (rate, previous_signal)
-            } else {
-                recovered = true;
-                (T::zero(), None)
-            };
-        let proportional = config.gains.kp * proportional_error;
-        let derivative = config.gains.kd * rate;
-        let feedforward = config.velocity_feedforward * reference.velocity
-            + config.acceleration_feedforward * reference.acceleration;
-        let others = proportional + derivative + feedforward;
-        let (integral, next_integral) = self.integrate(start, error, others, &coefficients);
-        // Likewise an overflowing integrator restarts from zero.
-        let integral = finite_or(integral, T::zero(), &mut recovered);
-        let next_integral = finite_or(next_integral, T::zero(), &mut recovered);
-
-        let terms = Terms { proportional, integral, derivative, feedforward };
-        let output = self.command(terms, recovered);
-        self.state = PidState {
-            integral: next_integral,
-            rate,
-            previous_signal,
-            proportional_error,
-            reversal,
-            last: output,
-        };
-        output
+        self.step_exact(reference, measurement, period)
     }
 
     fn reset(&mut self) {

@@ -120,12 +120,25 @@ impl<T: Real> Output<T> {
         held: T,
         recovered: bool,
     ) -> Self {
-        let command = limits.clamp(unlimited);
-        if command.is_finite() {
-            Self { command, terms, saturated: command != unlimited, recovered }
+        let output = Self::clamped(terms, unlimited, limits, recovered);
+        if output.command.is_finite() {
+            output
         } else {
             Self { command: held, terms, saturated: true, recovered: true }
         }
+    }
+
+    /// The output for these terms and the command they ask for, clamped to `limits`, without
+    /// the check [`limited`](Self::limited) makes: for a caller that checks the command itself.
+    #[inline]
+    pub(crate) fn clamped(
+        terms: Terms<T>,
+        unlimited: T,
+        limits: &Limits<T>,
+        recovered: bool,
+    ) -> Self {
+        let command = limits.clamp(unlimited);
+        Self { command, terms, saturated: command != unlimited, recovered }
     }
 }
 
