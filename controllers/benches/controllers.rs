@@ -22,8 +22,7 @@ use baselines::{
 };
 
 fn steps(c: &mut Criterion) {
-    let batch = batch::<f64>();
-    let batch_f32 = batch::<f32>();
+    let (batch, batch_f32) = (batch::<f64>(), batch::<f32>());
     let mut group = c.benchmark_group("controller_step_1024");
     group
         .throughput(Throughput::Elements(SAMPLES as u64))

@@ -10,7 +10,9 @@
 //! ```
 //!
 //! Each `count_*` function runs its batch `ROUNDS` times: its inclusive count divided by
-//! `ROUNDS * 1024` is the instructions per step (the construction is outside it).
+//! `ROUNDS * 1024` is the instructions per step (building the law once is a negligible share).
+//! `target/release/examples/step_counts --time 1` prints CPU times per step instead (over a
+//! second each), which a loaded machine disturbs less than criterion's wall-clock times.
 
 use std::hint::black_box;
 
@@ -64,15 +66,61 @@ fn rounds<T: Real, L>(build: impl FnOnce() -> L, mut round: impl FnMut(&mut L) -
     (0..ROUNDS).fold(T::zero(), |sum, _| sum + round(&mut law))
 }
 
+/// Nanoseconds this thread has run on a CPU (Linux: `/proc/thread-self/schedstat`), which,
+/// unlike the wall-clock time criterion measures, leaves out the time spent waiting for a CPU on
+/// a loaded machine.
+fn cpu_time_ns() -> Option<u64> {
+    let text = std::fs::read_to_string("/proc/thread-self/schedstat").ok()?;
+    text.split_whitespace().next()?.parse().ok()
+}
+
+/// Runs `count` for at least `seconds` of CPU time and prints the CPU time per step (the
+/// clock advances at scheduler ticks, a few ms, hence the long run).
+fn time<T>(name: &str, count: fn(&Batch<T>) -> T, batch: &Batch<T>, seconds: f64) {
+    let Some(start) = cpu_time_ns() else {
+        return println!("{name:<22} no CPU clock (/proc/thread-self/schedstat)");
+    };
+    let (mut calls, mut elapsed) = (0, 0);
+    while (elapsed as f64) < seconds * 1e9 {
+        black_box(count(black_box(batch)));
+        calls += 1;
+        elapsed = cpu_time_ns().unwrap_or(start) - start;
+    }
+    let per_step = elapsed as f64 / (calls * ROUNDS * common::SAMPLES) as f64;
+    println!("{name:<22} {per_step:8.3} ns per step (CPU time over {calls} runs)");
+}
+
 fn main() {
     let (f64s, f32s) = (batch::<f64>(), batch::<f32>());
-    for count in
-        [count_floor_f64, count_pid_crate_f64, count_full_f64, count_plain_f64, count_reversed_f64]
-    {
-        black_box(count(black_box(&f64s)));
+    let f64_counts: [(&str, fn(&Batch<f64>) -> f64); 5] = [
+        ("floor_f64", count_floor_f64),
+        ("pid_crate_f64", count_pid_crate_f64),
+        ("full_f64", count_full_f64),
+        ("plain_f64", count_plain_f64),
+        ("reversed_f64", count_reversed_f64),
+    ];
+    let f32_counts: [(&str, fn(&Batch<f32>) -> f32); 4] = [
+        ("floor_f32", count_floor_f32),
+        ("full_f32", count_full_f32),
+        ("plain_f32", count_plain_f32),
+        ("reversed_f32", count_reversed_f32),
+    ];
+    // `--time S`: CPU times over S seconds each; otherwise one pass of each, for callgrind.
+    let args: Vec<String> = std::env::args().collect();
+    match args.iter().position(|a| a == "--time") {
+        Some(i) => {
+            let seconds = args.get(i + 1).and_then(|n| n.parse().ok()).unwrap_or(1.0);
+            f64_counts.iter().for_each(|&(name, count)| time(name, count, &f64s, seconds));
+            f32_counts.iter().for_each(|&(name, count)| time(name, count, &f32s, seconds));
+        }
+        None => {
+            for (_, count) in f64_counts {
+                black_box(count(black_box(&f64s)));
+            }
+            for (_, count) in f32_counts {
+                black_box(count(black_box(&f32s)));
+            }
+            println!("{ROUNDS} rounds of {} samples per configuration", common::SAMPLES);
+        }
     }
-    for count in [count_floor_f32, count_full_f32, count_plain_f32, count_reversed_f32] {
-        black_box(count(black_box(&f32s)));
-    }
-    println!("{ROUNDS} rounds of {} samples per configuration", common::SAMPLES);
 }

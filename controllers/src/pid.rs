@@ -25,7 +25,7 @@
 use crate::{
     ConfigError, Controller, DirectionLatch, Limits, Measurement, Output, Period, Real, Reference,
     Terms, VelocitySource,
-    signal::{finite_or, skipped},
+    signal::{all_finite, all_finite_or, skipped},
     validate::{derived, non_negative, unit_interval},
 };
 
@@ -420,61 +420,28 @@ impl<T: Real, R: IntegratorReversal<T>> Pid<T, R> {
         Ok(())
     }
 
-    /// The coefficients for `period`, recomputed if it is not the one they were computed for.
-    fn update_coefficients(&mut self, period: Period<T>) {
-        if period.seconds() != self.coefficients.period {
-            self.coefficients = PeriodCoefficients::new(
-                period.seconds(),
-                self.config.derivative_filter,
-                self.config.anti_windup,
-            );
-        }
-    }
-
-    /// The step for every sample the common path leaves (see [`Controller::step`]), with each
-    /// check of the contract in turn. Out of line and cold, so that the common path stays small
-    /// where the step is inlined.
+    /// Recomputes the coefficients for a new period; out of line and cold, since a step at a
+    /// steady period never needs it.
     #[cold]
     #[inline(never)]
-    fn step_exact(
-        &mut self,
-        reference: &Reference<T>,
-        measurement: &Measurement<T>,
-        period: Period<T>,
-    ) -> Output<T> {
-        if skipped(reference, measurement) {
-            return self.state.last;
-        }
-        self.update_coefficients(period);
-        if let Some(state) = self.sample::<true>(reference, measurement) {
-            self.state = state;
-        }
-        self.state.last
+    fn update_coefficients(&mut self, period: Period<T>) {
+        self.coefficients = PeriodCoefficients::new(
+            period.seconds(),
+            self.config.derivative_filter,
+            self.config.anti_windup,
+        );
     }
 
-    /// One sample of the law from the current state: the state to keep, the output in it.
-    ///
-    /// `EXACT` applies the recovery rule to each state term in turn (an overflowed filter or
-    /// integrator restarts, an overflowed command is held; see [`Output::recovered`]) and always
-    /// returns a state. Without it, only the common sample is computed (automatic mode, no
-    /// reversal), nothing is checked on the way, and the state is returned only if one test at
-    /// the end finds every input and every value to keep finite: then the two compute the same
-    /// values, operation for operation.
-    #[inline(always)]
-    fn sample<const EXACT: bool>(
-        &self,
-        reference: &Reference<T>,
-        measurement: &Measurement<T>,
-    ) -> Option<PidState<T, R>> {
+    /// One sample of the law from the current state: the state to keep, the output in it. An
+    /// overflowed filter or integrator restarts and an overflowed command is held (see
+    /// [`Output::recovered`]).
+    #[inline]
+    fn sample(&self, reference: &Reference<T>, measurement: &Measurement<T>) -> PidState<T, R> {
         let config = &self.config;
         let coefficients = &self.coefficients;
         let mut recovered = false;
         let mut reversal = self.state.reversal;
-        let reversed = reversal.update(reference, measurement);
-        if !EXACT && (reversed || self.mode != Mode::Automatic) {
-            return None;
-        }
-        let start = if reversed {
+        let start = if reversal.update(reference, measurement) {
             config.integrator_limits.clamp(-self.state.integral)
         } else {
             self.state.integral
@@ -486,7 +453,7 @@ impl<T: Real, R: IntegratorReversal<T>> Pid<T, R> {
         let (rate, signal) = self.derivative_rate(reference, measurement, coefficients);
         // An overflowing derivative filter restarts as after a reset (no rate, nothing to
         // difference).
-        let (rate, previous_signal) = if !EXACT || (rate.is_finite() && signal.is_finite()) {
+        let (rate, previous_signal) = if all_finite(rate, signal) {
             (rate, self.next_signal(signal))
         } else {
             recovered = true;
@@ -499,44 +466,23 @@ impl<T: Real, R: IntegratorReversal<T>> Pid<T, R> {
         let others = proportional + derivative + feedforward;
         let (integral, next_integral) = self.integrate(start, error, others);
         // Likewise an overflowing integrator restarts from zero.
-        let (integral, next_integral) = if EXACT {
-            (
-                finite_or(integral, T::zero(), &mut recovered),
-                finite_or(next_integral, T::zero(), &mut recovered),
-            )
-        } else {
-            (integral, next_integral)
-        };
+        let (integral, next_integral) =
+            all_finite_or(integral, next_integral, T::zero(), &mut recovered);
 
         let terms = Terms { proportional, integral, derivative, feedforward };
-        let last = if EXACT {
-            self.command(terms, recovered)
-        } else {
-            Output::clamped(terms, terms.sum(), &config.output_limits, false)
-        };
-        let state = PidState {
+        PidState {
             integral: next_integral,
             rate,
             previous_signal,
             proportional_error,
             reversal,
-            last,
-        };
-        // Every input reaches `others` through a finite factor, so that a non-finite one makes
-        // it non-finite (`0 * inf` is NaN): the positions through the proportional error, the
-        // reference's velocity and acceleration through the feed-forward; so does the rate,
-        // through `K_D`. The measured velocity, which a differenced derivative does not read,
-        // is added itself. A NaN or an infinity carries through the sum; a sum that overflows
-        // from finite values only sends the sample to the exact step, which then recovers
-        // nothing.
-        let probe =
-            others + integral + next_integral + last.command + signal + measurement.velocity;
-        (EXACT || probe.is_finite()).then_some(state)
+            last: self.command(terms, recovered),
+        }
     }
 
     /// The filtered derivative rate for this sample, and the weighted signal it is the rate of
     /// (`c x_d - x`, or `c x_d' - x'` from the velocities).
-    #[inline(always)]
+    #[inline]
     fn derivative_rate(
         &self,
         reference: &Reference<T>,
@@ -565,7 +511,7 @@ impl<T: Real, R: IntegratorReversal<T>> Pid<T, R> {
     }
 
     /// The signal to difference at the next sample: this one's, for a differenced derivative.
-    #[inline(always)]
+    #[inline]
     fn next_signal(&self, signal: T) -> Option<T> {
         match self.config.derivative_source {
             DerivativeSource::Differenced => Some(signal),
@@ -575,7 +521,7 @@ impl<T: Real, R: IntegratorReversal<T>> Pid<T, R> {
 
     /// The integral term used this sample, and the integrator state to keep for the next one.
     /// `others` is the sum of the other terms.
-    #[inline(always)]
+    #[inline]
     fn integrate(&self, start: T, error: T, others: T) -> (T, T) {
         let limits = &self.config.integrator_limits;
         let outputs = &self.config.output_limits;
@@ -587,8 +533,6 @@ impl<T: Real, R: IntegratorReversal<T>> Pid<T, R> {
             limits.clamp(start + self.config.gains.ki * error * self.coefficients.period);
         let unlimited = others + candidate;
         let excess = unlimited - outputs.clamp(unlimited);
-        // Tested as guards, so that while the output is within its limits (the common case) the
-        // integrator's sample-to-sample dependency is an addition and its clamp.
         match self.config.anti_windup {
             // Integrate only what does not push further into the active limit.
             AntiWindup::Clamping if excess * (candidate - start) > T::zero() => (start, start),
@@ -602,7 +546,7 @@ impl<T: Real, R: IntegratorReversal<T>> Pid<T, R> {
     }
 
     /// The output for these terms: the manual value, or their sum within the output limits.
-    #[inline(always)]
+    #[inline]
     fn command(&self, terms: Terms<T>, recovered: bool) -> Output<T> {
         let outputs = &self.config.output_limits;
         match self.mode {
@@ -617,10 +561,6 @@ impl<T: Real, R: IntegratorReversal<T>> Pid<T, R> {
 }
 
 impl<T: Real, R: IntegratorReversal<T>> Controller<T> for Pid<T, R> {
-    /// One sample. The common one (the period of the cached coefficients, automatic mode, no
-    /// reversal, every input and every value to keep finite) is computed inline without a
-    /// check on the way and tested once at the end; any other goes to an exact step out of
-    /// line, from the untouched state.
     // Inlined so that a caller's loop can keep the state in registers.
     #[inline]
     fn step(
@@ -629,13 +569,14 @@ impl<T: Real, R: IntegratorReversal<T>> Controller<T> for Pid<T, R> {
         measurement: &Measurement<T>,
         period: Period<T>,
     ) -> Output<T> {
-        if period.seconds() == self.coefficients.period {
-            if let Some(state) = self.sample::<false>(reference, measurement) {
-                self.state = state;
-                return state.last;
-            }
+        if skipped(reference, measurement) {
+            return self.state.last;
         }
-        self.step_exact(reference, measurement, period)
+        if period.seconds() != self.coefficients.period {
+            self.update_coefficients(period);
+        }
+        self.state = self.sample(reference, measurement);
+        self.state.last
     }
 
     fn reset(&mut self) {

@@ -56,7 +56,33 @@ impl<T: Real> Measurement<T> {
 /// compensator ignores, returning its last output and keeping its state.
 #[inline]
 pub(crate) fn skipped<T: Real>(reference: &Reference<T>, measurement: &Measurement<T>) -> bool {
-    !(reference.is_finite() && measurement.is_finite())
+    let sum = reference.position
+        + reference.velocity
+        + reference.acceleration
+        + measurement.position
+        + measurement.velocity;
+    // One test for the five in the common case (see `all_finite`).
+    !sum.is_finite() && !each_finite(reference, measurement)
+}
+
+#[cold]
+#[inline(never)]
+fn each_finite<T: Real>(reference: &Reference<T>, measurement: &Measurement<T>) -> bool {
+    reference.is_finite() && measurement.is_finite()
+}
+
+/// Whether `a` and `b` are both finite, with one test in the common case: a NaN or an infinity
+/// carries through their sum, so that only a sum that is not finite (which finite values that
+/// overflow also give) needs each value tested, out of line.
+#[inline]
+pub(crate) fn all_finite<T: Real>(a: T, b: T) -> bool {
+    (a + b).is_finite() || both_finite(a, b)
+}
+
+#[cold]
+#[inline(never)]
+fn both_finite<T: Real>(a: T, b: T) -> bool {
+    a.is_finite() && b.is_finite()
 }
 
 /// Each term's contribution to the command, in command units, before the output limits.
@@ -152,4 +178,17 @@ pub(crate) fn finite_or<T: Real>(value: T, reset: T, recovered: &mut bool) -> T 
         *recovered = true;
         reset
     }
+}
+
+/// [`finite_or`] for two values, with one test in the common case (see [`all_finite`]) and the
+/// rest out of line.
+#[inline]
+pub(crate) fn all_finite_or<T: Real>(a: T, b: T, reset: T, recovered: &mut bool) -> (T, T) {
+    if (a + b).is_finite() { (a, b) } else { each_finite_or(a, b, reset, recovered) }
+}
+
+#[cold]
+#[inline(never)]
+fn each_finite_or<T: Real>(a: T, b: T, reset: T, recovered: &mut bool) -> (T, T) {
+    (finite_or(a, reset, recovered), finite_or(b, reset, recovered))
 }
