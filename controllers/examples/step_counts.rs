@@ -32,6 +32,9 @@ const ROUNDS: usize = 100;
 
 type Batch<T> = [(Reference<T>, Measurement<T>)];
 
+/// A configuration's name and the function that counts it.
+type Count<T> = (&'static str, fn(&Batch<T>) -> T);
+
 /// One function per configuration and scalar, each building its law (once, a negligible share of
 /// the count) and running it `ROUNDS` times, so that no two share code callgrind would merge.
 macro_rules! counts {
@@ -44,8 +47,8 @@ macro_rules! counts {
 }
 
 counts! {
-    count_floor_f64: f64 => |batch| rounds(|| MinimalPid::new(), |pid| pid.run(batch));
-    count_floor_f32: f32 => |batch| rounds(|| MinimalPid::new(), |pid| pid.run(batch));
+    count_floor_f64: f64 => |batch| rounds(MinimalPid::new, |pid| pid.run(batch));
+    count_floor_f32: f32 => |batch| rounds(MinimalPid::new, |pid| pid.run(batch));
     count_pid_crate_f64: f64 => |batch| rounds(pid_crate, |pid| run_pid_crate(pid, batch));
     count_full_f64: f64 => |batch| rounds(|| Pid::new(full_pid_config()).unwrap(), |pid| run(pid, batch));
     count_full_f32: f32 => |batch| rounds(|| Pid::new(full_pid_config()).unwrap(), |pid| run(pid, batch));
@@ -92,14 +95,14 @@ fn time<T>(name: &str, count: fn(&Batch<T>) -> T, batch: &Batch<T>, seconds: f64
 
 fn main() {
     let (f64s, f32s) = (batch::<f64>(), batch::<f32>());
-    let f64_counts: [(&str, fn(&Batch<f64>) -> f64); 5] = [
+    let f64_counts: [Count<f64>; 5] = [
         ("floor_f64", count_floor_f64),
         ("pid_crate_f64", count_pid_crate_f64),
         ("full_f64", count_full_f64),
         ("plain_f64", count_plain_f64),
         ("reversed_f64", count_reversed_f64),
     ];
-    let f32_counts: [(&str, fn(&Batch<f32>) -> f32); 4] = [
+    let f32_counts: [Count<f32>; 4] = [
         ("floor_f32", count_floor_f32),
         ("full_f32", count_full_f32),
         ("plain_f32", count_plain_f32),

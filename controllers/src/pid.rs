@@ -21,6 +21,32 @@
 //!
 //! The integrator is stored in command units (`K_I` is applied before accumulation), so changing
 //! `K_I` never bumps the output, and the state is the term `u_I` (or `u_Irev`) itself.
+//!
+//! # Cost of a step
+//!
+//! One type serves every configuration, and what a configuration does not use costs a
+//! predictable branch or a select, not arithmetic:
+//!
+//! - the coefficients that depend on the period (`1 / h`, the filter's `a` and `1 - a`,
+//!   back-calculation's `1 - exp(-K_b h)`) are cached with the period they were computed for; a
+//!   step compares the period and reads them, and only a new period recomputes them, out of line;
+//! - without a derivative filter (`T_f = 0`) the filter is skipped, which also keeps its state out
+//!   of the sample-to-sample dependency chain;
+//! - [`Limits::clamp`] is two compare-and-selects, no branch; unbounded limits clamp to nothing;
+//! - the contract's finiteness tests (a non-finite input skips the sample, an overflowed state
+//!   term restarts) are made on sums, one per group, since a NaN or an infinity carries through
+//!   a sum; only a sum that is not finite (which overflowing finite values also give) has each
+//!   value tested, out of line and `#[cold]`, so that the rare work stays out of the inlined
+//!   step.
+//!
+//! The values are those of the straightforward law, operation for operation (a skipped filter
+//! gives the input's sign of zero where `0 · y + r` would give `+0`). The feature set is not
+//! chosen by type: a second type per feature would multiply the API and the code on a
+//! microcontroller, for a few instructions. Nor does the step split into an unchecked fast path
+//! and an exact one for the rest: that saved about a tenth of the instructions on x86-64 but put
+//! the law twice into the binary (1.9 KB instead of 1.1 KB for a `ReversedPid<f32>` step on
+//! `thumbv7em-none-eabihf`). `examples/step_counts.rs` counts the instructions per step of each
+//! configuration under callgrind.
 
 use crate::{
     ConfigError, Controller, DirectionLatch, Limits, Measurement, Output, Period, Real, Reference,
