@@ -32,7 +32,7 @@
 //!   step compares the period and reads them, and only a new period recomputes them, out of line;
 //! - without a derivative filter (`T_f = 0`) the filter is skipped, which also keeps its state out
 //!   of the sample-to-sample dependency chain;
-//! - [`Limits::clamp`] is two compare-and-selects, no branch; unbounded limits clamp to nothing;
+//! - [`Limits::clamp`] is two compare-and-selects (`maxsd`, `minsd` on x86-64), no branch;
 //! - the contract's finiteness tests (a non-finite input skips the sample, an overflowed state
 //!   term restarts) are made on sums, one per group, since a NaN or an infinity carries through
 //!   a sum; only a sum that is not finite (which overflowing finite values also give) has each
@@ -44,9 +44,10 @@
 //! chosen by type: a second type per feature would multiply the API and the code on a
 //! microcontroller, for a few instructions. Nor does the step split into an unchecked fast path
 //! and an exact one for the rest: that saved about a tenth of the instructions on x86-64 but put
-//! the law twice into the binary (1.9 KB instead of 1.1 KB for a `ReversedPid<f32>` step on
-//! `thumbv7em-none-eabihf`). `examples/step_counts.rs` counts the instructions per step of each
-//! configuration under callgrind.
+//! the law twice into the binary (1.9 KB for a `ReversedPid<f32>` step on
+//! `thumbv7em-none-eabihf`, against 1.1 KB inline and 0.35 KB of cold helpers now).
+//! `examples/step_counts.rs` counts the instructions per step of each configuration under
+//! callgrind.
 
 use crate::{
     ConfigError, Controller, DirectionLatch, Limits, Measurement, Output, Period, Real, Reference,
