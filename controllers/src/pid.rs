@@ -21,11 +21,38 @@
 //!
 //! The integrator is stored in command units (`K_I` is applied before accumulation), so changing
 //! `K_I` never bumps the output, and the state is the term `u_I` (or `u_Irev`) itself.
+//!
+//! # Cost of a step
+//!
+//! One type serves every configuration, and what a configuration does not use costs a
+//! predictable branch or a select, not arithmetic:
+//!
+//! - the coefficients that depend on the period (`1 / h`, the filter's `a` and `1 - a`,
+//!   back-calculation's `1 - exp(-K_b h)`) are cached with the period they were computed for; a
+//!   step compares the period and reads them, and only a new period recomputes them, out of line;
+//! - without a derivative filter (`T_f = 0`) the filter is skipped, which also keeps its state out
+//!   of the sample-to-sample dependency chain;
+//! - [`Limits::clamp`] is two compare-and-selects (`maxsd`, `minsd` on x86-64), no branch;
+//! - the contract's finiteness tests (a non-finite input skips the sample, an overflowed state
+//!   term restarts) are made on sums, one per group, since a NaN or an infinity carries through
+//!   a sum; only a sum that is not finite (which overflowing finite values also give) has each
+//!   value tested, out of line and `#[cold]`, so that the rare work stays out of the inlined
+//!   step.
+//!
+//! The values are those of the straightforward law, operation for operation (a skipped filter
+//! gives the input's sign of zero where `0 · y + r` would give `+0`). The feature set is not
+//! chosen by type: a second type per feature would multiply the API and the code on a
+//! microcontroller, for a few instructions. Nor does the step split into an unchecked fast path
+//! and an exact one for the rest: that saved about a tenth of the instructions on x86-64 but put
+//! the law twice into the binary (1.9 KB for a `ReversedPid<f32>` step on
+//! `thumbv7em-none-eabihf`, against 1.1 KB inline and 0.35 KB of cold helpers now).
+//! `examples/step_counts.rs` counts the instructions per step of each configuration under
+//! callgrind.
 
 use crate::{
     ConfigError, Controller, DirectionLatch, Limits, Measurement, Output, Period, Real, Reference,
     Terms, VelocitySource,
-    signal::{finite_or, skipped},
+    signal::{all_finite, all_finite_or, skipped},
     validate::{derived, non_negative, unit_interval},
 };
 
@@ -237,7 +264,8 @@ impl<T: Real> PidConfig<T> {
     }
 }
 
-/// Coefficients that depend on the period, recomputed only when the period changes.
+/// Coefficients that depend on the period: computed on the first step and again only when the
+/// period changes (on the out-of-line path), so that a step at a steady period only reads them.
 #[derive(Debug, Clone, Copy, PartialEq)]
 struct PeriodCoefficients<T> {
     period: T,
@@ -246,6 +274,9 @@ struct PeriodCoefficients<T> {
     filter_pole: T,
     /// `1 - a`, the filter's input weight.
     filter_gain: T,
+    /// Whether the filter changes anything: without one (`a = 0`, `1 - a = 1`) the step skips
+    /// it, which also keeps the filter's state out of the sample-to-sample dependency chain.
+    filtered: bool,
     /// `1 - exp(-K_b h)`, the fraction of the excess back-calculation removes per sample.
     tracking_fraction: T,
 }
@@ -258,11 +289,14 @@ impl<T: Real> PeriodCoefficients<T> {
         };
         // As ratios, so that no sum of two huge values overflows (`T_f + h` would, and silence
         // the derivative); `T_f = 0` gives `h / T_f = inf`, hence `a = 0` and `1 - a = 1`.
+        let filter_pole = T::one() / (T::one() + period / filter_time_constant);
+        let filter_gain = T::one() / (T::one() + filter_time_constant / period);
         Self {
             period,
             inverse_period: T::one() / period,
-            filter_pole: T::one() / (T::one() + period / filter_time_constant),
-            filter_gain: T::one() / (T::one() + filter_time_constant / period),
+            filter_pole,
+            filter_gain,
+            filtered: filter_pole != T::zero() || filter_gain != T::one(),
             tracking_fraction: -(-tracking_gain * period).exp_m1(),
         }
     }
@@ -431,26 +465,75 @@ impl<T: Real, R: IntegratorReversal<T>> Pid<T, R> {
         Ok(())
     }
 
-    #[inline]
-    fn coefficients(&mut self, period: Period<T>) -> PeriodCoefficients<T> {
-        if period.seconds() != self.coefficients.period {
-            self.coefficients = PeriodCoefficients::new(
-                period.seconds(),
-                self.config.derivative_filter,
-                self.config.anti_windup,
-            );
-        }
-        self.coefficients
+    /// Recomputes the coefficients for a new period; out of line and cold, since a step at a
+    /// steady period never needs it.
+    #[cold]
+    #[inline(never)]
+    fn update_coefficients(&mut self, period: Period<T>) {
+        self.coefficients = PeriodCoefficients::new(
+            period.seconds(),
+            self.config.derivative_filter,
+            self.config.anti_windup,
+        );
     }
 
-    /// The filtered derivative rate for this sample, and the signal to difference next time.
+    /// One sample of the law from the current state: the state to keep, the output in it. An
+    /// overflowed filter or integrator restarts and an overflowed command is held (see
+    /// [`Output::recovered`]).
+    #[inline]
+    fn sample(&self, reference: &Reference<T>, measurement: &Measurement<T>) -> PidState<T, R> {
+        let config = &self.config;
+        let coefficients = &self.coefficients;
+        let mut recovered = false;
+        let mut reversal = self.state.reversal;
+        let start = if reversal.update(reference, measurement) {
+            config.integrator_limits.clamp(-self.state.integral)
+        } else {
+            self.state.integral
+        };
+
+        let error = reference.position - measurement.position;
+        let proportional_error =
+            config.proportional_weight * reference.position - measurement.position;
+        let (rate, signal) = self.derivative_rate(reference, measurement, coefficients);
+        // An overflowing derivative filter restarts as after a reset (no rate, nothing to
+        // difference).
+        let (rate, previous_signal) = if all_finite(rate, signal) {
+            (rate, self.next_signal(signal))
+        } else {
+            recovered = true;
+            (T::zero(), None)
+        };
+        let proportional = config.gains.kp * proportional_error;
+        let derivative = config.gains.kd * rate;
+        let feedforward = config.velocity_feedforward * reference.velocity
+            + config.acceleration_feedforward * reference.acceleration;
+        let others = proportional + derivative + feedforward;
+        let (integral, next_integral) = self.integrate(start, error, others);
+        // Likewise an overflowing integrator restarts from zero.
+        let (integral, next_integral) =
+            all_finite_or(integral, next_integral, T::zero(), &mut recovered);
+
+        let terms = Terms { proportional, integral, derivative, feedforward };
+        PidState {
+            integral: next_integral,
+            rate,
+            previous_signal,
+            proportional_error,
+            reversal,
+            last: self.command(terms, recovered),
+        }
+    }
+
+    /// The filtered derivative rate for this sample, and the weighted signal it is the rate of
+    /// (`c x_d - x`, or `c x_d' - x'` from the velocities).
     #[inline]
     fn derivative_rate(
         &self,
         reference: &Reference<T>,
         measurement: &Measurement<T>,
         coefficients: &PeriodCoefficients<T>,
-    ) -> (T, Option<T>) {
+    ) -> (T, T) {
         let c = self.config.derivative_weight;
         let (raw, signal) = match self.config.derivative_source {
             DerivativeSource::Differenced => {
@@ -458,40 +541,50 @@ impl<T: Real, R: IntegratorReversal<T>> Pid<T, R> {
                 let raw = self.state.previous_signal.map_or(T::zero(), |previous| {
                     (signal - previous) * coefficients.inverse_period
                 });
-                (raw, Some(signal))
+                (raw, signal)
             }
-            DerivativeSource::Velocities => (c * reference.velocity - measurement.velocity, None),
+            DerivativeSource::Velocities => {
+                let signal = c * reference.velocity - measurement.velocity;
+                (signal, signal)
+            }
         };
-        (coefficients.filter_pole * self.state.rate + coefficients.filter_gain * raw, signal)
+        if coefficients.filtered {
+            (coefficients.filter_pole * self.state.rate + coefficients.filter_gain * raw, signal)
+        } else {
+            (raw, signal)
+        }
+    }
+
+    /// The signal to difference at the next sample: this one's, for a differenced derivative.
+    #[inline]
+    fn next_signal(&self, signal: T) -> Option<T> {
+        match self.config.derivative_source {
+            DerivativeSource::Differenced => Some(signal),
+            DerivativeSource::Velocities => None,
+        }
     }
 
     /// The integral term used this sample, and the integrator state to keep for the next one.
     /// `others` is the sum of the other terms.
     #[inline]
-    fn integrate(
-        &self,
-        start: T,
-        error: T,
-        others: T,
-        coefficients: &PeriodCoefficients<T>,
-    ) -> (T, T) {
+    fn integrate(&self, start: T, error: T, others: T) -> (T, T) {
         let limits = &self.config.integrator_limits;
         let outputs = &self.config.output_limits;
         if let Mode::Manual(value) = self.mode {
             let tracked = limits.clamp(outputs.clamp(value) - others);
             return (tracked, tracked);
         }
-        let candidate = limits.clamp(start + self.config.gains.ki * error * coefficients.period);
+        let candidate =
+            limits.clamp(start + self.config.gains.ki * error * self.coefficients.period);
         let unlimited = others + candidate;
         let excess = unlimited - outputs.clamp(unlimited);
-        // Tested as guards, so that while the output is within its limits (the common case) the
-        // integrator's sample-to-sample dependency is a single addition.
         match self.config.anti_windup {
             // Integrate only what does not push further into the active limit.
             AntiWindup::Clamping if excess * (candidate - start) > T::zero() => (start, start),
             // An infinite excess (the other terms overflowed) has no finite value to track.
             AntiWindup::BackCalculation { .. } if excess != T::zero() && excess.is_finite() => {
-                (candidate, limits.clamp(candidate - coefficients.tracking_fraction * excess))
+                let tracking = self.coefficients.tracking_fraction;
+                (candidate, limits.clamp(candidate - tracking * excess))
             }
             _ => (candidate, candidate),
         }
@@ -524,50 +617,11 @@ impl<T: Real, R: IntegratorReversal<T>> Controller<T> for Pid<T, R> {
         if skipped(reference, measurement) {
             return self.state.last;
         }
-        let coefficients = self.coefficients(period);
-        let mut recovered = false;
-        let config = &self.config;
-        let mut reversal = self.state.reversal;
-        let start = if reversal.update(reference, measurement) {
-            config.integrator_limits.clamp(-self.state.integral)
-        } else {
-            self.state.integral
-        };
-
-        let error = reference.position - measurement.position;
-        let proportional_error =
-            config.proportional_weight * reference.position - measurement.position;
-        let (rate, previous_signal) = self.derivative_rate(reference, measurement, &coefficients);
-        // An overflowing derivative filter restarts as after a reset (no rate, nothing to
-        // difference); see `Output::recovered`.
-        let (rate, previous_signal) =
-            if rate.is_finite() && previous_signal.is_none_or(|signal| signal.is_finite()) {
-                (rate, previous_signal)
-            } else {
-                recovered = true;
-                (T::zero(), None)
-            };
-        let proportional = config.gains.kp * proportional_error;
-        let derivative = config.gains.kd * rate;
-        let feedforward = config.velocity_feedforward * reference.velocity
-            + config.acceleration_feedforward * reference.acceleration;
-        let others = proportional + derivative + feedforward;
-        let (integral, next_integral) = self.integrate(start, error, others, &coefficients);
-        // Likewise an overflowing integrator restarts from zero.
-        let integral = finite_or(integral, T::zero(), &mut recovered);
-        let next_integral = finite_or(next_integral, T::zero(), &mut recovered);
-
-        let terms = Terms { proportional, integral, derivative, feedforward };
-        let output = self.command(terms, recovered);
-        self.state = PidState {
-            integral: next_integral,
-            rate,
-            previous_signal,
-            proportional_error,
-            reversal,
-            last: output,
-        };
-        output
+        if period.seconds() != self.coefficients.period {
+            self.update_coefficients(period);
+        }
+        self.state = self.sample(reference, measurement);
+        self.state.last
     }
 
     fn reset(&mut self) {
