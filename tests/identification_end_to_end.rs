@@ -126,14 +126,16 @@ fn the_stiff_loop_holds_the_stribeck_region() {
 
 /// Noise-free, the experiment under the stiff loop, through CSV, gives the mass, Coulomb and
 /// viscous per direction within 2 % (measured: below 0.01 %; the force and the positions pass
-/// one Savitzky-Golay kernel, which keeps the linear terms exact for a held current).
+/// one Savitzky-Golay kernel, which keeps the linear terms exact for a held current), and the
+/// positive breakaway `F_s` (measured 0.55 % high: the slow ramp's overshoot while the axis
+/// creeps slower than `rest_speed`).
 ///
-/// Not asserted, because they do not meet the 2 % yet: the breakaway (measured with
-/// the 311-sample window of `for_period`: 300 % high positive, 18 % negative; with a 101-sample
-/// window 20 % and 18 %: the stiff loop's starts of motion push the force past `F_s` while the
-/// smoothed speed still counts as rest, which lifts the largest lower bracket), and with it
-/// `v_s` (67 % low; 13 % with 101 samples) and the exponent (50 %; 10 %), which the Stribeck
-/// fit takes with `F_s` held at the breakaway.
+/// Not asserted, because they do not meet the 2 % yet (measured with the 311-sample
+/// window of `for_period`, the breakaway taken only from rests whose raw readings stay still and
+/// whose force rises slowly): the negative breakaway (2.4 % high: the ramp's start is
+/// rejected, a start of the slowest move brackets it), and with it `v_s` (6.1 %) and the
+/// exponent (12 %), which the Stribeck fit takes with `F_s` held at the breakaway. Before
+/// those two rules: 300 % and 18 %, 67 % and 50 %.
 #[test]
 fn experiment_noise_free() {
     let simulation =
@@ -141,7 +143,9 @@ fn experiment_noise_free() {
             .unwrap();
     let log = simulation.record_experiment(&Experiment::new(short()).unwrap()).unwrap();
     let report = identified(&through_csv(&log));
-    check("experiment, noise-free", &report, 0.02, &LINEAR);
+    let mut checked = LINEAR.to_vec();
+    checked.push("stiction_positive");
+    check("experiment, noise-free", &report, 0.02, &checked);
 }
 
 /// A sum of sines (0.5 mm at 1 s, 0.4 mm at 0.37 s, 0.2 mm at 0.13 s: up to about 20 mm/s,

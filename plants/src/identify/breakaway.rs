@@ -29,13 +29,22 @@ pub(super) struct Breakaway {
 ///
 /// At rest the acceleration is zero, so the force that the contact holds is the applied one,
 /// `K_t i` (the smoothed acceleration would mix in the motion that follows).
-pub(super) fn estimate(samples: &Samples, rest_speed: f64) -> Breakaway {
+///
+/// Only the starts under a slowly rising force bracket the breakaway (see [`slow_rise`]): the
+/// slow ramps, not a position loop starting a move.
+pub(super) fn estimate(samples: &Samples, rest_speed: f64, mass: f64) -> Breakaway {
     let starts = starts(samples, rest_speed);
     let rest = samples.velocity.iter().filter(|v| v.abs() <= rest_speed).count();
+    let fastest = slow_rise(rest_speed, mass);
     let mut forces = Directions::default();
     for d in Direction::BOTH {
-        let brackets: Vec<(f64, f64)> =
-            starts.iter().filter(|s| s.direction == d).map(|s| holding(samples, s)).collect();
+        let brackets: Vec<(f64, f64)> = starts
+            .iter()
+            .filter(|s| s.direction == d)
+            .map(|s| holding(samples, s))
+            .filter(|b| b.2 > 0.0 && b.2 <= fastest(b.0))
+            .map(|b| (b.0, b.1))
+            .collect();
         // At rest a static contact holds at most its breakaway force and slides above it, so
         // every start brackets it: it is at least the largest lower bound and at most the
         // smallest upper one. The estimate is the former, the distance to the latter its
@@ -57,29 +66,47 @@ pub(super) fn estimate(samples: &Samples, rest_speed: f64) -> Breakaway {
 }
 
 /// The starts from rest: runs of at least a window's samples (a slower passage through zero is
-/// a reversal, not a rest) with `|v| <= rest_speed` whose
-/// readings, if quantized, stay within one step of each other (the flicker of a reading at a
-/// step boundary), followed by sliding: a speed above `rest_speed` and, within a window, a
-/// displacement beyond the rest of more than two steps and more than `rest_speed` covers in a
-/// window (so that neither a flicker nor presliding creep is a start).
+/// a reversal, not a rest) with `|v| <= rest_speed` whose raw readings rest too, followed by
+/// sliding: a speed above `rest_speed` and, within a window, a displacement beyond the rest of
+/// more than two steps and more than `rest_speed` covers in a window (so that neither a
+/// flicker nor presliding creep is a start).
+///
+/// The raw readings rest when, if quantized, they stay within one step of each other (the
+/// flicker of a reading at a step boundary), and, if not, each moves less than `rest_speed`
+/// covers in a period from the one before and to the one after. Why the raw readings: the
+/// smoothed speed still counts a slide as rest for up to half a window after it begins (longer
+/// for a slow one), and a stiff loop starting a move drives the force far past the breakaway in
+/// that time, which would raise the largest force "held at rest". A bristle's presliding
+/// creeps at micrometres per second, well within the bound; a slide leaves it within samples.
 fn starts(samples: &Samples, rest_speed: f64) -> Vec<Start> {
-    let window = 2 * samples.half_width + 1;
+    let (m, window) = (samples.half_width, 2 * samples.half_width + 1);
     let n = samples.len();
-    let (x, v) = (&samples.position, &samples.velocity);
+    let (x, v, raw) = (&samples.position, &samples.velocity, &samples.log_position);
     // Half a step of slack for the rounding of the readings themselves; no band for readings
     // that are not quantized (a bristle's presliding moves them at rest).
-    let band = if samples.resolution > 0.0 { 1.5 * samples.resolution } else { f64::INFINITY };
+    let quantized = samples.resolution > 0.0;
+    let band = if quantized { 1.5 * samples.resolution } else { f64::INFINITY };
+    let creep = rest_speed * samples.period;
+    // Sample `k` is the log's `k + M`, with a reading on either side (`M >= 1`).
+    let still = |k: usize| {
+        let j = k + m;
+        quantized || ((raw[j] - raw[j - 1]).abs() <= creep && (raw[j + 1] - raw[j]).abs() <= creep)
+    };
     let beyond = (2.0 * samples.resolution).max(rest_speed * window as f64 * samples.period);
     let mut found = Vec::new();
     let mut k = 0;
     while k < n {
-        if v[k].abs() > rest_speed {
+        if v[k].abs() > rest_speed || !still(k) {
             k += 1;
             continue;
         }
         let start = k;
         let (mut low, mut high) = (x[k], x[k]);
-        while k < n && v[k].abs() <= rest_speed && x[k].max(high) - x[k].min(low) <= band {
+        while k < n
+            && v[k].abs() <= rest_speed
+            && still(k)
+            && x[k].max(high) - x[k].min(low) <= band
+        {
             (low, high) = (low.min(x[k]), high.max(x[k]));
             k += 1;
         }
@@ -100,14 +127,37 @@ fn starts(samples: &Samples, rest_speed: f64) -> Vec<Start> {
     found
 }
 
+/// Relative overshoot of the breakaway force that a start may carry into its lower bracket:
+/// 1 %, half the 2 % the identification aims at.
+const OVERSHOOT: f64 = 0.01;
+
+/// The fastest rise of the force (N/s) under which a start brackets a breakaway force `f`
+/// (N) within [`OVERSHOOT`], for an axis of `mass` (kg) at rest below `rest_speed` (m/s).
+///
+/// Why: a slide slower than `rest_speed` counts as rest, so the lower bracket takes the force
+/// until the axis has gathered the momentum `m v_rest`. Under a force rising at `r` past the
+/// breakaway that takes `sqrt(2 m v_rest / r)`, over which the excess grows to
+/// `sqrt(2 r m v_rest)`; within `OVERSHOOT f` when `r <= (OVERSHOOT f)^2 / (2 m v_rest)`. On the
+/// issue's axis (0.044 kg, 0.5 mm/s, 0.6 N) that is 0.82 N/s: a slow current ramp passes, a
+/// stiff position loop starting a move (measured 1.7 to 40 N/s) does not. A start under a
+/// force that holds or falls is no breakaway under that force (the contact gave way to
+/// something else, a creep or the loop), so the rise must be positive too.
+fn slow_rise(rest_speed: f64, mass: f64) -> impl Fn(f64) -> f64 {
+    move |f: f64| (OVERSHOOT * f).powi(2) / (2.0 * mass * rest_speed)
+}
+
 /// The bracket of one start: the largest force held in its direction at rest (a lower bound
-/// of the breakaway force) and the largest force until the slide (an upper bound).
-fn holding(samples: &Samples, s: &Start) -> (f64, f64) {
+/// of the breakaway force), the largest force until the slide (an upper bound), and the
+/// force's mean rate of rise (N/s) over the rest's last window.
+fn holding(samples: &Samples, s: &Start) -> (f64, f64, f64) {
     let sign = s.direction.sign();
     let largest = |to: usize| {
         samples.force[s.start..=to].iter().map(|f| sign * f).fold(f64::NEG_INFINITY, f64::max)
     };
-    (largest(s.end), largest(s.left))
+    let from = s.end.saturating_sub(2 * samples.half_width).max(s.start);
+    let rise = sign * (samples.force[s.end] - samples.force[from]);
+    let rate = rise / ((s.end - from).max(1) as f64 * samples.period);
+    (largest(s.end), largest(s.left), rate)
 }
 
 /// The presliding stiffness `sigma_0` (N/m) of one start, its standard error and the
