@@ -29,22 +29,13 @@ pub(super) struct Breakaway {
 ///
 /// At rest the acceleration is zero, so the force that the contact holds is the applied one,
 /// `K_t i` (the smoothed acceleration would mix in the motion that follows).
-///
-/// Only the starts under a slowly rising force bracket the breakaway (see [`slow_rise`]): the
-/// slow ramps, not a position loop starting a move.
-pub(super) fn estimate(samples: &Samples, rest_speed: f64, mass: f64) -> Breakaway {
+pub(super) fn estimate(samples: &Samples, rest_speed: f64) -> Breakaway {
     let starts = starts(samples, rest_speed);
     let rest = samples.velocity.iter().filter(|v| v.abs() <= rest_speed).count();
-    let fastest = slow_rise(rest_speed, mass);
     let mut forces = Directions::default();
     for d in Direction::BOTH {
-        let brackets: Vec<(f64, f64)> = starts
-            .iter()
-            .filter(|s| s.direction == d)
-            .map(|s| holding(samples, s))
-            .filter(|b| b.2 > 0.0 && b.2 <= fastest(b.0))
-            .map(|b| (b.0, b.1))
-            .collect();
+        let brackets: Vec<(f64, f64)> =
+            starts.iter().filter(|s| s.direction == d).map(|s| holding(samples, s)).collect();
         // At rest a static contact holds at most its breakaway force and slides above it, so
         // every start brackets it: it is at least the largest lower bound and at most the
         // smallest upper one. The estimate is the former, the distance to the latter its
@@ -127,37 +118,14 @@ fn starts(samples: &Samples, rest_speed: f64) -> Vec<Start> {
     found
 }
 
-/// Relative overshoot of the breakaway force that a start may carry into its lower bracket:
-/// 1 %, half the 2 % the identification aims at.
-const OVERSHOOT: f64 = 0.01;
-
-/// The fastest rise of the force (N/s) under which a start brackets a breakaway force `f`
-/// (N) within [`OVERSHOOT`], for an axis of `mass` (kg) at rest below `rest_speed` (m/s).
-///
-/// Why: a slide slower than `rest_speed` counts as rest, so the lower bracket takes the force
-/// until the axis has gathered the momentum `m v_rest`. Under a force rising at `r` past the
-/// breakaway that takes `sqrt(2 m v_rest / r)`, over which the excess grows to
-/// `sqrt(2 r m v_rest)`; within `OVERSHOOT f` when `r <= (OVERSHOOT f)^2 / (2 m v_rest)`. On the
-/// issue's axis (0.044 kg, 0.5 mm/s, 0.6 N) that is 0.82 N/s: a slow current ramp passes, a
-/// stiff position loop starting a move (measured 1.7 to 40 N/s) does not. A start under a
-/// force that holds or falls is no breakaway under that force (the contact gave way to
-/// something else, a creep or the loop), so the rise must be positive too.
-fn slow_rise(rest_speed: f64, mass: f64) -> impl Fn(f64) -> f64 {
-    move |f: f64| (OVERSHOOT * f).powi(2) / (2.0 * mass * rest_speed)
-}
-
 /// The bracket of one start: the largest force held in its direction at rest (a lower bound
-/// of the breakaway force), the largest force until the slide (an upper bound), and the
-/// force's mean rate of rise (N/s) over the rest's last window.
-fn holding(samples: &Samples, s: &Start) -> (f64, f64, f64) {
+/// of the breakaway force) and the largest force until the slide (an upper bound).
+fn holding(samples: &Samples, s: &Start) -> (f64, f64) {
     let sign = s.direction.sign();
     let largest = |to: usize| {
         samples.force[s.start..=to].iter().map(|f| sign * f).fold(f64::NEG_INFINITY, f64::max)
     };
-    let from = s.end.saturating_sub(2 * samples.half_width).max(s.start);
-    let rise = sign * (samples.force[s.end] - samples.force[from]);
-    let rate = rise / ((s.end - from).max(1) as f64 * samples.period);
-    (largest(s.end), largest(s.left), rate)
+    (largest(s.end), largest(s.left))
 }
 
 /// The presliding stiffness `sigma_0` (N/m) of one start, its standard error and the

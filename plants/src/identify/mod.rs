@@ -190,7 +190,7 @@ pub fn identify(log: &Log<'_>, config: &IdentifyConfig) -> Result<Report, Identi
         },
         warnings: Vec::new(),
     };
-    let breakaway = breakaway::estimate(&samples, config.rest_speed, report.mass.value);
+    let breakaway = breakaway::estimate(&samples, config.rest_speed);
     report.breakaway = breakaway.forces;
     fit_stribeck(&mut report, &points, &directions, config, &mut warnings);
     report.samples.rest = breakaway.rest;
