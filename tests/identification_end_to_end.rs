@@ -115,12 +115,16 @@ fn the_stiff_loop_holds_the_stribeck_region() {
 /// viscous per direction within 2 % (measured: below 0.01 %; the force and the positions pass
 /// one Savitzky-Golay kernel, which keeps the linear terms exact for a held current).
 ///
-/// Not asserted, because they do not meet the 2 % yet: the breakaway (measured with
-/// the 311-sample window of `for_period`: 300 % high positive, 18 % negative; with a 101-sample
-/// window 20 % and 18 %: the stiff loop's starts of motion push the force past `F_s` while the
-/// smoothed speed still counts as rest, which lifts the largest lower bracket), and with it
-/// `v_s` (67 % low; 13 % with 101 samples) and the exponent (50 %; 10 %), which the Stribeck
-/// fit takes with `F_s` held at the breakaway.
+/// Not asserted, because they do not meet the 2 % yet (measured with the 311-sample
+/// window of `for_period`, rests required to hold the raw readings still): the breakaway,
+/// 19.6 % high positive and 14.7 % negative (300 % and 18 % when the smoothed speed alone set
+/// the rests), and with it `v_s` (11.4 %; was 67 %) and the exponent (8.6 %; was 50 %), which
+/// the Stribeck fit takes with `F_s` held at the breakaway. What is left: stick-slip starts of
+/// the position loop, creeping slower than `rest_speed` under a force rising past `F_s`, still
+/// count as rest; keeping only the starts under a slowly rising force (at most
+/// `(0.01 F)^2 / (2 m v_rest)`, 0.82 N/s here) measured 0.55 % and 2.4 %, `v_s` 6.1 % and the
+/// exponent 12 %, but loses the starts of LuGre's ramp and of the sum of sines in
+/// `plants/tests/identify.rs` (their force rises at 4.6 N/s over the rest's last window).
 #[test]
 fn experiment_noise_free() {
     let simulation =

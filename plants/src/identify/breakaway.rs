@@ -57,29 +57,47 @@ pub(super) fn estimate(samples: &Samples, rest_speed: f64) -> Breakaway {
 }
 
 /// The starts from rest: runs of at least a window's samples (a slower passage through zero is
-/// a reversal, not a rest) with `|v| <= rest_speed` whose
-/// readings, if quantized, stay within one step of each other (the flicker of a reading at a
-/// step boundary), followed by sliding: a speed above `rest_speed` and, within a window, a
-/// displacement beyond the rest of more than two steps and more than `rest_speed` covers in a
-/// window (so that neither a flicker nor presliding creep is a start).
+/// a reversal, not a rest) with `|v| <= rest_speed` whose raw readings rest too, followed by
+/// sliding: a speed above `rest_speed` and, within a window, a displacement beyond the rest of
+/// more than two steps and more than `rest_speed` covers in a window (so that neither a
+/// flicker nor presliding creep is a start).
+///
+/// The raw readings rest when, if quantized, they stay within one step of each other (the
+/// flicker of a reading at a step boundary), and, if not, each moves less than `rest_speed`
+/// covers in a period from the one before and to the one after. Why the raw readings: the
+/// smoothed speed still counts a slide as rest for up to half a window after it begins (longer
+/// for a slow one), and a stiff loop starting a move drives the force far past the breakaway in
+/// that time, which would raise the largest force "held at rest". A bristle's presliding
+/// creeps at micrometres per second, well within the bound; a slide leaves it within samples.
 fn starts(samples: &Samples, rest_speed: f64) -> Vec<Start> {
-    let window = 2 * samples.half_width + 1;
+    let (m, window) = (samples.half_width, 2 * samples.half_width + 1);
     let n = samples.len();
-    let (x, v) = (&samples.position, &samples.velocity);
+    let (x, v, raw) = (&samples.position, &samples.velocity, &samples.log_position);
     // Half a step of slack for the rounding of the readings themselves; no band for readings
     // that are not quantized (a bristle's presliding moves them at rest).
-    let band = if samples.resolution > 0.0 { 1.5 * samples.resolution } else { f64::INFINITY };
+    let quantized = samples.resolution > 0.0;
+    let band = if quantized { 1.5 * samples.resolution } else { f64::INFINITY };
+    let creep = rest_speed * samples.period;
+    // Sample `k` is the log's `k + M`, with a reading on either side (`M >= 1`).
+    let still = |k: usize| {
+        let j = k + m;
+        quantized || ((raw[j] - raw[j - 1]).abs() <= creep && (raw[j + 1] - raw[j]).abs() <= creep)
+    };
     let beyond = (2.0 * samples.resolution).max(rest_speed * window as f64 * samples.period);
     let mut found = Vec::new();
     let mut k = 0;
     while k < n {
-        if v[k].abs() > rest_speed {
+        if v[k].abs() > rest_speed || !still(k) {
             k += 1;
             continue;
         }
         let start = k;
         let (mut low, mut high) = (x[k], x[k]);
-        while k < n && v[k].abs() <= rest_speed && x[k].max(high) - x[k].min(low) <= band {
+        while k < n
+            && v[k].abs() <= rest_speed
+            && still(k)
+            && x[k].max(high) - x[k].min(low) <= band
+        {
             (low, high) = (low.min(x[k]), high.max(x[k]));
             k += 1;
         }
