@@ -33,7 +33,7 @@ struct Args {
     #[arg(long, required_unless_present = "simulate")]
     force_constant: Option<f64>,
     /// Record the identification experiment on the built-in plant (0.044 kg, 0.8 N/A, Stribeck
-    /// F_c 0.4 N, F_s 0.6 N, v_s 1 mm/s, viscous 2 N s/m) under a 10 kHz, 250 Hz loop, write
+    /// F_c 0.4 N, F_s 0.6 N, v_s 1 mm/s, viscous 2 N s/m) under a 20 kHz, 250 Hz loop, write
     /// its log to the output folder, and identify that.
     #[arg(long, conflicts_with = "data")]
     simulate: bool,

@@ -12,6 +12,7 @@ use stiction::plants::identify::{
     Direction, Estimate, IdentifyConfig, Log, Report, WarningKind, identify,
 };
 use stiction::plants::{ActuatorConfig, Friction, PositionSensorConfig, StribeckConfig};
+use stiction::trajectories::{MotionLimits, Sequence, Shape};
 use stiction::{CircleScenario, MeasuredLog, simulation::Axis};
 
 const FORCE_CONSTANT: f64 = 0.8;
@@ -92,10 +93,11 @@ fn check(label: &str, report: &Report, tolerance: f64, checked: &[&str]) {
     }
 }
 
-/// The identification loop of [`AxisSimulation::stiff`] is what its docs claim: 20 samples
-/// per radian of bandwidth or more, a stable sampled loop with its one-period velocity filter,
-/// and damping `K_t K_D` above the Stribeck curve's steepest fall (170 N s/m: the slope of
-/// `0.2 exp(-(v / 1 mm/s)^2)` at `v = 0.71 mm/s` is `-0.2 sqrt(2) e^(-1/2) / 1 mm/s`).
+/// The identification loop of [`AxisSimulation::stiff`] is what its docs claim: a design
+/// without warnings at its sample rate, and it holds a constant speed across the Stribeck
+/// region (0.55, 0.7 and 1 mm/s, where the curve falls up to 171 N s/m steeply) without
+/// stick-slip: over the middle half of a 0.2 mm move the true speed varies by less than 1 % of
+/// its mean (measured: below 0.03 %; at the former 10 kHz it stick-slipped, 70 % rms).
 #[test]
 fn the_stiff_loop_holds_the_stribeck_region() {
     let simulation =
@@ -105,26 +107,27 @@ fn the_stiff_loop_holds_the_stribeck_region() {
     assert_eq!(actuator.period.seconds(), STIFF_PERIOD);
     let design = PolePlacement::of(&actuator, STIFF_BANDWIDTH).unwrap();
     assert!(design.warnings(Some(STIFF_PERIOD)).is_empty());
-    let steepest = 0.2 * 2f64.sqrt() * (-0.5f64).exp() / 1e-3;
-    assert!((steepest - 171.5).abs() < 0.1, "{steepest}");
-    let damping = FORCE_CONSTANT * simulation.pid.gains.kd;
-    assert!(damping > 1.2 * steepest, "{damping}");
+    for speed in [0.55e-3, 0.7e-3, 1e-3] {
+        let shape = Shape::Limited(MotionLimits::new(speed, 5.0));
+        let path = Sequence::<f64, 2>::new(0.0).unwrap().move_to(0.2e-3, shape).unwrap();
+        let log = simulation.record(&path, 0.2e-3 / speed).unwrap();
+        let v = log.columns().velocity.clone().expect("the true velocity");
+        let middle = &v[v.len() / 4..3 * v.len() / 4];
+        let mean = middle.iter().sum::<f64>() / middle.len() as f64;
+        let rms =
+            (middle.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / middle.len() as f64).sqrt();
+        assert!((mean - speed).abs() < 0.01 * speed, "{speed}: mean {mean}");
+        assert!(rms < 0.01 * speed, "{speed}: rms {rms}");
+    }
 }
 
-/// Noise-free, the experiment under the stiff loop, through CSV, gives the mass, Coulomb and
-/// viscous per direction within 2 % (measured: below 0.01 %; the force and the positions pass
-/// one Savitzky-Golay kernel, which keeps the linear terms exact for a held current).
-///
-/// Not asserted, because they do not meet the 2 % yet (measured with the 311-sample
-/// window of `for_period`, rests required to hold the raw readings still): the breakaway,
-/// 19.6 % high positive and 14.7 % negative (300 % and 18 % when the smoothed speed alone set
-/// the rests), and with it `v_s` (11.4 %; was 67 %) and the exponent (8.6 %; was 50 %), which
-/// the Stribeck fit takes with `F_s` held at the breakaway. What is left: stick-slip starts of
-/// the position loop, creeping slower than `rest_speed` under a force rising past `F_s`, still
-/// count as rest; keeping only the starts under a slowly rising force (at most
-/// `(0.01 F)^2 / (2 m v_rest)`, 0.82 N/s here) measured 0.55 % and 2.4 %, `v_s` 6.1 % and the
-/// exponent 12 %, but loses the starts of LuGre's ramp and of the sum of sines in
-/// `plants/tests/identify.rs` (their force rises at 4.6 N/s over the rest's last window).
+/// Noise-free, the experiment under the stiff loop, through CSV, gives every parameter within
+/// 2 % (measured: mass 0.004 %, Coulomb and viscous below 0.001 %, breakaway `F_s` 0.30 % high
+/// both ways, `v_s` 0.51 %, the exponent 1.5 %). The force and the positions pass one
+/// Savitzky-Golay kernel, which keeps the linear terms exact for a held current; `F_s` is the
+/// slow ramp's breakaway, high by the force's rise before the rest is seen to end (50 um/s of
+/// creep, 3 ms into the slide); the curve's fit holds it, so `v_s` and the exponent carry
+/// its error.
 #[test]
 fn experiment_noise_free() {
     let simulation =
@@ -132,7 +135,36 @@ fn experiment_noise_free() {
             .unwrap();
     let log = simulation.record_experiment(&Experiment::new(short()).unwrap()).unwrap();
     let report = identified(&through_csv(&log));
-    check("experiment, noise-free", &report, 0.02, &LINEAR);
+    let all: Vec<&str> = errors(&report).into_iter().map(|(name, _)| name).collect();
+    check("experiment, noise-free", &report, 0.02, &all);
+}
+
+/// With the paper's 5 um sensor and 1 um noise, under the paper's 1 kHz, 20 Hz loop (the stiff
+/// loop would turn every 5 um step into 1.6 N of command), through CSV: the mass, Coulomb and
+/// viscous per direction and the breakaway within 10 % (measured: mass 0.30 %, Coulomb 0.06 %,
+/// viscous 1.1 %, breakaway 0.60 % and 0.38 %). `v_s` and the exponent are not: the report says
+/// they are poorly determined (measured 15 % and 26 % off, with standard errors of 2000 %).
+/// Why no experiment can do better with this sensor: sliding in the falling part of the curve
+/// is unstable with the time constant `m / |slope|` (0.26 ms here), and holding it needs
+/// velocity feedback that fast, while at 1 mm/s a 5 um sensor reads a new count every 5 ms;
+/// the axis stick-slips there, and the log shows the curve's tail only.
+#[test]
+fn experiment_with_the_papers_sensor() {
+    let coarse =
+        PositionSensorConfig { resolution: 5e-6, noise_std: 1e-6, delayed: false, seed: 3 };
+    let simulation = AxisSimulation::paper(friction(), coarse);
+    let log = simulation.record_experiment(&Experiment::new(short()).unwrap()).unwrap();
+    let report = identified(&through_csv(&log));
+    let mut checked = LINEAR.to_vec();
+    checked.extend(["stiction_positive", "stiction_negative"]);
+    check("experiment, 5 um sensor", &report, 0.1, &checked);
+    for name in ["stribeck_velocity", "exponent"] {
+        let poorly = report
+            .warnings
+            .iter()
+            .any(|w| w.parameter == name && matches!(w.kind, WarningKind::PoorlyDetermined { .. }));
+        assert!(poorly, "{name}: {:?}", report.warnings);
+    }
 }
 
 /// A sum of sines (0.5 mm at 1 s, 0.4 mm at 0.37 s, 0.2 mm at 0.13 s: up to about 20 mm/s,

@@ -296,8 +296,9 @@ fn experiment_quantized_and_noisy() {
 /// (2 % noise-free, 10 % quantized and noisy; measured: below 0.02 %, the loop's accelerations
 /// determining the mass far better than the experiment's moves do), and warns of what it does
 /// not excite: it has no slow force ramp (its stops at reversals bracket the breakaway only
-/// loosely: measured 6.6 % low noise-free, 10 % with the coarse sensor, with brackets wider
-/// than 10 %), no presliding, and crosses the Stribeck region too fast.
+/// loosely: the narrowest bracket measured 0.56 N +- 0.063 noise-free, 0.54 N +- 0.047 and
+/// 0.47 N +- 0.12 with the coarse sensor, so each direction is warned of or its standard error
+/// covers its error within two), no presliding, and crosses the Stribeck region too fast.
 #[test]
 fn sum_of_sines_gives_mass_coulomb_and_viscous() {
     for (sensor, tolerance) in [(PositionSensorConfig::ideal(), 0.02), (coarse(), 0.1)] {
@@ -309,7 +310,13 @@ fn sum_of_sines_gives_mass_coulomb_and_viscous() {
                 .iter()
                 .any(|k| matches!(k, WarningKind::PoorlyDetermined { .. }))
         };
-        for name in ["breakaway_positive", "breakaway_negative", "stribeck_velocity", "exponent"] {
+        for d in Direction::BOTH {
+            let name = d.name("breakaway");
+            let e = report.breakaway.get(d).expect("the reversals' stops");
+            let covered = (e.value - friction().stiction).abs() <= 2.0 * e.std_error;
+            assert!(poorly(name) || covered, "{name}: {e:?} {:?}", report.warnings);
+        }
+        for name in ["stribeck_velocity", "exponent"] {
             assert!(poorly(name), "{name}: {:?}", report.warnings);
         }
         assert!(report.warns("stiffness"));

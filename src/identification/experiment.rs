@@ -122,8 +122,8 @@ impl ExperimentConfig {
         }
     }
 
-    /// A short experiment for the stiff 10 kHz loop ([`AxisSimulation::stiff`](super::AxisSimulation::stiff)),
-    /// which a record of 600 000 samples bounds at 60 s: 1 mm moves from -0.5 mm at eight
+    /// A short experiment for the stiff 20 kHz loop ([`AxisSimulation::stiff`](super::AxisSimulation::stiff)),
+    /// which a record of 600 000 samples bounds at 30 s: 1 mm moves from -0.5 mm at eight
     /// speeds from 0.3 to 20 mm/s (0.55, 1.0, 1.8 and 3.3 mm/s among them, across the Stribeck
     /// region of the presets), 0.2 s dwells, ramps at 1 A/s to 1.2 A. About 21 s.
     #[must_use]

@@ -16,11 +16,11 @@ use crate::simulation::{Axis, AxisSample, SensingConfig, simulate_axis};
 use crate::tuning::paper_design;
 use crate::{Error, LogColumns, MeasuredLog};
 
-/// The control period of [`AxisSimulation::stiff`], s: 10 kHz.
-pub const STIFF_PERIOD: f64 = 1e-4;
+/// The control period of [`AxisSimulation::stiff`], s: 20 kHz (see there for why).
+pub const STIFF_PERIOD: f64 = 5e-5;
 
-/// The integration sub-steps per period of [`AxisSimulation::stiff`]: 10 us steps, a
-/// fiftieth of the period of the loop's 250 Hz poles.
+/// The integration sub-steps per period of [`AxisSimulation::stiff`]: 5 us steps, a
+/// hundredth of the period of the loop's 250 Hz poles.
 pub const STIFF_SUBSTEPS: u32 = 10;
 
 /// The pole-placement bandwidth of [`AxisSimulation::stiff`], rad/s: 250 Hz.
@@ -60,19 +60,22 @@ impl AxisSimulation {
 
     /// The loop an identification needs on the axis of `actuator` (its mass, force constant
     /// and current limit; its period and sub-steps replaced) with `friction` and the position
-    /// sensor `sensor`: sampled at [`STIFF_PERIOD`] (10 kHz) with [`STIFF_SUBSTEPS`] sub-steps,
+    /// sensor `sensor`: sampled at [`STIFF_PERIOD`] (20 kHz) with [`STIFF_SUBSTEPS`] sub-steps,
     /// the velocity estimate filtered over one period, and the pole-placement PID at
     /// [`STIFF_BANDWIDTH`] (250 Hz).
     ///
     /// Why so stiff: where the Stribeck curve falls with speed its slope is negative (down to
     /// -170 N s/m at 0.7 mm/s for `F_s - F_c = 0.2 N` over `v_s = 1 mm/s`, exponent 2), and a
-    /// loop holds a constant speed there only if its damping `K_t K_D` exceeds that slope;
-    /// otherwise the axis stick-slips through the region and the log never samples the curve.
-    /// The pole placement's `K_t K_D = 3 m ω` is 207 N s/m at 250 Hz on 0.044 kg, and 250 Hz
-    /// needs a sample rate of at least 20 times that (5 kHz, see
-    /// [`PolePlacement::warnings`](crate::design::PolePlacement::warnings)): 10 kHz leaves a
-    /// factor of two. Its stiffness `K_t K_P` is 3.3e5 N/m, so the 3 A current limit is reached
-    /// at 7 um of error: fine for a sensor of a micrometre or better.
+    /// loop holds a constant speed there only if its damping exceeds that slope at the
+    /// frequencies where sliding would diverge (`|slope| / m`, 3900 rad/s on 0.044 kg). The
+    /// pole placement's `K_t K_D = 3 m ω` is 207 N s/m at 250 Hz, but the loop's delay (the
+    /// hold, the difference and the filter: about two periods) takes damping away, by
+    /// `K_t K_P` times the delay among others: at 10 kHz the axis stick-slipped between 0.5 and
+    /// 1 mm/s, at 20 kHz it holds them to 0.03 % (`tests/identification_end_to_end.rs`). Its
+    /// stiffness `K_t K_P` is 3.3e5 N/m, so the 3 A current limit is reached at 7 um of error:
+    /// for a sensor of a micrometre or better; a coarser one needs a gentler loop (such as
+    /// [`paper`](Self::paper)), and then the axis stick-slips through the falling part of the
+    /// curve, whose `v_s` and exponent the identification then reports as poorly determined.
     ///
     /// # Errors
     /// A [`ConfigError`](crate::controllers::ConfigError) for a non-positive mass or force

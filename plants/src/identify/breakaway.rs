@@ -15,6 +15,11 @@ struct Start {
     direction: Direction,
 }
 
+/// The fraction of `rest_speed` below which a raw reading that is not quantized counts as still
+/// for a breakaway (see [`starts`]): 50 um/s for the default 0.5 mm/s, which a loop sliding
+/// steadily at a few tenths of a millimetre per second exceeds.
+const STILL_FRACTION: f64 = 0.1;
+
 /// The breakaway forces, the presliding stiffness (if the positions resolve it) and the number
 /// of starts found.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -30,46 +35,48 @@ pub(super) struct Breakaway {
 /// At rest the acceleration is zero, so the force that the contact holds is the applied one,
 /// `K_t i` (the smoothed acceleration would mix in the motion that follows).
 pub(super) fn estimate(samples: &Samples, rest_speed: f64) -> Breakaway {
-    let starts = starts(samples, rest_speed);
+    let starts = starts(samples, rest_speed, STILL_FRACTION);
     let rest = samples.velocity.iter().filter(|v| v.abs() <= rest_speed).count();
     let mut forces = Directions::default();
     for d in Direction::BOTH {
         let brackets: Vec<(f64, f64)> =
             starts.iter().filter(|s| s.direction == d).map(|s| holding(samples, s)).collect();
         // At rest a static contact holds at most its breakaway force and slides above it, so
-        // every start brackets it: it is at least the largest lower bound and at most the
-        // smallest upper one. The estimate is the former, the distance to the latter its
-        // uncertainty (large when the brackets disagree, as for a rate-dependent breakaway).
-        let lower = brackets.iter().map(|b| b.0).fold(f64::NEG_INFINITY, f64::max);
-        let upper = brackets.iter().map(|b| b.1).fold(f64::INFINITY, f64::min);
-        if !brackets.is_empty() {
-            forces.set(d, Estimate { value: lower, std_error: (upper - lower).abs() });
+        // every start brackets it, but a rest is seen to end some time after the slide began,
+        // while the force goes on rising: the lower bound is high by that rise. The start
+        // whose bracket is narrowest rose slowest (a slow ramp's): its lower bound is the
+        // estimate, its width the uncertainty.
+        let narrowest = brackets.iter().min_by(|a, b| (a.1 - a.0).total_cmp(&(b.1 - b.0)));
+        if let Some(&(lower, upper)) = narrowest {
+            forces.set(d, Estimate { value: lower, std_error: upper - lower });
         }
     }
-    // The start with the longest presliding displacement is the best resolved (a stop under
-    // the position loop deflects the bristle by nanometres, a slow force ramp by micrometres).
-    let stiffness = starts
+    // The presliding stiffness from the starts of rests that include a bristle's creep (which
+    // speeds up toward breakaway, beyond the strict rests' bound). The start with the longest
+    // presliding displacement is the best resolved (a stop under the position loop deflects
+    // the bristle by nanometres, a slow force ramp by micrometres).
+    let stiffness = self::starts(samples, rest_speed, 1.0)
         .iter()
-        .filter_map(|s| presliding(samples, s, forces.get(s.direction)?.value))
+        .filter_map(|s| presliding(samples, s, holding(samples, s).1))
         .max_by(|a, b| a.2.total_cmp(&b.2))
         .map(|(value, std_error, _)| Estimate { value, std_error });
     Breakaway { forces, stiffness, starts: starts.len(), rest }
 }
 
 /// The starts from rest: runs of at least a window's samples (a slower passage through zero is
-/// a reversal, not a rest) with `|v| <= rest_speed` whose raw readings rest too, followed by
-/// sliding: a speed above `rest_speed` and, within a window, a displacement beyond the rest of
-/// more than two steps and more than `rest_speed` covers in a window (so that neither a
-/// flicker nor presliding creep is a start).
+/// a reversal, not a rest) with `|v| <= rest_speed` whose raw readings rest too, followed by a
+/// displacement beyond the rest of more than two steps and more than `rest_speed` covers in a
+/// window (so that neither a flicker nor presliding creep is a start) before the axis rests
+/// again; the slide's direction is that displacement's, and it begins where the displacement
+/// is first beyond.
 ///
 /// The raw readings rest when, if quantized, they stay within one step of each other (the
-/// flicker of a reading at a step boundary), and, if not, each moves less than `rest_speed`
-/// covers in a period from the one before and to the one after. Why the raw readings: the
-/// smoothed speed still counts a slide as rest for up to half a window after it begins (longer
-/// for a slow one), and a stiff loop starting a move drives the force far past the breakaway in
-/// that time, which would raise the largest force "held at rest". A bristle's presliding
-/// creeps at micrometres per second, well within the bound; a slide leaves it within samples.
-fn starts(samples: &Samples, rest_speed: f64) -> Vec<Start> {
+/// flicker of a reading at a step boundary), and, if not, each moves less than `still` times
+/// what `rest_speed` covers in a period from the one before and to the one after. Why the raw
+/// readings: the smoothed speed still counts a slide as rest for up to half a window after it
+/// begins, while a stiff loop drives the force far past the breakaway, and a loop can slide
+/// steadily slower than `rest_speed`; either would raise the largest force "held at rest".
+fn starts(samples: &Samples, rest_speed: f64, still: f64) -> Vec<Start> {
     let (m, window) = (samples.half_width, 2 * samples.half_width + 1);
     let n = samples.len();
     let (x, v, raw) = (&samples.position, &samples.velocity, &samples.log_position);
@@ -77,45 +84,61 @@ fn starts(samples: &Samples, rest_speed: f64) -> Vec<Start> {
     // that are not quantized (a bristle's presliding moves them at rest).
     let quantized = samples.resolution > 0.0;
     let band = if quantized { 1.5 * samples.resolution } else { f64::INFINITY };
-    let creep = rest_speed * samples.period;
+    let creep = still * rest_speed * samples.period;
     // Sample `k` is the log's `k + M`, with a reading on either side (`M >= 1`).
-    let still = |k: usize| {
+    let raw_still = |k: usize| {
         let j = k + m;
         quantized || ((raw[j] - raw[j - 1]).abs() <= creep && (raw[j + 1] - raw[j]).abs() <= creep)
     };
+    let at_rest = |k: usize| v[k].abs() <= rest_speed && raw_still(k);
     let beyond = (2.0 * samples.resolution).max(rest_speed * window as f64 * samples.period);
     let mut found = Vec::new();
     let mut k = 0;
     while k < n {
-        if v[k].abs() > rest_speed || !still(k) {
+        if !at_rest(k) {
             k += 1;
             continue;
         }
         let start = k;
         let (mut low, mut high) = (x[k], x[k]);
-        while k < n
-            && v[k].abs() <= rest_speed
-            && still(k)
-            && x[k].max(high) - x[k].min(low) <= band
-        {
+        while k < n && at_rest(k) && x[k].max(high) - x[k].min(low) <= band {
             (low, high) = (low.min(x[k]), high.max(x[k]));
             k += 1;
         }
         if k - start < window {
             continue;
         }
-        // The slide begins where the speed exceeds `rest_speed` (at `k`, or later if the run
-        // ended on a reading out of the band: presliding, or a creep).
-        let Some(left) = (k..n).find(|&j| v[j].abs() > rest_speed) else { break };
-        let sign = v[left].signum();
         let rest = x[k - 1];
-        let moves_on = (left..(left + window).min(n)).any(|j| sign * (x[j] - rest) > beyond);
-        if moves_on {
-            let direction = if sign > 0.0 { Direction::Positive } else { Direction::Negative };
+        if let Some(left) = slide_after(samples, k, rest, beyond, &at_rest) {
+            let direction = if x[left] > rest { Direction::Positive } else { Direction::Negative };
             found.push(Start { start, end: k - 1, left, direction });
         }
     }
     found
+}
+
+/// The first sample from `from` on that is more than `beyond` from `rest`: where a slide out of
+/// the rest ending at `from` is seen. `None` if the axis rests again for a window first (the
+/// rest ended in a creep or a blip, not a slide), or the log ends.
+fn slide_after(
+    samples: &Samples,
+    from: usize,
+    rest: f64,
+    beyond: f64,
+    at_rest: &impl Fn(usize) -> bool,
+) -> Option<usize> {
+    let window = 2 * samples.half_width + 1;
+    let mut resting = 0;
+    for j in from..samples.len() {
+        if (samples.position[j] - rest).abs() > beyond {
+            return Some(j);
+        }
+        resting = if at_rest(j) { resting + 1 } else { 0 };
+        if resting >= window {
+            return None;
+        }
+    }
+    None
 }
 
 /// The bracket of one start: the largest force held in its direction at rest (a lower bound
