@@ -90,8 +90,14 @@ pub struct Stribeck<T> {
 /// `e^4 / 4 > 13` covers the rounding of `exp`, of the product and of this threshold itself.
 /// With `F_c = 0` it is infinite (never taken); with `F_s = F_c` it is `-inf` (always: the
 /// addend is zero).
+///
+/// Computed in logarithms: the product `eps F_c` underflows to zero for a subnormal `F_c`, and
+/// the quotient would then be `0 / 0` when `F_s = F_c`.
 fn saturation<T: Real>(coulomb: T, stiction: T) -> T {
-    ((stiction - coulomb) / (coulomb * T::default_epsilon())).ln() + lit(4.0)
+    if stiction == coulomb {
+        return lit(f64::NEG_INFINITY);
+    }
+    (stiction - coulomb).ln() - coulomb.ln() - T::default_epsilon().ln() + lit(4.0)
 }
 
 impl<T: Real> Stribeck<T> {
@@ -248,4 +254,26 @@ mod tests {
 
     saturation_tests!(f32);
     saturation_tests!(f64);
+
+    /// A subnormal Coulomb level (found by the serde round trip, where the built model's NaN
+    /// threshold made it unequal to itself): the thresholds stay numbers, and the level is
+    /// `F_c` at any speed when `F_s = F_c`.
+    #[test]
+    fn subnormal_levels_give_thresholds_not_nan() {
+        let tiny = 6.08119437523287e-309;
+        let config = super::StribeckConfig {
+            coulomb: tiny,
+            stiction: tiny,
+            stribeck_velocity: 1e-3,
+            exponent: 2.0,
+            viscous: 0.0,
+        };
+        let map = config.build().unwrap();
+        assert_eq!(map, map);
+        assert_eq!(map.saturation, f64::NEG_INFINITY);
+        assert_eq!(map.level(1e-4), tiny);
+        let below = super::StribeckConfig { stiction: 2.0 * tiny, ..config }.build().unwrap();
+        assert!(!below.saturation.is_nan());
+        assert_eq!(below, below);
+    }
 }
