@@ -11,7 +11,7 @@ use std::path::PathBuf;
 use clap::Parser;
 use stiction::dynamics::Dynamics;
 use stiction::figures::{self, Panel, Series, colours};
-use stiction::{CircleRun, CircleScenario, Comparison, paper};
+use stiction::{CircleRun, CircleScenario, Comparison, Method, paper};
 
 /// PID against reversed-integral PID on the 3-PRPS drawing the paper's 1.5 mm circle.
 #[derive(Debug, Parser)]
@@ -57,6 +57,7 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
     if let Some(why) = common::not_tracked(&comparison, &given) {
         return Err(common::Message(why).into());
     }
+    let others = other_runs(&scenario).map_err(common::explain)?;
     let mut written = write_figures(&args.out, &comparison)?;
     if let (Some(file), Some(path)) = (csv, &args.csv) {
         let runs = [&comparison.pid, &comparison.reversed].map(|r| (r.method.label(), &r.record));
@@ -65,11 +66,24 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
     }
     let mut out = common::stdout();
     if args.json {
-        common::write_json(&mut out, &summary(&scenario, &comparison, &written)?)?;
+        common::write_json(&mut out, &summary(&scenario, &comparison, &others, &written)?)?;
     } else {
-        print_table(&mut out, &scenario, &comparison, &written)?;
+        print_table(&mut out, &scenario, (&comparison, &others), &written)?;
     }
     Ok(())
+}
+
+/// The rows beside the paper's two laws: on the coupled plant the one-axis Slotine-Li on every
+/// joint and the manipulator Slotine-Li of all six; none on six independent axes (the paper's
+/// table).
+fn other_runs(scenario: &CircleScenario) -> Result<Vec<CircleRun>, stiction::Error> {
+    match scenario.dynamics {
+        Dynamics::Decoupled => Ok(Vec::new()),
+        Dynamics::Coupled => [Method::SlotineLi, Method::ManipulatorSlotineLi]
+            .into_iter()
+            .map(|method| scenario.run(method))
+            .collect(),
+    }
 }
 
 /// The `--csv` file, created (or truncated) before anything is simulated.
@@ -87,7 +101,7 @@ fn mm(x: f64) -> f64 {
 fn print_table(
     out: &mut impl Write,
     scenario: &CircleScenario,
-    c: &Comparison,
+    (c, others): (&Comparison, &[CircleRun]),
     written: &[PathBuf],
 ) -> io::Result<()> {
     writeln!(
@@ -118,7 +132,7 @@ fn print_table(
         "{:<22} {:>14} {:>14} {:>16} {:>16}",
         "controller", "max radial mm", "rms radial mm", "max tracking mm", "rms tracking mm"
     )?;
-    for run in [&c.pid, &c.reversed] {
+    for run in [&c.pid, &c.reversed].into_iter().chain(others) {
         writeln!(
             out,
             "{:<22} {:>14.4} {:>14.4} {:>16.4} {:>16.4}",
@@ -145,6 +159,14 @@ fn print_table(
         mm(c.reversed.travel.measured),
         mm(c.pid.travel.commanded)
     )?;
+    for run in others {
+        writeln!(
+            out,
+            "plate travel under {}: {:.3} mm",
+            run.method.label(),
+            mm(run.travel.measured)
+        )?;
+    }
     writeln!(out, "\nPID radial-error peaks (deg): {}", angles(&c.pid))?;
     writeln!(out, "reversed radial-error peaks (deg): {}", angles(&c.reversed))?;
     common::write_paths(out, written)
@@ -157,6 +179,7 @@ fn angles(run: &CircleRun) -> String {
 fn summary(
     scenario: &CircleScenario,
     c: &Comparison,
+    others: &[CircleRun],
     written: &[PathBuf],
 ) -> Result<serde_json::Value, stiction::Error> {
     let gains = scenario.pid_config()?.gains;
@@ -171,7 +194,7 @@ fn summary(
             "travel_m": r.travel,
         })
     };
-    Ok(serde_json::json!({
+    let mut summary = serde_json::json!({
         "scenario": common::scenario_json(scenario),
         "gains": { "kp": gains.kp, "ki": gains.ki, "kd": gains.kd },
         "pid": run(&c.pid),
@@ -179,7 +202,14 @@ fn summary(
         "ratio": { "max": c.max_ratio(), "rms": c.rms_ratio() },
         "paper_ratio": { "max": paper::reported::MAX_RATIO, "rms": paper::reported::RMS_RATIO },
         "figures": written,
-    }))
+    });
+    for r in others {
+        // A unit variant serializes to its kebab-case name; the keys above are snake case.
+        if let Ok(serde_json::Value::String(name)) = serde_json::to_value(r.method) {
+            summary[name.replace('-', "_")] = run(r);
+        }
+    }
+    Ok(summary)
 }
 
 fn write_figures(

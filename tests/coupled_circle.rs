@@ -138,3 +138,65 @@ fn the_reversed_integral_beats_the_pid_on_the_coupled_plant() {
     );
     assert!(comparison.max_ratio() > 2.0 && comparison.rms_ratio() > 2.0);
 }
+
+/// The manipulator Slotine-Li (one law of all six joints, knowing the body and adapting the
+/// Coulomb levels) on the coupled circle: a finite row, the plate on the circle, and errors of
+/// the decoupled Slotine-Li's size, far below the PID's. Measured at the paper's friction
+/// (max / rms radial error): manipulator 0.0273 / 0.0144 mm, decoupled Slotine-Li 0.0277 /
+/// 0.0145 mm, reversed integral 0.0371 / 0.0148 mm, PID 0.1331 / 0.0524 mm: stiction holds
+/// the vertical stages, so the model's gravity term changes little, and on the carriages both
+/// laws adapt the same friction. The bounds: within 1.25 times the decoupled law's, below
+/// half the PID's.
+#[test]
+fn the_manipulator_slotine_li_row_is_finite_and_of_the_decoupled_laws_size() {
+    let scenario = coupled();
+    let manipulator = scenario.run(Method::ManipulatorSlotineLi).unwrap();
+    let decoupled = scenario.run(Method::SlotineLi).unwrap();
+    let pid = scenario.run(Method::Pid).unwrap();
+    let (m, d) = (&manipulator.radial, &decoupled.radial);
+    println!(
+        "manipulator {:.4} / {:.4} mm, decoupled Slotine-Li {:.4} / {:.4} mm",
+        m.max * 1e3,
+        m.rms * 1e3,
+        d.max * 1e3,
+        d.rms * 1e3
+    );
+    assert!(m.max.is_finite() && m.rms.is_finite() && m.rms > 0.0);
+    assert!(manipulator.travel.tracked());
+    assert_eq!(manipulator.record.forward_failures, 0);
+    assert!(m.max < 1.25 * d.max && m.rms < 1.25 * d.rms, "{m:?} against {d:?}");
+    assert!(m.max < 0.5 * pid.radial.max && m.rms < 0.5 * pid.radial.rms);
+}
+
+/// Under lighter friction (F_c = 0.2 N, stiction 0.3 N) gravity (0.475 N per vertical stage)
+/// exceeds stiction: the one-axis laws let the vertical stages sag until their integrators
+/// or estimates carry the load, while the manipulator law's model carries it from the start.
+/// Measured (rms of the full tracking error `|p - p_d|`, which sees the plate's height):
+/// manipulator 0.0091 mm, decoupled Slotine-Li 0.0246 mm; the radial errors, in the plane,
+/// alike (0.0089 and 0.0091 mm rms). The bound: less than half the decoupled law's.
+#[test]
+fn the_manipulator_slotine_li_carries_gravity_on_the_vertical_stages() {
+    let scenario = coupled().with_friction(FrictionKind::Stribeck, 0.2).unwrap();
+    let manipulator = scenario.run(Method::ManipulatorSlotineLi).unwrap();
+    let decoupled = scenario.run(Method::SlotineLi).unwrap();
+    let (m, d) = (manipulator.tracking.rms, decoupled.tracking.rms);
+    println!("rms tracking: manipulator {:.4} mm, decoupled Slotine-Li {:.4} mm", m * 1e3, d * 1e3);
+    assert!(manipulator.travel.tracked());
+    assert!(m < 0.5 * d, "{m} against {d}");
+}
+
+/// The manipulator law controls all joints together: it has no per-joint controller, and on
+/// six independent axes it is refused with a reason.
+#[test]
+fn the_manipulator_slotine_li_runs_on_the_coupled_plant_only() {
+    let decoupled = CircleScenario::paper();
+    assert!(matches!(
+        decoupled.run(Method::ManipulatorSlotineLi),
+        Err(stiction::Error::Scenario(_))
+    ));
+    let design = decoupled.design().unwrap();
+    assert!(matches!(
+        design.build(Method::ManipulatorSlotineLi),
+        Err(stiction::Error::Scenario(_))
+    ));
+}

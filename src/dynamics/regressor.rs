@@ -4,9 +4,9 @@
 use nalgebra::{Matrix3, SMatrix, SVector, Vector3};
 
 use super::PrpsBody;
-use crate::controllers::{Regressor, RegressorSignals};
+use crate::controllers::{Regressor, RegressorSignals, SignShape, VelocitySource};
 use crate::kinematics::{Joints, ParallelMechanism, Twist};
-use stiction_core::sign;
+use stiction_core::ConfigError;
 
 /// The number of parameters of [`PrpsRegressor`].
 pub const PRPS_PARAMETERS: usize = 25;
@@ -28,6 +28,8 @@ pub type PrpsParameters = SVector<f64, PRPS_PARAMETERS>;
 /// - `19..25`: each joint's viscous coefficient `F_v` (N s/m).
 ///
 /// Gravity is known (the body's acceleration `g`), so the weights are columns of the masses.
+/// `sgn(q')` is the hard sign of the measured velocity unless
+/// [`with_sign`](Self::with_sign) chooses another.
 /// The kinematics are the body's (forward kinematics of the measured `q`, `J`, `J'`); where
 /// they fail, `Y` is NaN and the controller skips the sample.
 ///
@@ -39,13 +41,30 @@ pub type PrpsParameters = SVector<f64, PRPS_PARAMETERS>;
 #[derive(Clone, Debug)]
 pub struct PrpsRegressor {
     body: PrpsBody,
+    velocity: VelocitySource,
+    sign: SignShape<f64>,
 }
 
 impl PrpsRegressor {
-    /// The regressor of `body`'s kinematics and gravity (its masses are what `a` estimates).
+    /// The regressor of `body`'s kinematics and gravity (its masses are what `a` estimates),
+    /// with the hard sign of the measured velocity in the Coulomb columns: the model itself.
     #[must_use]
     pub fn new(body: PrpsBody) -> Self {
-        Self { body }
+        Self { body, velocity: VelocitySource::Measured, sign: SignShape::Hard }
+    }
+
+    /// The same regressor with the Coulomb columns `sign` of `velocity`, e.g. of the command
+    /// velocity beyond a dead band, as the one-axis law takes it (the columns are then the
+    /// model's only while the joints follow their commands' directions).
+    ///
+    /// # Errors
+    /// An invalid `sign` shape (naming its width).
+    pub fn with_sign(
+        self,
+        velocity: VelocitySource,
+        sign: SignShape<f64>,
+    ) -> Result<Self, ConfigError> {
+        Ok(Self { velocity, sign: sign.validate()?, ..self })
     }
 
     /// The parameters of `body` with per-joint friction `coulomb` (N) and `viscous` (N s/m):
@@ -91,7 +110,8 @@ impl PrpsRegressor {
         for j in 0..6 {
             let lift = if j >= 3 { g } else { 0.0 };
             y[(j, 7 + j)] = s.reference_acceleration[j] + lift;
-            y[(j, 13 + j)] = sign(s.velocity[j]);
+            let velocity = self.velocity.pick(s.command_velocity[j], s.velocity[j]);
+            y[(j, 13 + j)] = self.sign.sign(velocity);
             y[(j, 19 + j)] = s.velocity[j];
         }
         Some(y)

@@ -133,6 +133,8 @@ impl CircleScenario {
     }
 
     /// Runs the experiment under `method`, designed by [`design`](Self::design).
+    /// [`Method::ManipulatorSlotineLi`] runs on the coupled plant only
+    /// ([`Dynamics::Coupled`]; [`Error::Scenario`] otherwise).
     ///
     /// # Errors
     /// An invalid option (a negative friction level, a non-positive period, ...).
@@ -151,7 +153,12 @@ impl CircleScenario {
         method: Method,
         design: &MethodDesign,
     ) -> Result<CircleRun, Error> {
-        let record = self.simulate(|| design.build(method))?;
+        let (mechanism, path) = self.circle_path()?;
+        let record = if method == Method::ManipulatorSlotineLi {
+            self.simulate_manipulator(mechanism, path, self.duration(), design)?
+        } else {
+            self.simulate_path(mechanism, path, self.duration(), || design.build(method))?
+        };
         Ok(CircleRun::new(method, self, record))
     }
 
@@ -192,16 +199,14 @@ impl CircleScenario {
         Ok(Circle::builder(centre, paper::CIRCLE_RADIUS, self.circle_period).build()?)
     }
 
-    fn simulate<C: Controller<f64>>(
-        &self,
-        controller: impl FnMut() -> Result<C, Error>,
-    ) -> Result<Record, Error> {
+    /// The mechanism and the circle, for valid revolutions.
+    fn circle_path(&self) -> Result<(ThreePrps<f64>, Circle<f64>), Error> {
         if !(self.warmup_revolutions >= 0.0 && self.measured_revolutions > 0.0) {
             return Err(Error::Scenario("revolutions must be >= 0 (warm-up) and > 0 (measured)"));
         }
         let mechanism = Self::mechanism()?;
         let path = self.circle(&mechanism)?;
-        self.simulate_path(mechanism, path, self.duration(), controller)
+        Ok((mechanism, path))
     }
 
     /// Runs the six-joint loop along `path` for `duration` (s), each joint under a fresh

@@ -18,10 +18,11 @@ use stiction_kinematics::ThreePrps;
 use stiction_plants::{CoupledConfig, CoupledPlant, Friction, JointConfig};
 use stiction_trajectories::Trajectory;
 
-use super::CircleScenario;
+use super::methods::MANIPULATOR_ONLY_COUPLED;
+use super::{CircleScenario, MethodDesign};
 use crate::Error;
-use crate::dynamics::{Disc, PrpsBody, PrpsBodyConfig, STANDARD_GRAVITY};
-use crate::simulation::{CoupledLoop, Record, Servo};
+use crate::dynamics::{Disc, Dynamics, PrpsBody, PrpsBodyConfig, STANDARD_GRAVITY};
+use crate::simulation::{CoupledLoop, JointSpaceServo, Record, Servo};
 
 impl CircleScenario {
     /// The coupled plant of this scenario's axis: [`Disc::paper`] on `mechanism`, the joints'
@@ -76,6 +77,38 @@ impl CircleScenario {
         let mut coupled =
             CoupledLoop::new(mechanism, path, self.rates(), plant, |joint, start| {
                 Servo::new(controller()?, &self.sensing(joint), period, start)
+            })?;
+        coupled.run(duration)
+    }
+
+    /// [`simulate_coupled`](Self::simulate_coupled) under the manipulator Slotine-Li of
+    /// `design` ([`MethodDesign::manipulator`] on the coupled plant's body), within the
+    /// one-axis law's output limits.
+    ///
+    /// # Errors
+    /// [`Error::Scenario`] unless the scenario is [`Dynamics::Coupled`]; as
+    /// [`simulate_coupled`](Self::simulate_coupled).
+    pub(crate) fn simulate_manipulator<P>(
+        &self,
+        mechanism: ThreePrps<f64>,
+        path: P,
+        duration: f64,
+        design: &MethodDesign,
+    ) -> Result<Record, Error>
+    where
+        P: Trajectory<Scalar = f64, Point = Vector3<f64>>,
+    {
+        if self.dynamics != Dynamics::Coupled {
+            return Err(Error::Scenario(MANIPULATOR_ONLY_COUPLED));
+        }
+        let plant = self.coupled_plant(&mechanism)?;
+        let actuator = self.axis.actuator;
+        let law = design.manipulator(plant.body(), actuator.force_constant)?;
+        let sensing = core::array::from_fn(|joint| self.sensing(joint));
+        let drive = ([actuator.force_constant; 6], design.slotine_li.output_limits);
+        let mut coupled =
+            CoupledLoop::with_control(mechanism, path, self.rates(), plant, |start| {
+                JointSpaceServo::new(law, &sensing, actuator.period, drive, start)
             })?;
         coupled.run(duration)
     }

@@ -13,15 +13,19 @@
 //! | [`Method::LuGreObserver`] | PID + LuGre-observer compensation with the nominal LuGre model |
 //! | [`Method::Dither`] | PID + a sinusoidal dither |
 //!
+//! and, on the coupled plant only, [`Method::ManipulatorSlotineLi`]: one law of all six joints
+//! (the manipulator form of Slotine and Li's, [`MethodDesign::manipulator`]).
+//!
 //! The model-based compensators assume the *nominal* friction of the joint's friction kind
 //! ([`NominalFriction`]); a study of model error changes the plant, not the design.
 
+use nalgebra::SVector;
 use serde::Serialize;
 use stiction_controllers::{
     Compensated, Controller, DisturbanceObserver, DisturbanceObserverConfig, Dither, DitherConfig,
     FeedforwardConfig, FrictionFeedforward, LuGreObserver, LuGreObserverConfig, Measurement,
-    Output, Period, Pid, PidConfig, Reference, ReversedPid, SignShape, SlotineLi, SlotineLiConfig,
-    VelocitySource,
+    MultiAxisConfig, MultiAxisSlotineLi, Output, Period, Pid, PidConfig, Reference, ReversedPid,
+    SignShape, SlotineLi, SlotineLiConfig, VelocitySource,
 };
 
 use stiction_plants::Friction;
@@ -29,6 +33,7 @@ use stiction_plants::Friction;
 use super::NominalFriction;
 use crate::Error;
 use crate::design::PolePlacement;
+use crate::dynamics::{PRPS_PARAMETERS, PrpsBody, PrpsRegressor};
 
 /// A friction-compensation method: a feedback law, possibly with a compensator.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]
@@ -48,10 +53,13 @@ pub enum Method {
     LuGreObserver,
     /// PID plus dither.
     Dither,
+    /// The manipulator form of Slotine-Li: one law of all six joints on the coupled rigid body
+    /// (not one of [`ALL`](Self::ALL): it runs on the coupled plant only).
+    ManipulatorSlotineLi,
 }
 
 impl Method {
-    /// Every method, in the order of the comparison's tables.
+    /// Every per-joint method, in the order of the comparison's tables.
     pub const ALL: [Self; 7] = [
         Self::Pid,
         Self::ReversedIntegral,
@@ -73,6 +81,7 @@ impl Method {
             Self::DisturbanceObserver => "DOB",
             Self::LuGreObserver => "LuGre obs.",
             Self::Dither => "dither",
+            Self::ManipulatorSlotineLi => "manipulator S-L",
         }
     }
 }
@@ -161,7 +170,9 @@ impl MethodDesign {
     /// One joint's controller for `method`.
     ///
     /// # Errors
-    /// An invalid parameter of the design.
+    /// An invalid parameter of the design; [`Error::Scenario`] for
+    /// [`Method::ManipulatorSlotineLi`], which is no one joint's controller (see
+    /// [`manipulator`](Self::manipulator)).
     pub fn build(&self, method: Method) -> Result<MethodController, Error> {
         let pid = || Pid::new(self.pid);
         let limits = self.pid.output_limits;
@@ -193,9 +204,60 @@ impl MethodDesign {
                 Dither::new(self.dither)?,
                 limits,
             )),
+            Method::ManipulatorSlotineLi => return Err(Error::Scenario(MANIPULATOR_ONLY_COUPLED)),
         })
     }
+
+    /// [`Method::ManipulatorSlotineLi`] for `body` with every joint's force constant
+    /// `force_constant` (N/A): the one-axis [`slotine_li`](Self::slotine_li) law carried over
+    /// to the six joints of the rigid body.
+    ///
+    /// As the one-axis law knows its axis's mass and adapts only its friction estimate, this
+    /// one knows the body (its [`PrpsRegressor::parameters`] are the initial estimates, with
+    /// `Γ = 0`: `M(q)`, `C(q, q')` and gravity from the model) and adapts only the six Coulomb
+    /// levels, at the one-axis gain in force units (`Γ K_t`, from `slotine_li.initial_estimate
+    /// K_t` within `slotine_li.projection K_t`); the viscous coefficients stay zero, as the
+    /// one-axis law has none. `K_D` is the one-axis gain times `K_t` on every joint, `Λ` the
+    /// same; leakage and dead zone are the one-axis law's (the dead zone on the norm of `s`).
+    /// The Coulomb columns take the one-axis law's velocity; its direction latch becomes a
+    /// memoryless dead band of the latch's hysteresis (`sign`, if set, as given): the
+    /// regressor has no memory.
+    ///
+    /// # Errors
+    /// An invalid parameter of the design.
+    pub fn manipulator(
+        &self,
+        body: &PrpsBody,
+        force_constant: f64,
+    ) -> Result<MultiAxisSlotineLi<f64, PrpsRegressor, 6, PRPS_PARAMETERS>, Error> {
+        let sl = self.slotine_li.validate()?;
+        let sign = sl.sign.unwrap_or(SignShape::DeadBand { width: sl.hysteresis });
+        let regressor = PrpsRegressor::new(body.clone()).with_sign(sl.velocity, sign)?;
+        let coulomb = sl.initial_estimate * force_constant;
+        let mut config = MultiAxisConfig {
+            kd: SVector::repeat(sl.kd * force_constant),
+            lambda: SVector::repeat(sl.lambda),
+            gamma: SVector::zeros(),
+            initial_estimate: PrpsRegressor::parameters(body, [coulomb; 6], [0.0; 6]),
+            leakage: sl.leakage,
+            dead_zone: sl.dead_zone,
+            ..MultiAxisConfig::uniform(0.0, 1.0, 0.0)
+        };
+        for j in COULOMB_PARAMETERS {
+            config.gamma[j] = sl.gamma * force_constant;
+            config.lower[j] = sl.projection.min() * force_constant;
+            config.upper[j] = sl.projection.max() * force_constant;
+        }
+        Ok(MultiAxisSlotineLi::new(config, regressor)?)
+    }
 }
+
+/// The Coulomb levels' places in [`PrpsRegressor`]'s parameters.
+const COULOMB_PARAMETERS: core::ops::Range<usize> = 13..19;
+
+/// Why [`Method::ManipulatorSlotineLi`] has no per-joint controller.
+pub(crate) const MANIPULATOR_ONLY_COUPLED: &str =
+    "the manipulator Slotine-Li controls all six joints together: it runs on the coupled plant";
 
 /// The comparison's command-velocity band, m/s: within `±COMMAND_BAND` a command velocity counts
 /// as no motion for every law that takes its sign.

@@ -1,31 +1,58 @@
 //! The multi-rate loop of [`ClosedLoop`](super::ClosedLoop) on one coupled plant: the same path,
-//! interpolation, rates, sensing and record, with the six controllers driving the joints of one
-//! rigid body (a [`CoupledPlant`]) instead of six independent actuators.
+//! interpolation, rates, sensing and record, with the joints of one rigid body (a
+//! [`CoupledPlant`]) instead of six independent actuators, under six controllers of their own
+//! or one controller of all six ([`JointControl`]).
 
-use nalgebra::Vector3;
-use stiction_controllers::Controller;
+use nalgebra::{Vector3, Vector6};
+use stiction_controllers::{Controller, Measurement, Output};
 use stiction_kinematics::{Joints, ParallelMechanism};
 use stiction_plants::{CoupledPlant, FrictionModel, RigidBody};
-use stiction_trajectories::Trajectory;
+use stiction_trajectories::{Sample, Trajectory};
 
 use super::closed_loop::check_period;
-use super::host::{Host, record_ticks, try_array};
+use super::host::{Host, joint_reference, record_ticks, try_array};
 use super::{Rates, Record, Servo, Tick};
 use crate::Error;
+
+/// What controls the six joints of a [`CoupledLoop`] in one control tick: each joint under a
+/// [`Servo`] of its own (`[Servo<C>; 6]`), or all six under one law, e.g. a
+/// [`JointSpaceServo`](super::JointSpaceServo).
+pub trait JointControl {
+    /// Measures the joints at their true `positions` (m) and commands their currents (A) for
+    /// the next period toward the interpolated `reference`: per joint what was measured and
+    /// the command with its terms.
+    fn control(
+        &mut self,
+        positions: &Joints<f64>,
+        reference: &Sample<Vector6<f64>>,
+    ) -> [(Measurement<f64>, Output<f64>); 6];
+}
+
+impl<C: Controller<f64>> JointControl for [Servo<C>; 6] {
+    fn control(
+        &mut self,
+        positions: &Joints<f64>,
+        reference: &Sample<Vector6<f64>>,
+    ) -> [(Measurement<f64>, Output<f64>); 6] {
+        core::array::from_fn(|joint| {
+            self[joint].control(positions[joint], &joint_reference(reference, joint))
+        })
+    }
+}
 
 /// The six-joint manipulator as one rigid body under closed-loop control, following a path of
 /// the plate's centre at a fixed orientation.
 ///
-/// Timing as in [`ClosedLoop`](super::ClosedLoop): at tick `k` every servo measures its joint
-/// at `t_k` and commands a current, and the plant advances one control period with the six
-/// currents held.
-pub struct CoupledLoop<C, F, B, M, P> {
-    servos: [Servo<C>; 6],
+/// Timing as in [`ClosedLoop`](super::ClosedLoop): at tick `k` the control `K` measures every
+/// joint at `t_k` and commands a current each, and the plant advances one control period with
+/// the six currents held.
+pub struct CoupledLoop<K, F, B, M, P> {
+    control: K,
     plant: CoupledPlant<f64, B, F, 6>,
     host: Host<M, P>,
 }
 
-impl<C, F, B, M, P> CoupledLoop<C, F, B, M, P>
+impl<C, F, B, M, P> CoupledLoop<[Servo<C>; 6], F, B, M, P>
 where
     C: Controller<f64>,
     F: FrictionModel<f64>,
@@ -43,19 +70,51 @@ where
         mechanism: M,
         path: P,
         rates: Rates,
-        mut plant: CoupledPlant<f64, B, F, 6>,
+        plant: CoupledPlant<f64, B, F, 6>,
         mut make_servo: impl FnMut(usize, f64) -> Result<Servo<C>, Error>,
     ) -> Result<Self, Error> {
-        let (host, start) = Host::new(mechanism, path, rates)?;
-        check_period(plant.config().period, rates)?;
-        plant.reset(&start, &Joints::zeros());
-        let servos = try_array(|joint| make_servo(joint, start[joint]))?;
-        Ok(Self { servos, plant, host })
+        Self::with_control(mechanism, path, rates, plant, |start| {
+            try_array(|joint| make_servo(joint, start[joint]))
+        })
     }
 
     /// The servos, joint by joint.
     pub fn servos(&self) -> &[Servo<C>; 6] {
-        &self.servos
+        &self.control
+    }
+}
+
+impl<K, F, B, M, P> CoupledLoop<K, F, B, M, P>
+where
+    K: JointControl,
+    F: FrictionModel<f64>,
+    B: RigidBody<f64, 6>,
+    M: ParallelMechanism<f64>,
+    P: Trajectory<Scalar = f64, Point = Vector3<f64>>,
+{
+    /// Assembles the loop under one control of all joints: `plant` is placed at rest at the
+    /// joints of the path's start, and `make_control(start)` builds the control for the joints
+    /// at `start` (m).
+    ///
+    /// # Errors
+    /// As [`new`](CoupledLoop::new), and what `make_control` returns.
+    pub fn with_control(
+        mechanism: M,
+        path: P,
+        rates: Rates,
+        mut plant: CoupledPlant<f64, B, F, 6>,
+        make_control: impl FnOnce(&Joints<f64>) -> Result<K, Error>,
+    ) -> Result<Self, Error> {
+        let (host, start) = Host::new(mechanism, path, rates)?;
+        check_period(plant.config().period, rates)?;
+        plant.reset(&start, &Joints::zeros());
+        let control = make_control(&start)?;
+        Ok(Self { control, plant, host })
+    }
+
+    /// The control of the joints.
+    pub fn control(&self) -> &K {
+        &self.control
     }
 
     /// The plant.
@@ -81,10 +140,7 @@ where
     /// One control tick.
     fn step(&mut self, record: &mut Record) -> Result<(), Error> {
         let command = self.host.command()?;
-        let positions = self.plant.positions();
-        let controls: [_; 6] = core::array::from_fn(|joint| {
-            self.servos[joint].control(positions[joint], &command.reference(joint))
-        });
+        let controls = self.control.control(&self.plant.positions(), &command.sample);
         let states = self.plant.step(&controls.map(|(_, output)| output.command));
         let ticks: [Tick; 6] = core::array::from_fn(|joint| Tick {
             measurement: controls[joint].0,

@@ -29,14 +29,51 @@ pub struct Tick {
     pub state: State<f64>,
 }
 
+/// A joint's sensing: its position sensor and the velocity estimate from the readings, sampled
+/// once per control period.
+#[derive(Debug, Clone)]
+pub(crate) struct JointSensing {
+    sensor: PositionSensor<f64>,
+    velocity: VelocityEstimator<f64>,
+}
+
+impl JointSensing {
+    /// The sensing of a joint sampled every `period`, at rest at `position` (m).
+    ///
+    /// # Errors
+    /// An invalid sensor configuration, or a velocity estimate whose sample period is not
+    /// `period` (a [`ConfigError`] naming `period`).
+    pub(crate) fn new(
+        sensing: &SensingConfig,
+        period: Period<f64>,
+        position: f64,
+    ) -> Result<Self, Error> {
+        if sensing.velocity.period != period.seconds() {
+            let other = "control_period";
+            return Err(ConfigError::new("period", ErrorKind::Mismatch { other }).into());
+        }
+        let mut joint =
+            Self { sensor: sensing.position.build()?, velocity: sensing.velocity.build()? };
+        // Prime the velocity estimate so that the first difference starts from rest here.
+        let first = joint.sensor.measure(position);
+        joint.velocity.update(first);
+        Ok(joint)
+    }
+
+    /// Reads the joint at its true `position` (m).
+    pub(crate) fn measure(&mut self, position: f64) -> Measurement<f64> {
+        let position = self.sensor.measure(position);
+        Measurement::new(position, self.velocity.update(position))
+    }
+}
+
 /// A controller reading its joint through sensors: what a drive is without its actuator, so
 /// that six of them can share one coupled plant
 /// ([`CoupledLoop`](crate::simulation::CoupledLoop)).
 #[derive(Debug, Clone)]
 pub struct Servo<C> {
     controller: C,
-    sensor: PositionSensor<f64>,
-    velocity: VelocityEstimator<f64>,
+    sensing: JointSensing,
     period: Period<f64>,
 }
 
@@ -52,20 +89,7 @@ impl<C: Controller<f64>> Servo<C> {
         period: Period<f64>,
         position: f64,
     ) -> Result<Self, Error> {
-        if sensing.velocity.period != period.seconds() {
-            let other = "control_period";
-            return Err(ConfigError::new("period", ErrorKind::Mismatch { other }).into());
-        }
-        let mut servo = Self {
-            controller,
-            sensor: sensing.position.build()?,
-            velocity: sensing.velocity.build()?,
-            period,
-        };
-        // Prime the velocity estimate so that the first difference starts from rest here.
-        let first = servo.sensor.measure(position);
-        servo.velocity.update(first);
-        Ok(servo)
+        Ok(Self { controller, sensing: JointSensing::new(sensing, period, position)?, period })
     }
 
     /// Measures the joint at its true `position` (m) and runs the controller: what it measured
@@ -75,8 +99,7 @@ impl<C: Controller<f64>> Servo<C> {
         position: f64,
         reference: &Reference<f64>,
     ) -> (Measurement<f64>, Output<f64>) {
-        let position = self.sensor.measure(position);
-        let measurement = Measurement::new(position, self.velocity.update(position));
+        let measurement = self.sensing.measure(position);
         (measurement, self.controller.step(reference, &measurement, self.period))
     }
 

@@ -36,8 +36,7 @@ pub(crate) struct Command {
 impl Command {
     /// Joint `joint`'s reference.
     pub(crate) fn reference(&self, joint: usize) -> Reference<f64> {
-        let s = &self.sample;
-        Reference::new(s.position[joint], s.velocity[joint], s.acceleration[joint])
+        joint_reference(&self.sample, joint)
     }
 }
 
@@ -140,6 +139,12 @@ where
         let reference = self.path.sample(time).position;
         record.push_plate(time, reference, self.measured_pose.translation.vector);
     }
+}
+
+/// Joint `joint`'s reference in the interpolated `sample` of all six.
+pub(crate) fn joint_reference(sample: &Sample<Vector6<f64>>, joint: usize) -> Reference<f64> {
+    let s = sample;
+    Reference::new(s.position[joint], s.velocity[joint], s.acceleration[joint])
 }
 
 /// The plate's pose with its centre at `position` and the given orientation.

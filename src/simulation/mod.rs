@@ -10,6 +10,7 @@ mod drive;
 #[cfg(feature = "figures")]
 pub mod figures;
 mod host;
+mod joint_space;
 mod metrics;
 mod record;
 mod single_axis;
@@ -17,8 +18,9 @@ mod time_series;
 
 pub use axis::Axis;
 pub use closed_loop::{ClosedLoop, Rates};
-pub use coupled_loop::CoupledLoop;
+pub use coupled_loop::{CoupledLoop, JointControl};
 pub use drive::{Drive, SensingConfig, Servo, Tick};
+pub use joint_space::JointSpaceServo;
 pub use metrics::{
     ErrorStats, RadialSample, Travel, angular_distance, distance_to_multiple, peak_angles,
     radial_errors,
