@@ -18,7 +18,11 @@ use clap::Parser;
 use indicatif::{ProgressBar, ProgressStyle};
 use plotters::prelude::*;
 use rayon::prelude::*;
-use stiction::{CaseResult, Method, MethodComparison, MethodDesign, PathKind, figures::PlotError};
+use stiction::dynamics::Dynamics;
+use stiction::{
+    CaseResult, CircleScenario, Method, MethodComparison, MethodDesign, PathKind,
+    figures::PlotError,
+};
 
 /// Every method against every friction model and condition, on two paths.
 #[derive(Debug, Parser)]
@@ -39,6 +43,10 @@ struct Args {
     /// of the three presets.
     #[command(flatten)]
     config: common::ConfigArgs,
+    /// The joints' plant: six independent axes, or one coupled rigid body (the plate couples
+    /// the joints, gravity loads the vertical ones), which takes static friction maps only.
+    #[arg(long, default_value = "decoupled")]
+    dynamics: Dynamics,
 }
 
 fn main() -> std::process::ExitCode {
@@ -60,7 +68,7 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
     }
     let circle = common::circle_scenario(&setup, common::period_from_file(&args.config, &given))?;
     let comparison = MethodComparison {
-        circle,
+        circle: CircleScenario { dynamics: args.dynamics, ..circle },
         own_friction: args.config.config.is_some(),
         ..MethodComparison::paper()
     };
@@ -87,6 +95,9 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
     let design = comparison.design(&cases[0]).map_err(common::explain)?;
     let mut out = common::stdout();
     writeln!(out, "{}\n", design_line(&design))?;
+    if let Some(note) = dynamics_note(&comparison) {
+        writeln!(out, "{note}\n")?;
+    }
     writeln!(out, "{}", markdown_table(&results))?;
     let failures: usize = results.iter().map(|r| r.forward_failures).sum();
     writeln!(
@@ -125,14 +136,39 @@ fn revolutions(
     Ok(revolutions)
 }
 
+/// What the coupled plant changes in the comparison (`None` on six independent axes).
+fn dynamics_note(c: &MethodComparison) -> Option<String> {
+    if c.circle.dynamics == Dynamics::Decoupled {
+        return None;
+    }
+    let models = if c.own_friction {
+        "the file's own friction model (a static map: Coulomb or Stribeck)"
+    } else {
+        "Coulomb, and Stribeck with exact sticking in place of Stribeck + Karnopp; LuGre left out"
+    };
+    Some(format!(
+        "dynamics: {} (one rigid body: the plate couples the joints, gravity loads the vertical \
+         ones). Friction: {models}. The coupled plant takes static friction maps only: it solves \
+         the joints' sticking together, exactly, where a Karnopp band or LuGre's bristle state \
+         approximates it per joint. Every method runs: all seven are per-joint laws (the \
+         manipulator Slotine-Li, one law of all joints, is in `circle --dynamics coupled`).",
+        c.circle.dynamics
+    ))
+}
+
 /// The comparison's settings for the JSON summary.
 fn settings_json(c: &MethodComparison) -> serde_json::Value {
-    serde_json::json!({
+    let mut settings = serde_json::json!({
         "circle": common::scenario_json(&c.circle),
         "point_to_point": c.point_to_point,
         "sensor_resolution": c.sensor_resolution,
         "sensor_noise": c.sensor_noise,
-    })
+    });
+    // Only where it is not the default, so that the default summary stays as it was.
+    if c.circle.dynamics != Dynamics::Decoupled {
+        settings["dynamics"] = c.circle.dynamics.name().into();
+    }
+    settings
 }
 
 /// The design parameters shared by every case (the friction models differ per case).

@@ -24,6 +24,7 @@ use stiction_trajectories::{Sequence, Shape, Trajectory};
 use super::friction::scaled;
 use super::{CircleScenario, FrictionKind, Method, MethodDesign, constants as paper};
 use crate::Error;
+use crate::dynamics::Dynamics;
 use crate::simulation::Axis;
 use crate::simulation::{ErrorStats, Record, radial_errors};
 
@@ -205,8 +206,8 @@ pub struct CaseResult {
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct MethodComparison {
     /// The circle experiment: its actuator, nominal friction level (its friction's Coulomb
-    /// level), timing, sensor seed, bandwidth and filter apply to both paths (the friction
-    /// model and the sensor are set per case).
+    /// level), timing, sensor seed, bandwidth, filter and [`Dynamics`] apply to both paths (the
+    /// friction model and the sensor are set per case).
     pub circle: CircleScenario,
     /// The point-to-point path.
     pub point_to_point: PointToPoint,
@@ -238,13 +239,24 @@ impl MethodComparison {
         }
     }
 
-    /// The friction models compared: [`FRICTIONS`](Self::FRICTIONS), or the circle axis's own.
+    /// The friction models compared on the coupled plant ([`Dynamics::Coupled`]), which takes
+    /// static maps only: Coulomb, and the Stribeck map with exact sticking in place of
+    /// Karnopp's stick band on it (the plant's contact problem makes sticking exact; a band,
+    /// like LuGre's bristle state, is a per-joint approximation of it). LuGre is left out.
+    pub const COUPLED_FRICTIONS: [FrictionKind; 2] =
+        [FrictionKind::Coulomb, FrictionKind::Stribeck];
+
+    /// The friction models compared: [`FRICTIONS`](Self::FRICTIONS) (on the coupled plant
+    /// [`COUPLED_FRICTIONS`](Self::COUPLED_FRICTIONS)), or the circle axis's own.
     ///
     /// # Errors
     /// An own model the comparison has no kind for (Dahl).
     pub fn frictions(&self) -> Result<Vec<FrictionKind>, Error> {
         if !self.own_friction {
-            return Ok(Self::FRICTIONS.to_vec());
+            return Ok(match self.circle.dynamics {
+                Dynamics::Decoupled => Self::FRICTIONS.to_vec(),
+                Dynamics::Coupled => Self::COUPLED_FRICTIONS.to_vec(),
+            });
         }
         let kind = FrictionKind::of(&self.circle.axis.friction)
             .ok_or(Error::Scenario("the comparison supports no Dahl friction"))?;
