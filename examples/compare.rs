@@ -2,6 +2,8 @@
 //! (friction feed-forward, disturbance observer, LuGre observer, dither) against Coulomb,
 //! Stribeck-with-Karnopp and LuGre friction, at nominal friction, 50 % above and below it, and
 //! with sensor quantization and noise, on the circle and on a point-to-point move with dwells.
+//! With `--dynamics coupled`, on the coupled rigid body: its static friction maps only, and the
+//! manipulator Slotine-Li beside the seven.
 //!
 //! Prints one Markdown table of max / rms error (µm), and writes it as CSV, JSON and a bar chart.
 //!
@@ -98,7 +100,8 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
     if let Some(note) = dynamics_note(&comparison) {
         writeln!(out, "{note}\n")?;
     }
-    writeln!(out, "{}", markdown_table(&results))?;
+    let methods = comparison.methods();
+    writeln!(out, "{}", markdown_table(&results, &methods))?;
     let failures: usize = results.iter().map(|r| r.forward_failures).sum();
     writeln!(
         out,
@@ -115,7 +118,7 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
         "results": results,
     });
     std::fs::write(&json, serde_json::to_string_pretty(&summary)?)?;
-    let figures = write_chart(&args.out.join("compare"), &results)?;
+    let figures = write_chart(&args.out.join("compare"), &results, &methods)?;
     common::write_paths(&mut out, &[csv, json])?;
     common::write_paths(&mut out, &figures)?;
     Ok(())
@@ -150,8 +153,8 @@ fn dynamics_note(c: &MethodComparison) -> Option<String> {
         "dynamics: {} (one rigid body: the plate couples the joints, gravity loads the vertical \
          ones). Friction: {models}. The coupled plant takes static friction maps only: it solves \
          the joints' sticking together, exactly, where a Karnopp band or LuGre's bristle state \
-         approximates it per joint. Every method runs: all seven are per-joint laws (the \
-         manipulator Slotine-Li, one law of all joints, is in `circle --dynamics coupled`).",
+         approximates it per joint. Every method runs (all seven are per-joint laws), and \
+         beside them the manipulator Slotine-Li, one law of all six joints.",
         c.circle.dynamics
     ))
 }
@@ -226,16 +229,16 @@ fn rows(results: &[CaseResult]) -> impl Iterator<Item = &CaseResult> {
     results.iter().filter(|r| r.case.method == Method::ALL[0])
 }
 
-fn markdown_table(results: &[CaseResult]) -> String {
+fn markdown_table(results: &[CaseResult], methods: &[Method]) -> String {
     let mut table = String::from(
         "Max / rms error in µm: radial error on the circle, tracking error |p - p_d| on the \
          point-to-point path.\n\n| path | friction | condition |",
     );
-    for method in Method::ALL {
+    for method in methods {
         let _ = write!(table, " {} |", method.label());
     }
     table.push_str("\n| --- | --- | --- |");
-    table.push_str(&" ---: |".repeat(Method::ALL.len()));
+    table.push_str(&" ---: |".repeat(methods.len()));
     for row in rows(results) {
         let c = &row.case;
         let _ = write!(
@@ -245,12 +248,12 @@ fn markdown_table(results: &[CaseResult]) -> String {
             friction_label(c.friction),
             c.condition.label()
         );
-        let best = Method::ALL
+        let best = methods
             .iter()
             .filter_map(|&m| find(results, row, m))
             .map(|r| r.error.max)
             .fold(f64::INFINITY, f64::min);
-        for method in Method::ALL {
+        for &method in methods {
             match find(results, row, method) {
                 // The smallest maximum of the row in bold.
                 Some(r) if r.error.max == best => {
@@ -300,7 +303,7 @@ fn slug(value: &impl serde::Serialize) -> String {
     serde_json::to_value(value).ok().and_then(|v| v.as_str().map(str::to_owned)).unwrap_or_default()
 }
 
-const METHOD_COLOURS: [RGBColor; 7] = [
+const METHOD_COLOURS: [RGBColor; 8] = [
     RGBColor(200, 40, 40),
     RGBColor(30, 90, 200),
     RGBColor(120, 60, 170),
@@ -308,30 +311,36 @@ const METHOD_COLOURS: [RGBColor; 7] = [
     RGBColor(230, 140, 20),
     RGBColor(0, 160, 170),
     RGBColor(130, 130, 130),
+    RGBColor(150, 100, 40),
 ];
 
 /// Grouped bars of max and rms error per (friction, condition), one panel per path and statistic,
 /// on a log scale; written as PNG and SVG.
-fn write_chart(stem: &Path, results: &[CaseResult]) -> Result<Vec<PathBuf>, PlotError> {
+fn write_chart(
+    stem: &Path,
+    results: &[CaseResult],
+    methods: &[Method],
+) -> Result<Vec<PathBuf>, PlotError> {
     let font =
         plotters::style::register_font("sans-serif", FontStyle::Normal, dejavu::sans::regular());
     font.map_err(|_| PlotError("cannot load the embedded font".into()))?;
     let png = stem.with_extension("png");
     let svg = stem.with_extension("svg");
     let size = (1500, 40 + 4 * 330);
-    draw(BitMapBackend::new(&png, size).into_drawing_area(), results)?;
-    draw(SVGBackend::new(&svg, size).into_drawing_area(), results)?;
+    draw(BitMapBackend::new(&png, size).into_drawing_area(), results, methods)?;
+    draw(SVGBackend::new(&svg, size).into_drawing_area(), results, methods)?;
     Ok(vec![png, svg])
 }
 
 fn draw<B: DrawingBackend>(
     root: DrawingArea<B, plotters::coord::Shift>,
     results: &[CaseResult],
+    methods: &[Method],
 ) -> Result<(), PlotError> {
     let error = |e: DrawingAreaErrorKind<B::ErrorType>| PlotError(e.to_string());
     root.fill(&WHITE).map_err(error)?;
     let (legend, body) = root.split_vertically(40);
-    draw_legend(&legend).map_err(error)?;
+    draw_legend(&legend, methods).map_err(error)?;
     let panels = body.split_evenly((4, 1));
     let mut index = 0;
     for path in PathKind::ALL {
@@ -341,7 +350,7 @@ fn draw<B: DrawingBackend>(
         ] {
             let rows: Vec<&CaseResult> = rows(results).filter(|r| r.case.path == path).collect();
             let title = format!("{}: {statistic} error (µm, log scale)", path.label());
-            draw_panel(&panels[index], &title, results, &rows, value)?;
+            draw_panel(&panels[index], &title, (results, methods), &rows, value)?;
             index += 1;
         }
     }
@@ -351,7 +360,7 @@ fn draw<B: DrawingBackend>(
 fn draw_panel<B: DrawingBackend>(
     area: &DrawingArea<B, plotters::coord::Shift>,
     title: &str,
-    results: &[CaseResult],
+    (results, methods): (&[CaseResult], &[Method]),
     rows: &[&CaseResult],
     value: fn(&CaseResult) -> f64,
 ) -> Result<(), PlotError> {
@@ -360,7 +369,7 @@ fn draw_panel<B: DrawingBackend>(
         .iter()
         .enumerate()
         .flat_map(|(g, row)| {
-            Method::ALL.iter().enumerate().filter_map(move |(m, &method)| {
+            methods.iter().enumerate().filter_map(move |(m, &method)| {
                 find(results, row, method).map(|r| (g, m, um(value(&r))))
             })
         })
@@ -398,8 +407,8 @@ fn draw_panel<B: DrawingBackend>(
         .label_style(("sans-serif", 13))
         .draw()
         .map_err(error)?;
-    let width = 0.8 / Method::ALL.len() as f64;
-    for (m, colour) in METHOD_COLOURS.iter().enumerate() {
+    let width = 0.8 / methods.len() as f64;
+    for (m, colour) in METHOD_COLOURS.iter().take(methods.len()).enumerate() {
         chart
             .draw_series(bars.iter().filter(|b| b.1 == m).map(|&(g, _, y)| {
                 let x0 = g as f64 - 0.4 + m as f64 * width;
@@ -410,12 +419,15 @@ fn draw_panel<B: DrawingBackend>(
     Ok(())
 }
 
-/// One row of coloured boxes naming the methods, above the panels.
+/// One row of coloured boxes naming the methods, above the panels: 190 px apart, closer for
+/// more than seven, so that the row fits the width.
 fn draw_legend<B: DrawingBackend>(
     area: &DrawingArea<B, plotters::coord::Shift>,
+    methods: &[Method],
 ) -> Result<(), DrawingAreaErrorKind<B::ErrorType>> {
-    for (m, method) in Method::ALL.iter().enumerate() {
-        let x = 90 + 190 * m as i32;
+    let spacing = (1400 / methods.len() as i32).min(190);
+    for (m, method) in methods.iter().enumerate() {
+        let x = 90 + spacing * m as i32;
         area.draw(&Rectangle::new([(x, 14), (x + 16, 30)], METHOD_COLOURS[m].filled()))?;
         area.draw(&Text::new(method.label(), (x + 24, 14), ("sans-serif", 16)))?;
     }

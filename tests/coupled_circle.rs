@@ -204,15 +204,19 @@ fn the_manipulator_slotine_li_runs_on_the_coupled_plant_only() {
 /// `compare --dynamics coupled`: on the coupled plant the comparison takes the static friction
 /// maps only, Coulomb and Stribeck (Karnopp's map with the plant's exact sticking in place of
 /// its band); LuGre is left out, and a Karnopp case is refused by the plant, naming `friction`.
-/// Every method still runs. Measured on the circle at nominal Stribeck friction (max / rms
-/// radial error): PID 133.1 / 52.4 um, reversed integral 37.1 / 14.8 um, the coupled
-/// circle's own rows.
+/// Every method still runs, and the manipulator Slotine-Li beside them. Measured on the circle
+/// at nominal Stribeck friction (max / rms radial error): PID 133.1 / 52.4 um, reversed
+/// integral 37.1 / 14.8 um, manipulator Slotine-Li 27.3 / 14.4 um: the coupled circle's own
+/// rows.
 #[test]
 fn the_comparison_on_the_coupled_plant_takes_the_static_maps() {
     let comparison = MethodComparison { circle: coupled(), ..MethodComparison::paper() };
     let frictions = comparison.frictions().unwrap();
     assert_eq!(frictions, [FrictionKind::Coulomb, FrictionKind::Stribeck]);
-    assert_eq!(comparison.cases().unwrap().len(), 2 * 2 * 4 * Method::ALL.len());
+    let mut methods = Method::ALL.to_vec();
+    methods.push(Method::ManipulatorSlotineLi);
+    assert_eq!(comparison.methods(), methods);
+    assert_eq!(comparison.cases().unwrap().len(), 2 * 2 * 4 * methods.len());
     let case = |friction, method| Case {
         path: PathKind::Circle,
         friction,
@@ -221,8 +225,14 @@ fn the_comparison_on_the_coupled_plant_takes_the_static_maps() {
     };
     let pid = comparison.run(&case(FrictionKind::Stribeck, Method::Pid)).unwrap();
     let reversed = comparison.run(&case(FrictionKind::Stribeck, Method::ReversedIntegral)).unwrap();
-    println!("PID {:?}, reversed {:?}", pid.error, reversed.error);
+    let manipulator =
+        comparison.run(&case(FrictionKind::Stribeck, Method::ManipulatorSlotineLi)).unwrap();
+    println!(
+        "PID {:?}, reversed {:?}, manipulator {:?}",
+        pid.error, reversed.error, manipulator.error
+    );
     assert_eq!(pid.forward_failures + reversed.forward_failures, 0);
+    assert!(manipulator.error.max < 0.5 * pid.error.max);
     assert!(reversed.error.max < 0.5 * pid.error.max && reversed.error.rms < 0.5 * pid.error.rms);
     match comparison.run(&case(FrictionKind::Karnopp, Method::Pid)) {
         Err(stiction::Error::Config(e)) => assert_eq!(e.parameter, "friction"),

@@ -370,7 +370,10 @@ proptest! {
         let (worst, share, excess, moving) = measure(H);
         let (worst_half, share_half, _, moving_half) = measure(H / 2.0);
         prop_assert!(moving && moving_half, "a joint stopped: V' = -sᵀ K_D s does not apply");
-        prop_assert!(worst <= 1.0 && worst_half <= 1.0, "a period exceeded its bound {worst}x, {worst_half}x");
+        prop_assert!(
+            worst <= 1.0 && worst_half <= 1.0,
+            "a period exceeded its bound {worst}x, {worst_half}x"
+        );
         prop_assert!(share_half <= 0.6 * share, "{share} at h, {share_half} at h / 2");
         prop_assert!(excess < 1.0, "V did not fall: V(T) - V(0) = ({excess} - 1) D");
     }

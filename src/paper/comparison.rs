@@ -263,17 +263,29 @@ impl MethodComparison {
         Ok(vec![kind])
     }
 
-    /// Every case: paths × friction models × conditions × methods.
+    /// The methods compared: [`Method::ALL`], and on the coupled plant also
+    /// [`Method::ManipulatorSlotineLi`], one law of all joints.
+    #[must_use]
+    pub fn methods(&self) -> Vec<Method> {
+        let mut methods = Method::ALL.to_vec();
+        if self.circle.dynamics == Dynamics::Coupled {
+            methods.push(Method::ManipulatorSlotineLi);
+        }
+        methods
+    }
+
+    /// Every case: paths × friction models × conditions × [`methods`](Self::methods).
     ///
     /// # Errors
     /// As [`frictions`](Self::frictions).
     pub fn cases(&self) -> Result<Vec<Case>, Error> {
         let mut cases = Vec::new();
         let frictions = self.frictions()?;
+        let methods = self.methods();
         for path in PathKind::ALL {
             for &friction in &frictions {
                 for condition in Condition::ALL {
-                    for method in Method::ALL {
+                    for &method in &methods {
                         cases.push(Case { path, friction, condition, method });
                     }
                 }
@@ -387,5 +399,9 @@ fn simulate<P>(
 where
     P: Trajectory<Scalar = f64, Point = Vector3<f64>>,
 {
-    scenario.simulate_path(mechanism, path, duration, || design.build(method))
+    if method == Method::ManipulatorSlotineLi {
+        scenario.simulate_manipulator(mechanism, path, duration, design)
+    } else {
+        scenario.simulate_path(mechanism, path, duration, || design.build(method))
+    }
 }
