@@ -24,6 +24,7 @@ use stiction_trajectories::{Sequence, Shape, Trajectory};
 use super::friction::scaled;
 use super::{CircleScenario, FrictionKind, Method, MethodDesign, constants as paper};
 use crate::Error;
+use crate::dynamics::Dynamics;
 use crate::simulation::Axis;
 use crate::simulation::{ErrorStats, Record, radial_errors};
 
@@ -205,8 +206,8 @@ pub struct CaseResult {
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct MethodComparison {
     /// The circle experiment: its actuator, nominal friction level (its friction's Coulomb
-    /// level), timing, sensor seed, bandwidth and filter apply to both paths (the friction
-    /// model and the sensor are set per case).
+    /// level), timing, sensor seed, bandwidth, filter and [`Dynamics`] apply to both paths (the
+    /// friction model and the sensor are set per case).
     pub circle: CircleScenario,
     /// The point-to-point path.
     pub point_to_point: PointToPoint,
@@ -238,30 +239,53 @@ impl MethodComparison {
         }
     }
 
-    /// The friction models compared: [`FRICTIONS`](Self::FRICTIONS), or the circle axis's own.
+    /// The friction models compared on the coupled plant ([`Dynamics::Coupled`]), which takes
+    /// static maps only: Coulomb, and the Stribeck map with exact sticking in place of
+    /// Karnopp's stick band on it (the plant's contact problem makes sticking exact; a band,
+    /// like LuGre's bristle state, is a per-joint approximation of it). LuGre is left out.
+    pub const COUPLED_FRICTIONS: [FrictionKind; 2] =
+        [FrictionKind::Coulomb, FrictionKind::Stribeck];
+
+    /// The friction models compared: [`FRICTIONS`](Self::FRICTIONS) (on the coupled plant
+    /// [`COUPLED_FRICTIONS`](Self::COUPLED_FRICTIONS)), or the circle axis's own.
     ///
     /// # Errors
     /// An own model the comparison has no kind for (Dahl).
     pub fn frictions(&self) -> Result<Vec<FrictionKind>, Error> {
         if !self.own_friction {
-            return Ok(Self::FRICTIONS.to_vec());
+            return Ok(match self.circle.dynamics {
+                Dynamics::Decoupled => Self::FRICTIONS.to_vec(),
+                Dynamics::Coupled => Self::COUPLED_FRICTIONS.to_vec(),
+            });
         }
         let kind = FrictionKind::of(&self.circle.axis.friction)
             .ok_or(Error::Scenario("the comparison supports no Dahl friction"))?;
         Ok(vec![kind])
     }
 
-    /// Every case: paths × friction models × conditions × methods.
+    /// The methods compared: [`Method::ALL`], and on the coupled plant also
+    /// [`Method::ManipulatorSlotineLi`], one law of all joints.
+    #[must_use]
+    pub fn methods(&self) -> Vec<Method> {
+        let mut methods = Method::ALL.to_vec();
+        if self.circle.dynamics == Dynamics::Coupled {
+            methods.push(Method::ManipulatorSlotineLi);
+        }
+        methods
+    }
+
+    /// Every case: paths × friction models × conditions × [`methods`](Self::methods).
     ///
     /// # Errors
     /// As [`frictions`](Self::frictions).
     pub fn cases(&self) -> Result<Vec<Case>, Error> {
         let mut cases = Vec::new();
         let frictions = self.frictions()?;
+        let methods = self.methods();
         for path in PathKind::ALL {
             for &friction in &frictions {
                 for condition in Condition::ALL {
-                    for method in Method::ALL {
+                    for &method in &methods {
                         cases.push(Case { path, friction, condition, method });
                     }
                 }
@@ -375,5 +399,9 @@ fn simulate<P>(
 where
     P: Trajectory<Scalar = f64, Point = Vector3<f64>>,
 {
-    scenario.simulate_path(mechanism, path, duration, || design.build(method))
+    if method == Method::ManipulatorSlotineLi {
+        scenario.simulate_manipulator(mechanism, path, duration, design)
+    } else {
+        scenario.simulate_path(mechanism, path, duration, || design.build(method))
+    }
 }
