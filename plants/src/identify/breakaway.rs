@@ -45,8 +45,12 @@ pub(super) fn estimate(samples: &Samples, rest_speed: f64) -> Breakaway {
         // every start brackets it, but a rest is seen to end some time after the slide began,
         // while the force goes on rising: the lower bound is high by that rise. The start
         // whose bracket is narrowest rose slowest (a slow ramp's): its lower bound is the
-        // estimate, its width the uncertainty.
-        let narrowest = brackets.iter().min_by(|a, b| (a.1 - a.0).total_cmp(&(b.1 - b.0)));
+        // estimate, its width the uncertainty. A start whose slide came at no more force than
+        // the rest held before is no static hold (a creep, or noise read as rest): left out.
+        let narrowest = brackets
+            .iter()
+            .filter(|b| b.1 > b.0)
+            .min_by(|a, b| (a.1 - a.0).total_cmp(&(b.1 - b.0)));
         if let Some(&(lower, upper)) = narrowest {
             forces.set(d, Estimate { value: lower, std_error: upper - lower });
         }
@@ -83,7 +87,7 @@ fn starts(samples: &Samples, rest_speed: f64, still: f64) -> Vec<Start> {
     // Half a step of slack for the rounding of the readings themselves; no band for readings
     // that are not quantized (a bristle's presliding moves them at rest).
     let quantized = samples.resolution > 0.0;
-    let band = if quantized { 1.5 * samples.resolution } else { f64::INFINITY };
+    let band = if quantized { 2.5 * samples.resolution } else { f64::INFINITY };
     let creep = still * rest_speed * samples.period;
     // Sample `k` is the log's `k + M`, with a reading on either side (`M >= 1`).
     let raw_still = |k: usize| {
@@ -141,14 +145,18 @@ fn slide_after(
     None
 }
 
-/// The bracket of one start: the largest force held in its direction at rest (a lower bound
-/// of the breakaway force) and the largest force until the slide (an upper bound).
+/// The bracket of one start: the force held in its direction as the rest ends (a lower bound
+/// of the breakaway force) and the largest force from then until the slide (an upper bound).
+///
+/// Why not the largest force of the whole rest: a stiff loop on a quantized sensor holds the
+/// axis with spikes of force far above the breakaway, each too brief to move it a step (1 N
+/// for 50 us moves 0.044 kg by 0.03 um), so the readings rest through forces the
+/// contact does not hold.
 fn holding(samples: &Samples, s: &Start) -> (f64, f64) {
     let sign = s.direction.sign();
-    let largest = |to: usize| {
-        samples.force[s.start..=to].iter().map(|f| sign * f).fold(f64::NEG_INFINITY, f64::max)
-    };
-    (largest(s.end), largest(s.left))
+    let upper =
+        samples.force[s.end..=s.left].iter().map(|f| sign * f).fold(f64::NEG_INFINITY, f64::max);
+    (sign * samples.force[s.end], upper)
 }
 
 /// The presliding stiffness `sigma_0` (N/m) of one start, its standard error and the
