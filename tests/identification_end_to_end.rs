@@ -139,6 +139,19 @@ fn experiment_noise_free() {
     check("experiment, noise-free", &report, 0.02, &all);
 }
 
+/// With a sensor fit for identification, quantized to 0.1 um with 20 nm of noise, under the
+/// stiff loop, through CSV: every parameter within 10 % (measured: mass 0.15 %, Coulomb and
+/// viscous below 0.01 %, breakaway 0.46 % and 0.45 %, `v_s` 0.74 %, the exponent 0.89 %).
+#[test]
+fn experiment_with_a_fine_noisy_sensor() {
+    let fine = PositionSensorConfig { resolution: 1e-7, noise_std: 2e-8, delayed: false, seed: 3 };
+    let simulation = AxisSimulation::stiff(ActuatorConfig::paper(), friction(), fine).unwrap();
+    let log = simulation.record_experiment(&Experiment::new(short()).unwrap()).unwrap();
+    let report = identified(&through_csv(&log));
+    let all: Vec<&str> = errors(&report).into_iter().map(|(name, _)| name).collect();
+    check("experiment, 0.1 um sensor", &report, 0.1, &all);
+}
+
 /// With the paper's 5 um sensor and 1 um noise, under the paper's 1 kHz, 20 Hz loop (the stiff
 /// loop would turn every 5 um step into 1.6 N of command), through CSV: the mass, Coulomb and
 /// viscous per direction and the breakaway within 10 % (measured: mass 0.30 %, Coulomb 0.06 %,

@@ -72,10 +72,12 @@ impl AxisSimulation {
     /// hold, the difference and the filter: about two periods) takes damping away, by
     /// `K_t K_P` times the delay among others: at 10 kHz the axis stick-slipped between 0.5 and
     /// 1 mm/s, at 20 kHz it holds them to 0.03 % (`tests/identification_end_to_end.rs`). Its
-    /// stiffness `K_t K_P` is 3.3e5 N/m, so the 3 A current limit is reached at 7 um of error:
-    /// for a sensor of a micrometre or better; a coarser one needs a gentler loop (such as
+    /// stiffness `K_t K_P` is 3.3e5 N/m (one 0.1 um step of the readings is 33 mN of command),
+    /// so it wants a sensor of a tenth of a micrometre: with 0.1 um steps and 20 nm of noise
+    /// every parameter is identified within 1 %, with 0.5 um steps the loop's jitter already
+    /// hides `v_s` and the exponent. A coarser sensor needs a gentler loop (such as
     /// [`paper`](Self::paper)), and then the axis stick-slips through the falling part of the
-    /// curve, whose `v_s` and exponent the identification then reports as poorly determined.
+    /// curve, whose `v_s` and exponent the identification reports as poorly determined.
     ///
     /// # Errors
     /// A [`ConfigError`](crate::controllers::ConfigError) for a non-positive mass or force
