@@ -137,6 +137,17 @@ fn experiment_noise_free() {
     let report = identified(&through_csv(&log));
     let all: Vec<&str> = errors(&report).into_iter().map(|(name, _)| name).collect();
     check("experiment, noise-free", &report, 0.02, &all);
+    // The curve's standard errors carry the held breakaway's (measured: v_s 0.5 um/s off with
+    // 11 um/s, the exponent 0.030 with 0.066): conditional on F_s alone they were a thousandth
+    // of the error.
+    let f = truth();
+    for (name, estimate, truth) in [
+        ("stribeck_velocity", report.stribeck_velocity, f.stribeck_velocity),
+        ("exponent", report.exponent, f.exponent),
+    ] {
+        let e = estimate.expect(name);
+        assert!((e.value - truth).abs() <= 2.0 * e.std_error, "{name}: {e:?}");
+    }
 }
 
 /// With a sensor fit for identification, quantized to 0.1 um with 20 nm of noise, under the

@@ -27,7 +27,8 @@
 //!
 //! Standard errors are `sqrt(diag(s^2 (J^T J)^-1))` with the residual variance `s^2`; they
 //! assume independent residuals, which the smoothing makes optimistic by about the square root
-//! of the window for noise-dominated fits, and the curve's are conditional on step 3.
+//! of the window for noise-dominated fits, and the curve's are conditional on step 3 (but carry
+//! the held breakaway's: the curve is refitted with each `F_s` one standard error off).
 //!
 //! # What the data must contain
 //!
@@ -226,20 +227,55 @@ fn fit_stribeck(
     let ratio = config.sliding_speed / config.rest_speed;
     let starts: Vec<f64> =
         (0..5).map(|k| config.rest_speed * ratio.powf(f64::from(k) / 4.0)).collect();
-    match stribeck::fit(points, directions, &report.linear, &report.breakaway, &starts) {
+    let fit = |held: &Directions| stribeck::fit(points, directions, &report.linear, held, &starts);
+    match fit(&report.breakaway) {
         None => stribeck_names(warnings, WarningKind::NotConverged),
         Some(Err(IdentifyError::SingularFit { parameter })) => warnings.push(Warning {
             parameter,
             kind: WarningKind::PoorlyDetermined { relative_error: f64::INFINITY },
         }),
         Some(Err(_)) => stribeck_names(warnings, WarningKind::NotConverged),
-        Some(Ok(fit)) => {
-            report.stiction = fit.stiction;
-            report.stribeck_velocity = Some(fit.stribeck_velocity);
-            report.exponent = Some(fit.exponent);
-            report.rms_residual = fit.rms_residual;
+        Some(Ok(curve)) => {
+            let (v_s, exponent) = with_held_uncertainty(&curve, &report.breakaway, fit);
+            report.stiction = curve.stiction;
+            report.stribeck_velocity = Some(v_s);
+            report.exponent = Some(exponent);
+            report.rms_residual = curve.rms_residual;
         }
     }
+}
+
+/// The curve's `v_s` and exponent with the uncertainty of the breakaway forces they were fitted
+/// under added: the fit's own standard errors are conditional on the held `F_s`, which moves
+/// them far more than the sliding samples' scatter when those are clean. Each direction's
+/// breakaway is moved by its standard error both ways (all together, the worst case for a
+/// shared curve), the curve refitted, and the larger change of each parameter added in
+/// quadrature; a refit that fails leaves the conditional error.
+fn with_held_uncertainty(
+    curve: &stribeck::StribeckFit,
+    breakaway: &Directions,
+    fit: impl Fn(&Directions) -> Option<Result<stribeck::StribeckFit, IdentifyError>>,
+) -> (Estimate, Estimate) {
+    let (mut v_s, mut exponent) = (curve.stribeck_velocity, curve.exponent);
+    for side in [-1.0, 1.0] {
+        let mut held = Directions::default();
+        for d in Direction::BOTH {
+            if let Some(e) = breakaway.get(d) {
+                held.set(d, Estimate { value: e.value + side * e.std_error, ..e });
+            }
+        }
+        if held == *breakaway {
+            return (v_s, exponent);
+        }
+        let Some(Ok(moved)) = fit(&held) else { continue };
+        let widen = |e: &mut Estimate, conditional: Estimate, moved: Estimate| {
+            let shift = moved.value - e.value;
+            e.std_error = e.std_error.max(conditional.std_error.hypot(shift));
+        };
+        widen(&mut v_s, curve.stribeck_velocity, moved.stribeck_velocity);
+        widen(&mut exponent, curve.exponent, moved.exponent);
+    }
+    (v_s, exponent)
 }
 
 /// LuGre's `sigma_1 = 2 zeta sqrt(sigma_0 m) - F_v` (see [`Report::damping`]).
