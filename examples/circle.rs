@@ -11,7 +11,7 @@ use std::path::PathBuf;
 use clap::Parser;
 use stiction::dynamics::Dynamics;
 use stiction::figures::{self, Panel, Series, colours};
-use stiction::{CircleRun, CircleScenario, Comparison, Method, paper};
+use stiction::{CircleRun, CircleScenario, Comparison, Method, Recording, paper};
 
 /// PID against reversed-integral PID on the 3-PRPS drawing the paper's 1.5 mm circle.
 #[derive(Debug, Parser)]
@@ -75,8 +75,9 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
 
 /// The rows beside the paper's two laws: on the coupled plant the one-axis Slotine-Li on every
 /// joint and the manipulator Slotine-Li of all six; none on six independent axes (the paper's
-/// table).
+/// table). Their rows are error statistics: their runs keep the plate only.
 fn other_runs(scenario: &CircleScenario) -> Result<Vec<CircleRun>, stiction::Error> {
+    let scenario = CircleScenario { recording: Recording::Plate, ..*scenario };
     match scenario.dynamics {
         Dynamics::Decoupled => Ok(Vec::new()),
         Dynamics::Coupled => [Method::SlotineLi, Method::ManipulatorSlotineLi]

@@ -12,7 +12,7 @@ use std::io::{self, Write};
 use std::path::PathBuf;
 
 use clap::Parser;
-use stiction::{CircleScenario, Comparison, FrictionKind, paper};
+use stiction::{CircleScenario, Comparison, FrictionKind, Recording, paper};
 
 /// PID / reversed-integral error ratios as one setting of the circle scenario varies.
 #[derive(Debug, Parser)]
@@ -42,7 +42,8 @@ fn main() -> std::process::ExitCode {
 
 fn run() -> Result<(), Box<dyn std::error::Error>> {
     let common::Parsed { args, given } = common::parse::<Args>()?;
-    let base = common::circle_of(&args.circle)?;
+    // Every row is error statistics: the runs keep the plate only.
+    let base = CircleScenario { recording: Recording::Plate, ..common::circle_of(&args.circle)? };
     common::check_out(&args.out)?;
     // The base must track, or every row inherits the failure.
     let comparison = base.compare().map_err(common::explain)?;

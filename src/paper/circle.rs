@@ -18,8 +18,8 @@ use crate::Error;
 use crate::design::PolePlacement;
 use crate::dynamics::Dynamics;
 use crate::simulation::{
-    Axis, ClosedLoop, Drive, ErrorStats, RadialSample, Record, SensingConfig, Travel, peak_angles,
-    radial_errors,
+    Axis, ClosedLoop, Drive, ErrorStats, RadialSample, Record, Recording, SensingConfig, Travel,
+    peak_angles, radial_errors,
 };
 
 /// Everything the circle experiment can vary; [`CircleScenario::paper`] gives the defaults.
@@ -46,6 +46,10 @@ pub struct CircleScenario {
     /// Six independent axes (the default), or one coupled rigid body (see
     /// [`coupled_plant`](Self::coupled_plant)).
     pub dynamics: Dynamics,
+    /// What each run's [`Record`] keeps: [`Recording::Full`] in [`paper`](Self::paper), for
+    /// figures and time series of the joints; the error statistics of a [`CircleRun`] need only
+    /// [`Recording::Plate`], which skips the per-tick joint series.
+    pub recording: Recording,
 }
 
 impl CircleScenario {
@@ -68,6 +72,7 @@ impl CircleScenario {
             gains: None,
             velocity_filter: 1e-3,
             dynamics: Dynamics::Decoupled,
+            recording: Recording::Full,
         }
     }
 
@@ -228,7 +233,7 @@ impl CircleScenario {
         let mut closed_loop = ClosedLoop::new(mechanism, path, self.rates(), |joint, start| {
             Drive::new(controller()?, self.axis.build()?, &self.sensing(joint), start)
         })?;
-        closed_loop.run(duration)
+        closed_loop.run_recording(duration, self.recording)
     }
 
     /// The paper's multi-rate schedule ([`paper::rates`]) at this axis's control period.
@@ -267,7 +272,7 @@ pub struct CircleRun {
     /// The plate's travel over the measured revolutions: a run whose plate did not follow the
     /// circle ([`Travel::tracked`] false) has meaningless, often zero, radial errors.
     pub travel: Travel,
-    /// The full record.
+    /// The record, of what the scenario's [`recording`](CircleScenario::recording) asks for.
     pub record: Record,
 }
 

@@ -26,7 +26,7 @@ use super::{CircleScenario, FrictionKind, Method, MethodDesign, constants as pap
 use crate::Error;
 use crate::dynamics::Dynamics;
 use crate::simulation::Axis;
-use crate::simulation::{ErrorStats, Record, radial_errors};
+use crate::simulation::{ErrorStats, Record, Recording, radial_errors};
 
 /// The path the plate follows.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]
@@ -339,7 +339,8 @@ impl MethodComparison {
     /// An invalid setting (a negative friction level, a non-positive period, ...) or a path out
     /// of reach.
     pub fn run(&self, case: &Case) -> Result<CaseResult, Error> {
-        let record = self.record(case, &self.design(case)?)?;
+        // The figure of merit is of the plate alone: the joints' series are not kept.
+        let record = self.record_keeping(case, &self.design(case)?, Recording::Plate)?;
         Ok(CaseResult {
             case: *case,
             error: self.evaluate(case, &record),
@@ -348,12 +349,23 @@ impl MethodComparison {
     }
 
     /// Simulates `case` with the controllers of `design` (for studies of the design itself) and
-    /// returns the whole record.
+    /// returns the record, of what [`circle`](Self::circle)'s
+    /// [`recording`](CircleScenario::recording) asks for (the whole record by default).
     ///
     /// # Errors
     /// As [`run`](Self::run).
     pub fn record(&self, case: &Case, design: &MethodDesign) -> Result<Record, Error> {
-        let scenario = self.scenario(case)?;
+        self.record_keeping(case, design, self.circle.recording)
+    }
+
+    /// [`record`](Self::record) keeping what `recording` asks for.
+    fn record_keeping(
+        &self,
+        case: &Case,
+        design: &MethodDesign,
+        recording: Recording,
+    ) -> Result<Record, Error> {
+        let scenario = CircleScenario { recording, ..self.scenario(case)? };
         let mechanism = CircleScenario::mechanism()?;
         match case.path {
             PathKind::Circle => {

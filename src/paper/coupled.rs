@@ -78,7 +78,7 @@ impl CircleScenario {
             CoupledLoop::new(mechanism, path, self.rates(), plant, |joint, start| {
                 Servo::new(controller()?, &self.sensing(joint), period, start)
             })?;
-        coupled.run(duration)
+        coupled.run_recording(duration, self.recording)
     }
 
     /// [`simulate_coupled`](Self::simulate_coupled) under the manipulator Slotine-Li of
@@ -110,6 +110,6 @@ impl CircleScenario {
             CoupledLoop::with_control(mechanism, path, self.rates(), plant, |start| {
                 JointSpaceServo::new(law, &sensing, actuator.period, drive, start)
             })?;
-        coupled.run(duration)
+        coupled.run_recording(duration, self.recording)
     }
 }

@@ -23,7 +23,7 @@ use stiction_plants::FrictionModel;
 use stiction_trajectories::Trajectory;
 
 use super::host::{Host, record_ticks, try_array};
-use super::{Drive, Record};
+use super::{Drive, Record, Recording};
 use crate::Error;
 
 /// The two rates of the loop.
@@ -73,8 +73,8 @@ impl Rates {
     }
 
     /// The most control ticks one [`ClosedLoop::run`] records: 600 000, ten minutes at 1 kHz.
-    /// Each tick keeps about 490 bytes of joint record (see [`Record`]), so a run stays below
-    /// about 300 MB.
+    /// Each tick keeps about 490 bytes of joint record (see [`Record`]; none with
+    /// [`Recording::Plate`]), so a run stays below about 300 MB.
     pub const MAX_TICKS: usize = 600_000;
 
     /// The longest duration one [`ClosedLoop::run`] accepts, s: [`MAX_TICKS`](Self::MAX_TICKS)
@@ -131,13 +131,21 @@ where
         &self.drives
     }
 
-    /// Runs for `duration` (s) and records every control tick.
+    /// Runs for `duration` (s) and records every control tick ([`Recording::Full`]).
     ///
     /// # Errors
     /// A `duration` that is negative, not finite or above [`Rates::max_duration`] (its record
     /// would not fit in memory); a commanded pose out of reach (the path leaves the workspace).
     pub fn run(&mut self, duration: f64) -> Result<Record, Error> {
-        record_ticks(self.host.rates(), duration, |record| self.step(record))
+        self.run_recording(duration, Recording::Full)
+    }
+
+    /// Runs for `duration` (s) and records what `recording` asks for.
+    ///
+    /// # Errors
+    /// As [`run`](Self::run).
+    pub fn run_recording(&mut self, duration: f64, recording: Recording) -> Result<Record, Error> {
+        record_ticks(self.host.rates(), duration, recording, |record| self.step(record))
     }
 
     /// One control tick.
@@ -145,7 +153,8 @@ where
         let command = self.host.command()?;
         let ticks =
             core::array::from_fn(|joint| self.drives[joint].tick(&command.reference(joint)));
-        let friction = core::array::from_fn(|joint| self.drives[joint].actuator().friction_force());
+        let drives = &self.drives;
+        let friction = || core::array::from_fn(|joint| drives[joint].actuator().friction_force());
         self.host.finish(record, &command, &ticks, friction);
         Ok(())
     }

@@ -11,7 +11,7 @@ use stiction_trajectories::{Sample, Trajectory};
 
 use super::closed_loop::check_period;
 use super::host::{Host, joint_reference, record_ticks, try_array};
-use super::{Rates, Record, Servo, Tick};
+use super::{Rates, Record, Recording, Servo, Tick};
 use crate::Error;
 
 /// What controls the six joints of a [`CoupledLoop`] in one control tick: each joint under a
@@ -134,7 +134,15 @@ where
     /// # Errors
     /// As [`ClosedLoop::run`](super::ClosedLoop::run).
     pub fn run(&mut self, duration: f64) -> Result<Record, Error> {
-        record_ticks(self.host.rates(), duration, |record| self.step(record))
+        self.run_recording(duration, Recording::Full)
+    }
+
+    /// Runs for `duration` (s) and records what `recording` asks for.
+    ///
+    /// # Errors
+    /// As [`ClosedLoop::run`](super::ClosedLoop::run).
+    pub fn run_recording(&mut self, duration: f64, recording: Recording) -> Result<Record, Error> {
+        record_ticks(self.host.rates(), duration, recording, |record| self.step(record))
     }
 
     /// One control tick.
@@ -147,7 +155,8 @@ where
             output: controls[joint].1,
             state: states[joint],
         });
-        let friction = self.plant.friction_forces().map_or([f64::NAN; 6], Into::into);
+        let plant = &self.plant;
+        let friction = || plant.friction_forces().map_or([f64::NAN; 6], Into::into);
         self.host.finish(record, &command, &ticks, friction);
         Ok(())
     }

@@ -12,7 +12,7 @@ use stiction_core::validate;
 use stiction_kinematics::{ForwardConfig, Joints, ParallelMechanism};
 use stiction_trajectories::{FineInterpolator, HermiteInterpolator, Sample, Trajectory};
 
-use super::{Rates, Record, Tick};
+use super::{Rates, Record, Recording, Tick};
 use crate::Error;
 
 /// The path, the interpolation, the clock and the plate measurement of a loop.
@@ -95,15 +95,18 @@ where
         Ok(Command { time, sample: self.interpolator.sample(fraction) })
     }
 
-    /// Ends a control tick: records the joints and, when due, the measured plate.
+    /// Ends a control tick: records the joints (with the friction forces `friction` gives, only
+    /// asked for then) if the record keeps them and, when due, the measured plate.
     pub(crate) fn finish(
         &mut self,
         record: &mut Record,
         command: &Command,
         ticks: &[Tick; 6],
-        friction: [f64; 6],
+        friction: impl FnOnce() -> [f64; 6],
     ) {
-        record.push_joints(command.time, &command.sample, ticks, friction);
+        if record.keeps_joints() {
+            record.push_joints(command.time, &command.sample, ticks, friction());
+        }
         if self.tick % self.rates.control_ticks_per_forward() == 0 {
             let measured = Joints::from(ticks.map(|t| t.measurement.position));
             self.record_plate(record, command.time, &measured);
@@ -160,8 +163,8 @@ pub(crate) fn try_array<T>(
     Ok(items)
 }
 
-/// Runs `tick` once per control period of `rates` for `duration` (s), into a record sized for
-/// it.
+/// Runs `tick` once per control period of `rates` for `duration` (s), into a record of
+/// `recording` sized for it.
 ///
 /// # Errors
 /// A `duration` that is negative, not finite or above [`Rates::max_duration`] (its record
@@ -169,13 +172,15 @@ pub(crate) fn try_array<T>(
 pub(crate) fn record_ticks(
     rates: Rates,
     duration: f64,
+    recording: Recording,
     mut tick: impl FnMut(&mut Record) -> Result<(), Error>,
 ) -> Result<Record, Error> {
     validate::non_negative("duration", duration)?;
     validate::at_most("duration", duration, rates.max_duration())?;
     // At most MAX_TICKS (plus rounding): the cast cannot saturate.
     let ticks = (duration / rates.control_period().seconds()).round() as usize;
-    let mut record = Record::with_capacity(ticks, ticks / rates.control_ticks_per_forward() + 1);
+    let plates = ticks / rates.control_ticks_per_forward() + 1;
+    let mut record = Record::keeping(recording, ticks, plates);
     for _ in 0..ticks {
         tick(&mut record)?;
     }

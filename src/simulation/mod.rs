@@ -25,6 +25,6 @@ pub use metrics::{
     ErrorStats, RadialSample, Travel, angular_distance, distance_to_multiple, peak_angles,
     radial_errors,
 };
-pub use record::{PlateSample, Record};
+pub use record::{PlateSample, Record, Recording};
 pub use single_axis::{AXIS_CSV_HEADER, AxisRecord, AxisSample, simulate_axis};
 pub use time_series::{time_series_header, write_time_series};

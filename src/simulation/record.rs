@@ -16,8 +16,20 @@ pub struct PlateSample {
     pub measured: Vector3<f64>,
 }
 
+/// What a closed-loop run keeps of each tick: the caller asks for what it uses.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Recording {
+    /// The plate only, one [`PlateSample`] per forward-kinematics evaluation: all that the task-space
+    /// error statistics need. The per-tick joint series of the [`Record`] stay empty.
+    Plate,
+    /// The plate and every per-tick joint series, for figures and time series of the joints.
+    #[default]
+    Full,
+}
+
 /// Joint-space and task-space histories of a run, one entry per control tick (joints) or per
-/// forward-kinematics evaluation (plate).
+/// forward-kinematics evaluation (plate); the joint series are empty unless the run was asked
+/// for [`Recording::Full`].
 ///
 /// Each per-tick joint series costs 48 bytes a tick (six `f64`), 48 kB per second of a 1 kHz
 /// run; the ten series and the time cost 488 bytes a tick (the plate samples come on top,
@@ -50,12 +62,23 @@ pub struct Record {
     pub plate: Vec<PlateSample>,
     /// Forward-kinematics evaluations that did not converge (the last pose was kept).
     pub forward_failures: usize,
+    /// What this record keeps.
+    recording: Recording,
 }
 
 impl Record {
-    /// An empty record with room for `ticks` control ticks and `plates` plate samples.
+    /// An empty record with room for `ticks` control ticks and `plates` plate samples, of
+    /// everything ([`Recording::Full`]).
     #[must_use]
     pub fn with_capacity(ticks: usize, plates: usize) -> Self {
+        Self::keeping(Recording::Full, ticks, plates)
+    }
+
+    /// An empty record keeping what `recording` asks for, with room for `ticks` control ticks
+    /// (none for [`Recording::Plate`]) and `plates` plate samples.
+    #[must_use]
+    pub fn keeping(recording: Recording, ticks: usize, plates: usize) -> Self {
+        let ticks = if recording == Recording::Full { ticks } else { 0 };
         Self {
             time: Vec::with_capacity(ticks),
             joint_reference: Vec::with_capacity(ticks),
@@ -70,7 +93,19 @@ impl Record {
             joint_friction: Vec::with_capacity(ticks),
             plate: Vec::with_capacity(plates),
             forward_failures: 0,
+            recording,
         }
+    }
+
+    /// What this record keeps.
+    #[must_use]
+    pub fn recording(&self) -> Recording {
+        self.recording
+    }
+
+    /// Whether the per-tick joint series are kept, so that a loop can skip gathering them.
+    pub(crate) fn keeps_joints(&self) -> bool {
+        self.recording == Recording::Full
     }
 
     pub(crate) fn push_joints(
