@@ -5,7 +5,7 @@
 //! bristle models an exponential midpoint step.
 
 use crate::Real;
-use crate::friction::{FrictionModel, Stiction};
+use crate::friction::{Friction, FrictionModel, Stiction};
 use crate::state::State;
 use stiction_core::{lit, sign};
 
@@ -55,8 +55,28 @@ const MAX_PHASES: usize = 3;
 ///
 /// A static map whose contact holds at the start of the period holds throughout, because the
 /// applied force is constant: then the sub-steps are skipped, with the same result bit for bit.
+/// The crate's [`Friction`] enum is matched here, once, so that the sub-steps run with the model
+/// it holds.
 #[inline]
 pub(crate) fn period<T: Real, F: FrictionModel<T> + ?Sized>(
+    state: &mut State<T>,
+    friction: &mut F,
+    steps: &Steps<T>,
+    applied: T,
+) {
+    match friction.as_friction_mut() {
+        Some(Friction::Coulomb(m)) => period_of(state, m, steps, applied),
+        Some(Friction::Stribeck(m)) => period_of(state, m, steps, applied),
+        Some(Friction::Karnopp(m)) => period_of(state, m, steps, applied),
+        Some(Friction::Dahl(m)) => period_of(state, m, steps, applied),
+        Some(Friction::LuGre(m)) => period_of(state, m, steps, applied),
+        None => period_of(state, friction, steps, applied),
+    }
+}
+
+/// [`period`] with the model itself.
+#[inline]
+fn period_of<T: Real, F: FrictionModel<T> + ?Sized>(
     state: &mut State<T>,
     friction: &mut F,
     steps: &Steps<T>,
@@ -127,7 +147,9 @@ pub(crate) fn substeps<T: Real, F: FrictionModel<T> + ?Sized>(
 }
 
 /// Heun over `h`: the initial acceleration, the predicted and the corrected velocity `(k_1, v_p, v_1)`.
-#[inline]
+/// Always inlined: as a call (the compiler's choice) its tuple went through memory, which cost
+/// about a fifth of a sliding sub-step.
+#[inline(always)]
 fn heun<T: Real, F: FrictionModel<T> + ?Sized>(
     velocity: T,
     friction: &F,

@@ -6,7 +6,7 @@
 //! PID with the same gains; the radial error of the measured plate centre is compared.
 
 use nalgebra::Vector3;
-use stiction_controllers::{Controller, Gains, PidConfig};
+use stiction_controllers::{Controller, Gains, Pid, PidConfig};
 use stiction_kinematics::{ParallelMechanism, ThreePrps, ThreePrpsParams};
 use stiction_plants::{
     PositionSensorConfig, StribeckConfig, VelocityEstimatorConfig, VelocityFilter,
@@ -159,10 +159,20 @@ impl CircleScenario {
         design: &MethodDesign,
     ) -> Result<CircleRun, Error> {
         let (mechanism, path) = self.circle_path()?;
-        let record = if method == Method::ManipulatorSlotineLi {
-            self.simulate_manipulator(mechanism, path, self.duration(), design)?
-        } else {
-            self.simulate_path(mechanism, path, self.duration(), || design.build(method))?
+        let duration = self.duration();
+        // The paper's two laws with their own types, so that each drive calls its controller
+        // directly (the same controllers as `design.build`, without the enum's dispatch).
+        let record = match method {
+            Method::ManipulatorSlotineLi => {
+                self.simulate_manipulator(mechanism, path, duration, design)?
+            }
+            Method::Pid => {
+                self.simulate_path(mechanism, path, duration, || Ok(Pid::new(design.pid)?))?
+            }
+            Method::ReversedIntegral => {
+                self.simulate_path(mechanism, path, duration, || design.reversed())?
+            }
+            _ => self.simulate_path(mechanism, path, duration, || design.build(method))?,
         };
         Ok(CircleRun::new(method, self, record))
     }

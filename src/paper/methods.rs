@@ -178,11 +178,7 @@ impl MethodDesign {
         let limits = self.pid.output_limits;
         Ok(match method {
             Method::Pid => MethodController::Pid(pid()?),
-            Method::ReversedIntegral => MethodController::ReversedIntegral(ReversedPid::reversed(
-                self.pid,
-                VelocitySource::Command,
-                self.reversal_hysteresis,
-            )?),
+            Method::ReversedIntegral => MethodController::ReversedIntegral(self.reversed()?),
             Method::SlotineLi => MethodController::SlotineLi(SlotineLi::new(self.slotine_li)?),
             Method::FrictionFeedforward => MethodController::FrictionFeedforward(Compensated::new(
                 pid()?,
@@ -206,6 +202,16 @@ impl MethodDesign {
             )),
             Method::ManipulatorSlotineLi => return Err(Error::Scenario(MANIPULATOR_ONLY_COUPLED)),
         })
+    }
+
+    /// [`Method::ReversedIntegral`]'s controller as its own type (for a loop that calls it
+    /// directly rather than through [`MethodController`]).
+    ///
+    /// # Errors
+    /// An invalid PID configuration or hysteresis.
+    pub fn reversed(&self) -> Result<ReversedPid<f64>, Error> {
+        let velocity = VelocitySource::Command;
+        Ok(ReversedPid::reversed(self.pid, velocity, self.reversal_hysteresis)?)
     }
 
     /// [`Method::ManipulatorSlotineLi`] for `body` with every joint's force constant

@@ -87,6 +87,16 @@ pub trait FrictionModel<T: Real> {
     fn max_substep(&self, mass: T, damping: T) -> Option<SubstepLimit<T>> {
         damping_limit(mass, &[("damping", damping)])
     }
+
+    /// This model as the crate's [`Friction`] enum, if it is one; `None` (the default) for
+    /// every other model. The actuator then matches the enum once per period and integrates
+    /// the sub-steps with the model it holds, instead of matching in each of the two force
+    /// evaluations of every sub-step (as a call, that dispatch cost more than the Stribeck
+    /// map's arithmetic).
+    #[inline]
+    fn as_friction_mut(&mut self) -> Option<&mut Friction<T>> {
+        None
+    }
 }
 
 /// The longest integration sub-step a friction model supports, and the parameter that bounds it.
@@ -211,6 +221,11 @@ impl<T: Real> FrictionModel<T> for Friction<T> {
 
     fn max_substep(&self, mass: T, damping: T) -> Option<SubstepLimit<T>> {
         dispatch!(self, m => m.max_substep(mass, damping))
+    }
+
+    #[inline]
+    fn as_friction_mut(&mut self) -> Option<&mut Friction<T>> {
+        Some(self)
     }
 }
 
