@@ -14,12 +14,12 @@ fn the_baseline_has_the_scenarios_radial_errors_under_the_pid() {
     for scenario in [bench, CircleScenario::paper()] {
         let baseline = circle_baseline::radial_pid(&scenario);
         let run = scenario.run(Method::Pid).unwrap().radial;
-        // The baseline performs the scenario's floating-point operations in the same order, so
-        // the results agree to the last bit in practice; 1e-12 relative (about 4500 ulp) leaves
-        // room only for a compiler contracting a product and a sum differently in one of the
-        // two builds, far below the 1e-4 relative the printed table shows, and far below any
-        // difference of physics (one sub-step more or less moves the maximum by ~1e-3
-        // relative).
+        // The baseline performs the scenario's floating-point operations in the same order, and
+        // Rust neither reassociates nor contracts them (no FMA without asking), so the two
+        // agree to the last bit (they do, in the dev and the release profile). The tolerance,
+        // 1e-12 relative (about 4500 ulp), only lets either loop regroup a sum some day
+        // without failing here; a difference of physics fails it by far (11 sub-steps in
+        // the baseline instead of 10 move the maximum by 1.7 %).
         approx::assert_relative_eq!(baseline.max, run.max, max_relative = 1e-12);
         approx::assert_relative_eq!(baseline.rms, run.rms, max_relative = 1e-12);
         assert!(run.max > 1e-6, "a meaningful error: {run:?}");
