@@ -6,7 +6,7 @@
 //! PID with the same gains; the radial error of the measured plate centre is compared.
 
 use nalgebra::Vector3;
-use stiction_controllers::{Controller, Gains, PidConfig};
+use stiction_controllers::{Controller, Gains, Pid, PidConfig};
 use stiction_kinematics::{ParallelMechanism, ThreePrps, ThreePrpsParams};
 use stiction_plants::{
     PositionSensorConfig, StribeckConfig, VelocityEstimatorConfig, VelocityFilter,
@@ -18,8 +18,8 @@ use crate::Error;
 use crate::design::PolePlacement;
 use crate::dynamics::Dynamics;
 use crate::simulation::{
-    Axis, ClosedLoop, Drive, ErrorStats, RadialSample, Record, SensingConfig, Travel, peak_angles,
-    radial_errors,
+    Axis, ClosedLoop, Drive, ErrorStats, RadialSample, Record, Recording, SensingConfig, Travel,
+    peak_angles, radial_errors,
 };
 
 /// Everything the circle experiment can vary; [`CircleScenario::paper`] gives the defaults.
@@ -46,6 +46,10 @@ pub struct CircleScenario {
     /// Six independent axes (the default), or one coupled rigid body (see
     /// [`coupled_plant`](Self::coupled_plant)).
     pub dynamics: Dynamics,
+    /// What each run's [`Record`] keeps: [`Recording::Full`] in [`paper`](Self::paper), for
+    /// figures and time series of the joints; the error statistics of a [`CircleRun`] need only
+    /// [`Recording::Plate`], which skips the per-tick joint series.
+    pub recording: Recording,
 }
 
 impl CircleScenario {
@@ -68,6 +72,7 @@ impl CircleScenario {
             gains: None,
             velocity_filter: 1e-3,
             dynamics: Dynamics::Decoupled,
+            recording: Recording::Full,
         }
     }
 
@@ -154,10 +159,20 @@ impl CircleScenario {
         design: &MethodDesign,
     ) -> Result<CircleRun, Error> {
         let (mechanism, path) = self.circle_path()?;
-        let record = if method == Method::ManipulatorSlotineLi {
-            self.simulate_manipulator(mechanism, path, self.duration(), design)?
-        } else {
-            self.simulate_path(mechanism, path, self.duration(), || design.build(method))?
+        let duration = self.duration();
+        // The paper's two laws with their own types, so that each drive calls its controller
+        // directly (the same controllers as `design.build`, without the enum's dispatch).
+        let record = match method {
+            Method::ManipulatorSlotineLi => {
+                self.simulate_manipulator(mechanism, path, duration, design)?
+            }
+            Method::Pid => {
+                self.simulate_path(mechanism, path, duration, || Ok(Pid::new(design.pid)?))?
+            }
+            Method::ReversedIntegral => {
+                self.simulate_path(mechanism, path, duration, || design.reversed())?
+            }
+            _ => self.simulate_path(mechanism, path, duration, || design.build(method))?,
         };
         Ok(CircleRun::new(method, self, record))
     }
@@ -228,7 +243,7 @@ impl CircleScenario {
         let mut closed_loop = ClosedLoop::new(mechanism, path, self.rates(), |joint, start| {
             Drive::new(controller()?, self.axis.build()?, &self.sensing(joint), start)
         })?;
-        closed_loop.run(duration)
+        closed_loop.run_recording(duration, self.recording)
     }
 
     /// The paper's multi-rate schedule ([`paper::rates`]) at this axis's control period.
@@ -267,7 +282,7 @@ pub struct CircleRun {
     /// The plate's travel over the measured revolutions: a run whose plate did not follow the
     /// circle ([`Travel::tracked`] false) has meaningless, often zero, radial errors.
     pub travel: Travel,
-    /// The full record.
+    /// The record, of what the scenario's [`recording`](CircleScenario::recording) asks for.
     pub record: Record,
 }
 
