@@ -11,22 +11,42 @@ mod circle_baseline;
 
 use std::hint::black_box;
 
+use clap::{Parser, ValueEnum};
 use stiction::{CircleScenario, Method, Recording};
 
-fn main() -> Result<(), Box<dyn std::error::Error>> {
-    let mut args = std::env::args().skip(1);
-    let which = args.next().unwrap_or_else(|| "full".into());
-    let count: usize = args.next().map_or(Ok(1), |n| n.parse())?;
+/// Runs the bench's 2 s PID circle for an instruction count.
+#[derive(Parser)]
+struct Args {
+    /// What to run.
+    #[arg(value_enum, default_value = "full")]
+    run: Run,
+    /// How many times (0 for the set-up alone).
+    #[arg(default_value_t = 1)]
+    count: usize,
+}
+
+/// The runs to count.
+#[derive(Clone, Copy, ValueEnum)]
+enum Run {
+    /// The scenario keeping its full record.
+    Full,
+    /// The scenario keeping the plate only.
+    Plate,
+    /// The hand-written baseline.
+    Baseline,
+}
+
+fn main() -> Result<(), stiction::Error> {
+    let args = Args::parse();
     let scenario = CircleScenario { warmup_revolutions: 0.0, ..CircleScenario::paper() };
     let plate = CircleScenario { recording: Recording::Plate, ..scenario };
-    for _ in 0..count {
-        let max = match which.as_str() {
-            "full" => scenario.run(Method::Pid)?.radial.max,
-            "plate" => plate.run(Method::Pid)?.radial.max,
-            "baseline" => circle_baseline::radial_pid(black_box(&scenario)).max,
-            other => return Err(format!("unknown run {other:?}: full, plate or baseline").into()),
+    for _ in 0..args.count {
+        let max = match args.run {
+            Run::Full => scenario.run(Method::Pid)?.radial.max,
+            Run::Plate => plate.run(Method::Pid)?.radial.max,
+            Run::Baseline => circle_baseline::radial_pid(black_box(&scenario)).max,
         };
-        println!("{which}: max radial error {:.6} mm", black_box(max) * 1e3);
+        println!("max radial error {:.6} mm", black_box(max) * 1e3);
     }
     Ok(())
 }
