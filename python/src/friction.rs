@@ -1,0 +1,122 @@
+//! The friction models, one Python class each, built from their configuration (a dict or
+//! keywords with the files' SI names), and their static maps over numpy arrays.
+
+use numpy::{AllowTypeChange, IntoPyArray, PyArrayDyn, PyArrayLikeDyn};
+use pyo3::prelude::*;
+use pyo3::types::{PyDict, PyTuple};
+use stiction::plants::{Coulomb, Friction, FrictionModel, Karnopp, LuGre, Stribeck};
+
+use crate::convert::{from_args, to_py};
+
+/// Declares the Python class of a friction model: construction from its configuration,
+/// `to_dict`, pickling through the dict, equality, and `static_map` by `$map`.
+macro_rules! friction_class {
+    ($class:ident, $name:literal, $model:ident, $map:expr, $doc:literal) => {
+        #[doc = $doc]
+        #[pyclass(module = "stiction", name = $name, frozen, eq)]
+        #[derive(Clone, PartialEq)]
+        pub struct $class(pub $model<f64>);
+
+        #[pymethods]
+        impl $class {
+            /// Builds the model from a dict or keywords (the configuration file's keys); an
+            /// invalid value raises `ConfigError` naming the parameter, a missing or unknown key
+            /// or a wrong type `TypeError`.
+            #[new]
+            #[pyo3(signature = (config = None, **kwargs))]
+            fn new(
+                config: Option<&Bound<'_, PyAny>>,
+                kwargs: Option<&Bound<'_, PyDict>>,
+            ) -> PyResult<Self> {
+                Ok(Self(from_args(config, kwargs)?))
+            }
+
+            /// The configuration as a dict, as in a configuration file.
+            fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+                to_py(py, &self.0)
+            }
+
+            /// Pickles as the class called with its dict.
+            fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<Bound<'py, PyTuple>> {
+                let dict = slf.get().to_dict(slf.py())?;
+                (slf.get_type(), (dict,)).into_pyobject(slf.py())
+            }
+
+            fn __repr__(&self, py: Python<'_>) -> PyResult<String> {
+                Ok(format!("{}({})", $name, self.to_dict(py)?.repr()?))
+            }
+
+            /// The friction force (N) at each velocity (m/s) of `velocity` (any shape) with no
+            /// other force applied, evaluated in Rust.
+            fn static_map<'py>(
+                &self,
+                py: Python<'py>,
+                velocity: PyArrayLikeDyn<'py, f64, AllowTypeChange>,
+            ) -> Bound<'py, PyArrayDyn<f64>> {
+                let model = &self.0;
+                let map = $map;
+                velocity.as_array().mapv(|v| map(model, v)).into_pyarray(py)
+            }
+        }
+
+        impl From<&$class> for Friction<f64> {
+            fn from(model: &$class) -> Self {
+                Friction::$model(model.0)
+            }
+        }
+    };
+}
+
+/// A static map at rest with nothing applied: the force that holds the mass, zero.
+fn at_rest<M: FrictionModel<f64>>(model: &M, velocity: f64) -> f64 {
+    model.force(velocity, 0.0)
+}
+
+friction_class!(
+    PyCoulomb,
+    "Coulomb",
+    Coulomb,
+    at_rest::<Coulomb<f64>>,
+    "Coulomb plus viscous friction: `coulomb_n` (N), `viscous_n_s_per_m` (N s/m)."
+);
+friction_class!(
+    PyStribeck,
+    "Stribeck",
+    Stribeck,
+    at_rest::<Stribeck<f64>>,
+    "The Stribeck map: `coulomb_n`, `stiction_n` (N), `stribeck_velocity_m_s` (m/s), \
+     `exponent`, `viscous_n_s_per_m` (N s/m)."
+);
+friction_class!(
+    PyKarnopp,
+    "Karnopp",
+    Karnopp,
+    at_rest::<Karnopp<f64>>,
+    "Karnopp's stick band around a Stribeck map: `map` (a Stribeck dict), `band_m_s` (m/s)."
+);
+friction_class!(
+    PyLuGre,
+    "LuGre",
+    LuGre,
+    |model: &LuGre<f64>, v| model.steady_state(v),
+    "The LuGre bristle model: `coulomb_n`, `stiction_n` (N), `stribeck_velocity_m_s` (m/s), \
+     `stiffness_n_per_m` (N/m), `damping_n_s_per_m`, `viscous_n_s_per_m` (N s/m), optional \
+     `damping_cutoff_m_s` (m/s); its static map is the steady-state force."
+);
+
+/// The friction model of any of the classes.
+pub fn extract(model: &Bound<'_, PyAny>) -> PyResult<Friction<f64>> {
+    if let Ok(m) = model.cast::<PyCoulomb>() {
+        Ok(m.get().into())
+    } else if let Ok(m) = model.cast::<PyStribeck>() {
+        Ok(m.get().into())
+    } else if let Ok(m) = model.cast::<PyKarnopp>() {
+        Ok(m.get().into())
+    } else if let Ok(m) = model.cast::<PyLuGre>() {
+        Ok(m.get().into())
+    } else {
+        Err(pyo3::exceptions::PyTypeError::new_err(
+            "friction must be a Coulomb, Stribeck, Karnopp or LuGre model",
+        ))
+    }
+}

@@ -1,0 +1,33 @@
+//! The native module `stiction._native` of the Python package `stiction`: the crates' friction
+//! models, controllers, single-axis simulation, the paper's circle and the 3-PRPS kinematics.
+
+mod controller;
+mod convert;
+mod errors;
+mod friction;
+mod kinematics;
+mod paper;
+mod simulate;
+
+use pyo3::prelude::*;
+
+/// The native half of the `stiction` package.
+#[pymodule]
+fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    let py = m.py();
+    m.add("StictionError", py.get_type::<errors::StictionError>())?;
+    m.add("ConfigError", py.get_type::<errors::ConfigError>())?;
+    m.add("KinematicsError", py.get_type::<errors::KinematicsError>())?;
+    m.add_class::<friction::PyCoulomb>()?;
+    m.add_class::<friction::PyStribeck>()?;
+    m.add_class::<friction::PyKarnopp>()?;
+    m.add_class::<friction::PyLuGre>()?;
+    m.add_class::<controller::PyPid>()?;
+    m.add_class::<controller::PyReversedPid>()?;
+    m.add_function(wrap_pyfunction!(controller::pid_config, m)?)?;
+    m.add_function(wrap_pyfunction!(simulate::simulate, m)?)?;
+    m.add_function(wrap_pyfunction!(paper::circle, m)?)?;
+    m.add_function(wrap_pyfunction!(paper::compare, m)?)?;
+    m.add_class::<kinematics::PyThreePrps>()?;
+    Ok(())
+}

@@ -1,0 +1,68 @@
+//! The paper's circle on the 3-PRPS manipulator (`CircleScenario::paper()`), its runs and the
+//! comparison of the PID with the reversed integral, as plain dicts.
+
+use pyo3::exceptions::PyValueError;
+use pyo3::prelude::*;
+use serde_json::{Value, json};
+use stiction::paper::reported;
+use stiction::{CircleRun, CircleScenario, Method};
+
+use crate::convert::json_to_py;
+use crate::errors::to_py;
+
+/// A method's name as in the files and the examples' JSON (`reversed-integral`, ...).
+fn method_name(method: Method) -> String {
+    match serde_json::to_value(method) {
+        Ok(Value::String(name)) => name,
+        _ => format!("{method:?}"),
+    }
+}
+
+/// The method named `name`, one of the comparison's seven.
+fn method(name: &str) -> PyResult<Method> {
+    Method::ALL.into_iter().find(|&m| method_name(m) == name).ok_or_else(|| {
+        let names: Vec<String> = Method::ALL.into_iter().map(method_name).collect();
+        PyValueError::new_err(format!("unknown method `{name}`, expected one of {names:?}"))
+    })
+}
+
+/// A run's figures of merit, with the keys of the `circle` example's JSON.
+fn run_json(run: &CircleRun) -> Value {
+    json!({
+        "method": method_name(run.method),
+        "max_radial_error_m": run.radial.max,
+        "rms_radial_error_m": run.radial.rms,
+        "max_tracking_error_m": run.tracking.max,
+        "rms_tracking_error_m": run.tracking.rms,
+        "peak_angles_deg": run.peak_angles,
+        "forward_kinematics_failures": run.record.forward_failures,
+        "travel_m": run.travel,
+    })
+}
+
+/// The paper's circle (1 s, one warm-up and one measured revolution, Stribeck friction at
+/// 0.4 N) under one of the seven methods: `pid`, `reversed-integral`, `slotine-li`,
+/// `friction-feedforward`, `disturbance-observer`, `lugre-observer`, `dither`. Returns its radial
+/// and tracking errors (m), the peak angles (degrees), forward-kinematics failures and travel.
+#[pyfunction]
+#[pyo3(signature = (method = "reversed-integral"))]
+pub fn circle<'py>(py: Python<'py>, method: &str) -> PyResult<Bound<'py, PyAny>> {
+    let method = self::method(method)?;
+    let run = py.detach(|| CircleScenario::paper().run(method)).map_err(to_py)?;
+    json_to_py(py, &run_json(&run))
+}
+
+/// The paper's comparison on its circle: `pid` and `reversed_integral` (as `circle` returns
+/// them), `ratio` (PID over reversed, `max` and `rms` radial error) and `paper_ratio` (the
+/// paper's reported 2.86 and 2.53).
+#[pyfunction]
+pub fn compare(py: Python<'_>) -> PyResult<Bound<'_, PyAny>> {
+    let comparison = py.detach(|| CircleScenario::paper().compare()).map_err(to_py)?;
+    let summary = json!({
+        "pid": run_json(&comparison.pid),
+        "reversed_integral": run_json(&comparison.reversed),
+        "ratio": { "max": comparison.max_ratio(), "rms": comparison.rms_ratio() },
+        "paper_ratio": { "max": reported::MAX_RATIO, "rms": reported::RMS_RATIO },
+    });
+    json_to_py(py, &summary)
+}

@@ -1,0 +1,189 @@
+//! One axis under one controller along a reference given as arrays, the whole loop in Rust.
+
+use numpy::{AllowTypeChange, PyArray1, PyArrayLike1};
+use pyo3::exceptions::{PyTypeError, PyValueError};
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+use serde::Deserialize;
+use stiction::controllers::{Controller, ErrorKind};
+use stiction::plants::{
+    ActuatorConfig, ConfigError, PositionSensorConfig, VelocityEstimatorConfig, VelocityFilter,
+};
+use stiction::trajectories::{Sample, Trajectory};
+use stiction::{AXIS_CSV_HEADER, Axis, AxisRecord, SensingConfig, simulate_axis};
+
+use crate::controller::{PyPid, PyReversedPid};
+use crate::convert::from_py;
+use crate::errors::{from_config, to_py};
+use crate::friction;
+
+/// A reference sampled once per control period: sample `k` holds from `(k - 1/2) h` to
+/// `(k + 1/2) h`, and the last one after the end.
+struct Tabulated {
+    period: f64,
+    samples: Vec<Sample<f64>>,
+}
+
+impl Trajectory for Tabulated {
+    type Scalar = f64;
+    type Point = f64;
+
+    fn sample(&self, t: f64) -> Sample<f64> {
+        // `as` saturates: a negative time is sample 0, a late one the last.
+        let k = (t / self.period).round() as usize;
+        self.samples[k.min(self.samples.len() - 1)]
+    }
+
+    fn duration(&self) -> Option<f64> {
+        Some((self.samples.len() - 1) as f64 * self.period)
+    }
+}
+
+/// The file form of a drive's sensing: `position` (a position sensor) and `velocity` (the
+/// velocity estimate, at the actuator's period).
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct SensingFile {
+    position: PositionSensorConfig<f64>,
+    velocity: VelocityEstimatorConfig<f64>,
+}
+
+/// The reference arrays as samples, checked: equal lengths, at least one, all finite.
+fn reference(
+    position: &PyArrayLike1<'_, f64, AllowTypeChange>,
+    velocity: Option<&PyArrayLike1<'_, f64, AllowTypeChange>>,
+    acceleration: Option<&PyArrayLike1<'_, f64, AllowTypeChange>>,
+) -> PyResult<Vec<Sample<f64>>> {
+    let position = position.as_array();
+    let n = position.len();
+    if n == 0 {
+        return Err(PyValueError::new_err("reference_position is empty"));
+    }
+    let column = |name: &'static str, array: Option<&PyArrayLike1<'_, f64, AllowTypeChange>>| {
+        let Some(array) = array else { return Ok(vec![0.0; n]) };
+        let array = array.as_array();
+        if array.len() == n {
+            Ok(array.to_vec())
+        } else {
+            Err(PyValueError::new_err(format!(
+                "{name} has {} samples, reference_position {n}",
+                array.len()
+            )))
+        }
+    };
+    let velocity = column("reference_velocity", velocity)?;
+    let acceleration = column("reference_acceleration", acceleration)?;
+    let mut samples = Vec::with_capacity(n);
+    for (k, &p) in position.iter().enumerate() {
+        let sample = Sample { position: p, velocity: velocity[k], acceleration: acceleration[k] };
+        for (name, x) in [
+            ("reference_position", sample.position),
+            ("reference_velocity", sample.velocity),
+            ("reference_acceleration", sample.acceleration),
+        ] {
+            if !x.is_finite() {
+                return Err(from_config(ConfigError::new(name, ErrorKind::NotFinite)));
+            }
+        }
+        samples.push(sample);
+    }
+    Ok(samples)
+}
+
+/// Runs a fresh copy of `controller` (no state carried over)..
+fn run<C: Controller<f64> + Send>(
+    py: Python<'_>,
+    mut controller: C,
+    axis: &Axis,
+    sensing: &SensingConfig,
+    path: &Tabulated,
+) -> PyResult<AxisRecord> {
+    controller.reset();
+    let duration = path.duration().unwrap_or(0.0);
+    // The loop holds no Python object: other threads run meanwhile (a sweep on a thread pool).
+    py.detach(|| simulate_axis(axis, sensing, controller, path, duration)).map_err(to_py)
+}
+
+/// Simulates one axis: `controller` (a `Pid` or `ReversedPid`, run from its initial state) on an
+/// actuator (`actuator`, its configuration dict: `mass_kg`, `force_constant_n_per_a`,
+/// `damping_n_s_per_m`, optional `current_limit_a`, `load_n`, `period_s`, `substeps`) with
+/// `friction` (a model), sensed by `sensing` (a dict of `position` and `velocity`; by default an
+/// ideal sensor and the backward difference), along the reference sampled once per control
+/// period: `reference_position` (m), optional `reference_velocity` (m/s) and
+/// `reference_acceleration` (m/s²), zero when left out. Starts at rest on the first reference.
+///
+/// Returns a dict of numpy arrays, one entry per period, named with their units as the Rust
+/// record's CSV columns: `time_s`, `reference_m`, `reference_velocity_m_s`, `measured_m`,
+/// `velocity_estimate_m_s`, `position_m`, `velocity_m_s`, `command_a`, `current_a`,
+/// `proportional_a`, `integral_a`, `derivative_a`, `feedforward_a`, `friction_n`.
+#[pyfunction]
+#[pyo3(signature = (controller, friction, actuator, reference_position, reference_velocity = None, reference_acceleration = None, sensing = None))]
+#[allow(clippy::too_many_arguments)] // the keyword arguments of a Python function
+pub fn simulate<'py>(
+    py: Python<'py>,
+    controller: &Bound<'py, PyAny>,
+    friction: &Bound<'py, PyAny>,
+    actuator: &Bound<'py, PyAny>,
+    reference_position: PyArrayLike1<'py, f64, AllowTypeChange>,
+    reference_velocity: Option<PyArrayLike1<'py, f64, AllowTypeChange>>,
+    reference_acceleration: Option<PyArrayLike1<'py, f64, AllowTypeChange>>,
+    sensing: Option<&Bound<'py, PyAny>>,
+) -> PyResult<Bound<'py, PyDict>> {
+    let actuator: ActuatorConfig<f64> = from_py(actuator)?;
+    let axis = Axis { actuator, friction: friction::extract(friction)? };
+    let sensing = match sensing {
+        Some(sensing) => {
+            let file: SensingFile = from_py(sensing)?;
+            SensingConfig { position: file.position, velocity: file.velocity }
+        }
+        None => SensingConfig {
+            position: PositionSensorConfig::ideal(),
+            velocity: VelocityEstimatorConfig {
+                period: actuator.period.seconds(),
+                filter: VelocityFilter::Difference,
+            },
+        },
+    };
+    let samples = reference(
+        &reference_position,
+        reference_velocity.as_ref(),
+        reference_acceleration.as_ref(),
+    )?;
+    let path = Tabulated { period: actuator.period.seconds(), samples };
+    let record = if let Ok(pid) = controller.cast::<PyPid>() {
+        let pid = pid.borrow().0;
+        run(py, pid, &axis, &sensing, &path)?
+    } else if let Ok(pid) = controller.cast::<PyReversedPid>() {
+        let pid = pid.borrow().pid;
+        run(py, pid, &axis, &sensing, &path)?
+    } else {
+        return Err(PyTypeError::new_err("controller must be a Pid or a ReversedPid"));
+    };
+    record_dict(py, &record)
+}
+
+/// The record's columns as numpy arrays, keyed by the CSV header.
+fn record_dict<'py>(py: Python<'py>, record: &AxisRecord) -> PyResult<Bound<'py, PyDict>> {
+    let columns: [fn(&stiction::AxisSample) -> f64; 14] = [
+        |s| s.time,
+        |s| s.reference,
+        |s| s.reference_velocity,
+        |s| s.measured,
+        |s| s.velocity_estimate,
+        |s| s.position,
+        |s| s.velocity,
+        |s| s.command,
+        |s| s.current,
+        |s| s.terms.proportional,
+        |s| s.terms.integral,
+        |s| s.terms.derivative,
+        |s| s.terms.feedforward,
+        |s| s.friction,
+    ];
+    let dict = PyDict::new(py);
+    for (name, column) in AXIS_CSV_HEADER.iter().zip(columns) {
+        let values: Vec<f64> = record.samples.iter().map(column).collect();
+        dict.set_item(*name, PyArray1::from_vec(py, values))?;
+    }
+    Ok(dict)
+}

@@ -1,0 +1,35 @@
+"""Shared configurations of the tests: the paper's coil and its Stribeck friction."""
+
+import pytest
+
+import stiction
+
+
+@pytest.fixture
+def stribeck_config():
+    """The paper's Stribeck map at 0.4 N (plants' `StribeckConfig::paper(0.4)`)."""
+    return {
+        "coulomb_n": 0.4,
+        "stiction_n": 0.6,
+        "stribeck_velocity_m_s": 1e-3,
+        "exponent": 2.0,
+        "viscous_n_s_per_m": 0.16,
+    }
+
+
+@pytest.fixture
+def actuator_config():
+    """A voice coil of the paper's size at 1 kHz with 10 sub-steps."""
+    return {
+        "mass_kg": 0.044,
+        "force_constant_n_per_a": 2.0,
+        "damping_n_s_per_m": 0.0,
+        "load_n": 0.0,
+        "period_s": 1e-3,
+        "substeps": 10,
+    }
+
+
+@pytest.fixture
+def stribeck(stribeck_config):
+    return stiction.Stribeck(stribeck_config)

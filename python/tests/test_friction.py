@@ -1,0 +1,90 @@
+"""The friction models: construction, dicts, pickling and their static maps on numpy arrays."""
+
+import pickle
+
+import numpy as np
+import pytest
+
+import stiction
+
+
+def test_keywords_and_dict_build_the_same_model(stribeck_config):
+    assert stiction.Stribeck(**stribeck_config) == stiction.Stribeck(stribeck_config)
+
+
+def test_to_dict_gives_the_file_keys_in_file_order(stribeck, stribeck_config):
+    assert list(stribeck.to_dict()) == [
+        "coulomb_n",
+        "stiction_n",
+        "stribeck_velocity_m_s",
+        "exponent",
+        "viscous_n_s_per_m",
+    ]
+    assert stribeck.to_dict() == stribeck_config
+
+
+@pytest.mark.parametrize(
+    "build",
+    [
+        lambda c: stiction.Coulomb(coulomb_n=0.4, viscous_n_s_per_m=0.16),
+        lambda c: stiction.Stribeck(c),
+        lambda c: stiction.Karnopp(map=c, band_m_s=1e-4),
+        lambda c: stiction.LuGre(
+            coulomb_n=0.4,
+            stiction_n=0.6,
+            stribeck_velocity_m_s=1e-3,
+            stiffness_n_per_m=4e4,
+            damping_n_s_per_m=8.0,
+            viscous_n_s_per_m=0.16,
+        ),
+    ],
+)
+def test_every_model_pickles_and_round_trips_its_dict(build, stribeck_config):
+    model = build(stribeck_config)
+    assert pickle.loads(pickle.dumps(model)) == model
+    assert type(model)(model.to_dict()) == model
+
+
+def test_coulomb_static_map_is_sign_times_level_plus_viscous():
+    model = stiction.Coulomb(coulomb_n=0.4, viscous_n_s_per_m=0.16)
+    v = np.array([-2.0, -1e-3, 0.0, 1e-3, 2.0])
+    # F(v) = F_c sign(v) + b v, and zero at rest with nothing applied; the same arithmetic as
+    # Rust's, so equal to rounding (1e-15 relative covers a different association).
+    expected = np.where(v == 0.0, 0.0, 0.4 * np.sign(v) + 0.16 * v)
+    np.testing.assert_allclose(model.static_map(v), expected, rtol=1e-15, atol=0.0)
+
+
+def test_stribeck_static_map_follows_the_stribeck_curve(stribeck):
+    v = np.linspace(-5e-3, 5e-3, 11)
+    v = v[v != 0.0]
+    f_c, f_s, v_s, b = 0.4, 0.6, 1e-3, 0.16
+    expected = np.sign(v) * (f_c + (f_s - f_c) * np.exp(-((np.abs(v) / v_s) ** 2))) + b * v
+    # exp and powers in Rust's libm against numpy's: a few ulps apart (1e-12 relative).
+    np.testing.assert_allclose(stribeck.static_map(v), expected, rtol=1e-12)
+
+
+def test_static_map_keeps_the_shape_and_takes_lists_and_ints(stribeck):
+    grid = stribeck.static_map(np.ones((2, 3)))
+    assert grid.shape == (2, 3)
+    assert stribeck.static_map([1, 2]).shape == (2,)
+    assert stribeck.static_map(1.0).shape == ()
+
+
+def test_static_map_of_a_non_number_raises(stribeck):
+    with pytest.raises((TypeError, ValueError)):
+        stribeck.static_map(["fast"])
+
+
+def test_lugre_static_map_is_its_steady_state():
+    model = stiction.LuGre(
+        coulomb_n=0.4,
+        stiction_n=0.6,
+        stribeck_velocity_m_s=1e-3,
+        stiffness_n_per_m=4e4,
+        damping_n_s_per_m=8.0,
+        viscous_n_s_per_m=0.16,
+    )
+    v = np.array([-1e-2, 1e-2])
+    f_ss = 0.4 + 0.2 * np.exp(-((1e-2 / 1e-3) ** 2)) + 0.16 * 1e-2
+    # The steady state g(v) + b v with the LuGre's Gaussian Stribeck term (1e-12 relative: libm).
+    np.testing.assert_allclose(model.static_map(v), [-f_ss, f_ss], rtol=1e-12)
