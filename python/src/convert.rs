@@ -49,8 +49,11 @@ impl Plain {
             Self::read_dict(d)
         } else if value.is_instance_of::<PyList>() || value.is_instance_of::<PyTuple>() {
             value.try_iter()?.map(|item| Self::read(&item?)).collect::<PyResult<_>>().map(Self::Seq)
+        } else if let Ok(i) = value.extract::<i64>() {
+            // numpy integers and other `__index__` types.
+            Ok(Self::Int(i))
         } else if let Ok(x) = value.extract::<f64>() {
-            // numpy scalars and other floats.
+            // numpy floats and other `__float__` types.
             Ok(Self::Float(x))
         } else {
             let kind = value.get_type().name()?;

@@ -72,3 +72,14 @@ def test_an_integer_too_large_is_an_error_not_a_crash():
 def test_integers_are_accepted_for_reals():
     model = stiction.Coulomb(coulomb_n=1, viscous_n_s_per_m=0)
     assert model.to_dict() == {"coulomb_n": 1.0, "viscous_n_s_per_m": 0.0}
+
+
+def test_numpy_scalars_are_accepted(actuator_config):
+    import numpy as np
+
+    model = stiction.Coulomb(coulomb_n=np.float64(0.4), viscous_n_s_per_m=np.float32(0.0))
+    assert model.to_dict() == {"coulomb_n": 0.4, "viscous_n_s_per_m": 0.0}
+    # An integer field (`substeps`) from a numpy integer.
+    config = {**actuator_config, "substeps": np.int64(3)}
+    record = stiction.simulate(stiction.Pid(stiction.pid_config(1.0, 0.0, 0.0)), model, config, [0.0])
+    assert record["time_s"].shape == (1,)
