@@ -28,6 +28,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(simulate::simulate, m)?)?;
     m.add_function(wrap_pyfunction!(paper::circle, m)?)?;
     m.add_function(wrap_pyfunction!(paper::compare, m)?)?;
+    m.add_function(wrap_pyfunction!(paper::estimate, m)?)?;
     m.add_class::<kinematics::PyThreePrps>()?;
     Ok(())
 }

@@ -1,11 +1,13 @@
 //! The paper's circle on the 3-PRPS manipulator (`CircleScenario::paper()`), its runs and the
 //! comparison of the PID with the reversed integral, as plain dicts.
 
+use numpy::PyArray1;
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
+use pyo3::types::PyDict;
 use serde_json::{Value, json};
 use stiction::paper::reported;
-use stiction::{CircleRun, CircleScenario, Method};
+use stiction::{CircleRun, CircleScenario, EstimateScenario, Method};
 
 use crate::convert::json_to_py;
 use crate::errors::to_py;
@@ -65,4 +67,22 @@ pub fn compare(py: Python<'_>) -> PyResult<Bound<'_, PyAny>> {
         "paper_ratio": { "max": reported::MAX_RATIO, "rms": reported::RMS_RATIO },
     });
     json_to_py(py, &summary)
+}
+
+/// The paper's Fig. 2: the PID's integrator times the force constant estimates the Coulomb
+/// level `coulomb_n` (N) just before each reversal of a 1 Hz sine. Returns `time_s`,
+/// `command_m` and `estimate_n` (numpy arrays, one per control period), `before_reversals` (a
+/// list of (time in s, estimate in N)) and `worst_relative_error` after the 1 s ramp-in.
+#[pyfunction]
+#[pyo3(signature = (coulomb_n = 0.4))]
+pub fn estimate(py: Python<'_>, coulomb_n: f64) -> PyResult<Bound<'_, PyDict>> {
+    let run = py.detach(|| EstimateScenario::paper(coulomb_n).run()).map_err(to_py)?;
+    let dict = PyDict::new(py);
+    dict.set_item("coulomb_n", run.coulomb)?;
+    dict.set_item("time_s", PyArray1::from_slice(py, &run.time))?;
+    dict.set_item("command_m", PyArray1::from_slice(py, &run.command))?;
+    dict.set_item("estimate_n", PyArray1::from_slice(py, &run.estimate))?;
+    dict.set_item("before_reversals", run.before_reversals.clone())?;
+    dict.set_item("worst_relative_error", run.worst_relative_error(1.0))?;
+    Ok(dict)
 }

@@ -2,7 +2,8 @@
 
 Friction models with exact stick-slip (`Coulomb`, `Stribeck`, `Karnopp`, `LuGre`), the PID and the
 reversed-integral PID (`Pid`, `ReversedPid`), a single-axis closed loop run in Rust (`simulate`),
-the paper's circle (`circle`, `compare`) and the 3-PRPS kinematics (`ThreePrps`).
+the paper's circle (`circle`, `compare`), its Fig. 2 (`estimate`) and the 3-PRPS kinematics
+(`ThreePrps`).
 
 Configurations are dicts with the keys of the Rust crates' configuration files, every quantity in
 SI units named by its unit (`coulomb_n`, `mass_kg`, `period_s`, ...). A value the Rust validation
@@ -23,6 +24,7 @@ from ._native import (
     ThreePrps,
     circle,
     compare,
+    estimate,
     pid_config,
     simulate,
 )
@@ -40,6 +42,7 @@ __all__ = [
     "ThreePrps",
     "circle",
     "compare",
+    "estimate",
     "pid_config",
     "simulate",
 ]

@@ -131,6 +131,11 @@ def compare() -> dict[str, Any]:
     """PID against reversed integral on the paper's circle: both runs, `ratio` and
     `paper_ratio` (`max`, `rms`)."""
 
+def estimate(coulomb_n: float = 0.4) -> dict[str, Any]:
+    """The paper's Fig. 2: `K_t u_I` of the PID's integrator under a 1 Hz sine, at Coulomb level
+    `coulomb_n` (N): `time_s`, `command_m`, `estimate_n` (arrays), `before_reversals` (list of
+    (s, N)), `worst_relative_error` after the 1 s ramp-in."""
+
 class ThreePrps:
     """The paper's 3-PRPS manipulator (the paper's geometry by default)."""
 

@@ -1,0 +1,88 @@
+"""The paper's circle and Fig. 2 from Python equal the Rust examples' results."""
+
+import numpy as np
+import pytest
+
+import stiction
+
+# `cargo run --release --example circle -- --json` (default options: CircleScenario::paper()),
+# printed with serde_json's shortest round-trip floats.
+RUST_CIRCLE = {
+    "ratio": {"max": 3.6162467009680133, "rms": 3.8402830478788372},
+    "pid": {
+        "max_radial_error_m": 0.00013357696148690945,
+        "rms_radial_error_m": 5.573361345679541e-05,
+        "max_tracking_error_m": 0.00016499341202928485,
+        "rms_tracking_error_m": 6.57029187732192e-05,
+    },
+    "reversed_integral": {
+        "max_radial_error_m": 3.693801129528939e-05,
+        "rms_radial_error_m": 1.4512892086842301e-05,
+        "max_tracking_error_m": 3.9670238044551835e-05,
+        "rms_tracking_error_m": 1.518223082196856e-05,
+    },
+}
+
+# The same Rust code compiled into the extension, with IEEE arithmetic (no fast-math): the
+# results agree to the last bit in practice; 1e-12 relative only allows for a compiler that
+# orders a reduction differently, and is far below any physical difference (a ratio's third
+# digit).
+RELATIVE = 1e-12
+
+
+@pytest.fixture(scope="module")
+def comparison():
+    return stiction.compare()
+
+
+def test_the_circle_ratios_equal_rusts(comparison):
+    assert comparison["ratio"] == pytest.approx(RUST_CIRCLE["ratio"], rel=RELATIVE)
+    # The paper's, from its reported errors, carried alongside (2.86 and 2.53 as it rounds them).
+    paper = comparison["paper_ratio"]
+    assert (round(paper["max"], 2), round(paper["rms"], 2)) == (2.86, 2.53)
+
+
+@pytest.mark.parametrize("run", ["pid", "reversed_integral"])
+def test_the_circle_errors_equal_rusts(comparison, run):
+    for key, value in RUST_CIRCLE[run].items():
+        assert comparison[run][key] == pytest.approx(value, rel=RELATIVE), key
+    assert comparison[run]["forward_kinematics_failures"] == 0
+
+
+def test_one_method_alone_is_its_comparison_run(comparison):
+    alone = stiction.circle("pid")
+    assert alone["method"] == "pid"
+    assert alone == comparison["pid"]
+
+
+def test_an_unknown_method_lists_the_known_ones():
+    with pytest.raises(ValueError, match="reversed-integral"):
+        stiction.circle("bang-bang")
+
+
+# `cargo run --release --example integrator_estimate` (Fig. 2, Table 1), as it prints them:
+# times to 1 ms, estimates to 0.1 mN, the worst error to 0.01 %. The first reversal comes at
+# 0.742 s, the ramp-in's end; every later one at a half period.
+RUST_ESTIMATE = {
+    0.4: ([0.3989] + [-0.3985, 0.3985] * 5, 0.38),
+    1.2: ([1.1989] + [-1.1985, 1.1985] * 5, 0.13),
+}
+
+
+@pytest.mark.parametrize("coulomb", sorted(RUST_ESTIMATE))
+def test_the_fig2_estimates_equal_rusts_table(coulomb):
+    run = stiction.estimate(coulomb)
+    estimates, worst = RUST_ESTIMATE[coulomb]
+    times = [round(t, 3) for t, _ in run["before_reversals"]]
+    assert times == [0.742] + [1.25 + 0.5 * k for k in range(10)]
+    assert [round(e, 4) for _, e in run["before_reversals"]] == estimates
+    assert round(100.0 * run["worst_relative_error"], 2) == worst
+    # One sample per 1 ms control period over the 6 s run.
+    assert run["time_s"].shape == run["estimate_n"].shape == run["command_m"].shape
+    np.testing.assert_allclose(np.diff(run["time_s"]), 1e-3, rtol=1e-9)
+
+
+def test_a_negative_level_is_a_config_error():
+    with pytest.raises(stiction.ConfigError) as raised:
+        stiction.estimate(-1.0)
+    assert raised.value.parameter == "coulomb"
