@@ -90,7 +90,7 @@ fn reference(
     Ok(samples)
 }
 
-/// Runs a fresh copy of `controller` (no state carried over)..
+/// Runs `controller` from its initial state along `path` with the GIL released.
 fn run<C: Controller<f64> + Send>(
     py: Python<'_>,
     mut controller: C,

@@ -88,3 +88,13 @@ def test_lugre_static_map_is_its_steady_state():
     f_ss = 0.4 + 0.2 * np.exp(-((1e-2 / 1e-3) ** 2)) + 0.16 * 1e-2
     # The steady state g(v) + b v with the LuGre's Gaussian Stribeck term (1e-12 relative: libm).
     np.testing.assert_allclose(model.static_map(v), [-f_ss, f_ss], rtol=1e-12)
+
+
+def test_karnopp_holds_inside_its_band_and_slides_on_its_map_outside(stribeck, stribeck_config):
+    karnopp = stiction.Karnopp(map=stribeck_config, band_m_s=1e-4)
+    inside = np.array([-9e-5, 0.0, 5e-5])
+    outside = np.array([-1e-3, 1e-4, 2e-3])
+    # Inside the band the contact holds the applied force, none here.
+    np.testing.assert_array_equal(karnopp.static_map(inside), 0.0)
+    # Outside it is the Stribeck map itself, the same code: equal to the bit.
+    np.testing.assert_array_equal(karnopp.static_map(outside), stribeck.static_map(outside))
