@@ -32,9 +32,23 @@ pub enum Plain {
     Map(Vec<(String, Plain)>),
 }
 
+/// The deepest nesting read: the configurations nest three levels at most, and a limit keeps a
+/// pathological value (a list nested a million times) from overflowing the stack.
+const MAX_DEPTH: usize = 32;
+
 impl Plain {
     /// Reads `value`; a type no configuration has (a set, an object) is a `TypeError`.
     pub fn read(value: &Bound<'_, PyAny>) -> PyResult<Self> {
+        Self::read_nested(value, 0)
+    }
+
+    /// Reads `value` found `depth` levels down.
+    fn read_nested(value: &Bound<'_, PyAny>, depth: usize) -> PyResult<Self> {
+        if depth > MAX_DEPTH {
+            return Err(PyValueError::new_err(format!(
+                "a configuration nests at most {MAX_DEPTH} levels"
+            )));
+        }
         if value.is_none() {
             Ok(Self::None)
         } else if let Ok(b) = value.cast::<PyBool>() {
@@ -45,10 +59,18 @@ impl Plain {
             Ok(Self::Float(x.value()))
         } else if let Ok(s) = value.cast::<PyString>() {
             Ok(Self::Str(s.to_str()?.to_owned()))
-        } else if let Ok(d) = value.cast::<PyDict>() {
-            Self::read_dict(d)
+        } else if let Ok(dict) = value.cast::<PyDict>() {
+            let mut entries = Vec::with_capacity(dict.len());
+            for (key, value) in dict.iter() {
+                let key: String = key
+                    .extract()
+                    .map_err(|_| PyTypeError::new_err("a configuration's keys are strings"))?;
+                entries.push((key, Self::read_nested(&value, depth + 1)?));
+            }
+            Ok(Self::Map(entries))
         } else if value.is_instance_of::<PyList>() || value.is_instance_of::<PyTuple>() {
-            value.try_iter()?.map(|item| Self::read(&item?)).collect::<PyResult<_>>().map(Self::Seq)
+            let items = value.try_iter()?.map(|item| Self::read_nested(&item?, depth + 1));
+            items.collect::<PyResult<_>>().map(Self::Seq)
         } else if let Ok(i) = value.extract::<i64>() {
             // numpy integers and other `__index__` types.
             Ok(Self::Int(i))
@@ -59,18 +81,6 @@ impl Plain {
             let kind = value.get_type().name()?;
             Err(PyTypeError::new_err(format!("a configuration holds no `{kind}` values")))
         }
-    }
-
-    /// Reads a dict whose keys are strings.
-    pub fn read_dict(dict: &Bound<'_, PyDict>) -> PyResult<Self> {
-        let mut entries = Vec::with_capacity(dict.len());
-        for (key, value) in dict.iter() {
-            let key: String = key
-                .extract()
-                .map_err(|_| PyTypeError::new_err("a configuration's keys are strings"))?;
-            entries.push((key, Self::read(&value)?));
-        }
-        Ok(Self::Map(entries))
     }
 }
 

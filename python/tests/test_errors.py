@@ -83,3 +83,11 @@ def test_numpy_scalars_are_accepted(actuator_config):
     config = {**actuator_config, "substeps": np.int64(3)}
     record = stiction.simulate(stiction.Pid(stiction.pid_config(1.0, 0.0, 0.0)), model, config, [0.0])
     assert record["time_s"].shape == (1,)
+
+
+def test_a_deeply_nested_value_is_an_error_not_a_stack_overflow():
+    value = 0.4
+    for _ in range(100_000):
+        value = [value]
+    with pytest.raises(ValueError, match="nests at most"):
+        stiction.Coulomb(coulomb_n=value, viscous_n_s_per_m=0.1)
