@@ -20,8 +20,10 @@ pub enum Plain {
     None,
     /// `True` or `False`.
     Bool(bool),
-    /// An `int` that fits in 64 bits.
+    /// An `int` that fits in an `i64`.
     Int(i64),
+    /// A larger `int` that fits in a `u64` (a seed).
+    UInt(u64),
     /// A `float` (NaN and infinities included: the configuration's validation rejects them).
     Float(f64),
     /// A `str`.
@@ -54,7 +56,7 @@ impl Plain {
         } else if let Ok(b) = value.cast::<PyBool>() {
             Ok(Self::Bool(b.is_true()))
         } else if value.is_instance_of::<PyInt>() {
-            Ok(Self::Int(value.extract()?))
+            value.extract().map(Self::Int).or_else(|_| Ok(Self::UInt(value.extract()?)))
         } else if let Ok(x) = value.cast::<PyFloat>() {
             Ok(Self::Float(x.value()))
         } else if let Ok(s) = value.cast::<PyString>() {
@@ -155,6 +157,7 @@ impl<'de> Deserializer<'de> for Plain {
             Self::None => visitor.visit_unit(),
             Self::Bool(b) => visitor.visit_bool(b),
             Self::Int(i) => visitor.visit_i64(i),
+            Self::UInt(u) => visitor.visit_u64(u),
             Self::Float(x) => visitor.visit_f64(x),
             Self::Str(s) => visitor.visit_string(s),
             Self::Seq(items) => visitor.visit_seq(SeqDeserializer::new(items.into_iter())),
@@ -226,10 +229,11 @@ pub fn json_to_py<'py>(py: Python<'py>, value: &Value) -> PyResult<Bound<'py, Py
     Ok(match value {
         Value::Null => py.None().into_bound(py),
         Value::Bool(b) => PyBool::new(py, *b).to_owned().into_any(),
-        Value::Number(n) => match (n.as_i64(), n.as_f64()) {
-            (Some(i), _) if n.is_i64() => i.into_pyobject(py)?.into_any(),
-            (_, Some(x)) => PyFloat::new(py, x).into_any(),
-            _ => n.as_u64().unwrap_or(u64::MAX).into_pyobject(py)?.into_any(),
+        // An integer stays exact (a seed beyond 2^53); any other number is an f64.
+        Value::Number(n) => match (n.as_i64(), n.as_u64()) {
+            (Some(i), _) => i.into_pyobject(py)?.into_any(),
+            (None, Some(u)) => u.into_pyobject(py)?.into_any(),
+            (None, None) => PyFloat::new(py, n.as_f64().unwrap_or(f64::NAN)).into_any(),
         },
         Value::String(s) => PyString::new(py, s).into_any(),
         Value::Array(items) => {

@@ -144,3 +144,23 @@ def test_wrong_objects_are_type_errors(stribeck, actuator_config):
         stiction.simulate("pid", stribeck, actuator_config, [0.0])
     with pytest.raises(TypeError, match="friction"):
         stiction.simulate(stiction.Pid(paper_pid()), {"coulomb_n": 1}, actuator_config, [0.0])
+
+
+def test_a_seed_beyond_the_i64_range_is_read(stribeck, actuator_config):
+    sensing = {
+        "position": {"resolution_m": 0.0, "noise_std_m": 1e-6, "delayed": False, "seed": 2**64 - 1},
+        "velocity": {"period_s": 1e-3, "filter": "difference"},
+    }
+    record = stiction.simulate(
+        stiction.Pid(paper_pid()), stribeck, actuator_config, np.zeros(10), sensing=sensing
+    )
+    # The noise is on: the readings differ from the true positions.
+    assert np.any(record["measured_m"] != record["position_m"])
+    with pytest.raises((TypeError, OverflowError)):
+        stiction.simulate(
+            stiction.Pid(paper_pid()),
+            stribeck,
+            actuator_config,
+            np.zeros(10),
+            sensing={**sensing, "position": {**sensing["position"], "seed": 2**64}},
+        )
