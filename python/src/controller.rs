@@ -24,24 +24,6 @@ fn output_dict<'py>(py: Python<'py>, output: &Output<f64>) -> PyResult<Bound<'py
     Ok(dict)
 }
 
-/// One step of any controller, the period validated (`ConfigError` naming `period`).
-#[allow(clippy::too_many_arguments)] // the signals of one sample, as Python passes them
-fn step<'py, C: Controller<f64>>(
-    py: Python<'py>,
-    controller: &mut C,
-    reference_position: f64,
-    reference_velocity: f64,
-    position: f64,
-    velocity: f64,
-    period: f64,
-    reference_acceleration: f64,
-) -> PyResult<Bound<'py, PyDict>> {
-    let period = Period::named("period", period).map_err(from_config)?;
-    let reference = Reference::new(reference_position, reference_velocity, reference_acceleration);
-    let output = controller.step(&reference, &Measurement::new(position, velocity), period);
-    output_dict(py, &output)
-}
-
 /// A default configuration's dict: `PidConfig::new(kp, ki, kd)`, a parallel PID on the error with
 /// no feed-forward, filter or limits, to change and pass to `Pid` or `ReversedPid`.
 #[pyfunction]
@@ -49,11 +31,35 @@ pub fn pid_config<'py>(py: Python<'py>, kp: f64, ki: f64, kd: f64) -> PyResult<B
     to_py(py, &PidConfig::new(kp, ki, kd))
 }
 
-/// The conventional PID. Its configuration is the files' (`gains` with `kp_a_per_m`,
-/// `ki_a_per_m_s`, `kd_a_s_per_m`, the weights, limits and anti-windup); see `pid_config`.
-#[pyclass(module = "stiction", name = "Pid")]
+/// The law a `Pid` object runs: the conventional PID, or the reversed-integral PID of its
+/// `ReversedPid` subclass.
+#[derive(Clone, Copy, Debug)]
+pub enum Law {
+    /// The conventional PID.
+    Plain(Pid<f64>),
+    /// The reversed-integral PID.
+    Reversed(ReversedPid<f64>),
+}
+
+impl Law {
+    fn config(&self) -> &PidConfig<f64> {
+        match self {
+            Self::Plain(pid) => pid.config(),
+            Self::Reversed(pid) => pid.config(),
+        }
+    }
+}
+
+/// The conventional PID, and the base of `ReversedPid` (a PID with a reversal rule, as in
+/// Rust's `Pid<T, R>`): stepping, the integrator and the reset are the same for both. Its
+/// configuration is the files' (`gains` with `kp_a_per_m`, `ki_a_per_m_s`, `kd_a_s_per_m`, the
+/// weights, limits and anti-windup); see `pid_config`.
+#[pyclass(module = "stiction", name = "Pid", subclass)]
 #[derive(Clone)]
-pub struct PyPid(pub Pid<f64>);
+pub struct PyPid {
+    /// The controller.
+    pub law: Law,
+}
 
 #[pymethods]
 impl PyPid {
@@ -64,12 +70,13 @@ impl PyPid {
         config: Option<&Bound<'_, PyAny>>,
         kwargs: Option<&Bound<'_, PyDict>>,
     ) -> PyResult<Self> {
-        Pid::new(from_args(config, kwargs)?).map(Self).map_err(from_config)
+        let pid = Pid::new(from_args(config, kwargs)?).map_err(from_config)?;
+        Ok(Self { law: Law::Plain(pid) })
     }
 
     /// The configuration as a dict, as in a configuration file.
     fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
-        to_py(py, self.0.config())
+        to_py(py, self.law.config())
     }
 
     /// Pickles as a fresh PID of the same configuration (the state is not kept).
@@ -79,9 +86,10 @@ impl PyPid {
     }
 
     /// One control period: the references (m, m/s, m/s²), the measured position (m) and
-    /// velocity (m/s) and the period (s); returns `command` and its terms (A).
+    /// velocity (m/s) and the period (s, `ConfigError` naming `period` if invalid); returns
+    /// `command` and its terms (A).
     #[pyo3(signature = (reference_position, reference_velocity, position, velocity, period, reference_acceleration = 0.0))]
-    #[allow(clippy::too_many_arguments)]
+    #[allow(clippy::too_many_arguments)] // the signals of one sample, as Python passes them
     fn step<'py>(
         &mut self,
         py: Python<'py>,
@@ -92,27 +100,32 @@ impl PyPid {
         period: f64,
         reference_acceleration: f64,
     ) -> PyResult<Bound<'py, PyDict>> {
-        step(
-            py,
-            &mut self.0,
-            reference_position,
-            reference_velocity,
-            position,
-            velocity,
-            period,
-            reference_acceleration,
-        )
+        let period = Period::named("period", period).map_err(from_config)?;
+        let reference =
+            Reference::new(reference_position, reference_velocity, reference_acceleration);
+        let measurement = Measurement::new(position, velocity);
+        let output = match &mut self.law {
+            Law::Plain(pid) => pid.step(&reference, &measurement, period),
+            Law::Reversed(pid) => pid.step(&reference, &measurement, period),
+        };
+        output_dict(py, &output)
     }
 
     /// The integrator's state (A).
     #[getter]
     fn integral(&self) -> f64 {
-        self.0.integral()
+        match &self.law {
+            Law::Plain(pid) => pid.integral(),
+            Law::Reversed(pid) => pid.integral(),
+        }
     }
 
     /// Back to the initial state.
     fn reset(&mut self) {
-        self.0.reset();
+        match &mut self.law {
+            Law::Plain(pid) => pid.reset(),
+            Law::Reversed(pid) => pid.reset(),
+        }
     }
 }
 
@@ -128,12 +141,9 @@ struct ReversedPidFile {
 /// every reversal of the direction of motion. Built from `config` (a PID configuration dict),
 /// `velocity`, the velocity whose sign is the direction (`"command"`, the default and the
 /// paper's, or `"measured"`), and `hysteresis_m_s`, the half-width of the direction latch's
-/// hysteresis band (m/s, default 0).
-#[pyclass(module = "stiction", name = "ReversedPid")]
-#[derive(Clone)]
+/// hysteresis band (m/s, default 0). A `Pid`: it steps, resets and shows its integrator alike.
+#[pyclass(module = "stiction", name = "ReversedPid", extends = PyPid)]
 pub struct PyReversedPid {
-    /// The controller.
-    pub pid: ReversedPid<f64>,
     velocity: VelocitySource,
     hysteresis: f64,
 }
@@ -144,19 +154,24 @@ impl PyReversedPid {
     /// the hysteresis (m/s); `ReversedPid(**controller.to_dict())` rebuilds one.
     #[new]
     #[pyo3(signature = (config, velocity = "command", hysteresis_m_s = 0.0))]
-    fn new(config: &Bound<'_, PyAny>, velocity: &str, hysteresis_m_s: f64) -> PyResult<Self> {
+    fn new(
+        config: &Bound<'_, PyAny>,
+        velocity: &str,
+        hysteresis_m_s: f64,
+    ) -> PyResult<PyClassInitializer<Self>> {
         let velocity: VelocitySource = from_py(&PyString::new(config.py(), velocity).into_any())?;
         let pid = ReversedPid::reversed(from_py(config)?, velocity, hysteresis_m_s)
             .map_err(from_config)?;
-        Ok(Self { pid, velocity, hysteresis: hysteresis_m_s })
+        let base = PyClassInitializer::from(PyPid { law: Law::Reversed(pid) });
+        Ok(base.add_subclass(Self { velocity, hysteresis: hysteresis_m_s }))
     }
 
     /// The configuration as a dict: `config`, `velocity`, `hysteresis_m_s`.
-    fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+    fn to_dict<'py>(slf: PyRef<'py, Self>, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
         let file = ReversedPidFile {
-            config: *self.pid.config(),
-            velocity: self.velocity,
-            hysteresis_m_s: self.hysteresis,
+            config: *slf.as_super().law.config(),
+            velocity: slf.velocity,
+            hysteresis_m_s: slf.hysteresis,
         };
         to_py(py, &file)
     }
@@ -165,44 +180,8 @@ impl PyReversedPid {
     fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<Bound<'py, PyTuple>> {
         let py = slf.py();
         let this = slf.borrow();
-        let config = to_py(py, this.pid.config())?;
+        let config = to_py(py, this.as_super().law.config())?;
         let velocity = to_py(py, &this.velocity)?;
         (slf.get_type(), (config, velocity, this.hysteresis)).into_pyobject(py)
-    }
-
-    /// One control period, as `Pid.step`.
-    #[pyo3(signature = (reference_position, reference_velocity, position, velocity, period, reference_acceleration = 0.0))]
-    #[allow(clippy::too_many_arguments)]
-    fn step<'py>(
-        &mut self,
-        py: Python<'py>,
-        reference_position: f64,
-        reference_velocity: f64,
-        position: f64,
-        velocity: f64,
-        period: f64,
-        reference_acceleration: f64,
-    ) -> PyResult<Bound<'py, PyDict>> {
-        step(
-            py,
-            &mut self.pid,
-            reference_position,
-            reference_velocity,
-            position,
-            velocity,
-            period,
-            reference_acceleration,
-        )
-    }
-
-    /// The integrator's state (A).
-    #[getter]
-    fn integral(&self) -> f64 {
-        self.pid.integral()
-    }
-
-    /// Back to the initial state.
-    fn reset(&mut self) {
-        self.pid.reset();
     }
 }

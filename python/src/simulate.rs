@@ -12,7 +12,7 @@ use stiction::plants::{
 use stiction::trajectories::{Sample, Trajectory};
 use stiction::{AXIS_CSV_HEADER, Axis, AxisRecord, SensingConfig, simulate_axis};
 
-use crate::controller::{PyPid, PyReversedPid};
+use crate::controller::{Law, PyPid};
 use crate::convert::from_py;
 use crate::errors::{from_config, to_py};
 use crate::friction;
@@ -150,14 +150,13 @@ pub fn simulate<'py>(
         reference_acceleration.as_ref(),
     )?;
     let path = Tabulated { period: actuator.period.seconds(), samples };
-    let record = if let Ok(pid) = controller.cast::<PyPid>() {
-        let pid = pid.borrow().0;
-        run(py, pid, &axis, &sensing, &path)?
-    } else if let Ok(pid) = controller.cast::<PyReversedPid>() {
-        let pid = pid.borrow().pid;
-        run(py, pid, &axis, &sensing, &path)?
-    } else {
+    let Ok(controller) = controller.cast::<PyPid>() else {
         return Err(PyTypeError::new_err("controller must be a Pid or a ReversedPid"));
+    };
+    let law = controller.borrow().law;
+    let record = match law {
+        Law::Plain(pid) => run(py, pid, &axis, &sensing, &path)?,
+        Law::Reversed(pid) => run(py, pid, &axis, &sensing, &path)?,
     };
     record_dict(py, &record)
 }

@@ -54,7 +54,8 @@ def pid_config(kp: float, ki: float, kd: float) -> dict[str, Any]:
     """`PidConfig::new(kp, ki, kd)` as a dict: gains in A/m, A/(m s), A s/m."""
 
 class Pid:
-    """The conventional PID, from a PID configuration (see `pid_config`)."""
+    """The conventional PID, from a PID configuration (see `pid_config`); the base of
+    `ReversedPid`."""
 
     def __init__(self, config: Config | None = None, **kwargs: Any) -> None: ...
     def to_dict(self) -> dict[str, Any]: ...
@@ -74,8 +75,9 @@ class Pid:
         """The integrator's state (A)."""
     def reset(self) -> None: ...
 
-class ReversedPid:
-    """The reversed-integral PID: the integrator's output changes sign at each reversal."""
+class ReversedPid(Pid):
+    """The reversed-integral PID: the integrator's output changes sign at each reversal. A
+    `Pid`: `step`, `integral` and `reset` are the PID's."""
 
     def __init__(
         self,
@@ -85,18 +87,6 @@ class ReversedPid:
     ) -> None: ...
     def to_dict(self) -> dict[str, Any]:
         """`config`, `velocity`, `hysteresis_m_s`: `ReversedPid(**d)` rebuilds it."""
-    def step(
-        self,
-        reference_position: float,
-        reference_velocity: float,
-        position: float,
-        velocity: float,
-        period: float,
-        reference_acceleration: float = 0.0,
-    ) -> dict[str, float]: ...
-    @property
-    def integral(self) -> float: ...
-    def reset(self) -> None: ...
 
 def simulate(
     controller: Pid | ReversedPid,

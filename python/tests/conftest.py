@@ -17,17 +17,22 @@ def stribeck_config():
     }
 
 
+# A voice coil of the paper's size at 1 kHz with 10 sub-steps (a module constant too, for the
+# sweep's worker processes, which have no fixtures).
+ACTUATOR = {
+    "mass_kg": 0.044,
+    "force_constant_n_per_a": 2.0,
+    "damping_n_s_per_m": 0.0,
+    "load_n": 0.0,
+    "period_s": 1e-3,
+    "substeps": 10,
+}
+
+
 @pytest.fixture
 def actuator_config():
-    """A voice coil of the paper's size at 1 kHz with 10 sub-steps."""
-    return {
-        "mass_kg": 0.044,
-        "force_constant_n_per_a": 2.0,
-        "damping_n_s_per_m": 0.0,
-        "load_n": 0.0,
-        "period_s": 1e-3,
-        "substeps": 10,
-    }
+    """The paper-sized voice coil, a fresh copy per test."""
+    return dict(ACTUATOR)
 
 
 @pytest.fixture

@@ -90,3 +90,15 @@ def test_controllers_pickle_and_rebuild_from_their_dicts():
     assert copy.to_dict() == reversed_pid.to_dict()
     assert copy.to_dict()["velocity"] == "measured"
     assert stiction.ReversedPid(**reversed_pid.to_dict()).to_dict() == reversed_pid.to_dict()
+
+
+def test_a_reversed_pid_is_a_pid():
+    # As Rust's ReversedPid is a Pid with a reversal rule: stepping, the integrator and the
+    # reset are the PID's; its copy is a ReversedPid again.
+    reversed_pid = stiction.ReversedPid(stiction.pid_config(0.0, 1.0, 0.0))
+    assert isinstance(reversed_pid, stiction.Pid)
+    assert type(pickle.loads(pickle.dumps(reversed_pid))) is stiction.ReversedPid
+    reversed_pid.step(1.0, 1.0, 0.0, 0.0, 1.0)
+    assert reversed_pid.integral == 1.0
+    reversed_pid.reset()
+    assert reversed_pid.integral == 0.0

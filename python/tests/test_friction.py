@@ -7,6 +7,16 @@ import pytest
 
 import stiction
 
+# The plants crate's LuGre preset at 0.4 N (`LuGreConfig::paper(0.4)`), in its file's keys.
+LUGRE = {
+    "coulomb_n": 0.4,
+    "stiction_n": 0.6,
+    "stribeck_velocity_m_s": 1e-3,
+    "stiffness_n_per_m": 4e4,
+    "damping_n_s_per_m": 8.0,
+    "viscous_n_s_per_m": 0.16,
+}
+
 
 def test_keywords_and_dict_build_the_same_model(stribeck_config):
     assert stiction.Stribeck(**stribeck_config) == stiction.Stribeck(stribeck_config)
@@ -29,14 +39,7 @@ def test_to_dict_gives_the_file_keys_in_file_order(stribeck, stribeck_config):
         lambda c: stiction.Coulomb(coulomb_n=0.4, viscous_n_s_per_m=0.16),
         lambda c: stiction.Stribeck(c),
         lambda c: stiction.Karnopp(map=c, band_m_s=1e-4),
-        lambda c: stiction.LuGre(
-            coulomb_n=0.4,
-            stiction_n=0.6,
-            stribeck_velocity_m_s=1e-3,
-            stiffness_n_per_m=4e4,
-            damping_n_s_per_m=8.0,
-            viscous_n_s_per_m=0.16,
-        ),
+        lambda c: stiction.LuGre(LUGRE),
     ],
 )
 def test_every_model_pickles_and_round_trips_its_dict(build, stribeck_config):
@@ -76,14 +79,7 @@ def test_static_map_of_a_non_number_raises(stribeck):
 
 
 def test_lugre_static_map_is_its_steady_state():
-    model = stiction.LuGre(
-        coulomb_n=0.4,
-        stiction_n=0.6,
-        stribeck_velocity_m_s=1e-3,
-        stiffness_n_per_m=4e4,
-        damping_n_s_per_m=8.0,
-        viscous_n_s_per_m=0.16,
-    )
+    model = stiction.LuGre(**LUGRE)
     v = np.array([-1e-2, 1e-2])
     f_ss = 0.4 + 0.2 * np.exp(-((1e-2 / 1e-3) ** 2)) + 0.16 * 1e-2
     # The steady state g(v) + b v with the LuGre's Gaussian Stribeck term (1e-12 relative: libm).

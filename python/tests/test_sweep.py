@@ -7,14 +7,7 @@ import numpy as np
 
 import stiction
 
-ACTUATOR = {
-    "mass_kg": 0.044,
-    "force_constant_n_per_a": 2.0,
-    "damping_n_s_per_m": 0.0,
-    "load_n": 0.0,
-    "period_s": 1e-3,
-    "substeps": 10,
-}
+from conftest import ACTUATOR
 
 
 def worst_error(case):
