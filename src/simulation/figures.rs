@@ -2,6 +2,8 @@
 
 use std::path::Path;
 
+use plotters::coord::ranged1d::ValueFormatter;
+use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
 
 /// One line of a plot.
@@ -160,6 +162,16 @@ fn bounds(panel: &Panel) -> Result<(Range, Range), PlotError> {
     }
 }
 
+/// An axis tick as plotters writes it (at most five decimals), except that a tick which rounds to
+/// zero reads `0.0`: the key points of a range through zero land a rounding error either side of
+/// it, and plotters printed the negative one as `-0.0`.
+fn tick_label(value: &f64) -> String {
+    // Half the last printed decimal: everything below prints as zero anyway, only its sign goes.
+    const PRINTS_AS_ZERO: f64 = 5e-6;
+    let value = if value.abs() < PRINTS_AS_ZERO { 0.0 } else { *value };
+    RangedCoordf64::format(&value)
+}
+
 fn draw_panel<B: DrawingBackend>(
     area: &DrawingArea<B, plotters::coord::Shift>,
     panel: &Panel,
@@ -176,6 +188,8 @@ fn draw_panel<B: DrawingBackend>(
         .configure_mesh()
         .x_desc(&panel.x_label)
         .y_desc(&panel.y_label)
+        .x_label_formatter(&tick_label)
+        .y_label_formatter(&tick_label)
         .label_style(("sans-serif", 14))
         .draw()
         .map_err(plot_error)?;
@@ -217,6 +231,14 @@ mod tests {
             y_label: "y".into(),
             series: vec![Series::line("s", points, colours::PID)],
         }
+    }
+
+    #[test]
+    fn a_tick_at_zero_has_no_sign() {
+        assert_eq!(tick_label(&-1.7e-17), "0.0");
+        assert_eq!(tick_label(&-0.0), "0.0");
+        assert_eq!(tick_label(&-0.25), "-0.25");
+        assert_eq!(tick_label(&1e-4), "0.0001");
     }
 
     #[test]
