@@ -29,10 +29,12 @@ pub(super) struct StribeckFit {
     pub rms_residual: f64,
 }
 
-/// One sliding sample for the curve: speed, direction index, excess force (N).
+/// One sliding sample for the curve: speed, its logarithm, direction index, excess force (N).
 #[derive(Clone, Copy, Debug, PartialEq)]
 struct Excess {
     speed: f64,
+    /// `ln |v|`, once per sample: the optimiser evaluates every sample dozens of times.
+    ln_speed: f64,
     direction: usize,
     force: f64,
 }
@@ -59,18 +61,20 @@ impl Problem<'_> {
         self.levels[d].1.unwrap_or_else(|| self.theta[self.free_index(d).expect("fitted")])
     }
 
-    fn curve(&self) -> (f64, f64) {
+    /// The curve's shape, `(ln v_s, a)`, taken once per evaluation of all samples.
+    fn shape(&self) -> (f64, f64) {
         let p = self.theta.len();
-        (self.theta[p - 2].exp(), self.theta[p - 1].exp())
+        (self.theta[p - 2], self.theta[p - 1].exp())
     }
+}
 
-    /// `(ln(|v| / v_s), u = (|v| / v_s)^a, e = exp(-u))`.
-    fn decay(&self, q: &Excess) -> (f64, f64, f64) {
-        let (v_s, a) = self.curve();
-        let log_ratio = (q.speed / v_s).ln();
-        let u = (a * log_ratio).exp();
-        (log_ratio, u, (-u).exp())
-    }
+/// `(ln(|v| / v_s), u = (|v| / v_s)^a, e = exp(-u))` of sample `q` under the `shape`: two
+/// exponentials a sample, the logarithms being precomputed (the transcendental functions were
+/// most of an identification's time).
+fn decay(q: &Excess, (ln_v_s, a): (f64, f64)) -> (f64, f64, f64) {
+    let log_ratio = q.ln_speed - ln_v_s;
+    let u = (a * log_ratio).exp();
+    (log_ratio, u, (-u).exp())
 }
 
 impl LeastSquaresProblem<f64, Dyn, Dyn> for Problem<'_> {
@@ -87,9 +91,10 @@ impl LeastSquaresProblem<f64, Dyn, Dyn> for Problem<'_> {
     }
 
     fn residuals(&self) -> Option<LmVector<f64>> {
+        let shape = self.shape();
         let r = self.samples.iter().map(|q| {
             let drop = self.stiction(q.direction) - self.levels[q.direction].0;
-            drop * self.decay(q).2 - q.force
+            drop * decay(q, shape).2 - q.force
         });
         let r = LmVector::from_iterator(self.samples.len(), r);
         r.iter().all(|x| x.is_finite()).then_some(r)
@@ -97,11 +102,12 @@ impl LeastSquaresProblem<f64, Dyn, Dyn> for Problem<'_> {
 
     fn jacobian(&self) -> Option<LmMatrix<f64>> {
         let p = self.theta.len();
-        let (_, a) = self.curve();
+        let shape = self.shape();
+        let a = shape.1;
         let mut j = LmMatrix::zeros(self.samples.len(), p);
         for (r, q) in self.samples.iter().enumerate() {
             let drop = self.stiction(q.direction) - self.levels[q.direction].0;
-            let (log_ratio, u, e) = self.decay(q);
+            let (log_ratio, u, e) = decay(q, shape);
             if let Some(c) = self.free_index(q.direction) {
                 j[(r, c)] = e;
             }
@@ -134,7 +140,13 @@ pub(super) fn fit(
             let held = linear.mass.value * q.acceleration
                 + q.direction * level(d, &linear.coulomb)
                 + level(d, &linear.viscous) * q.velocity;
-            Excess { speed: q.velocity.abs(), direction: i, force: q.direction * (q.force - held) }
+            let speed = q.velocity.abs();
+            Excess {
+                speed,
+                ln_speed: speed.ln(),
+                direction: i,
+                force: q.direction * (q.force - held),
+            }
         })
         .collect();
     let levels: Vec<(f64, Option<f64>)> = directions
