@@ -5,7 +5,7 @@ use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyString, PyTuple};
 use serde::Serialize;
 use stiction::controllers::{
-    Controller, Measurement, Output, Pid, PidConfig, Reference, ReversedPid, VelocitySource,
+    Controller, Limits, Measurement, Output, Pid, PidConfig, Reference, ReversedPid, VelocitySource,
 };
 use stiction::plants::Period;
 
@@ -22,6 +22,19 @@ fn output_dict<'py>(py: Python<'py>, output: &Output<f64>) -> PyResult<Bound<'py
     dict.set_item("derivative", t.derivative)?;
     dict.set_item("feedforward", t.feedforward)?;
     Ok(dict)
+}
+
+/// One control period of any law from Python: the period (s) checked (`ConfigError` naming
+/// `period`), the output as a dict.
+pub fn step<'py, C: Controller<f64>>(
+    py: Python<'py>,
+    law: &mut C,
+    reference: &Reference<f64>,
+    measurement: &Measurement<f64>,
+    period: f64,
+) -> PyResult<Bound<'py, PyDict>> {
+    let period = Period::named("period", period).map_err(from_config)?;
+    output_dict(py, &law.step(reference, measurement, period))
 }
 
 /// A default configuration's dict: `PidConfig::new(kp, ki, kd)`, a parallel PID on the error with
@@ -41,7 +54,34 @@ pub enum Law {
     Reversed(ReversedPid<f64>),
 }
 
+impl Controller<f64> for Law {
+    #[inline]
+    fn step(
+        &mut self,
+        reference: &Reference<f64>,
+        measurement: &Measurement<f64>,
+        period: Period<f64>,
+    ) -> Output<f64> {
+        match self {
+            Self::Plain(pid) => pid.step(reference, measurement, period),
+            Self::Reversed(pid) => pid.step(reference, measurement, period),
+        }
+    }
+
+    fn reset(&mut self) {
+        match self {
+            Self::Plain(pid) => pid.reset(),
+            Self::Reversed(pid) => pid.reset(),
+        }
+    }
+}
+
 impl Law {
+    /// The limits of the PID's command (A).
+    pub fn output_limits(&self) -> Limits<f64> {
+        self.config().output_limits
+    }
+
     fn config(&self) -> &PidConfig<f64> {
         match self {
             Self::Plain(pid) => pid.config(),
@@ -100,15 +140,10 @@ impl PyPid {
         period: f64,
         reference_acceleration: f64,
     ) -> PyResult<Bound<'py, PyDict>> {
-        let period = Period::named("period", period).map_err(from_config)?;
         let reference =
             Reference::new(reference_position, reference_velocity, reference_acceleration);
         let measurement = Measurement::new(position, velocity);
-        let output = match &mut self.law {
-            Law::Plain(pid) => pid.step(&reference, &measurement, period),
-            Law::Reversed(pid) => pid.step(&reference, &measurement, period),
-        };
-        output_dict(py, &output)
+        step(py, &mut self.law, &reference, &measurement, period)
     }
 
     /// The integrator's state (A).
@@ -122,10 +157,7 @@ impl PyPid {
 
     /// Back to the initial state.
     fn reset(&mut self) {
-        match &mut self.law {
-            Law::Plain(pid) => pid.reset(),
-            Law::Reversed(pid) => pid.reset(),
-        }
+        self.law.reset();
     }
 }
 

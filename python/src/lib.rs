@@ -1,8 +1,10 @@
 //! The native module `stiction._native` of the Python package `stiction`: the crates' friction
 //! models, controllers, single-axis simulation, the paper's circle and the 3-PRPS kinematics.
 
+mod compensation;
 mod controller;
 mod convert;
+mod design;
 mod errors;
 mod friction;
 mod kinematics;
@@ -24,8 +26,16 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<friction::PyLuGre>()?;
     m.add_class::<controller::PyPid>()?;
     m.add_class::<controller::PyReversedPid>()?;
+    m.add_class::<compensation::PySlotineLi>()?;
+    m.add_class::<compensation::PyFrictionFeedforward>()?;
+    m.add_class::<compensation::PyDisturbanceObserver>()?;
+    m.add_class::<compensation::PyLuGreObserver>()?;
+    m.add_class::<compensation::PyDither>()?;
+    m.add_class::<compensation::PyCompensated>()?;
     m.add_function(wrap_pyfunction!(controller::pid_config, m)?)?;
     m.add_function(wrap_pyfunction!(simulate::simulate, m)?)?;
+    m.add_function(wrap_pyfunction!(design::design, m)?)?;
+    m.add_function(wrap_pyfunction!(design::method_design, m)?)?;
     m.add_function(wrap_pyfunction!(paper::circle, m)?)?;
     m.add_function(wrap_pyfunction!(paper::compare, m)?)?;
     m.add_function(wrap_pyfunction!(paper::estimate, m)?)?;

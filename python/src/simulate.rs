@@ -12,6 +12,7 @@ use stiction::plants::{
 use stiction::trajectories::{Sample, Trajectory};
 use stiction::{AXIS_CSV_HEADER, Axis, AxisRecord, SensingConfig, simulate_axis};
 
+use crate::compensation::{PyCompensated, PySlotineLi};
 use crate::controller::{Law, PyPid};
 use crate::convert::from_py;
 use crate::errors::{from_config, to_py};
@@ -104,9 +105,10 @@ fn run<C: Controller<f64> + Send>(
     py.detach(|| simulate_axis(axis, sensing, controller, path, duration)).map_err(to_py)
 }
 
-/// Simulates one axis: `controller` (a `Pid` or `ReversedPid`, run from its initial state) on an
-/// actuator (`actuator`, its configuration dict: `mass_kg`, `force_constant_n_per_a`,
-/// `damping_n_s_per_m`, optional `current_limit_a`, `load_n`, `period_s`, `substeps`) with
+/// Simulates one axis: `controller` (a `Pid`, `ReversedPid`, `SlotineLi` or `Compensated`, run
+/// from its initial state) on an actuator (`actuator`, its configuration dict: `mass_kg`,
+/// `force_constant_n_per_a`, `damping_n_s_per_m`, optional `current_limit_a`, `load_n`,
+/// `period_s`, `substeps`) with
 /// `friction` (a model), sensed by `sensing` (a dict of `position` and `velocity`; by default an
 /// ideal sensor and the backward difference), along the reference sampled once per control
 /// period: `reference_position` (m), optional `reference_velocity` (m/s) and
@@ -150,13 +152,20 @@ pub fn simulate<'py>(
         reference_acceleration.as_ref(),
     )?;
     let path = Tabulated { period: actuator.period.seconds(), samples };
-    let Ok(controller) = controller.cast::<PyPid>() else {
-        return Err(PyTypeError::new_err("controller must be a Pid or a ReversedPid"));
-    };
-    let law = controller.borrow().law;
-    let record = match law {
-        Law::Plain(pid) => run(py, pid, &axis, &sensing, &path)?,
-        Law::Reversed(pid) => run(py, pid, &axis, &sensing, &path)?,
+    // Each law runs its own monomorphic loop.
+    let record = if let Ok(pid) = controller.cast::<PyPid>() {
+        match pid.borrow().law {
+            Law::Plain(pid) => run(py, pid, &axis, &sensing, &path)?,
+            Law::Reversed(pid) => run(py, pid, &axis, &sensing, &path)?,
+        }
+    } else if let Ok(law) = controller.cast::<PySlotineLi>() {
+        run(py, law.borrow().0, &axis, &sensing, &path)?
+    } else if let Ok(law) = controller.cast::<PyCompensated>() {
+        run(py, law.borrow().law, &axis, &sensing, &path)?
+    } else {
+        return Err(PyTypeError::new_err(
+            "controller must be a Pid, ReversedPid, SlotineLi or Compensated",
+        ));
     };
     record_dict(py, &record)
 }

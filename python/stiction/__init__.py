@@ -1,9 +1,11 @@
 """stiction: friction-compensating motion control from Rust.
 
 Friction models with exact stick-slip (`Coulomb`, `Stribeck`, `Karnopp`, `LuGre`), the PID and the
-reversed-integral PID (`Pid`, `ReversedPid`), a single-axis closed loop run in Rust (`simulate`),
-the paper's circle (`circle`, `compare`), its Fig. 2 (`estimate`) and the 3-PRPS kinematics
-(`ThreePrps`).
+reversed-integral PID (`Pid`, `ReversedPid`), the Slotine-Li adaptive law (`SlotineLi`), the
+friction compensators (`FrictionFeedforward`, `DisturbanceObserver`, `LuGreObserver`, `Dither`)
+added to a PID by `Compensated`, gain design (`design`, `method_design`), a single-axis closed
+loop run in Rust (`simulate`), parameter sweeps on any executor (`stiction.sweep`), the paper's
+circle (`circle`, `compare`), its Fig. 2 (`estimate`) and the 3-PRPS kinematics (`ThreePrps`).
 
 Configurations are dicts with the keys of the Rust crates' configuration files, every quantity in
 SI units named by its unit (`coulomb_n`, `mass_kg`, `period_s`, ...). A value the Rust validation
@@ -12,37 +14,53 @@ rejects raises `ConfigError` (a `ValueError`) with Rust's message and the parame
 """
 
 from ._native import (
+    Compensated,
     ConfigError,
     Coulomb,
+    DisturbanceObserver,
+    Dither,
+    FrictionFeedforward,
     Karnopp,
     KinematicsError,
     LuGre,
+    LuGreObserver,
     Pid,
     ReversedPid,
+    SlotineLi,
     StictionError,
     Stribeck,
     ThreePrps,
     circle,
     compare,
+    design,
     estimate,
+    method_design,
     pid_config,
     simulate,
 )
 
 __all__ = [
+    "Compensated",
     "ConfigError",
     "Coulomb",
+    "DisturbanceObserver",
+    "Dither",
+    "FrictionFeedforward",
     "Karnopp",
     "KinematicsError",
     "LuGre",
+    "LuGreObserver",
     "Pid",
     "ReversedPid",
+    "SlotineLi",
     "StictionError",
     "Stribeck",
     "ThreePrps",
     "circle",
     "compare",
+    "design",
     "estimate",
+    "method_design",
     "pid_config",
     "simulate",
 ]

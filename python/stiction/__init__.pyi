@@ -88,8 +88,99 @@ class ReversedPid(Pid):
     def to_dict(self) -> dict[str, Any]:
         """`config`, `velocity`, `hysteresis_m_s`: `ReversedPid(**d)` rebuilds it."""
 
+class SlotineLi:
+    """The Slotine-Li adaptive friction compensation (Eqs. 2 and 8), from its configuration
+    (`mass_a_s2_per_m`, `kd_a_s_per_m`, `lambda_per_s`, `gamma_a_per_m`, `initial_estimate_a`,
+    `velocity`, `hysteresis_m_s`, optional `sign`, `projection_a`, `leakage_per_s`,
+    `dead_zone_m_s`, `output_limits_a`; see `design(...)["slotine_li"]`)."""
+
+    def __init__(self, config: Config | None = None, **kwargs: Any) -> None: ...
+    def to_dict(self) -> dict[str, Any]: ...
+    def step(
+        self,
+        reference_position: float,
+        reference_velocity: float,
+        position: float,
+        velocity: float,
+        period: float,
+        reference_acceleration: float = 0.0,
+    ) -> dict[str, float]:
+        """As `Pid.step`; the friction estimate times the sign is `integral`, the inertia
+        feed-forward `feedforward` (A)."""
+    @property
+    def estimate(self) -> float:
+        """The friction estimate (A)."""
+    def reset(self) -> None: ...
+
+class _Compensator:
+    def __init__(self, config: Config | None = None, **kwargs: Any) -> None: ...
+    def to_dict(self) -> dict[str, Any]:
+        """The configuration as in a file."""
+    def __eq__(self, other: object) -> bool: ...
+
+class FrictionFeedforward(_Compensator):
+    """`(m x_d'' + F(v)) / K_t` (A): `friction` (`coulomb_n`, `stiction_n` in N,
+    `stribeck_velocity_m_s` in m/s, `viscous_n_s_per_m` in N s/m), `mass_kg`,
+    `force_constant_n_per_a`, `velocity`, `sign`."""
+
+class DisturbanceObserver(_Compensator):
+    """`d / K_t` (A), `d = Q(s)(K_t u - M x'')`, `Q = g / (s + g)`: `mass_kg`,
+    `force_constant_n_per_a`, `bandwidth_rad_s`, `estimate_limits_n`."""
+
+class LuGreObserver(_Compensator):
+    """`F / K_t` (A) from an observed LuGre bristle state: `friction` (a map), `stiffness_n_per_m`,
+    `damping_n_s_per_m`, `gain_per_s`, `velocity`, `force_constant_n_per_a`."""
+
+class Dither(_Compensator):
+    """`A sin(2 pi f t + phase)` (A): `amplitude_a`, `frequency_hz`, `phase_rad`."""
+
+Compensator = FrictionFeedforward | DisturbanceObserver | LuGreObserver | Dither
+
+class Compensated:
+    """A `Pid` or `ReversedPid` plus a compensator, their sum clamped to `output_limits_a`
+    (`{"min": A, "max": A}`, by default the controller's output limits); the compensation is
+    reported in the `feedforward` term."""
+
+    def __init__(
+        self,
+        controller: Pid | ReversedPid,
+        compensator: Compensator,
+        output_limits_a: Config | None = None,
+    ) -> None: ...
+    def to_dict(self) -> dict[str, Any]:
+        """`controller`, `compensator` (their dicts) and `output_limits_a`."""
+    def step(
+        self,
+        reference_position: float,
+        reference_velocity: float,
+        position: float,
+        velocity: float,
+        period: float,
+        reference_acceleration: float = 0.0,
+    ) -> dict[str, float]:
+        """As `Pid.step`."""
+    @property
+    def compensation(self) -> float:
+        """The compensator's last compensation (A)."""
+    def reset(self) -> None: ...
+
+Controller = Pid | ReversedPid | SlotineLi | Compensated
+
+def design(
+    actuator: Config, bandwidth_rad_s: float, current_limit_a: float = ...
+) -> dict[str, Any]:
+    """Pole placement at `-bandwidth_rad_s` (rad/s) for the axis: `pid` (a PID configuration
+    within `current_limit_a`, A), `slotine_li` (its parameters) and `warnings` (messages about the
+    sampled loop; empty for a sound design)."""
+
+def method_design(
+    actuator: Config, bandwidth_rad_s: float, current_limit_a: float, friction: Friction
+) -> dict[str, Any]:
+    """The method comparison's configurations for the axis, nominally with `friction`: `pid`,
+    `reversal_hysteresis_m_s` (m/s), `slotine_li`, `feedforward`, `observer`, `lugre`, `dither`."""
+
 def simulate(
-    controller: Pid | ReversedPid,
+    controller: Controller,
     friction: Friction,
     actuator: Config,
     reference_position: npt.ArrayLike,
