@@ -40,5 +40,6 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(paper::compare, m)?)?;
     m.add_function(wrap_pyfunction!(paper::estimate, m)?)?;
     m.add_class::<kinematics::PyThreePrps>()?;
+    m.add_class::<kinematics::PyStewartGough>()?;
     Ok(())
 }

@@ -5,7 +5,8 @@ reversed-integral PID (`Pid`, `ReversedPid`), the Slotine-Li adaptive law (`Slot
 friction compensators (`FrictionFeedforward`, `DisturbanceObserver`, `LuGreObserver`, `Dither`)
 added to a PID by `Compensated`, gain design (`design`, `method_design`), a single-axis closed
 loop run in Rust (`simulate`), parameter sweeps on any executor (`stiction.sweep`), the paper's
-circle (`circle`, `compare`), its Fig. 2 (`estimate`) and the 3-PRPS kinematics (`ThreePrps`).
+circle (`circle`, `compare`), its Fig. 2 (`estimate`) and the kinematics of the 3-PRPS
+(`ThreePrps`) and of a Stewart-Gough platform (`StewartGough`).
 
 Configurations are dicts with the keys of the Rust crates' configuration files, every quantity in
 SI units named by its unit (`coulomb_n`, `mass_kg`, `period_s`, ...). A value the Rust validation
@@ -27,6 +28,7 @@ from ._native import (
     Pid,
     ReversedPid,
     SlotineLi,
+    StewartGough,
     StictionError,
     Stribeck,
     ThreePrps,
@@ -53,6 +55,7 @@ __all__ = [
     "Pid",
     "ReversedPid",
     "SlotineLi",
+    "StewartGough",
     "StictionError",
     "Stribeck",
     "ThreePrps",

@@ -217,13 +217,31 @@ def estimate(coulomb_n: float = 0.4) -> dict[str, Any]:
     `coulomb_n` (N): `time_s`, `command_m`, `estimate_n` (arrays), `before_reversals` (list of
     (s, N)), `worst_relative_error` after the 1 s ramp-in."""
 
-class ThreePrps:
-    """The paper's 3-PRPS manipulator (the paper's geometry by default)."""
-
+class _Mechanism:
     def __init__(self, config: Config | None = None, **kwargs: Any) -> None: ...
     def to_dict(self) -> dict[str, Any]: ...
     def inverse(self, poses: npt.ArrayLike) -> FloatArray:
-        """Joints (m, shape (n, 6): three carriages, three vertical strokes) of poses (shape
-        (n, 6): x, y, z in m, roll, pitch, yaw in rad)."""
+        """Joints (m, shape (n, 6)) of poses (shape (n, 6): x, y, z in m, roll, pitch, yaw in
+        rad); `KinematicsError` names a row out of reach, beyond a stroke or not finite."""
+    def jacobian(self, poses: npt.ArrayLike) -> FloatArray:
+        """Jacobians (shape (n, 6, 6)) at the poses: `q' = J [v; omega]`, joint rates (m/s) from
+        the plate's velocity (m/s) and angular velocity (rad/s), base frame."""
+    def forward(
+        self,
+        joints: npt.ArrayLike,
+        guess: tuple[float, float, float, float, float, float] | None = None,
+        config: Config | None = None,
+    ) -> FloatArray:
+        """Poses (shape (n, 6)) at the joints (m, shape (n, 6)), each row warm-started from the
+        previous solution (row 0 from `guess`, home by default); `config`: `tolerance_m`,
+        `max_iterations`, `singularity_threshold`."""
     def home(self) -> tuple[float, float, float, float, float, float]:
         """The home pose: x, y, z (m), roll, pitch, yaw (rad)."""
+
+class ThreePrps(_Mechanism):
+    """The paper's 3-PRPS manipulator (the paper's geometry by default). Joints: the three
+    horizontal carriages, then the three vertical strokes (m)."""
+
+class StewartGough(_Mechanism):
+    """A 6-6 Stewart-Gough platform (the crate's default geometry by default). Joints: the six
+    leg extensions from their home lengths (m)."""
