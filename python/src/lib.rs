@@ -10,6 +10,7 @@ mod friction;
 mod kinematics;
 mod paper;
 mod simulate;
+mod trajectory;
 
 use pyo3::prelude::*;
 
@@ -41,5 +42,8 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(paper::estimate, m)?)?;
     m.add_class::<kinematics::PyThreePrps>()?;
     m.add_class::<kinematics::PyStewartGough>()?;
+    m.add_class::<trajectory::PySine>()?;
+    m.add_class::<trajectory::PyCircle>()?;
+    m.add_class::<trajectory::PyProfile>()?;
     Ok(())
 }

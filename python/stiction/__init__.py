@@ -6,7 +6,8 @@ friction compensators (`FrictionFeedforward`, `DisturbanceObserver`, `LuGreObser
 added to a PID by `Compensated`, gain design (`design`, `method_design`), a single-axis closed
 loop run in Rust (`simulate`), parameter sweeps on any executor (`stiction.sweep`), the paper's
 circle (`circle`, `compare`), its Fig. 2 (`estimate`) and the kinematics of the 3-PRPS
-(`ThreePrps`) and of a Stewart-Gough platform (`StewartGough`).
+(`ThreePrps`) and of a Stewart-Gough platform (`StewartGough`), and reference generators sampled
+over numpy times (`Sine`, `Circle`, `Profile`).
 
 Configurations are dicts with the keys of the Rust crates' configuration files, every quantity in
 SI units named by its unit (`coulomb_n`, `mass_kg`, `period_s`, ...). A value the Rust validation
@@ -15,6 +16,7 @@ rejects raises `ConfigError` (a `ValueError`) with Rust's message and the parame
 """
 
 from ._native import (
+    Circle,
     Compensated,
     ConfigError,
     Coulomb,
@@ -26,7 +28,9 @@ from ._native import (
     LuGre,
     LuGreObserver,
     Pid,
+    Profile,
     ReversedPid,
+    Sine,
     SlotineLi,
     StewartGough,
     StictionError,
@@ -42,6 +46,7 @@ from ._native import (
 )
 
 __all__ = [
+    "Circle",
     "Compensated",
     "ConfigError",
     "Coulomb",
@@ -53,7 +58,9 @@ __all__ = [
     "LuGre",
     "LuGreObserver",
     "Pid",
+    "Profile",
     "ReversedPid",
+    "Sine",
     "SlotineLi",
     "StewartGough",
     "StictionError",

@@ -245,3 +245,27 @@ class ThreePrps(_Mechanism):
 class StewartGough(_Mechanism):
     """A 6-6 Stewart-Gough platform (the crate's default geometry by default). Joints: the six
     leg extensions from their home lengths (m)."""
+
+class _Generator:
+    def __init__(self, config: Config | None = None, **kwargs: Any) -> None: ...
+    def to_dict(self) -> dict[str, Any]: ...
+    @property
+    def duration(self) -> float | None:
+        """How long it lasts (s), `None` if it never ends."""
+    def sample(self, t: npt.ArrayLike) -> dict[str, FloatArray]:
+        """`position` (m), `velocity` (m/s), `acceleration` (m/s²) at the times `t` (s, any
+        shape, finite)."""
+
+class Sine(_Generator):
+    """`offset + A sin(2 pi t / T + phase)` with a ramp-in: `amplitude_m`, `period_s`,
+    `offset_m`, `phase_rad`, `ramp_time_s`, `accept_velocity_step`. Samples of `t`'s shape."""
+
+class Circle(_Generator):
+    """A circle in space with a ramp-in: `centre_m` (3 values), `radius_m`, `period_s`,
+    `start_angle_rad`, `ramp_time_s`, `plane_u`, `plane_v`, `clockwise`,
+    `accept_velocity_step`. Samples of `t`'s shape plus a last axis of 3 (x, y, z)."""
+
+class Profile(_Generator):
+    """The fastest rest-to-rest move from `start_m` to `end_m` (m) within `limits`
+    (`velocity_m_s`, `acceleration_m_s2`, optional `jerk_m_s3`), or stretched to `duration_s`
+    (s). Samples of `t`'s shape."""

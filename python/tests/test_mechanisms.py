@@ -17,9 +17,7 @@ def level_poses(home):
     rad), each close to the previous, as forward kinematics is warm-started along it."""
     x, y, z = home[:3]
     s = np.linspace(0.0, 1.0, 6)[:, None]
-    return np.hstack(
-        [x + 2e-3 * s, y - 1e-3 * s, z + 1e-3 * s, 0.01 * s, -0.01 * s, 0.02 * s]
-    )
+    return np.hstack([x + 2e-3 * s, y - 1e-3 * s, z + 1e-3 * s, 0.01 * s, -0.01 * s, 0.02 * s])
 
 
 @pytest.mark.parametrize("cls", MECHANISMS)
