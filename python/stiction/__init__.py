@@ -7,7 +7,8 @@ added to a PID by `Compensated`, gain design (`design`, `method_design`), a sing
 loop run in Rust (`simulate`), parameter sweeps on any executor (`stiction.sweep`), the paper's
 circle (`circle`, `compare`), its Fig. 2 (`estimate`) and the kinematics of the 3-PRPS
 (`ThreePrps`) and of a Stewart-Gough platform (`StewartGough`), and reference generators sampled
-over numpy times (`Sine`, `Circle`, `Profile`).
+over numpy times (`Sine`, `Circle`, `Profile`), and friction identification from logged arrays
+(`identify`, `identification_experiment`).
 
 Configurations are dicts with the keys of the Rust crates' configuration files, every quantity in
 SI units named by its unit (`coulomb_n`, `mass_kg`, `period_s`, ...). A value the Rust validation
@@ -40,6 +41,8 @@ from ._native import (
     compare,
     design,
     estimate,
+    identification_experiment,
+    identify,
     method_design,
     pid_config,
     simulate,
@@ -70,6 +73,8 @@ __all__ = [
     "compare",
     "design",
     "estimate",
+    "identification_experiment",
+    "identify",
     "method_design",
     "pid_config",
     "simulate",

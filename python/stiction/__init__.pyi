@@ -269,3 +269,20 @@ class Profile(_Generator):
     """The fastest rest-to-rest move from `start_m` to `end_m` (m) within `limits`
     (`velocity_m_s`, `acceleration_m_s2`, optional `jerk_m_s3`), or stretched to `duration_s`
     (s). Samples of `t`'s shape."""
+
+def identify(
+    time_s: npt.ArrayLike,
+    position_m: npt.ArrayLike,
+    current_a: npt.ArrayLike,
+    force_constant_n_per_a: float,
+) -> dict[str, Any]:
+    """Identifies mass and friction from a log (evenly spaced times in s, positions in m, held
+    currents in A; K_t in N/A), as the `identify` example: its JSON fields (`mass_kg`,
+    `coulomb_n`, ..., `std_errors`, `warnings`), `None` for what the data do not determine."""
+
+def identification_experiment(
+    friction: Friction | None = None, sensor: Config | None = None
+) -> dict[str, FloatArray]:
+    """The identification experiment on the built-in plant (20 kHz, 21 s), as `identify
+    --simulate` records it: `time_s`, `position_m`, `current_a`, and the truth `velocity_m_s`,
+    `force_n`."""
