@@ -232,8 +232,8 @@ def main():
     linear_gap = np.abs(linear_rust - run_control(system, position)).max()
 
     times = {
-        "stiction.simulate (Rust)": best_time(lambda: run_stiction(position, velocity), 20),
-        "plain Python, same model": best_time(lambda: plain_python(*as_lists), 3),
+        "stiction.simulate (Rust)": best_time(lambda: run_stiction(position, velocity), 30),
+        "plain Python, same model": best_time(lambda: plain_python(*as_lists), 5),
         "python-control forced_response, linear part": best_time(
             lambda: run_control(system, position), 10
         ),

@@ -170,27 +170,35 @@ pub fn simulate<'py>(
     record_dict(py, &record)
 }
 
-/// The record's columns as numpy arrays, keyed by the CSV header.
+/// The record's columns as numpy arrays, keyed by the CSV header: filled in one pass over the
+/// samples (a pass per column cost a fifth of a short run).
 fn record_dict<'py>(py: Python<'py>, record: &AxisRecord) -> PyResult<Bound<'py, PyDict>> {
-    let columns: [fn(&stiction::AxisSample) -> f64; 14] = [
-        |s| s.time,
-        |s| s.reference,
-        |s| s.reference_velocity,
-        |s| s.measured,
-        |s| s.velocity_estimate,
-        |s| s.position,
-        |s| s.velocity,
-        |s| s.command,
-        |s| s.current,
-        |s| s.terms.proportional,
-        |s| s.terms.integral,
-        |s| s.terms.derivative,
-        |s| s.terms.feedforward,
-        |s| s.friction,
-    ];
+    let n = record.samples.len();
+    let mut columns: [Vec<f64>; 14] = std::array::from_fn(|_| Vec::with_capacity(n));
+    for s in &record.samples {
+        let t = s.terms;
+        let row = [
+            s.time,
+            s.reference,
+            s.reference_velocity,
+            s.measured,
+            s.velocity_estimate,
+            s.position,
+            s.velocity,
+            s.command,
+            s.current,
+            t.proportional,
+            t.integral,
+            t.derivative,
+            t.feedforward,
+            s.friction,
+        ];
+        for (column, x) in columns.iter_mut().zip(row) {
+            column.push(x);
+        }
+    }
     let dict = PyDict::new(py);
-    for (name, column) in AXIS_CSV_HEADER.iter().zip(columns) {
-        let values: Vec<f64> = record.samples.iter().map(column).collect();
+    for (name, values) in AXIS_CSV_HEADER.iter().zip(columns) {
         dict.set_item(*name, PyArray1::from_vec(py, values))?;
     }
     Ok(dict)
