@@ -7,9 +7,9 @@ use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use serde_json::{Value, json};
 use stiction::paper::reported;
-use stiction::{CircleRun, CircleScenario, EstimateScenario, Method};
+use stiction::{Case, CircleRun, CircleScenario, EstimateScenario, Method, MethodComparison};
 
-use crate::convert::json_to_py;
+use crate::convert::{json_to_py, to_py as to_py_value};
 use crate::errors::to_py;
 
 /// A method's name as in the files and the examples' JSON (`reversed-integral`, ...).
@@ -44,7 +44,7 @@ fn run_json(run: &CircleRun) -> Value {
 
 /// The paper's circle (1 s, one warm-up and one measured revolution, Stribeck friction at
 /// 0.4 N) under one of the seven methods: `pid`, `reversed-integral`, `slotine-li`,
-/// `friction-feedforward`, `disturbance-observer`, `lugre-observer`, `dither`. Returns its radial
+/// `friction-feedforward`, `disturbance-observer`, `lu-gre-observer`, `dither`. Returns its radial
 /// and tracking errors (m), the peak angles (degrees), forward-kinematics failures and travel.
 #[pyfunction]
 #[pyo3(signature = (method = "reversed-integral"))]
@@ -85,4 +85,40 @@ pub fn estimate(py: Python<'_>, coulomb_n: f64) -> PyResult<Bound<'_, PyDict>> {
     dict.set_item("before_reversals", run.before_reversals.clone())?;
     dict.set_item("worst_relative_error", run.worst_relative_error(1.0))?;
     Ok(dict)
+}
+
+/// The method comparison's cases (`MethodComparison::paper`: every method against every friction
+/// model under every condition, on the circle and on the point-to-point path), each a dict of
+/// the names of its `path`, `friction`, `condition` and `method`: a sweep's work list, its
+/// items the keywords of `comparison_case`.
+#[pyfunction]
+pub fn comparison_cases(py: Python<'_>) -> PyResult<Bound<'_, PyAny>> {
+    let cases = MethodComparison::paper().cases().map_err(to_py)?;
+    to_py_value(py, &cases)
+}
+
+/// Runs one case of the method comparison, named as `comparison_cases` lists it: returns `case`
+/// (its names), `error` (`max` and `rms`, m: the radial error on the circle, the tracking error
+/// on the point-to-point path) and `forward_failures`. A name not in the list raises
+/// `ValueError` listing the valid ones.
+#[pyfunction]
+pub fn comparison_case<'py>(
+    py: Python<'py>,
+    path: &str,
+    friction: &str,
+    condition: &str,
+    method: &str,
+) -> PyResult<Bound<'py, PyAny>> {
+    let comparison = MethodComparison::paper();
+    let cases = comparison.cases().map_err(to_py)?;
+    let wanted =
+        json!({ "path": path, "friction": friction, "condition": condition, "method": method });
+    let named = |case: &Case| serde_json::to_value(case).ok();
+    let Some(case) = cases.iter().find(|&case| named(case).as_ref() == Some(&wanted)) else {
+        return Err(PyValueError::new_err(format!(
+            "no comparison case {wanted}; see comparison_cases()"
+        )));
+    };
+    let result = py.detach(|| comparison.run(case)).map_err(to_py)?;
+    to_py_value(py, &result)
 }

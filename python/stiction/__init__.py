@@ -5,10 +5,10 @@ reversed-integral PID (`Pid`, `ReversedPid`), the Slotine-Li adaptive law (`Slot
 friction compensators (`FrictionFeedforward`, `DisturbanceObserver`, `LuGreObserver`, `Dither`)
 added to a PID by `Compensated`, gain design (`design`, `method_design`), a single-axis closed
 loop run in Rust (`simulate`), parameter sweeps on any executor (`stiction.sweep`), the paper's
-circle (`circle`, `compare`), its Fig. 2 (`estimate`) and the kinematics of the 3-PRPS
-(`ThreePrps`) and of a Stewart-Gough platform (`StewartGough`), and reference generators sampled
-over numpy times (`Sine`, `Circle`, `Profile`), and friction identification from logged arrays
-(`identify`, `identification_experiment`).
+circle (`circle`, `compare`), its Fig. 2 (`estimate`), the method comparison (`comparison_cases`,
+`comparison_case`), the kinematics of the 3-PRPS (`ThreePrps`) and of a Stewart-Gough platform
+(`StewartGough`), reference generators sampled over numpy times (`Sine`, `Circle`, `Profile`),
+and friction identification from logged arrays (`identify`, `identification_experiment`).
 
 Configurations are dicts with the keys of the Rust crates' configuration files, every quantity in
 SI units named by its unit (`coulomb_n`, `mass_kg`, `period_s`, ...). A value the Rust validation
@@ -39,6 +39,8 @@ from ._native import (
     ThreePrps,
     circle,
     compare,
+    comparison_case,
+    comparison_cases,
     design,
     estimate,
     identification_experiment,
@@ -71,6 +73,8 @@ __all__ = [
     "ThreePrps",
     "circle",
     "compare",
+    "comparison_case",
+    "comparison_cases",
     "design",
     "estimate",
     "identification_experiment",

@@ -200,7 +200,7 @@ Method = Literal[
     "slotine-li",
     "friction-feedforward",
     "disturbance-observer",
-    "lugre-observer",
+    "lu-gre-observer",
     "dither",
 ]
 
@@ -216,6 +216,13 @@ def estimate(coulomb_n: float = 0.4) -> dict[str, Any]:
     """The paper's Fig. 2: `K_t u_I` of the PID's integrator under a 1 Hz sine, at Coulomb level
     `coulomb_n` (N): `time_s`, `command_m`, `estimate_n` (arrays), `before_reversals` (list of
     (s, N)), `worst_relative_error` after the 1 s ramp-in."""
+
+def comparison_cases() -> list[dict[str, str]]:
+    """The method comparison's 168 cases: dicts of `path`, `friction`, `condition`, `method`."""
+
+def comparison_case(path: str, friction: str, condition: str, method: str) -> dict[str, Any]:
+    """One comparison case on the 3-PRPS: `case`, `error` (`max`, `rms`, m: radial on the
+    circle, tracking on the point-to-point path) and `forward_failures`."""
 
 class _Mechanism:
     def __init__(self, config: Config | None = None, **kwargs: Any) -> None: ...

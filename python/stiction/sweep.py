@@ -63,7 +63,7 @@ METHODS = {
     "disturbance-observer": lambda d: Compensated(
         Pid(d["pid"]), DisturbanceObserver(d["observer"])
     ),
-    "lugre-observer": lambda d: Compensated(Pid(d["pid"]), LuGreObserver(d["lugre"])),
+    "lu-gre-observer": lambda d: Compensated(Pid(d["pid"]), LuGreObserver(d["lugre"])),
     "dither": lambda d: Compensated(Pid(d["pid"]), Dither(d["dither"])),
 }
 

@@ -1,5 +1,7 @@
 """The paper's circle and Fig. 2 from Python equal the Rust examples' results."""
 
+import pathlib
+
 import numpy as np
 import pytest
 
@@ -86,3 +88,56 @@ def test_a_negative_level_is_a_config_error():
     with pytest.raises(stiction.ConfigError) as raised:
         stiction.estimate(-1.0)
     assert raised.value.parameter == "coulomb"
+
+
+def comparison_table():
+    """The root README's method-comparison table (the `compare` example's output): each row's
+    path, friction and condition, and per method the max / rms error in um, one decimal."""
+    readme = (pathlib.Path(__file__).parents[2] / "README.md").read_text()
+    start = readme.index("| path | friction | condition | PID |")
+    rows = readme[start:].split("\n\n", 1)[0].splitlines()[2:]
+    return [[cell.strip().replace("**", "") for cell in row.strip("|").split("|")] for row in rows]
+
+
+def test_the_method_comparison_is_the_rust_one():
+    names = {
+        "path": {"circle": "circle", "point-to-point": "point-to-point"},
+        "friction": {"Coulomb": "coulomb", "Stribeck + Karnopp": "karnopp", "LuGre": "lu-gre"},
+        "condition": {
+            "nominal": "nominal",
+            "friction +50%": "friction-high",
+            "friction -50%": "friction-low",
+            "5 µm + noise": "sensor",
+        },
+    }
+    methods = [
+        "pid",
+        "reversed-integral",
+        "slotine-li",
+        "friction-feedforward",
+        "disturbance-observer",
+        "lu-gre-observer",
+        "dither",
+    ]
+    table = comparison_table()
+    cases = stiction.comparison_cases()
+    assert len(table) * len(methods) == len(cases) == 168
+    for path, friction, condition, *cells in table:
+        case = {
+            "path": names["path"][path],
+            "friction": names["friction"][friction],
+            "condition": names["condition"][condition],
+        }
+        for method, cell in zip(methods, cells):
+            result = stiction.comparison_case(**case, method=method)
+            assert result["case"] == {**case, "method": method}
+            assert result["forward_failures"] == 0
+            printed = [float(x) for x in cell.split("/")]
+            got = [result["error"]["max"] * 1e6, result["error"]["rms"] * 1e6]
+            # The table prints um to one decimal: the same runs agree to its rounding.
+            assert got == pytest.approx(printed, abs=0.05 + 1e-9), (case, method)
+
+
+def test_an_unknown_comparison_case_lists_the_valid_ones():
+    with pytest.raises(ValueError, match="comparison_cases"):
+        stiction.comparison_case("circle", "coulomb", "nominal", "magic")
