@@ -1,13 +1,17 @@
 //! The native module `stiction._native` of the Python package `stiction`: the crates' friction
 //! models, controllers, single-axis simulation, the paper's circle and the 3-PRPS kinematics.
 
+mod compensation;
 mod controller;
 mod convert;
+mod design;
 mod errors;
 mod friction;
+mod identification;
 mod kinematics;
 mod paper;
 mod simulate;
+mod trajectory;
 
 use pyo3::prelude::*;
 
@@ -24,11 +28,27 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<friction::PyLuGre>()?;
     m.add_class::<controller::PyPid>()?;
     m.add_class::<controller::PyReversedPid>()?;
+    m.add_class::<compensation::PySlotineLi>()?;
+    m.add_class::<compensation::PyFrictionFeedforward>()?;
+    m.add_class::<compensation::PyDisturbanceObserver>()?;
+    m.add_class::<compensation::PyLuGreObserver>()?;
+    m.add_class::<compensation::PyDither>()?;
+    m.add_class::<compensation::PyCompensated>()?;
     m.add_function(wrap_pyfunction!(controller::pid_config, m)?)?;
     m.add_function(wrap_pyfunction!(simulate::simulate, m)?)?;
+    m.add_function(wrap_pyfunction!(design::design, m)?)?;
+    m.add_function(wrap_pyfunction!(design::method_design, m)?)?;
     m.add_function(wrap_pyfunction!(paper::circle, m)?)?;
     m.add_function(wrap_pyfunction!(paper::compare, m)?)?;
     m.add_function(wrap_pyfunction!(paper::estimate, m)?)?;
+    m.add_function(wrap_pyfunction!(paper::comparison_cases, m)?)?;
+    m.add_function(wrap_pyfunction!(paper::comparison_case, m)?)?;
     m.add_class::<kinematics::PyThreePrps>()?;
+    m.add_class::<kinematics::PyStewartGough>()?;
+    m.add_class::<trajectory::PySine>()?;
+    m.add_class::<trajectory::PyCircle>()?;
+    m.add_class::<trajectory::PyProfile>()?;
+    m.add_function(wrap_pyfunction!(identification::identify_log, m)?)?;
+    m.add_function(wrap_pyfunction!(identification::identification_experiment, m)?)?;
     Ok(())
 }

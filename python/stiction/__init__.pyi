@@ -88,8 +88,99 @@ class ReversedPid(Pid):
     def to_dict(self) -> dict[str, Any]:
         """`config`, `velocity`, `hysteresis_m_s`: `ReversedPid(**d)` rebuilds it."""
 
+class SlotineLi:
+    """The Slotine-Li adaptive friction compensation (Eqs. 2 and 8), from its configuration
+    (`mass_a_s2_per_m`, `kd_a_s_per_m`, `lambda_per_s`, `gamma_a_per_m`, `initial_estimate_a`,
+    `velocity`, `hysteresis_m_s`, optional `sign`, `projection_a`, `leakage_per_s`,
+    `dead_zone_m_s`, `output_limits_a`; see `design(...)["slotine_li"]`)."""
+
+    def __init__(self, config: Config | None = None, **kwargs: Any) -> None: ...
+    def to_dict(self) -> dict[str, Any]: ...
+    def step(
+        self,
+        reference_position: float,
+        reference_velocity: float,
+        position: float,
+        velocity: float,
+        period: float,
+        reference_acceleration: float = 0.0,
+    ) -> dict[str, float]:
+        """As `Pid.step`; the friction estimate times the sign is `integral`, the inertia
+        feed-forward `feedforward` (A)."""
+    @property
+    def estimate(self) -> float:
+        """The friction estimate (A)."""
+    def reset(self) -> None: ...
+
+class _Compensator:
+    def __init__(self, config: Config | None = None, **kwargs: Any) -> None: ...
+    def to_dict(self) -> dict[str, Any]:
+        """The configuration as in a file."""
+    def __eq__(self, other: object) -> bool: ...
+
+class FrictionFeedforward(_Compensator):
+    """`(m x_d'' + F(v)) / K_t` (A): `friction` (`coulomb_n`, `stiction_n` in N,
+    `stribeck_velocity_m_s` in m/s, `viscous_n_s_per_m` in N s/m), `mass_kg`,
+    `force_constant_n_per_a`, `velocity`, `sign`."""
+
+class DisturbanceObserver(_Compensator):
+    """`d / K_t` (A), `d = Q(s)(K_t u - M x'')`, `Q = g / (s + g)`: `mass_kg`,
+    `force_constant_n_per_a`, `bandwidth_rad_s`, `estimate_limits_n`."""
+
+class LuGreObserver(_Compensator):
+    """`F / K_t` (A) from an observed LuGre bristle state: `friction` (a map), `stiffness_n_per_m`,
+    `damping_n_s_per_m`, `gain_per_s`, `velocity`, `force_constant_n_per_a`."""
+
+class Dither(_Compensator):
+    """`A sin(2 pi f t + phase)` (A): `amplitude_a`, `frequency_hz`, `phase_rad`."""
+
+Compensator = FrictionFeedforward | DisturbanceObserver | LuGreObserver | Dither
+
+class Compensated:
+    """A `Pid` or `ReversedPid` plus a compensator, their sum clamped to `output_limits_a`
+    (`{"min": A, "max": A}`, by default the controller's output limits); the compensation is
+    reported in the `feedforward` term."""
+
+    def __init__(
+        self,
+        controller: Pid | ReversedPid,
+        compensator: Compensator,
+        output_limits_a: Config | None = None,
+    ) -> None: ...
+    def to_dict(self) -> dict[str, Any]:
+        """`controller`, `compensator` (their dicts) and `output_limits_a`."""
+    def step(
+        self,
+        reference_position: float,
+        reference_velocity: float,
+        position: float,
+        velocity: float,
+        period: float,
+        reference_acceleration: float = 0.0,
+    ) -> dict[str, float]:
+        """As `Pid.step`."""
+    @property
+    def compensation(self) -> float:
+        """The compensator's last compensation (A)."""
+    def reset(self) -> None: ...
+
+Controller = Pid | ReversedPid | SlotineLi | Compensated
+
+def design(
+    actuator: Config, bandwidth_rad_s: float, current_limit_a: float = ...
+) -> dict[str, Any]:
+    """Pole placement at `-bandwidth_rad_s` (rad/s) for the axis: `pid` (a PID configuration
+    within `current_limit_a`, A), `slotine_li` (its parameters) and `warnings` (messages about the
+    sampled loop; empty for a sound design)."""
+
+def method_design(
+    actuator: Config, bandwidth_rad_s: float, current_limit_a: float, friction: Friction
+) -> dict[str, Any]:
+    """The method comparison's configurations for the axis, nominally with `friction`: `pid`,
+    `reversal_hysteresis_m_s` (m/s), `slotine_li`, `feedforward`, `observer`, `lugre`, `dither`."""
+
 def simulate(
-    controller: Pid | ReversedPid,
+    controller: Controller,
     friction: Friction,
     actuator: Config,
     reference_position: npt.ArrayLike,
@@ -109,7 +200,7 @@ Method = Literal[
     "slotine-li",
     "friction-feedforward",
     "disturbance-observer",
-    "lugre-observer",
+    "lu-gre-observer",
     "dither",
 ]
 
@@ -126,13 +217,79 @@ def estimate(coulomb_n: float = 0.4) -> dict[str, Any]:
     `coulomb_n` (N): `time_s`, `command_m`, `estimate_n` (arrays), `before_reversals` (list of
     (s, N)), `worst_relative_error` after the 1 s ramp-in."""
 
-class ThreePrps:
-    """The paper's 3-PRPS manipulator (the paper's geometry by default)."""
+def comparison_cases() -> list[dict[str, str]]:
+    """The method comparison's 168 cases: dicts of `path`, `friction`, `condition`, `method`."""
 
+def comparison_case(path: str, friction: str, condition: str, method: str) -> dict[str, Any]:
+    """One comparison case on the 3-PRPS: `case`, `error` (`max`, `rms`, m: radial on the
+    circle, tracking on the point-to-point path) and `forward_failures`."""
+
+class _Mechanism:
     def __init__(self, config: Config | None = None, **kwargs: Any) -> None: ...
     def to_dict(self) -> dict[str, Any]: ...
     def inverse(self, poses: npt.ArrayLike) -> FloatArray:
-        """Joints (m, shape (n, 6): three carriages, three vertical strokes) of poses (shape
-        (n, 6): x, y, z in m, roll, pitch, yaw in rad)."""
+        """Joints (m, shape (n, 6)) of poses (shape (n, 6): x, y, z in m, roll, pitch, yaw in
+        rad); `KinematicsError` names a row out of reach, beyond a stroke or not finite."""
+    def jacobian(self, poses: npt.ArrayLike) -> FloatArray:
+        """Jacobians (shape (n, 6, 6)) at the poses: `q' = J [v; omega]`, joint rates (m/s) from
+        the plate's velocity (m/s) and angular velocity (rad/s), base frame."""
+    def forward(
+        self,
+        joints: npt.ArrayLike,
+        guess: tuple[float, float, float, float, float, float] | None = None,
+        config: Config | None = None,
+    ) -> FloatArray:
+        """Poses (shape (n, 6)) at the joints (m, shape (n, 6)), each row warm-started from the
+        previous solution (row 0 from `guess`, home by default); `config`: `tolerance_m`,
+        `max_iterations`, `singularity_threshold`."""
     def home(self) -> tuple[float, float, float, float, float, float]:
         """The home pose: x, y, z (m), roll, pitch, yaw (rad)."""
+
+class ThreePrps(_Mechanism):
+    """The paper's 3-PRPS manipulator (the paper's geometry by default). Joints: the three
+    horizontal carriages, then the three vertical strokes (m)."""
+
+class StewartGough(_Mechanism):
+    """A 6-6 Stewart-Gough platform (the crate's default geometry by default). Joints: the six
+    leg extensions from their home lengths (m)."""
+
+class _Generator:
+    def __init__(self, config: Config | None = None, **kwargs: Any) -> None: ...
+    def to_dict(self) -> dict[str, Any]: ...
+    @property
+    def duration(self) -> float | None:
+        """How long it lasts (s), `None` if it never ends."""
+    def sample(self, t: npt.ArrayLike) -> dict[str, FloatArray]:
+        """`position` (m), `velocity` (m/s), `acceleration` (m/s²) at the times `t` (s, any
+        shape, finite)."""
+
+class Sine(_Generator):
+    """`offset + A sin(2 pi t / T + phase)` with a ramp-in: `amplitude_m`, `period_s`,
+    `offset_m`, `phase_rad`, `ramp_time_s`, `accept_velocity_step`. Samples of `t`'s shape."""
+
+class Circle(_Generator):
+    """A circle in space with a ramp-in: `centre_m` (3 values), `radius_m`, `period_s`,
+    `start_angle_rad`, `ramp_time_s`, `plane_u`, `plane_v`, `clockwise`,
+    `accept_velocity_step`. Samples of `t`'s shape plus a last axis of 3 (x, y, z)."""
+
+class Profile(_Generator):
+    """The fastest rest-to-rest move from `start_m` to `end_m` (m) within `limits`
+    (`velocity_m_s`, `acceleration_m_s2`, optional `jerk_m_s3`), or stretched to `duration_s`
+    (s). Samples of `t`'s shape."""
+
+def identify(
+    time_s: npt.ArrayLike,
+    position_m: npt.ArrayLike,
+    current_a: npt.ArrayLike,
+    force_constant_n_per_a: float,
+) -> dict[str, Any]:
+    """Identifies mass and friction from a log (evenly spaced times in s, positions in m, held
+    currents in A; K_t in N/A), as the `identify` example: its JSON fields (`mass_kg`,
+    `coulomb_n`, ..., `std_errors`, `warnings`), `None` for what the data do not determine."""
+
+def identification_experiment(
+    friction: Friction | None = None, sensor: Config | None = None
+) -> dict[str, FloatArray]:
+    """The identification experiment on the built-in plant (20 kHz, 21 s), as `identify
+    --simulate` records it: `time_s`, `position_m`, `current_a`, and the truth `velocity_m_s`,
+    `force_n`."""
