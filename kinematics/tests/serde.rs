@@ -3,24 +3,8 @@
 //! the parameter named.
 
 use proptest::prelude::*;
-use serde::{Serialize, de::DeserializeOwned};
 use stiction_kinematics::*;
-
-/// `value` written as TOML and read back; also checks JSON the same way, and returns the TOML.
-fn round_trip<C: Serialize + DeserializeOwned + PartialEq + core::fmt::Debug>(value: &C) -> String {
-    let toml = toml::to_string(value).expect("writes TOML");
-    let from_toml: C = toml::from_str(&toml).unwrap_or_else(|e| panic!("reads {toml}: {e}"));
-    assert_eq!(&from_toml, value, "TOML:\n{toml}");
-    let json = serde_json::to_string(value).expect("writes JSON");
-    let from_json: C = serde_json::from_str(&json).unwrap_or_else(|e| panic!("reads {json}: {e}"));
-    assert_eq!(&from_json, value, "JSON: {json}");
-    toml
-}
-
-/// The message of reading `toml` as a `C`, which must fail.
-fn rejection<C: DeserializeOwned + core::fmt::Debug>(toml: &str) -> String {
-    toml::from_str::<C>(toml).expect_err("must be rejected").to_string()
-}
+use stiction_testkit::files::{rejection, round_trip};
 
 /// A factor in `[0.5, 2]`, to vary a default dimension while keeping the home reachable.
 fn scale() -> impl Strategy<Value = f64> {

@@ -2,47 +2,10 @@
 //! trip through TOML and JSON exactly, and a bad file is rejected with the parameter named.
 
 use proptest::prelude::*;
-use serde::{Deserialize, Serialize, de::DeserializeOwned};
+use serde::{Deserialize, Serialize};
 use stiction_plants::*;
-
-/// `value` written as TOML and read back; also checks JSON the same way, and returns the TOML.
-fn round_trip<C: Serialize + DeserializeOwned + PartialEq + core::fmt::Debug>(value: &C) -> String {
-    let toml = toml::to_string(value).expect("writes TOML");
-    let from_toml: C = toml::from_str(&toml).unwrap_or_else(|e| panic!("reads {toml}: {e}"));
-    assert_eq!(&from_toml, value, "TOML:\n{toml}");
-    let json = serde_json::to_string(value).expect("writes JSON");
-    let from_json: C = serde_json::from_str(&json).unwrap_or_else(|e| panic!("reads {json}: {e}"));
-    assert_eq!(&from_json, value, "JSON: {json}");
-    toml
-}
-
-/// The message of reading `toml` as a `C`, which must fail.
-fn rejection<C: DeserializeOwned + core::fmt::Debug>(toml: &str) -> String {
-    toml::from_str::<C>(toml).expect_err("must be rejected").to_string()
-}
-
-/// Every finite `f64` `>= 0`, subnormals and huge values included (exactness is about bits).
-fn non_negative() -> impl Strategy<Value = f64> {
-    use prop::num::f64::{NORMAL, POSITIVE, SUBNORMAL, ZERO};
-    POSITIVE | ZERO | NORMAL | SUBNORMAL
-}
-
-/// Every finite `f64`.
-fn finite() -> impl Strategy<Value = f64> {
-    use prop::num::f64::{NEGATIVE, NORMAL, POSITIVE, SUBNORMAL, ZERO};
-    POSITIVE | NEGATIVE | ZERO | NORMAL | SUBNORMAL
-}
-
-/// Every finite `f64` `> 0`.
-fn positive() -> impl Strategy<Value = f64> {
-    use prop::num::f64::{NORMAL, POSITIVE, SUBNORMAL};
-    POSITIVE | NORMAL | SUBNORMAL
-}
-
-/// Ordinary positive values, for parameters with derived quantities that must stay finite.
-fn moderate() -> impl Strategy<Value = f64> {
-    1e-6..1e6
-}
+use stiction_testkit::files::{rejection, round_trip};
+use stiction_testkit::floats::{finite, moderate, non_negative, positive};
 
 fn stribeck() -> impl Strategy<Value = StribeckConfig<f64>> {
     (non_negative(), non_negative(), positive(), positive(), non_negative())

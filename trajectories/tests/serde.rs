@@ -4,28 +4,9 @@
 
 use nalgebra::Vector3;
 use proptest::prelude::*;
-use serde::{Serialize, de::DeserializeOwned};
+use stiction_testkit::files::{rejection, round_trip};
+use stiction_testkit::floats::moderate;
 use stiction_trajectories::*;
-
-/// `value` written as TOML and read back; also checks JSON the same way, and returns the TOML.
-fn round_trip<C: Serialize + DeserializeOwned + PartialEq + core::fmt::Debug>(value: &C) -> String {
-    let toml = toml::to_string(value).expect("writes TOML");
-    let from_toml: C = toml::from_str(&toml).unwrap_or_else(|e| panic!("reads {toml}: {e}"));
-    assert_eq!(&from_toml, value, "TOML:\n{toml}");
-    let json = serde_json::to_string(value).expect("writes JSON");
-    let from_json: C = serde_json::from_str(&json).unwrap_or_else(|e| panic!("reads {json}: {e}"));
-    assert_eq!(&from_json, value, "JSON: {json}");
-    toml
-}
-
-/// The message of reading `toml` as a `C`, which must fail.
-fn rejection<C: DeserializeOwned + core::fmt::Debug>(toml: &str) -> String {
-    toml::from_str::<C>(toml).expect_err("must be rejected").to_string()
-}
-
-fn moderate() -> impl Strategy<Value = f64> {
-    1e-6..1e6
-}
 
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(64))]
