@@ -6,14 +6,7 @@
 
 use nalgebra::{Isometry3, Quaternion, Translation3, UnitQuaternion};
 use stiction_kinematics::*;
-
-/// The one-parameter-at-a-time variants of `base`: `value` in each listed field in turn, paired
-/// with the field's name.
-macro_rules! each_field {
-    ($base:expr, $value:expr => $($field:ident),+) => {
-        [$((stringify!($field), { let mut changed = $base; changed.$field = $value; changed })),+]
-    };
-}
+use stiction_testkit::{each_field, edges};
 
 macro_rules! robustness {
     ($t:ident) => {
@@ -22,26 +15,8 @@ macro_rules! robustness {
 
             type T = $t;
 
-            /// NaN, the infinities, the extremes, the smallest normal and a subnormal, zeros,
-            /// negatives, huge and tiny, and ordinary values.
-            const EDGES: [T; 16] = [
-                T::NAN,
-                T::INFINITY,
-                T::NEG_INFINITY,
-                T::MAX,
-                -T::MAX,
-                T::MIN_POSITIVE,
-                T::MIN_POSITIVE / 4.0,
-                0.0,
-                -0.0,
-                -1.0,
-                1e30,
-                1e-30,
-                1e-3,
-                0.05,
-                0.5,
-                3.0,
-            ];
+            /// The edge values and ordinary ones.
+            const EDGES: [T; 16] = edges![T; 1e-3, 0.05, 0.5, 3.0];
 
             /// Poses: every translation component and the rotation from edge values, plus
             /// rolls up to 180 degrees around home.

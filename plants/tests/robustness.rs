@@ -4,14 +4,7 @@
 //! number of cases (`cargo test -p stiction-plants --test robustness -- --nocapture`).
 
 use stiction_plants::*;
-
-/// The one-parameter-at-a-time variants of `base`: `value` in each listed field in turn, paired
-/// with the field's name.
-macro_rules! each_field {
-    ($base:expr, $value:expr => $($field:ident),+) => {
-        [$((stringify!($field), { let mut changed = $base; changed.$field = $value; changed })),+]
-    };
-}
+use stiction_testkit::{each_field, edges};
 
 macro_rules! robustness {
     ($t:ident) => {
@@ -20,28 +13,9 @@ macro_rules! robustness {
 
             type T = $t;
 
-            /// NaN, the infinities, the extremes, the smallest normal and subnormal, zeros,
-            /// negatives, huge and tiny, and ordinary values.
-            const EDGES: [T; 18] = [
-                T::NAN,
-                T::INFINITY,
-                T::NEG_INFINITY,
-                T::MAX,
-                -T::MAX,
-                T::MIN_POSITIVE,
-                -T::MIN_POSITIVE,
-                T::MIN_POSITIVE / 4.0, // subnormal
-                -T::MIN_POSITIVE / 4.0,
-                0.0,
-                -0.0,
-                -1.0,
-                1e30,
-                1e-30,
-                0.4,
-                1.0,
-                1e-3,
-                2.5,
-            ];
+            /// The edge values, the negative smallest normal and subnormal, and ordinary values.
+            const EDGES: [T; 18] =
+                edges![T; -T::MIN_POSITIVE, -T::MIN_POSITIVE / 4.0, 0.4, 1.0, 1e-3, 2.5];
 
             /// Currents: ordinary, beyond the limit and faulty.
             const CURRENTS: [T; 8] = [0.0, 0.5, -1.0, 3.0, -1e30, T::NAN, T::INFINITY, 0.7];

@@ -3,3 +3,4 @@
 
 pub mod files;
 pub mod floats;
+pub mod robustness;

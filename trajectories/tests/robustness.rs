@@ -4,6 +4,7 @@
 //! (`cargo test -p stiction-trajectories --test robustness -- --nocapture`).
 
 use nalgebra::{SVector, Vector3};
+use stiction_testkit::edges;
 use stiction_trajectories::*;
 
 macro_rules! robustness {
@@ -13,26 +14,8 @@ macro_rules! robustness {
 
             type T = $t;
 
-            /// NaN, the infinities, the extremes, the smallest normal and a subnormal, zeros,
-            /// negatives, huge and tiny, and ordinary values.
-            const EDGES: [T; 16] = [
-                T::NAN,
-                T::INFINITY,
-                T::NEG_INFINITY,
-                T::MAX,
-                -T::MAX,
-                T::MIN_POSITIVE,
-                T::MIN_POSITIVE / 4.0,
-                0.0,
-                -0.0,
-                -1.0,
-                1e30,
-                1e-30,
-                1e-3,
-                0.5,
-                1.0,
-                8.0,
-            ];
+            /// The edge values and ordinary ones.
+    const EDGES: [T; 16] = edges![T; 1e-3, 0.5, 1.0, 8.0];
 
             /// A configuration error names one of `names`. (A polynomial whose positions
             /// overflow names its end position, `x1` or `end.position`, whichever input
