@@ -57,7 +57,7 @@ fn identified(log: &MeasuredLog) -> Report {
 }
 
 fn relative(estimate: Option<Estimate>, truth: f64) -> f64 {
-    estimate.map_or(f64::NAN, |e| (e.value - truth).abs() / truth)
+    estimate.map_or(f64::NAN, |e| e.relative_error_to(truth))
 }
 
 /// Every estimate's relative error, by name (printed for the record).

@@ -167,7 +167,7 @@ fn coarse() -> PositionSensorConfig<f64> {
 
 /// The relative error of an estimate.
 fn relative(estimate: Option<Estimate>, truth: f64) -> f64 {
-    estimate.map_or(f64::NAN, |e| (e.value - truth).abs() / truth)
+    estimate.map_or(f64::NAN, |e| e.relative_error_to(truth))
 }
 
 /// Every estimate's relative error, by name.

@@ -23,6 +23,14 @@ impl Estimate {
     pub fn relative_error(&self) -> f64 {
         self.std_error / self.value.abs()
     }
+
+    /// `|value - truth| / |truth|`: how far the estimate is from a known true value, relative to
+    /// it (an identification checked against a simulated plant). NaN for a zero truth estimated
+    /// exactly, infinite for a zero truth missed.
+    #[must_use]
+    pub fn relative_error_to(&self, truth: f64) -> f64 {
+        (self.value - truth).abs() / truth.abs()
+    }
 }
 
 /// A direction of motion.
@@ -376,4 +384,20 @@ fn mean(directions: &Directions) -> f64 {
 /// The value of an estimate the data may not have given.
 fn required(estimate: Option<Estimate>, parameter: &'static str) -> Result<f64, IdentifyError> {
     estimate.map(|e| e.value).ok_or(IdentifyError::NotIdentified { parameter })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_error_to_a_truth_is_relative_to_its_magnitude_whatever_its_sign() {
+        let estimate = Estimate { value: 0.44, std_error: 0.01 };
+        // 0.04 / 0.4, to the rounding of 0.44 - 0.4 (a few ulps of 0.44).
+        approx::assert_relative_eq!(estimate.relative_error_to(0.4), 0.1, max_relative = 1e-14);
+        let negative = Estimate { value: -0.44, std_error: 0.01 };
+        assert_eq!(negative.relative_error_to(-0.4), estimate.relative_error_to(0.4));
+        assert_eq!(negative.relative_error_to(0.44), 2.0);
+        assert_eq!(estimate.relative_error_to(0.44), 0.0);
+    }
 }
