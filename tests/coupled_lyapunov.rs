@@ -20,6 +20,7 @@ use stiction::dynamics::{PRPS_PARAMETERS, PrpsBody, PrpsParameters, PrpsRegresso
 use stiction::plants::{
     Coulomb, CoulombConfig, CoupledConfig, CoupledPlant, JointConfig, Period, RigidBody,
 };
+use stiction_testkit::lyapunov::{Accounting, Tally};
 
 type Joints = SVector<f64, 6>;
 type Law = MultiAxisSlotineLi<f64, PrpsRegressor, 6, PRPS_PARAMETERS>;
@@ -56,28 +57,6 @@ impl Path {
         }
         out
     }
-}
-
-/// What one control period of the closed loop did, in the terms of the sampled identity (see
-/// [`lyapunov_function_decreases_as_eq_6_predicts`]).
-struct Accounting {
-    /// `V_(k+1) - V_k + h s_kᵀ K_D s_k`: the departure from Eq. (6)'s decrease.
-    excess: f64,
-    /// The explicit discretisation terms `h/2 (f(t_(k+1)-) - f_k) - h²/2 |Y_kᵀ s_k|²_Γ`.
-    predicted: f64,
-    /// The trapezoid rule's remainder bound `h³/12 max|f''|`.
-    remainder: f64,
-    /// The allowance for the roundings and the forward kinematics' tolerance.
-    rounding: f64,
-    /// `h s_kᵀ K_D s_k`.
-    dissipated: f64,
-    /// The trapezoid's part of `predicted`, `h/2 (f(t_(k+1)-) - f_k)`.
-    trapezoid: f64,
-    /// The adaptation's part of `predicted`, `h²/2 |Y_kᵀ s_k|²_Γ`.
-    adaptation: f64,
-    /// The smallest `q'_j sgn(q'_j(0))` over the joints at the sub-step points (m/s): positive
-    /// while every joint slides on in its first direction.
-    slowest: f64,
 }
 
 /// The closed loop: the coupled plant, the law, the true parameters and what the test needs to
@@ -154,8 +133,10 @@ impl Loop {
         0.5 * error.component_div(&self.law.config().gamma).dot(&error)
     }
 
-    /// Runs control period `k`, and returns its accounting.
-    fn period(&mut self, k: usize) -> Accounting {
+    /// Runs control period `k`, and returns its accounting and the smallest `q'_j sgn(q'_j(0))`
+    /// over the joints at the sub-step points (m/s): positive while every joint slides on in its
+    /// first direction.
+    fn period(&mut self, k: usize) -> (Accounting, f64) {
         let (h, dt) = (self.h, self.h / SUBSTEPS as f64);
         let t = k as f64 * h;
         let (q, v) = (self.plant.positions(), self.plant.velocities());
@@ -181,27 +162,15 @@ impl Loop {
             (*fj, kinetic_after) = self.power(t + j as f64 * dt, &u);
             slowest = slowest.min(self.plant.velocities().component_mul(&self.directions).min());
         }
-        let curvature = (1..SUBSTEPS)
-            .map(|j| ((f[j + 1] - 2.0 * f[j] + f[j - 1]) / (dt * dt)).abs())
-            .fold(0.0, f64::max);
         let before = kinetic_before + adaptation_before;
         let after = kinetic_after + self.adaptation();
         let kd = self.law.config().kd;
         let dissipated = h * s.dot(&kd.component_mul(&s));
-        let power = h * f.iter().map(|x| x.abs()).fold(0.0, f64::max);
-        let trapezoid = 0.5 * h * (f[SUBSTEPS] - f[0]);
         let adaptation = 0.5 * increment.component_div(&gamma).dot(&increment);
-        Accounting {
-            excess: after - before + dissipated,
-            predicted: trapezoid - adaptation,
-            remainder: h.powi(3) / 12.0 * curvature,
-            rounding: 64.0 * f64::EPSILON * (before + after + power)
-                + 1e-11 * (kinetic_before + kinetic_after + power),
-            dissipated,
-            trapezoid,
-            adaptation,
-            slowest,
-        }
+        let mut accounting = Accounting::new(h, (before, after), &f, dissipated, adaptation);
+        // The forward kinematics' tolerance (see the Lyapunov test).
+        accounting.rounding += 1e-11 * (kinetic_before + kinetic_after + accounting.power);
+        (accounting, slowest)
     }
 }
 
@@ -351,21 +320,15 @@ proptest! {
     fn lyapunov_function_decreases_as_eq_6_predicts(c in case()) {
         let measure = |h: f64| {
             let mut lp = closed_loop(&c, h);
-            let (mut worst, mut bound, mut dissipated, mut excess, mut explicit) =
-                (0.0f64, 0.0, 0.0, 0.0, 0.0);
+            let mut tally = Tally::default();
             let mut slowest = f64::INFINITY;
             let steps = (HORIZON / h).round() as usize;
             for k in 0..steps {
-                let p = lp.period(k);
-                let residual = p.excess - p.predicted;
-                worst = worst.max(residual.abs() / (2.0 * p.remainder + p.rounding));
-                bound += 2.0 * p.remainder + p.rounding;
-                dissipated += p.dissipated;
-                excess += p.excess;
-                explicit += p.trapezoid.abs() + p.adaptation;
-                slowest = slowest.min(p.slowest);
+                let (p, period_slowest) = lp.period(k);
+                tally.add(&p);
+                slowest = slowest.min(period_slowest);
             }
-            (worst, (explicit + bound) / dissipated, excess / dissipated, slowest > 0.0)
+            (tally.worst, tally.share(), tally.excess_share(), slowest > 0.0)
         };
         let (worst, share, excess, moving) = measure(H);
         let (worst_half, share_half, _, moving_half) = measure(H / 2.0);

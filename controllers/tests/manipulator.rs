@@ -28,6 +28,7 @@ use stiction_controllers::{
     Measurement, MultiAxisConfig, MultiAxisSlotineLi, Period, Reference, Regressor,
     RegressorSignals, SignShape,
 };
+use stiction_testkit::lyapunov::{Accounting, Tally};
 
 const P: usize = 9;
 type Params = SVector<f64, P>;
@@ -256,20 +257,6 @@ fn lyapunov(
         + 0.5 * error.component_div(gamma).dot(&error)
 }
 
-/// What one period of the closed loop did.
-struct Accounting {
-    /// `V_(k+1) - V_k + h sᵀ K_D s_k`: the departure from Eq. (6)'s decrease.
-    excess: f64,
-    /// The explicit discretisation terms `h/2 (f(t_(k+1)-) - f_k) - h²/2 |Yᵀ s|²_Γ`.
-    predicted: f64,
-    /// The bound `h³/12 max|f''|` on the remainder, with `max|f''|` from the sub-steps.
-    remainder: f64,
-    /// Rounding allowance.
-    rounding: f64,
-    /// `h sᵀ K_D s_k`.
-    dissipated: f64,
-}
-
 /// Runs the closed loop for `steps` periods of `h` from the path's start (offset by `offset` in
 /// position), calling `each` after every period with the law and the period's accounting.
 fn run(
@@ -303,23 +290,10 @@ fn run(
             x = rk4(&x, &u, dt);
             *fj = power(path, lambda, t + j as f64 * dt, &x, &u);
         }
-        let curvature = (1..SUBSTEPS)
-            .map(|j| ((f[j + 1] - 2.0 * f[j] + f[j - 1]) / (dt * dt)).abs())
-            .fold(0.0, f64::max);
         let v_after = lyapunov(path, lambda, t + h, &x, law.estimate(), &gamma);
         let dissipated = h * s.dot(&kd.component_mul(&s));
-        let scale = v_before + v_after + h * f.iter().map(|x| x.abs()).fold(0.0, f64::max);
-        each(
-            law,
-            &Accounting {
-                excess: v_after - v_before + dissipated,
-                predicted: 0.5 * h * (f[SUBSTEPS] - f[0])
-                    - 0.5 * increment.component_div(&gamma).dot(&increment),
-                remainder: h.powi(3) / 12.0 * curvature,
-                rounding: 64.0 * f64::EPSILON * scale,
-                dissipated,
-            },
-        );
+        let adaptation = 0.5 * increment.component_div(&gamma).dot(&increment);
+        each(law, &Accounting::new(h, (v_before, v_after), &f, dissipated, adaptation));
     }
 }
 
@@ -387,14 +361,15 @@ proptest! {
     /// first-order term `h sᵀ Y (a - a_model)` or `h sᵀ ΔK s` there, orders above the bound.
     ///
     /// Over the run, `V` falls by `D = Σ h sᵀ K_D s` (the rectangle rule for `∫ sᵀ K_D s`) up
-    /// to the summed discretisation terms. Their share of `D` is first order in `h` (each
-    /// period's terms are `O(h²)`, against `h sᵀ K_D s`), but its size depends on how large
-    /// `sᵀ Y ã` is against `sᵀ K_D s`, so instead of a fixed percentage the test runs every case
-    /// again at `h / 2` and asserts the share at most 0.6 times that at `h` (0.5 to first
-    /// order; the margin covers the second-order part). Observed over the cases: the worst
-    /// period uses 0.49999 of its bound (the trapezoid remainder is nearly `h³/12 f''` itself;
-    /// the factor 2 is the margin), the share is 0.6 % to 6.3 % of `D` at `h = 1 ms`, and
-    /// halving `h` scales it by 0.495 to 0.501; `V(0) - V(T)` is within 1.6 % of `D`.
+    /// to the summed discretisation terms, `Σ (|h/2 (f(t_(k+1)-) - f_k)| + h²/2 |Y_kᵀ s_k|²_Γ)
+    /// + bounds`, which bounds `|V(0) - V(T) - D|`. Their share of `D` is first order in `h`
+    /// (each period's terms are `O(h²)`, against `h sᵀ K_D s`), but its size depends on how
+    /// large `sᵀ Y ã` is against `sᵀ K_D s`, so instead of a fixed percentage the test runs
+    /// every case again at `h / 2` and asserts the share at most 0.6 times that at `h` (0.5 to
+    /// first order; the margin covers the second-order part). Observed over the cases: the
+    /// worst period uses 0.49999 of its bound (the trapezoid remainder is nearly `h³/12 f''`
+    /// itself; the factor 2 is the margin), the share is 1.4 % to 7.9 % of `D` at `h = 1 ms`,
+    /// and halving `h` scales it by 0.497 to 0.501; `V(0) - V(T)` is within 1.9 % of `D`.
     #[test]
     fn lyapunov_function_decreases_as_eq_6_predicts(c in case()) {
         let gamma = Params::from(BASE_GAMMA).component_mul(&Params::from(c.gamma));
@@ -413,18 +388,10 @@ proptest! {
         // sum(excess) / D, where V(T) - V(0) = sum(excess) - D)
         let measure = |h: f64| {
             let mut law = MultiAxisSlotineLi::new(config, Arm).unwrap();
-            let (mut worst, mut bound, mut dissipated, mut excess, mut explicit) =
-                (0.0f64, 0.0, 0.0, 0.0, 0.0);
+            let mut tally = Tally::default();
             let steps = (3.0 / h).round() as usize;
-            run(&path, &mut law, Vector2::from(c.offset), (h, steps), |_, p| {
-                let residual = p.excess - p.predicted;
-                worst = worst.max(residual.abs() / (2.0 * p.remainder + p.rounding));
-                bound += 2.0 * p.remainder + p.rounding;
-                dissipated += p.dissipated;
-                excess += p.excess;
-                explicit += p.predicted.abs();
-            });
-            (worst, (explicit + bound) / dissipated, excess / dissipated)
+            run(&path, &mut law, Vector2::from(c.offset), (h, steps), |_, p| tally.add(p));
+            (tally.worst, tally.share(), tally.excess_share())
         };
         let (worst, share, excess) = measure(H);
         let (worst_half, share_half, _) = measure(H / 2.0);

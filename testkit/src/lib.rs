@@ -3,4 +3,5 @@
 
 pub mod files;
 pub mod floats;
+pub mod lyapunov;
 pub mod robustness;
