@@ -20,9 +20,9 @@
 //! for a current command), `K_D` in U·s/m, `Λ` in 1/s, `Γ` in U/m, `δ̂` in U.
 
 use crate::{
-    ConfigError, Controller, DirectionLatch, Limits, Measurement, Output, Period, Real, Reference,
+    ConfigError, DirectionLatch, Law, Limits, Measurement, Output, Period, Real, Reference,
     SignShape, Terms, VelocitySource,
-    signal::{finite_or, skipped},
+    signal::finite_or,
     validate::{derived, finite, non_negative, positive},
 };
 
@@ -180,30 +180,28 @@ impl<T: Real> SlotineLi<T> {
     }
 }
 
-impl<T: Real> Controller<T> for SlotineLi<T> {
-    fn step(
-        &mut self,
-        reference: &Reference<T>,
-        measurement: &Measurement<T>,
-        period: Period<T>,
-    ) -> Output<T> {
-        if skipped(reference, measurement) {
-            return self.last;
-        }
+impl<T: Real> Law for SlotineLi<T> {
+    type Scalar = T;
+
+    fn last(&self) -> Output<T> {
+        self.last
+    }
+
+    fn sample(&mut self, r: &Reference<T>, m: &Measurement<T>, h: Period<T>) -> Output<T> {
         let c = &self.config;
-        let error = reference.position - measurement.position;
-        let error_rate = reference.velocity - measurement.velocity;
+        let error = r.position - m.position;
+        let error_rate = r.velocity - m.velocity;
         let phi = error_rate + c.lambda * error;
-        let (sign, latch) = self.sign(reference, measurement);
+        let (sign, latch) = self.sign(r, m);
         // An estimate that would overflow restarts from its initial value (`Output::recovered`).
         let mut recovered = false;
         let estimate =
-            finite_or(self.adapt(phi, sign, period.seconds()), c.initial_estimate, &mut recovered);
+            finite_or(self.adapt(phi, sign, h.seconds()), c.initial_estimate, &mut recovered);
         let terms = Terms {
             proportional: c.kd * c.lambda * error,
             integral: estimate * sign,
             derivative: c.kd * error_rate,
-            feedforward: c.mass * (reference.acceleration + c.lambda * error_rate),
+            feedforward: c.mass * (r.acceleration + c.lambda * error_rate),
         };
         self.latch = latch;
         self.estimate = estimate;
@@ -212,7 +210,7 @@ impl<T: Real> Controller<T> for SlotineLi<T> {
         self.last
     }
 
-    fn reset(&mut self) {
+    fn clear(&mut self) {
         self.latch.reset();
         self.estimate = self.config.initial_estimate;
         self.last = Output::default();

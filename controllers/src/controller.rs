@@ -1,12 +1,12 @@
 //! The interface every single-axis law implements.
 
-use crate::{Measurement, Output, Period, Real, Reference};
+use crate::{Measurement, Output, Period, Real, Reference, signal::skipped};
 
 /// A single-axis feedback law, sampled at a fixed or varying period.
 ///
-/// Implemented by [`Pid`](crate::Pid), [`ReversedPid`](crate::ReversedPid) and
-/// [`SlotineLi`](crate::SlotineLi); generic code (a closed-loop simulation, a multi-axis drive)
-/// holds any of them behind this trait.
+/// Implemented by [`Pid`](crate::Pid), [`ReversedPid`](crate::ReversedPid),
+/// [`SlotineLi`](crate::SlotineLi) and [`Compensated`](crate::Compensated); generic code (a
+/// closed-loop simulation, a multi-axis drive) holds any of them behind this trait.
 ///
 /// Contract, shared by every implementation:
 /// - the step never panics and never allocates;
@@ -28,4 +28,76 @@ pub trait Controller<T: Real> {
 
     /// Clears all dynamic state (integrators, filters, estimates) back to how it was built.
     fn reset(&mut self);
+}
+
+pub(crate) use law::Law;
+
+/// The laws of this crate as [`Controller`] runs them: each one provides its sample and its last
+/// output (and may provide a fast path), and the rule every step applies (a sample with a
+/// non-finite input is skipped) has one home, the [`Controller`] implementation for every
+/// [`Law`]. Not nameable outside the crate.
+mod law {
+    use crate::{Measurement, Output, Period, Real, Reference};
+
+    /// A law of this crate: what [`Controller`](super::Controller) needs of it. The scalar is an
+    /// associated type, not a parameter, so that no other crate could implement `Law` for a type
+    /// of a third one, which would keep that crate's own generic `Controller` impls from
+    /// coexisting with the one for every `Law`.
+    pub trait Law {
+        /// The scalar the law computes in.
+        type Scalar: Real;
+
+        /// The output of the latest sample (the default output after a reset): what a skipped
+        /// sample returns again.
+        fn last(&self) -> Output<Self::Scalar>;
+
+        /// One sample whose inputs are all finite, the reference `r` and the measurement `m`
+        /// after the period `h` (the laws' notation): advances the state, returns the output.
+        fn sample(
+            &mut self,
+            r: &Reference<Self::Scalar>,
+            m: &Measurement<Self::Scalar>,
+            h: Period<Self::Scalar>,
+        ) -> Output<Self::Scalar>;
+
+        /// Back to the state after construction.
+        fn clear(&mut self);
+
+        /// The output of a sample the law answers before the rule of the skipped sample is
+        /// applied, or `None` (the default), with the state untouched, to leave the sample to
+        /// that rule and [`sample`](Self::sample). For a fast path that tests every input itself,
+        /// in the one test it makes of its results, which is cheaper than testing them first.
+        #[inline]
+        fn fast(
+            &mut self,
+            _r: &Reference<Self::Scalar>,
+            _m: &Measurement<Self::Scalar>,
+            _h: Period<Self::Scalar>,
+        ) -> Option<Output<Self::Scalar>> {
+            None
+        }
+    }
+}
+
+impl<T: Real, L: Law<Scalar = T>> Controller<T> for L {
+    // Inlined, with each law's sample, so that a caller's loop can keep the state in registers.
+    #[inline]
+    fn step(
+        &mut self,
+        reference: &Reference<T>,
+        measurement: &Measurement<T>,
+        period: Period<T>,
+    ) -> Output<T> {
+        if let Some(output) = self.fast(reference, measurement, period) {
+            output
+        } else if skipped(reference, measurement) {
+            self.last()
+        } else {
+            self.sample(reference, measurement, period)
+        }
+    }
+
+    fn reset(&mut self) {
+        self.clear();
+    }
 }

@@ -101,6 +101,7 @@ pub use pid::{
 };
 pub use stiction_core::{ConfigError, ErrorKind, Period, Real};
 
+use controller::Law;
 pub use sign::{Direction, DirectionLatch, SignShape, VelocitySource};
 pub use signal::{Measurement, Output, Reference, Terms};
 use stiction_core::validate;

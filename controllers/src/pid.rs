@@ -25,34 +25,46 @@
 //! # Cost of a step
 //!
 //! One type serves every configuration, and what a configuration does not use costs a
-//! predictable branch or a select, not arithmetic:
+//! predictable branch, not arithmetic; the commonest configuration has a path of its own:
 //!
+//! - a *plain* configuration ([`PidConfig::new`]'s: error-driven P, differenced D, no filter, no
+//!   feed-forward, no limits) in automatic mode runs the textbook law, `P + I + D` and nothing
+//!   else, with the same operations on the same values as the general law (whose weights,
+//!   filter, feed-forward, limits and anti-windup are identities for it). Whether a controller
+//!   is plain is decided when its configuration or mode changes, so that a step reads a flag.
+//!   Its one finiteness test is made on the command plus the inputs it does not read: a NaN or
+//!   an infinity carries through a sum, and through `K x` even for `K = 0`, so that this single
+//!   test covers the sample's inputs and every value the law would test. Whatever it does not
+//!   pass (a non-finite input, an overflow, a new period) goes the general way, which says what
+//!   to keep; in the general way
+//! - a sample with a non-finite input is skipped by the rule every law of the crate shares
+//!   ([`Controller`](crate::Controller) is implemented once for all of them);
 //! - the coefficients that depend on the period (`1 / h`, the filter's `a` and `1 - a`,
 //!   back-calculation's `1 - exp(-K_b h)`) are cached with the period they were computed for; a
 //!   step compares the period and reads them, and only a new period recomputes them, out of line;
 //! - without a derivative filter (`T_f = 0`) the filter is skipped, which also keeps its state out
 //!   of the sample-to-sample dependency chain;
 //! - [`Limits::clamp`] is two compare-and-selects (`maxsd`, `minsd` on x86-64), no branch;
-//! - the contract's finiteness tests (a non-finite input skips the sample, an overflowed state
-//!   term restarts) are made on sums, one per group, since a NaN or an infinity carries through
-//!   a sum; only a sum that is not finite (which overflowing finite values also give) has each
-//!   value tested, out of line and `#[cold]`, so that the rare work stays out of the inlined
-//!   step.
+//! - the contract's finiteness tests (an overflowed state term restarts) are made on sums, one
+//!   per group, since a NaN or an infinity carries through a sum; only a sum that is not finite
+//!   (which overflowing finite values also give) has each value tested, out of line and
+//!   `#[cold]`, so that the rare work stays out of the inlined step.
 //!
 //! The values are those of the straightforward law, operation for operation (a skipped filter
-//! gives the input's sign of zero where `0 · y + r` would give `+0`). The feature set is not
-//! chosen by type: a second type per feature would multiply the API and the code on a
-//! microcontroller, for a few instructions. Nor does the step split into an unchecked fast path
-//! and an exact one for the rest: that saved about a tenth of the instructions on x86-64 but put
-//! the law twice into the binary (1.9 KB for a `ReversedPid<f32>` step on
-//! `thumbv7em-none-eabihf`, against 1.1 KB inline and 0.35 KB of cold helpers now).
-//! `examples/step_counts.rs` counts the instructions per step of each configuration under
-//! callgrind.
+//! gives the input's sign of zero where `0 · y + r` would give `+0`, and the plain path's
+//! feed-forward is `+0` where `0 · x_d'` may be `-0`). The feature set is not chosen by type: a
+//! second type per feature would multiply the API and the code on a microcontroller, for a few
+//! instructions. Nor does the general law split into an unchecked fast copy and an exact one for
+//! the rest: measured, that saved a tenth of its instructions on x86-64 but put the law twice
+//! into the binary (2.6 KB for a `ReversedPid<f32>` step and its helpers on
+//! `thumbv7em-none-eabihf`, against 1.8 KB with the plain path alone). `examples/step_counts.rs`
+//! counts the instructions per step of each configuration under callgrind; `size/measure.sh`
+//! measures the code size on `thumbv7em-none-eabihf`.
 
 use crate::{
-    ConfigError, Controller, DirectionLatch, Limits, Measurement, Output, Period, Real, Reference,
-    Terms, VelocitySource,
-    signal::{all_finite, all_finite_or, skipped},
+    ConfigError, DirectionLatch, Law, Limits, Measurement, Output, Period, Real, Reference, Terms,
+    VelocitySource,
+    signal::{all_finite, all_finite_or},
     validate::{derived, non_negative, unit_interval},
 };
 
@@ -345,6 +357,9 @@ impl<T: Real, R> PidState<T, R> {
 pub struct Pid<T, R = NeverReverse> {
     config: PidConfig<T>,
     mode: Mode<T>,
+    /// Whether the configuration and the mode use no more than the textbook law (see
+    /// [`Pid::plain_sample`]): decided when they change, so that a step only reads it.
+    plain: bool,
     coefficients: PeriodCoefficients<T>,
     state: PidState<T, R>,
     initial_reversal: R,
@@ -408,6 +423,7 @@ impl<T: Real, R: IntegratorReversal<T>> Pid<T, R> {
         Ok(Self {
             config,
             mode: Mode::Automatic,
+            plain: plain(&config, Mode::Automatic),
             coefficients,
             state: PidState::new(reversal),
             initial_reversal: reversal,
@@ -441,6 +457,7 @@ impl<T: Real, R: IntegratorReversal<T>> Pid<T, R> {
             }
         }
         self.mode = mode;
+        self.plain = plain(&self.config, mode);
     }
 
     /// Changes the gains without bumping the output.
@@ -465,23 +482,11 @@ impl<T: Real, R: IntegratorReversal<T>> Pid<T, R> {
         Ok(())
     }
 
-    /// Recomputes the coefficients for a new period; out of line and cold, since a step at a
-    /// steady period never needs it.
-    #[cold]
-    #[inline(never)]
-    fn update_coefficients(&mut self, period: Period<T>) {
-        self.coefficients = PeriodCoefficients::new(
-            period.seconds(),
-            self.config.derivative_filter,
-            self.config.anti_windup,
-        );
-    }
-
     /// One sample of the law from the current state: the state to keep, the output in it. An
     /// overflowed filter or integrator restarts and an overflowed command is held (see
     /// [`Output::recovered`]).
     #[inline]
-    fn sample(&self, reference: &Reference<T>, measurement: &Measurement<T>) -> PidState<T, R> {
+    fn law(&self, reference: &Reference<T>, measurement: &Measurement<T>) -> PidState<T, R> {
         let config = &self.config;
         let coefficients = &self.coefficients;
         let mut recovered = false;
@@ -523,6 +528,51 @@ impl<T: Real, R: IntegratorReversal<T>> Pid<T, R> {
             reversal,
             last: self.command(terms, recovered),
         }
+    }
+
+    /// Recomputes the coefficients for a new period; out of line and cold, since a step at a
+    /// steady period never needs it.
+    #[cold]
+    #[inline(never)]
+    fn update_coefficients(&mut self, h: Period<T>) {
+        let (filter, anti_windup) = (self.config.derivative_filter, self.config.anti_windup);
+        self.coefficients = PeriodCoefficients::new(h.seconds(), filter, anti_windup);
+    }
+
+    /// One sample of the textbook law, for a configuration that uses nothing else (`plain`):
+    /// `P = K_P e`, `I = ±I + K_I e h`, `D = K_D (e_k - e_{k-1}) / h`, the same operations on the
+    /// same values as [`law`](Self::law) (whose limits, weights, filter and feed-forward
+    /// are then identities), without their work. `None` when the command plus the inputs it does
+    /// not read is not finite (a non-finite input, or a NaN or an infinity in any term, which
+    /// carries through to that sum): the general step then skips the sample or sorts out which
+    /// state term overflowed.
+    #[inline]
+    fn plain_sample(&self, r: &Reference<T>, m: &Measurement<T>) -> Option<PidState<T, R>> {
+        let (state, gains, coefficients) = (&self.state, &self.config.gains, &self.coefficients);
+        let mut reversal = state.reversal;
+        let start = if reversal.update(r, m) { -state.integral } else { state.integral };
+        let error = r.position - m.position;
+        let rate = state
+            .previous_signal
+            .map_or(T::zero(), |previous| (error - previous) * coefficients.inverse_period);
+        let integral = start + gains.ki * error * coefficients.period;
+        let terms = Terms {
+            proportional: gains.kp * error,
+            integral,
+            derivative: gains.kd * rate,
+            feedforward: T::zero(),
+        };
+        let command = terms.sum();
+        // The command carries the positions (through P): the other inputs come on top.
+        let tested = command + r.velocity + r.acceleration + m.velocity;
+        tested.is_finite().then_some(PidState {
+            integral,
+            rate,
+            previous_signal: Some(error),
+            proportional_error: error,
+            reversal,
+            last: Output { command, terms, saturated: false, recovered: false },
+        })
     }
 
     /// The filtered derivative rate for this sample, and the weighted signal it is the rate of
@@ -605,26 +655,50 @@ impl<T: Real, R: IntegratorReversal<T>> Pid<T, R> {
     }
 }
 
-impl<T: Real, R: IntegratorReversal<T>> Controller<T> for Pid<T, R> {
-    // Inlined so that a caller's loop can keep the state in registers.
-    #[inline]
-    fn step(
-        &mut self,
-        reference: &Reference<T>,
-        measurement: &Measurement<T>,
-        period: Period<T>,
-    ) -> Output<T> {
-        if skipped(reference, measurement) {
-            return self.state.last;
-        }
-        if period.seconds() != self.coefficients.period {
-            self.update_coefficients(period);
-        }
-        self.state = self.sample(reference, measurement);
+impl<T: Real, R: IntegratorReversal<T>> Law for Pid<T, R> {
+    type Scalar = T;
+
+    fn last(&self) -> Output<T> {
         self.state.last
     }
 
-    fn reset(&mut self) {
+    /// The textbook law for a plain configuration at a steady period, its inputs tested with
+    /// its command; `None` leaves the rest (another configuration, a new period, a non-finite
+    /// input, an overflow) to [`sample`](Law::sample).
+    #[inline]
+    fn fast(&mut self, r: &Reference<T>, m: &Measurement<T>, h: Period<T>) -> Option<Output<T>> {
+        if !self.plain || h.seconds() != self.coefficients.period {
+            return None;
+        }
+        self.state = self.plain_sample(r, m)?;
+        Some(self.state.last)
+    }
+
+    #[inline]
+    fn sample(&mut self, r: &Reference<T>, m: &Measurement<T>, h: Period<T>) -> Output<T> {
+        if h.seconds() != self.coefficients.period {
+            self.update_coefficients(h);
+        }
+        self.state = self.law(r, m);
+        self.state.last
+    }
+
+    fn clear(&mut self) {
         self.state = PidState::new(self.initial_reversal);
     }
+}
+
+/// Whether `config` in `mode` uses no more than the textbook PID: automatic, error-driven P and
+/// differenced D, no filter, no feed-forward, no limits (hence no anti-windup either).
+fn plain<T: Real>(config: &PidConfig<T>, mode: Mode<T>) -> bool {
+    let unbounded = Limits::unbounded();
+    matches!(mode, Mode::Automatic)
+        && config.proportional_weight == T::one()
+        && config.derivative_weight == T::one()
+        && config.derivative_source == DerivativeSource::Differenced
+        && config.derivative_filter == T::zero()
+        && config.velocity_feedforward == T::zero()
+        && config.acceleration_feedforward == T::zero()
+        && config.output_limits == unbounded
+        && config.integrator_limits == unbounded
 }

@@ -220,17 +220,16 @@ impl<T: Real> DirectionLatch<T> {
     #[inline]
     pub fn update(&mut self, reference: &Reference<T>, measurement: &Measurement<T>) -> bool {
         let velocity = self.velocity.select(reference, measurement);
-        let sign = stiction_core::sign_beyond(velocity, self.hysteresis);
-        let seen = if sign > T::zero() {
-            Direction::Positive
-        } else if sign < T::zero() {
-            Direction::Negative
-        } else {
-            return false;
-        };
-        let flipped = self.direction != seen;
-        self.direction = seen;
-        flipped
+        // Beyond the band against the latched direction `d = ±1`: `d v < -band` is `v < -band`
+        // while positive and `v > band` while negative (the product is exact), one comparison.
+        let reversed = self.signum() * velocity < -self.hysteresis;
+        if reversed {
+            self.direction = match self.direction {
+                Direction::Positive => Direction::Negative,
+                Direction::Negative => Direction::Positive,
+            };
+        }
+        reversed
     }
 
     /// Back to the positive direction.

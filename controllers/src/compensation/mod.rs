@@ -53,8 +53,7 @@ pub use map::FrictionMap;
 pub use observer::{DisturbanceObserver, DisturbanceObserverConfig};
 
 use crate::{
-    ConfigError, Controller, Limits, Measurement, Output, Period, Real, Reference, Terms,
-    signal::skipped,
+    ConfigError, Controller, Law, Limits, Measurement, Output, Period, Real, Reference, Terms,
     validate::{finite_rate, positive},
 };
 
@@ -179,19 +178,16 @@ impl<T: Real, C: Controller<T>, K: Compensator<T>> Compensated<T, C, K> {
     }
 }
 
-impl<T: Real, C: Controller<T>, K: Compensator<T>> Controller<T> for Compensated<T, C, K> {
-    fn step(
-        &mut self,
-        reference: &Reference<T>,
-        measurement: &Measurement<T>,
-        period: Period<T>,
-    ) -> Output<T> {
-        if skipped(reference, measurement) {
-            return self.last;
-        }
-        let feedback = self.controller.step(reference, measurement, period);
-        let compensation =
-            self.compensator.compensate(reference, measurement, self.last.command, period);
+impl<T: Real, C: Controller<T>, K: Compensator<T>> Law for Compensated<T, C, K> {
+    type Scalar = T;
+
+    fn last(&self) -> Output<T> {
+        self.last
+    }
+
+    fn sample(&mut self, r: &Reference<T>, m: &Measurement<T>, h: Period<T>) -> Output<T> {
+        let feedback = self.controller.step(r, m, h);
+        let compensation = self.compensator.compensate(r, m, self.last.command, h);
         let terms =
             Terms { feedforward: feedback.terms.feedforward + compensation, ..feedback.terms };
         let unlimited = feedback.command + compensation;
@@ -203,7 +199,7 @@ impl<T: Real, C: Controller<T>, K: Compensator<T>> Controller<T> for Compensated
         self.last
     }
 
-    fn reset(&mut self) {
+    fn clear(&mut self) {
         self.controller.reset();
         self.compensator.reset();
         self.last = Output::default();
