@@ -224,3 +224,46 @@ macro_rules! equivalence_suite {
 
 equivalence_suite!(f32_suite, f32);
 equivalence_suite!(f64_suite, f64);
+
+proptest! {
+    /// A plain configuration's own path (the textbook law, see the cost notes in `pid.rs`) gives
+    /// the general law's outputs to the bit: the same gains with output limits that are never
+    /// reached take the general way. Through skipped (non-finite) samples, period changes,
+    /// reversals and resets, for the PID and the reversed PID.
+    #[test]
+    fn the_plain_path_is_the_general_law(
+        samples in prop::collection::vec(
+            (-1e-3..1e-3f64, -0.1..0.1f64, -0.1..0.1f64, prop_oneof![Just(1e-3), Just(2.5e-4)], 0..20u8),
+            1..200,
+        ),
+        (kp, ki, kd) in (0.0..3000.0f64, 0.0..3e5f64, 0.0..30.0f64),
+    ) {
+        let plain = PidConfig::new(kp, ki, kd);
+        let general = PidConfig { output_limits: Limits::new(-f64::MAX, f64::MAX).unwrap(), ..plain };
+        let build = |config| {
+            (Pid::new(config).unwrap(), ReversedPid::reversed(config, VelocitySource::Command, 0.0).unwrap())
+        };
+        let ((mut pid, mut reversed), (mut pid_general, mut reversed_general)) = (build(plain), build(general));
+        for (k, &(x, v, measured_velocity, h, kind)) in samples.iter().enumerate() {
+            if kind == 1 {
+                pid.reset();
+                reversed.reset();
+                pid_general.reset();
+                reversed_general.reset();
+            }
+            let reference = Reference::new(x, v, 0.0);
+            // One sample in twenty has a NaN measurement, which both skip.
+            let position = if kind == 0 { f64::NAN } else { 0.3 * x };
+            let measured = Measurement::new(position, measured_velocity);
+            let h = Period::new(h).unwrap();
+            prop_assert_eq!(pid.step(&reference, &measured, h), pid_general.step(&reference, &measured, h), "PID, sample {}", k);
+            prop_assert_eq!(
+                reversed.step(&reference, &measured, h),
+                reversed_general.step(&reference, &measured, h),
+                "reversed PID, sample {}", k
+            );
+        }
+        prop_assert_eq!(pid.integral(), pid_general.integral());
+        prop_assert_eq!(reversed.integral(), reversed_general.integral());
+    }
+}
