@@ -57,9 +57,9 @@
 //! instructions. Nor does the general law split into an unchecked fast copy and an exact one for
 //! the rest: measured, that saved a tenth of its instructions on x86-64 but put the law twice
 //! into the binary (2.6 KB for a `ReversedPid<f32>` step and its helpers on
-//! `thumbv7em-none-eabihf`, against 1.8 KB with the plain path alone). `examples/step_counts.rs`
-//! counts the instructions per step of each configuration under callgrind; `size/measure.sh`
-//! measures the code size on `thumbv7em-none-eabihf`.
+//! `thumbv7em-none-eabihf`, against 1.7 KB now, of which the plain path is 0.24 KB).
+//! `examples/step_counts.rs` counts the instructions per step of each configuration under
+//! callgrind; `size/measure.sh` measures the code size on `thumbv7em-none-eabihf`.
 
 use crate::{
     ConfigError, DirectionLatch, Law, Limits, Measurement, Output, Period, Real, Reference, Terms,
@@ -482,16 +482,17 @@ impl<T: Real, R: IntegratorReversal<T>> Pid<T, R> {
         Ok(())
     }
 
-    /// One sample of the law from the current state: the state to keep, the output in it. An
-    /// overflowed filter or integrator restarts and an overflowed command is held (see
-    /// [`Output::recovered`]).
+    /// One sample of the law from the current state, kept as the new state. An overflowed
+    /// filter or integrator restarts and an overflowed command is held (see
+    /// [`Output::recovered`]). The state is updated field by field (the direction in place), so
+    /// that what does not change is not stored again.
     #[inline]
-    fn law(&self, reference: &Reference<T>, measurement: &Measurement<T>) -> PidState<T, R> {
+    fn law(&mut self, reference: &Reference<T>, measurement: &Measurement<T>) {
+        let reversed = self.state.reversal.update(reference, measurement);
         let config = &self.config;
         let coefficients = &self.coefficients;
         let mut recovered = false;
-        let mut reversal = self.state.reversal;
-        let start = if reversal.update(reference, measurement) {
+        let start = if reversed {
             config.integrator_limits.clamp(-self.state.integral)
         } else {
             self.state.integral
@@ -520,14 +521,13 @@ impl<T: Real, R: IntegratorReversal<T>> Pid<T, R> {
             all_finite_or(integral, next_integral, T::zero(), &mut recovered);
 
         let terms = Terms { proportional, integral, derivative, feedforward };
-        PidState {
-            integral: next_integral,
-            rate,
-            previous_signal,
-            proportional_error,
-            reversal,
-            last: self.command(terms, recovered),
-        }
+        let last = self.command(terms, recovered);
+        let state = &mut self.state;
+        state.integral = next_integral;
+        state.rate = rate;
+        state.previous_signal = previous_signal;
+        state.proportional_error = proportional_error;
+        state.last = last;
     }
 
     /// Recomputes the coefficients for a new period; out of line and cold, since a step at a
@@ -631,8 +631,10 @@ impl<T: Real, R: IntegratorReversal<T>> Pid<T, R> {
         match self.config.anti_windup {
             // Integrate only what does not push further into the active limit.
             AntiWindup::Clamping if excess * (candidate - start) > T::zero() => (start, start),
-            // An infinite excess (the other terms overflowed) has no finite value to track.
-            AntiWindup::BackCalculation { .. } if excess != T::zero() && excess.is_finite() => {
+            // Without an excess, tracking keeps the candidate as it is (within the integrator
+            // limits already): no test needed. An infinite excess (the other terms overflowed)
+            // has no finite value to track.
+            AntiWindup::BackCalculation { .. } if excess.is_finite() => {
                 let tracking = self.coefficients.tracking_fraction;
                 (candidate, limits.clamp(candidate - tracking * excess))
             }
@@ -679,7 +681,7 @@ impl<T: Real, R: IntegratorReversal<T>> Law for Pid<T, R> {
         if h.seconds() != self.coefficients.period {
             self.update_coefficients(h);
         }
-        self.state = self.law(r, m);
+        self.law(r, m);
         self.state.last
     }
 
