@@ -27,9 +27,9 @@
 //! One type serves every configuration, and what a configuration does not use costs a
 //! predictable branch, not arithmetic; the commonest configuration has a path of its own:
 //!
-//! - a *plain* configuration ([`PidConfig::new`]'s: error-driven P, differenced D, no filter, no
-//!   feed-forward, no limits) in automatic mode runs the textbook law, `P + I + D` and nothing
-//!   else, with the same operations on the same values as the general law (whose weights,
+//! - a conventional PID ([`Pid<T>`], whose integrator never reverses) in a *plain* configuration
+//!   ([`PidConfig::new`]'s: error-driven P, differenced D, no filter, no feed-forward, no limits)
+//!   in automatic mode runs the textbook law, `P + I + D` and nothing else, with the same operations on the same values as the general law (whose weights,
 //!   filter, feed-forward, limits and anti-windup are identities for it). Whether a controller
 //!   is plain is decided when its configuration or mode changes, so that a step reads a flag.
 //!   Its one finiteness test is made on the command plus the inputs it does not read: a NaN or
@@ -57,7 +57,8 @@
 //! instructions. Nor does the general law split into an unchecked fast copy and an exact one for
 //! the rest: measured, that saved a tenth of its instructions on x86-64 but put the law twice
 //! into the binary (2.6 KB for a `ReversedPid<f32>` step and its helpers on
-//! `thumbv7em-none-eabihf`, against 1.7 KB now, of which the plain path is 0.24 KB).
+//! `thumbv7em-none-eabihf`, against 1.4 KB now). The plain path is the conventional PID's only
+//! (0.24 KB): a reversed PID's step is one copy of the law, 1.0 KB on that target.
 //! `examples/step_counts.rs` counts the instructions per step of each configuration under
 //! callgrind; `size/measure.sh` measures the code size on `thumbv7em-none-eabihf`.
 
@@ -134,6 +135,11 @@ pub trait IntegratorReversal<T: Real>: Copy + core::fmt::Debug {
     fn update(&mut self, reference: &Reference<T>, measurement: &Measurement<T>) -> bool;
     /// Back to the state after construction.
     fn reset(&mut self);
+    /// Whether this integrator never reverses. Such a PID, in a plain configuration, is the
+    /// textbook law and takes its own path (see [the module docs](self)); a reversing one always
+    /// takes the general step, which keeps a [`ReversedPid`]'s code on a microcontroller to one
+    /// copy of the law. A constant, so the path is compiled out where it is not taken.
+    const NEVER_REVERSES: bool = false;
 }
 
 /// The conventional integrator: it never reverses.
@@ -146,6 +152,7 @@ impl<T: Real> IntegratorReversal<T> for NeverReverse {
         false
     }
     fn reset(&mut self) {}
+    const NEVER_REVERSES: bool = true;
 }
 
 impl<T: Real> IntegratorReversal<T> for DirectionLatch<T> {
@@ -669,7 +676,7 @@ impl<T: Real, R: IntegratorReversal<T>> Law for Pid<T, R> {
     /// input, an overflow) to [`sample`](Law::sample).
     #[inline]
     fn fast(&mut self, r: &Reference<T>, m: &Measurement<T>, h: Period<T>) -> Option<Output<T>> {
-        if !self.plain || h.seconds() != self.coefficients.period {
+        if !R::NEVER_REVERSES || !self.plain || h.seconds() != self.coefficients.period {
             return None;
         }
         self.state = self.plain_sample(r, m)?;
