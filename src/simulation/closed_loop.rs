@@ -22,8 +22,8 @@ use stiction_kinematics::ParallelMechanism;
 use stiction_plants::FrictionModel;
 use stiction_trajectories::Trajectory;
 
-use super::host::{Host, record_ticks, try_array};
-use super::{Drive, Record, Recording};
+use super::host::{Command, Host, JointTicks, try_array};
+use super::{Drive, Record, Recording, Tick};
 use crate::Error;
 
 /// The two rates of the loop.
@@ -145,18 +145,19 @@ where
     /// # Errors
     /// As [`run`](Self::run).
     pub fn run_recording(&mut self, duration: f64, recording: Recording) -> Result<Record, Error> {
-        record_ticks(self.host.rates(), duration, recording, |record| self.step(record))
+        self.host.run(&mut self.drives, duration, recording)
+    }
+}
+
+impl<C: Controller<f64>, F: FrictionModel<f64>> JointTicks for [Drive<C, F>; 6] {
+    fn tick(&mut self, command: &Command, ticks: &mut [Tick; 6]) {
+        for (joint, (drive, tick)) in self.iter_mut().zip(ticks).enumerate() {
+            *tick = drive.tick(&command.reference(joint));
+        }
     }
 
-    /// One control tick.
-    fn step(&mut self, record: &mut Record) -> Result<(), Error> {
-        let command = self.host.command()?;
-        let ticks =
-            core::array::from_fn(|joint| self.drives[joint].tick(&command.reference(joint)));
-        let drives = &self.drives;
-        let friction = || core::array::from_fn(|joint| drives[joint].actuator().friction_force());
-        self.host.finish(record, &command, &ticks, friction);
-        Ok(())
+    fn friction(&self) -> [f64; 6] {
+        core::array::from_fn(|joint| self[joint].actuator().friction_force())
     }
 }
 

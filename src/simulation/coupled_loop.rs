@@ -10,7 +10,7 @@ use stiction_plants::{CoupledPlant, FrictionModel, RigidBody};
 use stiction_trajectories::{Sample, Trajectory};
 
 use super::closed_loop::check_period;
-use super::host::{Host, joint_reference, record_ticks, try_array};
+use super::host::{Command, Host, JointTicks, joint_reference, try_array};
 use super::{Rates, Record, Recording, Servo, Tick};
 use crate::Error;
 
@@ -47,9 +47,14 @@ impl<C: Controller<f64>> JointControl for [Servo<C>; 6] {
 /// joint at `t_k` and commands a current each, and the plant advances one control period with
 /// the six currents held.
 pub struct CoupledLoop<K, F, B, M, P> {
+    joints: CoupledJoints<K, F, B>,
+    host: Host<M, P>,
+}
+
+/// The joints' side of a [`CoupledLoop`]: the control and the plant.
+struct CoupledJoints<K, F, B> {
     control: K,
     plant: CoupledPlant<f64, B, F, 6>,
-    host: Host<M, P>,
 }
 
 impl<C, F, B, M, P> CoupledLoop<[Servo<C>; 6], F, B, M, P>
@@ -80,7 +85,7 @@ where
 
     /// The servos, joint by joint.
     pub fn servos(&self) -> &[Servo<C>; 6] {
-        &self.control
+        &self.joints.control
     }
 }
 
@@ -109,17 +114,17 @@ where
         check_period(plant.config().period, rates)?;
         plant.reset(&start, &Joints::zeros());
         let control = make_control(&start)?;
-        Ok(Self { control, plant, host })
+        Ok(Self { joints: CoupledJoints { control, plant }, host })
     }
 
     /// The control of the joints.
     pub fn control(&self) -> &K {
-        &self.control
+        &self.joints.control
     }
 
     /// The plant.
     pub fn plant(&self) -> &CoupledPlant<f64, B, F, 6> {
-        &self.plant
+        &self.joints.plant
     }
 
     /// The mechanism the host's kinematics use.
@@ -142,22 +147,28 @@ where
     /// # Errors
     /// As [`ClosedLoop::run`](super::ClosedLoop::run).
     pub fn run_recording(&mut self, duration: f64, recording: Recording) -> Result<Record, Error> {
-        record_ticks(self.host.rates(), duration, recording, |record| self.step(record))
+        self.host.run(&mut self.joints, duration, recording)
     }
+}
 
-    /// One control tick.
-    fn step(&mut self, record: &mut Record) -> Result<(), Error> {
-        let command = self.host.command()?;
+impl<K, F, B> JointTicks for CoupledJoints<K, F, B>
+where
+    K: JointControl,
+    F: FrictionModel<f64>,
+    B: RigidBody<f64, 6>,
+{
+    fn tick(&mut self, command: &Command, ticks: &mut [Tick; 6]) {
         let controls = self.control.control(&self.plant.positions(), &command.sample);
         let states = self.plant.step(&controls.map(|(_, output)| output.command));
-        let ticks: [Tick; 6] = core::array::from_fn(|joint| Tick {
-            measurement: controls[joint].0,
-            output: controls[joint].1,
-            state: states[joint],
-        });
-        let plant = &self.plant;
-        let friction = || plant.friction_forces().map_or([f64::NAN; 6], Into::into);
-        self.host.finish(record, &command, &ticks, friction);
-        Ok(())
+        for (joint, tick) in ticks.iter_mut().enumerate() {
+            let (measurement, output) = controls[joint];
+            *tick = Tick { measurement, output, state: states[joint] };
+        }
+    }
+
+    /// The plant's contact solution at rest, NaN in a period whose state the body's model
+    /// cannot evaluate.
+    fn friction(&self) -> [f64; 6] {
+        self.plant.friction_forces().map_or([f64::NAN; 6], Into::into)
     }
 }

@@ -19,7 +19,7 @@ pub struct SensingConfig {
 }
 
 /// What one control tick of a drive did.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct Tick {
     /// What the controller measured.
     pub measurement: Measurement<f64>,

@@ -27,6 +27,17 @@ pub(crate) struct Host<M, P> {
     tick: usize,
 }
 
+/// The joints' side of a loop's control tick: the drives, or the servos of one coupled plant.
+pub(crate) trait JointTicks {
+    /// Measures, controls and advances every joint one control period toward `command`,
+    /// writing what each did into `ticks`.
+    fn tick(&mut self, command: &Command, ticks: &mut [Tick; 6]);
+
+    /// The friction force on each joint over the last tick, N (asked for only by a full
+    /// record).
+    fn friction(&self) -> [f64; 6];
+}
+
 /// One control tick's time and interpolated joint command.
 pub(crate) struct Command {
     pub(crate) time: f64,
@@ -69,11 +80,6 @@ where
         Ok((host, start))
     }
 
-    /// The loop's rates.
-    pub(crate) fn rates(&self) -> Rates {
-        self.rates
-    }
-
     /// The mechanism.
     pub(crate) fn mechanism(&self) -> &M {
         &self.mechanism
@@ -84,7 +90,7 @@ where
     ///
     /// # Errors
     /// A commanded pose out of reach (the path leaves the workspace).
-    pub(crate) fn command(&mut self) -> Result<Command, Error> {
+    fn command(&mut self) -> Result<Command, Error> {
         let rates = self.rates;
         let phase = self.tick % rates.control_ticks_per_coarse();
         let time = self.tick as f64 * rates.control_period().seconds();
@@ -95,9 +101,39 @@ where
         Ok(Command { time, sample: self.interpolator.sample(fraction) })
     }
 
+    /// Runs `joints` once per control period for `duration` (s) toward the interpolated
+    /// commands, into a record of `recording` sized for it.
+    ///
+    /// # Errors
+    /// A `duration` that is negative, not finite or above [`Rates::max_duration`] (its record
+    /// would not fit in memory); a commanded pose out of reach (the path leaves the workspace).
+    pub(crate) fn run(
+        &mut self,
+        joints: &mut impl JointTicks,
+        duration: f64,
+        recording: Recording,
+    ) -> Result<Record, Error> {
+        let rates = self.rates;
+        validate::non_negative("duration", duration)?;
+        validate::at_most("duration", duration, rates.max_duration())?;
+        // At most MAX_TICKS (plus rounding): the cast cannot saturate.
+        let count = (duration / rates.control_period().seconds()).round() as usize;
+        let plates = count / rates.control_ticks_per_forward() + 1;
+        let mut record = Record::keeping(recording, count, plates);
+        // One buffer for every tick, written in place by the joints: returned by value, six
+        // ticks were copied about three times each per tick, as much as the drives' own glue.
+        let mut ticks = [Tick::default(); 6];
+        for _ in 0..count {
+            let command = self.command()?;
+            joints.tick(&command, &mut ticks);
+            self.finish(&mut record, &command, &ticks, || joints.friction());
+        }
+        Ok(record)
+    }
+
     /// Ends a control tick: records the joints (with the friction forces `friction` gives, only
     /// asked for then) if the record keeps them and, when due, the measured plate.
-    pub(crate) fn finish(
+    fn finish(
         &mut self,
         record: &mut Record,
         command: &Command,
@@ -161,28 +197,4 @@ pub(crate) fn try_array<T>(
 ) -> Result<[T; 6], Error> {
     let items = [make(0)?, make(1)?, make(2)?, make(3)?, make(4)?, make(5)?];
     Ok(items)
-}
-
-/// Runs `tick` once per control period of `rates` for `duration` (s), into a record of
-/// `recording` sized for it.
-///
-/// # Errors
-/// A `duration` that is negative, not finite or above [`Rates::max_duration`] (its record
-/// would not fit in memory); whatever `tick` returns.
-pub(crate) fn record_ticks(
-    rates: Rates,
-    duration: f64,
-    recording: Recording,
-    mut tick: impl FnMut(&mut Record) -> Result<(), Error>,
-) -> Result<Record, Error> {
-    validate::non_negative("duration", duration)?;
-    validate::at_most("duration", duration, rates.max_duration())?;
-    // At most MAX_TICKS (plus rounding): the cast cannot saturate.
-    let ticks = (duration / rates.control_period().seconds()).round() as usize;
-    let plates = ticks / rates.control_ticks_per_forward() + 1;
-    let mut record = Record::keeping(recording, ticks, plates);
-    for _ in 0..ticks {
-        tick(&mut record)?;
-    }
-    Ok(record)
 }
