@@ -105,7 +105,11 @@ pub struct Actuator<T, F> {
     friction: F,
     state: State<T>,
     current: T,
-    friction_force: T,
+    /// The state at the start of the last period and the force applied over it, from which
+    /// [`friction_force`](Actuator::friction_force) computes the period's mean friction when
+    /// asked (a division a period that most callers never read).
+    start: State<T>,
+    applied: T,
     faults: u64,
 }
 
@@ -140,7 +144,8 @@ impl<T: Real, F: FrictionModel<T>> Actuator<T, F> {
             friction,
             state: State { position: T::zero(), velocity: T::zero() },
             current: T::zero(),
-            friction_force: T::zero(),
+            start: State { position: T::zero(), velocity: T::zero() },
+            applied: T::zero(),
             faults: 0,
         })
     }
@@ -150,16 +155,18 @@ impl<T: Real, F: FrictionModel<T>> Actuator<T, F> {
     /// The current is clamped to the limit; a non-finite one counts as a fault and applies zero.
     /// A period whose result would not be finite (possible only with an unlimited current) is
     /// refused: the state stays, the friction state relaxes, and it counts as a fault.
+    #[inline]
     pub fn step(&mut self, current: T) -> State<T> {
         self.advance(current, integrate::period)
     }
 
     /// [`step`](Actuator::step) with the period's integration supplied by `integrate`, called
-    /// with the state, the friction model, the sub-steps and the applied force (N).
+    /// with the state, the friction model, the sub-steps and the applied force (N); it returns
+    /// whether it integrated (false when the contact held, the state untouched).
     #[inline]
     fn advance<I>(&mut self, current: T, integrate: I) -> State<T>
     where
-        I: FnOnce(&mut State<T>, &mut F, &Steps<T>, T),
+        I: FnOnce(&mut State<T>, &mut F, &Steps<T>, T) -> bool,
     {
         let limit = self.config.current_limit;
         let clamped = current.clamp(-limit, limit);
@@ -172,20 +179,17 @@ impl<T: Real, F: FrictionModel<T>> Actuator<T, F> {
             T::zero()
         };
         let applied = self.applied_force();
-        let start = self.state;
-        integrate(&mut self.state, &mut self.friction, &self.steps, applied);
-        if !(self.state.position.is_finite() && self.state.velocity.is_finite()) {
+        self.start = self.state;
+        self.applied = applied;
+        let integrated = integrate(&mut self.state, &mut self.friction, &self.steps, applied);
+        // A held period leaves the (finite) state as it was.
+        if integrated && !(self.state.position.is_finite() && self.state.velocity.is_finite()) {
             // Only reachable with an unlimited current driving the state past the float range:
             // refuse the period rather than hand out infinities.
             self.faults += 1;
-            self.state = start;
+            self.state = self.start;
             self.friction.reset();
         }
-        // Momentum balance over the period: the mean friction force that the integration applied.
-        let dv = self.state.velocity - start.velocity;
-        let dx = self.state.position - start.position;
-        self.friction_force = applied
-            - (self.config.mass * dv + self.config.damping * dx) / self.config.period.seconds();
         self.state
     }
 
@@ -202,7 +206,8 @@ impl<T: Real, F: FrictionModel<T>> Actuator<T, F> {
         self.state = State { position: clean(state.position), velocity: clean(state.velocity) };
         self.friction.reset();
         self.current = T::zero();
-        self.friction_force = T::zero();
+        self.start = self.state;
+        self.applied = T::zero();
     }
 
     /// Changes the constant external force (N).
@@ -230,7 +235,10 @@ impl<T: Real, F: FrictionModel<T>> Actuator<T, F> {
     /// `F = F_applied - (m dv + b dx) / period`; while held, it equals the applied force.
     #[must_use]
     pub fn friction_force(&self) -> T {
-        self.friction_force
+        // Momentum balance over the period: the mean friction force the integration applied.
+        let (start, end, config) = (self.start, self.state, &self.config);
+        let (dv, dx) = (end.velocity - start.velocity, end.position - start.position);
+        self.applied - (config.mass * dv + config.damping * dx) / config.period.seconds()
     }
 
     /// How many periods received a non-finite current.
@@ -373,7 +381,10 @@ mod tests {
                         for (k, &i) in currents.iter().enumerate() {
                             let i = if at_breakaway && k % 2 == 0 { edge } else { i };
                             let a = fast.step(i);
-                            let b = slow.advance(i, integrate::substeps);
+                            let b = slow.advance(i, |state, friction, steps, applied| {
+                                integrate::substeps(state, friction, steps, applied);
+                                true
+                            });
                             prop_assert_eq!(bits(a.position), bits(b.position));
                             prop_assert_eq!(bits(a.velocity), bits(b.velocity));
                             prop_assert_eq!(bits(fast.friction_force()), bits(slow.friction_force()));

@@ -51,10 +51,11 @@ impl<T: Real> Body<T> {
 const MAX_PHASES: usize = 3;
 
 /// Advances `state` by one period of `steps` under `applied` (N), with the scheme of the
-/// model's [`Stiction`].
+/// model's [`Stiction`]; returns whether it integrated.
 ///
 /// A static map whose contact holds at the start of the period holds throughout, because the
-/// applied force is constant: then the sub-steps are skipped, with the same result bit for bit.
+/// applied force is constant: then the sub-steps are skipped, with the same result bit for bit
+/// (and `false` returned: the state is as it was, but for Karnopp's band zeroing the velocity).
 /// The crate's [`Friction`] enum is matched here, once, so that the sub-steps run with the model
 /// it holds.
 #[inline]
@@ -63,7 +64,7 @@ pub(crate) fn period<T: Real, F: FrictionModel<T> + ?Sized>(
     friction: &mut F,
     steps: &Steps<T>,
     applied: T,
-) {
+) -> bool {
     match friction.as_friction_mut() {
         Some(Friction::Coulomb(m)) => period_of(state, m, steps, applied),
         Some(Friction::Stribeck(m)) => period_of(state, m, steps, applied),
@@ -81,10 +82,12 @@ fn period_of<T: Real, F: FrictionModel<T> + ?Sized>(
     friction: &mut F,
     steps: &Steps<T>,
     applied: T,
-) {
-    if !hold(state, friction.stiction(), applied) {
+) -> bool {
+    let held = hold(state, friction.stiction(), applied);
+    if !held {
         substeps(state, friction, steps, applied);
     }
+    !held
 }
 
 /// Whether a static map's contact holds over a whole period under `applied` (N) from `state`;
@@ -120,6 +123,11 @@ fn in_band<T: Real>(velocity: T, half_width: T) -> bool {
 }
 
 /// Integrates every sub-step of the period; the scheme is chosen once, outside the loop.
+///
+/// Never inlined: the check for a held contact in [`period`] is a few instructions, and with
+/// the sub-steps out of line it inlines into the caller's control tick, so that a held period
+/// (most of them in a slow tracking run) costs no call with the sub-steps' large frame.
+#[inline(never)]
 pub(crate) fn substeps<T: Real, F: FrictionModel<T> + ?Sized>(
     state: &mut State<T>,
     friction: &mut F,

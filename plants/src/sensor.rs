@@ -71,11 +71,14 @@ impl<T: Real> PositionSensor<T> {
     ///
     /// With the delay, the first call returns its own sample (there is no earlier one). A
     /// non-finite position is not sampled: the previous reading is returned again.
+    #[inline]
     pub fn measure(&mut self, position: T) -> T {
         if !position.is_finite() {
             return self.last;
         }
-        let sample = self.read(position);
+        // An ideal sensor reads the (finite) position itself: no call, no noise generator.
+        let ideal = self.config.noise_std == T::zero() && self.config.resolution == T::zero();
+        let sample = if ideal { position } else { self.read(position) };
         self.last =
             if self.config.delayed { self.held.replace(sample).unwrap_or(sample) } else { sample };
         self.last
@@ -94,6 +97,9 @@ impl<T: Real> PositionSensor<T> {
         self.last = T::zero();
     }
 
+    /// The noisy and quantized reading. Out of line: the noise generator's frame would
+    /// otherwise be set up in every caller's control tick, ideal sensor or not.
+    #[inline(never)]
     fn read(&mut self, position: T) -> T {
         let mut x = position;
         if self.config.noise_std > T::zero() {
@@ -185,6 +191,7 @@ impl<T: Real> VelocityEstimator<T> {
     /// hold, and, being finite, the filter recovers as soon as the samples are ordinary again
     /// (at once for the difference, with the pole `a` for the low-pass); an infinite estimate
     /// would instead turn into NaN at the next `a * inf - ...` and stay there.
+    #[inline]
     pub fn update(&mut self, position: T) -> T {
         if !position.is_finite() {
             return self.estimate;
@@ -211,8 +218,17 @@ impl<T: Real> VelocityEstimator<T> {
 }
 
 /// `x` clamped to the finite range of `T` (`x` is never NaN here: finite samples only; the
-/// maximum exists for both `f32` and `f64`).
+/// maximum exists for both `f32` and `f64`). Two comparisons rather than `clamp`, whose NaN
+/// handling doubles the instructions of the velocity estimate's two calls; for a NaN they
+/// would return it as `clamp` does.
+#[inline]
 fn saturate<T: Real>(x: T) -> T {
     let most = T::max_value().unwrap_or_else(T::zero);
-    x.clamp(-most, most)
+    if x > most {
+        most
+    } else if x < -most {
+        -most
+    } else {
+        x
+    }
 }

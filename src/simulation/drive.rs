@@ -61,6 +61,7 @@ impl JointSensing {
     }
 
     /// Reads the joint at its true `position` (m).
+    #[inline]
     pub(crate) fn measure(&mut self, position: f64) -> Measurement<f64> {
         let position = self.sensor.measure(position);
         Measurement::new(position, self.velocity.update(position))
@@ -94,6 +95,7 @@ impl<C: Controller<f64>> Servo<C> {
 
     /// Measures the joint at its true `position` (m) and runs the controller: what it measured
     /// and what it commands for the next period.
+    #[inline]
     pub fn control(
         &mut self,
         position: f64,
@@ -134,6 +136,7 @@ impl<C: Controller<f64>, F: FrictionModel<f64>> Drive<C, F> {
     }
 
     /// Measures, controls, and advances the actuator one period.
+    #[inline]
     pub fn tick(&mut self, reference: &Reference<f64>) -> Tick {
         let (measurement, output) = self.servo.control(self.actuator.state().position, reference);
         let state = self.actuator.step(output.command);

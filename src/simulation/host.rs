@@ -25,6 +25,8 @@ pub(crate) struct Host<M, P> {
     forward: ForwardConfig<f64>,
     measured_pose: Isometry3<f64>,
     tick: usize,
+    /// The current tick's command.
+    command: Command,
 }
 
 /// The joints' side of a loop's control tick: the drives, or the servos of one coupled plant.
@@ -76,6 +78,7 @@ where
             forward,
             measured_pose: start_pose,
             tick: 0,
+            command: Command { time: 0.0, sample: interpolator.sample(0.0) },
         };
         Ok((host, start))
     }
@@ -86,11 +89,12 @@ where
     }
 
     /// Starts a control tick: a coarse update first when one is due, then the interpolated
-    /// command.
+    /// command, kept in place for the tick (returned by value through a `Result`, it was
+    /// copied twice a tick).
     ///
     /// # Errors
     /// A commanded pose out of reach (the path leaves the workspace).
-    fn command(&mut self) -> Result<Command, Error> {
+    fn start_tick(&mut self) -> Result<(), Error> {
         let rates = self.rates;
         let phase = self.tick % rates.control_ticks_per_coarse();
         let time = self.tick as f64 * rates.control_period().seconds();
@@ -98,7 +102,8 @@ where
             self.push_coarse(time + rates.coarse_period())?;
         }
         let fraction = phase as f64 / rates.control_ticks_per_coarse() as f64;
-        Ok(Command { time, sample: self.interpolator.sample(fraction) })
+        self.command = Command { time, sample: self.interpolator.sample(fraction) };
+        Ok(())
     }
 
     /// Runs `joints` once per control period for `duration` (s) toward the interpolated
@@ -124,9 +129,9 @@ where
         // ticks were copied about three times each per tick, as much as the drives' own glue.
         let mut ticks = [Tick::default(); 6];
         for _ in 0..count {
-            let command = self.command()?;
-            joints.tick(&command, &mut ticks);
-            self.finish(&mut record, &command, &ticks, || joints.friction());
+            self.start_tick()?;
+            joints.tick(&self.command, &mut ticks);
+            self.finish(&mut record, &ticks, || joints.friction());
         }
         Ok(record)
     }
@@ -136,16 +141,16 @@ where
     fn finish(
         &mut self,
         record: &mut Record,
-        command: &Command,
         ticks: &[Tick; 6],
         friction: impl FnOnce() -> [f64; 6],
     ) {
+        let time = self.command.time;
         if record.keeps_joints() {
-            record.push_joints(command.time, &command.sample, ticks, friction());
+            record.push_joints(time, &self.command.sample, ticks, friction());
         }
         if self.tick % self.rates.control_ticks_per_forward() == 0 {
             let measured = Joints::from(ticks.map(|t| t.measurement.position));
-            self.record_plate(record, command.time, &measured);
+            self.record_plate(record, time, &measured);
         }
         self.tick += 1;
     }
