@@ -157,17 +157,15 @@ impl<T: Real, F: FrictionModel<T>> Actuator<T, F> {
     /// refused: the state stays, the friction state relaxes, and it counts as a fault.
     #[inline]
     pub fn step(&mut self, current: T) -> State<T> {
-        self.advance(current, integrate::period)
+        self.advance(current, true)
     }
 
-    /// [`step`](Actuator::step) with the period's integration supplied by `integrate`, called
-    /// with the state, the friction model, the sub-steps and the applied force (N); it returns
-    /// whether it integrated (false when the contact held, the state untouched).
-    #[inline]
-    fn advance<I>(&mut self, current: T, integrate: I) -> State<T>
-    where
-        I: FnOnce(&mut State<T>, &mut F, &Steps<T>, T) -> bool,
-    {
+    /// [`step`](Actuator::step), with the whole-period shortcut for a held contact if
+    /// `shortcut` (always but in the test that compares it with the plain sub-steps). Always
+    /// inlined, so that a held period costs the caller's control tick no call (the integration
+    /// passed as a function item, it went through an `FnOnce` shim that was not inlined).
+    #[inline(always)]
+    fn advance(&mut self, current: T, shortcut: bool) -> State<T> {
         let limit = self.config.current_limit;
         let clamped = current.clamp(-limit, limit);
         // A huge current under an unlimited limit can overflow the force: also a fault.
@@ -181,7 +179,13 @@ impl<T: Real, F: FrictionModel<T>> Actuator<T, F> {
         let applied = self.applied_force();
         self.start = self.state;
         self.applied = applied;
-        let integrated = integrate(&mut self.state, &mut self.friction, &self.steps, applied);
+        let (state, friction, steps) = (&mut self.state, &mut self.friction, &self.steps);
+        let integrated = if shortcut {
+            integrate::period(state, friction, steps, applied)
+        } else {
+            integrate::substeps(state, friction, steps, applied);
+            true
+        };
         // A held period leaves the (finite) state as it was.
         if integrated && !(self.state.position.is_finite() && self.state.velocity.is_finite()) {
             // Only reachable with an unlimited current driving the state past the float range:
@@ -381,10 +385,7 @@ mod tests {
                         for (k, &i) in currents.iter().enumerate() {
                             let i = if at_breakaway && k % 2 == 0 { edge } else { i };
                             let a = fast.step(i);
-                            let b = slow.advance(i, |state, friction, steps, applied| {
-                                integrate::substeps(state, friction, steps, applied);
-                                true
-                            });
+                            let b = slow.advance(i, false);
                             prop_assert_eq!(bits(a.position), bits(b.position));
                             prop_assert_eq!(bits(a.velocity), bits(b.velocity));
                             prop_assert_eq!(bits(fast.friction_force()), bits(slow.friction_force()));

@@ -57,8 +57,8 @@ const MAX_PHASES: usize = 3;
 /// applied force is constant: then the sub-steps are skipped, with the same result bit for bit
 /// (and `false` returned: the state is as it was, but for Karnopp's band zeroing the velocity).
 /// The crate's [`Friction`] enum is matched here, once, so that the sub-steps run with the model
-/// it holds.
-#[inline]
+/// it holds. Always inlined (with [`period_of`]): that is the held period's whole cost.
+#[inline(always)]
 pub(crate) fn period<T: Real, F: FrictionModel<T> + ?Sized>(
     state: &mut State<T>,
     friction: &mut F,
@@ -76,7 +76,7 @@ pub(crate) fn period<T: Real, F: FrictionModel<T> + ?Sized>(
 }
 
 /// [`period`] with the model itself.
-#[inline]
+#[inline(always)]
 fn period_of<T: Real, F: FrictionModel<T> + ?Sized>(
     state: &mut State<T>,
     friction: &mut F,
