@@ -274,7 +274,6 @@ mod tests {
                 use proptest::prelude::*;
 
                 use crate::friction::{CoulombConfig, Friction, KarnoppConfig, StribeckConfig};
-                use crate::integrate;
                 use crate::{Actuator, ActuatorConfig, ConfigError, ErrorKind, Period, State};
 
                 /// Bit patterns, so that `-0.0` and `0.0` differ.
