@@ -18,8 +18,8 @@ use crate::Error;
 use crate::design::PolePlacement;
 use crate::dynamics::Dynamics;
 use crate::simulation::{
-    Axis, ClosedLoop, Drive, ErrorStats, RadialSample, Record, Recording, SensingConfig, Travel,
-    peak_angles, radial_errors,
+    Axis, ClosedLoop, CoupledLoop, Drive, ErrorStats, RadialSample, Record, Recording,
+    SensingConfig, Servo, Travel, peak_angles, radial_errors,
 };
 
 /// Everything the circle experiment can vary; [`CircleScenario::paper`] gives the defaults.
@@ -225,7 +225,8 @@ impl CircleScenario {
     }
 
     /// Runs the six-joint loop along `path` for `duration` (s), each joint under a fresh
-    /// `controller()`, with this scenario's plant and sensing.
+    /// `controller()`, with this scenario's plant (six axes, or the
+    /// [`coupled_plant`](Self::coupled_plant)) and sensing.
     pub(crate) fn simulate_path<C, P>(
         &self,
         mechanism: ThreePrps<f64>,
@@ -238,7 +239,14 @@ impl CircleScenario {
         P: Trajectory<Scalar = f64, Point = Vector3<f64>>,
     {
         if self.dynamics == Dynamics::Coupled {
-            return self.simulate_coupled(mechanism, path, duration, controller);
+            // The joints of the coupled plant, each under a servo of its own.
+            let plant = self.coupled_plant(&mechanism)?;
+            let period = self.axis.actuator.period;
+            let mut coupled =
+                CoupledLoop::new(mechanism, path, self.rates(), plant, |joint, start| {
+                    Servo::new(controller()?, &self.sensing(joint), period, start)
+                })?;
+            return coupled.run_recording(duration, self.recording);
         }
         let mut closed_loop = ClosedLoop::new(mechanism, path, self.rates(), |joint, start| {
             Drive::new(controller()?, self.axis.build()?, &self.sensing(joint), start)

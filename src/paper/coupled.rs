@@ -12,7 +12,6 @@
 //! hunt within 50 um (tests/coupled_circle.rs).
 
 use nalgebra::Vector3;
-use stiction_controllers::Controller;
 use stiction_core::{ConfigError, ErrorKind};
 use stiction_kinematics::ThreePrps;
 use stiction_plants::{CoupledConfig, CoupledPlant, Friction, JointConfig};
@@ -22,7 +21,7 @@ use super::methods::MANIPULATOR_ONLY_COUPLED;
 use super::{CircleScenario, MethodDesign};
 use crate::Error;
 use crate::dynamics::{Disc, Dynamics, PrpsBody, PrpsBodyConfig, STANDARD_GRAVITY};
-use crate::simulation::{CoupledLoop, JointSpaceServo, Record, Servo};
+use crate::simulation::{CoupledLoop, JointSpaceServo, Record};
 
 impl CircleScenario {
     /// The coupled plant of this scenario's axis: [`Disc::paper`] on `mechanism`, the joints'
@@ -60,34 +59,13 @@ impl CircleScenario {
         Ok(CoupledPlant::new(config, body, [self.axis.friction; 6])?)
     }
 
-    /// [`simulate_path`](Self::simulate_path) on the [`coupled_plant`](Self::coupled_plant).
-    pub(crate) fn simulate_coupled<C, P>(
-        &self,
-        mechanism: ThreePrps<f64>,
-        path: P,
-        duration: f64,
-        mut controller: impl FnMut() -> Result<C, Error>,
-    ) -> Result<Record, Error>
-    where
-        C: Controller<f64>,
-        P: Trajectory<Scalar = f64, Point = Vector3<f64>>,
-    {
-        let plant = self.coupled_plant(&mechanism)?;
-        let period = self.axis.actuator.period;
-        let mut coupled =
-            CoupledLoop::new(mechanism, path, self.rates(), plant, |joint, start| {
-                Servo::new(controller()?, &self.sensing(joint), period, start)
-            })?;
-        coupled.run_recording(duration, self.recording)
-    }
-
-    /// [`simulate_coupled`](Self::simulate_coupled) under the manipulator Slotine-Li of
+    /// [`simulate_path`](Self::simulate_path) on the coupled plant under the manipulator Slotine-Li of
     /// `design` ([`MethodDesign::manipulator`] on the coupled plant's body), within the
     /// one-axis law's output limits.
     ///
     /// # Errors
     /// [`Error::Scenario`] unless the scenario is [`Dynamics::Coupled`]; as
-    /// [`simulate_coupled`](Self::simulate_coupled).
+    /// [`simulate_path`](Self::simulate_path).
     pub(crate) fn simulate_manipulator<P>(
         &self,
         mechanism: ThreePrps<f64>,
