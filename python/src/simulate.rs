@@ -176,24 +176,7 @@ fn record_dict<'py>(py: Python<'py>, record: &AxisRecord) -> PyResult<Bound<'py,
     let n = record.samples.len();
     let mut columns: [Vec<f64>; 14] = std::array::from_fn(|_| Vec::with_capacity(n));
     for s in &record.samples {
-        let t = s.terms;
-        let row = [
-            s.time,
-            s.reference,
-            s.reference_velocity,
-            s.measured,
-            s.velocity_estimate,
-            s.position,
-            s.velocity,
-            s.command,
-            s.current,
-            t.proportional,
-            t.integral,
-            t.derivative,
-            t.feedforward,
-            s.friction,
-        ];
-        for (column, x) in columns.iter_mut().zip(row) {
+        for (column, x) in columns.iter_mut().zip(s.row()) {
             column.push(x);
         }
     }

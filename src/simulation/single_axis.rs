@@ -44,6 +44,28 @@ impl AxisSample {
     pub fn error(&self) -> f64 {
         self.reference - self.position
     }
+
+    /// The sample's values in the order of [`AXIS_CSV_HEADER`] (the CSV file's columns).
+    #[must_use]
+    pub fn row(&self) -> [f64; 14] {
+        let t = self.terms;
+        [
+            self.time,
+            self.reference,
+            self.reference_velocity,
+            self.measured,
+            self.velocity_estimate,
+            self.position,
+            self.velocity,
+            self.command,
+            self.current,
+            t.proportional,
+            t.integral,
+            t.derivative,
+            t.feedforward,
+            self.friction,
+        ]
+    }
 }
 
 /// Everything a single-axis run recorded, one [`AxisSample`] per control period.
@@ -88,24 +110,7 @@ impl AxisRecord {
         csv.write_record(AXIS_CSV_HEADER)?;
         let mut number = CsvNumber::default();
         for s in &self.samples {
-            let t = s.terms;
-            let row = [
-                s.time,
-                s.reference,
-                s.reference_velocity,
-                s.measured,
-                s.velocity_estimate,
-                s.position,
-                s.velocity,
-                s.command,
-                s.current,
-                t.proportional,
-                t.integral,
-                t.derivative,
-                t.feedforward,
-                s.friction,
-            ];
-            for x in row {
+            for x in s.row() {
                 csv.write_field(number.format(x))?;
             }
             csv.write_record(None::<&[u8]>)?;
