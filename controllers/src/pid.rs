@@ -136,7 +136,8 @@ pub trait IntegratorReversal<T: Real>: Copy + core::fmt::Debug {
     /// Back to the state after construction.
     fn reset(&mut self);
     /// Whether this integrator never reverses. Such a PID, in a plain configuration, is the
-    /// textbook law and takes its own path (see [the module docs](self)); a reversing one always
+    /// textbook law and takes a path of its own (one finiteness test, no limits, weights or
+    /// filter to apply); a reversing one always
     /// takes the general step, which keeps a [`ReversedPid`]'s code on a microcontroller to one
     /// copy of the law. A constant, so the path is compiled out where it is not taken.
     const NEVER_REVERSES: bool = false;
