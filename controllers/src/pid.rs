@@ -137,9 +137,9 @@ pub trait IntegratorReversal<T: Real>: Copy + core::fmt::Debug {
     fn reset(&mut self);
     /// Whether this integrator never reverses. Such a PID, in a plain configuration, is the
     /// textbook law and takes a path of its own (one finiteness test, no limits, weights or
-    /// filter to apply); a reversing one always
-    /// takes the general step, which keeps a [`ReversedPid`]'s code on a microcontroller to one
-    /// copy of the law. A constant, so the path is compiled out where it is not taken.
+    /// filter to apply); a reversing one always takes the general step, which keeps a
+    /// [`ReversedPid`]'s code on a microcontroller to one copy of the law. A constant, so the
+    /// path is compiled out where it is not taken.
     const NEVER_REVERSES: bool = false;
 }
 
