@@ -1,66 +1,4 @@
 //! The industrial PID, and its reversed-integral variant (Eqs. 11-16).
-//!
-//! One implementation serves both: [`Pid`] is generic over what happens to the integrator when the
-//! axis reverses. [`Pid`] with the default [`NeverReverse`] is the conventional controller;
-//! [`ReversedPid`] (a [`DirectionLatch`] in that slot) negates the integrator at each reversal of
-//! the chosen velocity, which is exactly the paper's discrete law, Eqs. 13-14. Every other feature
-//! (filtered derivative, setpoint weights, limits, anti-windup, bumpless gain changes, manual mode)
-//! is shared.
-//!
-//! # The law, per sample `k` with period `h`
-//!
-//! ```text
-//! P_k = K_P (b x_d - x)
-//! D_k = K_D y_k,  y_k = a y_{k-1} + (1 - a) r_k,  a = T_f / (T_f + h)
-//!       r_k = ((c x_d - x)_k - (c x_d - x)_{k-1}) / h      (DerivativeSource::Differenced)
-//!       r_k = c x_d' - x'                                   (DerivativeSource::Velocities)
-//! I_k = ±I_{k-1} + K_I e_k h                                (minus only at a reversal, Eq. 13)
-//! F_k = K_V x_d' + K_A x_d''
-//! u_k = clamp(P_k + I_k + D_k + F_k)
-//! ```
-//!
-//! The integrator is stored in command units (`K_I` is applied before accumulation), so changing
-//! `K_I` never bumps the output, and the state is the term `u_I` (or `u_Irev`) itself.
-//!
-//! # Cost of a step
-//!
-//! One type serves every configuration, and what a configuration does not use costs a
-//! predictable branch, not arithmetic; the commonest configuration has a path of its own:
-//!
-//! - a conventional PID ([`Pid<T>`], whose integrator never reverses) in a *plain* configuration
-//!   ([`PidConfig::new`]'s: error-driven P, differenced D, no filter, no feed-forward, no limits)
-//!   in automatic mode runs the textbook law, `P + I + D` and nothing else, with the same operations on the same values as the general law (whose weights,
-//!   filter, feed-forward, limits and anti-windup are identities for it). Whether a controller
-//!   is plain is decided when its configuration or mode changes, so that a step reads a flag.
-//!   Its one finiteness test is made on the command plus the inputs it does not read: a NaN or
-//!   an infinity carries through a sum, and through `K x` even for `K = 0`, so that this single
-//!   test covers the sample's inputs and every value the law would test. Whatever it does not
-//!   pass (a non-finite input, an overflow, a new period) goes the general way, which says what
-//!   to keep; in the general way
-//! - a sample with a non-finite input is skipped by the rule every law of the crate shares
-//!   ([`Controller`](crate::Controller) is implemented once for all of them);
-//! - the coefficients that depend on the period (`1 / h`, the filter's `a` and `1 - a`,
-//!   back-calculation's `1 - exp(-K_b h)`) are cached with the period they were computed for; a
-//!   step compares the period and reads them, and only a new period recomputes them, out of line;
-//! - without a derivative filter (`T_f = 0`) the filter is skipped, which also keeps its state out
-//!   of the sample-to-sample dependency chain;
-//! - [`Limits::clamp`] is two compare-and-selects (`maxsd`, `minsd` on x86-64), no branch;
-//! - the contract's finiteness tests (an overflowed state term restarts) are made on sums, one
-//!   per group, since a NaN or an infinity carries through a sum; only a sum that is not finite
-//!   (which overflowing finite values also give) has each value tested, out of line and
-//!   `#[cold]`, so that the rare work stays out of the inlined step.
-//!
-//! The values are those of the straightforward law, operation for operation (a skipped filter
-//! gives the input's sign of zero where `0 · y + r` would give `+0`, and the plain path's
-//! feed-forward is `+0` where `0 · x_d'` may be `-0`). The feature set is not chosen by type: a
-//! second type per feature would multiply the API and the code on a microcontroller, for a few
-//! instructions. Nor does the general law split into an unchecked fast copy and an exact one for
-//! the rest: measured, that saved a tenth of its instructions on x86-64 but put the law twice
-//! into the binary (2.6 KB for a `ReversedPid<f32>` step and its helpers on
-//! `thumbv7em-none-eabihf`, against 1.4 KB now). The plain path is the conventional PID's only
-//! (0.24 KB): a reversed PID's step is one copy of the law, 1.0 KB on that target.
-//! `examples/step_counts.rs` counts the instructions per step of each configuration under
-//! callgrind; `size/measure.sh` measures the code size on `thumbv7em-none-eabihf`.
 
 use crate::{
     ConfigError, DirectionLatch, Law, Limits, Measurement, Output, Period, Real, Reference, Terms,
@@ -361,6 +299,68 @@ impl<T: Real, R> PidState<T, R> {
 /// assert_eq!(out.terms.proportional, 2.0); // 2000 A/m * 1 mm
 /// assert_eq!(out.command, out.terms.sum());
 /// ```
+///
+/// One implementation serves both: [`Pid`] is generic over what happens to the integrator when the
+/// axis reverses. [`Pid`] with the default [`NeverReverse`] is the conventional controller;
+/// [`ReversedPid`] (a [`DirectionLatch`] in that slot) negates the integrator at each reversal of
+/// the chosen velocity, which is exactly the paper's discrete law, Eqs. 13-14. Every other feature
+/// (filtered derivative, setpoint weights, limits, anti-windup, bumpless gain changes, manual mode)
+/// is shared.
+///
+/// # The law, per sample `k` with period `h`
+///
+/// ```text
+/// P_k = K_P (b x_d - x)
+/// D_k = K_D y_k,  y_k = a y_{k-1} + (1 - a) r_k,  a = T_f / (T_f + h)
+///       r_k = ((c x_d - x)_k - (c x_d - x)_{k-1}) / h      (DerivativeSource::Differenced)
+///       r_k = c x_d' - x'                                   (DerivativeSource::Velocities)
+/// I_k = ±I_{k-1} + K_I e_k h                                (minus only at a reversal, Eq. 13)
+/// F_k = K_V x_d' + K_A x_d''
+/// u_k = clamp(P_k + I_k + D_k + F_k)
+/// ```
+///
+/// The integrator is stored in command units (`K_I` is applied before accumulation), so changing
+/// `K_I` never bumps the output, and the state is the term `u_I` (or `u_Irev`) itself.
+///
+/// # Cost of a step
+///
+/// One type serves every configuration, and what a configuration does not use costs a
+/// predictable branch, not arithmetic; the commonest configuration has a path of its own:
+///
+/// - a conventional PID ([`Pid<T>`], whose integrator never reverses) in a *plain* configuration
+///   ([`PidConfig::new`]'s: error-driven P, differenced D, no filter, no feed-forward, no limits)
+///   in automatic mode runs the textbook law, `P + I + D` and nothing else, with the same operations on the same values as the general law (whose weights,
+///   filter, feed-forward, limits and anti-windup are identities for it). Whether a controller
+///   is plain is decided when its configuration or mode changes, so that a step reads a flag.
+///   Its one finiteness test is made on the command plus the inputs it does not read: a NaN or
+///   an infinity carries through a sum, and through `K x` even for `K = 0`, so that this single
+///   test covers the sample's inputs and every value the law would test. Whatever it does not
+///   pass (a non-finite input, an overflow, a new period) goes the general way, which says what
+///   to keep; in the general way
+/// - a sample with a non-finite input is skipped by the rule every law of the crate shares
+///   ([`Controller`](crate::Controller) is implemented once for all of them);
+/// - the coefficients that depend on the period (`1 / h`, the filter's `a` and `1 - a`,
+///   back-calculation's `1 - exp(-K_b h)`) are cached with the period they were computed for; a
+///   step compares the period and reads them, and only a new period recomputes them, out of line;
+/// - without a derivative filter (`T_f = 0`) the filter is skipped, which also keeps its state out
+///   of the sample-to-sample dependency chain;
+/// - [`Limits::clamp`] is two compare-and-selects (`maxsd`, `minsd` on x86-64), no branch;
+/// - the contract's finiteness tests (an overflowed state term restarts) are made on sums, one
+///   per group, since a NaN or an infinity carries through a sum; only a sum that is not finite
+///   (which overflowing finite values also give) has each value tested, out of line and
+///   `#[cold]`, so that the rare work stays out of the inlined step.
+///
+/// The values are those of the straightforward law, operation for operation (a skipped filter
+/// gives the input's sign of zero where `0 · y + r` would give `+0`, and the plain path's
+/// feed-forward is `+0` where `0 · x_d'` may be `-0`). The feature set is not chosen by type: a
+/// second type per feature would multiply the API and the code on a microcontroller, for a few
+/// instructions. Nor does the general law split into an unchecked fast copy and an exact one for
+/// the rest: measured, that saved a tenth of its instructions on x86-64 but put the law twice
+/// into the binary (2.6 KB for a `ReversedPid<f32>` step and its helpers on
+/// `thumbv7em-none-eabihf`, against 1.4 KB now). The plain path is the conventional PID's only
+/// (0.24 KB): a reversed PID's step is one copy of the law, 1.0 KB on that target.
+/// The crate's `examples/step_counts.rs` counts the instructions per step of each configuration
+/// under callgrind; its `size/measure.sh` measures the code size on `thumbv7em-none-eabihf`.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Pid<T, R = NeverReverse> {
     config: PidConfig<T>,
