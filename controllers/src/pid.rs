@@ -224,19 +224,26 @@ impl<T: Real> PidConfig<T> {
 
 /// Coefficients that depend on the period: computed on the first step and again only when the
 /// period changes (on the out-of-line path), so that a step at a steady period only reads them.
+///
+/// `repr(C)`, its pole and gain apart: adjacent, the compiler read the filter's state with the
+/// field after it in one 16-byte load, for one vector multiply by the pair; but the two state
+/// fields are stored separately, and a load spanning two stores waits for both to reach the
+/// cache (no store forwarding), which put about 15 cycles into the filter's dependency from
+/// sample to sample.
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[repr(C)]
 struct PeriodCoefficients<T> {
     period: T,
-    inverse_period: T,
     /// `a = T_f / (T_f + h)`, the derivative filter's pole.
     filter_pole: T,
+    inverse_period: T,
     /// `1 - a`, the filter's input weight.
     filter_gain: T,
+    /// `1 - exp(-K_b h)`, the fraction of the excess back-calculation removes per sample.
+    tracking_fraction: T,
     /// Whether the filter changes anything: without one (`a = 0`, `1 - a = 1`) the step skips
     /// it, which also keeps the filter's state out of the sample-to-sample dependency chain.
     filtered: bool,
-    /// `1 - exp(-K_b h)`, the fraction of the excess back-calculation removes per sample.
-    tracking_fraction: T,
 }
 
 impl<T: Real> PeriodCoefficients<T> {
@@ -627,24 +634,38 @@ impl<T: Real, R: IntegratorReversal<T>> Pid<T, R> {
     #[inline]
     fn integrate(&self, start: T, error: T, others: T) -> (T, T) {
         let limits = &self.config.integrator_limits;
-        let outputs = &self.config.output_limits;
         if let Mode::Manual(value) = self.mode {
-            let tracked = limits.clamp(outputs.clamp(value) - others);
+            let tracked = limits.clamp(self.config.output_limits.clamp(value) - others);
             return (tracked, tracked);
         }
         let candidate =
             limits.clamp(start + self.config.gains.ki * error * self.coefficients.period);
         let unlimited = others + candidate;
-        let excess = unlimited - outputs.clamp(unlimited);
+        // Within the output limits there is no excess, and every anti-windup keeps the
+        // candidate. A branch to a call, which the compiler cannot turn into a select: while
+        // the output is unsaturated the integrator's dependency from sample to sample is then
+        // its sum and clamp alone, not the excess and its tracking too (measured: a full step
+        // took 22 ns with the select, the chain's latency; see "Cost of a step").
+        if self.config.output_limits.contains(unlimited) {
+            (candidate, candidate)
+        } else {
+            self.wind_back(start, candidate, unlimited)
+        }
+    }
+
+    /// [`integrate`](Self::integrate) for a sum of terms `unlimited` outside the output limits
+    /// (or NaN): what the anti-windup keeps of the `candidate` integral (from `start`). Out of
+    /// line: see there.
+    #[inline(never)]
+    fn wind_back(&self, start: T, candidate: T, unlimited: T) -> (T, T) {
+        let excess = unlimited - self.config.output_limits.clamp(unlimited);
         match self.config.anti_windup {
             // Integrate only what does not push further into the active limit.
             AntiWindup::Clamping if excess * (candidate - start) > T::zero() => (start, start),
-            // Without an excess, tracking keeps the candidate as it is (within the integrator
-            // limits already): no test needed. An infinite excess (the other terms overflowed)
-            // has no finite value to track.
+            // An infinite excess (the other terms overflowed) has no finite value to track.
             AntiWindup::BackCalculation { .. } if excess.is_finite() => {
                 let tracking = self.coefficients.tracking_fraction;
-                (candidate, limits.clamp(candidate - tracking * excess))
+                (candidate, self.config.integrator_limits.clamp(candidate - tracking * excess))
             }
             _ => (candidate, candidate),
         }
