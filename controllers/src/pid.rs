@@ -336,8 +336,9 @@ impl<T: Real, R> PidState<T, R> {
 ///
 /// - a conventional PID ([`Pid<T>`], whose integrator never reverses) in a *plain* configuration
 ///   ([`PidConfig::new`]'s: error-driven P, differenced D, no filter, no feed-forward, no limits)
-///   in automatic mode runs the textbook law, `P + I + D` and nothing else, with the same operations on the same values as the general law (whose weights,
-///   filter, feed-forward, limits and anti-windup are identities for it). Whether a controller
+///   in automatic mode runs the textbook law, `P + I + D` and nothing else, with the same
+///   operations on the same values as the general law (whose weights, filter, feed-forward,
+///   limits and anti-windup are identities for it). Whether a controller
 ///   is plain is decided when its configuration or mode changes, so that a step reads a flag.
 ///   Its one finiteness test is made on the command plus the inputs it does not read: a NaN or
 ///   an infinity carries through a sum, and through `K x` even for `K = 0`, so that this single
@@ -355,7 +356,16 @@ impl<T: Real, R> PidState<T, R> {
 /// - the contract's finiteness tests (an overflowed state term restarts) are made on sums, one
 ///   per group, since a NaN or an infinity carries through a sum; only a sum that is not finite
 ///   (which overflowing finite values also give) has each value tested, out of line and
-///   `#[cold]`, so that the rare work stays out of the inlined step.
+///   `#[cold]`, so that the rare work stays out of the inlined step;
+/// - the state's dependency from one sample to the next is kept short, since a step is as slow
+///   as that chain once the arithmetic fits the processor's width: while the output is inside
+///   its limits, the integrator's chain is its sum and clamp, and the anti-windup (which only
+///   acts beyond them) sits behind a branch to an out-of-line call, which the compiler cannot
+///   turn into a select on the chain; and the filter's state is read by a load of its own, not
+///   as half of a 16-byte load spanning two separately stored fields, which the processor cannot
+///   forward from its store buffer. Measured with `examples/step_counts.rs --time` on x86-64,
+///   the two took a full step from 21.9 ns to 7.6 ns (the `pid` crate's: 7.4 ns) for 20 fewer
+///   instructions: the chain's latency, not the count, was the cost.
 ///
 /// The values are those of the straightforward law, operation for operation (a skipped filter
 /// gives the input's sign of zero where `0 · y + r` would give `+0`, and the plain path's
