@@ -11,7 +11,9 @@
 //! Each law runs the batch of `controllers/benches/common/mod.rs::batch` (a 1 Hz sine reference
 //! of 1.5 mm and a measurement lagging it by 2 ms, f32) `ROUNDS` times, through the loop of
 //! `common::run` (`black_box` on the inputs, the commands summed), as `examples/step_counts.rs`
-//! does on the host; the configurations are those of `common/baselines.rs`.
+//! does on the host; the configurations are those of `common/baselines.rs`. Built with
+//! `--features trace` (one round per law), it is what `mix.py` traces instruction by
+//! instruction, for the dynamic instruction mix and the M4 cycles it implies.
 #![no_std]
 #![no_main]
 
@@ -73,8 +75,11 @@ fn full_pid_config() -> PidConfig<f32> {
 }
 
 /// `common::run`: steps `law` through `batch`; the summed commands keep the work observable.
+/// `name`, through `black_box` once a round, keeps the compiler from merging two rounds of the
+/// same law into one function.
 #[inline(always)]
-fn run<C: Controller<f32>>(law: &mut C, batch: &Batch) -> f32 {
+fn run<C: Controller<f32>>(name: &str, law: &mut C, batch: &Batch) -> f32 {
+    black_box(name);
     let period = Period::new(H as f32).unwrap();
     let mut sum = 0.0;
     for (reference, measured) in batch {
@@ -88,19 +93,19 @@ fn run<C: Controller<f32>>(law: &mut C, batch: &Batch) -> f32 {
 /// A round of the reversed PID, full configuration.
 #[inline(never)]
 fn run_reversed_full(law: &mut ReversedPid<f32>, batch: &Batch) -> f32 {
-    run(law, batch)
+    run("reversed_full", law, batch)
 }
 
 /// A round of the conventional PID, full configuration.
 #[inline(never)]
 fn run_pid_full(law: &mut Pid<f32>, batch: &Batch) -> f32 {
-    run(law, batch)
+    run("pid_full", law, batch)
 }
 
 /// A round of the conventional PID, plain configuration.
 #[inline(never)]
 fn run_pid_plain(law: &mut Pid<f32>, batch: &Batch) -> f32 {
-    run(law, batch)
+    run("pid_plain", law, batch)
 }
 
 /// The loop of `run` without a law: its inputs through `black_box`, their positions summed.
@@ -134,7 +139,9 @@ fn ticks(mut round: impl FnMut() -> f32) -> u32 {
 }
 
 /// Emulated instructions per SysTick tick: the ticks of two `delay` loops of different lengths
-/// (two instructions per iteration), whose difference leaves out the call and the reads.
+/// (two instructions per iteration), whose difference leaves out the call and the reads. Out of
+/// line, so that an instruction trace of `main` leaves out its loops.
+#[inline(never)]
 fn instructions_per_tick() -> f32 {
     let delay_ticks = |cycles: u32| {
         let start = SYST::get_current();
