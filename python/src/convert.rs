@@ -160,8 +160,19 @@ impl<'de> Deserializer<'de> for Plain {
             Self::UInt(u) => visitor.visit_u64(u),
             Self::Float(x) => visitor.visit_f64(x),
             Self::Str(s) => visitor.visit_string(s),
-            Self::Seq(items) => visitor.visit_seq(SeqDeserializer::new(items.into_iter())),
-            Self::Map(entries) => visitor.visit_map(MapDeserializer::new(entries.into_iter())),
+            // `end` refuses what the visitor left: a list longer than a fixed-size value.
+            Self::Seq(items) => {
+                let mut seq = SeqDeserializer::new(items.into_iter());
+                let value = visitor.visit_seq(&mut seq)?;
+                seq.end()?;
+                Ok(value)
+            }
+            Self::Map(entries) => {
+                let mut map = MapDeserializer::new(entries.into_iter());
+                let value = visitor.visit_map(&mut map)?;
+                map.end()?;
+                Ok(value)
+            }
         }
     }
 

@@ -122,6 +122,8 @@ def test_bad_configurations_name_their_parameter():
         stiction.Profile(start_m=0.0, end_m=0.01)
     with pytest.raises(TypeError):
         stiction.Circle({**CIRCLE, "centre_m": [0.0, 0.0]})
+    with pytest.raises(TypeError, match="invalid length"):
+        stiction.Circle({**CIRCLE, "centre_m": [0.0, 0.0, 0.0, 0.0]})
 
 
 def test_bad_times_are_refused():
