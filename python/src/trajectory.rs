@@ -1,7 +1,7 @@
-//! The reference generators (a sine, a circle, a point-to-point profile), built from their
-//! configurations and sampled over numpy arrays of times.
+//! The reference generators (a sine, a circle, point-to-point profiles and polynomials), built
+//! from their configurations and sampled over numpy arrays of times.
 
-use nalgebra::Vector3;
+use nalgebra::SVector;
 use numpy::ndarray::{ArrayD, ArrayViewD, Axis};
 use numpy::{AllowTypeChange, IntoPyArray, PyArrayLikeDyn};
 use pyo3::prelude::*;
@@ -9,10 +9,10 @@ use pyo3::types::{PyDict, PyTuple};
 use serde::{Deserialize, Serialize};
 use stiction::controllers::{ConfigError, ErrorKind};
 use stiction::trajectories::{
-    Circle, CircleBuilder, MotionLimits, Profile, Sample, Sine, SineBuilder, Trajectory,
+    Circle, CircleBuilder, MotionLimits, Polynomial, Profile, Sample, Sine, SineBuilder, Trajectory,
 };
 
-use crate::convert::{from_args, to_py};
+use crate::convert::{from_args, from_py, to_py};
 use crate::errors::from_config;
 
 /// The times of `t`, checked finite (a `ConfigError` naming `t`).
@@ -41,17 +41,18 @@ fn sample_scalar<'py, P: Trajectory<Scalar = f64, Point = f64>>(
     Ok(dict)
 }
 
-/// As `sample_scalar` for a path in space: arrays of `t`'s shape plus a last axis of 3 (x, y, z).
-fn sample_vector<'py, P: Trajectory<Scalar = f64, Point = Vector3<f64>>>(
+/// As `sample_scalar` for a path in space or several axes: arrays of `t`'s shape plus a last axis
+/// of `N` (x, y, z for a point in space).
+fn sample_vector<'py, const N: usize, P: Trajectory<Scalar = f64, Point = SVector<f64, N>>>(
     py: Python<'py>,
     path: &P,
     t: &ArrayViewD<'_, f64>,
 ) -> PyResult<Bound<'py, PyDict>> {
     times(t)?;
     let samples = t.mapv(|t| path.sample(t));
-    let column = |f: fn(&Sample<Vector3<f64>>) -> Vector3<f64>| {
+    let column = |f: fn(&Sample<SVector<f64, N>>) -> SVector<f64, N>| {
         let mut shape = t.shape().to_vec();
-        shape.push(3);
+        shape.push(N);
         let mut out = ArrayD::zeros(shape);
         let last = Axis(out.ndim() - 1);
         for (mut lane, s) in out.lanes_mut(last).into_iter().zip(samples.iter()) {
@@ -105,10 +106,14 @@ pub struct PyProfile {
     profile: Profile<f64>,
 }
 
-/// The methods every generator class shares, from its `build` and `path`: construction from its
-/// configuration, `to_dict`, pickling, `duration` and `sample`.
+/// The methods every generator class shares, from its `build`, `path_duration` and `sample_at`:
+/// construction from its configuration, `to_dict`, pickling, `duration` and `sample`; then the
+/// class's own methods, if any, in braces.
 macro_rules! generator_methods {
-    ($class:ident, $config:ty, $field:ident, $sample:ident, $shape:literal) => {
+    ($class:ident, $config:ty, $field:ident, $shape:literal) => {
+        generator_methods!($class, $config, $field, $shape, {});
+    };
+    ($class:ident, $config:ty, $field:ident, $shape:literal, { $($extra:tt)* }) => {
         #[pymethods]
         impl $class {
             /// Builds the generator from a dict or keywords (the configuration file's keys); an
@@ -137,7 +142,7 @@ macro_rules! generator_methods {
             /// How long it lasts (s), `None` if it never ends.
             #[getter]
             fn duration(&self) -> Option<f64> {
-                self.path().duration()
+                self.path_duration()
             }
 
             #[doc = concat!(
@@ -152,8 +157,10 @@ macro_rules! generator_methods {
                 py: Python<'py>,
                 t: PyArrayLikeDyn<'py, f64, AllowTypeChange>,
             ) -> PyResult<Bound<'py, PyDict>> {
-                $sample(py, self.path(), &t.as_array())
+                self.sample_at(py, &t.as_array())
             }
+
+            $($extra)*
         }
     };
 }
@@ -164,8 +171,16 @@ impl PySine {
         Ok(Self { builder, sine })
     }
 
-    fn path(&self) -> &Sine<f64> {
-        &self.sine
+    fn path_duration(&self) -> Option<f64> {
+        self.sine.duration()
+    }
+
+    fn sample_at<'py>(
+        &self,
+        py: Python<'py>,
+        t: &ArrayViewD<'_, f64>,
+    ) -> PyResult<Bound<'py, PyDict>> {
+        sample_scalar(py, &self.sine, t)
     }
 }
 
@@ -175,8 +190,16 @@ impl PyCircle {
         Ok(Self { builder, circle })
     }
 
-    fn path(&self) -> &Circle<f64> {
-        &self.circle
+    fn path_duration(&self) -> Option<f64> {
+        self.circle.duration()
+    }
+
+    fn sample_at<'py>(
+        &self,
+        py: Python<'py>,
+        t: &ArrayViewD<'_, f64>,
+    ) -> PyResult<Bound<'py, PyDict>> {
+        sample_vector(py, &self.circle, t)
     }
 }
 
@@ -189,17 +212,131 @@ impl PyProfile {
         Ok(Self { file, profile: profile.map_err(from_config)? })
     }
 
-    fn path(&self) -> &Profile<f64> {
-        &self.profile
+    fn path_duration(&self) -> Option<f64> {
+        self.profile.duration()
+    }
+
+    fn sample_at<'py>(
+        &self,
+        py: Python<'py>,
+        t: &ArrayViewD<'_, f64>,
+    ) -> PyResult<Bound<'py, PyDict>> {
+        sample_scalar(py, &self.profile, t)
     }
 }
 
-generator_methods!(PySine, SineBuilder<f64>, builder, sample_scalar, "of `t`'s shape");
+generator_methods!(PySine, SineBuilder<f64>, builder, "of `t`'s shape");
 generator_methods!(
     PyCircle,
     CircleBuilder<f64>,
     builder,
-    sample_vector,
     "of `t`'s shape plus a last axis of 3 (x, y, z)"
 );
-generator_methods!(PyProfile, ProfileFile, file, sample_scalar, "of `t`'s shape");
+generator_methods!(PyProfile, ProfileFile, file, "of `t`'s shape");
+
+/// A boundary state in a file: `position_m` (m), `velocity_m_s` (m/s) and `acceleration_m_s2`
+/// (m/s²), the rates zero when left out.
+#[derive(Clone, Copy, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct StateFile {
+    position_m: f64,
+    #[serde(default)]
+    velocity_m_s: f64,
+    #[serde(default)]
+    acceleration_m_s2: f64,
+}
+
+impl StateFile {
+    fn sample(self) -> Sample<f64> {
+        Sample {
+            position: self.position_m,
+            velocity: self.velocity_m_s,
+            acceleration: self.acceleration_m_s2,
+        }
+    }
+}
+
+/// The file form of a polynomial move (the crate has none): its constructor in `kind` and that
+/// constructor's arguments.
+#[derive(Clone, Copy, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
+enum PolynomialFile {
+    Cubic { x0_m: f64, v0_m_s: f64, x1_m: f64, v1_m_s: f64, duration_s: f64 },
+    Quintic { start: StateFile, end: StateFile, duration_s: f64 },
+    MinimumJerk { x0_m: f64, x1_m: f64, duration_s: f64 },
+}
+
+/// A polynomial move of prescribed duration, built by `Polynomial.cubic(x0_m, v0_m_s, x1_m,
+/// v1_m_s, duration_s)` (positions and velocities at both ends), `Polynomial.quintic(start, end,
+/// duration_s)` (states at both ends: dicts of `position_m`, `velocity_m_s`, `acceleration_m_s2`,
+/// the rates zero when left out) or `Polynomial.minimum_jerk(x0_m, x1_m, duration_s)` (rest to
+/// rest, `x0 + (x1 - x0)(10 s^3 - 15 s^4 + 6 s^5)` with `s = t / duration`); m, m/s, m/s², s.
+/// Outside `[0, duration]` it continues with its end velocity and no acceleration.
+///
+/// Its dict names the constructor in `kind` and holds its arguments:
+/// `{"kind": "cubic", "x0_m", "v0_m_s", "x1_m", "v1_m_s", "duration_s"}`,
+/// `{"kind": "quintic", "start": {...}, "end": {...}, "duration_s"}` or
+/// `{"kind": "minimum_jerk", "x0_m", "x1_m", "duration_s"}`; `Polynomial(dict)` rebuilds it.
+#[pyclass(module = "stiction", name = "Polynomial", frozen)]
+pub struct PyPolynomial {
+    file: PolynomialFile,
+    polynomial: Polynomial<f64>,
+}
+
+impl PyPolynomial {
+    fn build(file: PolynomialFile) -> PyResult<Self> {
+        let polynomial = match file {
+            PolynomialFile::Cubic { x0_m, v0_m_s, x1_m, v1_m_s, duration_s } => {
+                Polynomial::cubic(x0_m, v0_m_s, x1_m, v1_m_s, duration_s)
+            }
+            PolynomialFile::Quintic { start, end, duration_s } => {
+                Polynomial::quintic(start.sample(), end.sample(), duration_s)
+            }
+            PolynomialFile::MinimumJerk { x0_m, x1_m, duration_s } => {
+                Polynomial::minimum_jerk(x0_m, x1_m, duration_s)
+            }
+        };
+        Ok(Self { file, polynomial: polynomial.map_err(from_config)? })
+    }
+
+    fn path_duration(&self) -> Option<f64> {
+        self.polynomial.duration()
+    }
+
+    fn sample_at<'py>(
+        &self,
+        py: Python<'py>,
+        t: &ArrayViewD<'_, f64>,
+    ) -> PyResult<Bound<'py, PyDict>> {
+        sample_scalar(py, &self.polynomial, t)
+    }
+}
+
+generator_methods!(PyPolynomial, PolynomialFile, file, "of `t`'s shape", {
+    /// The cubic from `x0_m` (m) with velocity `v0_m_s` (m/s) to `x1_m` with `v1_m_s` in
+    /// `duration_s` (s, positive); its acceleration jumps at the ends.
+    #[staticmethod]
+    fn cubic(x0_m: f64, v0_m_s: f64, x1_m: f64, v1_m_s: f64, duration_s: f64) -> PyResult<Self> {
+        Self::build(PolynomialFile::Cubic { x0_m, v0_m_s, x1_m, v1_m_s, duration_s })
+    }
+
+    /// The quintic from the state `start` to the state `end` (dicts of `position_m`,
+    /// `velocity_m_s`, `acceleration_m_s2`; the rates zero when left out) in `duration_s` (s,
+    /// positive).
+    #[staticmethod]
+    fn quintic(
+        start: &Bound<'_, PyAny>,
+        end: &Bound<'_, PyAny>,
+        duration_s: f64,
+    ) -> PyResult<Self> {
+        let (start, end) = (from_py(start)?, from_py(end)?);
+        Self::build(PolynomialFile::Quintic { start, end, duration_s })
+    }
+
+    /// The minimum-jerk move from rest at `x0_m` (m) to rest at `x1_m` in `duration_s` (s,
+    /// positive).
+    #[staticmethod]
+    fn minimum_jerk(x0_m: f64, x1_m: f64, duration_s: f64) -> PyResult<Self> {
+        Self::build(PolynomialFile::MinimumJerk { x0_m, x1_m, duration_s })
+    }
+});

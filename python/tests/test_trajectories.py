@@ -162,3 +162,202 @@ def test_a_profile_drives_the_simulation():
     )
     # Settled at the end within 0.1 mm a quarter second after the move (measured: microns).
     assert abs(record["position_m"][-1] - 0.01) < 1e-4
+
+
+# Polynomial: their samples against closed forms computed here.
+
+
+def cubic_hermite(t, x0, v0, x1, v1, duration):
+    """The cubic Hermite interpolant and its two derivatives, in the Hermite basis."""
+    s = t / duration
+    h00, h10, h01, h11 = (
+        2 * s**3 - 3 * s**2 + 1,
+        s**3 - 2 * s**2 + s,
+        -2 * s**3 + 3 * s**2,
+        s**3 - s**2,
+    )
+    d00, d10, d01, d11 = 6 * s**2 - 6 * s, 3 * s**2 - 4 * s + 1, -6 * s**2 + 6 * s, 3 * s**2 - 2 * s
+    e00, e10, e01, e11 = 12 * s - 6, 6 * s - 4, -12 * s + 6, 6 * s - 2
+    w0, w1 = v0 * duration, v1 * duration
+    position = h00 * x0 + h10 * w0 + h01 * x1 + h11 * w1
+    velocity = (d00 * x0 + d10 * w0 + d01 * x1 + d11 * w1) / duration
+    acceleration = (e00 * x0 + e10 * w0 + e01 * x1 + e11 * w1) / duration**2
+    return position, velocity, acceleration
+
+
+def minimum_jerk(t, x0, x1, duration):
+    """Flash and Hogan's minimum-jerk move and its two derivatives, inside the move."""
+    s, d = t / duration, x1 - x0
+    return (
+        x0 + d * (10 * s**3 - 15 * s**4 + 6 * s**5),
+        d / duration * (30 * s**2 - 60 * s**3 + 30 * s**4),
+        d / duration**2 * (60 * s - 180 * s**2 + 120 * s**3),
+    )
+
+
+def assert_samples(sample, expected, scale):
+    for key, value in zip(("position", "velocity", "acceleration"), expected):
+        np.testing.assert_allclose(sample[key], value, rtol=0, atol=1e-13 * scale[key])
+
+
+def test_a_cubic_is_the_hermite_interpolant():
+    x0, v0, x1, v1, duration = 1e-3, 0.02, 3e-3, -0.01, 0.4
+    move = stiction.Polynomial.cubic(x0, v0, x1, v1, duration)
+    assert move.duration == duration
+    t = np.linspace(0.0, duration, 401)
+    scale = {"position": 1e-2, "velocity": 1e-1, "acceleration": 1.0}
+    assert_samples(move.sample(t), cubic_hermite(t, x0, v0, x1, v1, duration), scale)
+    # Outside the move it coasts with its end velocity.
+    after = move.sample([duration + 0.1])
+    np.testing.assert_allclose(after["position"], [x1 + v1 * 0.1], rtol=1e-14)
+    assert after["velocity"][0] == v1 and after["acceleration"][0] == 0.0
+    before = move.sample(-0.1)
+    assert before["position"] == pytest.approx(x0 - v0 * 0.1, rel=1e-14)
+    assert move.to_dict() == {
+        "kind": "cubic",
+        "x0_m": x0,
+        "v0_m_s": v0,
+        "x1_m": x1,
+        "v1_m_s": v1,
+        "duration_s": duration,
+    }
+
+
+def test_a_minimum_jerk_move_is_flash_and_hogans():
+    move = stiction.Polynomial.minimum_jerk(0.0, 2e-3, 0.5)
+    t = np.linspace(0.0, 0.5, 501)
+    scale = {"position": 2e-3, "velocity": 1e-2, "acceleration": 1e-1}
+    assert_samples(move.sample(t), minimum_jerk(t, 0.0, 2e-3, 0.5), scale)
+    # It ends exactly at its target and rests there.
+    end = move.sample([0.5, 1.0, 9.0])
+    np.testing.assert_array_equal(end["position"], [2e-3] * 3)
+    np.testing.assert_array_equal(end["velocity"][1:], [0.0, 0.0])
+    assert move.to_dict() == {"kind": "minimum_jerk", "x0_m": 0.0, "x1_m": 2e-3, "duration_s": 0.5}
+
+
+def test_a_quintic_matches_the_linear_system_of_its_end_states():
+    start = {"position_m": 1e-3, "velocity_m_s": 0.01, "acceleration_m_s2": -0.2}
+    end = {"position_m": -2e-3, "velocity_m_s": 0.0, "acceleration_m_s2": 0.5}
+    duration = 0.3
+    move = stiction.Polynomial.quintic(start, end, duration)
+    # The coefficients of x(t) = sum c_k t^k from the six boundary conditions, solved by numpy.
+    rows = []
+    for t in (0.0, duration):
+        rows.append([t**k for k in range(6)])
+        rows.append([k * t ** (k - 1) if k >= 1 else 0.0 for k in range(6)])
+        rows.append([k * (k - 1) * t ** (k - 2) if k >= 2 else 0.0 for k in range(6)])
+    rhs = [start["position_m"], start["velocity_m_s"], start["acceleration_m_s2"]]
+    rhs += [end["position_m"], end["velocity_m_s"], end["acceleration_m_s2"]]
+    c = np.linalg.solve(np.array(rows), np.array(rhs))
+    t = np.linspace(0.0, duration, 301)
+    p = np.polynomial.Polynomial(c)
+    expected = (p(t), p.deriv(1)(t), p.deriv(2)(t))
+    assert_samples(
+        move.sample(t), expected, {"position": 1e-2, "velocity": 1e-1, "acceleration": 1.0}
+    )
+    # The rates left out of a state are zero.
+    rest = stiction.Polynomial.quintic({"position_m": 0.0}, {"position_m": 2e-3}, 0.5)
+    np.testing.assert_allclose(
+        rest.sample(t)["position"], minimum_jerk(t, 0.0, 2e-3, 0.5)[0], rtol=0, atol=1e-17
+    )
+    assert rest.to_dict()["start"] == {
+        "position_m": 0.0,
+        "velocity_m_s": 0.0,
+        "acceleration_m_s2": 0.0,
+    }
+
+
+def new_generators():
+    return [
+        stiction.Polynomial.cubic(0.0, 0.01, 1e-3, 0.0, 0.3),
+        stiction.Polynomial.quintic(
+            {"position_m": 0.0, "velocity_m_s": 0.01}, {"position_m": 1e-3}, 0.3
+        ),
+        stiction.Polynomial.minimum_jerk(0.0, 1e-3, 0.3),
+    ]
+
+
+NEW_IDS = [
+    "cubic",
+    "quintic",
+    "minimum-jerk",
+]
+
+
+@pytest.mark.parametrize("generator", new_generators(), ids=NEW_IDS)
+def test_new_generators_pickle_and_rebuild_from_their_dicts(generator):
+    cls = type(generator)
+    t = np.linspace(-0.1, 1.5, 33)
+    for copy in (
+        pickle.loads(pickle.dumps(generator)),
+        cls(**generator.to_dict()),
+        cls(generator.to_dict()),
+    ):
+        assert type(copy) is cls
+        assert copy.to_dict() == generator.to_dict()
+        assert copy.duration == generator.duration
+        for key, value in generator.sample(t).items():
+            np.testing.assert_array_equal(copy.sample(t)[key], value)
+
+
+@pytest.mark.parametrize("generator", new_generators(), ids=NEW_IDS)
+def test_new_generators_refuse_bad_times(generator):
+    for t in ([0.0, math.nan], math.inf):
+        with pytest.raises(stiction.ConfigError) as raised:
+            generator.sample(t)
+        assert raised.value.parameter == "t"
+    with pytest.raises((TypeError, ValueError)):
+        generator.sample(["a"])
+    with pytest.raises((TypeError, ValueError)):
+        generator.sample(None)
+
+
+def raises_config(parameter, build):
+    with pytest.raises(stiction.ConfigError) as raised:
+        build()
+    assert raised.value.parameter == parameter, str(raised.value)
+    assert isinstance(raised.value, ValueError)
+
+
+def test_bad_polynomials_name_their_parameter():
+    P = stiction.Polynomial
+    raises_config("x0", lambda: P.cubic(math.nan, 0.0, 1.0, 0.0, 1.0))
+    raises_config("v1", lambda: P.cubic(0.0, 0.0, 1.0, math.inf, 1.0))
+    raises_config("duration", lambda: P.cubic(0.0, 0.0, 1.0, 0.0, -1.0))
+    raises_config("duration", lambda: P.minimum_jerk(0.0, 1.0, 0.0))
+    raises_config("x1", lambda: P.minimum_jerk(0.0, math.nan, 1.0))
+    raises_config("duration", lambda: P.minimum_jerk(0.0, 1.0, math.nan))
+    raises_config(
+        "start.acceleration",
+        lambda: P.quintic(
+            {"position_m": 0.0, "acceleration_m_s2": math.nan}, {"position_m": 1.0}, 1.0
+        ),
+    )
+    # Positions that overflow name the position, rates that overflow the duration.
+    raises_config(
+        "end.position", lambda: P.quintic({"position_m": -1e308}, {"position_m": 1e308}, 1.0)
+    )
+    raises_config("duration", lambda: P.quintic({"position_m": 0.0}, {"position_m": 1e300}, 1e-300))
+    raises_config(
+        "duration",
+        lambda: P({"kind": "minimum_jerk", "x0_m": 0.0, "x1_m": 1.0, "duration_s": -2.0}),
+    )
+    for bad in (
+        lambda: P.cubic("a", 0.0, 1.0, 0.0, 1.0),
+        lambda: P.cubic(None, 0.0, 1.0, 0.0, 1.0),
+        lambda: P.quintic([0.0, 0.0, 0.0, 0.0], {"position_m": 1.0}, 1.0),
+        lambda: P.quintic("rest", {"position_m": 1.0}, 1.0),
+        lambda: P.quintic({"position_m": "0"}, {"position_m": 1.0}, 1.0),
+        lambda: P.quintic({"velocity_m_s": 0.0}, {"position_m": 1.0}, 1.0),
+        lambda: P.quintic({"position_m": 0.0, "jerk": 1.0}, {"position_m": 1.0}, 1.0),
+        lambda: P({"kind": "septic", "duration_s": 1.0}),
+        lambda: P({"x0_m": 0.0, "x1_m": 1.0, "duration_s": 1.0}),
+        lambda: P(
+            {"kind": "minimum_jerk", "x0_m": 0.0, "x1_m": 1.0, "duration_s": 1.0, "v0_m_s": 0.0}
+        ),
+        lambda: P({"kind": "cubic", "x0_m": 0.0, "x1_m": 1.0, "duration_s": 1.0}),
+        lambda: P(),
+        lambda: P(3.0),
+    ):
+        with pytest.raises(TypeError):
+            bad()
