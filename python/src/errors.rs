@@ -46,6 +46,12 @@ fn with_parameter(message: &str, parameter: Option<&str>) -> PyErr {
     })
 }
 
+/// A `ConfigError` about `parameter`, a name known only at run time (`segments[2].duration`, an
+/// entry of a list), worded as Rust's: ``invalid `parameter`: reason``.
+pub fn invalid(parameter: &str, reason: impl std::fmt::Display) -> PyErr {
+    with_parameter(&format!("invalid `{parameter}`: {reason}"), Some(parameter))
+}
+
 /// The Python exception of a facade error.
 pub fn to_py(error: Error) -> PyErr {
     match error {

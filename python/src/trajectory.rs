@@ -1,19 +1,25 @@
-//! The reference generators (a sine, a circle, point-to-point profiles and polynomials), built
-//! from their configurations and sampled over numpy arrays of times.
+//! The reference generators (a sine, a circle, point-to-point profiles and polynomials, sequences
+//! of moves and dwells), built from their configurations and sampled over numpy arrays of times.
 
-use nalgebra::SVector;
+use std::fmt;
+
+use nalgebra::{SVector, Vector3};
 use numpy::ndarray::{ArrayD, ArrayViewD, Axis};
 use numpy::{AllowTypeChange, IntoPyArray, PyArrayLikeDyn};
+use pyo3::exceptions::PyTypeError;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyTuple};
-use serde::{Deserialize, Serialize};
+use serde::de::value::SeqAccessDeserializer;
+use serde::de::{self, SeqAccess, Visitor};
+use serde::{Deserialize, Deserializer, Serialize};
 use stiction::controllers::{ConfigError, ErrorKind};
 use stiction::trajectories::{
-    Circle, CircleBuilder, MotionLimits, Polynomial, Profile, Sample, Sine, SineBuilder, Trajectory,
+    Circle, CircleBuilder, MotionLimits, Polynomial, Profile, Sample, Sequence, Shape, Sine,
+    SineBuilder, Trajectory,
 };
 
 use crate::convert::{from_args, from_py, to_py};
-use crate::errors::from_config;
+use crate::errors::{from_config, invalid};
 
 /// The times of `t`, checked finite (a `ConfigError` naming `t`).
 fn times(t: &ArrayViewD<'_, f64>) -> PyResult<()> {
@@ -340,3 +346,241 @@ generator_methods!(PyPolynomial, PolynomialFile, file, "of `t`'s shape", {
         Self::build(PolynomialFile::MinimumJerk { x0_m, x1_m, duration_s })
     }
 });
+
+/// Motion limits as in a file (`velocity_m_s`, `acceleration_m_s2`, optional `jerk_m_s3`), read
+/// without their check so that the generator's own check names the list entry at fault.
+#[derive(Clone, Copy, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct LimitsFile {
+    velocity_m_s: f64,
+    acceleration_m_s2: f64,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    jerk_m_s3: Option<f64>,
+}
+
+impl LimitsFile {
+    fn limits(self) -> MotionLimits<f64> {
+        MotionLimits {
+            velocity: self.velocity_m_s,
+            acceleration: self.acceleration_m_s2,
+            jerk: self.jerk_m_s3,
+        }
+    }
+}
+
+/// A point of a sequence in a file: a number (m) for one axis, or three (x, y, z in m) for a
+/// point in space.
+#[derive(Clone, Copy, PartialEq, Serialize)]
+#[serde(untagged)]
+enum Point {
+    Scalar(f64),
+    Space([f64; 3]),
+}
+
+impl<'de> Deserialize<'de> for Point {
+    fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
+        struct PointVisitor;
+
+        impl<'de> Visitor<'de> for PointVisitor {
+            type Value = Point;
+
+            fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+                f.write_str("a number or a list of 3 numbers")
+            }
+
+            fn visit_f64<E: de::Error>(self, x: f64) -> Result<Point, E> {
+                Ok(Point::Scalar(x))
+            }
+
+            fn visit_i64<E: de::Error>(self, x: i64) -> Result<Point, E> {
+                Ok(Point::Scalar(x as f64))
+            }
+
+            fn visit_u64<E: de::Error>(self, x: u64) -> Result<Point, E> {
+                Ok(Point::Scalar(x as f64))
+            }
+
+            fn visit_seq<A: SeqAccess<'de>>(self, seq: A) -> Result<Point, A::Error> {
+                <[f64; 3]>::deserialize(SeqAccessDeserializer::new(seq)).map(Point::Space)
+            }
+        }
+
+        deserializer.deserialize_any(PointVisitor)
+    }
+}
+
+/// How a sequence's move travels, in a file: exactly one of `cubic_s` (the rest-to-rest cubic in
+/// that many seconds), `minimum_jerk_s` (the minimum-jerk quintic) or `limits` (the time-optimal
+/// profile within them, along the line).
+#[derive(Clone, Copy, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct ShapeFile {
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    cubic_s: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    minimum_jerk_s: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    limits: Option<LimitsFile>,
+}
+
+/// A segment of a sequence in a file: a move, `move_to_m` with a `shape`, or a rest, `dwell_s`.
+#[derive(Clone, Copy, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct SegmentFile {
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    move_to_m: Option<Point>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    shape: Option<ShapeFile>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    dwell_s: Option<f64>,
+}
+
+/// The file form of a sequence (the crate has none): its start and its segments in order.
+#[derive(Clone, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct SequenceFile {
+    start_m: Point,
+    #[serde(default)]
+    segments: Vec<SegmentFile>,
+}
+
+/// The most segments a `Sequence` holds (the Rust sequence stores them inline).
+const SEQUENCE_CAPACITY: usize = 64;
+
+/// The Rust sequence of scalar or of spatial points (boxed: the segments are inline).
+enum SequencePath {
+    Scalar(Box<Sequence<f64, SEQUENCE_CAPACITY>>),
+    Space(Box<Sequence<Vector3<f64>, SEQUENCE_CAPACITY>>),
+}
+
+/// Moves and dwells one after another from `start_m` (a number in m for one axis, or a list of
+/// three, x, y, z in m, for a point in space: every target then has the same form), at most 64
+/// `segments`, each a dict:
+///
+/// - a move along a straight line from rest to rest: `{"move_to_m": target, "shape": shape}` with
+///   `shape` one of `{"cubic_s": T}` (the cubic `3 s^2 - 2 s^3` in `T` s),
+///   `{"minimum_jerk_s": T}` (the minimum-jerk quintic in `T` s) or `{"limits": limits}` (the
+///   fastest profile within `velocity_m_s`, `acceleration_m_s2` and optional `jerk_m_s3` along
+///   the line);
+/// - a rest: `{"dwell_s": T}` (s, not negative).
+///
+/// Before `t = 0` it rests at the start, after the last segment at the last target. An invalid
+/// value raises `ConfigError` naming the segment, e.g. `segments[2].duration`; more than 64
+/// segments a `ConfigError` naming `segments`.
+#[pyclass(module = "stiction", name = "Sequence", frozen)]
+pub struct PySequence {
+    file: SequenceFile,
+    path: SequencePath,
+}
+
+/// A Rust error about segment `i`, named `segments[i].parameter` (the target for an overflow the
+/// crate reports on its internal unit move).
+fn segment_error(i: usize, error: ConfigError) -> PyErr {
+    let parameter = match error.parameter {
+        "end" | "x1" | "end.position" => "target",
+        other => other,
+    };
+    invalid(&format!("segments[{i}].{parameter}"), error.kind)
+}
+
+/// The Rust shape of segment `i`'s `shape`.
+fn shape(i: usize, shape: Option<ShapeFile>) -> PyResult<Shape<f64>> {
+    let one_of = || {
+        PyTypeError::new_err(format!(
+            "segments[{i}].shape: give exactly one of `cubic_s`, `minimum_jerk_s`, `limits`"
+        ))
+    };
+    let Some(shape) = shape else {
+        return Err(PyTypeError::new_err(format!("segments[{i}]: a move needs a `shape`")));
+    };
+    match (shape.cubic_s, shape.minimum_jerk_s, shape.limits) {
+        (Some(duration), None, None) => Ok(Shape::Cubic { duration }),
+        (None, Some(duration), None) => Ok(Shape::MinimumJerk { duration }),
+        (None, None, Some(limits)) => Ok(Shape::Limited(limits.limits())),
+        _ => Err(one_of()),
+    }
+}
+
+/// The sequence of `file` over points `P`, each read from a file's point by `point`.
+fn build_sequence<P: stiction::trajectories::Value<Scalar = f64>>(
+    file: &SequenceFile,
+    start: P,
+    point: impl Fn(Point) -> Option<P>,
+) -> PyResult<Sequence<P, SEQUENCE_CAPACITY>> {
+    if file.segments.len() > SEQUENCE_CAPACITY {
+        let kind = ErrorKind::CapacityExceeded { capacity: SEQUENCE_CAPACITY };
+        return Err(from_config(ConfigError::new("segments", kind)));
+    }
+    let mut sequence = Sequence::new(start).map_err(from_config)?;
+    for (i, segment) in file.segments.iter().enumerate() {
+        sequence = match (segment.move_to_m, segment.dwell_s) {
+            (Some(target), None) => {
+                let target = point(target).ok_or_else(|| {
+                    invalid(
+                        &format!("segments[{i}].target"),
+                        "must have the form of `start` (a number, or 3 of them)",
+                    )
+                })?;
+                let shape = shape(i, segment.shape)?;
+                sequence.move_to(target, shape).map_err(|e| segment_error(i, e))?
+            }
+            (None, Some(duration)) if segment.shape.is_none() => {
+                sequence.dwell(duration).map_err(|e| segment_error(i, e))?
+            }
+            _ => {
+                return Err(PyTypeError::new_err(format!(
+                    "segments[{i}]: give `move_to_m` with a `shape`, or `dwell_s` alone"
+                )));
+            }
+        };
+    }
+    Ok(sequence)
+}
+
+impl PySequence {
+    fn build(file: SequenceFile) -> PyResult<Self> {
+        let path = match file.start_m {
+            Point::Scalar(start) => {
+                let point = |p| match p {
+                    Point::Scalar(x) => Some(x),
+                    Point::Space(_) => None,
+                };
+                SequencePath::Scalar(Box::new(build_sequence(&file, start, point)?))
+            }
+            Point::Space(start) => {
+                let point = |p| match p {
+                    Point::Space(x) => Some(Vector3::from(x)),
+                    Point::Scalar(_) => None,
+                };
+                let start = Vector3::from(start);
+                SequencePath::Space(Box::new(build_sequence(&file, start, point)?))
+            }
+        };
+        Ok(Self { file, path })
+    }
+
+    fn path_duration(&self) -> Option<f64> {
+        match &self.path {
+            SequencePath::Scalar(s) => s.duration(),
+            SequencePath::Space(s) => s.duration(),
+        }
+    }
+
+    fn sample_at<'py>(
+        &self,
+        py: Python<'py>,
+        t: &ArrayViewD<'_, f64>,
+    ) -> PyResult<Bound<'py, PyDict>> {
+        match &self.path {
+            SequencePath::Scalar(s) => sample_scalar(py, s.as_ref(), t),
+            SequencePath::Space(s) => sample_vector(py, s.as_ref(), t),
+        }
+    }
+}
+
+generator_methods!(
+    PySequence,
+    SequenceFile,
+    file,
+    "of `t`'s shape, plus a last axis of 3 (x, y, z) for points in space"
+);

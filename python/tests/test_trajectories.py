@@ -164,7 +164,7 @@ def test_a_profile_drives_the_simulation():
     assert abs(record["position_m"][-1] - 0.01) < 1e-4
 
 
-# Polynomial: their samples against closed forms computed here.
+# Polynomial and Sequence: their samples against closed forms computed here.
 
 
 def cubic_hermite(t, x0, v0, x1, v1, duration):
@@ -267,6 +267,64 @@ def test_a_quintic_matches_the_linear_system_of_its_end_states():
     }
 
 
+OUT_AND_BACK = {
+    "start_m": 0.0,
+    "segments": [
+        {"move_to_m": 2e-3, "shape": {"minimum_jerk_s": 0.5}},
+        {"dwell_s": 0.2},
+        {"move_to_m": -1e-3, "shape": {"limits": LIMITS}},
+        {"move_to_m": 0.0, "shape": {"cubic_s": 0.25}},
+    ],
+}
+
+
+def test_a_sequence_joins_its_moves_and_holds_its_dwells():
+    sequence = stiction.Sequence(OUT_AND_BACK)
+    back = stiction.Profile(start_m=2e-3, end_m=-1e-3, limits=LIMITS)
+    # 0.5 s out, 0.2 s of rest, the profile back, the 0.25 s cubic.
+    assert sequence.duration == pytest.approx(0.7 + back.duration + 0.25, rel=1e-15)
+    scale = {"position": 2e-3, "velocity": 1e-2, "acceleration": 1.0}
+    t = np.linspace(0.0, 0.5, 201)
+    assert_samples(sequence.sample(t), minimum_jerk(t, 0.0, 2e-3, 0.5), scale)
+    # The dwell holds the end of the move exactly.
+    dwell = sequence.sample(np.linspace(0.5, 0.7, 41)[:-1])
+    np.testing.assert_array_equal(dwell["position"], np.full(40, 2e-3))
+    np.testing.assert_array_equal(dwell["velocity"], np.zeros(40))
+    np.testing.assert_array_equal(dwell["acceleration"], np.zeros(40))
+    # The limited move is the profile between the same ends (up to the join, where the next
+    # move's acceleration takes over).
+    t = 0.7 + np.linspace(0.0, back.duration, 201)[:-1]
+    expected = back.sample(t - 0.7)
+    assert_samples(
+        sequence.sample(t), [expected[k] for k in ("position", "velocity", "acceleration")], scale
+    )
+    # The cubic is the rest-to-rest Hermite cubic.
+    start = 0.7 + back.duration
+    t = start + np.linspace(0.0, 0.25, 101)[:-1]
+    assert_samples(sequence.sample(t), cubic_hermite(t - start, -1e-3, 0.0, 0.0, 0.0, 0.25), scale)
+    # It rests at its start before t = 0 and at its last target after the end.
+    np.testing.assert_array_equal(sequence.sample([-1.0, 10.0])["position"], [0.0, 0.0])
+    assert sequence.to_dict() == OUT_AND_BACK
+
+
+def test_a_sequence_of_points_in_space_moves_along_straight_lines():
+    start, target = np.array([0.0, 0.0, 0.2]), np.array([1e-3, -2e-3, 0.2005])
+    sequence = stiction.Sequence(
+        start_m=list(start),
+        segments=[{"move_to_m": list(target), "shape": {"minimum_jerk_s": 0.5}}, {"dwell_s": 0.1}],
+    )
+    assert sequence.duration == pytest.approx(0.6, rel=1e-15)
+    t = np.linspace(0.0, 0.5, 101)
+    s = sequence.sample(t)
+    assert s["position"].shape == (101, 3)
+    unit = minimum_jerk(t, 0.0, 1.0, 0.5)
+    expected = [start + np.outer(unit[0], target - start)]
+    expected += [np.outer(rate, target - start) for rate in unit[1:]]
+    assert_samples(s, expected, {"position": 0.2, "velocity": 1e-2, "acceleration": 1e-1})
+    np.testing.assert_array_equal(sequence.sample(0.55)["position"], target)
+    assert sequence.sample(np.zeros((2, 4)))["velocity"].shape == (2, 4, 3)
+
+
 def new_generators():
     return [
         stiction.Polynomial.cubic(0.0, 0.01, 1e-3, 0.0, 0.3),
@@ -274,6 +332,11 @@ def new_generators():
             {"position_m": 0.0, "velocity_m_s": 0.01}, {"position_m": 1e-3}, 0.3
         ),
         stiction.Polynomial.minimum_jerk(0.0, 1e-3, 0.3),
+        stiction.Sequence(OUT_AND_BACK),
+        stiction.Sequence(
+            start_m=[0.0, 0.0, 0.1],
+            segments=[{"move_to_m": [1e-3, 0, 0.1], "shape": {"limits": LIMITS}}],
+        ),
     ]
 
 
@@ -281,6 +344,8 @@ NEW_IDS = [
     "cubic",
     "quintic",
     "minimum-jerk",
+    "sequence",
+    "sequence-3d",
 ]
 
 
@@ -358,6 +423,71 @@ def test_bad_polynomials_name_their_parameter():
         lambda: P({"kind": "cubic", "x0_m": 0.0, "x1_m": 1.0, "duration_s": 1.0}),
         lambda: P(),
         lambda: P(3.0),
+    ):
+        with pytest.raises(TypeError):
+            bad()
+
+
+def sequence(*segments, start_m=0.0):
+    return stiction.Sequence(start_m=start_m, segments=list(segments))
+
+
+def test_bad_sequences_name_their_parameter():
+    move = {"move_to_m": 1e-3, "shape": {"cubic_s": 0.1}}
+    # 64 segments fit, 65 do not.
+    assert sequence(*[move] * 64).duration == pytest.approx(6.4, rel=1e-14)
+    raises_config("segments", lambda: sequence(*[move] * 65))
+    raises_config("segments", lambda: sequence(*[{"dwell_s": 0.1}] * 1000))
+    raises_config("start", lambda: sequence(move, start_m=math.nan))
+    raises_config("start", lambda: sequence(move, start_m=[0.0, math.inf, 0.0]))
+    raises_config("segments[1].duration", lambda: sequence(move, {"dwell_s": -0.1}))
+    raises_config("segments[1].duration", lambda: sequence(move, {"dwell_s": math.nan}))
+    raises_config(
+        "segments[0].duration", lambda: sequence({"move_to_m": 1.0, "shape": {"cubic_s": -1.0}})
+    )
+    raises_config(
+        "segments[0].duration",
+        lambda: sequence({"move_to_m": 1.0, "shape": {"minimum_jerk_s": 0.0}}),
+    )
+    raises_config(
+        "segments[2].target",
+        lambda: sequence(move, move, {"move_to_m": math.nan, "shape": {"cubic_s": 1.0}}),
+    )
+    raises_config(
+        "segments[0].target", lambda: sequence({"move_to_m": 1.7e308, "shape": {"cubic_s": 1.0}})
+    )
+    raises_config(
+        "segments[0].duration", lambda: sequence({"move_to_m": 1e300, "shape": {"cubic_s": 1e-300}})
+    )
+    raises_config(
+        "segments[0].velocity",
+        lambda: sequence({"move_to_m": 1.0, "shape": {"limits": {**LIMITS, "velocity_m_s": 0.0}}}),
+    )
+    raises_config(
+        "segments[0].jerk",
+        lambda: sequence({"move_to_m": 1.0, "shape": {"limits": {**LIMITS, "jerk_m_s3": -1.0}}}),
+    )
+    # A point in space among scalars, and the reverse.
+    raises_config(
+        "segments[0].target",
+        lambda: sequence({"move_to_m": [0.0, 0.0, 1.0], "shape": {"cubic_s": 1.0}}),
+    )
+    raises_config("segments[0].target", lambda: sequence(move, start_m=[0.0, 0.0, 0.0]))
+    for bad in (
+        lambda: sequence({"move_to_m": [0.0, 1.0], "shape": {"cubic_s": 1.0}}),
+        lambda: sequence({"move_to_m": "far", "shape": {"cubic_s": 1.0}}),
+        lambda: sequence({"move_to_m": 1.0}),
+        lambda: sequence({"move_to_m": 1.0, "shape": {}}),
+        lambda: sequence({"move_to_m": 1.0, "shape": {"cubic_s": 1.0, "minimum_jerk_s": 1.0}}),
+        lambda: sequence({"move_to_m": 1.0, "shape": {"septic_s": 1.0}}),
+        lambda: sequence({"move_to_m": 1.0, "dwell_s": 1.0, "shape": {"cubic_s": 1.0}}),
+        lambda: sequence({"dwell_s": 1.0, "shape": {"cubic_s": 1.0}}),
+        lambda: sequence({}),
+        lambda: sequence({"wait_s": 1.0}),
+        lambda: sequence(3.0),
+        lambda: sequence(move, start_m=None),
+        lambda: stiction.Sequence(start_m=0.0, segments={"dwell_s": 1.0}),
+        lambda: stiction.Sequence(segments=[move]),
     ):
         with pytest.raises(TypeError):
             bad()
