@@ -50,6 +50,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<trajectory::PyProfile>()?;
     m.add_class::<trajectory::PyPolynomial>()?;
     m.add_class::<trajectory::PySequence>()?;
+    m.add_class::<trajectory::PySynchronized>()?;
     m.add_function(wrap_pyfunction!(identification::identify_log, m)?)?;
     m.add_function(wrap_pyfunction!(identification::identification_experiment, m)?)?;
     Ok(())

@@ -1,5 +1,6 @@
 //! The reference generators (a sine, a circle, point-to-point profiles and polynomials, sequences
-//! of moves and dwells), built from their configurations and sampled over numpy arrays of times.
+//! of moves and dwells, synchronised axes), built from their configurations and sampled over
+//! numpy arrays of times.
 
 use std::fmt;
 
@@ -9,13 +10,13 @@ use numpy::{AllowTypeChange, IntoPyArray, PyArrayLikeDyn};
 use pyo3::exceptions::PyTypeError;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyTuple};
-use serde::de::value::SeqAccessDeserializer;
-use serde::de::{self, SeqAccess, Visitor};
+use serde::de::value::{MapAccessDeserializer, SeqAccessDeserializer};
+use serde::de::{self, MapAccess, SeqAccess, Visitor};
 use serde::{Deserialize, Deserializer, Serialize};
 use stiction::controllers::{ConfigError, ErrorKind};
 use stiction::trajectories::{
     Circle, CircleBuilder, MotionLimits, Polynomial, Profile, Sample, Sequence, Shape, Sine,
-    SineBuilder, Trajectory,
+    SineBuilder, Synchronized, Trajectory,
 };
 
 use crate::convert::{from_args, from_py, to_py};
@@ -583,4 +584,178 @@ generator_methods!(
     SequenceFile,
     file,
     "of `t`'s shape, plus a last axis of 3 (x, y, z) for points in space"
+);
+
+/// The limits of a synchronised move in a file: one dict for every axis, or a list of one per
+/// axis.
+#[derive(Clone, Serialize)]
+#[serde(untagged)]
+enum AxisLimits {
+    All(LimitsFile),
+    PerAxis(Vec<LimitsFile>),
+}
+
+impl<'de> Deserialize<'de> for AxisLimits {
+    fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
+        struct LimitsVisitor;
+
+        impl<'de> Visitor<'de> for LimitsVisitor {
+            type Value = AxisLimits;
+
+            fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+                f.write_str("a dict of limits or a list of them, one per axis")
+            }
+
+            fn visit_map<A: MapAccess<'de>>(self, map: A) -> Result<AxisLimits, A::Error> {
+                LimitsFile::deserialize(MapAccessDeserializer::new(map)).map(AxisLimits::All)
+            }
+
+            fn visit_seq<A: SeqAccess<'de>>(self, seq: A) -> Result<AxisLimits, A::Error> {
+                Vec::deserialize(SeqAccessDeserializer::new(seq)).map(AxisLimits::PerAxis)
+            }
+        }
+
+        deserializer.deserialize_any(LimitsVisitor)
+    }
+}
+
+/// The file form of a synchronised move (the crate has none).
+#[derive(Clone, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct SynchronizedFile {
+    start_m: Vec<f64>,
+    end_m: Vec<f64>,
+    limits: AxisLimits,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    duration_s: Option<f64>,
+}
+
+/// The most axes a `Synchronized` moves.
+const MAX_AXES: usize = 6;
+
+/// The Rust move of one to six axes, and its construction and dispatch for each.
+macro_rules! synchronized_axes {
+    ($($variant:ident => $n:literal),*) => {
+        /// The Rust synchronised move of its number of axes.
+        enum SynchronizedPath {
+            $($variant(Synchronized<f64, $n>)),*
+        }
+
+        impl SynchronizedPath {
+            /// The move of `file`, with `limits` one per axis (lengths already checked).
+            fn build(file: &SynchronizedFile, limits: &[MotionLimits<f64>]) -> PyResult<Self> {
+                let mismatch = || invalid("end", "must have as many axes as `start`");
+                match file.start_m.len() {
+                    $($n => {
+                        let start: [f64; $n] = file.start_m.as_slice().try_into().map_err(|_| mismatch())?;
+                        let end: [f64; $n] = file.end_m.as_slice().try_into().map_err(|_| mismatch())?;
+                        let limits: [MotionLimits<f64>; $n] = limits.try_into().map_err(|_| invalid("limits", "must have as many entries as `start` has axes"))?;
+                        let (start, end) = (SVector::from(start), SVector::from(end));
+                        let path = match file.duration_s {
+                            None => Synchronized::new(start, end, limits),
+                            Some(d) => Synchronized::with_duration(start, end, limits, d),
+                        };
+                        Ok(Self::$variant(path.map_err(from_config)?))
+                    })*
+                    _ => Err(invalid("start", format!("must have 1 to {MAX_AXES} axes"))),
+                }
+            }
+
+            fn duration(&self) -> Option<f64> {
+                match self {
+                    $(Self::$variant(p) => p.duration()),*
+                }
+            }
+
+            fn sample<'py>(
+                &self,
+                py: Python<'py>,
+                t: &ArrayViewD<'_, f64>,
+            ) -> PyResult<Bound<'py, PyDict>> {
+                match self {
+                    $(Self::$variant(p) => sample_vector(py, p, t)),*
+                }
+            }
+        }
+    };
+}
+
+synchronized_axes!(One => 1, Two => 2, Three => 3, Four => 4, Five => 5, Six => 6);
+
+/// One to six axes moved together from rest at `start_m` to rest at `end_m` (lists of N
+/// positions, m), axis by axis within `limits` (one dict of `velocity_m_s`, `acceleration_m_s2`,
+/// optional `jerk_m_s3` for every axis, or a list of N of them, one per axis): the slowest axis
+/// moves time-optimally and the others are slowed down uniformly in time to arrive with it, or
+/// all are stretched to `duration_s` (s) if given.
+///
+/// An invalid value raises `ConfigError` naming it: `start`, `end` or `limits` for a wrong
+/// number of axes (none, more than six, or lengths that differ), an axis's entry as in
+/// `end[1]` or `limits[1].velocity` (`limits.velocity` for the one dict), `duration` for a
+/// duration shorter than the limits allow.
+#[pyclass(module = "stiction", name = "Synchronized", frozen)]
+pub struct PySynchronized {
+    file: SynchronizedFile,
+    path: SynchronizedPath,
+}
+
+impl PySynchronized {
+    fn build(file: SynchronizedFile) -> PyResult<Self> {
+        let n = file.start_m.len();
+        if n == 0 || n > MAX_AXES {
+            return Err(invalid("start", format!("must have 1 to {MAX_AXES} axes, not {n}")));
+        }
+        if file.end_m.len() != n {
+            return Err(invalid("end", format!("must have the {n} axes of `start`")));
+        }
+        let limits: Vec<MotionLimits<f64>> = match &file.limits {
+            AxisLimits::All(limits) => vec![limits.limits(); n],
+            AxisLimits::PerAxis(limits) if limits.len() == n => {
+                limits.iter().map(|l| l.limits()).collect()
+            }
+            AxisLimits::PerAxis(_) => {
+                return Err(invalid("limits", format!("must hold one entry per axis ({n})")));
+            }
+        };
+        // Each axis alone first, so that an error names the axis.
+        for (i, (&l, (&start, &end))) in
+            limits.iter().zip(file.start_m.iter().zip(&file.end_m)).enumerate()
+        {
+            Profile::new(start, end, l).map_err(|e| {
+                let name = match (e.parameter, &file.limits) {
+                    ("start" | "end", _) => format!("{}[{i}]", e.parameter),
+                    (p, AxisLimits::All(_)) => format!("limits.{p}"),
+                    (p, AxisLimits::PerAxis(_)) => format!("limits[{i}].{p}"),
+                };
+                invalid(&name, e.kind)
+            })?;
+        }
+        let path = SynchronizedPath::build(&file, &limits)?;
+        Ok(Self { file, path })
+    }
+
+    fn path_duration(&self) -> Option<f64> {
+        self.path.duration()
+    }
+
+    fn sample_at<'py>(
+        &self,
+        py: Python<'py>,
+        t: &ArrayViewD<'_, f64>,
+    ) -> PyResult<Bound<'py, PyDict>> {
+        self.path.sample(py, t)
+    }
+}
+
+generator_methods!(
+    PySynchronized,
+    SynchronizedFile,
+    file,
+    "of `t`'s shape plus a last axis of N, one per axis",
+    {
+        /// The number of axes N.
+        #[getter]
+        fn axes(&self) -> usize {
+            self.file.start_m.len()
+        }
+    }
 );

@@ -164,7 +164,7 @@ def test_a_profile_drives_the_simulation():
     assert abs(record["position_m"][-1] - 0.01) < 1e-4
 
 
-# Polynomial and Sequence: their samples against closed forms computed here.
+# Polynomial, Sequence and Synchronized: their samples against closed forms computed here.
 
 
 def cubic_hermite(t, x0, v0, x1, v1, duration):
@@ -325,6 +325,56 @@ def test_a_sequence_of_points_in_space_moves_along_straight_lines():
     assert sequence.sample(np.zeros((2, 4)))["velocity"].shape == (2, 4, 3)
 
 
+LIMITS_3 = [
+    {"velocity_m_s": 0.05, "acceleration_m_s2": 1.0},
+    {"velocity_m_s": 0.02, "acceleration_m_s2": 0.5, "jerk_m_s3": 20.0},
+    {"velocity_m_s": 0.1, "acceleration_m_s2": 2.0},
+]
+START_3, END_3 = [0.0, 1e-3, 0.0], [0.01, -4e-3, 2e-3]
+
+
+def test_synchronized_axes_arrive_together_with_the_slowest():
+    move = stiction.Synchronized(start_m=START_3, end_m=END_3, limits=LIMITS_3)
+    assert move.axes == 3
+    alone = [
+        stiction.Profile(start_m=a, end_m=b, limits=limits)
+        for a, b, limits in zip(START_3, END_3, LIMITS_3)
+    ]
+    slowest = max(p.duration for p in alone)
+    assert move.duration == slowest
+    end = move.sample([slowest, slowest + 1.0])
+    np.testing.assert_array_equal(end["position"], [END_3, END_3])
+    # At rest there, to the rounding of the stretched profiles' last phase.
+    np.testing.assert_allclose(end["velocity"], np.zeros((2, 3)), rtol=0, atol=1e-16)
+    # Just before the end every axis is still on its way.
+    before = move.sample(0.95 * slowest)["position"]
+    assert np.all(np.abs(before - END_3) > 0)
+    assert np.all(np.abs(move.sample(0.95 * slowest)["velocity"]) > 0)
+    # The slowest axis is its own fastest profile; each axis is its profile stretched.
+    t = np.linspace(0.0, slowest, 301)
+    s = move.sample(t)
+    assert s["position"].shape == (301, 3)
+    for i, (a, b, limits) in enumerate(zip(START_3, END_3, LIMITS_3)):
+        axis = stiction.Profile(start_m=a, end_m=b, limits=limits, duration_s=slowest).sample(t)
+        for key in ("position", "velocity", "acceleration"):
+            np.testing.assert_allclose(s[key][:, i], axis[key], rtol=0, atol=1e-15)
+    # A prescribed duration stretches every axis to it.
+    slow = stiction.Synchronized(start_m=START_3, end_m=END_3, limits=LIMITS_3, duration_s=1.0)
+    assert slow.duration == 1.0
+    np.testing.assert_array_equal(slow.sample(1.0)["position"], END_3)
+
+
+def test_synchronized_takes_one_limit_for_every_axis_and_one_to_six_axes():
+    for n in range(1, 7):
+        start, end = [0.0] * n, [1e-3 * (k + 1) for k in range(n)]
+        move = stiction.Synchronized(start_m=start, end_m=end, limits=LIMITS)
+        # The longest move is the slowest under the same limits.
+        assert move.duration == stiction.Profile(start_m=0.0, end_m=end[-1], limits=LIMITS).duration
+        assert move.sample([0.0, 0.1])["position"].shape == (2, n)
+        np.testing.assert_array_equal(move.sample(move.duration)["position"], end)
+        assert move.to_dict()["limits"] == LIMITS
+
+
 def new_generators():
     return [
         stiction.Polynomial.cubic(0.0, 0.01, 1e-3, 0.0, 0.3),
@@ -337,6 +387,8 @@ def new_generators():
             start_m=[0.0, 0.0, 0.1],
             segments=[{"move_to_m": [1e-3, 0, 0.1], "shape": {"limits": LIMITS}}],
         ),
+        stiction.Synchronized(start_m=START_3, end_m=END_3, limits=LIMITS_3),
+        stiction.Synchronized(start_m=[0.0], end_m=[1e-3], limits=LIMITS, duration_s=0.5),
     ]
 
 
@@ -346,6 +398,8 @@ NEW_IDS = [
     "minimum-jerk",
     "sequence",
     "sequence-3d",
+    "synchronized",
+    "synchronized-1",
 ]
 
 
@@ -488,6 +542,46 @@ def test_bad_sequences_name_their_parameter():
         lambda: sequence(move, start_m=None),
         lambda: stiction.Sequence(start_m=0.0, segments={"dwell_s": 1.0}),
         lambda: stiction.Sequence(segments=[move]),
+    ):
+        with pytest.raises(TypeError):
+            bad()
+
+
+def test_bad_synchronized_moves_name_their_parameter():
+    S = stiction.Synchronized
+    raises_config("start", lambda: S(start_m=[], end_m=[], limits=LIMITS))
+    raises_config("start", lambda: S(start_m=[0.0] * 7, end_m=[1.0] * 7, limits=LIMITS))
+    raises_config("end", lambda: S(start_m=[0.0, 0.0], end_m=[1.0], limits=LIMITS))
+    raises_config("limits", lambda: S(start_m=START_3, end_m=END_3, limits=LIMITS_3[:2]))
+    raises_config("limits", lambda: S(start_m=START_3, end_m=END_3, limits=[]))
+    raises_config("end[1]", lambda: S(start_m=START_3, end_m=[0.0, math.nan, 0.0], limits=LIMITS))
+    raises_config("start[2]", lambda: S(start_m=[0.0, 0.0, math.inf], end_m=END_3, limits=LIMITS))
+    raises_config(
+        "limits.velocity",
+        lambda: S(start_m=START_3, end_m=END_3, limits={**LIMITS, "velocity_m_s": -1.0}),
+    )
+    bad_limits = [LIMITS_3[0], {**LIMITS, "acceleration_m_s2": math.nan}, LIMITS_3[2]]
+    raises_config(
+        "limits[1].acceleration", lambda: S(start_m=START_3, end_m=END_3, limits=bad_limits)
+    )
+    raises_config(
+        "duration", lambda: S(start_m=START_3, end_m=END_3, limits=LIMITS_3, duration_s=0.01)
+    )
+    raises_config(
+        "duration", lambda: S(start_m=START_3, end_m=END_3, limits=LIMITS_3, duration_s=-1.0)
+    )
+    raises_config(
+        "duration", lambda: S(start_m=START_3, end_m=END_3, limits=LIMITS_3, duration_s=math.nan)
+    )
+    for bad in (
+        lambda: S(start_m=0.0, end_m=[1.0], limits=LIMITS),
+        lambda: S(start_m=["a"], end_m=[1.0], limits=LIMITS),
+        lambda: S(start_m=[0.0], end_m=[1.0], limits=3.0),
+        lambda: S(start_m=[0.0], end_m=[1.0], limits={"velocity_m_s": 1.0}),
+        lambda: S(start_m=[0.0], end_m=[1.0], limits=[{**LIMITS, "speed": 1.0}]),
+        lambda: S(start_m=[0.0], end_m=[1.0]),
+        lambda: S(start_m=[0.0], end_m=[1.0], limits=LIMITS, duration_s="long"),
+        lambda: S({"start_m": [0.0]}, end_m=[1.0], limits=LIMITS),
     ):
         with pytest.raises(TypeError):
             bad()
