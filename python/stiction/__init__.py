@@ -7,7 +7,8 @@ added to a PID by `Compensated`, gain design (`design`, `method_design`), a sing
 loop run in Rust (`simulate`), parameter sweeps on any executor (`stiction.sweep`), the paper's
 circle (`circle`, `compare`), its Fig. 2 (`estimate`), the method comparison (`comparison_cases`,
 `comparison_case`), the kinematics of the 3-PRPS (`ThreePrps`) and of a Stewart-Gough platform
-(`StewartGough`), reference generators sampled over numpy times (`Sine`, `Circle`, `Profile`),
+(`StewartGough`), reference generators sampled over numpy times (`Sine`, `Circle`, `Profile`, `Polynomial`,
+`Sequence`, `Synchronized`),
 and friction identification from logged arrays (`identify`, `identification_experiment`).
 
 Configurations are dicts with the keys of the Rust crates' configuration files, every quantity in

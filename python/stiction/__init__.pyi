@@ -277,6 +277,53 @@ class Profile(_Generator):
     (`velocity_m_s`, `acceleration_m_s2`, optional `jerk_m_s3`), or stretched to `duration_s`
     (s). Samples of `t`'s shape."""
 
+class Polynomial(_Generator):
+    """A polynomial move of prescribed duration, from `cubic`, `quintic` or `minimum_jerk`.
+    Outside `[0, duration]` it continues with its end velocity and no acceleration. Its dict
+    names the constructor in `kind`: `{"kind": "cubic", "x0_m", "v0_m_s", "x1_m", "v1_m_s",
+    "duration_s"}`, `{"kind": "quintic", "start", "end", "duration_s"}` (states: `position_m`,
+    optional `velocity_m_s`, `acceleration_m_s2`) or `{"kind": "minimum_jerk", "x0_m", "x1_m",
+    "duration_s"}`. Samples of `t`'s shape."""
+
+    @staticmethod
+    def cubic(
+        x0_m: float, v0_m_s: float, x1_m: float, v1_m_s: float, duration_s: float
+    ) -> Polynomial:
+        """From `x0_m` (m) at `v0_m_s` (m/s) to `x1_m` at `v1_m_s` in `duration_s` (s, > 0)."""
+    @staticmethod
+    def quintic(start: Config, end: Config, duration_s: float) -> Polynomial:
+        """Between two states (`position_m`, `velocity_m_s`, `acceleration_m_s2`; the rates 0
+        when left out) in `duration_s` (s, > 0)."""
+    @staticmethod
+    def minimum_jerk(x0_m: float, x1_m: float, duration_s: float) -> Polynomial:
+        """From rest at `x0_m` (m) to rest at `x1_m`, `x0 + (x1 - x0)(10 s^3 - 15 s^4 + 6 s^5)`,
+        `s = t / duration_s` (s, > 0)."""
+    @property
+    def duration(self) -> float: ...
+
+class Sequence(_Generator):
+    """Moves and dwells one after another from `start_m` (a number, m, or x, y, z in m), at most
+    64 `segments`: `{"move_to_m": target, "shape": shape}` with `shape` one of
+    `{"cubic_s": T}`, `{"minimum_jerk_s": T}` or `{"limits": {"velocity_m_s", "acceleration_m_s2",
+    optional "jerk_m_s3"}}` (along the line), or `{"dwell_s": T}` (s). A `ConfigError` names the
+    segment (`segments[2].duration`), or `segments` beyond 64. Samples of `t`'s shape, plus a last
+    axis of 3 for points in space."""
+
+    @property
+    def duration(self) -> float: ...
+
+class Synchronized(_Generator):
+    """One to six axes from rest at `start_m` to rest at `end_m` (lists of N positions, m) within
+    `limits` (one dict of `velocity_m_s`, `acceleration_m_s2`, optional `jerk_m_s3` for all axes,
+    or a list of N, one per axis), arriving together with the slowest, or stretched to the
+    optional `duration_s` (s). Samples of `t`'s shape plus a last axis of N."""
+
+    @property
+    def duration(self) -> float: ...
+    @property
+    def axes(self) -> int:
+        """The number of axes N."""
+
 def identify(
     time_s: npt.ArrayLike,
     position_m: npt.ArrayLike,
