@@ -547,6 +547,18 @@ def test_bad_sequences_name_their_parameter():
             bad()
 
 
+def test_integers_beyond_a_float_or_u64_are_errors_not_crashes():
+    # As for every configuration (test_errors.py): an OverflowError, or a TypeError.
+    for build in (
+        lambda: stiction.Polynomial.cubic(10**400, 0.0, 1.0, 0.0, 1.0),
+        lambda: stiction.Polynomial.minimum_jerk(0.0, 1.0, 2**70 * 10**300),
+        lambda: sequence({"dwell_s": 2**64}),
+        lambda: stiction.Synchronized(start_m=[0.0], end_m=[2**64], limits=LIMITS),
+    ):
+        with pytest.raises((TypeError, OverflowError)):
+            build()
+
+
 def test_bad_synchronized_moves_name_their_parameter():
     S = stiction.Synchronized
     raises_config("start", lambda: S(start_m=[], end_m=[], limits=LIMITS))
