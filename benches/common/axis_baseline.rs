@@ -1,0 +1,282 @@
+//! A hand-written loop of the 1-axis closed loop that the Python package's `stiction.simulate`
+//! runs: the floor that `benches/axis.rs` measures [`simulate_axis`] against, so that their
+//! ratio says what the generic layers (controller trait, friction enum, drive, record) cost, and
+//! plain Python over it says what ratio this model allows at all.
+//!
+//! The same numbers as [`simulate_axis`], operation for operation: an ideal position sensor,
+//! the conventional PID in its plain configuration (`P + I + D` on the error, the derivative
+//! differenced, no filter, limits or feed-forward: [`PidConfig::new`]'s), the actuator's current
+//! held over the period, and its sub-steps of Heun's method with exact stick-slip on the
+//! Stribeck map (the plants crate's `integrate::exact`), the map's own shortcuts included. What
+//! it leaves out changes no number of the trajectory: the velocity estimate (the plain PID reads
+//! it only to test it for finiteness), the finiteness tests and fault counting, the damping
+//! term (`0 * v`), the period's mean friction force and the record (a callback per tick sees
+//! position, velocity and command instead).
+//!
+//! Included by `benches/axis.rs` and `tests/axis_baseline.rs` with `#[path]`, so that the test
+//! checks the bench's loop itself.
+
+use stiction::controllers::PidConfig;
+use stiction::plants::{
+    ActuatorConfig, Friction, Period, PositionSensorConfig, StribeckConfig,
+    VelocityEstimatorConfig, VelocityFilter,
+};
+use stiction::trajectories::{Sample, Sine, Trajectory};
+use stiction::{Axis, SensingConfig};
+
+/// The loop of issue 15 (`python/benchmarks/simulate_speed.py`): its axis, PID configuration
+/// and sensing, and its reference sine (1.5 mm, 1 Hz, no ramp).
+pub fn issue_15() -> (Axis, PidConfig<f64>, SensingConfig, Sine<f64>) {
+    let actuator = ActuatorConfig {
+        mass: 0.044,
+        force_constant: 2.0,
+        damping: 0.0,
+        current_limit: f64::INFINITY,
+        load: 0.0,
+        period: Period::new(1e-3).unwrap(),
+        substeps: 10,
+    };
+    let friction = StribeckConfig::paper(0.4).build().unwrap().into();
+    let sensing = SensingConfig {
+        position: PositionSensorConfig::ideal(),
+        velocity: VelocityEstimatorConfig { period: 1e-3, filter: VelocityFilter::Difference },
+    };
+    let sine = Sine::builder(1.5e-3, 1.0).ramp_time(0.0).accept_velocity_step().build().unwrap();
+    (Axis { actuator, friction }, PidConfig::new(3000.0, 1.5e5, 15.0), sensing, sine)
+}
+
+/// The reference tabulated once per control period, as the Python package passes it
+/// (`python/src/simulate.rs`'s `Tabulated`, the same lookup): sample `k` holds from
+/// `(k - 1/2) h` to `(k + 1/2) h`, and the last one after the end.
+pub struct Tabulated {
+    /// The control period, s.
+    pub period: f64,
+    /// One sample per period from `t = 0`.
+    pub samples: Vec<Sample<f64>>,
+}
+
+impl Tabulated {
+    /// `path` sampled at `0, h, ..., duration` (s).
+    pub fn of(
+        path: &impl Trajectory<Scalar = f64, Point = f64>,
+        period: f64,
+        duration: f64,
+    ) -> Self {
+        let n = (duration / period).round() as usize + 1;
+        Self { period, samples: (0..n).map(|k| path.sample(k as f64 * period)).collect() }
+    }
+
+    /// The reference positions, m.
+    pub fn positions(&self) -> Vec<f64> {
+        self.samples.iter().map(|s| s.position).collect()
+    }
+}
+
+impl Trajectory for Tabulated {
+    type Scalar = f64;
+    type Point = f64;
+
+    fn sample(&self, t: f64) -> Sample<f64> {
+        let k = (t / self.period).round() as usize;
+        self.samples[k.min(self.samples.len() - 1)]
+    }
+
+    fn duration(&self) -> Option<f64> {
+        Some((self.samples.len() - 1) as f64 * self.period)
+    }
+}
+
+/// The constants of the loop, all taken from the axis and the PID's configuration.
+pub struct Plant {
+    kp: f64,
+    ki: f64,
+    kd: f64,
+    h: f64,
+    inverse_period: f64,
+    force_constant: f64,
+    load: f64,
+    inverse_mass: f64,
+    substep: f64,
+    substeps: u32,
+    coulomb: f64,
+    stiction: f64,
+    stribeck_velocity: f64,
+    /// `1 / v_s`, for the variant that multiplies by it (not the same numbers).
+    inverse_stribeck_velocity: f64,
+    viscous: f64,
+    /// The decay beyond which the Stribeck level rounds to `F_c`, and a speed beyond which the
+    /// decay is past it (the map's own shortcuts).
+    saturation: f64,
+    saturation_speed: f64,
+}
+
+impl Plant {
+    /// The loop of `axis` (a Stribeck map of exponent 2, no damping, no current limit) under a
+    /// PID of `pid`, a plain configuration.
+    pub fn of(axis: &Axis, pid: &PidConfig<f64>) -> Self {
+        let (kp, ki, kd) = (pid.gains.kp, pid.gains.ki, pid.gains.kd);
+        assert_eq!(*pid, PidConfig::new(kp, ki, kd), "the baseline is of the plain PID");
+        let actuator = axis.actuator_config();
+        let Friction::Stribeck(map) = axis.friction else {
+            panic!("the baseline is of the Stribeck map");
+        };
+        let map = map.config();
+        assert_eq!(map.exponent, 2.0, "the baseline squares the speed ratio");
+        assert_eq!(actuator.damping, 0.0, "the baseline has no damping");
+        assert_eq!(actuator.current_limit, f64::INFINITY, "the baseline has no current limit");
+        let h = actuator.period.seconds();
+        // As the map computes them (`Stribeck::saturation` and `saturation_speed`).
+        let saturation = if map.stiction == map.coulomb {
+            f64::NEG_INFINITY
+        } else {
+            (map.stiction - map.coulomb).ln() - map.coulomb.ln() - f64::EPSILON.ln() + 4.0
+        };
+        let speed = map.stribeck_velocity * saturation.max(0.0).sqrt() * 1.001;
+        let r = (speed / map.stribeck_velocity).abs();
+        let saturation_speed = if r * r > saturation { speed } else { f64::INFINITY };
+        Self {
+            kp,
+            ki,
+            kd,
+            h,
+            inverse_period: 1.0 / h,
+            force_constant: actuator.force_constant,
+            load: actuator.load,
+            inverse_mass: actuator.mass.recip(),
+            substep: actuator.substep(),
+            substeps: actuator.substeps,
+            coulomb: map.coulomb,
+            stiction: map.stiction,
+            stribeck_velocity: map.stribeck_velocity,
+            inverse_stribeck_velocity: 1.0 / map.stribeck_velocity,
+            viscous: map.viscous,
+            saturation,
+            saturation_speed,
+        }
+    }
+
+    /// The Stribeck map's force at `velocity` under `applied` (N); with `RECIPROCAL` the speed
+    /// ratio is `v * (1 / v_s)` instead of `v / v_s` (not the same numbers).
+    #[inline(always)]
+    fn friction<const RECIPROCAL: bool>(&self, velocity: f64, applied: f64) -> f64 {
+        if velocity == 0.0 {
+            return applied.clamp(-self.stiction, self.stiction);
+        }
+        let level = if velocity.abs() > self.saturation_speed {
+            self.coulomb
+        } else {
+            let r = if RECIPROCAL {
+                (velocity * self.inverse_stribeck_velocity).abs()
+            } else {
+                (velocity / self.stribeck_velocity).abs()
+            };
+            let p = r * r;
+            if p > self.saturation {
+                self.coulomb
+            } else {
+                self.coulomb + (self.stiction - self.coulomb) * (-p).exp()
+            }
+        };
+        level * sign(velocity) + self.viscous * velocity
+    }
+
+    #[inline(always)]
+    fn acceleration<const RECIPROCAL: bool>(&self, velocity: f64, applied: f64) -> f64 {
+        (applied - self.friction::<RECIPROCAL>(velocity, applied)) * self.inverse_mass
+    }
+
+    /// One sub-step: Heun's method with exact stopping at zero velocity (the plants crate's
+    /// scheme, at most three phases).
+    #[inline(always)]
+    fn substep<const RECIPROCAL: bool>(&self, state: &mut State, applied: f64) {
+        let mut left = self.substep;
+        for _ in 0..3 {
+            let v0 = state.velocity;
+            let direction = if v0 == 0.0 {
+                if applied.abs() <= self.stiction {
+                    return;
+                }
+                sign(applied)
+            } else {
+                sign(v0)
+            };
+            let k1 = self.acceleration::<RECIPROCAL>(v0, applied);
+            let predicted = v0 + left * k1;
+            let k2 = self.acceleration::<RECIPROCAL>(predicted, applied);
+            let v1 = v0 + left * (k1 + k2) * 0.5;
+            if v0 == 0.0 && direction * k1 <= 0.0 {
+                return;
+            }
+            let to_rest = if direction * predicted <= 0.0 {
+                -v0 / k1
+            } else if direction * v1 <= 0.0 {
+                left * v0 / (v0 - v1)
+            } else {
+                state.position += left * (v0 + predicted) * 0.5;
+                state.velocity = v1;
+                return;
+            };
+            state.position += to_rest * v0 * 0.5;
+            state.velocity = 0.0;
+            left -= to_rest;
+            if left <= 0.0 {
+                return;
+            }
+        }
+    }
+}
+
+/// The mass's position (m) and velocity (m/s).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct State {
+    /// m.
+    pub position: f64,
+    /// m/s.
+    pub velocity: f64,
+}
+
+fn sign(x: f64) -> f64 {
+    if x > 0.0 {
+        1.0
+    } else if x < 0.0 {
+        -1.0
+    } else {
+        0.0
+    }
+}
+
+/// Runs the loop from rest at `reference[0]`, one control period per reference position, and
+/// hands `each` the tick's index, the state at its start and the command of its period; returns
+/// the final state. With `RECIPROCAL` the Stribeck map multiplies by `1 / v_s` instead of
+/// dividing by `v_s`: faster, but not the same numbers.
+#[inline(always)]
+pub fn run<const RECIPROCAL: bool>(
+    plant: &Plant,
+    reference: &[f64],
+    mut each: impl FnMut(usize, State, f64),
+) -> State {
+    let Some(&start) = reference.first() else { return State { position: 0.0, velocity: 0.0 } };
+    let mut state = State { position: start, velocity: 0.0 };
+    let mut integral = 0.0;
+    // The run starts on the reference, so the first error is zero and its rate `(0 - 0) / h`
+    // is `+0`, the PID's rate after a reset.
+    let mut previous = 0.0;
+    for (k, &wanted) in reference.iter().enumerate() {
+        // The ideal sensor reads the position itself.
+        let error = wanted - state.position;
+        let rate = (error - previous) * plant.inverse_period;
+        previous = error;
+        integral += plant.ki * error * plant.h;
+        let command = plant.kp * error + integral + plant.kd * rate + 0.0;
+        each(k, state, command);
+
+        let applied = plant.force_constant * command + plant.load;
+        if state.velocity == 0.0 && applied.abs() <= plant.stiction {
+            continue; // held over the whole period
+        }
+        for _ in 0..plant.substeps {
+            plant.substep::<RECIPROCAL>(&mut state, applied);
+        }
+    }
+    state
+}
