@@ -1,0 +1,113 @@
+//! Runs each loop of `benches/axis.rs` (issue 15's 1-axis closed loop, 1 s simulated) in its own
+//! function, for callgrind: its instruction counts do not move with the machine's load, where
+//! the criterion times do.
+//!
+//! ```sh
+//! cargo build --release --example axis_counts
+//! valgrind --tool=callgrind --dump-instr=no --callgrind-out-file=/tmp/axis.out \
+//!     target/release/examples/axis_counts
+//! callgrind_annotate --inclusive=yes /tmp/axis.out | grep axis_counts::count_
+//! ```
+//!
+//! Each `count_*` function runs its loop `ROUNDS` times (10 unless given): its inclusive count
+//! divided by `ROUNDS` is the instructions per simulated second (building the controller is a
+//! negligible share; the reference table is built once, outside). With a loop's name (and a
+//! count of rounds; `all` for every loop) only that loop runs, for a profiler:
+//!
+//! ```sh
+//! perf record -F 20000 -g target/release/examples/axis_counts simulate_axis_table 20000
+//! ```
+
+use std::hint::black_box;
+
+use stiction::controllers::{Pid, PidConfig};
+use stiction::trajectories::Sine;
+use stiction::{Axis, SensingConfig, simulate_axis};
+
+#[path = "../benches/common/axis_baseline.rs"]
+mod axis_baseline;
+use axis_baseline::{Plant, Tabulated};
+
+/// Runs of each loop unless the command line says otherwise.
+const ROUNDS: usize = 10;
+
+/// Everything the loops read, built once.
+struct Loop {
+    axis: Axis,
+    pid: PidConfig<f64>,
+    sensing: SensingConfig,
+    sine: Sine<f64>,
+    table: Tabulated,
+    positions: Vec<f64>,
+    plant: Plant,
+}
+
+#[inline(never)]
+fn count_simulate_axis_table(l: &Loop, rounds: usize) -> f64 {
+    let mut sum = 0.0;
+    for _ in 0..rounds {
+        let pid = Pid::new(l.pid).unwrap();
+        let record = simulate_axis(&l.axis, &l.sensing, pid, black_box(&l.table), 1.0).unwrap();
+        sum += black_box(record).samples.last().map_or(0.0, |s| s.position);
+    }
+    sum
+}
+
+#[inline(never)]
+fn count_simulate_axis_sine(l: &Loop, rounds: usize) -> f64 {
+    let mut sum = 0.0;
+    for _ in 0..rounds {
+        let pid = Pid::new(l.pid).unwrap();
+        let record = simulate_axis(&l.axis, &l.sensing, pid, black_box(&l.sine), 1.0).unwrap();
+        sum += black_box(record).samples.last().map_or(0.0, |s| s.position);
+    }
+    sum
+}
+
+#[inline(never)]
+fn count_floor(l: &Loop, rounds: usize) -> f64 {
+    let mut sum = 0.0;
+    for _ in 0..rounds {
+        sum +=
+            axis_baseline::run::<false>(&l.plant, black_box(&l.positions), |_, _, _| ()).position;
+    }
+    sum
+}
+
+#[inline(never)]
+fn count_floor_reciprocal(l: &Loop, rounds: usize) -> f64 {
+    let mut sum = 0.0;
+    for _ in 0..rounds {
+        sum += axis_baseline::run::<true>(&l.plant, black_box(&l.positions), |_, _, _| ()).position;
+    }
+    sum
+}
+
+fn main() {
+    let (axis, pid, sensing, sine) = axis_baseline::issue_15();
+    let h = axis.actuator.period.seconds();
+    let table = Tabulated::of(&sine, h, 1.0);
+    let positions = table.positions();
+    let plant = Plant::of(&axis, &pid);
+    let l = Loop { axis, pid, sensing, sine, table, positions, plant };
+    let mut args = std::env::args().skip(1);
+    let only = args.next();
+    let rounds = args.next().map_or(ROUNDS, |n| n.parse().expect("a count of rounds"));
+    let counts: [(&str, fn(&Loop, usize) -> f64); 4] = [
+        ("simulate_axis_table", count_simulate_axis_table),
+        ("simulate_axis_sine", count_simulate_axis_sine),
+        ("floor", count_floor),
+        ("floor_reciprocal", count_floor_reciprocal),
+    ];
+    let chosen =
+        counts.iter().filter(|(name, _)| only.as_deref().is_none_or(|o| o == "all" || o == *name));
+    for (name, count) in chosen {
+        let start = std::time::Instant::now();
+        let mean = count(&l, rounds) / rounds as f64;
+        let per_run = start.elapsed().as_secs_f64() / rounds as f64;
+        println!(
+            "{name}: {:.1} us per simulated second, final position {mean:.6e} m",
+            per_run * 1e6
+        );
+    }
+}
