@@ -83,6 +83,14 @@ fn count_floor_reciprocal(l: &Loop, rounds: usize) -> f64 {
     sum
 }
 
+/// The thread's time on a CPU so far (s), which a loaded machine disturbs less than the
+/// wall clock: Linux's `/proc/thread-self/schedstat`; `None` elsewhere.
+fn cpu_time() -> Option<f64> {
+    let stat = std::fs::read_to_string("/proc/thread-self/schedstat").ok()?;
+    let nanoseconds: f64 = stat.split_whitespace().next()?.parse().ok()?;
+    Some(nanoseconds * 1e-9)
+}
+
 fn main() {
     let (axis, pid, sensing, sine) = axis_baseline::issue_15();
     let h = axis.actuator.period.seconds();
@@ -102,12 +110,14 @@ fn main() {
     let chosen =
         counts.iter().filter(|(name, _)| only.as_deref().is_none_or(|o| o == "all" || o == *name));
     for (name, count) in chosen {
-        let start = std::time::Instant::now();
+        let (wall, cpu) = (std::time::Instant::now(), cpu_time());
         let mean = count(&l, rounds) / rounds as f64;
-        let per_run = start.elapsed().as_secs_f64() / rounds as f64;
+        let per_run = |seconds: f64| seconds / rounds as f64 * 1e6;
+        let wall = per_run(wall.elapsed().as_secs_f64());
+        let cpu = cpu.zip(cpu_time()).map_or(f64::NAN, |(a, b)| per_run(b - a));
         println!(
-            "{name}: {:.1} us per simulated second, final position {mean:.6e} m",
-            per_run * 1e6
+            "{name}: {cpu:.1} us of CPU ({wall:.1} us of wall-clock time) per simulated second, \
+             final position {mean:.6e} m"
         );
     }
 }
