@@ -1,4 +1,4 @@
-//! Runs each loop of `benches/axis.rs` (issue 15's 1-axis closed loop, 1 s simulated) in its own
+//! Runs each loop of `benches/axis.rs` (issue 15's 1-axis closed loop) in its own
 //! function, for callgrind: its instruction counts do not move with the machine's load, where
 //! the criterion times do.
 //!
@@ -10,9 +10,10 @@
 //! ```
 //!
 //! Each `count_*` function runs its loop `ROUNDS` times (10 unless given): its inclusive count
-//! divided by `ROUNDS` is the instructions per simulated second (building the controller is a
+//! divided by `ROUNDS` is the instructions per run, 1 s simulated (building the controller is a
 //! negligible share; the reference table is built once, outside). With a loop's name (and a
-//! count of rounds; `all` for every loop) only that loop runs, for a profiler:
+//! count of rounds, and a simulated duration in seconds, 1 unless given; `all` for every loop)
+//! only that loop runs, for a profiler:
 //!
 //! ```sh
 //! perf record -F 20000 -g target/release/examples/axis_counts simulate_axis_table 20000
@@ -40,6 +41,8 @@ struct Loop {
     table: Tabulated,
     positions: Vec<f64>,
     plant: Plant,
+    /// Simulated time of a run, s.
+    duration: f64,
 }
 
 #[inline(never)]
@@ -47,7 +50,8 @@ fn count_simulate_axis_table(l: &Loop, rounds: usize) -> f64 {
     let mut sum = 0.0;
     for _ in 0..rounds {
         let pid = Pid::new(l.pid).unwrap();
-        let record = simulate_axis(&l.axis, &l.sensing, pid, black_box(&l.table), 1.0).unwrap();
+        let record =
+            simulate_axis(&l.axis, &l.sensing, pid, black_box(&l.table), l.duration).unwrap();
         sum += black_box(record).samples.last().map_or(0.0, |s| s.position);
     }
     sum
@@ -58,7 +62,8 @@ fn count_simulate_axis_sine(l: &Loop, rounds: usize) -> f64 {
     let mut sum = 0.0;
     for _ in 0..rounds {
         let pid = Pid::new(l.pid).unwrap();
-        let record = simulate_axis(&l.axis, &l.sensing, pid, black_box(&l.sine), 1.0).unwrap();
+        let record =
+            simulate_axis(&l.axis, &l.sensing, pid, black_box(&l.sine), l.duration).unwrap();
         sum += black_box(record).samples.last().map_or(0.0, |s| s.position);
     }
     sum
@@ -94,13 +99,14 @@ fn cpu_time() -> Option<f64> {
 fn main() {
     let (axis, pid, sensing, sine) = axis_baseline::issue_15();
     let h = axis.actuator.period.seconds();
-    let table = Tabulated::of(&sine, h, 1.0);
-    let positions = table.positions();
-    let plant = Plant::of(&axis, &pid);
-    let l = Loop { axis, pid, sensing, sine, table, positions, plant };
     let mut args = std::env::args().skip(1);
     let only = args.next();
     let rounds = args.next().map_or(ROUNDS, |n| n.parse().expect("a count of rounds"));
+    let duration = args.next().map_or(1.0, |s| s.parse().expect("a duration in seconds"));
+    let table = Tabulated::of(&sine, h, duration);
+    let positions = table.positions();
+    let plant = Plant::of(&axis, &pid);
+    let l = Loop { axis, pid, sensing, sine, table, positions, plant, duration };
     let counts: [(&str, fn(&Loop, usize) -> f64); 4] = [
         ("simulate_axis_table", count_simulate_axis_table),
         ("simulate_axis_sine", count_simulate_axis_sine),
@@ -112,7 +118,7 @@ fn main() {
     for (name, count) in chosen {
         let (wall, cpu) = (std::time::Instant::now(), cpu_time());
         let mean = count(&l, rounds) / rounds as f64;
-        let per_run = |seconds: f64| seconds / rounds as f64 * 1e6;
+        let per_run = |seconds: f64| seconds / rounds as f64 / duration * 1e6;
         let wall = per_run(wall.elapsed().as_secs_f64());
         let cpu = cpu.zip(cpu_time()).map_or(f64::NAN, |(a, b)| per_run(b - a));
         println!(
