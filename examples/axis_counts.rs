@@ -29,6 +29,9 @@ use stiction::{Axis, SensingConfig, simulate_axis};
 mod axis_baseline;
 use axis_baseline::{Plant, Tabulated};
 
+/// A loop's counting function: its rounds' summed final positions.
+type Count = fn(&Loop, usize) -> f64;
+
 /// Runs of each loop unless the command line says otherwise.
 const ROUNDS: usize = 10;
 
@@ -107,7 +110,7 @@ fn main() {
     let positions = table.positions();
     let plant = Plant::of(&axis, &pid);
     let l = Loop { axis, pid, sensing, sine, table, positions, plant, duration };
-    let counts: [(&str, fn(&Loop, usize) -> f64); 4] = [
+    let counts: [(&str, Count); 4] = [
         ("simulate_axis_table", count_simulate_axis_table),
         ("simulate_axis_sine", count_simulate_axis_sine),
         ("floor", count_floor),
