@@ -1,0 +1,132 @@
+//! Runs each loop of `benches/axis.rs` (issue 15's 1-axis closed loop) in its own
+//! function, for callgrind: its instruction counts do not move with the machine's load, where
+//! the criterion times do.
+//!
+//! ```sh
+//! cargo build --release --example axis_counts
+//! valgrind --tool=callgrind --dump-instr=no --callgrind-out-file=/tmp/axis.out \
+//!     target/release/examples/axis_counts
+//! callgrind_annotate --inclusive=yes /tmp/axis.out | grep axis_counts::count_
+//! ```
+//!
+//! Each `count_*` function runs its loop `ROUNDS` times (10 unless given): its inclusive count
+//! divided by `ROUNDS` is the instructions per run, 1 s simulated (building the controller is a
+//! negligible share; the reference table is built once, outside). With a loop's name (and a
+//! count of rounds, and a simulated duration in seconds, 1 unless given; `all` for every loop)
+//! only that loop runs, for a profiler:
+//!
+//! ```sh
+//! perf record -F 20000 -g target/release/examples/axis_counts simulate_axis_table 20000
+//! ```
+
+use std::hint::black_box;
+
+use stiction::controllers::{Pid, PidConfig};
+use stiction::trajectories::Sine;
+use stiction::{Axis, SensingConfig, simulate_axis};
+
+#[path = "../benches/common/axis_baseline.rs"]
+mod axis_baseline;
+use axis_baseline::{Plant, Tabulated};
+
+/// A loop's counting function: its rounds' summed final positions.
+type Count = fn(&Loop, usize) -> f64;
+
+/// Runs of each loop unless the command line says otherwise.
+const ROUNDS: usize = 10;
+
+/// Everything the loops read, built once.
+struct Loop {
+    axis: Axis,
+    pid: PidConfig<f64>,
+    sensing: SensingConfig,
+    sine: Sine<f64>,
+    table: Tabulated,
+    positions: Vec<f64>,
+    plant: Plant,
+    /// Simulated time of a run, s.
+    duration: f64,
+}
+
+#[inline(never)]
+fn count_simulate_axis_table(l: &Loop, rounds: usize) -> f64 {
+    let mut sum = 0.0;
+    for _ in 0..rounds {
+        let pid = Pid::new(l.pid).unwrap();
+        let record =
+            simulate_axis(&l.axis, &l.sensing, pid, black_box(&l.table), l.duration).unwrap();
+        sum += black_box(record).samples.last().map_or(0.0, |s| s.position);
+    }
+    sum
+}
+
+#[inline(never)]
+fn count_simulate_axis_sine(l: &Loop, rounds: usize) -> f64 {
+    let mut sum = 0.0;
+    for _ in 0..rounds {
+        let pid = Pid::new(l.pid).unwrap();
+        let record =
+            simulate_axis(&l.axis, &l.sensing, pid, black_box(&l.sine), l.duration).unwrap();
+        sum += black_box(record).samples.last().map_or(0.0, |s| s.position);
+    }
+    sum
+}
+
+#[inline(never)]
+fn count_floor(l: &Loop, rounds: usize) -> f64 {
+    let mut sum = 0.0;
+    for _ in 0..rounds {
+        sum +=
+            axis_baseline::run::<false>(&l.plant, black_box(&l.positions), |_, _, _| ()).position;
+    }
+    sum
+}
+
+#[inline(never)]
+fn count_floor_reciprocal(l: &Loop, rounds: usize) -> f64 {
+    let mut sum = 0.0;
+    for _ in 0..rounds {
+        sum += axis_baseline::run::<true>(&l.plant, black_box(&l.positions), |_, _, _| ()).position;
+    }
+    sum
+}
+
+/// The thread's time on a CPU so far (s), which a loaded machine disturbs less than the
+/// wall clock: Linux's `/proc/thread-self/schedstat`; `None` elsewhere.
+fn cpu_time() -> Option<f64> {
+    let stat = std::fs::read_to_string("/proc/thread-self/schedstat").ok()?;
+    let nanoseconds: f64 = stat.split_whitespace().next()?.parse().ok()?;
+    Some(nanoseconds * 1e-9)
+}
+
+fn main() {
+    let (axis, pid, sensing, sine) = axis_baseline::issue_15();
+    let h = axis.actuator.period.seconds();
+    let mut args = std::env::args().skip(1);
+    let only = args.next();
+    let rounds = args.next().map_or(ROUNDS, |n| n.parse().expect("a count of rounds"));
+    let duration = args.next().map_or(1.0, |s| s.parse().expect("a duration in seconds"));
+    let table = Tabulated::of(&sine, h, duration);
+    let positions = table.positions();
+    let plant = Plant::of(&axis, &pid);
+    let l = Loop { axis, pid, sensing, sine, table, positions, plant, duration };
+    let counts: [(&str, Count); 4] = [
+        ("simulate_axis_table", count_simulate_axis_table),
+        ("simulate_axis_sine", count_simulate_axis_sine),
+        ("floor", count_floor),
+        ("floor_reciprocal", count_floor_reciprocal),
+    ];
+    let chosen =
+        counts.iter().filter(|(name, _)| only.as_deref().is_none_or(|o| o == "all" || o == *name));
+    for (name, count) in chosen {
+        let (wall, cpu) = (std::time::Instant::now(), cpu_time());
+        let mean = count(&l, rounds) / rounds as f64;
+        let per_run = |seconds: f64| seconds / rounds as f64 / duration * 1e6;
+        let wall = per_run(wall.elapsed().as_secs_f64());
+        let cpu = cpu.zip(cpu_time()).map_or(f64::NAN, |(a, b)| per_run(b - a));
+        println!(
+            "{name}: {cpu:.1} us of CPU ({wall:.1} us of wall-clock time) per simulated second, \
+             final position {mean:.6e} m"
+        );
+    }
+}
