@@ -363,9 +363,9 @@ impl<T: Real, R> PidState<T, R> {
 ///   acts beyond them) sits behind a branch to an out-of-line call, which the compiler cannot
 ///   turn into a select on the chain; and the filter's state is read by a load of its own, not
 ///   as half of a 16-byte load spanning two separately stored fields, which the processor cannot
-///   forward from its store buffer. Measured with `examples/step_counts.rs --time` on x86-64,
-///   the two took a full step from 21.9 ns to 7.6 ns (the `pid` crate's: 7.4 ns) for 20 fewer
-///   instructions: the chain's latency, not the count, was the cost.
+///   forward from its store buffer. Measured by the crate's criterion bench on x86-64 (AMD
+///   EPYC), the two took a full step from 21.4 ns to 7.5 ns (the `pid` crate's: 6.9 ns) for 20
+///   fewer instructions: the chain's latency, not the count, was the cost.
 ///
 /// The values are those of the straightforward law, operation for operation (a skipped filter
 /// gives the input's sign of zero where `0 · y + r` would give `+0`, and the plain path's
@@ -374,8 +374,8 @@ impl<T: Real, R> PidState<T, R> {
 /// instructions. Nor does the general law split into an unchecked fast copy and an exact one for
 /// the rest: measured, that saved a tenth of its instructions on x86-64 but put the law twice
 /// into the binary (2.6 KB for a `ReversedPid<f32>` step and its helpers on
-/// `thumbv7em-none-eabihf`, against 1.4 KB now). The plain path is the conventional PID's only
-/// (0.24 KB): a reversed PID's step is one copy of the law, 1.0 KB on that target.
+/// `thumbv7em-none-eabihf`, against 1.5 KB now). The plain path is the conventional PID's only
+/// (0.24 KB): a reversed PID's step is one copy of the law, 956 B on that target.
 /// The crate's `examples/step_counts.rs` counts the instructions per step of each configuration
 /// under callgrind; its `size/measure.sh` measures the code size on `thumbv7em-none-eabihf`.
 #[derive(Debug, Clone, Copy, PartialEq)]
