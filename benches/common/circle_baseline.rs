@@ -153,10 +153,10 @@ impl Plant {
         let error = reference - x;
         let proportional = self.kp * error;
         let derivative = self.kd * (reference_velocity - axis.estimate);
-        let others = proportional + derivative;
         let start = axis.integral;
         let candidate = start + self.ki * error * self.h;
-        let unlimited = others + candidate;
+        // The command's sum, in its order (the library's PID tests this one against the limits).
+        let unlimited = proportional + candidate + derivative;
         let excess = unlimited - unlimited.clamp(-self.limit, self.limit);
         let integral = if excess * (candidate - start) > 0.0 { start } else { candidate };
         axis.integral = integral;

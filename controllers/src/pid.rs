@@ -357,6 +357,10 @@ impl<T: Real, R> PidState<T, R> {
 ///   per group, since a NaN or an infinity carries through a sum; only a sum that is not finite
 ///   (which overflowing finite values also give) has each value tested, out of line and
 ///   `#[cold]`, so that the rare work stays out of the inlined step;
+/// - the anti-windup tests the command's own sum (`P + I + D + F`, in that order) against the
+///   output limits, so that a finite sum inside them is the command as it is: no clamp, no
+///   saturation test, no hold, and no restart test of the integral (a summand of a finite sum
+///   is finite); only a sum outside the limits, or not finite, takes the general way;
 /// - the state's dependency from one sample to the next is kept short, since a step is as slow
 ///   as that chain once the arithmetic fits the processor's width: while the output is inside
 ///   its limits, the integrator's chain is its sum and clamp, and the anti-windup (which only
@@ -539,14 +543,22 @@ impl<T: Real, R: IntegratorReversal<T>> Pid<T, R> {
         let derivative = config.gains.kd * rate;
         let feedforward = config.velocity_feedforward * reference.velocity
             + config.acceleration_feedforward * reference.acceleration;
-        let others = proportional + derivative + feedforward;
-        let (integral, next_integral) = self.integrate(start, error, others);
-        // Likewise an overflowing integrator restarts from zero.
-        let (integral, next_integral) =
-            all_finite_or(integral, next_integral, T::zero(), &mut recovered);
-
-        let terms = Terms { proportional, integral, derivative, feedforward };
-        let last = self.command(terms, recovered);
+        let others = Terms { proportional, integral: T::zero(), derivative, feedforward };
+        let (integral, next_integral, unsaturated) = self.integrate(start, error, &others);
+        let (last, next_integral) = match unsaturated {
+            // A finite sum inside the output limits is the command as it is, and its integral
+            // (a summand) is finite too: nothing to clamp, hold or restart.
+            Some(command) if command.is_finite() => {
+                let terms = Terms { integral, ..others };
+                (Output { command, terms, saturated: false, recovered }, next_integral)
+            }
+            _ => {
+                // An overflowing integrator restarts from zero, like the filter.
+                let (integral, next_integral) =
+                    all_finite_or(integral, next_integral, T::zero(), &mut recovered);
+                (self.command(Terms { integral, ..others }, recovered), next_integral)
+            }
+        };
         let state = &mut self.state;
         state.integral = next_integral;
         state.rate = rate;
@@ -639,27 +651,31 @@ impl<T: Real, R: IntegratorReversal<T>> Pid<T, R> {
         }
     }
 
-    /// The integral term used this sample, and the integrator state to keep for the next one.
-    /// `others` is the sum of the other terms.
+    /// The integral term used this sample, the integrator state to keep for the next one, and
+    /// the command when the terms' sum lies inside the output limits (`None` outside, or in
+    /// manual mode). `others` holds the other terms (its integral is ignored).
     #[inline]
-    fn integrate(&self, start: T, error: T, others: T) -> (T, T) {
+    fn integrate(&self, start: T, error: T, others: &Terms<T>) -> (T, T, Option<T>) {
         let limits = &self.config.integrator_limits;
         if let Mode::Manual(value) = self.mode {
-            let tracked = limits.clamp(self.config.output_limits.clamp(value) - others);
-            return (tracked, tracked);
+            let sum = others.proportional + others.derivative + others.feedforward;
+            let tracked = limits.clamp(self.config.output_limits.clamp(value) - sum);
+            return (tracked, tracked, None);
         }
         let candidate =
             limits.clamp(start + self.config.gains.ki * error * self.coefficients.period);
-        let unlimited = others + candidate;
+        // The command's own sum, in its order, so that inside the limits it is the command.
+        let unlimited = Terms { integral: candidate, ..*others }.sum();
         // Within the output limits there is no excess, and every anti-windup keeps the
         // candidate. A branch to a call, which the compiler cannot turn into a select: while
         // the output is unsaturated the integrator's dependency from sample to sample is then
         // its sum and clamp alone, not the excess and its tracking too (measured: a full step
-        // took 22 ns with the select, the chain's latency; see "Cost of a step").
+        // took 21 ns with the select, the chain's latency; see "Cost of a step").
         if self.config.output_limits.contains(unlimited) {
-            (candidate, candidate)
+            (candidate, candidate, Some(unlimited))
         } else {
-            self.wind_back(start, candidate, unlimited)
+            let (integral, next) = self.wind_back(start, candidate, unlimited);
+            (integral, next, None)
         }
     }
 
