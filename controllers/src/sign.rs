@@ -175,8 +175,12 @@ impl Direction {
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct DirectionLatch<T> {
     velocity: VelocitySource,
-    hysteresis: T,
-    direction: Direction,
+    /// `-hysteresis`, the bound a reversal compares against, kept negated so that a sample
+    /// does not negate it.
+    negative_band: T,
+    /// The direction as `+1` or `-1`, the factor a sample multiplies the velocity by (kept as a
+    /// number, so that a sample does not convert the direction into one).
+    signum: T,
 }
 
 impl<T: Real> DirectionLatch<T> {
@@ -188,7 +192,7 @@ impl<T: Real> DirectionLatch<T> {
     /// move ends between two coarse samples), which a zero band would read as reversals.
     pub fn new(velocity: VelocitySource, hysteresis: T) -> Result<Self, ConfigError> {
         let hysteresis = non_negative("hysteresis", hysteresis)?;
-        Ok(Self { velocity, hysteresis, direction: Direction::Positive })
+        Ok(Self { velocity, negative_band: -hysteresis, signum: T::one() })
     }
 
     /// The velocity this latch watches.
@@ -200,20 +204,20 @@ impl<T: Real> DirectionLatch<T> {
     /// The half-width of its hysteresis band, m/s.
     #[must_use]
     pub fn hysteresis(&self) -> T {
-        self.hysteresis
+        -self.negative_band
     }
 
     /// The current direction.
     #[must_use]
     pub fn direction(&self) -> Direction {
-        self.direction
+        if self.signum > T::zero() { Direction::Positive } else { Direction::Negative }
     }
 
     /// `sgn(x')` as used by the laws: `+1` or `-1`.
     #[inline]
     #[must_use]
     pub fn signum(&self) -> T {
-        self.direction.signum()
+        self.signum
     }
 
     /// Feeds one sample; returns `true` when the direction reversed.
@@ -222,18 +226,15 @@ impl<T: Real> DirectionLatch<T> {
         let velocity = self.velocity.select(reference, measurement);
         // Beyond the band against the latched direction `d = ±1`: `d v < -band` is `v < -band`
         // while positive and `v > band` while negative (the product is exact), one comparison.
-        let reversed = self.signum() * velocity < -self.hysteresis;
+        let reversed = self.signum * velocity < self.negative_band;
         if reversed {
-            self.direction = match self.direction {
-                Direction::Positive => Direction::Negative,
-                Direction::Negative => Direction::Positive,
-            };
+            self.signum = -self.signum;
         }
         reversed
     }
 
     /// Back to the positive direction.
     pub fn reset(&mut self) {
-        self.direction = Direction::Positive;
+        self.signum = T::one();
     }
 }
