@@ -369,7 +369,8 @@ impl<T: Real, R> PidState<T, R> {
 ///   as half of a 16-byte load spanning two separately stored fields, which the processor cannot
 ///   forward from its store buffer. Measured by the crate's criterion bench on x86-64 (AMD
 ///   EPYC), the two took a full step from 21.4 ns to 7.5 ns (the `pid` crate's: 6.9 ns) for 20
-///   fewer instructions: the chain's latency, not the count, was the cost.
+///   fewer instructions: the chain's latency, not the count, was the cost; with the
+///   command's sum tested once (above) it is 6.3 ns and 106 instructions.
 ///
 /// The values are those of the straightforward law, operation for operation (a skipped filter
 /// gives the input's sign of zero where `0 · y + r` would give `+0`, and the plain path's
@@ -379,7 +380,7 @@ impl<T: Real, R> PidState<T, R> {
 /// the rest: measured, that saved a tenth of its instructions on x86-64 but put the law twice
 /// into the binary (2.6 KB for a `ReversedPid<f32>` step and its helpers on
 /// `thumbv7em-none-eabihf`, against 1.5 KB now). The plain path is the conventional PID's only
-/// (0.24 KB): a reversed PID's step is one copy of the law, 956 B on that target.
+/// (0.24 KB): a reversed PID's step is one copy of the law, 976 B on that target.
 /// The crate's `examples/step_counts.rs` counts the instructions per step of each configuration
 /// under callgrind; its `size/measure.sh` measures the code size on `thumbv7em-none-eabihf`.
 #[derive(Debug, Clone, Copy, PartialEq)]
