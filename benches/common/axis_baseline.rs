@@ -21,8 +21,13 @@ use stiction::plants::{
     ActuatorConfig, Friction, Period, PositionSensorConfig, StribeckConfig,
     VelocityEstimatorConfig, VelocityFilter,
 };
+
+#[path = "stribeck_mass.rs"]
+mod stribeck_mass;
 use stiction::trajectories::{Sample, Sine, Trajectory};
 use stiction::{Axis, SensingConfig};
+pub use stribeck_mass::State;
+use stribeck_mass::StribeckMass;
 
 /// The loop of issue 15 (`python/benchmarks/simulate_speed.py`): its axis, PID configuration
 /// and sensing, and its reference sine (1.5 mm, 1 Hz, no ramp).
@@ -95,19 +100,7 @@ pub struct Plant {
     inverse_period: f64,
     force_constant: f64,
     load: f64,
-    inverse_mass: f64,
-    substep: f64,
-    substeps: u32,
-    coulomb: f64,
-    stiction: f64,
-    stribeck_velocity: f64,
-    /// `1 / v_s`, for the variant that multiplies by it (not the same numbers).
-    inverse_stribeck_velocity: f64,
-    viscous: f64,
-    /// The decay beyond which the Stribeck level rounds to `F_c`, and a speed beyond which the
-    /// decay is past it (the map's own shortcuts).
-    saturation: f64,
-    saturation_speed: f64,
+    mass: StribeckMass,
 }
 
 impl Plant {
@@ -120,20 +113,8 @@ impl Plant {
         let Friction::Stribeck(map) = axis.friction else {
             panic!("the baseline is of the Stribeck map");
         };
-        let map = map.config();
-        assert_eq!(map.exponent, 2.0, "the baseline squares the speed ratio");
-        assert_eq!(actuator.damping, 0.0, "the baseline has no damping");
         assert_eq!(actuator.current_limit, f64::INFINITY, "the baseline has no current limit");
         let h = actuator.period.seconds();
-        // As the map computes them (`Stribeck::saturation` and `saturation_speed`).
-        let saturation = if map.stiction == map.coulomb {
-            f64::NEG_INFINITY
-        } else {
-            (map.stiction - map.coulomb).ln() - map.coulomb.ln() - f64::EPSILON.ln() + 4.0
-        };
-        let speed = map.stribeck_velocity * saturation.max(0.0).sqrt() * 1.001;
-        let r = (speed / map.stribeck_velocity).abs();
-        let saturation_speed = if r * r > saturation { speed } else { f64::INFINITY };
         Self {
             kp,
             ki,
@@ -142,106 +123,8 @@ impl Plant {
             inverse_period: 1.0 / h,
             force_constant: actuator.force_constant,
             load: actuator.load,
-            inverse_mass: actuator.mass.recip(),
-            substep: actuator.substep(),
-            substeps: actuator.substeps,
-            coulomb: map.coulomb,
-            stiction: map.stiction,
-            stribeck_velocity: map.stribeck_velocity,
-            inverse_stribeck_velocity: 1.0 / map.stribeck_velocity,
-            viscous: map.viscous,
-            saturation,
-            saturation_speed,
+            mass: StribeckMass::of(&map.config(), &actuator),
         }
-    }
-
-    /// The Stribeck map's force at `velocity` under `applied` (N); with `RECIPROCAL` the speed
-    /// ratio is `v * (1 / v_s)` instead of `v / v_s` (not the same numbers).
-    #[inline(always)]
-    fn friction<const RECIPROCAL: bool>(&self, velocity: f64, applied: f64) -> f64 {
-        if velocity == 0.0 {
-            return applied.clamp(-self.stiction, self.stiction);
-        }
-        let level = if velocity.abs() > self.saturation_speed {
-            self.coulomb
-        } else {
-            let r = if RECIPROCAL {
-                (velocity * self.inverse_stribeck_velocity).abs()
-            } else {
-                (velocity / self.stribeck_velocity).abs()
-            };
-            let p = r * r;
-            if p > self.saturation {
-                self.coulomb
-            } else {
-                self.coulomb + (self.stiction - self.coulomb) * (-p).exp()
-            }
-        };
-        level * sign(velocity) + self.viscous * velocity
-    }
-
-    #[inline(always)]
-    fn acceleration<const RECIPROCAL: bool>(&self, velocity: f64, applied: f64) -> f64 {
-        (applied - self.friction::<RECIPROCAL>(velocity, applied)) * self.inverse_mass
-    }
-
-    /// One sub-step: Heun's method with exact stopping at zero velocity (the plants crate's
-    /// scheme, at most three phases).
-    #[inline(always)]
-    fn substep<const RECIPROCAL: bool>(&self, state: &mut State, applied: f64) {
-        let mut left = self.substep;
-        for _ in 0..3 {
-            let v0 = state.velocity;
-            let direction = if v0 == 0.0 {
-                if applied.abs() <= self.stiction {
-                    return;
-                }
-                sign(applied)
-            } else {
-                sign(v0)
-            };
-            let k1 = self.acceleration::<RECIPROCAL>(v0, applied);
-            let predicted = v0 + left * k1;
-            let k2 = self.acceleration::<RECIPROCAL>(predicted, applied);
-            let v1 = v0 + left * (k1 + k2) * 0.5;
-            if v0 == 0.0 && direction * k1 <= 0.0 {
-                return;
-            }
-            let to_rest = if direction * predicted <= 0.0 {
-                -v0 / k1
-            } else if direction * v1 <= 0.0 {
-                left * v0 / (v0 - v1)
-            } else {
-                state.position += left * (v0 + predicted) * 0.5;
-                state.velocity = v1;
-                return;
-            };
-            state.position += to_rest * v0 * 0.5;
-            state.velocity = 0.0;
-            left -= to_rest;
-            if left <= 0.0 {
-                return;
-            }
-        }
-    }
-}
-
-/// The mass's position (m) and velocity (m/s).
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct State {
-    /// m.
-    pub position: f64,
-    /// m/s.
-    pub velocity: f64,
-}
-
-fn sign(x: f64) -> f64 {
-    if x > 0.0 {
-        1.0
-    } else if x < 0.0 {
-        -1.0
-    } else {
-        0.0
     }
 }
 
@@ -271,12 +154,7 @@ pub fn run<const RECIPROCAL: bool>(
         each(k, state, command);
 
         let applied = plant.force_constant * command + plant.load;
-        if state.velocity == 0.0 && applied.abs() <= plant.stiction {
-            continue; // held over the whole period
-        }
-        for _ in 0..plant.substeps {
-            plant.substep::<RECIPROCAL>(&mut state, applied);
-        }
+        plant.mass.period::<RECIPROCAL>(&mut state, applied);
     }
     state
 }

@@ -20,6 +20,10 @@ use stiction::paper::{CIRCLE_RADIUS, CONTROL_TICKS_PER_HOST_PERIOD};
 use stiction::trajectories::Trajectory;
 use stiction::{CircleScenario, ErrorStats};
 
+#[path = "stribeck_mass.rs"]
+mod stribeck_mass;
+use stribeck_mass::{State, StribeckMass};
+
 /// The six joints' Hermite cubics `a + b u + c u^2 + d u^3` over one coarse period.
 struct Hermite {
     coefficients: [[f64; 6]; 4],
@@ -57,8 +61,7 @@ struct Axis {
     previous: f64,
     estimate: f64,
     integral: f64,
-    position: f64,
-    velocity: f64,
+    mass: State,
 }
 
 /// The constants of the loop, all taken from the scenario.
@@ -70,17 +73,7 @@ struct Plant {
     h: f64,
     smoothing: f64,
     force_constant: f64,
-    inverse_mass: f64,
-    substep: f64,
-    substeps: u32,
-    coulomb: f64,
-    stiction: f64,
-    stribeck_velocity: f64,
-    viscous: f64,
-    /// The decay beyond which the Stribeck level rounds to `F_c`, and a speed beyond which the
-    /// decay is past it (the map's own shortcuts).
-    saturation: f64,
-    saturation_speed: f64,
+    mass: StribeckMass,
 }
 
 impl Plant {
@@ -90,13 +83,8 @@ impl Plant {
         let stiction::plants::Friction::Stribeck(map) = scenario.axis.friction else {
             panic!("the baseline is of the Stribeck map");
         };
-        let map = map.config();
-        assert_eq!(map.exponent, 2.0, "the baseline squares the speed ratio");
-        assert_eq!((actuator.damping, actuator.load), (0.0, 0.0), "the baseline has neither");
+        assert_eq!(actuator.load, 0.0, "the baseline has no load");
         let h = actuator.period.seconds();
-        // As the map computes it (`Stribeck::saturation`), with the same margin.
-        let saturation =
-            (map.stiction - map.coulomb).ln() - map.coulomb.ln() - f64::EPSILON.ln() + 4.0;
         Self {
             kp: pid.gains.kp,
             ki: pid.gains.ki,
@@ -105,47 +93,14 @@ impl Plant {
             h,
             smoothing: (-h / scenario.velocity_filter).exp(),
             force_constant: actuator.force_constant,
-            inverse_mass: 1.0 / actuator.mass,
-            substep: actuator.substep(),
-            substeps: actuator.substeps,
-            coulomb: map.coulomb,
-            stiction: map.stiction,
-            stribeck_velocity: map.stribeck_velocity,
-            viscous: map.viscous,
-            saturation,
-            saturation_speed: map.stribeck_velocity * saturation.max(0.0).sqrt() * 1.001,
+            mass: StribeckMass::of(&map.config(), &actuator),
         }
-    }
-
-    /// The Stribeck map's force at `velocity` under `applied` (N).
-    #[inline]
-    fn friction(&self, velocity: f64, applied: f64) -> f64 {
-        if velocity == 0.0 {
-            return applied.clamp(-self.stiction, self.stiction);
-        }
-        let level = if velocity.abs() > self.saturation_speed {
-            self.coulomb
-        } else {
-            let r = (velocity / self.stribeck_velocity).abs();
-            let p = r * r;
-            if p > self.saturation {
-                self.coulomb
-            } else {
-                self.coulomb + (self.stiction - self.coulomb) * (-p).exp()
-            }
-        };
-        level * sign(velocity) + self.viscous * velocity
-    }
-
-    #[inline]
-    fn acceleration(&self, velocity: f64, applied: f64) -> f64 {
-        (applied - self.friction(velocity, applied)) * self.inverse_mass
     }
 
     /// One control period: measure, control, integrate.
     #[inline]
     fn tick(&self, axis: &mut Axis, reference: f64, reference_velocity: f64) {
-        let x = axis.position;
+        let x = axis.mass.position;
         let difference = (x - axis.previous) / self.h;
         axis.previous = x;
         axis.estimate = self.smoothing * axis.estimate + (1.0 - self.smoothing) * difference;
@@ -163,61 +118,7 @@ impl Plant {
         let current = (proportional + integral + derivative).clamp(-self.limit, self.limit);
 
         let applied = self.force_constant * current;
-        if axis.velocity == 0.0 && applied.abs() <= self.stiction {
-            return; // held over the whole period
-        }
-        for _ in 0..self.substeps {
-            self.substep(axis, applied);
-        }
-    }
-
-    /// Heun's method with exact stopping at zero velocity (the plants crate's scheme).
-    #[inline]
-    fn substep(&self, axis: &mut Axis, applied: f64) {
-        let mut left = self.substep;
-        for _ in 0..3 {
-            let v0 = axis.velocity;
-            let direction = if v0 == 0.0 {
-                if applied.abs() <= self.stiction {
-                    return;
-                }
-                sign(applied)
-            } else {
-                sign(v0)
-            };
-            let k1 = self.acceleration(v0, applied);
-            let predicted = v0 + left * k1;
-            let k2 = self.acceleration(predicted, applied);
-            let v1 = v0 + left * (k1 + k2) * 0.5;
-            if v0 == 0.0 && direction * k1 <= 0.0 {
-                return;
-            }
-            let to_rest = if direction * predicted <= 0.0 {
-                -v0 / k1
-            } else if direction * v1 <= 0.0 {
-                left * v0 / (v0 - v1)
-            } else {
-                axis.position += left * (v0 + predicted) * 0.5;
-                axis.velocity = v1;
-                return;
-            };
-            axis.position += to_rest * v0 * 0.5;
-            axis.velocity = 0.0;
-            left -= to_rest;
-            if left <= 0.0 {
-                return;
-            }
-        }
-    }
-}
-
-fn sign(x: f64) -> f64 {
-    if x > 0.0 {
-        1.0
-    } else if x < 0.0 {
-        -1.0
-    } else {
-        0.0
+        self.mass.period::<false>(&mut axis.mass, applied);
     }
 }
 
@@ -246,8 +147,7 @@ pub fn radial_pid(scenario: &CircleScenario) -> ErrorStats {
         previous: position,
         estimate: 0.0,
         integral: 0.0,
-        position,
-        velocity: 0.0,
+        mass: State { position, velocity: 0.0 },
     });
 
     let ticks = (scenario.duration() / plant.h).round() as usize;
@@ -265,7 +165,7 @@ pub fn radial_pid(scenario: &CircleScenario) -> ErrorStats {
             let twist = SVector::<f64, 6>::new(v.x, v.y, v.z, 0.0, 0.0, 0.0);
             hermite.push(joints.into(), (jacobian * twist).into());
             // The plate from the joints measured at this tick, before they move.
-            let measured = SVector::<f64, 6>::from(axes.map(|a| a.position));
+            let measured = SVector::<f64, 6>::from(axes.map(|a| a.mass.position));
             if let Ok(solution) = mechanism.forward_geometric(&measured, &measured_pose, &forward) {
                 measured_pose = solution.pose;
             }
