@@ -24,6 +24,7 @@ use std::time::Duration;
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use stiction::controllers::Pid;
 use stiction::simulate_axis;
+use stiction::trajectories::Tabulated;
 
 #[path = "common/axis_baseline.rs"]
 mod axis_baseline;
@@ -32,8 +33,9 @@ fn axis(c: &mut Criterion) {
     let (axis, pid, sensing, sine) = axis_baseline::issue_15();
     let duration = 1.0;
     let h = axis.actuator.period.seconds();
-    let table = axis_baseline::Tabulated::of(&sine, h, duration);
-    let positions = table.positions();
+    let samples = axis_baseline::tabulate(&sine, h, duration);
+    let table = Tabulated::new(h, &samples).unwrap();
+    let positions = axis_baseline::positions(&samples);
     let plant = axis_baseline::Plant::of(&axis, &pid);
     let simulated_ms = (duration * 1e3).round() as u64;
     let mut group = c.benchmark_group("axis_simulation");

@@ -9,8 +9,8 @@
 //! callgrind_annotate --inclusive=yes /tmp/axis.out | grep axis_counts::count_
 //! ```
 //!
-//! Each `count_*` function runs its loop `ROUNDS` times (10 unless given): its inclusive count
-//! divided by `ROUNDS` is the instructions per run, 1 s simulated (building the controller is a
+//! Each `count_*` function runs its loop `rounds` times (10 unless given): its inclusive count
+//! divided by `rounds` is the instructions per run, 1 s simulated (building the controller is a
 //! negligible share; the reference table is built once, outside). With a loop's name (and a
 //! count of rounds, and a simulated duration in seconds, 1 unless given; `all` for every loop)
 //! only that loop runs, for a profiler:
@@ -27,21 +27,45 @@ use stiction::{Axis, SensingConfig, simulate_axis};
 
 #[path = "../benches/common/axis_baseline.rs"]
 mod axis_baseline;
-use axis_baseline::{Plant, Tabulated};
+use axis_baseline::{Plant, positions, tabulate};
+use clap::Parser;
+use stiction::trajectories::Tabulated;
 
 /// A loop's counting function: its rounds' summed final positions.
-type Count = fn(&Loop, usize) -> f64;
+type Count = fn(&Loop<'_>, usize) -> f64;
 
-/// Runs of each loop unless the command line says otherwise.
-const ROUNDS: usize = 10;
+/// Runs each loop of `benches/axis.rs` for an instruction count or a profile.
+#[derive(Parser)]
+struct Args {
+    /// The loop to run: `simulate_axis_table`, `simulate_axis_sine`, `floor`,
+    /// `floor_reciprocal`, or `all`.
+    #[arg(default_value = "all", value_parser = ["all", "simulate_axis_table", "simulate_axis_sine", "floor", "floor_reciprocal"])]
+    run: String,
+    /// Runs of each loop, at least 1.
+    #[arg(default_value_t = 10, value_parser = clap::value_parser!(u32).range(1..))]
+    rounds: u32,
+    /// Simulated time of a run, s: positive, at most an hour.
+    #[arg(default_value_t = 1.0, value_parser = duration)]
+    duration: f64,
+}
+
+/// A simulated duration (s) from the command line: positive and at most an hour.
+fn duration(text: &str) -> Result<f64, String> {
+    let seconds: f64 = text.parse().map_err(|_| format!("not a number of seconds: {text}"))?;
+    if seconds > 0.0 && seconds <= 3600.0 {
+        Ok(seconds)
+    } else {
+        Err(format!("must be positive and at most 3600 s: {text}"))
+    }
+}
 
 /// Everything the loops read, built once.
-struct Loop {
+struct Loop<'a> {
     axis: Axis,
     pid: PidConfig<f64>,
     sensing: SensingConfig,
     sine: Sine<f64>,
-    table: Tabulated,
+    table: Tabulated<'a, f64>,
     positions: Vec<f64>,
     plant: Plant,
     /// Simulated time of a run, s.
@@ -49,7 +73,7 @@ struct Loop {
 }
 
 #[inline(never)]
-fn count_simulate_axis_table(l: &Loop, rounds: usize) -> f64 {
+fn count_simulate_axis_table(l: &Loop<'_>, rounds: usize) -> f64 {
     let mut sum = 0.0;
     for _ in 0..rounds {
         let pid = Pid::new(l.pid).unwrap();
@@ -61,7 +85,7 @@ fn count_simulate_axis_table(l: &Loop, rounds: usize) -> f64 {
 }
 
 #[inline(never)]
-fn count_simulate_axis_sine(l: &Loop, rounds: usize) -> f64 {
+fn count_simulate_axis_sine(l: &Loop<'_>, rounds: usize) -> f64 {
     let mut sum = 0.0;
     for _ in 0..rounds {
         let pid = Pid::new(l.pid).unwrap();
@@ -73,7 +97,7 @@ fn count_simulate_axis_sine(l: &Loop, rounds: usize) -> f64 {
 }
 
 #[inline(never)]
-fn count_floor(l: &Loop, rounds: usize) -> f64 {
+fn count_floor(l: &Loop<'_>, rounds: usize) -> f64 {
     let mut sum = 0.0;
     for _ in 0..rounds {
         sum +=
@@ -83,7 +107,7 @@ fn count_floor(l: &Loop, rounds: usize) -> f64 {
 }
 
 #[inline(never)]
-fn count_floor_reciprocal(l: &Loop, rounds: usize) -> f64 {
+fn count_floor_reciprocal(l: &Loop<'_>, rounds: usize) -> f64 {
     let mut sum = 0.0;
     for _ in 0..rounds {
         sum += axis_baseline::run::<true>(&l.plant, black_box(&l.positions), |_, _, _| ()).position;
@@ -102,12 +126,11 @@ fn cpu_time() -> Option<f64> {
 fn main() {
     let (axis, pid, sensing, sine) = axis_baseline::issue_15();
     let h = axis.actuator.period.seconds();
-    let mut args = std::env::args().skip(1);
-    let only = args.next();
-    let rounds = args.next().map_or(ROUNDS, |n| n.parse().expect("a count of rounds"));
-    let duration = args.next().map_or(1.0, |s| s.parse().expect("a duration in seconds"));
-    let table = Tabulated::of(&sine, h, duration);
-    let positions = table.positions();
+    let args = Args::parse();
+    let (rounds, duration) = (args.rounds as usize, args.duration);
+    let samples = tabulate(&sine, h, duration);
+    let table = Tabulated::new(h, &samples).expect("a tabulated sine is a valid table");
+    let positions = positions(&samples);
     let plant = Plant::of(&axis, &pid);
     let l = Loop { axis, pid, sensing, sine, table, positions, plant, duration };
     let counts: [(&str, Count); 4] = [
@@ -116,8 +139,7 @@ fn main() {
         ("floor", count_floor),
         ("floor_reciprocal", count_floor_reciprocal),
     ];
-    let chosen =
-        counts.iter().filter(|(name, _)| only.as_deref().is_none_or(|o| o == "all" || o == *name));
+    let chosen = counts.iter().filter(|(name, _)| args.run == "all" || args.run == *name);
     for (name, count) in chosen {
         let (wall, cpu) = (std::time::Instant::now(), cpu_time());
         let mean = count(&l, rounds) / rounds as f64;

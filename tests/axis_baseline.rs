@@ -5,8 +5,9 @@
 #[path = "../benches/common/axis_baseline.rs"]
 mod axis_baseline;
 
-use axis_baseline::{Plant, State, Tabulated};
+use axis_baseline::{Plant, State, positions, tabulate};
 use stiction::controllers::Pid;
+use stiction::trajectories::Tabulated;
 use stiction::{Axis, AxisRecord, simulate_axis};
 
 /// Each tick's state at its start and command, as bit patterns (so that `-0.0` and `0.0`
@@ -35,17 +36,18 @@ fn the_floor_is_simulate_axis_bit_for_bit() {
     let h = axis.actuator.period.seconds();
     let plant = Plant::of(&axis, &pid);
     for duration in [1.0, 3.0] {
-        let table = Tabulated::of(&sine, h, duration);
+        let samples = tabulate(&sine, h, duration);
+        let table = Tabulated::new(h, &samples).unwrap();
         let controller = Pid::new(pid).unwrap();
         let record = simulate_axis(&axis, &sensing, controller, &table, duration).unwrap();
-        assert_eq!(record.samples.len(), table.samples.len());
+        assert_eq!(record.samples.len(), samples.len());
         let expected = of_record(&record);
         // Along the sine itself: the same numbers (the table holds its samples).
         let controller = Pid::new(pid).unwrap();
         let along_sine = simulate_axis(&axis, &sensing, controller, &sine, duration).unwrap();
         assert_eq!(of_record(&along_sine), expected);
 
-        let floor = of_floor::<false>(&plant, &table.positions());
+        let floor = of_floor::<false>(&plant, &positions(&samples));
         assert_eq!(floor.len(), expected.len());
         for (k, (a, b)) in floor.iter().zip(&expected).enumerate() {
             assert_eq!(a, b, "tick {k}: floor {a:?}, simulate_axis {b:?} (bits)");
@@ -68,14 +70,15 @@ fn the_floor_is_simulate_axis_bit_for_bit() {
 fn a_different_floor_is_told_apart() {
     let (axis, pid, sensing, sine) = axis_baseline::issue_15();
     let h = axis.actuator.period.seconds();
-    let table = Tabulated::of(&sine, h, 1.0);
+    let samples = tabulate(&sine, h, 1.0);
+    let table = Tabulated::new(h, &samples).unwrap();
     let record = simulate_axis(&axis, &sensing, Pid::new(pid).unwrap(), &table, 1.0).unwrap();
     let expected = of_record(&record);
     let eleven = Axis {
         actuator: stiction::plants::ActuatorConfig { substeps: 11, ..axis.actuator },
         ..axis
     };
-    assert_ne!(of_floor::<false>(&Plant::of(&eleven, &pid), &table.positions()), expected);
-    let reciprocal = of_floor::<true>(&Plant::of(&axis, &pid), &table.positions());
+    assert_ne!(of_floor::<false>(&Plant::of(&eleven, &pid), &positions(&samples)), expected);
+    let reciprocal = of_floor::<true>(&Plant::of(&axis, &pid), &positions(&samples));
     assert_ne!(reciprocal, expected);
 }

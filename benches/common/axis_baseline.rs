@@ -50,45 +50,20 @@ pub fn issue_15() -> (Axis, PidConfig<f64>, SensingConfig, Sine<f64>) {
     (Axis { actuator, friction }, PidConfig::new(3000.0, 1.5e5, 15.0), sensing, sine)
 }
 
-/// The reference tabulated once per control period, as the Python package passes it
-/// (`python/src/simulate.rs`'s `Tabulated`, the same lookup): sample `k` holds from
-/// `(k - 1/2) h` to `(k + 1/2) h`, and the last one after the end.
-pub struct Tabulated {
-    /// The control period, s.
-    pub period: f64,
-    /// One sample per period from `t = 0`.
-    pub samples: Vec<Sample<f64>>,
+/// `path` sampled at `0, h, ..., duration` (s, `h` the `period`): one sample per control
+/// period, as the Python package passes a reference (a [`Tabulated`] of them replays it).
+pub fn tabulate(
+    path: &impl Trajectory<Scalar = f64, Point = f64>,
+    period: f64,
+    duration: f64,
+) -> Vec<Sample<f64>> {
+    let n = (duration / period).round() as usize + 1;
+    (0..n).map(|k| path.sample(k as f64 * period)).collect()
 }
 
-impl Tabulated {
-    /// `path` sampled at `0, h, ..., duration` (s).
-    pub fn of(
-        path: &impl Trajectory<Scalar = f64, Point = f64>,
-        period: f64,
-        duration: f64,
-    ) -> Self {
-        let n = (duration / period).round() as usize + 1;
-        Self { period, samples: (0..n).map(|k| path.sample(k as f64 * period)).collect() }
-    }
-
-    /// The reference positions, m.
-    pub fn positions(&self) -> Vec<f64> {
-        self.samples.iter().map(|s| s.position).collect()
-    }
-}
-
-impl Trajectory for Tabulated {
-    type Scalar = f64;
-    type Point = f64;
-
-    fn sample(&self, t: f64) -> Sample<f64> {
-        let k = (t / self.period).round() as usize;
-        self.samples[k.min(self.samples.len() - 1)]
-    }
-
-    fn duration(&self) -> Option<f64> {
-        Some((self.samples.len() - 1) as f64 * self.period)
-    }
+/// The positions of `samples`, m.
+pub fn positions(samples: &[Sample<f64>]) -> Vec<f64> {
+    samples.iter().map(|s| s.position).collect()
 }
 
 /// The constants of the loop, all taken from the axis and the PID's configuration.

@@ -9,7 +9,7 @@ use stiction::controllers::{Controller, ErrorKind};
 use stiction::plants::{
     ActuatorConfig, ConfigError, PositionSensorConfig, VelocityEstimatorConfig, VelocityFilter,
 };
-use stiction::trajectories::{Sample, Trajectory};
+use stiction::trajectories::{Sample, Tabulated, Trajectory};
 use stiction::{AXIS_CSV_HEADER, Axis, AxisRecord, SensingConfig, simulate_axis};
 
 use crate::compensation::{PyCompensated, PySlotineLi};
@@ -17,28 +17,6 @@ use crate::controller::{Law, PyPid};
 use crate::convert::from_py;
 use crate::errors::{from_config, to_py};
 use crate::friction;
-
-/// A reference sampled once per control period: sample `k` holds from `(k - 1/2) h` to
-/// `(k + 1/2) h`, and the last one after the end.
-struct Tabulated {
-    period: f64,
-    samples: Vec<Sample<f64>>,
-}
-
-impl Trajectory for Tabulated {
-    type Scalar = f64;
-    type Point = f64;
-
-    fn sample(&self, t: f64) -> Sample<f64> {
-        // `as` saturates: a negative time is sample 0, a late one the last.
-        let k = (t / self.period).round() as usize;
-        self.samples[k.min(self.samples.len() - 1)]
-    }
-
-    fn duration(&self) -> Option<f64> {
-        Some((self.samples.len() - 1) as f64 * self.period)
-    }
-}
 
 /// The file form of a drive's sensing: `position` (a position sensor) and `velocity` (the
 /// velocity estimate, at the actuator's period).
@@ -97,7 +75,7 @@ fn run<C: Controller<f64> + Send>(
     mut controller: C,
     axis: &Axis,
     sensing: &SensingConfig,
-    path: &Tabulated,
+    path: &Tabulated<'_, f64>,
 ) -> PyResult<AxisRecord> {
     controller.reset();
     let duration = path.duration().unwrap_or(0.0);
@@ -151,7 +129,7 @@ pub fn simulate<'py>(
         reference_velocity.as_ref(),
         reference_acceleration.as_ref(),
     )?;
-    let path = Tabulated { period: actuator.period.seconds(), samples };
+    let path = Tabulated::new(actuator.period.seconds(), &samples).map_err(from_config)?;
     // Each law runs its own monomorphic loop.
     let record = if let Ok(pid) = controller.cast::<PyPid>() {
         match pid.borrow().law {

@@ -15,6 +15,7 @@
 //! | [`Profile`] | scalar | time-optimal trapezoidal-velocity or jerk-limited S-curve move |
 //! | [`Synchronized`] | `SVector<N>` | `N` profiles stretched to arrive together |
 //! | [`Sequence`] | scalar or `SVector` | moves and dwells, joined continuously |
+//! | [`Tabulated`] | scalar or `SVector` | samples given at a fixed period (computed elsewhere or recorded) |
 //!
 //! The paper (Section 6) computes the trajectory and the kinematics every 8 ms and controls
 //! every 1 ms. The streaming interpolators of [`interpolate`] ([`LinearInterpolator`],
@@ -82,6 +83,7 @@ mod scalar;
 mod sequence;
 mod sine;
 mod sync;
+mod tabulated;
 mod trajectory;
 
 pub use circle::{Circle, CircleBuilder};
@@ -96,6 +98,7 @@ pub use sequence::{Sequence, Shape};
 pub use sine::{Sine, SineBuilder};
 pub use stiction_core::{ConfigError, ErrorKind, Period, Real};
 pub use sync::Synchronized;
+pub use tabulated::Tabulated;
 pub use trajectory::{Reversals, Trajectory};
 
 /// The README's examples, compiled and run as doc tests (the crate documentation above is the
