@@ -3,7 +3,7 @@
 //! `PidConfig::new(3000, 1.5e5, 15)` at 1 kHz, 10 Heun sub-steps per period with exact
 //! stick-slip, the Stribeck map `StribeckConfig::paper(0.4)`, an ideal sensor and the backward
 //! difference, along a 1.5 mm, 1 Hz sine (no ramp); 1 s simulated. Criterion's throughput is in
-//! simulated milliseconds per second of CPU.
+//! simulated milliseconds per second.
 //!
 //! - `simulate_axis_table_1s`: [`simulate_axis`] along the sine tabulated once per period, as
 //!   `stiction.simulate` passes the numpy arrays (without the conversion to and from numpy);

@@ -23,10 +23,11 @@ use std::hint::black_box;
 
 use stiction::controllers::{Pid, PidConfig};
 use stiction::trajectories::Sine;
-use stiction::{Axis, SensingConfig, simulate_axis};
+use stiction::{Axis, Rates, SensingConfig, simulate_axis};
 
 #[path = "../benches/common/axis_baseline.rs"]
 mod axis_baseline;
+mod common;
 use axis_baseline::{Plant, positions, tabulate};
 use clap::Parser;
 use stiction::trajectories::Tabulated;
@@ -44,18 +45,20 @@ struct Args {
     /// Runs of each loop, at least 1.
     #[arg(default_value_t = 10, value_parser = clap::value_parser!(u32).range(1..))]
     rounds: u32,
-    /// Simulated time of a run, s: positive, at most an hour.
+    /// Simulated time of a run, s: positive, at most 600 (the longest record, 600,000 periods).
     #[arg(default_value_t = 1.0, value_parser = duration)]
     duration: f64,
 }
 
-/// A simulated duration (s) from the command line: positive and at most an hour.
+/// A simulated duration (s) from the command line: positive and at most what a record holds
+/// ([`Rates::MAX_TICKS`] periods of 1 ms).
 fn duration(text: &str) -> Result<f64, String> {
     let seconds: f64 = text.parse().map_err(|_| format!("not a number of seconds: {text}"))?;
-    if seconds > 0.0 && seconds <= 3600.0 {
+    let longest = Rates::MAX_TICKS as f64 * 1e-3;
+    if seconds > 0.0 && seconds <= longest {
         Ok(seconds)
     } else {
-        Err(format!("must be positive and at most 3600 s: {text}"))
+        Err(format!("must be positive and at most {longest} s: {text}"))
     }
 }
 
@@ -123,10 +126,14 @@ fn cpu_time() -> Option<f64> {
     Some(nanoseconds * 1e-9)
 }
 
-fn main() {
+fn main() -> std::process::ExitCode {
+    common::main_with(run)
+}
+
+fn run() -> Result<(), Box<dyn std::error::Error>> {
     let (axis, pid, sensing, sine) = axis_baseline::issue_15();
     let h = axis.actuator.period.seconds();
-    let args = Args::parse();
+    let args = common::parse::<Args>()?.args;
     let (rounds, duration) = (args.rounds as usize, args.duration);
     let samples = tabulate(&sine, h, duration);
     let table = Tabulated::new(h, &samples).expect("a tabulated sine is a valid table");
@@ -151,4 +158,5 @@ fn main() {
              final position {mean:.6e} m"
         );
     }
+    Ok(())
 }

@@ -18,14 +18,20 @@ fn scratch(name: &str) -> PathBuf {
     folder
 }
 
-/// Asserts that `example args` failed with one error line that names `option`.
+/// Asserts that `example args` failed with one error line that names `option` (an `--out`
+/// folder of its own added, for the examples that write).
 fn assert_rejected(example: &str, args: &[&str], option: &str) -> String {
     let out = scratch(example);
     let mut all: Vec<&str> = args.to_vec();
     if !args.contains(&"--out") {
         all.extend(["--out", out.to_str().expect("UTF-8 path")]);
     }
-    let outcome = run(example, &all);
+    assert_rejected_as_given(example, &all, option)
+}
+
+/// [`assert_rejected`] with the arguments exactly as given.
+fn assert_rejected_as_given(example: &str, args: &[&str], option: &str) -> String {
+    let outcome = run(example, args);
     let context = format!("{example} {args:?}: stderr {:?}", outcome.stderr);
     assert!(!outcome.status.success(), "{context}: exit 0 with stdout {:?}", outcome.stdout);
     assert!(!outcome.stderr.contains("panicked"), "{context}");
@@ -127,6 +133,11 @@ fn the_other_examples_reject_bad_options() {
     assert_rejected("integrator_outputs", &["--joint", "6"], "--joint");
     assert_rejected("integrator_outputs", &["--coulomb", "-1"], "--coulomb");
     assert_rejected("integrator_outputs", &["--coulomb", "3"], "--coulomb");
+    // The profiling driver's positional arguments, named as clap names them.
+    assert_rejected_as_given("axis_counts", &["flor"], "[RUN]");
+    assert_rejected_as_given("axis_counts", &["floor", "0"], "[ROUNDS]");
+    assert_rejected_as_given("axis_counts", &["floor", "1", "700"], "[DURATION]");
+    assert_rejected_as_given("axis_counts", &["floor", "1", "nan"], "[DURATION]");
 }
 
 #[test]

@@ -57,7 +57,8 @@ pub fn tabulate(
     period: f64,
     duration: f64,
 ) -> Vec<Sample<f64>> {
-    let n = (duration / period).round() as usize + 1;
+    // As `simulate_axis` counts its ticks (1e-9 of a period absorbs the division's rounding).
+    let n = (duration / period + 1e-9).floor() as usize + 1;
     (0..n).map(|k| path.sample(k as f64 * period)).collect()
 }
 

@@ -368,7 +368,7 @@ impl<T: Real, R> PidState<T, R> {
 ///   turn into a select on the chain; and the filter's state is read by a load of its own, not
 ///   as half of a 16-byte load spanning two separately stored fields, which the processor cannot
 ///   forward from its store buffer. Measured by the crate's criterion bench on x86-64 (AMD
-///   EPYC), the two took a full step from 21.4 ns to 7.5 ns (the `pid` crate's: 6.9 ns) for 20
+///   EPYC), the two took a full step from 21.4 ns to 7.5 ns (the `pid` crate's: 6.8 ns) for 20
 ///   fewer instructions: the chain's latency, not the count, was the cost; with the
 ///   command's sum tested once (above) it is 6.3 ns and 106 instructions.
 ///
@@ -653,8 +653,9 @@ impl<T: Real, R: IntegratorReversal<T>> Pid<T, R> {
     }
 
     /// The integral term used this sample, the integrator state to keep for the next one, and
-    /// the command when the terms' sum lies inside the output limits (`None` outside, or in
-    /// manual mode). `others` holds the other terms (its integral is ignored).
+    /// the terms' sum when it lies inside the output limits (`None` outside, or in manual mode;
+    /// infinite on an unbounded side, which the caller tests). `others` holds the other terms
+    /// (its integral is ignored).
     #[inline]
     fn integrate(&self, start: T, error: T, others: &Terms<T>) -> (T, T, Option<T>) {
         let limits = &self.config.integrator_limits;
@@ -670,8 +671,8 @@ impl<T: Real, R: IntegratorReversal<T>> Pid<T, R> {
         // Within the output limits there is no excess, and every anti-windup keeps the
         // candidate. A branch to a call, which the compiler cannot turn into a select: while
         // the output is unsaturated the integrator's dependency from sample to sample is then
-        // its sum and clamp alone, not the excess and its tracking too (measured: a full step
-        // took 21 ns with the select, the chain's latency; see "Cost of a step").
+        // its sum and clamp alone, not the excess and its tracking too (with the filter's split
+        // load, a full step took 21.4 ns, the chain's latency; see "Cost of a step").
         if self.config.output_limits.contains(unlimited) {
             (candidate, candidate, Some(unlimited))
         } else {

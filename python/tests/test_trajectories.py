@@ -196,6 +196,8 @@ def minimum_jerk(t, x0, x1, duration):
 
 
 def assert_samples(sample, expected, scale):
+    # The same polynomial evaluated in another order (Horner in Rust, powers here): a few
+    # roundings of values of size `scale` each, far below 1e-13 of it.
     for key, value in zip(("position", "velocity", "acceleration"), expected):
         np.testing.assert_allclose(sample[key], value, rtol=0, atol=1e-13 * scale[key])
 
@@ -209,6 +211,7 @@ def test_a_cubic_is_the_hermite_interpolant():
     assert_samples(move.sample(t), cubic_hermite(t, x0, v0, x1, v1, duration), scale)
     # Outside the move it coasts with its end velocity.
     after = move.sample([duration + 0.1])
+    # One multiplication and one addition each side, in different orders: a few ulps.
     np.testing.assert_allclose(after["position"], [x1 + v1 * 0.1], rtol=1e-14)
     assert after["velocity"][0] == v1 and after["acceleration"][0] == 0.0
     before = move.sample(-0.1)
@@ -257,6 +260,7 @@ def test_a_quintic_matches_the_linear_system_of_its_end_states():
     )
     # The rates left out of a state are zero.
     rest = stiction.Polynomial.quintic({"position_m": 0.0}, {"position_m": 2e-3}, 0.5)
+    # Positions of 2e-3 m: a few roundings of 4e-19 m each, well inside 1e-17 m.
     np.testing.assert_allclose(
         rest.sample(t)["position"], minimum_jerk(t, 0.0, 2e-3, 0.5)[0], rtol=0, atol=1e-17
     )
@@ -356,6 +360,8 @@ def test_synchronized_axes_arrive_together_with_the_slowest():
     assert s["position"].shape == (301, 3)
     for i, (a, b, limits) in enumerate(zip(START_3, END_3, LIMITS_3)):
         axis = stiction.Profile(start_m=a, end_m=b, limits=limits, duration_s=slowest).sample(t)
+        # The same stretched profile, sampled through the synchronised move: values up to 2
+        # (m, m/s, m/s^2) agree to a few roundings of 2.2e-16 each, inside 1e-15.
         for key in ("position", "velocity", "acceleration"):
             np.testing.assert_allclose(s[key][:, i], axis[key], rtol=0, atol=1e-15)
     # A prescribed duration stretches every axis to it.

@@ -100,6 +100,7 @@ impl<C: Controller<f64>> Servo<C> {
     /// controller's general law makes it large), whose frame and returned pair went through
     /// memory every tick: 1.1 % of that loop's instructions on issue 15's axis
     /// (`examples/axis_counts.rs`), about 2 % of its time.
+    #[inline(always)]
     pub fn control(
         &mut self,
         position: f64,

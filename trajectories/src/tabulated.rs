@@ -1,6 +1,5 @@
 //! A reference given as samples at a fixed period.
 
-use crate::error::finite;
 use crate::{ConfigError, ErrorKind, Sample, Scalar, Trajectory, Value};
 use stiction_core::validate::positive;
 
@@ -37,7 +36,7 @@ impl<'a, P: Value> Tabulated<'a, P> {
     /// ([`ErrorKind::TooSmall`] naming `samples`), or a sample with a value that is not finite
     /// (naming `samples`).
     pub fn new(period: P::Scalar, samples: &'a [Sample<P>]) -> Result<Self, ConfigError> {
-        let period = finite("period", positive("period", period)?)?;
+        let period = positive("period", period)?;
         if samples.is_empty() {
             return Err(ConfigError::new("samples", ErrorKind::TooSmall { minimum: 1.0 }));
         }
