@@ -1,6 +1,7 @@
 //! Property tests of the PID (and so of the reversed PID, which shares its code), f32 and f64:
-//! linear when no limit is active, output within its limits, integrator bounded under a saturated
-//! actuator for each anti-windup mode, no bump on a gain change, f32 agreeing with f64.
+//! linear when no limit is active, output within its limits, clamping anti-windup holding exactly
+//! when the command would saturate, integrator bounded under a saturated actuator for each
+//! anti-windup mode, no bump on a gain change, f32 agreeing with f64.
 
 use proptest::prelude::*;
 use stiction_controllers::*;
@@ -103,6 +104,50 @@ macro_rules! pid_suite {
                 f64::from(m)
             }
 
+            /// Steps a clamping PID of `c` through `inputs`, checking each sample's integral
+            /// against the rule read off its output: held (at its start) exactly when the command's
+            /// own sum (`P + I + D + F`, in that order) with the candidate integral lies beyond
+            /// the output limits and the candidate pushes further out. The anti-windup thus acts
+            /// exactly when the command would saturate. Returns how many samples were held.
+            fn clamping_rule(
+                c: &PidConfig<T>,
+                inputs: &[(Reference<T>, Measurement<T>)],
+            ) -> Result<usize, TestCaseError> {
+                let mut pid = Pid::new(*c).unwrap();
+                let h = t(1e-3);
+                let period = Period::new(h).unwrap();
+                let mut held_samples = 0;
+                for (r, m) in inputs {
+                    let start = pid.integral();
+                    let error = r.position - m.position;
+                    let candidate = c.integrator_limits.clamp(start + c.gains.ki * error * h);
+                    let out = pid.step(r, m, period);
+                    let unlimited = Terms { integral: candidate, ..out.terms }.sum();
+                    let excess = unlimited - c.output_limits.clamp(unlimited);
+                    let held = excess * (candidate - start) > 0.0;
+                    held_samples += usize::from(held);
+                    // Bit for bit: the same operations on the same values.
+                    prop_assert_eq!(pid.integral(), if held { start } else { candidate });
+                    prop_assert_eq!(out.terms.integral, pid.integral());
+                }
+                Ok(held_samples)
+            }
+
+            /// The rule's check is not vacuous: a constant error that saturates the output holds
+            /// the integrator on some samples and not on others (it integrates until the command
+            /// saturates, then stops).
+            #[test]
+            fn clamping_rule_sees_both_cases() {
+                let c = PidConfig {
+                    output_limits: Limits::symmetric(t(0.5)).unwrap(),
+                    anti_windup: AntiWindup::Clamping,
+                    ..PidConfig::new(t(100.0), t(1e4), t(0.0))
+                };
+                let sample = (Reference::setpoint(t(1e-3)), Measurement::new(t(0.0), t(0.0)));
+                let held = clamping_rule(&c, &[sample; 200]).unwrap();
+                assert!(held > 0 && held < 200, "held {held} of 200");
+            }
+
             proptest! {
                 #![proptest_config(ProptestConfig::with_cases(128))]
 
@@ -155,6 +200,26 @@ macro_rules! pid_suite {
                         let out = l.step(&r, &m, h);
                         prop_assert!(out.command >= t(lo) && out.command <= t(lo + width));
                     }
+                }
+
+                /// Clamping anti-windup holds the integrator on exactly the samples whose command,
+                /// with the integral the sample would reach, lies beyond the output limits with an
+                /// increment that pushes further out (see `clamping_rule`).
+                #[test]
+                fn clamping_holds_exactly_when_the_command_would_saturate(
+                    (c, _) in linear_config(),
+                    s in samples(60),
+                    umax in 0.01..1.0f64,
+                    ilim in 0.5..5.0f64,
+                ) {
+                    let c = PidConfig {
+                        output_limits: Limits::symmetric(umax).unwrap(),
+                        integrator_limits: Limits::symmetric(ilim).unwrap(),
+                        anti_windup: AntiWindup::Clamping,
+                        ..c
+                    };
+                    let inputs: Vec<_> = s.iter().map(|s| input(s, 1.0)).collect();
+                    clamping_rule(&config(&c), &inputs)?;
                 }
 
                 /// The actuator is saturated and the axis cannot move: a constant error for 2 s.
