@@ -30,7 +30,7 @@ mod axis_baseline;
 mod common;
 use axis_baseline::{Plant, positions, tabulate};
 use clap::Parser;
-use stiction::trajectories::Tabulated;
+use stiction::trajectories::{Tabulated, Trajectory};
 
 /// A loop's counting function: its rounds' summed final positions.
 type Count = fn(&Loop<'_>, usize) -> f64;
@@ -75,47 +75,43 @@ struct Loop<'a> {
     duration: f64,
 }
 
+/// Runs `run` `rounds` times, summing what each returns (its final position), so that the
+/// work is observable.
+#[inline(always)]
+fn sum_rounds(rounds: usize, mut run: impl FnMut() -> f64) -> f64 {
+    (0..rounds).fold(0.0, |sum, _| sum + run())
+}
+
+/// One run of `simulate_axis` along `path`: its final position.
+#[inline(always)]
+fn simulate(l: &Loop<'_>, path: &impl Trajectory<Scalar = f64, Point = f64>) -> f64 {
+    let pid = Pid::new(l.pid).unwrap();
+    let record = simulate_axis(&l.axis, &l.sensing, pid, black_box(path), l.duration).unwrap();
+    black_box(record).samples.last().map_or(0.0, |s| s.position)
+}
+
 #[inline(never)]
 fn count_simulate_axis_table(l: &Loop<'_>, rounds: usize) -> f64 {
-    let mut sum = 0.0;
-    for _ in 0..rounds {
-        let pid = Pid::new(l.pid).unwrap();
-        let record =
-            simulate_axis(&l.axis, &l.sensing, pid, black_box(&l.table), l.duration).unwrap();
-        sum += black_box(record).samples.last().map_or(0.0, |s| s.position);
-    }
-    sum
+    sum_rounds(rounds, || simulate(l, &l.table))
 }
 
 #[inline(never)]
 fn count_simulate_axis_sine(l: &Loop<'_>, rounds: usize) -> f64 {
-    let mut sum = 0.0;
-    for _ in 0..rounds {
-        let pid = Pid::new(l.pid).unwrap();
-        let record =
-            simulate_axis(&l.axis, &l.sensing, pid, black_box(&l.sine), l.duration).unwrap();
-        sum += black_box(record).samples.last().map_or(0.0, |s| s.position);
-    }
-    sum
+    sum_rounds(rounds, || simulate(l, &l.sine))
 }
 
 #[inline(never)]
 fn count_floor(l: &Loop<'_>, rounds: usize) -> f64 {
-    let mut sum = 0.0;
-    for _ in 0..rounds {
-        sum +=
-            axis_baseline::run::<false>(&l.plant, black_box(&l.positions), |_, _, _| ()).position;
-    }
-    sum
+    sum_rounds(rounds, || {
+        axis_baseline::run::<false>(&l.plant, black_box(&l.positions), |_, _, _| ()).position
+    })
 }
 
 #[inline(never)]
 fn count_floor_reciprocal(l: &Loop<'_>, rounds: usize) -> f64 {
-    let mut sum = 0.0;
-    for _ in 0..rounds {
-        sum += axis_baseline::run::<true>(&l.plant, black_box(&l.positions), |_, _, _| ()).position;
-    }
-    sum
+    sum_rounds(rounds, || {
+        axis_baseline::run::<true>(&l.plant, black_box(&l.positions), |_, _, _| ()).position
+    })
 }
 
 /// The thread's time on a CPU so far (s), which a loaded machine disturbs less than the
@@ -152,9 +148,15 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
         let mean = count(&l, rounds) / rounds as f64;
         let per_run = |seconds: f64| seconds / rounds as f64 / duration * 1e6;
         let wall = per_run(wall.elapsed().as_secs_f64());
-        let cpu = cpu.zip(cpu_time()).map_or(f64::NAN, |(a, b)| per_run(b - a));
+        // The kernel accounts CPU time in scheduler ticks (milliseconds): a shorter span reads
+        // as zero or one tick, so it is only reported over a tenth of a second or more.
+        let cpu = match cpu.zip(cpu_time()) {
+            Some((a, b)) if b - a >= 0.1 => format!("{:.1} us of CPU", per_run(b - a)),
+            Some(_) => "too short a run to read its CPU time: give more rounds".to_owned(),
+            None => "no CPU time on this system".to_owned(),
+        };
         println!(
-            "{name}: {cpu:.1} us of CPU ({wall:.1} us of wall-clock time) per simulated second, \
+            "{name}: {wall:.1} us of wall-clock time per simulated second ({cpu}), \
              final position {mean:.6e} m"
         );
     }

@@ -172,22 +172,35 @@ macro_rules! generator_methods {
     };
 }
 
+/// `path_duration` and `sample_at` (what [`generator_methods`] calls) for a class that holds
+/// one generator in `$field`, sampled by `$sampler` (`sample_scalar` or `sample_vector`).
+macro_rules! sampled_by {
+    ($class:ident, $field:ident, $sampler:ident) => {
+        impl $class {
+            fn path_duration(&self) -> Option<f64> {
+                self.$field.duration()
+            }
+
+            fn sample_at<'py>(
+                &self,
+                py: Python<'py>,
+                t: &ArrayViewD<'_, f64>,
+            ) -> PyResult<Bound<'py, PyDict>> {
+                $sampler(py, &self.$field, t)
+            }
+        }
+    };
+}
+
+sampled_by!(PySine, sine, sample_scalar);
+sampled_by!(PyCircle, circle, sample_vector);
+sampled_by!(PyProfile, profile, sample_scalar);
+sampled_by!(PyPolynomial, polynomial, sample_scalar);
+
 impl PySine {
     fn build(builder: SineBuilder<f64>) -> PyResult<Self> {
         let sine = builder.build().map_err(from_config)?;
         Ok(Self { builder, sine })
-    }
-
-    fn path_duration(&self) -> Option<f64> {
-        self.sine.duration()
-    }
-
-    fn sample_at<'py>(
-        &self,
-        py: Python<'py>,
-        t: &ArrayViewD<'_, f64>,
-    ) -> PyResult<Bound<'py, PyDict>> {
-        sample_scalar(py, &self.sine, t)
     }
 }
 
@@ -195,18 +208,6 @@ impl PyCircle {
     fn build(builder: CircleBuilder<f64>) -> PyResult<Self> {
         let circle = builder.build().map_err(from_config)?;
         Ok(Self { builder, circle })
-    }
-
-    fn path_duration(&self) -> Option<f64> {
-        self.circle.duration()
-    }
-
-    fn sample_at<'py>(
-        &self,
-        py: Python<'py>,
-        t: &ArrayViewD<'_, f64>,
-    ) -> PyResult<Bound<'py, PyDict>> {
-        sample_vector(py, &self.circle, t)
     }
 }
 
@@ -217,18 +218,6 @@ impl PyProfile {
             Some(d) => Profile::with_duration(file.start_m, file.end_m, file.limits, d),
         };
         Ok(Self { file, profile: profile.map_err(from_config)? })
-    }
-
-    fn path_duration(&self) -> Option<f64> {
-        self.profile.duration()
-    }
-
-    fn sample_at<'py>(
-        &self,
-        py: Python<'py>,
-        t: &ArrayViewD<'_, f64>,
-    ) -> PyResult<Bound<'py, PyDict>> {
-        sample_scalar(py, &self.profile, t)
     }
 }
 
@@ -304,18 +293,6 @@ impl PyPolynomial {
             }
         };
         Ok(Self { file, polynomial: polynomial.map_err(from_config)? })
-    }
-
-    fn path_duration(&self) -> Option<f64> {
-        self.polynomial.duration()
-    }
-
-    fn sample_at<'py>(
-        &self,
-        py: Python<'py>,
-        t: &ArrayViewD<'_, f64>,
-    ) -> PyResult<Bound<'py, PyDict>> {
-        sample_scalar(py, &self.polynomial, t)
     }
 }
 
