@@ -78,7 +78,7 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
         ..MethodComparison::paper()
     };
     common::check_out(&args.out)?;
-    let cases = comparison.cases().map_err(explain)?;
+    let cases = comparison.cases();
 
     let start = Instant::now();
     let progress = ProgressBar::new(cases.len() as u64).with_style(ProgressStyle::with_template(
@@ -159,7 +159,7 @@ fn followed(changes: &common::Changes, results: &[CaseResult]) -> Result<(), com
         "the plate did not follow the {} path under {} with {} friction, {}{others}",
         c.path.label(),
         common::method_name(c.method),
-        friction_label(c.friction),
+        c.friction.label(),
         c.condition.label()
     );
     changes.followed(&run, &first.following)
@@ -271,7 +271,7 @@ fn markdown_table(results: &[CaseResult], methods: &[Method]) -> String {
             table,
             "\n| {} | {} | {} |",
             c.path.label(),
-            friction_label(c.friction),
+            c.friction.label(),
             c.condition.label()
         );
         let best = methods
@@ -293,15 +293,6 @@ fn markdown_table(results: &[CaseResult], methods: &[Method]) -> String {
         }
     }
     table
-}
-
-fn friction_label(kind: stiction::FrictionKind) -> &'static str {
-    match kind {
-        stiction::FrictionKind::Coulomb => "Coulomb",
-        stiction::FrictionKind::Stribeck => "Stribeck",
-        stiction::FrictionKind::Karnopp => "Stribeck + Karnopp",
-        stiction::FrictionKind::LuGre => "LuGre",
-    }
 }
 
 fn csv_table(results: &[CaseResult]) -> String {
@@ -416,9 +407,7 @@ fn draw_panel<B: DrawingBackend>(
         .map_err(error)?;
     let labels: Vec<String> = rows
         .iter()
-        .map(|r| {
-            format!("{} {}", short_friction(r.case.friction), short_condition(r.case.condition))
-        })
+        .map(|r| format!("{} {}", r.case.friction.name(), short_condition(r.case.condition)))
         .collect();
     chart
         .configure_mesh()
@@ -466,14 +455,5 @@ fn short_condition(condition: stiction::Condition) -> &'static str {
         stiction::Condition::FrictionHigh => "+50%",
         stiction::Condition::FrictionLow => "-50%",
         stiction::Condition::Sensor => "sensor",
-    }
-}
-
-fn short_friction(kind: stiction::FrictionKind) -> &'static str {
-    match kind {
-        stiction::FrictionKind::Coulomb => "Coulomb",
-        stiction::FrictionKind::Stribeck => "Stribeck",
-        stiction::FrictionKind::Karnopp => "Karnopp",
-        stiction::FrictionKind::LuGre => "LuGre",
     }
 }

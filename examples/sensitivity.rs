@@ -93,7 +93,7 @@ fn variations(
         // band, LuGre's bristles) refuses a base of 0 N, named as the `--coulomb` it is.
         let level = base.axis.coulomb();
         let scenario = base.with_friction(friction, level).map_err(common::explain)?;
-        rows.push((format!("model {friction:?}"), scenario));
+        rows.push((format!("model {}", friction.name()), scenario));
     }
     for period in [0.5, 1.0, 2.0, 4.0] {
         rows.push((

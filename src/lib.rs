@@ -45,8 +45,8 @@ pub use error::Error;
 pub use measured_log::{LogColumns, LogError, MeasuredLog};
 pub use paper::{
     Case, CaseResult, CircleRun, CircleScenario, Comparison, Condition, EstimateRun,
-    EstimateScenario, FrictionKind, Method, MethodComparison, MethodDesign, NominalFriction,
-    PathKind, PointToPoint, tuning,
+    EstimateScenario, Method, MethodComparison, MethodDesign, NominalFriction, PathKind,
+    PointToPoint, tuning,
 };
 pub use setup::Setup;
 #[cfg(feature = "figures")]
@@ -57,6 +57,7 @@ pub use simulation::{
     Record, Recording, SensingConfig, Servo, Tick, Travel, angular_distance, distance_to_multiple,
     peak_angles, radial_errors, simulate_axis, time_series_header, write_time_series,
 };
+pub use stiction_plants::FrictionKind;
 
 /// The README's Rust examples, compiled and run as doc tests.
 #[doc = include_str!("../README.md")]

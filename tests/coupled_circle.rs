@@ -211,12 +211,12 @@ fn the_manipulator_slotine_li_runs_on_the_coupled_plant_only() {
 #[test]
 fn the_comparison_on_the_coupled_plant_takes_the_static_maps() {
     let comparison = MethodComparison { circle: coupled(), ..MethodComparison::paper() };
-    let frictions = comparison.frictions().unwrap();
+    let frictions = comparison.frictions();
     assert_eq!(frictions, [FrictionKind::Coulomb, FrictionKind::Stribeck]);
     let mut methods = Method::ALL.to_vec();
     methods.push(Method::ManipulatorSlotineLi);
     assert_eq!(comparison.methods(), methods);
-    assert_eq!(comparison.cases().unwrap().len(), 2 * 2 * 4 * methods.len());
+    assert_eq!(comparison.cases().len(), 2 * 2 * 4 * methods.len());
     let case = |friction, method| Case {
         path: PathKind::Circle,
         friction,

@@ -21,9 +21,9 @@ use stiction::{
 
 #[test]
 fn the_matrix_holds_every_case_once() {
-    let cases = MethodComparison::paper().cases().unwrap();
+    let cases = MethodComparison::paper().cases();
     let distinct: HashSet<String> = cases.iter().map(|c| format!("{c:?}")).collect();
-    assert_eq!(cases.len(), 2 * 3 * 4 * 7);
+    assert_eq!(cases.len(), 2 * 4 * 4 * 7); // paths x frictions x conditions x methods
     assert_eq!(distinct.len(), cases.len());
 }
 

@@ -21,7 +21,7 @@ fn sensing() -> SensingConfig {
 
 #[test]
 fn a_sine_is_tracked_and_written_with_units() {
-    let axis = FrictionKind::Stribeck.axis(0.4).unwrap();
+    let axis = stiction::paper::axis(FrictionKind::Stribeck, 0.4).unwrap();
     let pid = Pid::new(paper_design().pid_config(3.0)).unwrap();
     let sine = Sine::builder(1.5e-3, 1.0).build().unwrap();
     let record = simulate_axis(&axis, &sensing(), pid, &sine, 2.0).unwrap();
@@ -44,7 +44,7 @@ fn a_sine_is_tracked_and_written_with_units() {
 
 #[test]
 fn a_run_too_long_to_record_is_refused() {
-    let axis = FrictionKind::Coulomb.axis(0.4).unwrap();
+    let axis = stiction::paper::axis(FrictionKind::Coulomb, 0.4).unwrap();
     let pid = Pid::new(paper_design().pid_config(3.0)).unwrap();
     let sine = Sine::builder(1.5e-3, 1.0).build().unwrap();
     for duration in [-1.0, f64::NAN, 1e9] {

@@ -101,7 +101,7 @@ pub fn estimate(py: Python<'_>, coulomb_n: f64) -> PyResult<Bound<'_, PyDict>> {
 /// items the keywords of `comparison_case`.
 #[pyfunction]
 pub fn comparison_cases(py: Python<'_>) -> PyResult<Bound<'_, PyAny>> {
-    let cases = MethodComparison::paper().cases().map_err(to_py)?;
+    let cases = MethodComparison::paper().cases();
     to_py_value(py, &cases)
 }
 
@@ -118,7 +118,7 @@ pub fn comparison_case<'py>(
     method: &str,
 ) -> PyResult<Bound<'py, PyAny>> {
     let comparison = MethodComparison::paper();
-    let cases = comparison.cases().map_err(to_py)?;
+    let cases = comparison.cases();
     let wanted =
         json!({ "path": path, "friction": friction, "condition": condition, "method": method });
     let named = |case: &Case| serde_json::to_value(case).ok();

@@ -102,7 +102,7 @@ def comparison_table():
 def test_the_method_comparison_is_the_rust_one():
     names = {
         "path": {"circle": "circle", "point-to-point": "point-to-point"},
-        "friction": {"Coulomb": "coulomb", "Stribeck + Karnopp": "karnopp", "LuGre": "lu-gre"},
+        "friction": {"Coulomb": "coulomb", "Stribeck + Karnopp": "karnopp", "LuGre": "lugre", "GMS": "gms"},
         "condition": {
             "nominal": "nominal",
             "friction +50%": "friction-high",
@@ -121,7 +121,7 @@ def test_the_method_comparison_is_the_rust_one():
     ]
     table = comparison_table()
     cases = stiction.comparison_cases()
-    assert len(table) * len(methods) == len(cases) == 168
+    assert len(table) * len(methods) == len(cases) == 224
     for path, friction, condition, *cells in table:
         case = {
             "path": names["path"][path],

@@ -21,8 +21,9 @@ use serde::Serialize;
 use stiction_kinematics::{ParallelMechanism, ThreePrps, ThreePrpsParams};
 use stiction_trajectories::{Sequence, Shape, Trajectory};
 
-use super::friction::scaled;
-use super::{CircleScenario, FrictionKind, Method, MethodDesign, constants as paper};
+use stiction_plants::FrictionKind;
+
+use super::{CircleScenario, Method, MethodDesign, constants as paper};
 use crate::Error;
 use crate::dynamics::Dynamics;
 use crate::simulation::Axis;
@@ -194,7 +195,7 @@ pub struct CaseResult {
 /// ```
 /// use stiction::{Case, Condition, FrictionKind, Method, MethodComparison, PathKind};
 /// let comparison = MethodComparison::paper();
-/// assert_eq!(comparison.cases()?.len(), 168);
+/// assert_eq!(comparison.cases().len(), 224);
 /// let case = |method| Case {
 ///     path: PathKind::Circle,
 ///     friction: FrictionKind::Coulomb,
@@ -226,9 +227,10 @@ pub struct MethodComparison {
 }
 
 impl MethodComparison {
-    /// The friction models compared: Coulomb, the Stribeck map with Karnopp sticking, LuGre.
-    pub const FRICTIONS: [FrictionKind; 3] =
-        [FrictionKind::Coulomb, FrictionKind::Karnopp, FrictionKind::LuGre];
+    /// The friction models compared: Coulomb, the Stribeck map with Karnopp sticking, LuGre and
+    /// the generalized Maxwell-slip model.
+    pub const FRICTIONS: [FrictionKind; 4] =
+        [FrictionKind::Coulomb, FrictionKind::Karnopp, FrictionKind::LuGre, FrictionKind::Gms];
 
     /// The paper's circle at 0.4 N with its 1 s revolution, one ramp-in, one warm-up and one
     /// measured revolution; [`PointToPoint::paper`]; 5 µm and 1 µm for the sensor condition.
@@ -252,19 +254,15 @@ impl MethodComparison {
 
     /// The friction models compared: [`FRICTIONS`](Self::FRICTIONS) (on the coupled plant
     /// [`COUPLED_FRICTIONS`](Self::COUPLED_FRICTIONS)), or the circle axis's own.
-    ///
-    /// # Errors
-    /// An own model the comparison has no kind for (Dahl).
-    pub fn frictions(&self) -> Result<Vec<FrictionKind>, Error> {
-        if !self.own_friction {
-            return Ok(match self.circle.dynamics {
-                Dynamics::Decoupled => Self::FRICTIONS.to_vec(),
-                Dynamics::Coupled => Self::COUPLED_FRICTIONS.to_vec(),
-            });
+    #[must_use]
+    pub fn frictions(&self) -> Vec<FrictionKind> {
+        if self.own_friction {
+            return vec![self.circle.axis.friction.kind()];
         }
-        let kind = FrictionKind::of(&self.circle.axis.friction)
-            .ok_or(Error::Scenario("the comparison supports no Dahl friction"))?;
-        Ok(vec![kind])
+        match self.circle.dynamics {
+            Dynamics::Decoupled => Self::FRICTIONS.to_vec(),
+            Dynamics::Coupled => Self::COUPLED_FRICTIONS.to_vec(),
+        }
     }
 
     /// The methods compared: [`Method::ALL`], and on the coupled plant also
@@ -279,12 +277,10 @@ impl MethodComparison {
     }
 
     /// Every case: paths × friction models × conditions × [`methods`](Self::methods).
-    ///
-    /// # Errors
-    /// As [`frictions`](Self::frictions).
-    pub fn cases(&self) -> Result<Vec<Case>, Error> {
+    #[must_use]
+    pub fn cases(&self) -> Vec<Case> {
         let mut cases = Vec::new();
-        let frictions = self.frictions()?;
+        let frictions = self.frictions();
         let methods = self.methods();
         for path in PathKind::ALL {
             for &friction in &frictions {
@@ -295,7 +291,7 @@ impl MethodComparison {
                 }
             }
         }
-        Ok(cases)
+        cases
     }
 
     /// The circle scenario of `case`: its friction kind, the plant's level and the sensor.
@@ -309,7 +305,7 @@ impl MethodComparison {
         };
         let scale = case.condition.friction_scale();
         let circle = if self.own_friction {
-            let friction = scaled(&self.circle.axis.friction, scale)?;
+            let friction = self.circle.axis.friction.scaled(scale)?;
             CircleScenario { axis: Axis { friction, ..self.circle.axis }, ..self.circle }
         } else {
             self.circle.with_friction(case.friction, self.nominal_coulomb() * scale)?

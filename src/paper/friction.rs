@@ -1,83 +1,18 @@
 //! The friction of the paper's joints: which model, and what a model-based compensator assumes.
 
-use serde::Serialize;
 use stiction_controllers::FrictionMap;
-use stiction_plants::{Bristles, Friction};
+use stiction_plants::{Bristles, Friction, FrictionKind};
 
 use crate::Error;
 use crate::simulation::Axis;
 
-/// The friction model of every joint.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum FrictionKind {
-    /// Coulomb plus viscous friction, no stiction (`F_s = F_c`).
-    Coulomb,
-    /// The Stribeck map with `F_s = 1.5 F_c`, exact stick-slip at zero velocity.
-    Stribeck,
-    /// The same map inside Karnopp's stick band.
-    Karnopp,
-    /// LuGre with the same steady-state map: presliding, frictional lag.
-    LuGre,
-}
-
-impl FrictionKind {
-    /// Every model, for sweeps.
-    pub const ALL: [Self; 4] = [Self::Coulomb, Self::Stribeck, Self::Karnopp, Self::LuGre];
-
-    /// The model at Coulomb level `coulomb` (N), with this crate's presets for the other
-    /// parameters (see each config's `paper` constructor in `stiction-plants`).
-    ///
-    /// # Errors
-    /// An invalid level (negative or not finite).
-    pub fn build(self, coulomb: f64) -> Result<Friction<f64>, Error> {
-        Ok(self.model().build(coulomb)?)
-    }
-
-    /// The kind of `friction`'s model; `None` for Dahl's, which has no preset here.
-    #[must_use]
-    pub fn of(friction: &Friction<f64>) -> Option<Self> {
-        Self::ALL.into_iter().find(|kind| kind.model() == friction.kind())
-    }
-
-    /// The plants crate's name of this kind of model.
-    #[must_use]
-    pub fn model(self) -> stiction_plants::FrictionKind {
-        use stiction_plants::FrictionKind as Model;
-        match self {
-            Self::Coulomb => Model::Coulomb,
-            Self::Stribeck => Model::Stribeck,
-            Self::Karnopp => Model::Karnopp,
-            Self::LuGre => Model::LuGre,
-        }
-    }
-
-    /// The paper's axis ([`actuator`](super::actuator)) with this model at Coulomb level
-    /// `coulomb` (N).
-    ///
-    /// # Errors
-    /// An invalid level (negative or not finite).
-    pub fn axis(self, coulomb: f64) -> Result<Axis, Error> {
-        Ok(Axis { actuator: super::actuator(), friction: self.build(coulomb)? })
-    }
-}
-
-/// The plants crate's kind of each of the comparison's models, so that what takes any model
-/// ([`CircleScenario::with_friction`](super::CircleScenario::with_friction)) takes these too.
-impl From<FrictionKind> for stiction_plants::FrictionKind {
-    fn from(kind: FrictionKind) -> Self {
-        kind.model()
-    }
-}
-
-/// `friction` with every force parameter times `scale` (its levels, its viscous coefficient and
-/// its bristle stiffness and damping; velocities unchanged), as the presets scale with their
-/// level: the comparison's friction conditions.
+/// The paper's axis ([`actuator`](super::actuator)) with the `kind` preset at Coulomb level
+/// `coulomb` (N) ([`FrictionKind::build`]).
 ///
 /// # Errors
-/// A scale that makes a parameter invalid (negative or not finite).
-pub fn scaled(friction: &Friction<f64>, scale: f64) -> Result<Friction<f64>, Error> {
-    Ok(friction.scaled(scale)?)
+/// An invalid level (negative or not finite).
+pub fn axis(kind: FrictionKind, coulomb: f64) -> Result<Axis, Error> {
+    Ok(Axis { actuator: super::actuator(), friction: kind.build(coulomb)? })
 }
 
 /// The friction a model-based compensator assumes for a joint: the plant's friction kind at its

@@ -269,8 +269,8 @@ pub const COMMAND_BAND: f64 = 1e-6;
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::FrictionKind;
     use approx::assert_relative_eq;
+    use stiction_plants::FrictionKind;
 
     #[test]
     fn nominal_friction_follows_the_plant_presets() {

@@ -17,5 +17,5 @@ pub use circle::{CircleRun, CircleScenario, Comparison};
 pub use comparison::{Case, CaseResult, Condition, MethodComparison, PathKind, PointToPoint};
 pub use constants::*;
 pub use estimate::{EstimateRun, EstimateScenario};
-pub use friction::{FrictionKind, NominalFriction};
+pub use friction::{NominalFriction, axis};
 pub use methods::{COMMAND_BAND, Method, MethodDesign};

@@ -66,6 +66,23 @@ impl FrictionKind {
         }
     }
 
+    /// The model as a comparison's table labels it: its [`name`](Self::name), and for Karnopp
+    /// the map its stick band holds (`"Stribeck + Karnopp"`), since the preset is that map.
+    ///
+    /// ```
+    /// use stiction_plants::FrictionKind;
+    ///
+    /// assert_eq!(FrictionKind::Karnopp.label(), "Stribeck + Karnopp");
+    /// assert_eq!(FrictionKind::Gms.label(), FrictionKind::Gms.name());
+    /// ```
+    #[must_use]
+    pub const fn label(self) -> &'static str {
+        match self {
+            Self::Karnopp => "Stribeck + Karnopp",
+            other => other.name(),
+        }
+    }
+
     /// The model's key, for options and files: its tag in [`Friction`]'s file form (feature
     /// `serde`), `"coulomb"`, `"stribeck"`, `"karnopp"`, `"dahl"`, `"lugre"`, `"gms"`.
     ///
