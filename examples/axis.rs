@@ -138,17 +138,16 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
     let common::Parsed { args, given } = common::parse::<Args>()?;
     let file = args.config.setup()?;
     let changes = common::Changes::new(&given, &args.config, &file).naming(&PATH_OPTIONS);
-    let explain = |e: stiction::Error| changes.explain(e);
     let setup = settings(&args, &given, file)?;
     if args.config.print(&setup)? {
         return Ok(());
     }
     let design =
-        PolePlacement::of(&setup.actuator, setup.bandwidth()).map_err(|e| explain(e.into()))?;
+        PolePlacement::of(&setup.actuator, setup.bandwidth()).map_err(|e| changes.explain(e))?;
     for warning in design.warnings(Some(setup.velocity_estimate.time_constant)) {
         eprintln!("warning: --bandwidth-hz: {warning}");
     }
-    setup.sensor.build().map_err(|e| explain(e.into()))?;
+    setup.sensor.build().map_err(|e| changes.explain(e))?;
     common::check_out(&args.out)?;
     if let Some(csv) = &args.csv {
         common::check_file_folder("--csv", csv)?;
@@ -163,8 +162,8 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
             if let Some(gains) = setup.controller.gains {
                 design.pid.gains = gains;
             }
-            let controller = design.build(method).map_err(explain)?;
-            let record = setup.run_axis(controller).map_err(explain)?;
+            let controller = design.build(method).map_err(|e| changes.explain(e))?;
+            let record = setup.run_axis(controller).map_err(|e| changes.explain(e))?;
             let from = setup.path.duration / 2.0;
             let run =
                 format!("the axis did not follow its path under {}", common::method_name(method));

@@ -78,7 +78,7 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
 /// The rows beside the paper's two laws: on the coupled plant the one-axis Slotine-Li on every
 /// joint and the manipulator Slotine-Li of all six; none on six independent axes (the paper's
 /// table). Their rows are error statistics: their runs keep the plate only.
-fn other_runs(scenario: &CircleScenario) -> Result<Vec<CircleRun>, stiction::Error> {
+fn other_runs(scenario: &CircleScenario) -> Result<Vec<CircleRun>, stiction::paper::Error> {
     let scenario = CircleScenario { recording: Recording::Plate, ..*scenario };
     match scenario.dynamics {
         Dynamics::Decoupled => Ok(Vec::new()),

@@ -59,7 +59,6 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
     let common::Parsed { args, given } = common::parse::<Args>()?;
     let mut setup = args.config.setup()?;
     let changes = common::Changes::new(&given, &args.config, &setup);
-    let explain = |e: stiction::Error| changes.explain(e);
     if args.config.applies(&given, "--revolutions") {
         setup.circle.measured_revolutions =
             revolutions(&setup.circle_scenario(), args.revolutions)?;
@@ -93,12 +92,12 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
             result
         })
         .collect::<Result<Vec<_>, _>>()
-        .map_err(explain)?;
+        .map_err(|e| changes.explain(e))?;
     progress.finish_and_clear();
     let elapsed = start.elapsed().as_secs_f64();
     followed(&changes, &results)?;
 
-    let design = comparison.design(&cases[0]).map_err(explain)?;
+    let design = comparison.design(&cases[0]).map_err(|e| changes.explain(e))?;
     let mut out = common::stdout();
     writeln!(out, "{}\n", design_line(&design))?;
     if let Some(note) = dynamics_note(&comparison) {

@@ -132,7 +132,7 @@ fn simulate(args: &Args) -> Result<(MeasuredLog, PathBuf), Box<dyn std::error::E
         viscous: 2.0,
     };
     let sensor = args.sensor.config();
-    sensor.build().map_err(|e| common::explain(e.into()))?;
+    sensor.build().map_err(|e| common::explain(e))?;
     let axis = AxisSimulation::stiff(ActuatorConfig::paper(), truth.build()?.into(), sensor)
         .map_err(common::explain)?;
     let experiment = Experiment::new(ExperimentConfig::stiff_axis())?;

@@ -4,6 +4,8 @@ use core::fmt;
 
 use stiction_kinematics::KinematicsError;
 
+use stiction_paper::Method;
+
 use crate::LogError;
 
 pub use stiction_controllers::ConfigError;
@@ -15,8 +17,9 @@ pub enum Error {
     Config(ConfigError),
     /// A pose the mechanism cannot reach, or forward kinematics that failed.
     Kinematics(KinematicsError<f64>),
-    /// A scenario option outside what the scenario supports.
-    Scenario(&'static str),
+    /// A method that controls all six joints together, asked for one joint's controller or run
+    /// on the decoupled joints: it runs on the coupled plant only.
+    CoupledOnly(Method),
     /// A measured log that cannot be read or is not a valid log, naming the line and column.
     Log(LogError),
 }
@@ -26,7 +29,7 @@ impl fmt::Display for Error {
         match self {
             Self::Config(e) => write!(f, "{e}"),
             Self::Kinematics(e) => write!(f, "kinematics: {e}"),
-            Self::Scenario(e) => write!(f, "scenario: {e}"),
+            Self::CoupledOnly(method) => stiction_paper::Error::CoupledOnly(*method).fmt(f),
             Self::Log(e) => write!(f, "log: {e}"),
         }
     }
@@ -52,6 +55,17 @@ impl From<stiction_simulation::Error> for Error {
         match e {
             stiction_simulation::Error::Config(e) => Self::Config(e),
             stiction_simulation::Error::Kinematics(e) => Self::Kinematics(e),
+        }
+    }
+}
+
+/// The paper's errors, with the same messages.
+impl From<stiction_paper::Error> for Error {
+    fn from(e: stiction_paper::Error) -> Self {
+        match e {
+            stiction_paper::Error::Config(e) => Self::Config(e),
+            stiction_paper::Error::Kinematics(e) => Self::Kinematics(e),
+            stiction_paper::Error::CoupledOnly(method) => Self::CoupledOnly(method),
         }
     }
 }

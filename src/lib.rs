@@ -30,6 +30,7 @@
 
 pub use stiction_controllers as controllers;
 pub use stiction_kinematics as kinematics;
+pub use stiction_paper as paper;
 pub use stiction_plants as plants;
 pub use stiction_simulation as simulation;
 pub use stiction_simulation::{design, dynamics};
@@ -38,16 +39,10 @@ pub use stiction_trajectories as trajectories;
 mod error;
 pub mod identification;
 pub mod measured_log;
-pub mod paper;
 pub mod setup;
 
 pub use error::Error;
 pub use measured_log::{LogColumns, LogError, MeasuredLog};
-pub use paper::{
-    Case, CaseResult, CircleRun, CircleScenario, Comparison, Condition, EstimateRun,
-    EstimateScenario, Method, MethodComparison, MethodDesign, NominalFriction, PathKind,
-    PointToPoint, tuning,
-};
 pub use setup::Setup;
 #[cfg(feature = "figures")]
 pub use simulation::figures;
@@ -56,6 +51,11 @@ pub use simulation::{
     Following, JointControl, JointSpaceServo, NotFollowed, PlateSample, RadialSample, Rates,
     Record, Recording, SensingConfig, Servo, Tick, Travel, angular_distance, distance_to_multiple,
     peak_angles, radial_errors, simulate_axis, time_series_header, write_time_series,
+};
+pub use stiction_paper::{
+    Case, CaseResult, CircleRun, CircleScenario, Comparison, Condition, EstimateRun,
+    EstimateScenario, Method, MethodComparison, MethodDesign, NominalFriction, PathKind,
+    PointToPoint, tuning,
 };
 pub use stiction_plants::FrictionKind;
 

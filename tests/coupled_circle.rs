@@ -192,12 +192,12 @@ fn the_manipulator_slotine_li_runs_on_the_coupled_plant_only() {
     let decoupled = CircleScenario::paper();
     assert!(matches!(
         decoupled.run(Method::ManipulatorSlotineLi),
-        Err(stiction::Error::Scenario(_))
+        Err(stiction::paper::Error::CoupledOnly(Method::ManipulatorSlotineLi))
     ));
     let design = decoupled.design().unwrap();
     assert!(matches!(
         design.build(Method::ManipulatorSlotineLi),
-        Err(stiction::Error::Scenario(_))
+        Err(stiction::paper::Error::CoupledOnly(Method::ManipulatorSlotineLi))
     ));
 }
 
@@ -235,7 +235,7 @@ fn the_comparison_on_the_coupled_plant_takes_the_static_maps() {
     assert!(manipulator.error.max < 0.5 * pid.error.max);
     assert!(reversed.error.max < 0.5 * pid.error.max && reversed.error.rms < 0.5 * pid.error.rms);
     match comparison.run(&case(FrictionKind::Karnopp, Method::Pid)) {
-        Err(stiction::Error::Config(e)) => assert_eq!(e.parameter, "friction"),
+        Err(stiction::paper::Error::Config(e)) => assert_eq!(e.parameter, "friction"),
         other => panic!("{other:?}"),
     }
 }

@@ -220,7 +220,7 @@ const OPTION_OF_PARAMETER: [(&str, &str, bool); 17] = [
 
 /// A library error under the name of the option it comes from, when there is one (for an
 /// example without a configuration file; see [`Changes::explain`]).
-pub fn explain(error: stiction::Error) -> Box<dyn std::error::Error> {
+pub fn explain(error: impl Into<stiction::Error>) -> Box<dyn std::error::Error> {
     Changes::default().explain(error)
 }
 
@@ -324,7 +324,8 @@ impl Changes {
     /// when the command line gave it (or there is no file, whose keys could be the cause
     /// instead), else the changed key holding the parameter (`mass` in `actuator.mass_kg`),
     /// else the changes listed.
-    pub fn explain(&self, error: stiction::Error) -> Box<dyn std::error::Error> {
+    pub fn explain(&self, error: impl Into<stiction::Error>) -> Box<dyn std::error::Error> {
+        let error = error.into();
         let stiction::Error::Config(e) = &error else { return Box::new(error) };
         let entry = self.own.iter().chain(&OPTION_OF_PARAMETER).find(|(p, ..)| *p == e.parameter);
         let what = describe(e);

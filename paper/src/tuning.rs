@@ -1,6 +1,6 @@
 //! Choosing PID gains for the paper's voice-coil axis, and why the paper's own gains are not used.
 //!
-//! The loop and its gain design for any axis are in [`crate::design`]; this module is about the
+//! The loop and its gain design for any axis are in [`stiction_simulation::design`]; this module is about the
 //! paper's axis.
 //!
 //! # The paper's gains
@@ -30,7 +30,7 @@
 
 use stiction_controllers::Gains;
 
-use crate::design::PolePlacement;
+use stiction_simulation::design::PolePlacement;
 
 /// The reproduction's bandwidth: a 20 Hz triple pole, rad/s.
 pub const PAPER_BANDWIDTH: f64 = 2.0 * core::f64::consts::PI * 20.0;
@@ -132,8 +132,8 @@ mod tests {
     fn no_reading_of_the_paper_gains_is_workable() {
         let [si, mm, per_sample_m, per_sample_mm] = paper_gain_readings();
         // Too soft: deflection far beyond the ±3 mm stroke.
-        assert!(si.friction_deflection > 10.0 * crate::paper::STROKE);
-        assert!(per_sample_m.friction_deflection > 10.0 * crate::paper::STROKE);
+        assert!(si.friction_deflection > 10.0 * crate::STROKE);
+        assert!(per_sample_m.friction_deflection > 10.0 * crate::STROKE);
         // Too fast for a 1 ms loop.
         assert!(mm.fast_pole_per_sample > 2.0);
         // Stiff enough, but barely stable and almost undamped.

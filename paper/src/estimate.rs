@@ -12,8 +12,8 @@ use stiction_trajectories::{Reversals, Sine, Trajectory};
 
 use super::{constants as paper, tuning};
 use crate::Error;
-use crate::design::PolePlacement;
-use crate::simulation::{Drive, SensingConfig, check_sensor};
+use stiction_simulation::design::PolePlacement;
+use stiction_simulation::{Drive, SensingConfig, check_sensor};
 
 /// One axis of the paper's actuator with pure Coulomb friction (Eq. 1) following a sine under a
 /// PID.

@@ -11,7 +11,7 @@ use core::num::NonZeroUsize;
 
 use stiction_plants::ActuatorConfig;
 
-use crate::simulation::Rates;
+use stiction_simulation::Rates;
 
 /// The paper's voice-coil axis (Section 6): the plants crate's preset [`ActuatorConfig::paper`].
 #[must_use]

@@ -7,17 +7,18 @@
 
 use nalgebra::Vector3;
 use stiction_controllers::{Controller, Gains, Pid, PidConfig};
+use stiction_core::validate;
 use stiction_kinematics::{ParallelMechanism, ThreePrps, ThreePrpsParams};
 use stiction_plants::{
-    PositionSensorConfig, StribeckConfig, VelocityEstimatorConfig, VelocityFilter,
+    FrictionKind, PositionSensorConfig, StribeckConfig, VelocityEstimatorConfig, VelocityFilter,
 };
 use stiction_trajectories::{Circle, Trajectory};
 
 use super::{Method, MethodDesign, constants as paper, tuning};
 use crate::Error;
-use crate::design::PolePlacement;
-use crate::dynamics::Dynamics;
-use crate::simulation::{
+use stiction_simulation::design::PolePlacement;
+use stiction_simulation::dynamics::Dynamics;
+use stiction_simulation::{
     Axis, ClosedLoop, CoupledLoop, Drive, ErrorStats, Following, RadialSample, Record, Recording,
     SensingConfig, Servo, Travel, check_sensor, peak_angles, radial_errors,
 };
@@ -76,18 +77,13 @@ impl CircleScenario {
         }
     }
 
-    /// The same scenario with the preset model of `kind` (any of the plants crate's models, or
-    /// one of the comparison's [`FrictionKind`](super::FrictionKind)s) at Coulomb level `coulomb` (N) on every joint,
-    /// on the same actuator.
+    /// The same scenario with the preset model of `kind` at Coulomb level `coulomb` (N) on every
+    /// joint, on the same actuator.
     ///
     /// # Errors
     /// An invalid level (negative or not finite).
-    pub fn with_friction(
-        self,
-        kind: impl Into<stiction_plants::FrictionKind>,
-        coulomb: f64,
-    ) -> Result<Self, Error> {
-        Ok(Self { axis: Axis { friction: kind.into().build(coulomb)?, ..self.axis }, ..self })
+    pub fn with_friction(self, kind: FrictionKind, coulomb: f64) -> Result<Self, Error> {
+        Ok(Self { axis: Axis { friction: kind.build(coulomb)?, ..self.axis }, ..self })
     }
 
     /// The same scenario with the paper's 5 µm sensor resolution and `noise_std` (m) of noise.
@@ -144,7 +140,7 @@ impl CircleScenario {
 
     /// Runs the experiment under `method`, designed by [`design`](Self::design).
     /// [`Method::ManipulatorSlotineLi`] runs on the coupled plant only
-    /// ([`Dynamics::Coupled`]; [`Error::Scenario`] otherwise).
+    /// ([`Dynamics::Coupled`]; [`Error::CoupledOnly`] otherwise).
     ///
     /// # Errors
     /// An invalid option (a negative friction level, a non-positive period, ...).
@@ -223,9 +219,9 @@ impl CircleScenario {
 
     /// The mechanism and the circle, for valid revolutions.
     fn circle_path(&self) -> Result<(ThreePrps<f64>, Circle<f64>), Error> {
-        if !(self.warmup_revolutions >= 0.0 && self.measured_revolutions > 0.0) {
-            return Err(Error::Scenario("revolutions must be >= 0 (warm-up) and > 0 (measured)"));
-        }
+        validate::non_negative("warmup_revolutions", self.warmup_revolutions)?;
+        // An infinite count passes here: the record's bound refuses it as the `duration` it makes.
+        validate::positive_or_infinite("measured_revolutions", self.measured_revolutions)?;
         let mechanism = Self::mechanism()?;
         let path = self.circle(&mechanism)?;
         Ok((mechanism, path))
@@ -264,9 +260,9 @@ impl CircleScenario {
     }
 
     /// The paper's multi-rate schedule ([`paper::rates`]) at this axis's control period.
-    pub(crate) fn rates(&self) -> crate::simulation::Rates {
+    pub(crate) fn rates(&self) -> stiction_simulation::Rates {
         let ticks = paper::CONTROL_TICKS_PER_HOST_PERIOD;
-        crate::simulation::Rates::new(self.axis.actuator.period, ticks, ticks)
+        stiction_simulation::Rates::new(self.axis.actuator.period, ticks, ticks)
     }
 
     pub(crate) fn sensing(&self, joint: usize) -> SensingConfig {
@@ -349,7 +345,7 @@ impl Comparison {
 
 #[cfg(test)]
 mod tests {
-    use crate::{CircleScenario, Error, Method, paper};
+    use crate::{self as paper, CircleScenario, Error, Method};
 
     #[test]
     fn durations_beyond_the_record_bound_are_refused_before_allocating() {

@@ -25,9 +25,9 @@ use stiction_plants::FrictionKind;
 
 use super::{CircleScenario, Method, MethodDesign, constants as paper};
 use crate::Error;
-use crate::dynamics::Dynamics;
-use crate::simulation::Axis;
-use crate::simulation::{ErrorStats, Following, Record, Recording, radial_errors};
+use stiction_simulation::Axis;
+use stiction_simulation::dynamics::Dynamics;
+use stiction_simulation::{ErrorStats, Following, Record, Recording, radial_errors};
 
 /// The path the plate follows.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]
@@ -103,7 +103,7 @@ impl Condition {
 /// Every duration is a multiple of the 8 ms coarse period, so that each move ends on a coarse
 /// sample, where the cubic Hermite fine interpolation of the joints reproduces a stop without
 /// overshoot; the rounding residue that remains is removed by the methods'
-/// [`COMMAND_BAND`](crate::paper::COMMAND_BAND).
+/// [`COMMAND_BAND`](crate::COMMAND_BAND).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct PointToPoint {
     /// Rest at home before the first move, s; not measured.
@@ -193,7 +193,8 @@ pub struct CaseResult {
 /// The whole comparison's settings; [`MethodComparison::paper`] gives the defaults.
 ///
 /// ```
-/// use stiction::{Case, Condition, FrictionKind, Method, MethodComparison, PathKind};
+/// use stiction_paper::{Case, Condition, Method, MethodComparison, PathKind};
+/// use stiction_plants::FrictionKind;
 /// let comparison = MethodComparison::paper();
 /// assert_eq!(comparison.cases().len(), 224);
 /// let case = |method| Case {
@@ -206,7 +207,7 @@ pub struct CaseResult {
 /// let feedforward = comparison.run(&case(Method::FrictionFeedforward))?;
 /// // With the exact Coulomb model the feed-forward leaves a tenth of the PID's radial error.
 /// assert!(feedforward.error.max < 0.1 * pid.error.max);
-/// # Ok::<(), stiction::Error>(())
+/// # Ok::<(), stiction_paper::Error>(())
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct MethodComparison {

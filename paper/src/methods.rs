@@ -32,8 +32,8 @@ use stiction_plants::Friction;
 
 use super::NominalFriction;
 use crate::Error;
-use crate::design::PolePlacement;
-use crate::dynamics::{PRPS_PARAMETERS, PrpsBody, PrpsRegressor};
+use stiction_simulation::design::PolePlacement;
+use stiction_simulation::dynamics::{PRPS_PARAMETERS, PrpsBody, PrpsRegressor};
 
 /// A friction-compensation method: a feedback law, possibly with a compensator.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]
@@ -170,7 +170,7 @@ impl MethodDesign {
     /// One joint's controller for `method`.
     ///
     /// # Errors
-    /// An invalid parameter of the design; [`Error::Scenario`] for
+    /// An invalid parameter of the design; [`Error::CoupledOnly`] for
     /// [`Method::ManipulatorSlotineLi`], which is no one joint's controller (see
     /// [`manipulator`](Self::manipulator)).
     pub fn build(&self, method: Method) -> Result<AnyLaw<f64>, Error> {
@@ -189,7 +189,7 @@ impl MethodDesign {
             }
             Method::LuGreObserver => compensated(LuGreObserver::new(self.lugre)?.into()),
             Method::Dither => compensated(Dither::new(self.dither)?.into()),
-            Method::ManipulatorSlotineLi => Err(Error::Scenario(MANIPULATOR_ONLY_COUPLED)),
+            Method::ManipulatorSlotineLi => Err(Error::CoupledOnly(method)),
         }
     }
 
@@ -249,10 +249,6 @@ impl MethodDesign {
 
 /// The Coulomb levels' places in [`PrpsRegressor`]'s parameters.
 const COULOMB_PARAMETERS: core::ops::Range<usize> = 13..19;
-
-/// Why [`Method::ManipulatorSlotineLi`] has no per-joint controller.
-pub(crate) const MANIPULATOR_ONLY_COUPLED: &str =
-    "the manipulator Slotine-Li controls all six joints together: it runs on the coupled plant";
 
 /// The comparison's command-velocity band, m/s: within `±COMMAND_BAND` a command velocity counts
 /// as no motion for every law that takes its sign.

@@ -17,11 +17,10 @@ use stiction_kinematics::ThreePrps;
 use stiction_plants::{CoupledConfig, CoupledPlant, Friction, JointConfig};
 use stiction_trajectories::Trajectory;
 
-use super::methods::MANIPULATOR_ONLY_COUPLED;
-use super::{CircleScenario, MethodDesign};
+use super::{CircleScenario, Method, MethodDesign};
 use crate::Error;
-use crate::dynamics::{Disc, Dynamics, PrpsBody, PrpsBodyConfig, STANDARD_GRAVITY};
-use crate::simulation::{CoupledLoop, JointSpaceServo, Record};
+use stiction_simulation::dynamics::{Disc, Dynamics, PrpsBody, PrpsBodyConfig, STANDARD_GRAVITY};
+use stiction_simulation::{CoupledLoop, JointSpaceServo, Record};
 
 impl CircleScenario {
     /// The coupled plant of this scenario's axis: [`Disc::paper`] on `mechanism`, the joints'
@@ -64,7 +63,7 @@ impl CircleScenario {
     /// one-axis law's output limits.
     ///
     /// # Errors
-    /// [`Error::Scenario`] unless the scenario is [`Dynamics::Coupled`]; as
+    /// [`Error::CoupledOnly`] unless the scenario is [`Dynamics::Coupled`]; as
     /// [`simulate_path`](Self::simulate_path).
     pub(crate) fn simulate_manipulator<P>(
         &self,
@@ -77,7 +76,7 @@ impl CircleScenario {
         P: Trajectory<Scalar = f64, Point = Vector3<f64>>,
     {
         if self.dynamics != Dynamics::Coupled {
-            return Err(Error::Scenario(MANIPULATOR_ONLY_COUPLED));
+            return Err(Error::CoupledOnly(Method::ManipulatorSlotineLi));
         }
         let plant = self.coupled_plant(&mechanism)?;
         let actuator = self.axis.actuator;

@@ -4,7 +4,7 @@ use stiction_controllers::FrictionMap;
 use stiction_plants::{Bristles, Friction, FrictionKind};
 
 use crate::Error;
-use crate::simulation::Axis;
+use stiction_simulation::Axis;
 
 /// The paper's axis ([`actuator`](super::actuator)) with the `kind` preset at Coulomb level
 /// `coulomb` (N) ([`FrictionKind::build`]).
