@@ -3,7 +3,7 @@
 //!
 //! `cargo run --release --example axis -- --help` lists the options.
 
-mod common;
+use stiction_app::cli as common;
 
 use std::io::{self, Write};
 use std::path::{Path, PathBuf};

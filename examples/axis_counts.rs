@@ -27,10 +27,10 @@ use stiction::{Axis, Rates, SensingConfig, simulate_axis};
 
 #[path = "../benches/common/axis_baseline.rs"]
 mod axis_baseline;
-mod common;
 use axis_baseline::{Plant, positions, tabulate};
 use clap::Parser;
 use stiction::trajectories::{Tabulated, Trajectory};
+use stiction_app::cli as common;
 
 /// A loop's counting function: its rounds' summed final positions.
 type Count = fn(&Loop<'_>, usize) -> f64;

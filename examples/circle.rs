@@ -3,7 +3,7 @@
 //!
 //! `cargo run --release --example circle -- --help` lists the options.
 
-mod common;
+use stiction_app::cli as common;
 
 use std::io::{self, Write};
 use std::path::PathBuf;

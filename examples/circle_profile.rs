@@ -8,7 +8,7 @@
 
 #[path = "../benches/common/circle_baseline.rs"]
 mod circle_baseline;
-mod common;
+use stiction_app::cli as common;
 
 use std::hint::black_box;
 

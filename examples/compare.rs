@@ -9,7 +9,7 @@
 //!
 //! `cargo run --release --example compare -- --help` lists the options.
 
-mod common;
+use stiction_app::cli as common;
 
 use std::fmt::Write as _;
 use std::io::Write as _;

@@ -6,7 +6,7 @@
 //! `cargo run --release --example identify -- --data log.csv --force-constant 0.8`
 //! `cargo run --release --example identify -- --simulate` (no hardware: the built-in plant)
 
-mod common;
+use stiction_app::cli as common;
 
 use std::io::{self, Write};
 use std::path::{Path, PathBuf};

@@ -3,7 +3,7 @@
 //!
 //! `cargo run --release --example integrator_estimate -- --help` lists the options.
 
-mod common;
+use stiction_app::cli as common;
 
 use std::io::Write;
 use std::path::PathBuf;

@@ -4,7 +4,7 @@
 //!
 //! `cargo run --release --example integrator_outputs -- --help` lists the options.
 
-mod common;
+use stiction_app::cli as common;
 
 use std::io::Write;
 use std::path::PathBuf;

@@ -75,3 +75,13 @@ impl From<LogError> for Error {
         Self::Log(e)
     }
 }
+
+/// So that the examples name the option behind a configuration error of the facade too.
+impl stiction_app::ConfigCause for Error {
+    fn config(&self) -> Option<&ConfigError> {
+        match self {
+            Self::Config(e) => Some(e),
+            Self::Kinematics(_) | Self::CoupledOnly(_) | Self::Log(_) => None,
+        }
+    }
+}

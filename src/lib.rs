@@ -28,6 +28,7 @@
 //! assert!(comparison.reversed.radial.max < comparison.pid.radial.max);
 //! ```
 
+pub use stiction_app as app;
 pub use stiction_controllers as controllers;
 pub use stiction_kinematics as kinematics;
 pub use stiction_paper as paper;
@@ -39,11 +40,9 @@ pub use stiction_trajectories as trajectories;
 mod error;
 pub mod identification;
 pub mod measured_log;
-pub mod setup;
 
 pub use error::Error;
 pub use measured_log::{LogColumns, LogError, MeasuredLog};
-pub use setup::Setup;
 #[cfg(feature = "figures")]
 pub use simulation::figures;
 pub use simulation::{
@@ -52,6 +51,7 @@ pub use simulation::{
     Record, Recording, SensingConfig, Servo, Tick, Travel, angular_distance, distance_to_multiple,
     peak_angles, radial_errors, simulate_axis, time_series_header, write_time_series,
 };
+pub use stiction_app::{Setup, setup};
 pub use stiction_paper::{
     Case, CaseResult, CircleRun, CircleScenario, Comparison, Condition, EstimateRun,
     EstimateScenario, Method, MethodComparison, MethodDesign, NominalFriction, PathKind,

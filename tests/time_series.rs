@@ -29,7 +29,14 @@ fn the_time_series_holds_every_tick_of_every_run_as_recorded() {
     assert_eq!(header.len(), 2 + 6 * 10);
     assert_eq!(&header[..4], ["method", "time_s", "j0_reference_m", "j0_reference_velocity_m_s"]);
     assert_eq!(header.last().unwrap(), "j5_friction_n");
-    for name in ["j3_position_m", "j3_velocity_m_s", "j3_command_a", "j3_p_a", "j3_i_a", "j3_d_a"] {
+    for name in [
+        "j3_measured_position_m",
+        "j3_velocity_estimate_m_s",
+        "j3_command_a",
+        "j3_p_a",
+        "j3_i_a",
+        "j3_d_a",
+    ] {
         assert!(header.iter().any(|h| h == name), "{name}");
     }
     let ticks = record.time.len();

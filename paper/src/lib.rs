@@ -37,6 +37,7 @@ pub use error::Error;
 pub use estimate::{EstimateRun, EstimateScenario};
 pub use friction::{NominalFriction, axis};
 pub use methods::{COMMAND_BAND, Method, MethodDesign};
+pub use stiction_core::{ConfigError, ErrorKind, Real};
 
 /// The README's example, compiled and run as a doc test.
 #[doc = include_str!("../README.md")]

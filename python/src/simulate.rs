@@ -93,8 +93,9 @@ fn run<C: Controller<f64> + Send>(
 /// `reference_acceleration` (m/s²), zero when left out. Starts at rest on the first reference.
 ///
 /// Returns a dict of numpy arrays, one entry per period, named with their units as the Rust
-/// record's CSV columns: `time_s`, `reference_m`, `reference_velocity_m_s`, `measured_m`,
-/// `velocity_estimate_m_s`, `position_m`, `velocity_m_s`, `command_a`, `current_a`,
+/// record's CSV columns: `time_s`, `reference_m`, `reference_velocity_m_s`,
+/// `measured_position_m`, `velocity_estimate_m_s`, `true_position_m`, `true_velocity_m_s`,
+/// `command_a`, `current_a`,
 /// `proportional_a`, `integral_a`, `derivative_a`, `feedforward_a`, `friction_n`.
 #[pyfunction]
 #[pyo3(signature = (controller, friction, actuator, reference_position, reference_velocity = None, reference_acceleration = None, sensing = None))]

@@ -289,8 +289,8 @@ def simulate(
 ) -> dict[str, FloatArray]:
     """One axis in closed loop, run in Rust; the references one sample per control period (m,
     m/s, m/s²). Returns the record's columns: `time_s`, `reference_m`,
-    `reference_velocity_m_s`, `measured_m`, `velocity_estimate_m_s`, `position_m`,
-    `velocity_m_s`, `command_a`, `current_a`, `proportional_a`, `integral_a`, `derivative_a`,
+    `reference_velocity_m_s`, `measured_position_m`, `velocity_estimate_m_s`, `true_position_m`,
+    `true_velocity_m_s`, `command_a`, `current_a`, `proportional_a`, `integral_a`, `derivative_a`,
     `feedforward_a`, `friction_n`."""
 
 Method = Literal[

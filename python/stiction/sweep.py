@@ -111,7 +111,7 @@ def tracking_error(case):
         1.5e-3 * np.sin(w * t),
         1.5e-3 * w * np.cos(w * t),
     )
-    error = (record["reference_m"] - record["position_m"])[len(t) // 2 :]
+    error = (record["reference_m"] - record["true_position_m"])[len(t) // 2 :]
     return {
         "coulomb_n": case["coulomb_n"],
         "bandwidth_hz": case["bandwidth_hz"],

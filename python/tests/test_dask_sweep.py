@@ -56,7 +56,7 @@ def test_a_case_runs_the_rust_loop_of_its_design():
     w = 2.0 * math.pi
     position, velocity = 1.5e-3 * np.sin(w * t), 1.5e-3 * w * np.cos(w * t)
     record = stiction.simulate(controller, friction, actuator, position, velocity)
-    error = (record["reference_m"] - record["position_m"])[1000:]
+    error = (record["reference_m"] - record["true_position_m"])[1000:]
     result = tracking_error(case(0.4, 20.0, "reversed-integral"))
     # One computation: bit for bit.
     assert result["max_error_m"] == float(np.abs(error).max())

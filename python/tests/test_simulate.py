@@ -11,10 +11,10 @@ COLUMNS = [
     "time_s",
     "reference_m",
     "reference_velocity_m_s",
-    "measured_m",
+    "measured_position_m",
     "velocity_estimate_m_s",
-    "position_m",
-    "velocity_m_s",
+    "true_position_m",
+    "true_velocity_m_s",
     "command_a",
     "current_a",
     "proportional_a",
@@ -46,7 +46,7 @@ def test_the_record_has_every_column_one_sample_per_period(stribeck, actuator_co
     np.testing.assert_array_equal(record["time_s"], np.arange(500) * 1e-3)
     np.testing.assert_array_equal(record["reference_m"], position)
     # From rest at the first reference.
-    assert record["position_m"][0] == position[0] and record["velocity_m_s"][0] == 0.0
+    assert record["true_position_m"][0] == position[0] and record["true_velocity_m_s"][0] == 0.0
 
 
 def test_the_commands_are_those_of_the_controller_stepped_on_the_measurements(
@@ -60,7 +60,7 @@ def test_the_commands_are_those_of_the_controller_stepped_on_the_measurements(
         out = replay.step(
             record["reference_m"][k],
             record["reference_velocity_m_s"][k],
-            record["measured_m"][k],
+            record["measured_position_m"][k],
             record["velocity_estimate_m_s"][k],
             1e-3,
         )
@@ -78,8 +78,8 @@ def test_the_axis_sticks_exactly_below_the_breakaway_force(stribeck, actuator_co
     reference = np.full(n, 1e-4)
     reference[0] = 0.0
     record = stiction.simulate(pid, stribeck, actuator_config, reference)
-    assert np.all(record["position_m"] == 0.0)
-    assert np.all(record["velocity_m_s"] == 0.0)
+    assert np.all(record["true_position_m"] == 0.0)
+    assert np.all(record["true_velocity_m_s"] == 0.0)
     # The friction holds the applied force: it opposes 0.2 N.
     np.testing.assert_allclose(record["friction_n"][2:], 0.2, rtol=1e-12)
 
@@ -91,7 +91,7 @@ def test_the_reversed_integral_tracks_the_sine_better_than_the_pid(stribeck, act
         record = stiction.simulate(
             controller(paper_pid()), stribeck, actuator_config, position, velocity
         )
-        worst[controller] = np.abs(record["reference_m"] - record["position_m"])[1000:].max()
+        worst[controller] = np.abs(record["reference_m"] - record["true_position_m"])[1000:].max()
     # The paper's claim on one axis (measured: 86 um against 22 um over the second second); the
     # PID still tracks, within a tenth of the 1.5 mm amplitude.
     assert worst[stiction.Pid] < 0.15e-3
@@ -134,7 +134,7 @@ def test_sensing_from_a_dict(stribeck, actuator_config):
     record = stiction.simulate(
         stiction.Pid(paper_pid()), stribeck, actuator_config, position, velocity, sensing=sensing
     )
-    measured = record["measured_m"]
+    measured = record["measured_position_m"]
     np.testing.assert_allclose(measured / 1e-6, np.round(measured / 1e-6), atol=1e-6)
 
 
@@ -182,7 +182,7 @@ def test_a_seed_beyond_the_i64_range_is_read(stribeck, actuator_config):
         stiction.Pid(paper_pid()), stribeck, actuator_config, np.zeros(10), sensing=sensing
     )
     # The noise is on: the readings differ from the true positions.
-    assert np.any(record["measured_m"] != record["position_m"])
+    assert np.any(record["measured_position_m"] != record["true_position_m"])
     with pytest.raises((TypeError, OverflowError)):
         stiction.simulate(
             stiction.Pid(paper_pid()),

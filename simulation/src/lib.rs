@@ -18,7 +18,7 @@
 mod axis;
 mod closed_loop;
 mod coupled_loop;
-mod csv_number;
+mod csv_table;
 pub mod design;
 mod drive;
 pub mod dynamics;
@@ -36,7 +36,7 @@ mod time_series;
 pub use axis::Axis;
 pub use closed_loop::{ClosedLoop, Rates};
 pub use coupled_loop::{CoupledLoop, JointControl};
-pub use csv_number::CsvNumber;
+pub use csv_table::CsvTable;
 pub use drive::{Drive, SensingConfig, Servo, Tick};
 pub use error::Error;
 pub use following::{Following, NotFollowed, check_drive, check_sensor};

@@ -9,8 +9,8 @@ use stiction_trajectories::Trajectory;
 use nalgebra::Vector3;
 
 use super::{Axis, Drive, ErrorStats, Following, Rates, SensingConfig};
+use crate::CsvTable;
 use crate::Error;
-use crate::csv_number::CsvNumber;
 
 /// One control period of a single-axis run.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -82,10 +82,10 @@ pub const AXIS_CSV_HEADER: [&str; 14] = [
     "time_s",
     "reference_m",
     "reference_velocity_m_s",
-    "measured_m",
+    "measured_position_m",
     "velocity_estimate_m_s",
-    "position_m",
-    "velocity_m_s",
+    "true_position_m",
+    "true_velocity_m_s",
     "command_a",
     "current_a",
     "proportional_a",
@@ -117,18 +117,13 @@ impl AxisRecord {
     ///
     /// # Errors
     /// The writer's.
-    pub fn write_csv(&self, writer: impl Write) -> Result<(), csv::Error> {
-        let mut csv = csv::Writer::from_writer(writer);
-        csv.write_record(AXIS_CSV_HEADER)?;
-        let mut number = CsvNumber::default();
+    pub fn write_csv(&self, writer: impl Write) -> std::io::Result<()> {
+        let mut table = CsvTable::new(writer, AXIS_CSV_HEADER)?;
         for s in &self.samples {
-            for x in s.row() {
-                csv.write_field(number.format(x))?;
-            }
-            csv.write_record(None::<&[u8]>)?;
+            table.numbers(s.row())?;
+            table.end_row()?;
         }
-        csv.flush()?;
-        Ok(())
+        table.finish()
     }
 }
 

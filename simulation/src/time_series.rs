@@ -3,7 +3,7 @@
 use std::io::{self, Write};
 
 use super::Record;
-use crate::csv_number::CsvNumber;
+use crate::CsvTable;
 
 /// One per-tick series of a [`Record`], all six joints.
 type Series = fn(&Record) -> &[[f64; 6]];
@@ -12,8 +12,8 @@ type Series = fn(&Record) -> &[[f64; 6]];
 const JOINT_SERIES: [(&str, Series); 10] = [
     ("reference_m", |r| &r.joint_reference),
     ("reference_velocity_m_s", |r| &r.joint_reference_velocity),
-    ("position_m", |r| &r.joint_measured),
-    ("velocity_m_s", |r| &r.joint_velocity),
+    ("measured_position_m", |r| &r.joint_measured),
+    ("velocity_estimate_m_s", |r| &r.joint_velocity),
     ("command_a", |r| &r.joint_command),
     ("p_a", |r| &r.joint_proportional),
     ("i_a", |r| &r.joint_integral),
@@ -23,8 +23,8 @@ const JOINT_SERIES: [(&str, Series); 10] = [
 ];
 
 /// The header [`write_time_series`] writes: `method`, `time_s`, then for each joint `j` of 0..6
-/// `j{j}_reference_m`, `j{j}_reference_velocity_m_s`, `j{j}_position_m` (measured),
-/// `j{j}_velocity_m_s` (measured), `j{j}_command_a`, the controller's terms `j{j}_p_a`,
+/// `j{j}_reference_m`, `j{j}_reference_velocity_m_s`, `j{j}_measured_position_m` (the sensor's
+/// reading), `j{j}_velocity_estimate_m_s` (the controller's), `j{j}_command_a`, the controller's terms `j{j}_p_a`,
 /// `j{j}_i_a`, `j{j}_d_a`, `j{j}_feedforward_a`, and `j{j}_friction_n` (the plant's friction
 /// force).
 #[must_use]
@@ -44,21 +44,17 @@ pub fn write_time_series<'a>(
     out: impl Write,
     runs: impl IntoIterator<Item = (&'a str, &'a Record)>,
 ) -> io::Result<()> {
-    let mut csv = csv::Writer::from_writer(out);
-    csv.write_record(time_series_header())?;
-    let mut number = CsvNumber::default();
+    let mut table = CsvTable::new(out, time_series_header())?;
     for (method, record) in runs {
         let series = JOINT_SERIES.map(|(_, series)| series(record));
         for (tick, &time) in record.time.iter().enumerate() {
-            csv.write_field(method)?;
-            csv.write_field(number.format(time))?;
+            table.label(method)?;
+            table.number(time)?;
             for joint in 0..6 {
-                for values in series {
-                    csv.write_field(number.format(values[tick][joint]))?;
-                }
+                table.numbers(series.iter().map(|values| values[tick][joint]))?;
             }
-            csv.write_record(None::<&[u8]>)?;
+            table.end_row()?;
         }
     }
-    csv.flush()
+    table.finish()
 }

@@ -12,7 +12,7 @@ use stiction_core::validate::{
 use stiction_core::{ConfigError, Period};
 use stiction_trajectories::{MotionLimits, Sample, Sequence, Shape, Trajectory};
 
-use stiction_simulation::CsvNumber;
+use stiction_simulation::CsvTable;
 
 /// What the axis does in one segment of the [`Experiment`].
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -312,20 +312,17 @@ impl Experiment {
     /// # Errors
     /// A failed write.
     pub fn write_csv(&self, period: Period<f64>, out: impl Write) -> io::Result<()> {
-        let mut csv = csv::Writer::from_writer(out);
         let header =
             ["time_s", "segment", "reference_m", "reference_velocity_m_s", "current_ramp_a"];
-        csv.write_record(header)?;
-        let mut number = CsvNumber::default();
+        let mut table = CsvTable::new(out, header)?;
         for sample in self.samples(period) {
-            csv.write_field(number.format(sample.time))?;
-            csv.write_field(sample.segment.label())?;
-            csv.write_field(number.format(sample.reference.position))?;
-            csv.write_field(number.format(sample.reference.velocity))?;
-            csv.write_field(number.format(sample.ramp_current))?;
-            csv.write_record(None::<&[u8]>)?;
+            table.number(sample.time)?;
+            table.label(sample.segment.label())?;
+            let reference = sample.reference;
+            table.numbers([reference.position, reference.velocity, sample.ramp_current])?;
+            table.end_row()?;
         }
-        csv.flush()
+        table.finish()
     }
 }
 

@@ -45,7 +45,7 @@ pub use error::LogError;
 
 use stiction_core::Period;
 
-use stiction_simulation::CsvNumber;
+use stiction_simulation::CsvTable;
 
 /// How far a time step may be from the log's median step, as a fraction of the median: 1 %.
 /// Identification differentiates the positions at the median period; a step 1 % off changes
@@ -195,16 +195,12 @@ impl MeasuredLog {
     /// # Errors
     /// A failed write.
     pub fn write_csv(&self, out: impl Write) -> io::Result<()> {
-        let mut csv = csv::Writer::from_writer(out);
-        csv.write_record(self.columns.present().map(|(name, _)| name))?;
-        let mut number = CsvNumber::default();
+        let mut table = CsvTable::new(out, self.columns.present().map(|(name, _)| name))?;
         for row in 0..self.rows() {
-            for (_, values) in self.columns.present() {
-                csv.write_field(number.format(values[row]))?;
-            }
-            csv.write_record(None::<&[u8]>)?;
+            table.numbers(self.columns.present().map(|(_, values)| values[row]))?;
+            table.end_row()?;
         }
-        csv.flush()
+        table.finish()
     }
 
     /// Writes the log to the file at `path` (created or truncated); see

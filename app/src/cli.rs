@@ -9,17 +9,17 @@
 //! not follow its reference is an error too, naming the settings changed from the defaults
 //! ([`Changes::followed`]).
 
-#![allow(dead_code)] // Each example uses a part.
-
 use std::fmt;
 use std::io::{self, Write};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 use clap::parser::ValueSource;
-use stiction::controllers::{ConfigError, ErrorKind};
-use stiction::plants::FrictionKind;
-use stiction::{CircleRun, CircleScenario, Comparison, Method, paper};
+use stiction_controllers::{ConfigError, ErrorKind};
+use stiction_paper::{self as paper, CircleRun, CircleScenario, Comparison, Method};
+use stiction_plants::FrictionKind;
+
+use crate::{ConfigCause, Setup};
 use stiction_core::validate;
 
 /// The body of an example.
@@ -81,12 +81,12 @@ impl ConfigArgs {
     ///
     /// # Errors
     /// The file cannot be read or is not a valid setup, naming `--config` and the key.
-    pub fn setup(&self) -> Result<stiction::Setup, OptionError> {
+    pub fn setup(&self) -> Result<Setup, OptionError> {
         match &self.config {
-            None => Ok(stiction::Setup::paper()),
-            Some(path) => stiction::Setup::load(path).map_err(|e| {
+            None => Ok(Setup::paper()),
+            Some(path) => Setup::load(path).map_err(|e| {
                 let message = match e {
-                    stiction::setup::SetupError::Io { .. } => e.to_string(),
+                    crate::SetupError::Io { .. } => e.to_string(),
                     _ => format!("{}: {e}", path.display()),
                 };
                 OptionError::new("--config", message)
@@ -99,7 +99,7 @@ impl ConfigArgs {
     ///
     /// # Errors
     /// Writing to stdout.
-    pub fn print(&self, setup: &stiction::Setup) -> io::Result<bool> {
+    pub fn print(&self, setup: &Setup) -> io::Result<bool> {
         if self.print_config {
             stdout().write_all(setup.to_commented_toml().as_bytes())?;
         }
@@ -220,7 +220,7 @@ const OPTION_OF_PARAMETER: [(&str, &str, bool); 17] = [
 
 /// A library error under the name of the option it comes from, when there is one (for an
 /// example without a configuration file; see [`Changes::explain`]).
-pub fn explain(error: impl Into<stiction::Error>) -> Box<dyn std::error::Error> {
+pub fn explain(error: impl ConfigCause) -> Box<dyn std::error::Error> {
     Changes::default().explain(error)
 }
 
@@ -245,10 +245,10 @@ pub struct Changes {
 /// The coupled plant decides which joints stick together, exactly: it takes only the friction
 /// models that are static maps (`Stiction::Exact`), which it names from the plants crate's list.
 pub fn check_coupled_friction(scenario: &CircleScenario) -> Result<(), OptionError> {
-    use stiction::plants::{FrictionKind, FrictionModel, Stiction};
-    let exact =
-        |f: &stiction::plants::Friction<f64>| matches!(f.stiction(), Stiction::Exact { .. });
-    if scenario.dynamics != stiction::dynamics::Dynamics::Coupled || exact(&scenario.axis.friction)
+    use stiction_plants::{FrictionKind, FrictionModel, Stiction};
+    let exact = |f: &stiction_plants::Friction<f64>| matches!(f.stiction(), Stiction::Exact { .. });
+    if scenario.dynamics != stiction_simulation::dynamics::Dynamics::Coupled
+        || exact(&scenario.axis.friction)
     {
         return Ok(());
     }
@@ -274,18 +274,18 @@ const OUTPUT_OPTIONS: [&str; 5] = ["--out", "--csv", "--json", "--config", "--pr
 impl Changes {
     /// The changes of a command line that gave `given` (as in [`Parsed::given`]) and, with
     /// `--config`, read `file` (the file's setup before any option is applied).
-    pub fn new(given: &[String], config: &ConfigArgs, file: &stiction::Setup) -> Self {
+    pub fn new(given: &[String], config: &ConfigArgs, file: &Setup) -> Self {
         let output = |g: &String| OUTPUT_OPTIONS.iter().any(|o| gave(std::slice::from_ref(g), o));
         Self {
             options: given.iter().filter(|g| !output(g)).cloned().collect(),
-            keys: file.changed_keys(&stiction::Setup::paper()),
+            keys: file.changed_keys(&Setup::paper()),
             file: config.config.is_some(),
             own: &[],
         }
     }
 
     /// The same changes, the library's parameters in `own` named by the example's options
-    /// (as in [`OPTION_OF_PARAMETER`]) before the common table.
+    /// (each `(parameter, option, direct)`) before the table every example shares.
     #[must_use]
     pub fn naming(self, own: &'static [(&'static str, &'static str, bool)]) -> Self {
         Self { own, ..self }
@@ -293,7 +293,7 @@ impl Changes {
 
     /// The changes of a command line without `--config`.
     pub fn of_options(given: &[String]) -> Self {
-        Self::new(given, &ConfigArgs::default(), &stiction::Setup::paper())
+        Self::new(given, &ConfigArgs::default(), &Setup::paper())
     }
 
     /// Whether the file changed `key` (`section.key`) from the defaults.
@@ -324,9 +324,8 @@ impl Changes {
     /// when the command line gave it (or there is no file, whose keys could be the cause
     /// instead), else the changed key holding the parameter (`mass` in `actuator.mass_kg`),
     /// else the changes listed.
-    pub fn explain(&self, error: impl Into<stiction::Error>) -> Box<dyn std::error::Error> {
-        let error = error.into();
-        let stiction::Error::Config(e) = &error else { return Box::new(error) };
+    pub fn explain(&self, error: impl ConfigCause) -> Box<dyn std::error::Error> {
+        let Some(e) = error.config() else { return Box::new(error) };
         let entry = self.own.iter().chain(&OPTION_OF_PARAMETER).find(|(p, ..)| *p == e.parameter);
         let what = describe(e);
         if let Some(&(parameter, option, direct)) = entry {
@@ -348,13 +347,17 @@ impl Changes {
         Box::new(self.blame(&format!("invalid `{}`: {what}", e.parameter)))
     }
 
-    /// Whether a run was a result ([`stiction::Following::verdict`]): an error naming `run`
+    /// Whether a run was a result ([`stiction_simulation::Following::verdict`]): an error naming `run`
     /// (`the plate did not follow the circle under the PID`), why, and the change that made
     /// it so (see [`blame`](Self::blame)).
     ///
     /// # Errors
     /// The run did not follow its reference.
-    pub fn followed(&self, run: &str, following: &stiction::Following) -> Result<(), Message> {
+    pub fn followed(
+        &self,
+        run: &str,
+        following: &stiction_simulation::Following,
+    ) -> Result<(), Message> {
         following
             .verdict()
             .map_err(|why| self.blame(&format!("{run}: {why}, so its errors mean nothing")))
@@ -477,7 +480,7 @@ pub struct SensorArgs {
 
 impl SensorArgs {
     /// Sets `setup`'s sensor from the options that apply (see [`ConfigArgs::applies`]).
-    pub fn apply(&self, config: &ConfigArgs, given: &[String], setup: &mut stiction::Setup) {
+    pub fn apply(&self, config: &ConfigArgs, given: &[String], setup: &mut Setup) {
         if config.applies(given, "--resolution") {
             setup.sensor.resolution = self.resolution;
         }
@@ -490,8 +493,8 @@ impl SensorArgs {
     }
 
     /// The position sensor of these options (validated where it is built).
-    pub fn config(&self) -> stiction::plants::PositionSensorConfig<f64> {
-        stiction::plants::PositionSensorConfig {
+    pub fn config(&self) -> stiction_plants::PositionSensorConfig<f64> {
+        stiction_plants::PositionSensorConfig {
             resolution: self.resolution,
             noise_std: self.noise,
             delayed: false,
@@ -536,15 +539,15 @@ pub const MIN_MEASURED_HOST_SAMPLES: f64 = 32.0;
 
 /// The shortest measured stretch of a circle run, s (0.256 s).
 pub fn min_measured_time() -> f64 {
-    MIN_MEASURED_HOST_SAMPLES * stiction::paper::rates().coarse_period()
+    MIN_MEASURED_HOST_SAMPLES * paper::rates().coarse_period()
 }
 
-/// Checks that a circle run of `duration` (s) fits in one record (`stiction::Rates::max_duration`).
+/// Checks that a circle run of `duration` (s) fits in one record (`stiction_simulation::Rates::max_duration`).
 ///
 /// # Errors
 /// A longer run, naming `option`, whose value `value` makes it that long.
 pub fn check_duration(option: &'static str, value: f64, duration: f64) -> Result<(), OptionError> {
-    let max = stiction::paper::rates().max_duration();
+    let max = paper::rates().max_duration();
     if duration <= max {
         Ok(())
     } else {
@@ -580,7 +583,7 @@ pub fn check_measured(
             "must be at least {}{unit} (the measured stretch must hold {MIN_MEASURED_HOST_SAMPLES} \
              host samples of {} ms), got {}",
             number(minimum),
-            stiction::paper::rates().coarse_period() * 1e3,
+            paper::rates().coarse_period() * 1e3,
             number(value)
         ),
     ))
@@ -598,6 +601,7 @@ pub struct CircleArgs {
     /// Period of one revolution, s (at least 0.256 s: 32 host samples of 8 ms).
     #[arg(long, default_value_t = paper::CIRCLE_PERIOD)]
     pub period: f64,
+    /// The position sensor's options.
     #[command(flatten)]
     pub sensor: SensorArgs,
     /// Closed-loop bandwidth of the pole placement, Hz (a warning above 1/20 of the 1 kHz
@@ -617,11 +621,11 @@ impl CircleArgs {
         &self,
         config: &ConfigArgs,
         given: &[String],
-        mut setup: stiction::Setup,
-    ) -> Result<stiction::Setup, Box<dyn std::error::Error>> {
+        mut setup: Setup,
+    ) -> Result<Setup, Box<dyn std::error::Error>> {
         let set = |option| config.applies(given, option);
         if set("--friction") || set("--coulomb") {
-            let friction = self.friction.build(self.coulomb).map_err(stiction::Error::from);
+            let friction = self.friction.build(self.coulomb).map_err(paper::Error::from);
             setup.friction = friction.map_err(explain)?;
         }
         if set("--period") {
@@ -641,7 +645,7 @@ impl CircleArgs {
 /// # Errors
 /// As [`CircleArgs::apply`] and [`circle_scenario`].
 pub fn circle_of(args: &CircleArgs) -> Result<CircleScenario, Box<dyn std::error::Error>> {
-    let setup = args.apply(&ConfigArgs::default(), &[], stiction::Setup::paper())?;
+    let setup = args.apply(&ConfigArgs::default(), &[], Setup::paper())?;
     circle_scenario(&setup, &Changes::default(), false)
 }
 
@@ -659,7 +663,7 @@ pub fn period_from_file(config: &ConfigArgs, given: &[String]) -> bool {
 /// # Errors
 /// A period or revolutions too short or too long for the experiment.
 pub fn circle_scenario(
-    setup: &stiction::Setup,
+    setup: &Setup,
     changes: &Changes,
     from_file: bool,
 ) -> Result<CircleScenario, Box<dyn std::error::Error>> {
@@ -692,7 +696,7 @@ pub fn circle_scenario(
 }
 
 /// Warns on stderr, naming `--bandwidth-hz`, about what the sampled loop of the scenario's
-/// pole placement does not deliver (see `stiction::design`): a bandwidth beyond a twentieth of
+/// pole placement does not deliver (see `stiction_simulation::design`): a bandwidth beyond a twentieth of
 /// the sample rate, where the comparison says more about sampling than about friction, or an
 /// unstable loop.
 ///

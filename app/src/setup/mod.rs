@@ -6,7 +6,7 @@
 //! so a bad value is rejected with the same message as in code, under the key's path:
 //!
 //! ```
-//! use stiction::Setup;
+//! use stiction_app::Setup;
 //!
 //! let setup = Setup::from_toml("[actuator]\nmass_kg = 0.1\nforce_constant_n_per_a = 2.0\n\
 //!     damping_n_s_per_m = 0.0\ncurrent_limit_a = 5.0\nload_n = 0.0\nperiod_s = 0.001\n\
@@ -17,7 +17,7 @@
 //! assert!(error.to_string().starts_with("actuator.mass_g: unknown field `mass_g`"), "{error}");
 //! let error = Setup::from_toml("[controller]\nbandwidth_hz = -1.0\n").unwrap_err();
 //! assert!(error.to_string().starts_with("controller.bandwidth_hz: "), "{error}");
-//! # Ok::<(), stiction::setup::SetupError>(())
+//! # Ok::<(), stiction_app::SetupError>(())
 //! ```
 //!
 //! [`Setup::to_commented_toml`] writes a complete, commented file of the current settings, a
@@ -36,12 +36,12 @@ use stiction_plants::{
 };
 use stiction_trajectories::{Sequence, Shape, Sine};
 
-use crate::design::PolePlacement;
-use crate::paper::{CircleScenario, tuning};
-use crate::simulation::{
+use stiction_paper::{self as paper, CircleScenario, tuning};
+use stiction_simulation::Error;
+use stiction_simulation::design::PolePlacement;
+use stiction_simulation::{
     Axis, AxisRecord, SensingConfig, check_drive, check_sensor, simulate_axis,
 };
-use crate::{Error, paper};
 
 /// Everything the examples read from a configuration file.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
