@@ -186,17 +186,7 @@ fn summary(
     written: &[PathBuf],
 ) -> Result<serde_json::Value, stiction::Error> {
     let gains = scenario.pid_config()?.gains;
-    let run = |r: &CircleRun| {
-        serde_json::json!({
-            "max_radial_error_m": r.radial.max,
-            "rms_radial_error_m": r.radial.rms,
-            "max_tracking_error_m": r.tracking.max,
-            "rms_tracking_error_m": r.tracking.rms,
-            "peak_angles_deg": r.peak_angles,
-            "forward_kinematics_failures": r.record.forward_failures,
-            "travel_m": r.travel,
-        })
-    };
+    let run = |r: &CircleRun| serde_json::json!(r.summary());
     let mut summary = serde_json::json!({
         "scenario": common::scenario_json(scenario),
         "gains": { "kp": gains.kp, "ki": gains.ki, "kd": gains.kd },

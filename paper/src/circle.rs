@@ -302,7 +302,44 @@ pub struct CircleRun {
     pub record: Record,
 }
 
+/// A run's figures of merit, as the examples' JSON and the Python package report them: the keys
+/// are the field names, each with its unit.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct RunSummary {
+    /// The controller.
+    pub method: Method,
+    /// Largest radial error over the measured revolutions, m.
+    pub max_radial_error_m: f64,
+    /// RMS radial error over the measured revolutions, m.
+    pub rms_radial_error_m: f64,
+    /// Largest full tracking error `|p - p_d|`, m.
+    pub max_tracking_error_m: f64,
+    /// RMS full tracking error, m.
+    pub rms_tracking_error_m: f64,
+    /// The angles of the six largest radial-error peaks, degrees, largest first.
+    pub peak_angles_deg: Vec<f64>,
+    /// Forward-kinematics evaluations that did not converge (0 in a healthy run).
+    pub forward_kinematics_failures: usize,
+    /// The plate's travel against the reference's over the measured revolutions.
+    pub travel_m: Travel,
+}
+
 impl CircleRun {
+    /// The run's figures of merit ([`RunSummary`]).
+    #[must_use]
+    pub fn summary(&self) -> RunSummary {
+        RunSummary {
+            method: self.method,
+            max_radial_error_m: self.radial.max,
+            rms_radial_error_m: self.radial.rms,
+            max_tracking_error_m: self.tracking.max,
+            rms_tracking_error_m: self.tracking.rms,
+            peak_angles_deg: self.peak_angles.clone(),
+            forward_kinematics_failures: self.record.forward_failures,
+            travel_m: self.travel,
+        }
+    }
+
     fn new(method: Method, scenario: &CircleScenario, record: Record) -> Self {
         let centre = Vector3::new(0.0, 0.0, ThreePrpsParams::<f64>::default().home_height);
         let radial_errors =

@@ -30,7 +30,7 @@ mod friction;
 mod methods;
 pub mod tuning;
 
-pub use circle::{CircleRun, CircleScenario, Comparison};
+pub use circle::{CircleRun, CircleScenario, Comparison, RunSummary};
 pub use comparison::{Case, CaseResult, Condition, MethodComparison, PathKind, PointToPoint};
 pub use constants::*;
 pub use error::Error;

@@ -28,18 +28,10 @@ fn method(name: &str) -> PyResult<Method> {
     })
 }
 
-/// A run's figures of merit, with the keys of the `circle` example's JSON.
+/// A run's figures of merit ([`CircleRun::summary`]), with the keys of the `circle` example's
+/// JSON.
 fn run_json(run: &CircleRun) -> Value {
-    json!({
-        "method": method_name(run.method),
-        "max_radial_error_m": run.radial.max,
-        "rms_radial_error_m": run.radial.rms,
-        "max_tracking_error_m": run.tracking.max,
-        "rms_tracking_error_m": run.tracking.rms,
-        "peak_angles_deg": run.peak_angles,
-        "forward_kinematics_failures": run.record.forward_failures,
-        "travel_m": run.travel,
-    })
+    json!(run.summary())
 }
 
 /// The paper's circle (1 s, one warm-up and one measured revolution, Stribeck friction at
