@@ -7,16 +7,9 @@
 
 mod common;
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
-use common::{run, run_with};
-
-/// A scratch folder for `--out`, unique to this test process and `name`.
-fn scratch(name: &str) -> PathBuf {
-    let folder = std::env::temp_dir().join(format!("stiction-cli-{}-{name}", std::process::id()));
-    std::fs::create_dir_all(&folder).expect("scratch folder");
-    folder
-}
+use common::{run, run_with, scratch};
 
 /// Asserts that `example args` failed with one error line that names `option` (an `--out`
 /// folder of its own added, for the examples that write).

@@ -14,7 +14,7 @@
 
 mod common;
 
-use std::path::PathBuf;
+use common::scratch;
 use std::sync::Mutex;
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::Duration;
@@ -38,13 +38,6 @@ struct Case {
     named: String,
     /// Whether it prints JSON whose runs carry their `travel_m`.
     json: bool,
-}
-
-/// A scratch folder unique to this test process and `name`.
-fn scratch(name: &str) -> PathBuf {
-    let folder = std::env::temp_dir().join(format!("stiction-sweep-{}-{name}", std::process::id()));
-    std::fs::create_dir_all(&folder).expect("scratch folder");
-    folder
 }
 
 /// Whether `example` writes into `--out`.

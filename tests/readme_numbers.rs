@@ -8,8 +8,6 @@
 
 mod common;
 
-use std::path::PathBuf;
-
 const MARKER: &str = "<!-- output of: cargo run --release --example ";
 
 /// One marked block: the example, its arguments, and the lines it must print.
@@ -43,13 +41,6 @@ fn marked_blocks(readme: &str) -> Vec<Block> {
     blocks
 }
 
-/// A fresh folder for the figures and files a run writes.
-fn scratch(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("stiction-readme-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    dir
-}
-
 #[test]
 fn every_table_of_results_in_the_readme_is_what_its_example_prints() {
     let readme = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/README.md"))
@@ -58,7 +49,7 @@ fn every_table_of_results_in_the_readme_is_what_its_example_prints() {
     // The circle's table, the sensitivity study, the comparison's design line and its table.
     assert!(blocks.len() >= 4, "only {} marked blocks", blocks.len());
     for block in blocks {
-        let out = scratch(&block.example);
+        let out = common::scratch(&format!("readme-{}", block.example));
         let mut args: Vec<&str> = block.args.iter().map(String::as_str).collect();
         let out_arg = out.to_string_lossy().into_owned();
         args.extend(["--out", &out_arg]);

@@ -110,7 +110,7 @@ fn the_recorded_terms_and_friction_are_the_loop_s() {
 
 #[test]
 fn circle_writes_its_csv_and_rejects_a_path_it_cannot_create() {
-    let folder = std::env::temp_dir().join(format!("stiction-csv-{}", std::process::id()));
+    let folder = common::scratch("csv");
     std::fs::create_dir_all(&folder).unwrap();
     let out = folder.to_str().unwrap();
     let bad = folder.join("no-such-folder").join("run.csv");

@@ -108,3 +108,36 @@ fn wait(child: &mut Child, example: &str, args: &[&str], limit: Duration) -> Exi
     let _ = child.wait();
     panic!("{example} {args:?} did not finish within {limit:?}");
 }
+
+/// A scratch folder for `name`, unique to this test process: `<temp>/stiction-tests-<pid>/name`,
+/// created if missing. The first call of a process removes the folders of earlier test processes
+/// that are no longer running (their runs wrote tens of megabytes of figures and logs), so the
+/// temporary folder holds at most the runs in progress.
+pub fn scratch(name: &str) -> PathBuf {
+    static ROOT: OnceLock<PathBuf> = OnceLock::new();
+    let root = ROOT.get_or_init(|| {
+        remove_stale_scratch();
+        std::env::temp_dir().join(format!("{SCRATCH_PREFIX}{}", std::process::id()))
+    });
+    let folder = root.join(name);
+    std::fs::create_dir_all(&folder).expect("scratch folder");
+    folder
+}
+
+const SCRATCH_PREFIX: &str = "stiction-tests-";
+
+/// Removes the scratch folders of test processes that have ended (Linux: no `/proc/<pid>`;
+/// elsewhere nothing is known to have ended, so nothing is removed).
+fn remove_stale_scratch() {
+    let Ok(entries) = std::fs::read_dir(std::env::temp_dir()) else { return };
+    for entry in entries.flatten() {
+        let name = entry.file_name();
+        let Some(pid) = name.to_str().and_then(|n| n.strip_prefix(SCRATCH_PREFIX)) else {
+            continue;
+        };
+        let ended = Path::new("/proc/self").exists() && !Path::new("/proc").join(pid).exists();
+        if ended {
+            let _ = std::fs::remove_dir_all(entry.path());
+        }
+    }
+}
