@@ -133,15 +133,15 @@ def plain_python(position, velocity, friction=FRICTION):
     previous_signal = None
     integral = 0.0
     out = {
-        "position_m": [],
-        "velocity_m_s": [],
+        "true_position_m": [],
+        "true_velocity_m_s": [],
         "velocity_estimate_m_s": [],
         "command_a": [],
         "friction_n": [],
     }
     for reference, _reference_velocity in zip(position, velocity):
-        out["position_m"].append(x)
-        out["velocity_m_s"].append(v)
+        out["true_position_m"].append(x)
+        out["true_velocity_m_s"].append(v)
         reading = x
         # The backward difference (the estimate feeds a PID that differences positions itself).
         out["velocity_estimate_m_s"].append((reading - previous_reading) / h)
@@ -226,9 +226,9 @@ def main():
     # axis the Rust loop is python-control's linear response.
     rust = run_stiction(position, velocity)
     python = plain_python(*as_lists)
-    same = max(abs(a - b) for a, b in zip(rust["position_m"], python["position_m"]))
+    same = max(abs(a - b) for a, b in zip(rust["true_position_m"], python["true_position_m"]))
     frictionless = {**FRICTION, "coulomb_n": 0.0, "stiction_n": 0.0, "viscous_n_s_per_m": 0.0}
-    linear_rust = run_stiction(position, velocity, frictionless)["position_m"]
+    linear_rust = run_stiction(position, velocity, frictionless)["true_position_m"]
     linear_gap = np.abs(linear_rust - run_control(system, position)).max()
 
     times = {

@@ -22,7 +22,7 @@ def test_the_plain_python_loop_is_the_rust_loop():
     position, velocity = benchmark.sine(0.6)
     rust = benchmark.run_stiction(position, velocity)
     python = benchmark.plain_python(position.tolist(), velocity.tolist())
-    assert np.any(rust["velocity_m_s"][1:] == 0.0), "the run should stick at some sample"
+    assert np.any(rust["true_velocity_m_s"][1:] == 0.0), "the run should stick at some sample"
     for column, values in python.items():
         # The same operations in the same order on IEEE doubles, exp from the same libm:
         # equal to the last bit.

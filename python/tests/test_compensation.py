@@ -93,7 +93,7 @@ def test_stepping_equals_the_simulation(method, stribeck):
         out = law.step(
             record["reference_m"][k],
             record["reference_velocity_m_s"][k],
-            record["measured_m"][k],
+            record["measured_position_m"][k],
             record["velocity_estimate_m_s"][k],
             1e-3,
         )
@@ -110,7 +110,7 @@ def test_every_method_tracks_the_sine(method, stribeck):
     record = stiction.simulate(
         law, stribeck, LIMITED, 1.5e-3 * np.sin(w * t), 1.5e-3 * w * np.cos(w * t)
     )
-    error = np.abs(record["reference_m"] - record["position_m"])[1000:].max()
+    error = np.abs(record["reference_m"] - record["true_position_m"])[1000:].max()
     # Measured: 19 um (LuGre observer) to 0.24 mm (PID) at 20 Hz; all within a fifth of the
     # 1.5 mm amplitude, none exact.
     assert 0.0 < error < 0.3e-3

@@ -68,7 +68,7 @@ def sum_of_sines_log():
         reference["acceleration"],
         sensing=sensing,
     )
-    return record["time_s"], record["measured_m"], record["current_a"]
+    return record["time_s"], record["measured_position_m"], record["current_a"]
 
 
 def test_a_sum_of_sines_gives_mass_coulomb_and_viscous_and_warns_of_the_rest():

@@ -18,7 +18,7 @@ def worst_error(case):
     record = stiction.simulate(
         controller, friction, ACTUATOR, 1.5e-3 * np.sin(w * t), 1.5e-3 * w * np.cos(w * t)
     )
-    return float(np.abs(record["reference_m"] - record["position_m"])[500:].max())
+    return float(np.abs(record["reference_m"] - record["true_position_m"])[500:].max())
 
 
 def cases():

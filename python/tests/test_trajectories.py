@@ -161,7 +161,7 @@ def test_a_profile_drives_the_simulation():
         reference["acceleration"],
     )
     # Settled at the end within 0.1 mm a quarter second after the move (measured: microns).
-    assert abs(record["position_m"][-1] - 0.01) < 1e-4
+    assert abs(record["true_position_m"][-1] - 0.01) < 1e-4
 
 
 # Polynomial, Sequence and Synchronized: their samples against closed forms computed here.
