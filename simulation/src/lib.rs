@@ -27,6 +27,7 @@ mod error;
 pub mod figures;
 mod following;
 mod host;
+pub mod hunting;
 mod joint_space;
 mod metrics;
 mod record;

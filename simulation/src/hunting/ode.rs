@@ -1,0 +1,164 @@
+//! The nonlinear slip phases (a Stribeck curve below its saturation speed), integrated to
+//! rounding: an adaptive Dormand-Prince 5(4) pair with a tolerance near the machine epsilon, and
+//! the phase's end located by bisection on the step.
+//!
+//! Hand-written: the phases are short, stop at an event inside a step, and run millions of times
+//! in a grid; a general ODE crate's allocation and dense output are not needed for that.
+
+/// The Dormand-Prince tableau (Dormand and Prince, 1980), for an autonomous system (no stage
+/// times); its last row is the fifth-order weights (first same as last).
+const A: [[f64; 6]; 7] = [
+    [0.0; 6],
+    [0.2, 0.0, 0.0, 0.0, 0.0, 0.0],
+    [3.0 / 40.0, 9.0 / 40.0, 0.0, 0.0, 0.0, 0.0],
+    [44.0 / 45.0, -56.0 / 15.0, 32.0 / 9.0, 0.0, 0.0, 0.0],
+    [19372.0 / 6561.0, -25360.0 / 2187.0, 64448.0 / 6561.0, -212.0 / 729.0, 0.0, 0.0],
+    [9017.0 / 3168.0, -355.0 / 33.0, 46732.0 / 5247.0, 49.0 / 176.0, -5103.0 / 18656.0, 0.0],
+    [35.0 / 384.0, 0.0, 500.0 / 1113.0, 125.0 / 192.0, -2187.0 / 6784.0, 11.0 / 84.0],
+];
+/// Fifth-order weights (the last row of `A`) minus the fourth-order ones: the error estimate.
+const E: [f64; 7] = [
+    71.0 / 57600.0,
+    0.0,
+    -71.0 / 16695.0,
+    71.0 / 1920.0,
+    -17253.0 / 339200.0,
+    22.0 / 525.0,
+    -1.0 / 40.0,
+];
+
+/// Relative tolerance per step: a few hundred ulps, as close to rounding as the error estimate
+/// of a fifth-order pair resolves without the step size collapsing.
+const TOLERANCE: f64 = 1e-13;
+/// Most steps of one phase: a phase that needs more is left unfinished (reported as `None`).
+pub(crate) const MAX_STEPS: usize = 200_000;
+/// Bisections locating an event: 60 halve any step below the rounding of its time.
+const BISECTIONS: usize = 60;
+
+/// One Dormand-Prince step of `dt` from `y`; the fifth-order result and the error estimate.
+fn step<const N: usize>(
+    f: &impl Fn(&[f64; N]) -> [f64; N],
+    y: &[f64; N],
+    dt: f64,
+    floor: &[f64; N],
+) -> ([f64; N], f64) {
+    let mut k = [[0.0; N]; 7];
+    k[0] = f(y);
+    for s in 1..7 {
+        let mut stage = *y;
+        for (j, kj) in k.iter().enumerate().take(s) {
+            for i in 0..N {
+                stage[i] += dt * A[s][j] * kj[i];
+            }
+        }
+        k[s] = f(&stage);
+    }
+    let mut next = *y;
+    let mut error: f64 = 0.0;
+    for i in 0..N {
+        let mut e = 0.0;
+        for s in 0..7 {
+            if s < 6 {
+                next[i] += dt * A[6][s] * k[s][i];
+            }
+            e += dt * E[s] * k[s][i];
+        }
+        let scale = y[i].abs().max(next[i].abs()).max(floor[i]);
+        error = error.max(e.abs() / scale);
+    }
+    (next, error)
+}
+
+/// How a phase ended.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) enum End<const N: usize> {
+    /// The event function changed sign after `time` (s) at the state `state`.
+    Event { time: f64, state: [f64; N] },
+    /// The duration passed without an event; the state at its end.
+    Elapsed { state: [f64; N] },
+}
+
+/// Integrates `y' = f(y)` from `y` for up to `duration` (s), stopping where `event(y)` first
+/// becomes `<= 0` (it is `> 0` at the start); `None` after [`MAX_STEPS`] steps.
+///
+/// `scale` (s) is the time scale of the dynamics, the first step's length; `floor` the size of
+/// each component below which its error is measured absolutely (the tolerance times it), so
+/// that a component passing through zero (a velocity from rest) does not collapse the step.
+/// `visit` sees every accepted step's end (time, state), for a caller drawing the phase.
+pub(crate) fn integrate<const N: usize>(
+    f: impl Fn(&[f64; N]) -> [f64; N],
+    event: impl Fn(&[f64; N]) -> f64,
+    y: [f64; N],
+    duration: f64,
+    (scale, floor): (f64, [f64; N]),
+    mut visit: impl FnMut(f64, &[f64; N]),
+) -> Option<End<N>> {
+    let (mut t, mut y, mut dt) = (0.0, y, scale.min(duration));
+    for _ in 0..MAX_STEPS {
+        let last = t + dt >= duration;
+        let dt_now = if last { duration - t } else { dt };
+        let (next, error) = step(&f, &y, dt_now, &floor);
+        // The usual controller: grow or shrink by (tol / err)^(1/5) with a safety factor.
+        let factor = (0.9 * (TOLERANCE / error.max(1e-300)).powf(0.2)).clamp(0.2, 5.0);
+        if error > TOLERANCE && dt_now > 1e-15 * scale {
+            dt = dt_now * factor;
+            continue;
+        }
+        if event(&next) <= 0.0 {
+            return Some(locate(&f, &event, (y, &floor), t, dt_now));
+        }
+        t += dt_now;
+        y = next;
+        visit(t, &y);
+        if last {
+            return Some(End::Elapsed { state: y });
+        }
+        dt = dt_now * factor;
+    }
+    None
+}
+
+/// The event inside the step of `dt` from `y` at time `t`, by bisection on the step's length:
+/// the latest state before the sign change (its function still `> 0`) and its time.
+fn locate<const N: usize>(
+    f: &impl Fn(&[f64; N]) -> [f64; N],
+    event: &impl Fn(&[f64; N]) -> f64,
+    (y, floor): ([f64; N], &[f64; N]),
+    t: f64,
+    dt: f64,
+) -> End<N> {
+    let (mut low, mut high, mut state) = (0.0, dt, y);
+    for _ in 0..BISECTIONS {
+        let mid = 0.5 * (low + high);
+        if mid <= low || mid >= high {
+            break;
+        }
+        let (y_mid, _) = step(f, &y, mid, floor);
+        if event(&y_mid) > 0.0 {
+            (low, state) = (mid, y_mid);
+        } else {
+            high = mid;
+        }
+    }
+    End::Event { time: t + low, state }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use approx::assert_relative_eq;
+
+    #[test]
+    fn an_oscillator_is_integrated_to_rounding_and_its_zero_is_found() {
+        // x'' = -x from (1, 0): x reaches 0 at t = pi / 2.
+        let f = |y: &[f64; 2]| [y[1], -y[0]];
+        let end = integrate(f, |y| y[0], [1.0, 0.0], 10.0, (0.1, [1.0; 2]), |_, _| {}).unwrap();
+        let End::Event { time, state } = end else { panic!("no event") };
+        // 1e-11: the tolerance per step, accumulated over some twenty steps.
+        assert_relative_eq!(time, core::f64::consts::FRAC_PI_2, max_relative = 1e-11);
+        assert_relative_eq!(state[1], -1.0, max_relative = 1e-11);
+        let end = integrate(f, |_| 1.0, [1.0, 0.0], 1.0, (0.1, [1.0; 2]), |_, _| {}).unwrap();
+        let End::Elapsed { state } = end else { panic!("an event") };
+        assert_relative_eq!(state[0], 1f64.cos(), max_relative = 1e-11);
+    }
+}
