@@ -167,7 +167,11 @@ proptest! {
             return Err(TestCaseError::reject("no hunting here"));
         };
         let (h, limit) = (actuator.period.seconds(), 4 * orbit.samples.len());
-        let mut simulator = axis.build().unwrap();
+        // The simulator at 40 sub-steps: its Heun steps are second order, and at the default 10
+        // a light coil's pass through the Stribeck curve (negative damping) can leave it 1.5 %
+        // of the amplitude off after one cycle, at 40 a few tenths of a per cent at most.
+        let fine = Axis { actuator: ActuatorConfig { substeps: 40, ..axis.actuator }, ..axis };
+        let mut simulator = fine.build().unwrap();
         simulator.reset(lp.state());
         let simulated = cycle(&lp, h, limit, |_, current| Some(simulator.step(current)));
         let (time, position) = simulated.expect("the simulator sticks twice within the span");
@@ -185,9 +189,8 @@ proptest! {
         let on_orbit = side.iter().any(|&x| (x - exact_position).abs() <= spread)
             || (side.len() > 1 && exact_position >= low - spread && exact_position <= high + spread);
         prop_assert!(on_orbit, "returned to {exact_position} m, the orbit's sticks {side:?}");
-        // 1 % of the amplitude, and of the cycle plus a sample: the simulator's Heun steps
-        // through the Stribeck curve at 10 sub-steps, where the analysis integrates it to
-        // rounding.
+        // 1 % of the amplitude, and of the cycle plus a sample: what is left of the simulator's
+        // Heun steps through the Stribeck curve, where the analysis integrates it to rounding.
         prop_assert!((position - exact_position).abs() <= 0.01 * orbit.amplitude,
             "the simulator stuck at {position} m, the analysis at {exact_position} m, amplitude {} m",
             orbit.amplitude);

@@ -70,8 +70,10 @@ pub fn analyse<C: Controller<f64>>(
         .collect()
 }
 
-/// The distinct orbits among `outcomes` (two with periods and amplitudes within `1e-6` of each
-/// other are one), the largest amplitude first.
+/// The distinct orbits among `outcomes`, the largest amplitude first: two with periods and
+/// amplitudes within `1e-6` of each other are one, or within `2e-3` if either is
+/// quasi-periodic (twice the steadiness such an orbit is accepted at, since its windows from
+/// different starts sample it at different cycles).
 #[must_use]
 pub fn distinct_orbits(outcomes: &[Outcome]) -> Vec<Orbit> {
     let mut orbits: Vec<Orbit> = Vec::new();

@@ -26,8 +26,8 @@ pub struct Orbit {
     pub periodic: bool,
     /// Whether the orbit attracts its neighbours. Orbits found by running the loop are.
     pub stable: bool,
-    /// One period, from a sticking point: (time from its start in s, position in m, velocity in
-    /// m/s).
+    /// One period from a sticking point (for a quasi-periodic orbit, the window of cycles it
+    /// was judged on): (time from its start in s, position in m, velocity in m/s).
     pub samples: Vec<(f64, f64, f64)>,
 }
 
