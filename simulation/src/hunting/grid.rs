@@ -8,7 +8,7 @@ use stiction_plants::{Friction, StribeckConfig};
 
 use super::orbit::Outcome;
 use super::plant::{HuntingError, StandstillPlant};
-use super::{RUN_TICKS, analyse_sampled, default_offsets};
+use super::{RUN_TICKS, analyse_sampled, default_offsets, verdict};
 use crate::design::PolePlacement;
 use crate::{Axis, SensingConfig};
 
@@ -25,9 +25,9 @@ pub struct GridPoint {
     pub gains: Gains<f64>,
     /// The axis there.
     pub axis: Axis,
-    /// The offset from the setpoint (m) the run started at rest from.
-    pub start: f64,
-    /// What the sampled loop does from there.
+    /// The offsets from the setpoint (m) the runs started at rest from ([`default_offsets`]).
+    pub starts: [f64; 4],
+    /// What the sampled loop does from them ([`verdict`]).
     pub outcome: Outcome,
 }
 
@@ -42,8 +42,9 @@ impl Grid {
     /// The axis `axis` at every `F_s / F_c` of `ratios` (its Stribeck map's `F_s`; a Coulomb
     /// map becomes the Stribeck preset's shape at its level), under the pole placement's PID
     /// ([`PolePlacement::pid_config`] within the current limit) at each of `bandwidths`
-    /// (rad/s) with its `K_I` times each of `integral_scales`, sensed by `sensing`; each run
-    /// from rest at three times the proportional band ([`default_offsets`]) off the setpoint 0.
+    /// (rad/s) with its `K_I` times each of `integral_scales`, sensed by `sensing`; at each
+    /// point the [`verdict`] of the runs from rest at the [`default_offsets`] off the setpoint 0
+    /// (an axis may hunt from one start and settle from another).
     ///
     /// # Errors
     /// An invalid axis, ratio, bandwidth or sensing; a friction model that is not a static map.
@@ -64,18 +65,23 @@ impl Grid {
                 for &integral_scale in integral_scales {
                     let mut config = design.pid_config(axis.actuator.current_limit);
                     config.gains.ki *= integral_scale;
-                    let start = default_offsets(&plant, config.gains.kp)[1];
+                    let starts = default_offsets(&plant, config.gains.kp);
                     let period = axis.actuator.period;
-                    let pid = Pid::new(config)?;
-                    let outcome =
-                        analyse_sampled(&plant, pid, sensing, period, 0.0, start, RUN_TICKS)?;
+                    let outcomes = starts
+                        .iter()
+                        .map(|&start| {
+                            let pid = Pid::new(config)?;
+                            analyse_sampled(&plant, pid, sensing, period, 0.0, start, RUN_TICKS)
+                        })
+                        .collect::<Result<Vec<_>, HuntingError>>()?;
+                    let outcome = verdict(&outcomes);
                     points.push(GridPoint {
                         bandwidth,
                         integral_scale,
                         ratio,
                         gains: config.gains,
                         axis,
-                        start,
+                        starts,
                         outcome,
                     });
                 }

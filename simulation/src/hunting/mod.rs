@@ -90,6 +90,17 @@ pub fn distinct_orbits(outcomes: &[Outcome]) -> Vec<Orbit> {
     orbits
 }
 
+/// What a set of runs says of the axis: it hunts on the largest of the orbits they reach if any
+/// does, settles if every run settles, and is undecided otherwise.
+#[must_use]
+pub fn verdict(outcomes: &[Outcome]) -> Outcome {
+    match distinct_orbits(outcomes).into_iter().next() {
+        Some(largest) => Outcome::Hunts(largest),
+        None if outcomes.iter().all(|o| *o == Outcome::Settles) => Outcome::Settles,
+        None => Outcome::Undecided,
+    }
+}
+
 /// The starting offsets (m) the analysis tries by default: 1, 3 and 10 times the band a
 /// proportional gain of `kp` (A/m) holds against the breakaway force, `F_s / (K_t K_P)`, and
 /// the opposite side's 2 times.

@@ -86,6 +86,8 @@ pub struct Trace {
     /// Indices of the samples where a stick begins.
     sticks: Vec<usize>,
     start_offset: f64,
+    /// How many samples in a row, up to the latest, have been at rest.
+    at_rest: usize,
 }
 
 impl Trace {
@@ -98,6 +100,7 @@ impl Trace {
             samples: vec![start],
             sticks: Vec::new(),
             start_offset: (start.position - setpoint).abs(),
+            at_rest: 0,
         }
     }
 
@@ -107,16 +110,15 @@ impl Trace {
         self.samples.push(state);
         let k = self.samples.len() - 1;
         if state.velocity == 0.0 && previous.velocity != 0.0 {
+            self.at_rest = 1;
             self.sticks.push(k);
             if (state.position - self.setpoint).abs() < SETTLED * self.start_offset {
                 return Some(Outcome::Settles);
             }
             return self.repeated().or_else(|| self.steady()).map(Outcome::Hunts);
         }
-        let stuck_since = self.sticks.last().copied().unwrap_or(0);
-        let all_stuck = self.samples[stuck_since..].iter().all(|s| s.velocity == 0.0);
-        (state.velocity == 0.0 && k - stuck_since >= LONGEST_STICK && all_stuck)
-            .then_some(Outcome::Settles)
+        self.at_rest = if state.velocity == 0.0 { self.at_rest + 1 } else { 0 };
+        (self.at_rest >= LONGEST_STICK).then_some(Outcome::Settles)
     }
 
     /// The outcome at the end of the run without a repeat: settled.
