@@ -78,11 +78,12 @@ pub fn analyse<C: Controller<f64>>(
 pub fn distinct_orbits(outcomes: &[Outcome]) -> Vec<Orbit> {
     let mut orbits: Vec<Orbit> = Vec::new();
     for orbit in outcomes.iter().filter_map(Outcome::orbit) {
-        let close = |a: f64, b: f64| (a - b).abs() <= 1e-6 * a.abs().max(b.abs());
-        if !orbits
-            .iter()
-            .any(|o| close(o.amplitude, orbit.amplitude) && close(o.period, orbit.period))
-        {
+        let same = |o: &Orbit| {
+            let tolerance = if o.periodic && orbit.periodic { 1e-6 } else { 2e-3 };
+            let close = |a: f64, b: f64| (a - b).abs() <= tolerance * a.abs().max(b.abs());
+            close(o.amplitude, orbit.amplitude) && close(o.cycle_time(), orbit.cycle_time())
+        };
+        if !orbits.iter().any(same) {
             orbits.push(orbit.clone());
         }
     }
