@@ -14,7 +14,7 @@ use clap::{Parser, ValueEnum};
 use stiction::design::PolePlacement;
 use stiction::figures::{self, Panel, Series, colours};
 use stiction::simulation::hunting::{
-    self, ContinuousLoop, HuntingError, Orbit, StandstillPlant, grid::with_ratio,
+    self, ContinuousLoop, HuntingError, Orbit, Outcome, StandstillPlant, grid::with_ratio,
 };
 use stiction::{Method, MethodDesign, Setup};
 use stiction_core::validate;
@@ -128,6 +128,7 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
         Some(start) => vec![common::checked("--start", start, validate::finite)?],
         None => hunting::default_offsets(&plant, methods.pid.gains.kp).to_vec(),
     };
+    let mut undecided = 0;
     let orbits = if args.continuous {
         continuous_orbits(&plant, &methods, &offsets)
     } else {
@@ -139,6 +140,7 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
             &offsets,
         )
         .map_err(|e| hunting_error(e, &explain))?;
+        undecided = outcomes.iter().filter(|o| **o == Outcome::Undecided).count();
         hunting::distinct_orbits(&outcomes)
     };
     let written = match orbits.iter().find(|o| o.stable) {
@@ -147,9 +149,12 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
     };
     let mut out = common::stdout();
     if args.json {
-        common::write_json(&mut out, &summary(&orbits, &written))?;
+        common::write_json(&mut out, &summary(&orbits, undecided, &written))?;
     } else {
         print_text(&mut out, &setup, &args, &orbits)?;
+        if undecided > 0 {
+            writeln!(out, "{undecided} of the runs neither repeated nor settled within the run")?;
+        }
         common::write_paths(&mut out, &written)?;
     }
     Ok(())
@@ -266,7 +271,7 @@ fn print_text(
         time,
     )?;
     let Some(largest) = orbits.iter().find(|o| o.stable) else {
-        return writeln!(out, "it does not hunt: from every start it settles at the setpoint");
+        return writeln!(out, "it does not hunt: from no start does it reach a hunting orbit");
     };
     writeln!(
         out,
@@ -299,7 +304,7 @@ fn print_text(
     Ok(())
 }
 
-fn summary(orbits: &[Orbit], written: &[PathBuf]) -> serde_json::Value {
+fn summary(orbits: &[Orbit], undecided: usize, written: &[PathBuf]) -> serde_json::Value {
     let largest = orbits.iter().find(|o| o.stable);
     let rows: Vec<_> = orbits
         .iter()
@@ -321,6 +326,7 @@ fn summary(orbits: &[Orbit], written: &[PathBuf]) -> serde_json::Value {
         "period_s": largest.map(|o| o.period),
         "stick_fraction": largest.map(|o| o.stick_fraction),
         "orbits": rows,
+        "undecided_runs": undecided,
         "files": written,
     })
 }

@@ -72,6 +72,8 @@ const WINDOW: usize = 4;
 const STEADY: f64 = 1e-3;
 /// A stick this close to the setpoint, relative to the start's offset, ends the run as settled.
 const SETTLED: f64 = 1e-5;
+/// The samples at the end of a run that decide whether it settled.
+const TAIL: usize = 1000;
 /// A stick this many periods long ends the run as settled: the integrator's drift is too slow
 /// to break away within any run worth making.
 const LONGEST_STICK: usize = 50_000;
@@ -121,10 +123,18 @@ impl Trace {
         (self.at_rest >= LONGEST_STICK).then_some(Outcome::Settles)
     }
 
-    /// The outcome at the end of the run without a repeat: settled.
+    /// The outcome at the end of the run without a repeat: settled if its last [`TAIL`] samples
+    /// stayed within [`SETTLED`] of the start's offset from the setpoint (a forced vibration
+    /// there, a dither's, is no hunting), undecided otherwise.
     #[must_use]
     pub fn finish(&self) -> Outcome {
-        Outcome::Settles
+        let tail = &self.samples[self.samples.len().saturating_sub(TAIL)..];
+        let band = SETTLED * self.start_offset;
+        if tail.iter().all(|s| (s.position - self.setpoint).abs() <= band) {
+            Outcome::Settles
+        } else {
+            Outcome::Undecided
+        }
     }
 
     /// Hunting whose sticks keep moving: two successive windows of [`WINDOW`] two-stick cycles
