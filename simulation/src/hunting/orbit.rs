@@ -145,6 +145,20 @@ impl Trace {
         if m <= 2 * span {
             return None;
         }
+        // First the sticking points alone (the slips' ends, where the range's extremes lie for
+        // a cycle without reversals): cheap, and during a transient they already differ.
+        let range = |from: usize, to: usize| {
+            let (l, h) = self.sticks[from..=to]
+                .iter()
+                .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), &k| {
+                    (l.min(self.samples[k].position), h.max(self.samples[k].position))
+                });
+            h - l
+        };
+        let (a, b) = (range(m - 1 - span, m - 1), range(m - 1 - 2 * span, m - 1 - span));
+        if (a - b).abs() > 2.0 * STEADY * a.max(b) {
+            return None;
+        }
         let mut later = self.orbit(self.sticks[m - 1 - span], self.sticks[m - 1], span);
         let earlier = self.orbit(self.sticks[m - 1 - 2 * span], self.sticks[m - 1 - span], span);
         let close = |a: f64, b: f64| (a - b).abs() <= STEADY * a.abs().max(b.abs());
