@@ -278,3 +278,67 @@ fn time_to(v0: f64, drive: f64, mass: f64, k: f64, target: f64) -> Option<f64> {
     let ratio = (target - v_inf) / (v0 - v_inf);
     (ratio > 0.0 && ratio < 1.0).then(|| -ratio.ln() / k)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use approx::assert_relative_eq;
+    use stiction_plants::{ActuatorConfig, CoulombConfig, StribeckConfig};
+
+    fn axis(friction: Friction<f64>, substeps: u32) -> Axis {
+        Axis { actuator: ActuatorConfig { substeps, ..ActuatorConfig::paper() }, friction }
+    }
+
+    #[test]
+    fn a_held_contact_holds_bit_for_bit_and_a_larger_force_breaks_it() {
+        let friction = StribeckConfig::paper(0.4).build().unwrap().into();
+        let plant = StandstillPlant::new(&axis(friction, 10)).unwrap();
+        let rest = State { position: 1e-5, velocity: 0.0 };
+        // 0.6 N is the breakaway: held at it, moving just past it.
+        assert_eq!(plant.hold(rest, 0.6, 1e-3, |_, _| {}), Some(rest));
+        assert_eq!(plant.hold(rest, -0.6, 1e-3, |_, _| {}), Some(rest));
+        let moved = plant.hold(rest, 0.61, 1e-3, |_, _| {}).unwrap();
+        assert!(moved.position > rest.position && moved.velocity > 0.0);
+    }
+
+    #[test]
+    fn the_closed_form_is_the_simulators_uniform_acceleration() {
+        // Coulomb without viscous part: constant acceleration, which Heun's method integrates
+        // exactly; 1e-12 relative: the rounding of the two computations.
+        let friction = CoulombConfig::new(0.4).build().unwrap().into();
+        let axis = axis(friction, 10);
+        let plant = StandstillPlant::new(&axis).unwrap();
+        let mut actuator = axis.build().unwrap();
+        let start = State { position: 0.0, velocity: 0.0 };
+        let exact = plant.hold(start, plant.applied(1.0), 1e-3, |_, _| {}).unwrap();
+        let simulated = actuator.step(1.0);
+        assert_relative_eq!(exact.position, simulated.position, max_relative = 1e-12);
+        assert_relative_eq!(exact.velocity, simulated.velocity, max_relative = 1e-12);
+        // Moving against a smaller force, it stops inside the period and sticks there.
+        let moving = State { position: 0.0, velocity: 2e-3 };
+        let stopped = plant.hold(moving, plant.applied(0.2), 1e-3, |_, _| {}).unwrap();
+        actuator.reset(moving);
+        let simulated = actuator.step(0.2);
+        assert_eq!((stopped.velocity, simulated.velocity), (0.0, 0.0));
+        assert_relative_eq!(stopped.position, simulated.position, max_relative = 1e-12);
+    }
+
+    #[test]
+    fn the_stribeck_slip_converges_with_the_simulators_sub_steps() {
+        // From rest just past the breakaway, through the Stribeck curve and out of it: the
+        // simulator's second-order steps approach the analysis's integration to rounding.
+        let friction = StribeckConfig::paper(0.4).build().unwrap().into();
+        let plant = StandstillPlant::new(&axis(friction, 10)).unwrap();
+        let start = State { position: 0.0, velocity: 0.0 };
+        let exact = plant.hold(start, plant.applied(1.0), 1e-3, |_, _| {}).unwrap();
+        let error = |substeps| {
+            let mut actuator = axis(friction, substeps).build().unwrap();
+            (actuator.step(1.0).velocity - exact.velocity).abs() / exact.velocity
+        };
+        // Second order towards the analysis (2.4e-3 at 10 sub-steps, 2.2e-7 at 1280): four
+        // times the sub-steps, sixteen times closer.
+        let ratio = error(40) / error(160);
+        assert!((12.0..20.0).contains(&ratio), "{ratio}");
+        assert!(error(1280) < 5e-7);
+    }
+}
