@@ -5,12 +5,16 @@
 //! While stuck at `x_s`, `I` grows linearly until `K_t u + F_load` reaches `±F_s`: the
 //! breakaway state depends on `x_s` only, so the motion from one stick to the next is a map of
 //! the sticking position, `x_s -> P(x_s)`. A cycle that sticks once on each side is a fixed
-//! point of `P∘P`, stable when `|(P∘P)'| < 1`. Each slip is integrated to rounding (the slip
-//! couples the plant to the controller's three states), and its end is located by bisection.
+//! point of `P∘P`, stable when `|(P∘P)'| < 1`. Where the friction level is constant (beyond
+//! the Stribeck curve's saturation speed, or everywhere for Coulomb friction) and the command
+//! within its limit, a slip is linear in `(x, x', I)` and solved in closed form (the matrix
+//! exponential of its affine dynamics); through the Stribeck curve or at the current limit it
+//! is integrated to rounding. Each phase's end is located by bisection.
 
 use super::ode::{self, End};
 use super::orbit::Orbit;
 use super::plant::StandstillPlant;
+use nalgebra::{Matrix4, Vector4};
 use stiction_controllers::Gains;
 
 /// The continuous-time loop holding a setpoint of zero (positions relative to it).
@@ -50,6 +54,16 @@ pub struct FixedPoint {
 const SCAN_PER_DECADE: usize = 12;
 /// Bisections of a fixed point's bracket.
 const BISECTIONS: usize = 48;
+/// The relative margin by which a slip must be inside the region of the closed form (speed
+/// beyond the saturation speed, command within the limit) for it to be used: it leaves it at
+/// the boundary itself, so that the two kinds of phase do not alternate without progress.
+const MARGIN: f64 = 0.05;
+/// The closed form's step in units of the integration's first one (a hundredth of the loop's
+/// time scale `sqrt(m / (K_t K_P))`): a 36th of the loop's oscillation, far too short for the
+/// velocity to cross zero twice, which would hide a stop.
+const CLOSED_FORM_STEP: f64 = 10.0;
+/// The most phases of one slip.
+const MAX_PHASES: usize = 64;
 
 impl ContinuousLoop {
     /// The clamped command and the integrator's rate at `(x, v, I)`.
@@ -95,29 +109,32 @@ impl ContinuousLoop {
         // Errors measured against the sticking position, the speed that crosses it in the
         // loop's time scale, and the breakaway current.
         let floor = [x.abs(), x.abs() / (100.0 * scale), (p.breakaway / p.force_constant).abs()];
-        // A stop that does not stick reverses the slip; a few reversals at most.
-        for _ in 0..16 {
+        let mut entered = false;
+        // Phases alternate between the closed form and the integration (a switch needs the
+        // margin crossed, so they cannot alternate without progress); a stop that does not
+        // stick reverses the slip. A few dozen phases at most.
+        for _ in 0..MAX_PHASES {
             let d = direction;
-            let f = |y: &[f64; 3]| {
-                let (u, rate) = self.control(y);
-                let v = if y[1] * d < 0.0 { 0.0 } else { y[1] };
-                [y[1], p.acceleration(p.force_constant * u + p.load, v, d), rate]
+            let mut seen = |time: f64, y: &[f64; 3]| {
+                low = low.min(y[0]);
+                high = high.max(y[0]);
+                visit(t + time, *y);
             };
-            let end = ode::integrate(
-                f,
-                |y| y[1] * d,
-                y,
-                horizon - t,
-                (scale, floor),
-                |time, y| {
-                    low = low.min(y[0]);
-                    high = high.max(y[0]);
-                    visit(t + time, *y);
-                },
-            )?;
-            let End::Event { time, state } = end else { return None };
+            // An integrated phase that ended entering the region (its last state still a hair
+            // outside the margin) hands over to the closed form.
+            let closed = entered || self.linear_margin(&y, MARGIN) > 0.0;
+            let (time, state, stopped) = if closed {
+                self.closed_form(y, d, horizon - t, CLOSED_FORM_STEP * scale, &mut seen)?
+            } else {
+                self.integrated(y, d, horizon - t, (scale, floor), &mut seen)?
+            };
             t += time;
-            y = [state[0], 0.0, state[2]];
+            y = state;
+            entered = !closed && !stopped;
+            if !stopped {
+                continue;
+            }
+            y[1] = 0.0;
             let applied = p.force_constant * self.control(&y).0 + p.load;
             if applied.abs() <= p.breakaway {
                 return Some(Return {
@@ -130,6 +147,110 @@ impl ContinuousLoop {
             direction = applied.signum();
         }
         None
+    }
+
+    /// How far inside the region of the closed form `y` is, shrunk by the relative `margin`:
+    /// positive while the friction level is constant (beyond the saturation speed) and the
+    /// command within its limit (the integrator then runs). Only its sign is used.
+    fn linear_margin(&self, y: &[f64; 3], margin: f64) -> f64 {
+        let (p, g) = (&self.plant, &self.gains);
+        let u = g.kp * -y[0] + y[2] - g.kd * y[1];
+        let speed = if p.breakaway == p.coulomb {
+            f64::INFINITY
+        } else {
+            y[1].abs() - p.saturation_speed * (1.0 + margin)
+        };
+        speed.min(p.current_limit * (1.0 - margin) - u.abs())
+    }
+
+    /// The affine dynamics `z' = M z` of `z = (x, v, I, 1)` sliding in `direction` at the
+    /// constant level: `m v' = K_t (-K_P x + I - K_D v) + F_load - d F_c - c v`, `I' = -K_I x`.
+    fn affine(&self, direction: f64) -> Matrix4<f64> {
+        let (p, g) = (&self.plant, &self.gains);
+        let (m, kt) = (p.mass, p.force_constant);
+        let force = p.load - direction * p.coulomb;
+        Matrix4::new(
+            0.0,
+            1.0,
+            0.0,
+            0.0,
+            -kt * g.kp / m,
+            -(kt * g.kd + p.viscous) / m,
+            kt / m,
+            force / m,
+            -g.ki,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+        )
+    }
+
+    /// A phase in closed form, `z(t) = exp(M t) z_0`, stepped by `scale` (s) to find its end:
+    /// a stop, or leaving the region of the closed form (located by bisection), or `left` (s).
+    /// The elapsed time, the state, and whether it stopped.
+    fn closed_form(
+        &self,
+        y: [f64; 3],
+        direction: f64,
+        left: f64,
+        scale: f64,
+        seen: &mut impl FnMut(f64, &[f64; 3]),
+    ) -> Option<(f64, [f64; 3], bool)> {
+        let m = self.affine(direction);
+        let step = (m * scale).exp();
+        let three = |z: &Vector4<f64>| [z[0], z[1], z[2]];
+        let inside = |z: &Vector4<f64>| (z[1] * direction).min(self.linear_margin(&three(z), 0.0));
+        let (mut t, mut z) = (0.0, Vector4::new(y[0], y[1], y[2], 1.0));
+        for _ in 0..ode::MAX_STEPS {
+            let dt = scale.min(left - t);
+            let next = if dt == scale { step * z } else { (m * dt).exp() * z };
+            if inside(&next) <= 0.0 {
+                let (mut a, mut b) = (0.0, dt);
+                for _ in 0..60 {
+                    let mid = 0.5 * (a + b);
+                    if inside(&((m * mid).exp() * z)) > 0.0 { a = mid } else { b = mid }
+                }
+                let (end, after) = ((m * a).exp() * z, (m * b).exp() * z);
+                seen(t + a, &three(&end));
+                return Some((t + a, three(&end), after[1] * direction <= 0.0));
+            }
+            t += dt;
+            z = next;
+            seen(t, &three(&z));
+            if t >= left {
+                return None; // No stop within the horizon.
+            }
+        }
+        None
+    }
+
+    /// A phase integrated to rounding, until a stop or the region of the closed form (with
+    /// its margin), or `left` (s). The elapsed time, the state, and whether it stopped.
+    fn integrated(
+        &self,
+        y: [f64; 3],
+        direction: f64,
+        left: f64,
+        steps: (f64, [f64; 3]),
+        seen: &mut impl FnMut(f64, &[f64; 3]),
+    ) -> Option<(f64, [f64; 3], bool)> {
+        let p = &self.plant;
+        let d = direction;
+        let f = |y: &[f64; 3]| {
+            let (u, rate) = self.control(y);
+            let v = if y[1] * d < 0.0 { 0.0 } else { y[1] };
+            [y[1], p.acceleration(p.force_constant * u + p.load, v, d), rate]
+        };
+        let event = |y: &[f64; 3]| (y[1] * d).min(-self.linear_margin(y, MARGIN));
+        let end = ode::integrate(f, event, y, left, steps, |t, y| seen(t, y))?;
+        let End::Event { time, state } = end else { return None };
+        // Located to the rounding of its time, a stop leaves a speed far below the slip's
+        // scale (`steps.1[1]`); an entry into the closed form's region happens at speed.
+        Some((time, state, state[1] * d <= 1e-6 * steps.1[1]))
     }
 
     /// How long (s) a stick at `x` (m) with the integral `integral` (A) lasts.
@@ -223,5 +344,46 @@ impl ContinuousLoop {
             stable,
             samples,
         })
+    }
+}
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use approx::assert_relative_eq;
+    use stiction_plants::{ActuatorConfig, StribeckConfig};
+
+    fn paper_loop(stribeck_velocity: f64) -> ContinuousLoop {
+        let friction = StribeckConfig { stribeck_velocity, ..StribeckConfig::paper(0.4) };
+        let friction = friction.build().unwrap().into();
+        let axis = crate::Axis { actuator: ActuatorConfig::paper(), friction };
+        let plant = StandstillPlant::new(&axis).unwrap();
+        let design =
+            crate::design::PolePlacement::of(&axis.actuator, 2.0 * core::f64::consts::PI * 20.0);
+        ContinuousLoop { plant, gains: design.unwrap().gains() }
+    }
+
+    #[test]
+    fn the_closed_form_phases_are_the_integrated_ones() {
+        // The same slips with the closed form never used (no speed is past the saturation
+        // speed): 1e-10, the integration's tolerance accumulated over a slip, far below the
+        // closed form's own rounding error of a stop's position.
+        for stribeck_velocity in [1e-3, 1e-5] {
+            let fast = paper_loop(stribeck_velocity);
+            let mut plant = fast.plant;
+            plant.saturation_speed = f64::INFINITY;
+            let slow = ContinuousLoop { plant, ..fast };
+            for x in [1e-5, 4.4e-5, 1e-4, 3e-4] {
+                let (mut closed, mut integrated) = (0, 0);
+                let a = fast.slip(x, 10.0, |_, _| closed += 1).unwrap();
+                let b = slow.slip(x, 10.0, |_, _| integrated += 1).unwrap();
+                assert_relative_eq!(a.position, b.position, max_relative = 1e-10);
+                assert_relative_eq!(a.integral, b.integral, max_relative = 1e-10);
+                assert_relative_eq!(a.slip_time, b.slip_time, max_relative = 1e-10);
+                // A narrow Stribeck curve leaves most of the slip to the closed form.
+                if stribeck_velocity < 1e-4 {
+                    assert!(closed < integrated, "{closed} steps against {integrated}");
+                }
+            }
+        }
     }
 }
