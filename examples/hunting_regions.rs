@@ -35,6 +35,9 @@ struct Args {
 }
 
 const TWO_PI: f64 = 2.0 * std::f64::consts::PI;
+
+/// A point of the regions' figure: bandwidth (Hz), `F_s / F_c`, whether the axis hunts.
+type RegionPoint = (f64, f64, bool);
 /// The tables' bandwidths, Hz, and ratios `F_s / F_c`.
 const BANDWIDTHS_HZ: [f64; 6] = [5.0, 10.0, 20.0, 30.0, 40.0, 50.0];
 const RATIOS: [f64; 6] = [1.0, 1.1, 1.25, 1.5, 2.0, 3.0];
@@ -68,11 +71,17 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
     write!(out, "{}", by_bandwidth.table())?;
     writeln!(out, "\nover K_I at 20 Hz (factor on the placed K_I):")?;
     write!(out, "{}", by_integral.table())?;
-    let written = figure(&args.out, &by_bandwidth)?;
+    // The regions' panel: the agreement's dense grid when it ran, else the table's points.
+    let mut region: Vec<RegionPoint> = by_bandwidth
+        .points
+        .iter()
+        .map(|p| (p.bandwidth / TWO_PI, p.ratio, p.outcome.orbit().is_some()))
+        .collect();
     if let Some(n) = args.agreement {
         writeln!(out)?;
-        agreement(&mut out, n)?;
+        region = agreement(&mut out, n)?;
     }
+    let written = figure(&args.out, &region, &by_bandwidth)?;
     common::write_paths(&mut out, &written)?;
     Ok(())
 }
@@ -105,7 +114,11 @@ fn hunts(ratio: f64, hz: f64) -> bool {
 /// The analysis against the simulator over `n` bandwidths from 5 to 50 Hz times 25 ratios from
 /// 1 to 3, each from the four default starts; a disagreement on existence is near a boundary when the analysis changes its answer
 /// within 1 % of the point's ratio or bandwidth.
-fn agreement(out: &mut impl Write, n: usize) -> Result<(), Box<dyn std::error::Error>> {
+/// Returns where the analysis finds hunting.
+fn agreement(
+    out: &mut impl Write,
+    n: usize,
+) -> Result<Vec<RegionPoint>, Box<dyn std::error::Error>> {
     let points: Vec<(f64, f64)> = (0..25)
         .flat_map(|i| {
             let ratio = 1.0 + 2.0 * i as f64 / 24.0;
@@ -161,17 +174,14 @@ fn agreement(out: &mut impl Write, n: usize) -> Result<(), Box<dyn std::error::E
         t_worst * 100.0,
         t_median * 100.0
     )?;
-    Ok(())
+    Ok(results.iter().map(|(ratio, hz, (p, _))| (*hz, *ratio, p.orbit().is_some())).collect())
 }
 
-/// The regions over bandwidth and ratio, and the amplitude against the ratio.
-fn figure(out: &Path, grid: &Grid) -> io::Result<Vec<PathBuf>> {
+/// The regions over bandwidth and ratio (`region`: bandwidth in Hz, ratio, whether it hunts),
+/// and the amplitude against the ratio from `grid`.
+fn figure(out: &Path, region: &[RegionPoint], grid: &Grid) -> io::Result<Vec<PathBuf>> {
     let at = |hunts: bool| {
-        grid.points
-            .iter()
-            .filter(|p| p.outcome.orbit().is_some() == hunts)
-            .map(|p| (p.bandwidth / TWO_PI, p.ratio))
-            .collect()
+        region.iter().filter(|p| p.2 == hunts).map(|&(hz, ratio, _)| (hz, ratio)).collect()
     };
     let regions = Panel {
         title: "Hunting regions of the paper's axis".into(),
