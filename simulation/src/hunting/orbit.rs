@@ -123,8 +123,8 @@ impl Trace {
         (self.at_rest >= LONGEST_STICK).then_some(Outcome::Settles)
     }
 
-    /// The outcome at the end of the run without a repeat: settled if its last [`TAIL`] samples
-    /// stayed within [`SETTLED`] of the start's offset from the setpoint (a forced vibration
+    /// The outcome at the end of the run without a repeat: settled if its last thousand samples
+    /// stayed within `1e-5` of the start's offset from the setpoint (a forced vibration
     /// there, a dither's, is no hunting), undecided otherwise.
     #[must_use]
     pub fn finish(&self) -> Outcome {
