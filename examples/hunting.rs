@@ -5,7 +5,7 @@
 //!
 //! `cargo run --release --example hunting -- --help` lists the options.
 
-mod common;
+use stiction_app::cli as common;
 
 use std::io::{self, Write};
 use std::path::{Path, PathBuf};
@@ -105,20 +105,19 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
     let common::Parsed { args, given } = common::parse::<Args>()?;
     let file = args.config.setup()?;
     let changes = common::Changes::new(&given, &args.config, &file);
-    let explain = |e: stiction::Error| changes.explain(e);
     let setup = settings(&args, &given, file)?;
     if args.config.print(&setup)? {
         return Ok(());
     }
     let axis = setup.axis();
-    let plant = StandstillPlant::new(&axis).map_err(|e| hunting_error(e, &explain))?;
+    let plant = StandstillPlant::new(&axis).map_err(|e| hunting_error(e, &changes))?;
     let design =
-        PolePlacement::of(&setup.actuator, setup.bandwidth()).map_err(|e| explain(e.into()))?;
+        PolePlacement::of(&setup.actuator, setup.bandwidth()).map_err(|e| changes.explain(e))?;
     let mut methods = MethodDesign::paper(&design, setup.actuator.current_limit, &setup.friction);
     methods.pid.gains = gains(&args, setup.controller.gains.unwrap_or(design.gains()))?;
     let build = || methods.build(args.method.into());
-    build().map_err(explain)?;
-    setup.sensor.build().map_err(|e| explain(e.into()))?;
+    build().map_err(|e| changes.explain(e))?;
+    setup.sensor.build().map_err(|e| changes.explain(e))?;
     if args.continuous && args.method != MethodArg::Pid {
         let message = "the continuous-time analysis is the PID's; leave out --method".into();
         return Err(common::OptionError { option: "--continuous", message }.into());
@@ -139,7 +138,7 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
             0.0,
             &offsets,
         )
-        .map_err(|e| hunting_error(e, &explain))?;
+        .map_err(|e| hunting_error(e, &changes))?;
         undecided = outcomes.iter().filter(|o| **o == Outcome::Undecided).count();
         hunting::distinct_orbits(&outcomes)
     };
@@ -161,12 +160,9 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
 }
 
 /// A hunting error under the name of the option it comes from.
-fn hunting_error(
-    error: HuntingError,
-    explain: &impl Fn(stiction::Error) -> Box<dyn std::error::Error>,
-) -> Box<dyn std::error::Error> {
+fn hunting_error(error: HuntingError, changes: &common::Changes) -> Box<dyn std::error::Error> {
     match error {
-        HuntingError::Config(e) => explain(e.into()),
+        HuntingError::Config(e) => changes.explain(e),
         HuntingError::Friction(name) => Box::new(common::OptionError {
             option: "--friction",
             message: format!(

@@ -5,7 +5,7 @@
 //!
 //! `cargo run --release --example hunting_regions -- --help` lists the options.
 
-mod common;
+use stiction_app::cli as common;
 
 use std::io::{self, Write};
 use std::path::{Path, PathBuf};
