@@ -32,6 +32,7 @@
 //! | conventional PID of Fig. 1 | [`Pid`] |
 //! | baselines (not in the paper): friction feed-forward, disturbance observer, LuGre observer, dither | [`FrictionFeedforward`], [`DisturbanceObserver`], [`LuGreObserver`], [`Dither`], added to any law by [`Compensated`] |
 //! | any of the above, chosen at run time (one type, no `dyn`) | [`AnyLaw`], [`AnyCompensator`] |
+//! | tuning on the machine (not in the paper): a relay autotuner that identifies Coulomb friction | [`autotune::Autotuner`] |
 //!
 //! # Example: one sample of each law through the common trait
 //!
@@ -74,6 +75,7 @@
 
 mod adaptive;
 mod any_law;
+pub mod autotune;
 pub mod compensation;
 mod controller;
 #[cfg(feature = "serde")]
