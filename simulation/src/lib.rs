@@ -15,6 +15,7 @@
 //! [`ThreePrps`](stiction_kinematics::ThreePrps) (the Jacobian its mass matrix is built from),
 //! and it is below the paper, which runs its scenarios on it.
 
+pub mod autotune;
 mod axis;
 mod closed_loop;
 mod coupled_loop;
@@ -26,6 +27,7 @@ mod error;
 #[cfg(feature = "figures")]
 pub mod figures;
 mod following;
+pub mod frequency_response;
 mod host;
 mod joint_space;
 mod metrics;

@@ -31,21 +31,35 @@
 //!
 //! Then, with the oscillation's period `T` (angular frequency `ω = 2π / T`) known, it correlates
 //! one more set of cycles with `e^{-j ω t}`: the fundamentals `X` of the position and `U` of the
-//! command. The plant's linear part `P` relates `X` to the held command minus the friction's
-//! fundamental,
+//! relay's command. The friction's waveform follows from the relay's: on a mass driven by a
+//! held relay of amplitude `d` against `F_c = r K_t d` (`r < 1`, so that it never sticks), the
+//! velocity after a switch to `-d` falls at `G (d + r d)` (`G = K_t / m`) until it reverses, then
+//! at `G (d - r d)` until the next switch half a period later, where by symmetry it must have
+//! reached minus its starting value; so it reverses at
 //!
 //! ```text
-//! X = P_c(jω) (Z(ω) U - (4 F_c / (π K_t)) (n / 2) j X / |X|),   Z(ω) = e^{-jωh/2} sin(ωh/2) / (ωh/2)
+//! t_r = (T / 4) (1 - r)
 //! ```
 //!
-//! (`Z` the hold of the samples, `n` the samples correlated, `j X / |X|` the direction of the
-//! velocity the friction opposes); this is the describing function of relay plus Coulomb
-//! friction on a mass, written for the measured fundamentals rather than an assumed sinusoid.
-//! Solved for `P_c(jω)`, it fits a mass behind a delay, `P_c = -G e^{-jωτ} / ω²`
-//! (`G = K_t / m`): the gain from `|P_c|`, the delay from its phase. From that model the tuner
-//! solves `arg(H(ω_u) Z(ω_u) P_c(ω_u)) = -π` for the linear loop's `ω_u`, and
-//! `K_u = 1 / |H Z P_c|` there. Without friction the correction vanishes and the estimate is
-//! still better than the describing function's, which ignores the relay's harmonics.
+//! after each switch (`T / 4` without friction, the triangle wave of a square wave's
+//! integral). The friction `r d sgn(x')` is therefore the relay's square wave scaled by `r` and
+//! delayed by `t_r`, exactly, and its fundamental is `r e^{-jωt_r}` times the relay's. With the
+//! hold `Z(ω) = e^{-jωh/2} sin(ωh/2) / (ωh/2)` that turns the samples' fundamental into the held
+//! command's,
+//!
+//! ```text
+//! X = P_c(jω) Z(ω) U (1 - r e^{-jω t_r})
+//! ```
+//!
+//! This is the describing function of relay plus Coulomb friction on a mass: the friction's
+//! describing function, a gain `r` and a lag `ω t_r`, relative to the relay's. (The textbook form,
+//! `4 F_c / π` in phase with a sinusoidal velocity, puts the reversal at the quarter period of the
+//! fundamental instead; at `r = 0.3` that misplaces it by about 10 degrees, which leaves 5 % in
+//! `K_u`.) Solved for `P_c(jω)`, it fits a mass behind a delay, `P_c = -G e^{-jωτ} / ω²`: the
+//! gain from `|P_c|`, the delay from its phase. From that model the tuner solves
+//! `arg(H(ω_u) Z(ω_u) P_c(ω_u)) = -π` for the linear loop's `ω_u`, and `K_u = 1 / |H Z P_c|`
+//! there. Without friction the correction vanishes and the estimate is still better than the
+//! describing function's, which ignores the relay's harmonics (5 % on the paper's coil).
 //!
 //! # The PID
 //!
@@ -199,8 +213,10 @@ pub struct Ultimate<T> {
 pub struct Tuning<T> {
     /// The linear loop's ultimate gain and period, corrected for the identified friction.
     pub ultimate: Ultimate<T>,
-    /// The same from the same fit with the friction left out: what the correction changes.
-    pub uncorrected: Ultimate<T>,
+    /// The same from the same fit with the friction left out: what the correction changes;
+    /// `None` when, without it, the oscillation's phase is above -180 degrees (friction's lead
+    /// taken for the plant's) and the model has no ultimate point.
+    pub uncorrected: Option<Ultimate<T>>,
     /// The plain describing-function estimate, `4 d / (π a)` and the oscillation's period.
     pub describing_function: Ultimate<T>,
     /// The relay oscillation's period, s.
@@ -359,6 +375,15 @@ impl<T: Real> Autotuner<T> {
         }
     }
 
+    /// The probe filter's response at `w` (rad/s) as `(re, im)`: with the plant's sampled
+    /// response `P(w)`, the linear loop the relay closes is `H(w) P(w)`, whose -180 degree
+    /// crossing is the ultimate point (for computing the true one from a model).
+    #[must_use]
+    pub fn probe_response(&self, w: T) -> (T, T) {
+        let r = self.probe.response(w, self.config.period.seconds());
+        (r.re, r.im)
+    }
+
     /// The probe filter on the error: returns the filtered error `σ`.
     fn filter(&mut self, e: T) -> T {
         let p = self.probe;
@@ -457,15 +482,18 @@ impl<T: Real> Autotuner<T> {
         let w = lit::<T>(core::f64::consts::TAU) / oscillation_period;
         let friction = if s.distance > T::zero() { s.work / s.distance } else { T::zero() };
         let amplitude = (s.high - s.low) / lit(2.0);
+        let held = hold(w, h) * s.command;
         let plant = |friction: T| {
-            let direction =
-                Complex::new(-s.position.im, s.position.re).scale(s.position.norm().recip());
-            let opposing = direction.scale(lit::<T>(2.0) * n * friction / pi);
-            Mass::fitted(s.position / (hold(w, h) * s.command - opposing), w)
+            // The friction is the relay's square wave scaled by `r = F_c / (K_t d)` and delayed
+            // to the reversals, `(T / 4)(1 - r)` after each switch (see the module docs).
+            let r = friction / c.relay_amplitude;
+            let reversal = oscillation_period / lit(4.0) * (T::one() - r);
+            let opposing = held * Complex::cis(-w * reversal).scale(r);
+            Mass::fitted(s.position / (held - opposing), w)
         };
         let mass = plant(friction);
         let ultimate = self.ultimate(&mass, w)?;
-        let uncorrected = self.ultimate(&plant(T::zero()), w)?;
+        let uncorrected = self.ultimate(&plant(T::zero()), w);
         let describing_function = Ultimate {
             gain: lit::<T>(4.0) * c.relay_amplitude / (pi * amplitude),
             period: oscillation_period,
