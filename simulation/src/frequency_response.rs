@@ -368,7 +368,9 @@ pub struct Chirp {
     pub duration_s: f64,
     /// Its amplitude, `> 0`.
     pub amplitude: f64,
-    /// The settling before the sweep (no excitation), s, `>= 0`.
+    /// The quiet time (no excitation) before the sweep, to settle, and after it, recorded, so
+    /// that the response to the sweep's end is in the record too, s, `>= 0`: a few of the
+    /// loop's slowest time constants.
     pub settle_s: f64,
     /// The frequencies analysed, Hz, within the sweep.
     pub analysis_hz: Vec<f64>,
@@ -406,8 +408,9 @@ impl Chirp {
 /// How many windows a chirp's coherence is estimated over (Hann, overlapping by half).
 const CHIRP_WINDOWS: usize = 8;
 
-/// Runs `chirp` on `system`: the response at each analysis frequency from the whole sweep's
-/// correlation (`B / A`), with the coherence from [`CHIRP_WINDOWS`] overlapping Hann windows.
+/// Runs `chirp` on `system`: the response at each analysis frequency from the correlation of
+/// the whole record, sweep and quiet tail (`B / A`, exact for a linear system that starts and
+/// ends at rest), with the coherence from [`CHIRP_WINDOWS`] overlapping Hann windows.
 /// Faster than a sinestream (one sweep for every frequency), coarser: the response at a
 /// frequency comes from the little time the sweep spends near it.
 ///
@@ -420,12 +423,14 @@ pub fn chirp<S: Probed>(chirp: &Chirp, system: &mut S) -> Result<FrequencyRespon
         system.step(0.0);
     }
     let n = (chirp.duration_s / h).ceil() as usize;
+    let quiet = (chirp.settle_s / h).ceil() as usize;
     let rate = (chirp.end_hz / chirp.start_hz).ln() / chirp.duration_s;
-    let (mut inputs, mut outputs) = (Vec::with_capacity(n), Vec::with_capacity(n));
-    for k in 0..n {
+    let (mut inputs, mut outputs) = (Vec::with_capacity(n + quiet), Vec::with_capacity(n + quiet));
+    for k in 0..n + quiet {
         let t = k as f64 * h;
         let phase = core::f64::consts::TAU * chirp.start_hz * (rate * t).exp_m1() / rate;
-        let (a, b) = system.step(chirp.amplitude * phase.sin());
+        let injection = if k < n { chirp.amplitude * phase.sin() } else { 0.0 };
+        let (a, b) = system.step(injection);
         inputs.push(a);
         outputs.push(b);
     }

@@ -98,7 +98,7 @@ use crate::{
 };
 use analysis::{Complex, Mass, Probe, RATIO, hold, pid, root};
 use stiction_core::lit;
-use stiction_core::validate::{at_most, finite, non_negative, positive, too_small};
+use stiction_core::validate::{finite, non_negative, positive};
 
 /// What configures an [`Autotuner`]; checked once by [`Autotuner::new`].
 ///
@@ -162,16 +162,19 @@ impl<T: Real> AutotuneConfig<T> {
     ///
     /// # Errors
     /// A [`ConfigError`] naming the parameter: not finite, negative or not positive as each
-    /// field's doc says; a `crossover` above `0.3 / h` ([`ErrorKind::TooLarge`]: the probe's
-    /// corner would near the Nyquist frequency); a `phase_margin` outside `(0, 1.4)` rad; zero
-    /// `cycles` or `settle_cycles`; a `timeout` or `max_period` shorter than a period or longer
-    /// than `u32::MAX` periods.
+    /// field's doc says; a `crossover` above `0.3 / h` (the probe's
+    /// corner would near the Nyquist frequency; [`ErrorKind::OutOfRange`], which carries no
+    /// number, so that the `f32` tuner computes nothing in `f64`); a `phase_margin` outside
+    /// `(0, 1.4)` rad; zero `cycles` or `settle_cycles`; a `timeout` or `max_period` shorter
+    /// than a period or longer than `u32::MAX` periods (out of range).
     pub fn validate(self) -> Result<Self, ConfigError> {
         let h = self.period.seconds();
         positive("relay_amplitude", self.relay_amplitude)?;
         non_negative("hysteresis", self.hysteresis)?;
         finite("bias", self.bias)?;
-        at_most("crossover", positive("crossover", self.crossover)?, lit::<T>(0.3) / h)?;
+        if positive("crossover", self.crossover)? * h > lit(MAX_CROSSOVER_PER_SAMPLE) {
+            return Err(ConfigError::new("crossover", ErrorKind::OutOfRange));
+        }
         let margin = positive("phase_margin", self.phase_margin)?;
         if margin >= lit(1.4) {
             return Err(ConfigError::new("phase_margin", ErrorKind::OutOfRange));
@@ -189,14 +192,24 @@ impl<T: Real> AutotuneConfig<T> {
     }
 }
 
-/// `duration` (s) in periods `h`: at least one, at most `u32::MAX`.
-fn samples<T: Real>(parameter: &'static str, duration: T, h: T) -> Result<u32, ConfigError> {
+/// The largest `ω_c h`: the probe's upper corner `3 ω_c` then stays below a third of the
+/// Nyquist frequency.
+const MAX_CROSSOVER_PER_SAMPLE: f64 = 0.3;
+
+/// `duration` (s) in periods `h`, as a count in `T`: at least one, at most `u32::MAX` (the
+/// tuner's counters).
+fn samples<T: Real>(parameter: &'static str, duration: T, h: T) -> Result<T, ConfigError> {
     let count = positive(parameter, duration)? / h;
-    if count < T::one() {
-        return Err(too_small(parameter, h));
+    if count >= T::one() && count <= count_of(u32::MAX) {
+        Ok(count)
+    } else {
+        Err(ConfigError::new(parameter, ErrorKind::OutOfRange))
     }
-    at_most(parameter, duration, lit::<T>(f64::from(u32::MAX)) * h)?;
-    Ok(count.to_f64() as u32)
+}
+
+/// `n` in `T` (exact for `f64`, rounded for `f32`), without passing through `f64`.
+fn count_of<T: Real>(n: u32) -> T {
+    T::from_u32(n).unwrap_or_else(T::zero)
 }
 
 /// An ultimate gain and period.
@@ -298,8 +311,9 @@ struct Sums<T> {
 pub struct Autotuner<T> {
     config: AutotuneConfig<T>,
     probe: Probe<T>,
-    max_period: u32,
-    timeout: u32,
+    /// The longest period and the timeout in periods.
+    max_period: T,
+    timeout: T,
     phase: Phase<T>,
     /// The relay's state, `±1`.
     relay: T,
@@ -445,7 +459,7 @@ impl<T: Real> Autotuner<T> {
             }
             Phase::Measuring if self.cycles >= self.config.cycles => {
                 let h = self.config.period.seconds();
-                let period = lit::<T>(f64::from(self.sums.samples)) * h / self.cycles(self.cycles);
+                let period = count_of::<T>(self.sums.samples) * h / count_of(self.cycles);
                 self.step = Complex::cis(-lit::<T>(core::f64::consts::TAU) / period * h);
                 self.sums = Sums { rotation: Complex::real(T::one()), ..self.sums };
                 self.sums.samples = 0;
@@ -467,18 +481,14 @@ impl<T: Real> Autotuner<T> {
         }
     }
 
-    fn cycles(&self, count: u32) -> T {
-        lit(f64::from(count))
-    }
-
     /// The result from the finished windows, or `None` if the plant admits no design.
     fn analyse(&self) -> Option<Tuning<T>> {
         let c = &self.config;
         let s = &self.sums;
         let h = c.period.seconds();
         let pi: T = lit(core::f64::consts::PI);
-        let n = lit::<T>(f64::from(s.samples));
-        let oscillation_period = n * h / self.cycles(self.cycles);
+        let n = count_of::<T>(s.samples);
+        let oscillation_period = n * h / count_of(self.cycles);
         let w = lit::<T>(core::f64::consts::TAU) / oscillation_period;
         let friction = if s.distance > T::zero() { s.work / s.distance } else { T::zero() };
         let amplitude = (s.high - s.low) / lit(2.0);
@@ -525,7 +535,8 @@ impl<T: Real> Autotuner<T> {
         let phase = |w: T| (self.probe.response(w, h) * hold(w, h)).arg() - w * mass.delay;
         let nyquist = lit::<T>(core::f64::consts::PI) / h;
         let low = self.config.crossover.min(w);
-        if !(phase(low) > T::zero()) {
+        // Also false for a NaN phase (a model that did not fit).
+        if phase(low).partial_cmp(&T::zero()) != Some(core::cmp::Ordering::Greater) {
             return None;
         }
         let wu = root(low, nyquist * lit(0.999), phase);
@@ -597,9 +608,9 @@ impl<T: Real> Law for Autotuner<T> {
             }
             if sigma.abs() > self.config.max_amplitude {
                 self.fail(Failure::TooLarge);
-            } else if self.since_switch >= self.max_period {
+            } else if count_of::<T>(self.since_switch) >= self.max_period {
                 self.fail(Failure::NoOscillation);
-            } else if self.elapsed >= self.timeout && self.running() {
+            } else if count_of::<T>(self.elapsed) >= self.timeout && self.running() {
                 self.fail(Failure::Timeout);
             }
         }
