@@ -28,6 +28,23 @@ fn the_matrix_holds_every_case_once() {
 }
 
 #[test]
+fn the_circles_own_gains_are_the_comparisons_pid() {
+    // A configuration's `controller.gains` (a tuned PID) reach every case's PID and reversed
+    // integral, as they reach the circle's; before, the comparison kept the pole placement's.
+    let gains = stiction::controllers::Gains { kp: 468.0, ki: 9339.0, kd: 5.86 };
+    let comparison = MethodComparison {
+        circle: CircleScenario { gains: Some(gains), ..CircleScenario::paper() },
+        ..MethodComparison::paper()
+    };
+    for case in comparison.cases().unwrap() {
+        assert_eq!(comparison.design(&case).unwrap().pid.gains, gains, "{case:?}");
+    }
+    let paper = MethodComparison::paper();
+    let case = paper.cases().unwrap()[0];
+    assert_ne!(paper.design(&case).unwrap().pid.gains, gains);
+}
+
+#[test]
 fn every_method_beats_the_pid_on_the_nominal_circle() {
     let comparison = MethodComparison::paper();
     for friction in MethodComparison::FRICTIONS {

@@ -323,7 +323,8 @@ impl MethodComparison {
         self.circle.axis.coulomb()
     }
 
-    /// The design of `case`'s controllers: nominal friction of its kind, whatever the plant's.
+    /// The design of `case`'s controllers: nominal friction of its kind, whatever the plant's,
+    /// and the circle's PID gains when it has its own.
     ///
     /// # Errors
     /// An invalid axis, bandwidth or nominal friction level.
@@ -334,7 +335,13 @@ impl MethodComparison {
         } else {
             case.friction.build(self.nominal_coulomb())?
         };
-        Ok(MethodDesign::paper(&pole, self.circle.axis.actuator.current_limit, &nominal))
+        let mut design =
+            MethodDesign::paper(&pole, self.circle.axis.actuator.current_limit, &nominal);
+        // The circle's own PID gains (a tuned `controller.gains`), as its scenario runs them.
+        if let Some(gains) = self.circle.gains {
+            design.pid.gains = gains.validate()?;
+        }
+        Ok(design)
     }
 
     /// Runs one case with its [`design`](Self::design).
