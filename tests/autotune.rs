@@ -152,7 +152,9 @@ fn the_frequency_response_matches_the_linear_axis_up_to_a_third_of_nyquist() {
         println!("{measured:?} sinestream: {db:.2e} dB, {deg:.2e} deg");
         assert!(db < 0.5 && deg < 3.0, "{measured:?}: {db} dB, {deg} deg");
         // Coherent: a linear, noise-free loop.
-        assert!(responses[0].points.iter().all(|p| p.coherence > 0.999 && p.distortion < 1e-6));
+        assert!(
+            responses[0].points.iter().all(|p| p.coherence > 0.999 && p.distortion < Some(1e-6))
+        );
         let sweep = Chirp {
             start_hz: 0.9,
             end_hz: 200.0,

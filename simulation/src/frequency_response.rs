@@ -105,12 +105,13 @@ pub struct ResponsePoint {
     /// to period enters.
     pub coherence: f64,
     /// The share of the output's power (about its mean) that is not at the excitation's
-    /// frequency, in `[0, 1]`: harmonics from friction, noise, drift.
-    pub distortion: f64,
+    /// frequency, in `[0, 1]`: harmonics from friction, noise, drift. A sinestream's only: a
+    /// chirp's output holds every frequency at once (`None`).
+    pub distortion: Option<f64>,
 }
 
 impl ResponsePoint {
-    /// The gain, dB.
+    /// The gain, dB (`-inf` for no response at all: an axis stuck on its friction).
     #[must_use]
     pub fn magnitude_db(&self) -> f64 {
         20.0 * self.response.norm().log10()
@@ -353,7 +354,7 @@ fn tone<S: Probed>(system: &mut S, stream: &Sinestream, amplitude: f64, f: f64) 
         frequency_hz: w / core::f64::consts::TAU,
         response: correlation.cross / correlation.input_power,
         coherence: correlation.coherence(),
-        distortion: distortion(&outputs, correlation.output),
+        distortion: Some(distortion(&outputs, correlation.output)),
     }
 }
 
@@ -469,7 +470,7 @@ fn chirp_point(inputs: &[f64], outputs: &[f64], f: f64, h: f64) -> ResponsePoint
         frequency_hz: f,
         response: b / a,
         coherence: correlation.coherence(),
-        distortion: distortion(outputs, b),
+        distortion: None,
     }
 }
 
