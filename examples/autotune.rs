@@ -109,6 +109,7 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
     let measure_amplitude =
         common::checked("--measure-amplitude", args.measure_amplitude, validate::positive)?;
     let config = tuner_config(&args, &setup).map_err(|e| explain(e.into()))?;
+    within_current_limit(&args, &setup)?;
     setup.sensor.build().map_err(|e| explain(e.into()))?;
     common::check_out(&args.out)?;
     let axis = setup.axis();
@@ -117,7 +118,7 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
         run_autotune(config, actuator, &setup.sensing(), 0.0).map_err(|e| explain(e.into()))?;
     let tuning = match outcome.phase {
         Phase::Done(tuning) => tuning,
-        Phase::Failed(failure) => return Err(failed(failure, &args).into()),
+        Phase::Failed(failure) => return Err(failed(failure, &args, &given, &changes)),
         _ => unreachable!("run_autotune runs to the end"),
     };
     let linear = linear_ultimate(&Autotuner::new(config)?, &setup.actuator);
@@ -191,20 +192,59 @@ fn tuner_config(
     config.validate()
 }
 
-/// A failed experiment as the option to change.
-fn failed(failure: Failure, args: &Args) -> common::OptionError {
-    let (option, message) = match failure {
+/// The relay and the bias, and the measuring injection, within the actuator's current limit:
+/// beyond it the drive clips them, and the experiment would measure the clipping.
+fn within_current_limit(args: &Args, setup: &Setup) -> Result<(), common::OptionError> {
+    let limit = setup.actuator.current_limit;
+    let over = |option, message: String| Err(common::OptionError { option, message });
+    let peak = args.relay_amplitude + args.bias.abs();
+    if args.bias.abs() >= limit {
+        return over("--bias", format!("must be below the current limit of {limit} A"));
+    }
+    if peak > limit {
+        let most = common::number(limit - args.bias.abs());
+        return over(
+            "--relay-amplitude",
+            format!(
+                "with the bias, must stay within the current limit of {limit} A: at most {most} A"
+            ),
+        );
+    }
+    if args.measure_amplitude >= limit {
+        return over(
+            "--measure-amplitude",
+            format!("must be below the current limit of {limit} A"),
+        );
+    }
+    Ok(())
+}
+
+/// A failed experiment: the option to change, named when the command line gave it or nothing
+/// else changed from the defaults; otherwise the changes that could explain it.
+fn failed(
+    failure: Failure,
+    args: &Args,
+    given: &[String],
+    changes: &common::Changes,
+) -> Box<dyn std::error::Error> {
+    let relay = args.relay_amplitude;
+    let (option, what) = match failure {
+        Failure::NoOscillation if args.hysteresis > 0.0 => (
+            "--hysteresis",
+            format!(
+                "the relay of {relay} A did not make the axis oscillate: the hysteresis of {} m is too wide, or the axis sticks on its friction",
+                args.hysteresis
+            ),
+        ),
         Failure::NoOscillation => (
             "--relay-amplitude",
             format!(
-                "the relay of {} A did not make the axis oscillate (stuck on its friction, or a load the bias does not hold)",
-                args.relay_amplitude
+                "the relay of {relay} A did not make the axis oscillate (it sticks on its friction, the sensor does not see it move, or the bias does not hold its load)"
             ),
         ),
-        Failure::TooLarge => (
-            "--relay-amplitude",
-            format!("the relay of {} A swung the axis beyond 10 mm", args.relay_amplitude),
-        ),
+        Failure::TooLarge => {
+            ("--relay-amplitude", format!("the relay of {relay} A swung the axis beyond 10 mm"))
+        }
         Failure::Timeout => {
             ("--timeout", format!("the relay experiment did not finish within {} s", args.timeout))
         }
@@ -216,7 +256,12 @@ fn failed(failure: Failure, args: &Args) -> common::OptionError {
             ),
         ),
     };
-    common::OptionError { option, message }
+    let blamed = changes.blame(&what);
+    if common::gave(given, option) || blamed.0 == what {
+        Box::new(common::OptionError { option, message: what })
+    } else {
+        Box::new(blamed)
+    }
 }
 
 /// The tuned PID as `axis` and `circle` build it from the tuned setup (its gains, the setup's

@@ -31,8 +31,9 @@ struct Args {
     /// What to measure: the open loop (controller times plant) or the plant alone.
     #[arg(long, value_enum, default_value = "open-loop")]
     measure: MeasureArg,
-    /// Injection amplitudes, A (repeat the option, or separate with commas): one response each.
-    #[arg(long, value_delimiter = ',', default_values = ["0.2"])]
+    /// Injection amplitudes, A (repeat the option, or separate with commas): one response each
+    /// (below 1 A the paper's 0.4 N of friction holds the axis still at some frequencies).
+    #[arg(long, value_delimiter = ',', default_values = ["1", "2"])]
     amplitude: Vec<f64>,
     /// Lowest frequency, Hz.
     #[arg(long, default_value_t = 1.0)]
@@ -114,6 +115,18 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
         return Ok(());
     }
     let frequencies = frequencies(&args)?;
+    let limit = setup.actuator.current_limit;
+    if let Some(&a) = args.amplitude.iter().find(|&&a| a >= limit) {
+        // Beyond it the drive clips the injection, and the tool would measure the clipping.
+        return Err(common::OptionError {
+            option: "--amplitude",
+            message: format!(
+                "must be below the current limit of {limit} A, got {}",
+                common::number(a)
+            ),
+        }
+        .into());
+    }
     let pid = pid(&setup).map_err(explain)?;
     setup.sensor.build().map_err(|e| explain(e.into()))?;
     common::check_out(&args.out)?;
@@ -152,13 +165,16 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
     };
     let moved = |r: &FrequencyResponse| r.points.iter().any(|p| p.magnitude_db().is_finite());
     if !responses.iter().any(moved) {
-        return Err(common::OptionError {
-            option: "--amplitude",
-            message: "the axis sticks on its friction at every frequency at these amplitudes: \
-                      no response to measure (raise the amplitude)"
-                .to_owned(),
+        // The amplitude when given (or nothing else changed), else the changes that could
+        // explain it.
+        let what = "no response at any frequency at these amplitudes: the axis sticks on its \
+                    friction, or the sensor does not see it move (raise the amplitude)";
+        let blamed = changes.blame(what);
+        if common::gave(&given, "--amplitude") || blamed.0 == what {
+            let message = what.to_owned();
+            return Err(common::OptionError { option: "--amplitude", message }.into());
         }
-        .into());
+        return Err(blamed.into());
     }
     let csv = args.out.join("frequency_response.csv");
     write_csv(&csv, &responses)?;

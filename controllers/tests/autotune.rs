@@ -320,6 +320,11 @@ fn each_bad_parameter_is_named() {
         error("crossover", ErrorKind::OutOfRange)
     );
     assert!(Autotuner::new(AutotuneConfig { crossover: 299.0, ..base }).is_ok());
+    // So low that the probe's lead is 0 / 0 (it was a NaN filter that never switched).
+    for tiny in [1e-300, 5e-324] {
+        let overflow = error("crossover", ErrorKind::Overflow);
+        assert_eq!(bad(AutotuneConfig { crossover: tiny, ..base }), overflow);
+    }
     assert_eq!(
         bad(AutotuneConfig { phase_margin: 1.4, ..base }),
         error("phase_margin", ErrorKind::OutOfRange)

@@ -20,7 +20,7 @@
 
 use nalgebra::Complex;
 use stiction_controllers::{Controller, Reference};
-use stiction_core::validate::{at_most, positive};
+use stiction_core::validate::{at_most, non_negative, positive, too_small};
 use stiction_core::{ConfigError, ErrorKind};
 use stiction_plants::{Actuator, ActuatorConfig, FrictionModel};
 
@@ -235,25 +235,41 @@ impl Sinestream {
     /// Checks the parameters for a sample period `h` (s).
     ///
     /// # Errors
-    /// A [`ConfigError`] naming `frequencies_hz` (none, or one not positive or above `1 / (4 h)`),
-    /// `amplitudes` (none, or one not positive), `settle_s` (negative or not finite) or
+    /// A [`ConfigError`] naming `frequencies_hz` (none, or one not positive, above `1 / (4 h)`
+    /// or so low that its periods would take more than [`MAX_SAMPLES`]), `amplitudes` (none, or
+    /// one not positive), `settle_s` (negative, not finite or above an hour) or
     /// `measure_periods` (below 2).
     pub fn validate(&self, h: f64) -> Result<(), ConfigError> {
         nonempty("frequencies_hz", &self.frequencies_hz)?;
+        let settle = at_most("settle_s", non_negative("settle_s", self.settle_s)?, MAX_SECONDS)?;
+        if self.measure_periods < 2 {
+            return Err(too_small("measure_periods", 2.0));
+        }
+        let periods = f64::from(self.settle_periods) + f64::from(self.measure_periods);
+        // A frequency's run (its settling and measured periods, or the settling time and the
+        // measured periods) within `MAX_SAMPLES` periods `h`: the lowest frequency this allows.
+        let lowest = periods / (MAX_SAMPLES as f64 * h - settle).max(0.0);
         for &f in &self.frequencies_hz {
             at_most("frequencies_hz", positive("frequencies_hz", f)?, 0.25 / h)?;
+            if f < lowest {
+                return Err(too_small("frequencies_hz", lowest));
+            }
         }
         nonempty("amplitudes", &self.amplitudes)?;
         for &a in &self.amplitudes {
             positive("amplitudes", a)?;
         }
-        stiction_core::validate::non_negative("settle_s", self.settle_s)?;
-        if self.measure_periods < 2 {
-            return Err(stiction_core::validate::too_small("measure_periods", 2.0));
-        }
         Ok(())
     }
 }
+
+/// The most samples one frequency of a sinestream, or one chirp, runs: 600 000, ten minutes at
+/// 1 kHz, as a closed-loop run records at most ([`Rates::MAX_TICKS`](crate::Rates::MAX_TICKS)).
+pub const MAX_SAMPLES: usize = crate::Rates::MAX_TICKS;
+
+/// The longest settling of a sinestream, s (an hour): beyond, a run is a typo, not an
+/// experiment.
+const MAX_SECONDS: f64 = 3600.0;
 
 fn nonempty(parameter: &'static str, values: &[f64]) -> Result<(), ConfigError> {
     if values.is_empty() {
@@ -381,18 +397,25 @@ impl Chirp {
     /// Checks the parameters for a sample period `h` (s).
     ///
     /// # Errors
-    /// A [`ConfigError`] naming the parameter at fault.
+    /// A [`ConfigError`] naming the parameter at fault: a frequency not positive, `end_hz` below
+    /// `start_hz` or above `1 / (4 h)`, a record (settling, sweep and tail) longer than
+    /// [`MAX_SAMPLES`], a sweep shorter than two periods of `start_hz` or 32 samples, an
+    /// analysis frequency outside the sweep.
     pub fn validate(&self, h: f64) -> Result<(), ConfigError> {
         positive("start_hz", self.start_hz)?;
         at_most("end_hz", positive("end_hz", self.end_hz)?, 0.25 / h)?;
         stiction_core::validate::at_least("end_hz", self.end_hz, "start_hz", self.start_hz)?;
-        at_most("duration_s", positive("duration_s", self.duration_s)?, 600.0)?;
+        // The record, sweep and tail, within `MAX_SAMPLES`; the sweep at least two periods of
+        // its first frequency and a few samples for each of the coherence's windows.
+        let longest = MAX_SAMPLES as f64 * h;
+        let settle = at_most("settle_s", non_negative("settle_s", self.settle_s)?, longest / 2.0)?;
+        let duration =
+            at_most("duration_s", positive("duration_s", self.duration_s)?, longest - settle)?;
+        let shortest = (2.0 / self.start_hz).max((4 * CHIRP_WINDOWS) as f64 * h);
+        if duration < shortest {
+            return Err(too_small("duration_s", shortest));
+        }
         positive("amplitude", self.amplitude)?;
-        at_most(
-            "settle_s",
-            stiction_core::validate::non_negative("settle_s", self.settle_s)?,
-            600.0,
-        )?;
         nonempty("analysis_hz", &self.analysis_hz)?;
         for &f in &self.analysis_hz {
             stiction_core::validate::inside(

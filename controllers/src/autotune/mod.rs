@@ -165,7 +165,8 @@ impl<T: Real> AutotuneConfig<T> {
     /// field's doc says; a `crossover` above `0.3 / h` (the probe's
     /// corner would near the Nyquist frequency; [`ErrorKind::OutOfRange`], which carries no
     /// number, so that the `f32` tuner computes nothing in `f64`); a `phase_margin` outside
-    /// `(0, 1.4)` rad; zero `cycles` or `settle_cycles`; a `timeout` or `max_period` shorter
+    /// `(0, 1.4)` rad; a `crossover` so low against the period that the probe filter cannot be
+    /// computed ([`ErrorKind::Overflow`]); zero `cycles` or `settle_cycles`; a `timeout` or `max_period` shorter
     /// than a period or longer than `u32::MAX` periods (out of range).
     pub fn validate(self) -> Result<Self, ConfigError> {
         let h = self.period.seconds();
@@ -174,6 +175,11 @@ impl<T: Real> AutotuneConfig<T> {
         finite("bias", self.bias)?;
         if positive("crossover", self.crossover)? * h > lit(MAX_CROSSOVER_PER_SAMPLE) {
             return Err(ConfigError::new("crossover", ErrorKind::OutOfRange));
+        }
+        // So slow against the period that the probe's lead cannot be computed (`1 - e^{-ω h/3}`
+        // rounds to zero).
+        if !Probe::new(self.crossover, h).lead_gain.is_finite() {
+            return Err(ConfigError::new("crossover", ErrorKind::Overflow));
         }
         let margin = positive("phase_margin", self.phase_margin)?;
         if margin >= lit(1.4) {
