@@ -443,8 +443,13 @@ impl<T: Real> Autotuner<T> {
         s.samples += 1;
         s.work += relay * dx;
         s.distance += dx.abs();
-        s.high = s.high.max(sigma);
-        s.low = s.low.min(sigma);
+        // Comparisons rather than `max` and `min`, which are calls into libm without `std`.
+        if sigma > s.high {
+            s.high = sigma;
+        }
+        if sigma < s.low {
+            s.low = sigma;
+        }
         if matches!(self.phase, Phase::Correlating) {
             s.position = s.position + s.rotation.scale(x);
             let command = self.config.relay_amplitude * self.relay;
@@ -473,9 +478,12 @@ impl<T: Real> Autotuner<T> {
                 self.cycles = 0;
             }
             Phase::Correlating => {
-                // Renormalise the rotation once a cycle: its rounding would otherwise grow.
+                // Renormalise the rotation once a cycle: its rounding would otherwise grow. One
+                // Newton step towards `|r| = 1`, `r (3 - |r|²) / 2`, is exact to the rounding for
+                // a drift this small, without a square root.
                 let r = self.sums.rotation;
-                self.sums.rotation = r.scale(T::one() / r.norm());
+                let drift = r.re * r.re + r.im * r.im;
+                self.sums.rotation = r.scale((lit::<T>(3.0) - drift) / lit(2.0));
                 if self.cycles >= self.config.cycles {
                     self.phase = match self.analyse() {
                         Some(tuning) => Phase::Done(tuning),
@@ -540,12 +548,12 @@ impl<T: Real> Autotuner<T> {
         }
         let phase = |w: T| (self.probe.response(w, h) * hold(w, h)).arg() - w * mass.delay;
         let nyquist = lit::<T>(core::f64::consts::PI) / h;
-        let low = self.config.crossover.min(w);
+        let low = if w < self.config.crossover { w } else { self.config.crossover };
         // Also false for a NaN phase (a model that did not fit).
         if phase(low).partial_cmp(&T::zero()) != Some(core::cmp::Ordering::Greater) {
             return None;
         }
-        let wu = root(low, nyquist * lit(0.999), phase);
+        let wu = root(low, nyquist * lit(0.999), false, phase);
         let loop_gain = (self.probe.response(wu, h) * mass.sampled(wu, h)).norm();
         Some(Ultimate { gain: loop_gain.recip(), period: lit::<T>(core::f64::consts::TAU) / wu })
     }
@@ -559,12 +567,13 @@ impl<T: Real> Autotuner<T> {
         // -180 degrees (measured from -180 degrees so that no wrap of the angle intervenes).
         let wanted = c.phase_margin - plant.scale(-T::one()).arg();
         let pole = T::one() / (T::one() + h / c.derivative_filter);
-        let phase = |log_td: T| wanted - pid(wc, h, log_td.exp() / wc, pole).arg();
-        let (low, high) = (lit::<T>(-6.0), lit::<T>(4.0));
+        // `T_d ω_c` from 1e-3 to 100: from integral to derivative action at the crossover.
+        let phase = |td: T| wanted - pid(wc, h, td, pole).arg();
+        let (low, high) = (lit::<T>(1e-3) / wc, lit::<T>(100.0) / wc);
         if !(phase(low) > T::zero() && phase(high) < T::zero()) {
             return None;
         }
-        let td = root(low, high, phase).exp() / wc;
+        let td = root(low, high, true, phase);
         let kp = (pid(wc, h, td, pole) * plant).norm().recip();
         Some(Gains { kp, ki: kp / (td * lit(RATIO)), kd: kp * td })
     }
