@@ -274,7 +274,8 @@ fn tuned_pid(setup: &Setup) -> Result<PidConfig<f64>, stiction::Error> {
 }
 
 /// The crossover and margin of `pid` on `setup`'s axis (without its friction when `linear`),
-/// by a sinestream of `amplitude` (A) from half to twice the requested `crossover` (Hz).
+/// by a sinestream of `amplitude` (A) at 15 frequencies 10 % apart from half to twice the
+/// requested `crossover` (Hz).
 fn margins(
     setup: &Setup,
     pid: PidConfig<f64>,
@@ -286,7 +287,7 @@ fn margins(
         axis.friction =
             stiction::plants::CoulombConfig { coulomb: 0.0, viscous: 0.0 }.build()?.into();
     }
-    let frequencies = (0..=28).map(|i| crossover * 0.5 * 1.05_f64.powi(i)).collect();
+    let frequencies = (0..=14).map(|i| crossover * 0.5 * 1.1_f64.powi(i)).collect();
     let stream = Sinestream::new(frequencies, amplitude);
     let make = || {
         let pid = Pid::new(pid)?;

@@ -434,7 +434,7 @@ const CHIRP_WINDOWS: usize = 8;
 
 /// Runs `chirp` on `system`: the response at each analysis frequency from the correlation of
 /// the whole record, sweep and quiet tail (`B / A`, exact for a linear system that starts and
-/// ends at rest), with the coherence from [`CHIRP_WINDOWS`] overlapping Hann windows.
+/// ends at rest), with the coherence from eight overlapping Hann windows.
 /// Faster than a sinestream (one sweep for every frequency), coarser: the response at a
 /// frequency comes from the little time the sweep spends near it.
 ///
