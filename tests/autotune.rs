@@ -198,3 +198,23 @@ fn with_friction_the_response_depends_on_the_amplitude_and_the_spread_says_so() 
     assert!(linear.0 < 0.1 && linear.1 < 1.0, "{linear:?}");
     assert!(friction.0 > 1.0, "{friction:?}");
 }
+
+#[test]
+fn hysteresis_and_sensor_noise_leave_the_correction_within_5_percent() {
+    // A relay with 0.1 mm of hysteresis on the 5 um sensor with 2 um of noise, friction at 30 %
+    // of the relay: the hysteresis delays the switches, which the fit sees in the measured
+    // fundamentals (the reversal follows the held switch however late it came), and the noise
+    // adds to the distance travelled the energy balance divides by.
+    let axis = coil(0.3 * RELAY_A * 0.8);
+    let truth = linear_ultimate(&Autotuner::new(config()).unwrap(), &axis.actuator).unwrap();
+    let noisy = SensingConfig {
+        position: PositionSensorConfig { noise_std: 2e-6, ..PositionSensorConfig::paper() },
+        ..sensing()
+    };
+    let config = AutotuneConfig { hysteresis: 1e-4, ..config() };
+    let run = run_autotune(config, axis.build().unwrap(), &noisy, 0.0).unwrap();
+    let Phase::Done(t) = run.phase else { panic!("{:?}", run.phase) };
+    let (gain, period) = error_percent(t.ultimate, truth);
+    println!("hysteresis 0.1 mm, noise 2 um: K_u {gain:+.2} %, T_u {period:+.2} %");
+    assert!(gain.abs() < 5.0 && period.abs() < 5.0, "{t:?}");
+}

@@ -361,6 +361,27 @@ fn the_designed_pid_is_the_pid_config() {
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(12))]
 
+    /// Finite measurements of any size, the edge values among them, in any order: the step
+    /// never panics, its command is always the bias or the bias plus or minus the relay, and an
+    /// experiment fed nonsense ends (too large, no oscillation, no design) rather than
+    /// reporting a NaN.
+    #[test]
+    fn any_finite_measurements_give_a_finite_relay_command(
+        picks in prop::collection::vec((0usize..15, -1.0..1.0f64), 1..3000),
+    ) {
+        const EDGES: [f64; 15] = stiction_testkit::edges![f64; 1e-3, -1e-3, 2e-4];
+        let mut tuner = Autotuner::<f64>::new(config()).unwrap();
+        let reference = Reference::setpoint(0.0);
+        for (pick, scale) in picks {
+            let x = if EDGES[pick].is_finite() { EDGES[pick] * scale } else { scale * 1e-3 };
+            let out = tuner.step(&reference, &Measurement::new(x, 0.0), config().period);
+            prop_assert!([0.0, 1.5, -1.5].contains(&out.command), "{out:?}");
+            if let Phase::Done(tuning) = tuner.phase() {
+                prop_assert!(tuning.ultimate.gain.is_finite() && tuning.gains.kp.is_finite());
+            }
+        }
+    }
+
     /// Any mass from a third to three times the coil's and friction up to 30 % of the relay:
     /// the tuner ends done, with the friction within 5 % of the relay's amplitude and the
     /// ultimate point within 5 % of the frictionless loop's (the accuracy the correction
