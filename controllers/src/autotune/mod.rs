@@ -17,17 +17,20 @@
 //! # Why the plain estimate is biased, and the correction
 //!
 //! The describing-function estimate `K_u ≈ 4 d / (π a)` (`a` the oscillation's amplitude at the
-//! relay) treats the plant as linear. Coulomb friction `F_c sgn(x')` on a mass is not: its
+//! relay) treats the plant as linear. The paper's axis, a mass with Coulomb friction
+//! `m x'' = K_t u - F_c sgn(x')` (Eq. 1, its `δ` our `F_c`), is not: the friction's
 //! fundamental is `4 F_c / π` against the velocity, a damper of `4 F_c / (π a_x ω)` that adds
 //! phase lead and takes amplitude, so the oscillation runs faster and smaller than the linear
-//! loop's, and `4 d / (π a)` overestimates `K_u` (by about 25 % with `F_c` at 30 % of `K_t d`
-//! on the paper's coil).
+//! loop's, and `4 d / (π a)` overestimates `K_u`: by about half with `F_c` at 10 % of `K_t d`,
+//! threefold at 30 %, on the paper's coil (the facade's `tests/autotune.rs` prints the table).
 //!
 //! The tuner identifies the friction from the same oscillation, by energy: over whole cycles
 //! the actuator's work `Σ u_k (x_{k+1} - x_k)` (exact for a command held over each period) is
 //! what the friction dissipates, `F_c` times the distance travelled `Σ |x_{k+1} - x_k|`; so
 //! `F_c / K_t = Σ u Δx / Σ |Δx|` in command units, exactly for a mass without viscous damping
-//! and whatever the waveform (no describing function in it).
+//! and whatever the waveform (no describing function in it). Viscous damping dissipates too,
+//! and counts as friction here: a second relay level, which changes the viscous share of the
+//! dissipation but not the Coulomb one, would tell them apart (not done).
 //!
 //! Then, with the oscillation's period `T` (angular frequency `ω = 2π / T`) known, it correlates
 //! one more set of cycles with `e^{-j ω t}`: the fundamentals `X` of the position and `U` of the
@@ -54,8 +57,8 @@
 //! This is the describing function of relay plus Coulomb friction on a mass: the friction's
 //! describing function, a gain `r` and a lag `ω t_r`, relative to the relay's. (The textbook form,
 //! `4 F_c / π` in phase with a sinusoidal velocity, puts the reversal at the quarter period of the
-//! fundamental instead; at `r = 0.3` that misplaces it by about 10 degrees, which leaves 5 % in
-//! `K_u`.) Solved for `P_c(jω)`, it fits a mass behind a delay, `P_c = -G e^{-jωτ} / ω²`: the
+//! fundamental instead: on the paper's coil at `r = 0.3` that form left 5 to 6 % in `K_u`, this
+//! one less than 2 %.) Solved for `P_c(jω)`, it fits a mass behind a delay, `P_c = -G e^{-jωτ} / ω²`: the
 //! gain from `|P_c|`, the delay from its phase. From that model the tuner solves
 //! `arg(H(ω_u) Z(ω_u) P_c(ω_u)) = -π` for the linear loop's `ω_u`, and `K_u = 1 / |H Z P_c|`
 //! there. Without friction the correction vanishes and the estimate is still better than the
