@@ -4,6 +4,7 @@
 //! loop's crossover and margin as the frequency-response tool measures them, and that tool's
 //! accuracy against the exact sampled response.
 
+use approx::{abs_diff_eq, relative_eq};
 use nalgebra::Complex;
 use stiction::controllers::autotune::{AutotuneConfig, Autotuner, Phase, Tuning, Ultimate};
 use stiction::controllers::{Pid, PidConfig};
@@ -70,12 +71,14 @@ fn the_corrected_ultimate_point_stays_within_5_percent_up_to_30_percent_friction
         println!("{share:>13.1}  {corrected:>18.2?}  {uncorrected:>16.1?}  {plain:>10.1?}");
         // The goal is 5 %; on the quantized sensor the correction's worst is 2 % (at 30 %,
         // where the oscillation is smallest against the 5 um steps).
-        assert!(corrected.0.abs() < 5.0 && corrected.1.abs() < 5.0, "{share}: {corrected:?}");
+        assert!(relative_eq!(t.ultimate.gain, truth.gain, max_relative = 0.05), "{share}: {t:?}");
+        assert!(relative_eq!(t.ultimate.period, truth.period, max_relative = 0.05), "{t:?}");
         // The plain describing function is off by more, friction or not (5 % without: it ignores
         // the relay's harmonics; 48 % and more with friction, which it takes for plant).
         assert!(plain.0.abs() > 5.0, "{share}: {plain:?}");
         // The energy balance finds the friction within 4 % (the quantized distance travelled).
-        assert!((t.friction - share * RELAY_A).abs() < 0.04 * share * RELAY_A + 1e-9, "{t:?}");
+        let coulomb = share * RELAY_A;
+        assert!(relative_eq!(t.friction, coulomb, max_relative = 0.04, epsilon = 1e-9), "{t:?}");
     }
 }
 
@@ -103,8 +106,8 @@ fn the_tuned_loop_has_the_requested_crossover_and_margin() {
         let pid = tuned(share).pid_config();
         let (crossover, margin) = measured_margins(pid, 0.0, 0.2);
         println!("{share}: linear {crossover:.2} Hz, {margin:.2} deg");
-        assert!((crossover / CROSSOVER_HZ - 1.0).abs() < 0.10, "{share}: {crossover} Hz");
-        assert!((margin - MARGIN_DEG).abs() < 5.0, "{share}: {margin} deg");
+        assert!(relative_eq!(crossover, CROSSOVER_HZ, max_relative = 0.10), "{share}: {crossover}");
+        assert!(abs_diff_eq!(margin, MARGIN_DEG, epsilon = 5.0), "{share}: {margin} deg");
     }
 }
 
@@ -216,5 +219,6 @@ fn hysteresis_and_sensor_noise_leave_the_correction_within_5_percent() {
     let Phase::Done(t) = run.phase else { panic!("{:?}", run.phase) };
     let (gain, period) = error_percent(t.ultimate, truth);
     println!("hysteresis 0.1 mm, noise 2 um: K_u {gain:+.2} %, T_u {period:+.2} %");
-    assert!(gain.abs() < 5.0 && period.abs() < 5.0, "{t:?}");
+    assert!(relative_eq!(t.ultimate.gain, truth.gain, max_relative = 0.05), "{t:?}");
+    assert!(relative_eq!(t.ultimate.period, truth.period, max_relative = 0.05), "{t:?}");
 }

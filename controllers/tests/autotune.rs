@@ -3,6 +3,7 @@
 //! identifies (in `f32` and `f64`). The accuracy on the crates' own simulated coil is the facade's
 //! `tests/autotune.rs`.
 
+use approx::relative_eq;
 use proptest::prelude::*;
 use stiction_controllers::autotune::{AutotuneConfig, Autotuner, Failure, Phase, Tuning, Ultimate};
 use stiction_controllers::{
@@ -153,9 +154,20 @@ macro_rules! scalar_suite {
                 // The model of the hold is exact to (ωh)^4 / 12 (1e-4 at 50 Hz); the rest is
                 // the scalar's rounding through some hundred sums (1e-5 relative for f32).
                 let tolerance: f64 = $tolerance;
-                assert!(relative(tuning.plant_gain.to_f64(), 18.18) < tolerance, "{tuning:?}");
-                assert!(relative(tuning.ultimate.gain.to_f64(), exact.gain) < tolerance);
-                assert!(relative(tuning.ultimate.period.to_f64(), exact.period) < tolerance);
+                assert!(
+                    relative_eq!(tuning.plant_gain.to_f64(), 18.18, max_relative = tolerance),
+                    "{tuning:?}"
+                );
+                assert!(relative_eq!(
+                    tuning.ultimate.gain.to_f64(),
+                    exact.gain,
+                    max_relative = tolerance
+                ));
+                assert!(relative_eq!(
+                    tuning.ultimate.period.to_f64(),
+                    exact.period,
+                    max_relative = tolerance
+                ));
                 assert!(tuning.friction.to_f64().abs() < 1e-4, "{tuning:?}");
                 // The plain describing function ignores the relay's harmonics: 5 % low here.
                 let df = relative(tuning.describing_function.gain.to_f64(), exact.gain);
@@ -218,9 +230,18 @@ fn coulomb_friction_is_identified_and_corrected_for() {
         let mut tuner = Autotuner::<f64>::new(config()).unwrap();
         run(&mut tuner, &mut Mass::new(18.18, share * 1.5), 100_000);
         let tuning = done(tuner.phase());
-        assert!(relative(tuning.friction, share * 1.5) < 0.03, "{share}: {tuning:?}");
-        assert!(relative(tuning.ultimate.gain, exact.gain) < 0.02, "{share}: {tuning:?}");
-        assert!(relative(tuning.ultimate.period, exact.period) < 0.02, "{share}: {tuning:?}");
+        assert!(
+            relative_eq!(tuning.friction, share * 1.5, max_relative = 0.03),
+            "{share}: {tuning:?}"
+        );
+        assert!(
+            relative_eq!(tuning.ultimate.gain, exact.gain, max_relative = 0.02),
+            "{share}: {tuning:?}"
+        );
+        assert!(
+            relative_eq!(tuning.ultimate.period, exact.period, max_relative = 0.02),
+            "{share}: {tuning:?}"
+        );
         assert!(relative(tuning.describing_function.gain, exact.gain) > 0.45, "{share}");
     }
 }
@@ -237,8 +258,11 @@ fn a_bias_cancels_a_constant_load() {
     let mut tuner = Autotuner::new(AutotuneConfig { bias: 0.5, ..config() }).unwrap();
     run(&mut tuner, &mut Mass { load: 0.5, ..Mass::new(18.18, 0.3) }, 100_000);
     let biased = done(tuner.phase());
-    assert!(relative(biased.ultimate.gain, plain.ultimate.gain) < 1e-6, "{biased:?}");
-    assert!(relative(biased.friction, plain.friction) < 1e-6, "{biased:?}");
+    assert!(
+        relative_eq!(biased.ultimate.gain, plain.ultimate.gain, max_relative = 1e-6),
+        "{biased:?}"
+    );
+    assert!(relative_eq!(biased.friction, plain.friction, max_relative = 1e-6), "{biased:?}");
 }
 
 #[test]
@@ -393,7 +417,7 @@ proptest! {
         let tuning = done(tuner.phase());
         let exact = truth(&tuner, gain);
         prop_assert!((tuning.friction - share * 1.5).abs() < 0.05 * 1.5, "{tuning:?}");
-        prop_assert!(relative(tuning.ultimate.gain, exact.gain) < 0.05, "{tuning:?} {exact:?}");
-        prop_assert!(relative(tuning.ultimate.period, exact.period) < 0.05, "{tuning:?}");
+        prop_assert!(relative_eq!(tuning.ultimate.gain, exact.gain, max_relative = 0.05), "{tuning:?} {exact:?}");
+        prop_assert!(relative_eq!(tuning.ultimate.period, exact.period, max_relative = 0.05), "{tuning:?}");
     }
 }
