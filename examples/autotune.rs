@@ -339,7 +339,7 @@ fn print_table(
         ),
         None => writeln!(out, "{name:<34} {:>12} {:>9} {:>12} {:>9}", "-", "-", "-", "-"),
     };
-    row(out, "linear loop (model)", linear)?;
+    row(out, "frictionless loop (exact)", linear)?;
     row(out, "corrected for friction", Some(t.ultimate))?;
     row(out, "not corrected", t.uncorrected)?;
     row(out, "describing function 4 d / (pi a)", Some(t.describing_function))?;
