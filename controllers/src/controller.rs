@@ -6,8 +6,9 @@ use crate::{Measurement, Output, Period, Real, Reference, signal::skipped};
 ///
 /// Implemented by [`Pid`](crate::Pid), [`ReversedPid`](crate::ReversedPid),
 /// [`SlotineLi`](crate::SlotineLi), [`Compensated`](crate::Compensated) and
-/// [`AnyLaw`](crate::AnyLaw) (any of them, chosen at run time); generic code (a closed-loop
-/// simulation, a multi-axis drive) holds any of them behind this trait.
+/// [`AnyLaw`](crate::AnyLaw) (any of them, chosen at run time), and by the relay
+/// [`Autotuner`](crate::autotune::Autotuner) that tunes a PID in the loop; generic code (a
+/// closed-loop simulation, a multi-axis drive) holds any of them behind this trait.
 ///
 /// Contract, shared by every implementation:
 /// - the step never panics and never allocates;
