@@ -330,7 +330,7 @@ pub struct Autotuner<T> {
     error: Option<T>,
     lead: T,
     filtered: T,
-    /// The last position and relay output, for the work.
+    /// The last position read, for the work and the distance of the next sample.
     position: T,
     elapsed: u32,
     since_switch: u32,
