@@ -6,6 +6,7 @@ mod controller;
 mod convert;
 mod design;
 mod errors;
+mod frequency_response;
 mod friction;
 mod identification;
 mod kinematics;
@@ -38,6 +39,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<compensation::PyCompensated>()?;
     m.add_function(wrap_pyfunction!(controller::pid_config, m)?)?;
     m.add_function(wrap_pyfunction!(simulate::simulate, m)?)?;
+    m.add_function(wrap_pyfunction!(frequency_response::frequency_response, m)?)?;
     m.add_function(wrap_pyfunction!(design::design, m)?)?;
     m.add_function(wrap_pyfunction!(design::method_design, m)?)?;
     m.add_function(wrap_pyfunction!(paper::circle, m)?)?;

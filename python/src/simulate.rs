@@ -27,6 +27,54 @@ struct SensingFile {
     velocity: VelocityEstimatorConfig<f64>,
 }
 
+/// `sensing` (a dict of `position` and `velocity`) as the drive's sensing; by default an ideal
+/// sensor and the backward difference at the actuator's period.
+pub(crate) fn sensing_of(
+    actuator: &ActuatorConfig<f64>,
+    sensing: Option<&Bound<'_, PyAny>>,
+) -> PyResult<SensingConfig> {
+    Ok(match sensing {
+        Some(sensing) => {
+            let file: SensingFile = from_py(sensing)?;
+            SensingConfig { position: file.position, velocity: file.velocity }
+        }
+        None => SensingConfig {
+            position: PositionSensorConfig::ideal(),
+            velocity: VelocityEstimatorConfig {
+                period: actuator.period.seconds(),
+                filter: VelocityFilter::Difference,
+            },
+        },
+    })
+}
+
+/// What to do with the Rust law a Python controller holds: one monomorphic run per law.
+pub(crate) trait LawVisitor {
+    /// What the run gives.
+    type Output;
+    /// Runs `law`.
+    fn visit<C: Controller<f64> + Clone + Send>(self, law: C) -> PyResult<Self::Output>;
+}
+
+/// `visitor` on the law of `controller` (a `Pid`, `ReversedPid`, `SlotineLi` or `Compensated`).
+pub(crate) fn with_law<V: LawVisitor>(
+    controller: &Bound<'_, PyAny>,
+    visitor: V,
+) -> PyResult<V::Output> {
+    if let Ok(pid) = controller.cast::<PyPid>() {
+        match pid.borrow().law {
+            Law::Plain(pid) => visitor.visit(pid),
+            Law::Reversed(pid) => visitor.visit(pid),
+        }
+    } else if let Ok(law) = controller.cast::<PySlotineLi>() {
+        visitor.visit(law.borrow().0)
+    } else if let Ok(law) = controller.cast::<PyCompensated>() {
+        visitor.visit(law.borrow().law)
+    } else {
+        Err(PyTypeError::new_err("controller must be a Pid, ReversedPid, SlotineLi or Compensated"))
+    }
+}
+
 /// The reference arrays as samples, checked: equal lengths, at least one, all finite.
 fn reference(
     position: &PyArrayLike1<'_, f64, AllowTypeChange>,
@@ -111,40 +159,27 @@ pub fn simulate<'py>(
 ) -> PyResult<Bound<'py, PyDict>> {
     let actuator: ActuatorConfig<f64> = from_py(actuator)?;
     let axis = Axis { actuator, friction: friction::extract(friction)? };
-    let sensing = match sensing {
-        Some(sensing) => {
-            let file: SensingFile = from_py(sensing)?;
-            SensingConfig { position: file.position, velocity: file.velocity }
-        }
-        None => SensingConfig {
-            position: PositionSensorConfig::ideal(),
-            velocity: VelocityEstimatorConfig {
-                period: actuator.period.seconds(),
-                filter: VelocityFilter::Difference,
-            },
-        },
-    };
+    let sensing = sensing_of(&actuator, sensing)?;
     let samples = reference(
         &reference_position,
         reference_velocity.as_ref(),
         reference_acceleration.as_ref(),
     )?;
     let path = Tabulated::new(actuator.period.seconds(), &samples).map_err(from_config)?;
-    // Each law runs its own monomorphic loop.
-    let record = if let Ok(pid) = controller.cast::<PyPid>() {
-        match pid.borrow().law {
-            Law::Plain(pid) => run(py, pid, &axis, &sensing, &path)?,
-            Law::Reversed(pid) => run(py, pid, &axis, &sensing, &path)?,
+    /// The run of one law along the path.
+    struct Run<'a, 'py> {
+        py: Python<'py>,
+        axis: &'a Axis,
+        sensing: &'a SensingConfig,
+        path: &'a Tabulated<'a, f64>,
+    }
+    impl LawVisitor for Run<'_, '_> {
+        type Output = AxisRecord;
+        fn visit<C: Controller<f64> + Clone + Send>(self, law: C) -> PyResult<AxisRecord> {
+            run(self.py, law, self.axis, self.sensing, self.path)
         }
-    } else if let Ok(law) = controller.cast::<PySlotineLi>() {
-        run(py, law.borrow().0, &axis, &sensing, &path)?
-    } else if let Ok(law) = controller.cast::<PyCompensated>() {
-        run(py, law.borrow().law, &axis, &sensing, &path)?
-    } else {
-        return Err(PyTypeError::new_err(
-            "controller must be a Pid, ReversedPid, SlotineLi or Compensated",
-        ));
-    };
+    }
+    let record = with_law(controller, Run { py, axis: &axis, sensing: &sensing, path: &path })?;
     record_dict(py, &record)
 }
 

@@ -5,7 +5,8 @@ generalized Maxwell-slip `Gms`, each with the crates' preset `paper(coulomb_n)`)
 (`paper_actuator`), the PID and the reversed-integral PID (`Pid`, `ReversedPid`), the Slotine-Li
 adaptive law (`SlotineLi`), the friction compensators (`FrictionFeedforward`, `DisturbanceObserver`,
 `LuGreObserver`, `Dither`) added to a PID by `Compensated`, gain design (`design`, `method_design`),
-a single-axis closed loop run in Rust (`simulate`), parameter sweeps on any executor
+a single-axis closed loop run in Rust (`simulate`) and its frequency response as numpy arrays
+(`frequency_response`), parameter sweeps on any executor
 (`stiction.sweep`), the paper's circle (`circle`, `compare`), its Fig. 2 (`estimate`), the method
 comparison (`comparison_cases`, `comparison_case`), the kinematics of the 3-PRPS (`ThreePrps`) and
 of a Stewart-Gough platform (`StewartGough`), reference generators sampled over numpy times (`Sine`,
@@ -56,6 +57,7 @@ from ._native import (
     comparison_cases,
     design,
     estimate,
+    frequency_response,
     identification_experiment,
     identify,
     method_design,
@@ -124,6 +126,7 @@ __all__ = [
     "comparison_cases",
     "design",
     "estimate",
+    "frequency_response",
     "identification_experiment",
     "identify",
     "method_design",

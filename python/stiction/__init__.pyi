@@ -293,6 +293,21 @@ def simulate(
     `velocity_m_s`, `command_a`, `current_a`, `proportional_a`, `integral_a`, `derivative_a`,
     `feedforward_a`, `friction_n`."""
 
+def frequency_response(
+    controller: Controller,
+    friction: Friction,
+    actuator: Config,
+    frequencies_hz: npt.ArrayLike,
+    amplitudes: npt.ArrayLike,
+    measure: Literal["open-loop", "plant"] = "open-loop",
+    sensing: Config | None = None,
+) -> list[dict[str, Any]]:
+    """The axis's frequency response under `controller` by a sinestream at the plant's input,
+    one dict per amplitude (A): `amplitude_a`, numpy arrays `frequency_hz`, `response`
+    (complex: `control.frd(r["response"], 2 * np.pi * r["frequency_hz"])`), `magnitude_db`,
+    `phase_deg`, `coherence`, `distortion`, and `crossover_hz`, `phase_margin_deg` for the open
+    loop (`None` without a crossing)."""
+
 Method = Literal[
     "pid",
     "reversed-integral",
