@@ -1,6 +1,7 @@
 //! The native module `stiction._native` of the Python package `stiction`: the crates' friction
 //! models, controllers, single-axis simulation, the paper's circle and the 3-PRPS kinematics.
 
+mod autotune;
 mod compensation;
 mod controller;
 mod convert;
@@ -40,6 +41,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(controller::pid_config, m)?)?;
     m.add_function(wrap_pyfunction!(simulate::simulate, m)?)?;
     m.add_function(wrap_pyfunction!(frequency_response::frequency_response, m)?)?;
+    m.add_function(wrap_pyfunction!(autotune::autotune, m)?)?;
     m.add_function(wrap_pyfunction!(design::design, m)?)?;
     m.add_function(wrap_pyfunction!(design::method_design, m)?)?;
     m.add_function(wrap_pyfunction!(paper::circle, m)?)?;

@@ -6,8 +6,8 @@ generalized Maxwell-slip `Gms`, each with the crates' preset `paper(coulomb_n)`)
 adaptive law (`SlotineLi`), the friction compensators (`FrictionFeedforward`, `DisturbanceObserver`,
 `LuGreObserver`, `Dither`) added to a PID by `Compensated`, gain design (`design`, `method_design`),
 a single-axis closed loop run in Rust (`simulate`) and its frequency response as numpy arrays
-(`frequency_response`), parameter sweeps on any executor
-(`stiction.sweep`), the paper's circle (`circle`, `compare`), its Fig. 2 (`estimate`), the method
+(`frequency_response`), a relay autotuner that knows friction (`autotune`), parameter sweeps on
+any executor (`stiction.sweep`), the paper's circle (`circle`, `compare`), its Fig. 2 (`estimate`), the method
 comparison (`comparison_cases`, `comparison_case`), the kinematics of the 3-PRPS (`ThreePrps`) and
 of a Stewart-Gough platform (`StewartGough`), reference generators sampled over numpy times (`Sine`,
 `Circle`, `Profile`, `Polynomial`, `Sequence`, `Synchronized`), and friction identification from
@@ -53,6 +53,7 @@ from ._native import (
     ThreePrps,
     circle,
     compare,
+    autotune,
     comparison_case,
     comparison_cases,
     design,
@@ -122,6 +123,7 @@ __all__ = [
     "ThreePrps",
     "circle",
     "compare",
+    "autotune",
     "comparison_case",
     "comparison_cases",
     "design",

@@ -308,6 +308,25 @@ def frequency_response(
     `phase_deg`, `coherence`, `distortion`, and `crossover_hz`, `phase_margin_deg` for the open
     loop (`None` without a crossing)."""
 
+def autotune(
+    friction: Friction,
+    actuator: Config,
+    relay_amplitude_a: float,
+    crossover_hz: float,
+    phase_margin_deg: float = 45.0,
+    hysteresis_m: float = 0.0,
+    bias_a: float = 0.0,
+    derivative_filter_s: float | None = None,
+    timeout_s: float = 30.0,
+    sensing: Config | None = None,
+) -> dict[str, Any]:
+    """A relay experiment on the simulated axis: the Coulomb friction identified from its
+    oscillation, the ultimate gain and period corrected for it (`ultimate_gain_a_per_m`,
+    `ultimate_period_s`; the exact frictionless loop's `..._linear`, `..._uncorrected`,
+    `ultimate_gain_a_per_m_describing_function`), `coulomb_friction_a`, `plant_gain_m_per_a_s2`,
+    `delay_s`, and `pid`, a PID configuration for the crossover and phase margin. A failed
+    experiment raises `StictionError`."""
+
 Method = Literal[
     "pid",
     "reversed-integral",
