@@ -7,8 +7,8 @@ adaptive law (`SlotineLi`), the friction compensators (`FrictionFeedforward`, `D
 `LuGreObserver`, `Dither`) added to a PID by `Compensated`, gain design (`design`, `method_design`),
 a single-axis closed loop run in Rust (`simulate`) and its frequency response as numpy arrays
 (`frequency_response`), a relay autotuner that knows friction (`autotune`), parameter sweeps on
-any executor (`stiction.sweep`), the paper's circle (`circle`, `compare`), its Fig. 2 (`estimate`), the method
-comparison (`comparison_cases`, `comparison_case`), the kinematics of the 3-PRPS (`ThreePrps`) and
+any executor (`stiction.sweep`), the paper's circle (`circle`, `compare`), its Fig. 2
+(`estimate`), the method comparison (`comparison_cases`, `comparison_case`), the kinematics of the 3-PRPS (`ThreePrps`) and
 of a Stewart-Gough platform (`StewartGough`), reference generators sampled over numpy times (`Sine`,
 `Circle`, `Profile`, `Polynomial`, `Sequence`, `Synchronized`), and friction identification from
 logged arrays (`identify`, `identification_experiment`).
@@ -51,9 +51,9 @@ from ._native import (
     Stribeck,
     Synchronized,
     ThreePrps,
+    autotune,
     circle,
     compare,
-    autotune,
     comparison_case,
     comparison_cases,
     design,
@@ -121,9 +121,9 @@ __all__ = [
     "Stribeck",
     "Synchronized",
     "ThreePrps",
+    "autotune",
     "circle",
     "compare",
-    "autotune",
     "comparison_case",
     "comparison_cases",
     "design",
