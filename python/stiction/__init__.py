@@ -8,10 +8,10 @@ adaptive law (`SlotineLi`), the friction compensators (`FrictionFeedforward`, `D
 a single-axis closed loop run in Rust (`simulate`) and its frequency response as numpy arrays
 (`frequency_response`), a relay autotuner that knows friction (`autotune`), parameter sweeps on
 any executor (`stiction.sweep`), the paper's circle (`circle`, `compare`), its Fig. 2
-(`estimate`), the method comparison (`comparison_cases`, `comparison_case`), the kinematics of the 3-PRPS (`ThreePrps`) and
-of a Stewart-Gough platform (`StewartGough`), reference generators sampled over numpy times (`Sine`,
-`Circle`, `Profile`, `Polynomial`, `Sequence`, `Synchronized`), and friction identification from
-logged arrays (`identify`, `identification_experiment`).
+(`estimate`), the method comparison (`comparison_cases`, `comparison_case`), the kinematics of
+the 3-PRPS (`ThreePrps`) and of a Stewart-Gough platform (`StewartGough`), reference generators
+sampled over numpy times (`Sine`, `Circle`, `Profile`, `Polynomial`, `Sequence`, `Synchronized`),
+and friction identification from logged arrays (`identify`, `identification_experiment`).
 
 Configurations are dicts with the keys of the Rust crates' configuration files, every quantity in
 SI units named by its unit (`coulomb_n`, `mass_kg`, `period_s`, ...). A value the Rust validation
