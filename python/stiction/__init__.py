@@ -5,12 +5,13 @@ generalized Maxwell-slip `Gms`, each with the crates' preset `paper(coulomb_n)`)
 (`paper_actuator`), the PID and the reversed-integral PID (`Pid`, `ReversedPid`), the Slotine-Li
 adaptive law (`SlotineLi`), the friction compensators (`FrictionFeedforward`, `DisturbanceObserver`,
 `LuGreObserver`, `Dither`) added to a PID by `Compensated`, gain design (`design`, `method_design`),
-a single-axis closed loop run in Rust (`simulate`), parameter sweeps on any executor
-(`stiction.sweep`), the paper's circle (`circle`, `compare`), its Fig. 2 (`estimate`), the method
-comparison (`comparison_cases`, `comparison_case`), the kinematics of the 3-PRPS (`ThreePrps`) and
-of a Stewart-Gough platform (`StewartGough`), reference generators sampled over numpy times (`Sine`,
-`Circle`, `Profile`, `Polynomial`, `Sequence`, `Synchronized`), and friction identification from
-logged arrays (`identify`, `identification_experiment`).
+a single-axis closed loop run in Rust (`simulate`) and its frequency response as numpy arrays
+(`frequency_response`), a relay autotuner that knows friction (`autotune`), parameter sweeps on
+any executor (`stiction.sweep`), the paper's circle (`circle`, `compare`), its Fig. 2
+(`estimate`), the method comparison (`comparison_cases`, `comparison_case`), the kinematics of
+the 3-PRPS (`ThreePrps`) and of a Stewart-Gough platform (`StewartGough`), reference generators
+sampled over numpy times (`Sine`, `Circle`, `Profile`, `Polynomial`, `Sequence`, `Synchronized`),
+and friction identification from logged arrays (`identify`, `identification_experiment`).
 
 Configurations are dicts with the keys of the Rust crates' configuration files, every quantity in
 SI units named by its unit (`coulomb_n`, `mass_kg`, `period_s`, ...). A value the Rust validation
@@ -50,12 +51,14 @@ from ._native import (
     Stribeck,
     Synchronized,
     ThreePrps,
+    autotune,
     circle,
     compare,
     comparison_case,
     comparison_cases,
     design,
     estimate,
+    frequency_response,
     identification_experiment,
     identify,
     method_design,
@@ -118,12 +121,14 @@ __all__ = [
     "Stribeck",
     "Synchronized",
     "ThreePrps",
+    "autotune",
     "circle",
     "compare",
     "comparison_case",
     "comparison_cases",
     "design",
     "estimate",
+    "frequency_response",
     "identification_experiment",
     "identify",
     "method_design",
