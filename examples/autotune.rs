@@ -15,7 +15,7 @@
 //!
 //! `cargo run --release --example autotune -- --help` lists the options.
 
-mod common;
+use stiction_app::cli as common;
 
 use std::io::{self, Write};
 use std::path::PathBuf;

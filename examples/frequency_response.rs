@@ -8,7 +8,7 @@
 //!
 //! `cargo run --release --example frequency_response -- --help` lists the options.
 
-mod common;
+use stiction_app::cli as common;
 
 use std::io::{self, Write};
 use std::path::{Path, PathBuf};

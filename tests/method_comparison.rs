@@ -36,11 +36,11 @@ fn the_circles_own_gains_are_the_comparisons_pid() {
         circle: CircleScenario { gains: Some(gains), ..CircleScenario::paper() },
         ..MethodComparison::paper()
     };
-    for case in comparison.cases().unwrap() {
+    for case in comparison.cases() {
         assert_eq!(comparison.design(&case).unwrap().pid.gains, gains, "{case:?}");
     }
     let paper = MethodComparison::paper();
-    let case = paper.cases().unwrap()[0];
+    let case = paper.cases()[0];
     assert_ne!(paper.design(&case).unwrap().pid.gains, gains);
 }
 
