@@ -18,6 +18,7 @@ const NUMBER_FIELDS = [
 ];
 const COLOURS = ["#c0392b", "#1f5fa8", "#2e8b57", "#8e44ad", "#d68910", "#17a2b8", "#6c757d"];
 
+const PAPER_AXIS = "the paper's voice coil (0.044 kg, 0.8 N/A)";
 const $ = (id) => document.getElementById(id);
 const worker = new Worker("worker.js", { type: "module" });
 const state = {
@@ -98,6 +99,7 @@ function request() {
 // Runs the current fields; a change while a run is in flight replaces the queued one.
 function rerun() {
   state.pending = request();
+  document.body.dataset.pending = "1";
   if (!state.running) drain();
 }
 
@@ -107,6 +109,7 @@ async function drain() {
   while (state.pending) {
     const req = state.pending;
     state.pending = null;
+    delete document.body.dataset.pending;
     const start = performance.now();
     const { result, ms } = await call("run", JSON.stringify(req));
     if (state.pending) continue; // stale: the fields changed meanwhile
@@ -359,10 +362,12 @@ function wire() {
   }
   $("methods").addEventListener("change", rerun);
   $("download").addEventListener("click", download);
-  $("preset").addEventListener("click", () => {
+  $("preset").addEventListener("click", async () => {
     state.toml = null;
     state.given = new Set();
-    $("axis-name").textContent = "the paper's voice coil (0.044 kg, 0.8 N/A)";
+    $("axis-name").textContent = PAPER_AXIS;
+    const { result } = await call("settings", "");
+    fill(result.ok);
     rerun();
   });
   $("file").addEventListener("change", async () => {
