@@ -212,9 +212,9 @@ function table(response) {
 
 const charts = {};
 
+// The plots' width: that of the tracking-error figure, which every path shows.
 function plotWidth() {
-  const figure = $("plot-radial");
-  return Math.max(320, Math.floor((figure.clientWidth || 480) - 16));
+  return Math.max(320, Math.floor(($("plot-error").clientWidth || 480) - 16));
 }
 
 function colourOf(label, index) {
@@ -231,10 +231,19 @@ function joined(series, scaleX, scaleY) {
   return tables.length ? uPlot.join(tables) : [[]];
 }
 
+// Draws plot `key`; a plot of the same curves at the same width only takes the new data
+// (rebuilding a chart costs more than the run it shows).
 function draw(key, options, data) {
   const figure = $(`plot-${key}`);
-  if (charts[key]) charts[key].destroy();
-  charts[key] = new uPlot({ width: plotWidth(), height: 260, ...options }, data, figure);
+  const shape = JSON.stringify([plotWidth(), options.series.map((s) => s.label)]);
+  if (charts[key] && charts[key].shape === shape) {
+    charts[key].chart.setData(data);
+    return;
+  }
+  if (charts[key]) charts[key].chart.destroy();
+  // The legend names the curves below the plot, clear of them; no cursor values in it.
+  const chart = new uPlot({ width: plotWidth(), height: 260, legend: { live: false }, ...options }, data, figure);
+  charts[key] = { chart, shape };
 }
 
 function axes(xLabel, yLabel) {

@@ -116,3 +116,35 @@ fn the_settings_of_no_file_are_the_papers() {
     let models: Value = serde_json::from_str(&stiction_web::friction_models()).expect("JSON");
     assert_eq!(models.as_array().map(Vec::len), Some(stiction::plants::FrictionKind::ALL.len()));
 }
+
+#[test]
+fn the_reversal_marks_are_where_the_horizontal_joints_reverse() {
+    // The page marks every `reversal_spacing_deg` from 0; the joints' command velocities change
+    // sign there, at the reference plate's angle around the circle's centre.
+    let scenario = CircleScenario { circle_period: 0.5, ..CircleScenario::paper() };
+    let run = scenario.run(stiction::Method::Pid).expect("the circle runs");
+    let record = &run.record;
+    let spacing = ok(&circle(json!({ "circle_period_s": 0.5 })))["reversal_spacing_deg"]
+        .as_f64()
+        .expect("a spacing");
+    let mut reversals = 0;
+    for joint in 0..3 {
+        let velocity: Vec<f64> = record.joint_reference_velocity.iter().map(|v| v[joint]).collect();
+        for i in 1..velocity.len() {
+            if record.time[i] < scenario.measure_from() || velocity[i - 1] * velocity[i] >= 0.0 {
+                continue;
+            }
+            let plate = record.plate.iter().min_by(|a, b| {
+                (a.time - record.time[i]).abs().total_cmp(&(b.time - record.time[i]).abs())
+            });
+            // The circle's centre is on the vertical axis (the home pose's x = y = 0).
+            let p = plate.expect("plate samples").reference;
+            let angle = p.y.atan2(p.x).to_degrees().rem_euclid(360.0);
+            // Within the angle the plate turns in one 8 ms host period (5.8 degrees at 0.5 s).
+            let off = stiction::distance_to_multiple(angle, spacing);
+            assert!(off <= 6.0, "joint {joint} reverses at {angle:.1} deg");
+            reversals += 1;
+        }
+    }
+    assert!(reversals >= 6, "{reversals} reversals in the measured revolution");
+}
