@@ -25,7 +25,16 @@ struct Args {
 }
 
 fn main() -> ExitCode {
-    let args = Args::parse();
+    let args = match Args::try_parse() {
+        Ok(args) => args,
+        Err(e) if !e.use_stderr() => e.exit(), // --help, --version
+        // One line, as the other examples answer: clap's first, without its hint.
+        Err(e) => {
+            let text = e.to_string();
+            eprintln!("{}", text.lines().next().unwrap_or_default());
+            return ExitCode::from(2);
+        }
+    };
     match serve(&args) {
         Ok(()) => ExitCode::SUCCESS,
         Err(message) => {

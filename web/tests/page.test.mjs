@@ -141,6 +141,30 @@ test("the downloaded axis.toml reads back: the page and the circle example give 
   assert.deepEqual(await table(), shown);
 });
 
+test("the single axis along moves, with explicit gains and a third method", async () => {
+  await rerun(() => page.selectOption("#path", "moves"));
+  assert.equal(await page.isHidden("#plot-radial"), true);
+  assert.deepEqual(await page.$$eval("#table thead th", (ths) => ths.map((th) => th.textContent)), ["method", "max mm", "rms mm"]);
+  await rerun(() => page.check('#methods input[value="dither"]'));
+  assert.deepEqual(Object.keys(await table()), ["pid", "reversed-integral", "dither"]);
+  // Explicit gains: the fields hold the pole placement's; a negative one is named beside it.
+  await rerun(() => page.check('input[name="design"][value="gains"]'));
+  assert.equal(await page.isDisabled("#bandwidth_hz"), true);
+  await rerun(async () => {
+    await page.fill("#ki_a_per_m_s", "-1");
+    await page.locator("#ki_a_per_m_s").blur();
+  });
+  assert.match(await page.textContent("#error-ki_a_per_m_s"), /`ki`/);
+  await rerun(async () => {
+    await page.fill("#ki_a_per_m_s", "0");
+    await page.locator("#ki_a_per_m_s").blur();
+  });
+  assert.equal(await page.textContent("#error-ki_a_per_m_s"), "");
+  await rerun(() => page.check('input[name="design"][value="bandwidth"]'));
+  await rerun(() => page.uncheck('#methods input[value="dither"]'));
+  await rerun(() => page.selectOption("#path", "circle"));
+});
+
 test("the recompute time of the 1 s circle under the PID and the reversed integral", async () => {
   await rerun(() => page.click("#preset"));
   assert.equal(await page.inputValue("#bandwidth_hz"), "20");
