@@ -144,6 +144,8 @@ fn field_of(error: &ConfigError, path: Path, options: &Options) -> Field {
         "resolution" => Field::ResolutionM,
         "noise_std" => Field::NoiseM,
         "period" | "ramp_time" => period,
+        // The circle's run lasts revolutions of its period.
+        "duration" if path == Path::Circle => Field::CirclePeriodS,
         "amplitude" => Field::AmplitudeM,
         "duration" => Field::DurationS,
         _ => Field::File,

@@ -56,6 +56,8 @@ fn every_error_names_the_field_it_comes_from() {
         (json!({ "coulomb_n": -0.4 }), "coulomb_n"),
         (json!({ "friction": "sand" }), "friction"),
         (json!({ "circle_period_s": 0.0 }), "circle_period_s"),
+        // The run's duration, beyond what a record holds, is the circle's period's doing.
+        (json!({ "circle_period_s": 1e6 }), "circle_period_s"),
         (json!({ "resolution_m": -1e-6 }), "resolution_m"),
         (json!({ "noise_m": -1e-6 }), "noise_m"),
         (json!({ "explicit_gains": true, "ki_a_per_m_s": -1.0 }), "ki_a_per_m_s"),
