@@ -6,6 +6,7 @@ import assert from "node:assert/strict";
 import { execFileSync } from "node:child_process";
 import { mkdirSync, readFileSync, writeFileSync } from "node:fs";
 import { join } from "node:path";
+import { cpus, loadavg } from "node:os";
 import { chromium } from "playwright-core";
 
 const { PAGE_URL, CIRCLE, OUT } = process.env;
@@ -179,7 +180,8 @@ test("the recompute time of the 1 s circle under the PID and the reversed integr
   const total = times.map((t) => t[1]);
   const report = `recompute of the 1 s circle (PID and reversed integral, ${TIMED_RUNS} runs): `
     + `WebAssembly median ${median(wasm).toFixed(1)} ms (min ${Math.min(...wasm).toFixed(1)}), `
-    + `with plotting median ${median(total).toFixed(1)} ms (min ${Math.min(...total).toFixed(1)}); goal < 16 ms`;
+    + `with plotting median ${median(total).toFixed(1)} ms (min ${Math.min(...total).toFixed(1)}); goal < 16 ms; `
+    + `machine: ${cpus().length} x ${cpus()[0]?.model ?? "unknown CPU"}, load average ${loadavg()[0].toFixed(1)}`;
   console.log(report);
   writeFileSync(join(OUT, "timing.txt"), `${report}\n`);
 });
