@@ -352,6 +352,8 @@ async function loadFile(text, name) {
 }
 
 function wire() {
+  // A screen reader reads a field's error with the field.
+  for (const id of [...NUMBER_FIELDS, "friction", "path"]) $(id).setAttribute("aria-describedby", `error-${id}`);
   for (const id of NUMBER_FIELDS) {
     $(id).addEventListener("change", () => touched(id));
     const range = $(`${id}-range`);
