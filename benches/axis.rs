@@ -48,14 +48,14 @@ fn axis(c: &mut Criterion) {
         .throughput(Throughput::Elements(simulated_ms));
     group.bench_function("simulate_axis_table_1s", |b| {
         b.iter(|| {
-            let pid = Pid::new(pid).unwrap();
+            let pid = Pid::new(pid, axis.actuator.period).unwrap();
             let record = simulate_axis(&axis, &sensing, pid, black_box(&table), duration).unwrap();
             black_box(record).samples.len()
         })
     });
     group.bench_function("simulate_axis_sine_1s", |b| {
         b.iter(|| {
-            let pid = Pid::new(pid).unwrap();
+            let pid = Pid::new(pid, axis.actuator.period).unwrap();
             let record = simulate_axis(&axis, &sensing, pid, black_box(&sine), duration).unwrap();
             black_box(record).samples.len()
         })

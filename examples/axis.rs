@@ -163,7 +163,7 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
             if let Some(gains) = setup.controller.gains {
                 design.pid.gains = gains;
             }
-            let controller = design.build(method).map_err(explain)?;
+            let controller = design.build(method, setup.actuator.period).map_err(explain)?;
             let record = setup.run_axis(controller).map_err(explain)?;
             let from = setup.path.duration / 2.0;
             let run =

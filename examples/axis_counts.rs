@@ -88,7 +88,7 @@ fn sum_rounds(rounds: usize, mut run: impl FnMut() -> f64) -> f64 {
 /// One run of `simulate_axis` along `path`: its final position.
 #[inline(always)]
 fn simulate(l: &Loop<'_>, path: &impl Trajectory<Scalar = f64, Point = f64>) -> f64 {
-    let pid = Pid::new(l.pid).unwrap();
+    let pid = Pid::new(l.pid, l.axis.actuator.period).unwrap();
     let record = simulate_axis(&l.axis, &l.sensing, pid, black_box(path), l.duration).unwrap();
     black_box(record).samples.last().map_or(0.0, |s| s.position)
 }

@@ -23,11 +23,12 @@ fn step_response(tracking_gain: f64) -> (f64, f64, f64) {
     let sensing = SensingConfig {
         position: PositionSensorConfig::ideal(),
         velocity: VelocityEstimatorConfig {
-            period: paper::actuator().period.seconds(),
             filter: VelocityFilter::FirstOrder { time_constant: 1e-3 },
         },
     };
-    let mut drive = Drive::new(Pid::new(config).unwrap(), actuator, &sensing, 0.0).unwrap();
+    let mut drive =
+        Drive::new(Pid::new(config, paper::actuator().period).unwrap(), actuator, &sensing, 0.0)
+            .unwrap();
     let target = Reference::setpoint(5e-3);
     let mut largest_integral: f64 = 0.0;
     let mut largest_feedback: f64 = 0.0;

@@ -38,12 +38,12 @@ fn the_floor_is_simulate_axis_bit_for_bit() {
     for duration in [1.0, 3.0] {
         let samples = tabulate(&sine, h, duration);
         let table = Tabulated::new(h, &samples).unwrap();
-        let controller = Pid::new(pid).unwrap();
+        let controller = Pid::new(pid, axis.actuator.period).unwrap();
         let record = simulate_axis(&axis, &sensing, controller, &table, duration).unwrap();
         assert_eq!(record.samples.len(), samples.len());
         let expected = of_record(&record);
         // Along the sine itself: the same numbers (the table holds its samples).
-        let controller = Pid::new(pid).unwrap();
+        let controller = Pid::new(pid, axis.actuator.period).unwrap();
         let along_sine = simulate_axis(&axis, &sensing, controller, &sine, duration).unwrap();
         assert_eq!(of_record(&along_sine), expected);
 
@@ -72,7 +72,9 @@ fn a_different_floor_is_told_apart() {
     let h = axis.actuator.period.seconds();
     let samples = tabulate(&sine, h, 1.0);
     let table = Tabulated::new(h, &samples).unwrap();
-    let record = simulate_axis(&axis, &sensing, Pid::new(pid).unwrap(), &table, 1.0).unwrap();
+    let record =
+        simulate_axis(&axis, &sensing, Pid::new(pid, axis.actuator.period).unwrap(), &table, 1.0)
+            .unwrap();
     let expected = of_record(&record);
     let eleven = Axis {
         actuator: stiction::plants::ActuatorConfig { substeps: 11, ..axis.actuator },

@@ -30,7 +30,7 @@ const COULOMB: f64 = 0.4; // N
 struct Constant<T>(T);
 
 impl<T: Real> Controller<T> for Constant<T> {
-    fn step(&mut self, _: &Reference<T>, _: &Measurement<T>, _: Period<T>) -> Output<T> {
+    fn step(&mut self, _: &Reference<T>, _: &Measurement<T>) -> Output<T> {
         Output {
             command: self.0,
             terms: Terms { feedforward: self.0, ..Terms::default() },
@@ -50,6 +50,11 @@ macro_rules! claims {
                 x as T
             }
 
+            /// The coil's control period, [`H`], that every law is built for.
+            fn h() -> Period<T> {
+                Period::new(t(H)).unwrap()
+            }
+
             /// Pole-placement PID gains (all poles at -2π·20 Hz), derivative on the velocities,
             /// the coil's ±3 A.
             fn pid() -> Pid<T> {
@@ -59,7 +64,7 @@ macro_rules! claims {
                     derivative_source: DerivativeSource::Velocities,
                     output_limits: Limits::symmetric(t(3.0)).unwrap(),
                     ..PidConfig::new(t(3.0 * scale * w * w), t(scale * w * w * w), t(3.0 * scale * w))
-                })
+                }, h())
                 .unwrap()
             }
 
@@ -85,7 +90,6 @@ macro_rules! claims {
                 mut observe: impl FnMut(&C, &Actuator<T, F>),
             ) -> f64 {
                 let mut coil = Actuator::new(ActuatorConfig::paper(), friction).unwrap();
-                let period = Period::new(t(H)).unwrap();
                 let mut worst = 0.0f64;
                 for k in 0..3000 {
                     let time = k as f64 * H;
@@ -94,7 +98,7 @@ macro_rules! claims {
                     if time >= 1.0 {
                         worst = worst.max(f64::from(r.position - state.position).abs());
                     }
-                    let out = law.step(&r, &Measurement::new(state.position, state.velocity), period);
+                    let out = law.step(&r, &Measurement::new(state.position, state.velocity));
                     coil.step(out.command);
                     observe(law, &coil);
                 }
@@ -127,11 +131,10 @@ macro_rules! claims {
                 // closes the loop (its compensation is the command).
                 let (disturbance, g) = (0.3, 2.0 * core::f64::consts::PI * 50.0);
                 let config = DisturbanceObserverConfig::new(t(MASS), t(FORCE_CONSTANT), t(g));
-                let mut dob = Compensated::alone(DisturbanceObserver::new(config).unwrap());
-                let period = Period::new(t(H)).unwrap();
+                let mut dob = Compensated::alone(DisturbanceObserver::new(config, h()).unwrap());
                 let (mut velocity, mut command) = (0.0f64, 0.0f64);
                 for k in 0..200 {
-                    let out = dob.step(&Reference::setpoint(t(0.0)), &Measurement::new(t(0.0), t(velocity)), period);
+                    let out = dob.step(&Reference::setpoint(t(0.0)), &Measurement::new(t(0.0), t(velocity)));
                     // The first sample only primes the velocity: k periods of data after it.
                     let expected = disturbance * (1.0 - (-g * k as f64 * H).exp());
                     // f64: rounding of the recursion, far below 1e-12 N. f32: each sample rounds
@@ -158,7 +161,7 @@ macro_rules! claims {
                     .map(|hz| {
                         let g = 2.0 * core::f64::consts::PI * hz;
                         let config = DisturbanceObserverConfig::new(t(MASS), t(FORCE_CONSTANT), t(g));
-                        let mut law = Compensated::new(pid(), DisturbanceObserver::new(config).unwrap(), limits());
+                        let mut law = Compensated::new(pid(), DisturbanceObserver::new(config, h()).unwrap(), limits());
                         track(&mut law, friction(), |_, _| {})
                     })
                     .collect();
@@ -176,7 +179,7 @@ macro_rules! claims {
                 let pid_error = track(&mut pid(), friction(), |_, _| {});
                 let map = FrictionMap::stribeck(plant.coulomb, plant.stiction, plant.stribeck_velocity, plant.viscous);
                 let config = LuGreObserverConfig::new(map, plant.stiffness, plant.damping, t(100.0), t(FORCE_CONSTANT));
-                let mut law = Compensated::new(pid(), LuGreObserver::new(config).unwrap(), limits());
+                let mut law = Compensated::new(pid(), LuGreObserver::new(config, h()).unwrap(), limits());
                 let (mut mismatch, mut squares, mut count) = (0.0f64, 0.0f64, 0.0f64);
                 let compensated = track(&mut law, friction(), |law, coil| {
                     let estimated = f64::from(law.compensator().force());
@@ -205,16 +208,15 @@ macro_rules! claims {
                 let friction = || StribeckConfig::paper(t(COULOMB)).build().unwrap();
                 let travel = |law: &mut dyn Controller<T>| {
                     let mut coil = Actuator::new(ActuatorConfig::paper(), friction()).unwrap();
-                    let period = Period::new(t(H)).unwrap();
                     for _ in 0..500 {
                         let state = coil.state();
-                        let out = law.step(&Reference::setpoint(t(0.0)), &Measurement::new(state.position, state.velocity), period);
+                        let out = law.step(&Reference::setpoint(t(0.0)), &Measurement::new(state.position, state.velocity));
                         coil.step(out.command);
                     }
                     f64::from(coil.state().position)
                 };
                 assert_eq!(travel(&mut Constant(push)), 0.0);
-                let dither = Dither::new(DitherConfig::new(t(0.5), t(100.0))).unwrap();
+                let dither = Dither::new(DitherConfig::new(t(0.5), t(100.0)), h()).unwrap();
                 let moved = travel(&mut Compensated::new(Constant(push), dither, limits()));
                 println!("travel in 0.5 s with dither: {:.3} mm", moved * 1e3);
                 // Sliding at the mean force surplus over F_c (0.1 N) for 0.5 s would cover
@@ -228,7 +230,7 @@ macro_rules! claims {
             fn dither_lowers_the_pid_reversal_error_under_stribeck_friction() {
                 let friction = || StribeckConfig::paper(t(COULOMB)).build().unwrap();
                 let pid_error = track(&mut pid(), friction(), |_, _| {});
-                let dither = Dither::new(DitherConfig::new(t(0.5), t(100.0))).unwrap();
+                let dither = Dither::new(DitherConfig::new(t(0.5), t(100.0)), h()).unwrap();
                 let mut law = Compensated::new(pid(), dither, limits());
                 let dithered = track(&mut law, friction(), |_, _| {});
                 println!("PID {:.2} um, PID + dither {:.2} um", pid_error * 1e6, dithered * 1e6);

@@ -23,12 +23,12 @@ fn column(series: &[[f64; 6]], joint: usize) -> Vec<f64> {
 fn sensing() -> SensingConfig {
     SensingConfig {
         position: PositionSensorConfig::ideal(),
-        velocity: VelocityEstimatorConfig { period: 1e-3, filter: VelocityFilter::Difference },
+        velocity: VelocityEstimatorConfig { filter: VelocityFilter::Difference },
     }
 }
 
 fn pid() -> Pid<f64> {
-    Pid::new(PidConfig::new(2606.0, 1.09e5, 20.7)).unwrap()
+    Pid::new(PidConfig::new(2606.0, 1.09e5, 20.7), paper::actuator().period).unwrap()
 }
 
 /// The coupled loop on six independent masses is the decoupled loop: the same host, sensing
@@ -196,7 +196,7 @@ fn the_manipulator_slotine_li_runs_on_the_coupled_plant_only() {
     ));
     let design = decoupled.design().unwrap();
     assert!(matches!(
-        design.build(Method::ManipulatorSlotineLi),
+        design.build(Method::ManipulatorSlotineLi, paper::actuator().period),
         Err(stiction::Error::Scenario(_))
     ));
 }

@@ -95,7 +95,12 @@ impl Loop {
         let [q0, v0, _] = path.at(0.0);
         plant.reset(&(q0 + offset), &(v0 + rate));
         let truth = PrpsRegressor::parameters(&body, [coulomb; 6], [viscous; 6]);
-        let law = MultiAxisSlotineLi::new(config, PrpsRegressor::new(body.clone())).unwrap();
+        let law = MultiAxisSlotineLi::new(
+            config,
+            PrpsRegressor::new(body.clone()),
+            Period::new(h).unwrap(),
+        )
+        .unwrap();
         let directions = plant.velocities().map(f64::signum);
         Self { plant, law, model: body, truth, coulomb, viscous, path, h, directions }
     }
@@ -145,9 +150,7 @@ impl Loop {
         let estimate_before = *self.law.estimate();
         let adaptation_before = self.adaptation();
         let reference = Reference { position: qd, velocity: vd, acceleration: ad };
-        let period = Period::new(h).unwrap();
-        let u =
-            self.law.step(&reference, &Measurement { position: q, velocity: v }, period).command;
+        let u = self.law.step(&reference, &Measurement { position: q, velocity: v }).command;
         // The law's own increment `h Γ Yᵀ s`: `½ h² |Yᵀ s|²_Γ` is `½ dᵀ Γ⁻¹ d`.
         let increment = self.law.estimate() - estimate_before;
         let gamma = self.law.config().gamma;
@@ -351,9 +354,8 @@ impl Loop {
         let [qd, vd, ad] = self.path.at(t);
         let [_, vr, ar] = self.sliding(t, &q, &v);
         let reference = Reference { position: qd, velocity: vd, acceleration: ad };
-        let period = Period::new(self.h).unwrap();
         let measurement = Measurement { position: q, velocity: v };
-        let u = self.law.step(&reference, &measurement, period).command;
+        let u = self.law.step(&reference, &measurement).command;
         // The model with the estimates against the model itself, from the body's matrices.
         let error =
             self.needed(&q, &v, &vr, &ar) - (u - self.law.config().kd.component_mul(&(vr - v)));

@@ -41,7 +41,7 @@ fn slotine_li_and_the_reversed_integral_share_the_pid_loop() {
         // solver splits a triple root by about eps^(1/3): damping within 1e-4 of 1).
         let zeta = least_damping_ratio(pole.mass(), pole.force_constant(), &pid);
         assert_relative_eq!(zeta, 1.0, epsilon = 1e-4);
-        assert!(SlotineLi::new(c).is_ok());
+        assert!(SlotineLi::new(c, Period::new(1e-3).unwrap()).is_ok());
     }
 }
 
@@ -79,11 +79,10 @@ fn the_sampled_model_is_the_simulated_loop() {
     let sensing = SensingConfig {
         position: PositionSensorConfig::ideal(),
         velocity: VelocityEstimatorConfig {
-            period: 1e-3,
             filter: VelocityFilter::FirstOrder { time_constant: 1e-3 },
         },
     };
-    let pid = Pid::new(design.pid_config(f64::INFINITY)).unwrap();
+    let pid = Pid::new(design.pid_config(f64::INFINITY), actuator.period).unwrap();
     let start = 1e-4;
     let plant = Actuator::new(actuator, frictionless).unwrap();
     let mut drive = Drive::new(pid, plant, &sensing, start).unwrap();

@@ -1,8 +1,8 @@
-//! The closed loop has one clock: every actuator and every velocity estimate must run at the
-//! loop's control period, and a mismatch is a typed error naming `period`, not a silently
-//! wrong simulation.
+//! The closed loop has one clock: a drive builds its velocity estimate for its actuator's period,
+//! and every actuator must run at the loop's control period (a mismatch is a typed error naming
+//! `period`, not a silently wrong simulation).
 
-use stiction::controllers::{ConfigError, ErrorKind, Period, Pid, PidConfig};
+use stiction::controllers::{ConfigError, ErrorKind, Period, Pid, PidConfig, Reference};
 use stiction::kinematics::ParallelMechanism;
 use stiction::plants::{
     Actuator, ActuatorConfig, CoulombConfig, PositionSensorConfig, VelocityEstimatorConfig,
@@ -12,10 +12,10 @@ use stiction::simulation::Error;
 use stiction::trajectories::Circle;
 use stiction::{CircleScenario, ClosedLoop, Drive, SensingConfig, paper};
 
-fn sensing(period: f64) -> SensingConfig {
+fn sensing() -> SensingConfig {
     SensingConfig {
         position: PositionSensorConfig::ideal(),
-        velocity: VelocityEstimatorConfig { period, filter: VelocityFilter::Difference },
+        velocity: VelocityEstimatorConfig { filter: VelocityFilter::Difference },
     }
 }
 
@@ -23,17 +23,27 @@ fn mismatch() -> Error {
     Error::Config(ConfigError::new("period", ErrorKind::Mismatch { other: "control_period" }))
 }
 
-fn pid() -> Pid<f64> {
-    Pid::new(PidConfig::new(2606.0, 1.09e5, 20.7)).unwrap()
+fn pid(period: Period<f64>) -> Pid<f64> {
+    Pid::new(PidConfig::new(2606.0, 1.09e5, 20.7), period).unwrap()
 }
 
+/// The velocity estimate differences over the actuator's period, whatever it is: the drive
+/// builds it for that period (a configuration of its own used to carry a period, refused at
+/// run time when it was another).
 #[test]
-fn a_drive_refuses_a_velocity_estimate_at_another_period() {
-    let actuator = Actuator::new(paper::actuator(), CoulombConfig::new(0.4).build().unwrap());
-    let result = Drive::new(pid(), actuator.unwrap(), &sensing(2e-3), 0.0);
-    assert_eq!(result.err(), Some(mismatch()));
-    let actuator = Actuator::new(paper::actuator(), CoulombConfig::new(0.4).build().unwrap());
-    assert!(Drive::new(pid(), actuator.unwrap(), &sensing(1e-3), 0.0).is_ok());
+fn a_drive_estimates_velocity_at_its_actuators_period() {
+    for seconds in [1e-3, 2e-3] {
+        let period = Period::new(seconds).unwrap();
+        let config = ActuatorConfig { period, ..paper::actuator() };
+        let actuator = Actuator::new(config, CoulombConfig::new(0.0).build().unwrap()).unwrap();
+        let mut drive = Drive::new(pid(period), actuator, &sensing(), 0.0).unwrap();
+        let reference = Reference::setpoint(1e-3);
+        let first = drive.tick(&reference); // at rest where the estimate was primed: 0 m/s
+        assert_eq!(first.measurement.velocity, 0.0);
+        let second = drive.tick(&reference); // one period of motion later
+        assert!(second.measurement.position > 0.0);
+        assert_eq!(second.measurement.velocity, second.measurement.position / seconds);
+    }
 }
 
 #[test]
@@ -44,7 +54,7 @@ fn the_loop_refuses_actuators_at_another_period() {
     let slow = ActuatorConfig { period: Period::new(2e-3).unwrap(), ..paper::actuator() };
     let result = ClosedLoop::new(mechanism, circle, paper::rates(), |_, start| {
         let actuator = Actuator::new(slow, CoulombConfig::new(0.4).build()?)?;
-        Drive::new(pid(), actuator, &sensing(2e-3), start)
+        Drive::new(pid(slow.period), actuator, &sensing(), start)
     });
     assert_eq!(result.err(), Some(mismatch()));
 }

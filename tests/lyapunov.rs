@@ -300,12 +300,13 @@ macro_rules! lyapunov_tests {
                         c.gamma() as $t,
                     )
                 };
-                let mut law = SlotineLi::new(config).unwrap();
+                let period = Period::new(H as $t).unwrap();
+                let mut law = SlotineLi::new(config, period).unwrap();
                 let plant = ActuatorConfig {
                     mass: c.mass as $t,
                     force_constant: 1.0,
                     current_limit: <$t>::INFINITY,
-                    period: Period::new(H as $t).unwrap(),
+                    period,
                     substeps: SUBSTEPS,
                     ..ActuatorConfig::paper()
                 };
@@ -313,7 +314,6 @@ macro_rules! lyapunov_tests {
                 let mut coil = Actuator::new(plant, friction).unwrap();
                 let [x0, v0, ..] = c.reference(0);
                 coil.reset(State { position: (x0 - c.e0) as $t, velocity: (v0 - c.de0) as $t });
-                let period = Period::new(H as $t).unwrap();
 
                 let mut outcome = Outcome {
                     worst_step: f64::NEG_INFINITY,
@@ -334,7 +334,7 @@ macro_rules! lyapunov_tests {
                     let phi = c.phi(k, x, v);
                     let r = Reference::new(xd as $t, vd as $t, ad as $t);
                     let measured = Measurement::new(state.position, state.velocity);
-                    let out = law.step(&r, &measured, period);
+                    let out = law.step(&r, &measured);
                     let sample = Sample {
                         k,
                         x,

@@ -63,15 +63,15 @@ fn flips(velocities: impl Iterator<Item = f64>) -> usize {
 /// Direction changes of the design's own reversed-integral controller fed `velocities` as
 /// command velocities (the axis held at the command, so only the direction rule acts).
 fn reversals_of_the_method(design: &MethodDesign, velocities: &[f64]) -> usize {
-    let Ok(AnyLaw::ReversedPid(mut law)) = design.build(Method::ReversedIntegral) else {
+    let period = Period::new(1e-3).unwrap();
+    let Ok(AnyLaw::ReversedPid(mut law)) = design.build(Method::ReversedIntegral, period) else {
         panic!("the design builds a reversed integral");
     };
-    let period = Period::new(1e-3).unwrap();
     let at_rest = Measurement::new(0.0, 0.0);
     let mut direction = law.direction();
     let mut count = 0;
     for &v in velocities {
-        law.step(&Reference::new(0.0, v, 0.0), &at_rest, period);
+        law.step(&Reference::new(0.0, v, 0.0), &at_rest);
         if law.direction() != direction {
             direction = law.direction();
             count += 1;

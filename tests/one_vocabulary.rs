@@ -10,7 +10,7 @@ use stiction_trajectories::*;
 /// Builds one thing from each crate, every error through the same `?`.
 fn assemble(period: f64, coulomb: f64, radius: f64) -> Result<(), ConfigError> {
     let period = Period::new(period)?; // core, through any crate
-    Pid::new(PidConfig::new(2606.0, 1.09e5, 20.7))?; // controllers
+    Pid::new(PidConfig::new(2606.0, 1.09e5, 20.7), period)?; // controllers
     let friction = StribeckConfig::paper(coulomb).build()?; // plants
     Actuator::new(ActuatorConfig { period, ..ActuatorConfig::paper() }, friction)?;
     ThreePrps::new(ThreePrpsParams::<f64>::default())?; // kinematics

@@ -13,7 +13,6 @@ fn sensing() -> SensingConfig {
     SensingConfig {
         position: PositionSensorConfig::ideal(),
         velocity: VelocityEstimatorConfig {
-            period: 1e-3,
             filter: VelocityFilter::FirstOrder { time_constant: 1e-3 },
         },
     }
@@ -22,7 +21,7 @@ fn sensing() -> SensingConfig {
 #[test]
 fn a_sine_is_tracked_and_written_with_units() {
     let axis = FrictionKind::Stribeck.axis(0.4).unwrap();
-    let pid = Pid::new(paper_design().pid_config(3.0)).unwrap();
+    let pid = Pid::new(paper_design().pid_config(3.0), axis.actuator.period).unwrap();
     let sine = Sine::builder(1.5e-3, 1.0).build().unwrap();
     let record = simulate_axis(&axis, &sensing(), pid, &sine, 2.0).unwrap();
     assert_eq!(record.samples.len(), 2001);
@@ -45,7 +44,7 @@ fn a_sine_is_tracked_and_written_with_units() {
 #[test]
 fn a_run_too_long_to_record_is_refused() {
     let axis = FrictionKind::Coulomb.axis(0.4).unwrap();
-    let pid = Pid::new(paper_design().pid_config(3.0)).unwrap();
+    let pid = Pid::new(paper_design().pid_config(3.0), axis.actuator.period).unwrap();
     let sine = Sine::builder(1.5e-3, 1.0).build().unwrap();
     for duration in [-1.0, f64::NAN, 1e9] {
         match simulate_axis(&axis, &sensing(), pid, &sine, duration) {

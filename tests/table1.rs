@@ -30,20 +30,20 @@ macro_rules! table1_tests {
                     derivative_source: DerivativeSource::Velocities,
                     ..PidConfig::new(kp, ki, kd)
                 };
-                let mut pid = Pid::new(config).unwrap();
+                let period = Period::new(1e-3).unwrap();
+                let mut pid = Pid::new(config, period).unwrap();
                 let plant = ActuatorConfig {
                     current_limit: <$t>::INFINITY,
                     load: -disturbance,
                     ..ActuatorConfig::paper()
                 };
                 let mut coil = Actuator::new(plant, CoulombConfig::new(0.0).build().unwrap()).unwrap();
-                let period = Period::new(1e-3).unwrap();
                 let mut errors = Vec::with_capacity(3000);
                 let mut state = coil.state();
                 for k in 0..3000 {
                     let r = reference(k as $t * 1e-3);
                     errors.push(r.position - state.position);
-                    let out = pid.step(&r, &Measurement::new(state.position, state.velocity), period);
+                    let out = pid.step(&r, &Measurement::new(state.position, state.velocity));
                     state = coil.step(out.command);
                 }
                 (*errors.last().unwrap(), pid.integral(), errors)

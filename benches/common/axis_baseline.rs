@@ -45,7 +45,7 @@ pub fn simulate_speed_loop() -> (Axis, PidConfig<f64>, SensingConfig, Sine<f64>)
     let friction = StribeckConfig::paper(0.4).build().unwrap().into();
     let sensing = SensingConfig {
         position: PositionSensorConfig::ideal(),
-        velocity: VelocityEstimatorConfig { period: 1e-3, filter: VelocityFilter::Difference },
+        velocity: VelocityEstimatorConfig { filter: VelocityFilter::Difference },
     };
     let sine = Sine::builder(1.5e-3, 1.0).ramp_time(0.0).accept_velocity_step().build().unwrap();
     (Axis { actuator, friction }, PidConfig::new(3000.0, 1.5e5, 15.0), sensing, sine)

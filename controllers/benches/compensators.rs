@@ -9,14 +9,17 @@ use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use stiction_controllers::*;
 
 mod common;
-use common::{SAMPLES, batch, run};
+use common::{SAMPLES, batch, period, run};
 
 fn pid() -> Pid<f64> {
-    Pid::new(PidConfig {
-        derivative_source: DerivativeSource::Velocities,
-        output_limits: Limits::symmetric(3.0).unwrap(),
-        ..PidConfig::new(2606.0, 1.09e5, 20.7)
-    })
+    Pid::new(
+        PidConfig {
+            derivative_source: DerivativeSource::Velocities,
+            output_limits: Limits::symmetric(3.0).unwrap(),
+            ..PidConfig::new(2606.0, 1.09e5, 20.7)
+        },
+        period(),
+    )
     .unwrap()
 }
 
@@ -31,15 +34,16 @@ fn feedforward() -> FrictionFeedforward<f64> {
 }
 
 fn observer() -> DisturbanceObserver<f64> {
-    DisturbanceObserver::new(DisturbanceObserverConfig::new(0.044, 0.8, 503.0)).unwrap()
+    DisturbanceObserver::new(DisturbanceObserverConfig::new(0.044, 0.8, 503.0), period()).unwrap()
 }
 
 fn lugre() -> LuGreObserver<f64> {
-    LuGreObserver::new(LuGreObserverConfig::new(friction(), 4e4, 41.9, 100.0, 0.8)).unwrap()
+    LuGreObserver::new(LuGreObserverConfig::new(friction(), 4e4, 41.9, 100.0, 0.8), period())
+        .unwrap()
 }
 
 fn dither() -> Dither<f64> {
-    Dither::new(DitherConfig::new(0.5, 100.0)).unwrap()
+    Dither::new(DitherConfig::new(0.5, 100.0), period()).unwrap()
 }
 
 fn steps(c: &mut Criterion) {

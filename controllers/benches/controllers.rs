@@ -14,7 +14,7 @@ use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use stiction_controllers::*;
 
 mod common;
-use common::{SAMPLES, batch, run};
+use common::{SAMPLES, batch, period, run};
 #[path = "common/baselines.rs"]
 mod baselines;
 use baselines::{
@@ -38,15 +38,15 @@ fn steps(c: &mut Criterion) {
         b.iter(|| run_pid_crate(&mut pid, &batch));
     });
     group.bench_function("stiction_pid_filter_limits_backcalc", |b| {
-        let mut pid = Pid::new(full_pid_config()).unwrap();
+        let mut pid = Pid::new(full_pid_config(), period()).unwrap();
         b.iter(|| run(&mut pid, &batch));
     });
     group.bench_function("stiction_pid_plain", |b| {
-        let mut pid = Pid::new(plain_pid_config()).unwrap();
+        let mut pid = Pid::new(plain_pid_config(), period()).unwrap();
         b.iter(|| run(&mut pid, &batch));
     });
     group.bench_function("stiction_reversed_pid", |b| {
-        let mut pid = ReversedPid::reversed(full_pid_config(), REVERSAL, 0.0).unwrap();
+        let mut pid = ReversedPid::reversed(full_pid_config(), REVERSAL, 0.0, period()).unwrap();
         b.iter(|| run(&mut pid, &batch));
     });
     group.bench_function("f32_floor_minimal_pid", |b| {
@@ -54,15 +54,15 @@ fn steps(c: &mut Criterion) {
         b.iter(|| pid.run(&batch_f32));
     });
     group.bench_function("f32_stiction_pid_filter_limits_backcalc", |b| {
-        let mut pid = Pid::new(full_pid_config()).unwrap();
+        let mut pid = Pid::new(full_pid_config(), period()).unwrap();
         b.iter(|| run(&mut pid, &batch_f32));
     });
     group.bench_function("f32_stiction_pid_plain", |b| {
-        let mut pid = Pid::new(plain_pid_config()).unwrap();
+        let mut pid = Pid::new(plain_pid_config(), period()).unwrap();
         b.iter(|| run(&mut pid, &batch_f32));
     });
     group.bench_function("f32_stiction_reversed_pid", |b| {
-        let mut pid = ReversedPid::reversed(full_pid_config(), REVERSAL, 0.0).unwrap();
+        let mut pid = ReversedPid::reversed(full_pid_config(), REVERSAL, 0.0, period()).unwrap();
         b.iter(|| run(&mut pid, &batch_f32));
     });
     group.bench_function("stiction_slotine_li", |b| {
@@ -70,7 +70,7 @@ fn steps(c: &mut Criterion) {
             output_limits: Limits::new(-2.0, 2.5).unwrap(),
             ..SlotineLiConfig::new(0.055, 20.0, 100.0, 1000.0)
         };
-        let mut law = SlotineLi::new(config).unwrap();
+        let mut law = SlotineLi::new(config, period()).unwrap();
         b.iter(|| run(&mut law, &batch));
     });
     group.finish();

@@ -20,7 +20,7 @@ use stiction_controllers::{Measurement, Pid, Real, Reference, ReversedPid};
 
 #[path = "../benches/common/mod.rs"]
 mod common;
-use common::{batch, run};
+use common::{batch, period, run};
 #[path = "../benches/common/baselines.rs"]
 mod baselines;
 use baselines::{
@@ -50,16 +50,16 @@ counts! {
     count_floor_f64: f64 => |batch| rounds(MinimalPid::new, |pid| pid.run(batch));
     count_floor_f32: f32 => |batch| rounds(MinimalPid::new, |pid| pid.run(batch));
     count_pid_crate_f64: f64 => |batch| rounds(pid_crate, |pid| run_pid_crate(pid, batch));
-    count_full_f64: f64 => |batch| rounds(|| Pid::new(full_pid_config()).unwrap(), |pid| run(pid, batch));
-    count_full_f32: f32 => |batch| rounds(|| Pid::new(full_pid_config()).unwrap(), |pid| run(pid, batch));
-    count_plain_f64: f64 => |batch| rounds(|| Pid::new(plain_pid_config()).unwrap(), |pid| run(pid, batch));
-    count_plain_f32: f32 => |batch| rounds(|| Pid::new(plain_pid_config()).unwrap(), |pid| run(pid, batch));
+    count_full_f64: f64 => |batch| rounds(|| Pid::new(full_pid_config(), period()).unwrap(), |pid| run(pid, batch));
+    count_full_f32: f32 => |batch| rounds(|| Pid::new(full_pid_config(), period()).unwrap(), |pid| run(pid, batch));
+    count_plain_f64: f64 => |batch| rounds(|| Pid::new(plain_pid_config(), period()).unwrap(), |pid| run(pid, batch));
+    count_plain_f32: f32 => |batch| rounds(|| Pid::new(plain_pid_config(), period()).unwrap(), |pid| run(pid, batch));
     count_reversed_f64: f64 => |batch| rounds(reversed, |pid| run(pid, batch));
     count_reversed_f32: f32 => |batch| rounds(reversed, |pid| run(pid, batch));
 }
 
 fn reversed<T: Real>() -> ReversedPid<T> {
-    ReversedPid::reversed(full_pid_config(), REVERSAL, T::zero()).unwrap()
+    ReversedPid::reversed(full_pid_config(), REVERSAL, T::zero(), period()).unwrap()
 }
 
 /// Builds a law and runs `round` on it `ROUNDS` times, summing what each round returns.

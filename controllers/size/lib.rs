@@ -4,7 +4,7 @@
 //! general law and their out-of-line helpers).
 #![no_std]
 
-use stiction_controllers::{Controller, Measurement, Output, Period, Reference, ReversedPid};
+use stiction_controllers::{Controller, Measurement, Output, Reference, ReversedPid};
 
 /// One step of the reversed PID, as a drive's control interrupt would call it.
 #[inline(never)]
@@ -12,7 +12,6 @@ pub fn reversed_pid_step_f32(
     pid: &mut ReversedPid<f32>,
     reference: &Reference<f32>,
     measurement: &Measurement<f32>,
-    period: Period<f32>,
 ) -> Output<f32> {
-    pid.step(reference, measurement, period)
+    pid.step(reference, measurement)
 }

@@ -6,9 +6,9 @@
 #
 # Needs the target (`rustup target add thumbv7em-none-eabihf`) and `llvm-nm`/`llvm-ar` (Debian's
 # `llvm`; `arm-none-eabi-nm` from `binutils-arm-none-eabi` reads the object as well). Prints the
-# step's own symbol, the crate's out-of-line helpers it calls (the exact law for rare samples,
-# the cold recomputation of the period's coefficients and finiteness tests), their total, and
-# every undefined symbol the object calls (libm's `expm1f` for the period's coefficients).
+# step's own symbol, the crate's out-of-line helpers it calls (the exact law for rare samples
+# and finiteness tests), their total, and every undefined symbol the object calls (the period's
+# coefficients, libm's `expm1f` among them, are computed when the PID is built, not here).
 set -eu
 here=$(cd "$(dirname "$0")" && pwd)
 target_dir="$here/../../target/size"

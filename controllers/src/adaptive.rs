@@ -26,7 +26,8 @@ use crate::{
     validate::{finite, non_negative, positive, product},
 };
 
-/// Configuration of [`SlotineLi`], checked once by [`SlotineLi::new`].
+/// Configuration of [`SlotineLi`], checked once by [`SlotineLi::new`] (which also takes the
+/// period the law is sampled at).
 ///
 /// ```
 /// use stiction_controllers::SlotineLiConfig;
@@ -117,27 +118,29 @@ impl<T: Real> SlotineLiConfig<T> {
 ///
 /// ```
 /// use stiction_controllers::{Controller, Measurement, Period, Reference, SlotineLi, SlotineLiConfig};
-/// let mut law = SlotineLi::new(SlotineLiConfig::new(0.055, 25.0, 100.0, 500.0)).unwrap();
 /// let h = Period::new(1e-3).unwrap();
+/// let mut law = SlotineLi::new(SlotineLiConfig::new(0.055, 25.0, 100.0, 500.0), h).unwrap();
 /// // Lagging 10 um behind a forward move: the friction estimate grows.
-/// let out = law.step(&Reference::new(1e-5, 1e-3, 0.0), &Measurement::new(0.0, 1e-3), h);
+/// let out = law.step(&Reference::new(1e-5, 1e-3, 0.0), &Measurement::new(0.0, 1e-3));
 /// assert!(law.estimate() > 0.0);
 /// assert_eq!(out.terms.integral, law.estimate()); // δ̂ sgn(x') with sgn = +1
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SlotineLi<T> {
     config: SlotineLiConfig<T>,
+    period: Period<T>,
     latch: DirectionLatch<T>,
     estimate: T,
     last: Output<T>,
 }
 
 impl<T: Real> SlotineLi<T> {
-    /// The law for a checked configuration.
-    pub fn new(config: SlotineLiConfig<T>) -> Result<Self, ConfigError> {
+    /// The law for a checked configuration, sampled every `period`.
+    pub fn new(config: SlotineLiConfig<T>, period: Period<T>) -> Result<Self, ConfigError> {
         let config = config.validate()?;
         Ok(Self {
             config,
+            period,
             latch: DirectionLatch::new(config.velocity, config.hysteresis)?,
             estimate: config.initial_estimate,
             last: Output::default(),
@@ -148,6 +151,12 @@ impl<T: Real> SlotineLi<T> {
     #[must_use]
     pub fn config(&self) -> &SlotineLiConfig<T> {
         &self.config
+    }
+
+    /// The period the law was built for.
+    #[must_use]
+    pub fn period(&self) -> Period<T> {
+        self.period
     }
 
     /// The friction estimate `δ̂`, U (N for a force command, A for a current command).
@@ -188,7 +197,7 @@ impl<T: Real> Law for SlotineLi<T> {
         self.last
     }
 
-    fn sample(&mut self, r: &Reference<T>, m: &Measurement<T>, h: Period<T>) -> Output<T> {
+    fn sample(&mut self, r: &Reference<T>, m: &Measurement<T>) -> Output<T> {
         let c = &self.config;
         let error = r.position - m.position;
         let error_rate = r.velocity - m.velocity;
@@ -196,8 +205,11 @@ impl<T: Real> Law for SlotineLi<T> {
         let (sign, latch) = self.sign(r, m);
         // An estimate that would overflow restarts from its initial value (`Output::recovered`).
         let mut recovered = false;
-        let estimate =
-            finite_or(self.adapt(phi, sign, h.seconds()), c.initial_estimate, &mut recovered);
+        let estimate = finite_or(
+            self.adapt(phi, sign, self.period.seconds()),
+            c.initial_estimate,
+            &mut recovered,
+        );
         let terms = Terms {
             proportional: c.kd * c.lambda * error,
             integral: estimate * sign,

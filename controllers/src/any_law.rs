@@ -1,8 +1,8 @@
 //! [`AnyLaw`]: the crate's single-axis laws behind one type.
 
 use crate::{
-    AnyCompensator, Compensated, Law, Measurement, Output, Period, Pid, Real, Reference,
-    ReversedPid, SlotineLi,
+    AnyCompensator, Compensated, Law, Measurement, Output, Pid, Real, Reference, ReversedPid,
+    SlotineLi,
 };
 
 /// Any of the crate's single-axis laws, chosen at run time, as one [`Controller`]: the
@@ -18,17 +18,17 @@ use crate::{
 /// use stiction_controllers::*;
 ///
 /// let config = PidConfig::new(1500.0, 1.0e5, 15.0); // A/m, A/(m s), A s/m
-/// let dither = Dither::new(DitherConfig::new(0.2, 250.0))?; // 0.2 A at 250 Hz
-/// let mut laws: [AnyLaw<f64>; 4] = [
-///     Pid::new(config)?.into(),
-///     ReversedPid::reversed(config, VelocitySource::Command, 0.0)?.into(),
-///     SlotineLi::new(SlotineLiConfig::new(0.055, 15.0, 100.0, 1000.0))?.into(),
-///     Compensated::new(Pid::new(config)?, dither.into(), Limits::symmetric(2.0)?).into(),
-/// ];
 /// let h = Period::new(1e-3)?; // 1 kHz
+/// let dither = Dither::new(DitherConfig::new(0.2, 250.0), h)?; // 0.2 A at 250 Hz
+/// let mut laws: [AnyLaw<f64>; 4] = [
+///     Pid::new(config, h)?.into(),
+///     ReversedPid::reversed(config, VelocitySource::Command, 0.0, h)?.into(),
+///     SlotineLi::new(SlotineLiConfig::new(0.055, 15.0, 100.0, 1000.0), h)?.into(),
+///     Compensated::new(Pid::new(config, h)?, dither.into(), Limits::symmetric(2.0)?).into(),
+/// ];
 /// let reference = Reference::new(1e-4, 1e-3, 0.0); // m, m/s, m/s²
 /// for law in &mut laws {
-///     assert!(law.step(&reference, &Measurement::new(0.0, 0.0), h).command > 0.0);
+///     assert!(law.step(&reference, &Measurement::new(0.0, 0.0)).command > 0.0);
 /// }
 /// let names = laws.map(|law| law.name());
 /// assert_eq!(names, ["pid", "reversed-pid", "slotine-li", "compensated"]);
@@ -86,8 +86,8 @@ impl<T: Real> Law for AnyLaw<T> {
     }
 
     #[inline]
-    fn sample(&mut self, r: &Reference<T>, m: &Measurement<T>, h: Period<T>) -> Output<T> {
-        dispatch!(self, law => Law::sample(law, r, m, h))
+    fn sample(&mut self, r: &Reference<T>, m: &Measurement<T>) -> Output<T> {
+        dispatch!(self, law => Law::sample(law, r, m))
     }
 
     fn clear(&mut self) {
@@ -95,8 +95,8 @@ impl<T: Real> Law for AnyLaw<T> {
     }
 
     #[inline]
-    fn fast(&mut self, r: &Reference<T>, m: &Measurement<T>, h: Period<T>) -> Option<Output<T>> {
-        dispatch!(self, law => Law::fast(law, r, m, h))
+    fn fast(&mut self, r: &Reference<T>, m: &Measurement<T>) -> Option<Output<T>> {
+        dispatch!(self, law => Law::fast(law, r, m))
     }
 }
 

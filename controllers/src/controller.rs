@@ -1,8 +1,12 @@
 //! The interface every single-axis law implements.
 
-use crate::{Measurement, Output, Period, Real, Reference, signal::skipped};
+use crate::{Measurement, Output, Real, Reference, signal::skipped};
 
-/// A single-axis feedback law, sampled at a fixed or varying period.
+/// A single-axis feedback law, sampled at the one period it was built for.
+///
+/// The period is not an argument of the step: each law takes it once, when it is built
+/// (`Pid::new(config, period)`), and computes what depends on it then, so that the loop that
+/// samples the law is the one owner of its period.
 ///
 /// Implemented by [`Pid`](crate::Pid), [`ReversedPid`](crate::ReversedPid),
 /// [`SlotineLi`](crate::SlotineLi), [`Compensated`](crate::Compensated) and
@@ -19,13 +23,8 @@ use crate::{Measurement, Output, Period, Real, Reference, signal::skipped};
 /// - a sample with a non-finite reference or measurement is ignored: the controller holds its last
 ///   output and leaves its state untouched, so the next finite sample continues normally.
 pub trait Controller<T: Real> {
-    /// Runs one sample: `period` is the time since the previous sample.
-    fn step(
-        &mut self,
-        reference: &Reference<T>,
-        measurement: &Measurement<T>,
-        period: Period<T>,
-    ) -> Output<T>;
+    /// Runs one sample, one period (the law's own) after the previous one.
+    fn step(&mut self, reference: &Reference<T>, measurement: &Measurement<T>) -> Output<T>;
 
     /// Clears all dynamic state (integrators, filters, estimates) back to how it was built.
     fn reset(&mut self);
@@ -38,7 +37,7 @@ pub(crate) use law::Law;
 /// non-finite input is skipped) has one home, the [`Controller`] implementation for every
 /// [`Law`]. Not nameable outside the crate.
 mod law {
-    use crate::{Measurement, Output, Period, Real, Reference};
+    use crate::{Measurement, Output, Real, Reference};
 
     /// A law of this crate: what [`Controller`](super::Controller) needs of it. The scalar is an
     /// associated type, not a parameter, so that no other crate could implement `Law` for a type
@@ -53,12 +52,12 @@ mod law {
         fn last(&self) -> Output<Self::Scalar>;
 
         /// One sample whose inputs are all finite, the reference `r` and the measurement `m`
-        /// after the period `h` (the laws' notation): advances the state, returns the output.
+        /// (the laws' notation), one period after the previous one: advances the state, returns
+        /// the output.
         fn sample(
             &mut self,
             r: &Reference<Self::Scalar>,
             m: &Measurement<Self::Scalar>,
-            h: Period<Self::Scalar>,
         ) -> Output<Self::Scalar>;
 
         /// Back to the state after construction.
@@ -73,7 +72,6 @@ mod law {
             &mut self,
             _r: &Reference<Self::Scalar>,
             _m: &Measurement<Self::Scalar>,
-            _h: Period<Self::Scalar>,
         ) -> Option<Output<Self::Scalar>> {
             None
         }
@@ -83,18 +81,13 @@ mod law {
 impl<T: Real, L: Law<Scalar = T>> Controller<T> for L {
     // Inlined, with each law's sample, so that a caller's loop can keep the state in registers.
     #[inline]
-    fn step(
-        &mut self,
-        reference: &Reference<T>,
-        measurement: &Measurement<T>,
-        period: Period<T>,
-    ) -> Output<T> {
-        if let Some(output) = self.fast(reference, measurement, period) {
+    fn step(&mut self, reference: &Reference<T>, measurement: &Measurement<T>) -> Output<T> {
+        if let Some(output) = self.fast(reference, measurement) {
             output
         } else if skipped(reference, measurement) {
             self.last()
         } else {
-            self.sample(reference, measurement, period)
+            self.sample(reference, measurement)
         }
     }
 

@@ -2,7 +2,9 @@
 //! PID**, and the Slotine-Li adaptive law it is derived from.
 //!
 //! `#![no_std]`, no allocation, no `unsafe`. Every law is generic over [`Real`] (`f32` or `f64`),
-//! validates its configuration once when built (a [`ConfigError`] names the bad parameter), and
+//! validates its configuration once when built (a [`ConfigError`] names the bad parameter), is
+//! built for the one [`Period`] it is sampled at (`Pid::new(config, period)`: the coefficients
+//! that depend on it are computed then, and the step takes none), and
 //! has a step that cannot fail: it never panics, never turns finite inputs into NaN, ignores a
 //! sample with a non-finite input without letting it into its state, and recovers from an
 //! overflow of its state instead of freezing ([`Output::recovered`]).
@@ -42,16 +44,16 @@
 //!     output_limits: Limits::symmetric(2.0).unwrap(), // A
 //!     ..PidConfig::new(1500.0, 1.0e5, 15.0)             // A/m, A/(m s), A s/m
 //! };
+//! let period = Period::new(1e-3).unwrap(); // 1 kHz: each law is built for its period
 //! let mut laws: [&mut dyn Controller<f64>; 3] = [
-//!     &mut Pid::new(config).unwrap(),
-//!     &mut ReversedPid::reversed(config, VelocitySource::Command, 0.0).unwrap(),
-//!     &mut SlotineLi::new(SlotineLiConfig::new(0.055, 15.0, 100.0, 1000.0)).unwrap(),
+//!     &mut Pid::new(config, period).unwrap(),
+//!     &mut ReversedPid::reversed(config, VelocitySource::Command, 0.0, period).unwrap(),
+//!     &mut SlotineLi::new(SlotineLiConfig::new(0.055, 15.0, 100.0, 1000.0), period).unwrap(),
 //! ];
-//! let period = Period::new(1e-3).unwrap(); // 1 kHz
 //! let reference = Reference::new(1e-4, 1e-3, 0.0); // m, m/s, m/s²
 //! let measured = Measurement::new(0.0, 0.0);
 //! for law in laws.iter_mut() {
-//!     let out = law.step(&reference, &measured, period);
+//!     let out = law.step(&reference, &measured);
 //!     assert!(out.command > 0.0 && out.command <= 2.0);
 //! }
 //! ```

@@ -212,17 +212,18 @@ pub struct MultiAxisOutput<T, const N: usize> {
 /// };
 /// let regressor = MassCoulombViscous::new(VelocitySource::Command, SignShape::Hard).unwrap();
 /// let config = MultiAxisConfig::<f64, 2, 6>::uniform(20.0, 50.0, 10.0);
-/// let mut law = MultiAxisSlotineLi::new(config, regressor).unwrap();
+/// let mut law = MultiAxisSlotineLi::new(config, regressor, Period::new(1e-3).unwrap()).unwrap();
 /// let reference = Reference { position: Vector2::new(1e-3, 0.0), velocity: Vector2::new(1e-2, 0.0),
 ///                             acceleration: Vector2::zeros() };
 /// let measured = Measurement { position: Vector2::zeros(), velocity: Vector2::zeros() };
-/// let out = law.step(&reference, &measured, Period::new(1e-3).unwrap());
+/// let out = law.step(&reference, &measured);
 /// assert!(out.command[0] > 0.0);
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct MultiAxisSlotineLi<T, R, const N: usize, const P: usize> {
     config: MultiAxisConfig<T, N, P>,
     regressor: R,
+    period: Period<T>,
     estimate: SVector<T, P>,
     last: Option<MultiAxisOutput<T, N>>,
 }
@@ -230,10 +231,20 @@ pub struct MultiAxisSlotineLi<T, R, const N: usize, const P: usize> {
 impl<T: Real, R: Regressor<T, N, P>, const N: usize, const P: usize>
     MultiAxisSlotineLi<T, R, N, P>
 {
-    /// The law for a checked configuration and a regressor.
-    pub fn new(config: MultiAxisConfig<T, N, P>, regressor: R) -> Result<Self, ConfigError> {
+    /// The law for a checked configuration and a regressor, sampled every `period`.
+    pub fn new(
+        config: MultiAxisConfig<T, N, P>,
+        regressor: R,
+        period: Period<T>,
+    ) -> Result<Self, ConfigError> {
         let config = config.validate()?;
-        Ok(Self { config, regressor, estimate: config.initial_estimate, last: None })
+        Ok(Self { config, regressor, period, estimate: config.initial_estimate, last: None })
+    }
+
+    /// The period the law was built for.
+    #[must_use]
+    pub fn period(&self) -> Period<T> {
+        self.period
     }
 
     /// The configuration in use.
@@ -254,7 +265,7 @@ impl<T: Real, R: Regressor<T, N, P>, const N: usize, const P: usize>
         self.last = None;
     }
 
-    /// Runs one sample. A non-finite input, or a regressor with a non-finite entry, holds the
+    /// Runs one sample, one period after the previous one. A non-finite input, or a regressor with a non-finite entry, holds the
     /// last output (zero before the first sample) and leaves the estimates untouched; the latter
     /// is reported as [`MultiAxisOutput::recovered`], since the command it would have given
     /// is not finite.
@@ -262,7 +273,6 @@ impl<T: Real, R: Regressor<T, N, P>, const N: usize, const P: usize>
         &mut self,
         reference: &Reference<SVector<T, N>>,
         measurement: &Measurement<SVector<T, N>>,
-        period: Period<T>,
     ) -> MultiAxisOutput<T, N> {
         let finite_inputs = [reference.position, reference.velocity, reference.acceleration]
             .iter()
@@ -286,7 +296,7 @@ impl<T: Real, R: Regressor<T, N, P>, const N: usize, const P: usize>
         if !y.iter().all(|x| x.is_finite()) {
             return MultiAxisOutput { recovered: true, ..self.held() };
         }
-        let mut estimate = self.adapt(&y, &s, period.seconds());
+        let mut estimate = self.adapt(&y, &s, self.period.seconds());
         // Estimates that would overflow restart from their initial values (never stay frozen):
         // all of them, as they were fitted together.
         let recovered = !estimate.iter().all(|x| x.is_finite());

@@ -222,8 +222,8 @@ impl<T: Real> PidConfig<T> {
     }
 }
 
-/// Coefficients that depend on the period: computed on the first step and again only when the
-/// period changes (on the out-of-line path), so that a step at a steady period only reads them.
+/// Coefficients that depend on the period: computed once, when the law is built for its period,
+/// so that a step only reads them.
 ///
 /// `repr(C)`, its pole and gain apart, so that the filter reads its state by a load of its own.
 /// Adjacent, they invite the compiler to read the filter's state with the field after it in one
@@ -233,7 +233,7 @@ impl<T: Real> PidConfig<T> {
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[repr(C)]
 struct PeriodCoefficients<T> {
-    period: T,
+    period: Period<T>,
     /// `a = T_f / (T_f + h)`, the derivative filter's pole.
     filter_pole: T,
     inverse_period: T,
@@ -247,22 +247,23 @@ struct PeriodCoefficients<T> {
 }
 
 impl<T: Real> PeriodCoefficients<T> {
-    fn new(period: T, filter_time_constant: T, anti_windup: AntiWindup<T>) -> Self {
+    fn new(period: Period<T>, filter_time_constant: T, anti_windup: AntiWindup<T>) -> Self {
         let tracking_gain = match anti_windup {
             AntiWindup::BackCalculation { tracking_gain } => tracking_gain,
             _ => T::zero(),
         };
+        let seconds = period.seconds();
         // As ratios, so that no sum of two huge values overflows (`T_f + h` would, and silence
         // the derivative); `T_f = 0` gives `h / T_f = inf`, hence `a = 0` and `1 - a = 1`.
-        let filter_pole = T::one() / (T::one() + period / filter_time_constant);
-        let filter_gain = T::one() / (T::one() + filter_time_constant / period);
+        let filter_pole = T::one() / (T::one() + seconds / filter_time_constant);
+        let filter_gain = T::one() / (T::one() + filter_time_constant / seconds);
         Self {
             period,
-            inverse_period: T::one() / period,
+            inverse_period: T::one() / seconds,
             filter_pole,
             filter_gain,
             filtered: filter_pole != T::zero() || filter_gain != T::one(),
-            tracking_fraction: -(-tracking_gain * period).exp_m1(),
+            tracking_fraction: -(-tracking_gain * seconds).exp_m1(),
         }
     }
 }
@@ -300,9 +301,9 @@ impl<T: Real, R> PidState<T, R> {
 ///
 /// ```
 /// use stiction_controllers::{Controller, Measurement, Period, Pid, PidConfig, Reference};
-/// let mut pid = Pid::new(PidConfig::new(2000.0, 2.0e5, 20.0)).unwrap();
-/// let period = Period::new(1e-3).unwrap();
-/// let out = pid.step(&Reference::setpoint(1e-3), &Measurement::new(0.0, 0.0), period);
+/// let period = Period::new(1e-3).unwrap(); // 1 kHz
+/// let mut pid = Pid::new(PidConfig::new(2000.0, 2.0e5, 20.0), period).unwrap();
+/// let out = pid.step(&Reference::setpoint(1e-3), &Measurement::new(0.0, 0.0));
 /// assert_eq!(out.terms.proportional, 2.0); // 2000 A/m * 1 mm
 /// assert_eq!(out.command, out.terms.sum());
 /// ```
@@ -343,13 +344,13 @@ impl<T: Real, R> PidState<T, R> {
 ///   Its one finiteness test is made on the command plus the inputs it does not read: a NaN or
 ///   an infinity carries through a sum, and through `K x` even for `K = 0`, so that this single
 ///   test covers the sample's inputs and every value the law would test. Whatever it does not
-///   pass (a non-finite input, an overflow, a new period) goes the general way, which says what
+///   pass (a non-finite input, an overflow) goes the general way, which says what
 ///   to keep; in the general way
 /// - a sample with a non-finite input is skipped by the rule every law of the crate shares
 ///   ([`Controller`](crate::Controller) is implemented once for all of them);
 /// - the coefficients that depend on the period (`1 / h`, the filter's `a` and `1 - a`,
-///   back-calculation's `1 - exp(-K_b h)`) are cached with the period they were computed for; a
-///   step compares the period and reads them, and only a new period recomputes them, out of line;
+///   back-calculation's `1 - exp(-K_b h)`) are computed once, for the period the law is built
+///   for; a step only reads them;
 /// - without a derivative filter (`T_f = 0`) the filter is skipped, which also keeps its state out
 ///   of the sample-to-sample dependency chain;
 /// - [`Limits::clamp`] is two compare-and-selects (`maxsd`, `minsd` on x86-64), no branch;
@@ -405,33 +406,35 @@ pub struct Pid<T, R = NeverReverse> {
 ///     Controller, Measurement, Period, PidConfig, Reference, ReversedPid, VelocitySource,
 /// };
 /// let config = PidConfig::new(0.0, 1.0, 0.0);
-/// let mut pid = ReversedPid::reversed(config, VelocitySource::Command, 0.0).unwrap();
 /// let h = Period::new(1.0).unwrap();
+/// let mut pid = ReversedPid::reversed(config, VelocitySource::Command, 0.0, h).unwrap();
 /// let at_rest = Measurement::new(0.0, 0.0);
 /// // Moving forward with 1 m of error for two samples: the integrator reaches 2.
-/// pid.step(&Reference::new(1.0, 1.0, 0.0), &at_rest, h);
-/// assert_eq!(pid.step(&Reference::new(1.0, 1.0, 0.0), &at_rest, h).terms.integral, 2.0);
+/// pid.step(&Reference::new(1.0, 1.0, 0.0), &at_rest);
+/// assert_eq!(pid.step(&Reference::new(1.0, 1.0, 0.0), &at_rest).terms.integral, 2.0);
 /// // The command reverses: the integrator flips to -2, then integrates this sample's error.
-/// assert_eq!(pid.step(&Reference::new(1.0, -1.0, 0.0), &at_rest, h).terms.integral, -1.0);
+/// assert_eq!(pid.step(&Reference::new(1.0, -1.0, 0.0), &at_rest).terms.integral, -1.0);
 /// ```
 pub type ReversedPid<T> = Pid<T, DirectionLatch<T>>;
 
 impl<T: Real> Pid<T> {
-    /// A conventional PID; rejects an invalid configuration.
-    pub fn new(config: PidConfig<T>) -> Result<Self, ConfigError> {
-        Self::with_reversal(config, NeverReverse)
+    /// A conventional PID sampled every `period`; rejects an invalid configuration.
+    pub fn new(config: PidConfig<T>, period: Period<T>) -> Result<Self, ConfigError> {
+        Self::with_reversal(config, NeverReverse, period)
     }
 }
 
 impl<T: Real> ReversedPid<T> {
-    /// A reversed-integral PID whose direction of motion is the sign of `velocity`, latched with
-    /// a hysteresis band of half-width `hysteresis` (m/s, `>= 0`; 0 for the exact sign).
+    /// A reversed-integral PID sampled every `period`, whose direction of motion is the sign of
+    /// `velocity`, latched with a hysteresis band of half-width `hysteresis` (m/s, `>= 0`; 0 for
+    /// the exact sign).
     pub fn reversed(
         config: PidConfig<T>,
         velocity: VelocitySource,
         hysteresis: T,
+        period: Period<T>,
     ) -> Result<Self, ConfigError> {
-        Self::with_reversal(config, DirectionLatch::new(velocity, hysteresis)?)
+        Self::with_reversal(config, DirectionLatch::new(velocity, hysteresis)?, period)
     }
 
     /// The latched direction of motion.
@@ -442,12 +445,15 @@ impl<T: Real> ReversedPid<T> {
 }
 
 impl<T: Real, R: IntegratorReversal<T>> Pid<T, R> {
-    /// A PID with any integrator-reversal rule.
-    pub fn with_reversal(config: PidConfig<T>, reversal: R) -> Result<Self, ConfigError> {
+    /// A PID with any integrator-reversal rule, sampled every `period`.
+    pub fn with_reversal(
+        config: PidConfig<T>,
+        reversal: R,
+        period: Period<T>,
+    ) -> Result<Self, ConfigError> {
         let config = config.validate()?;
-        // Any valid period works as the initial cache: the first step replaces it.
         let coefficients =
-            PeriodCoefficients::new(T::one(), config.derivative_filter, config.anti_windup);
+            PeriodCoefficients::new(period, config.derivative_filter, config.anti_windup);
         Ok(Self {
             config,
             mode: Mode::Automatic,
@@ -462,6 +468,12 @@ impl<T: Real, R: IntegratorReversal<T>> Pid<T, R> {
     #[must_use]
     pub fn config(&self) -> &PidConfig<T> {
         &self.config
+    }
+
+    /// The period the PID was built for.
+    #[must_use]
+    pub fn period(&self) -> Period<T> {
+        self.coefficients.period
     }
 
     /// The integral term in command units (`u_I`, or `u_Irev` for the reversed PID).
@@ -566,15 +578,6 @@ impl<T: Real, R: IntegratorReversal<T>> Pid<T, R> {
         state.last = last;
     }
 
-    /// Recomputes the coefficients for a new period; out of line and cold, since a step at a
-    /// steady period never needs it.
-    #[cold]
-    #[inline(never)]
-    fn update_coefficients(&mut self, h: Period<T>) {
-        let (filter, anti_windup) = (self.config.derivative_filter, self.config.anti_windup);
-        self.coefficients = PeriodCoefficients::new(h.seconds(), filter, anti_windup);
-    }
-
     /// One sample of the textbook law, for a configuration that uses nothing else (`plain`):
     /// `P = K_P e`, `I = ±I + K_I e h`, `D = K_D (e_k - e_{k-1}) / h`, the same operations on the
     /// same values as [`law`](Self::law) (whose limits, weights, filter and feed-forward
@@ -591,7 +594,7 @@ impl<T: Real, R: IntegratorReversal<T>> Pid<T, R> {
         let rate = state
             .previous_signal
             .map_or(T::zero(), |previous| (error - previous) * coefficients.inverse_period);
-        let integral = start + gains.ki * error * coefficients.period;
+        let integral = start + gains.ki * error * coefficients.period.seconds();
         let terms = Terms {
             proportional: gains.kp * error,
             integral,
@@ -663,7 +666,7 @@ impl<T: Real, R: IntegratorReversal<T>> Pid<T, R> {
             return (tracked, tracked, None);
         }
         let candidate =
-            limits.clamp(start + self.config.gains.ki * error * self.coefficients.period);
+            limits.clamp(start + self.config.gains.ki * error * self.coefficients.period.seconds());
         // The command's own sum, in its order, so that inside the limits it is the command.
         let unlimited = Terms { integral: candidate, ..*others }.sum();
         // Within the output limits there is no excess, and every anti-windup keeps the
@@ -718,12 +721,12 @@ impl<T: Real, R: IntegratorReversal<T>> Law for Pid<T, R> {
         self.state.last
     }
 
-    /// The textbook law for a plain configuration at a steady period, its inputs tested with
-    /// its command; `None` leaves the rest (another configuration, a new period, a non-finite
-    /// input, an overflow) to [`sample`](Law::sample).
+    /// The textbook law for a plain configuration, its inputs tested with its command; `None`
+    /// leaves the rest (another configuration, a non-finite input, an overflow) to
+    /// [`sample`](Law::sample).
     #[inline]
-    fn fast(&mut self, r: &Reference<T>, m: &Measurement<T>, h: Period<T>) -> Option<Output<T>> {
-        if !R::NEVER_REVERSES || !self.plain || h.seconds() != self.coefficients.period {
+    fn fast(&mut self, r: &Reference<T>, m: &Measurement<T>) -> Option<Output<T>> {
+        if !R::NEVER_REVERSES || !self.plain {
             return None;
         }
         self.state = self.plain_sample(r, m)?;
@@ -731,10 +734,7 @@ impl<T: Real, R: IntegratorReversal<T>> Law for Pid<T, R> {
     }
 
     #[inline]
-    fn sample(&mut self, r: &Reference<T>, m: &Measurement<T>, h: Period<T>) -> Output<T> {
-        if h.seconds() != self.coefficients.period {
-            self.update_coefficients(h);
-        }
+    fn sample(&mut self, r: &Reference<T>, m: &Measurement<T>) -> Output<T> {
         self.law(r, m);
         self.state.last
     }

@@ -24,9 +24,9 @@ proptest! {
             initial_estimate: lo,
             ..SlotineLiConfig::new(0.05, 20.0, 100.0, 1e4)
         };
-        let mut law = SlotineLi::new(config).unwrap();
+        let mut law = SlotineLi::new(config, h()).unwrap();
         for &(e, vd, vm) in &samples {
-            law.step(&Reference::new(e, vd, 0.0), &Measurement::new(0.0, vm), h());
+            law.step(&Reference::new(e, vd, 0.0), &Measurement::new(0.0, vm));
             prop_assert!(law.estimate() >= lo && law.estimate() <= lo + width);
         }
     }
@@ -42,7 +42,7 @@ proptest! {
             upper: SVector::repeat(bound),
             ..MultiAxisConfig::uniform(20.0, 100.0, 1e4)
         };
-        let mut law = MultiAxisSlotineLi::new(config, regressor).unwrap();
+        let mut law = MultiAxisSlotineLi::new(config, regressor, h()).unwrap();
         for &(e, vd, vm) in &samples {
             let reference = Reference {
                 position: Vector2::new(e, -e),
@@ -50,7 +50,7 @@ proptest! {
                 acceleration: Vector2::new(1.0, -1.0),
             };
             let measured = Measurement { position: Vector2::zeros(), velocity: Vector2::new(vm, vd) };
-            law.step(&reference, &measured, h());
+            law.step(&reference, &measured);
             prop_assert!(law.estimate().iter().all(|a| a.abs() <= bound));
         }
     }
@@ -65,10 +65,10 @@ fn leakage_decays_the_estimate_at_its_rate() {
         initial_estimate: start,
         ..SlotineLiConfig::new(0.05, 20.0, 100.0, 1e3)
     };
-    let mut law = SlotineLi::new(config).unwrap();
+    let mut law = SlotineLi::new(config, h()).unwrap();
     let still = Reference::new(0.0, 1e-3, 0.0);
     for _ in 0..1000 {
-        law.step(&still, &Measurement::new(0.0, 1e-3), h());
+        law.step(&still, &Measurement::new(0.0, 1e-3));
     }
     // 1000 exact-rounding multiplications: relative error a few hundred ulps at most.
     assert_relative_eq!(
@@ -82,12 +82,12 @@ fn leakage_decays_the_estimate_at_its_rate() {
 fn dead_zone_stops_adaptation_on_small_sliding_errors() {
     let config =
         SlotineLiConfig { dead_zone: 1e-3, ..SlotineLiConfig::new(0.05, 20.0, 100.0, 1e3) };
-    let mut law = SlotineLi::new(config).unwrap();
+    let mut law = SlotineLi::new(config, h()).unwrap();
     // φ = e' + Λ e = 0 + 100 * 9e-6 = 0.9e-3 m/s, inside the dead zone.
-    law.step(&Reference::new(9e-6, 1e-3, 0.0), &Measurement::new(0.0, 1e-3), h());
+    law.step(&Reference::new(9e-6, 1e-3, 0.0), &Measurement::new(0.0, 1e-3));
     assert_eq!(law.estimate(), 0.0);
     // φ = 1.1e-3 m/s, outside: δ̂ = h Γ φ.
-    law.step(&Reference::new(11e-6, 1e-3, 0.0), &Measurement::new(0.0, 1e-3), h());
+    law.step(&Reference::new(11e-6, 1e-3, 0.0), &Measurement::new(0.0, 1e-3));
     assert_relative_eq!(law.estimate(), 1e-3 * 1e3 * 1.1e-3, max_relative = 1e-12);
 }
 
@@ -98,13 +98,12 @@ fn boundary_layer_scales_the_friction_term_near_zero_velocity() {
         initial_estimate: 0.5,
         ..SlotineLiConfig::new(0.05, 20.0, 100.0, 0.0)
     };
-    let mut law = SlotineLi::new(config).unwrap();
+    let mut law = SlotineLi::new(config, h()).unwrap();
     for (command_velocity, expected_sign) in [(1e-3, 0.5), (-1e-3, -0.5), (5e-3, 1.0), (-9.0, -1.0)]
     {
         let out = law.step(
             &Reference::new(0.0, command_velocity, 0.0),
             &Measurement::new(0.0, command_velocity),
-            h(),
         );
         // Γ = 0: the estimate stays 0.5 A and the term is 0.5 * clamp(v / 2 mm/s).
         assert_relative_eq!(out.terms.integral, 0.5 * expected_sign, max_relative = 1e-12);
@@ -115,8 +114,8 @@ fn boundary_layer_scales_the_friction_term_near_zero_velocity() {
 fn reset_restores_the_initial_estimate() {
     let config =
         SlotineLiConfig { initial_estimate: 0.3, ..SlotineLiConfig::new(0.05, 20.0, 100.0, 1e4) };
-    let mut law = SlotineLi::new(config).unwrap();
-    law.step(&Reference::new(1e-3, 1e-2, 0.0), &Measurement::new(0.0, 0.0), h());
+    let mut law = SlotineLi::new(config, h()).unwrap();
+    law.step(&Reference::new(1e-3, 1e-2, 0.0), &Measurement::new(0.0, 0.0));
     assert_ne!(law.estimate(), 0.3);
     law.reset();
     assert_eq!(law.estimate(), 0.3);

@@ -1,7 +1,7 @@
 //! `AnyLaw` and `AnyCompensator` run the law or compensator they hold bit for bit as it runs
-//! alone, for f32 and f64: over random references and measurements, with the period changing now
-//! and then (so the PID leaves and re-enters its fast path) and non-finite samples among them
-//! (so the rule of the skipped sample is exercised through the enums), and after a reset.
+//! alone, for f32 and f64: over random references and measurements with non-finite samples among
+//! them (so the PID leaves and re-enters its fast path, and the rule of the skipped sample is
+//! exercised through the enums), and after a reset.
 
 #[macro_use]
 mod common;
@@ -9,9 +9,8 @@ mod common;
 use proptest::prelude::*;
 use stiction_controllers::*;
 
-/// One sample of input: reference position, velocity, acceleration; measured position,
-/// velocity; and whether the period changes to the other of two values at this sample.
-type Sample = (f64, f64, f64, f64, f64, bool);
+/// One sample of input: reference position, velocity, acceleration; measured position, velocity.
+type Sample = (f64, f64, f64, f64, f64);
 
 /// Samples with, now and then, a non-finite field (NaN or an infinity in any of the five inputs).
 fn samples(len: usize) -> impl Strategy<Value = Vec<Sample>> {
@@ -21,17 +20,7 @@ fn samples(len: usize) -> impl Strategy<Value = Vec<Sample>> {
         1 => prop::sample::select(vec![f64::NAN, f64::INFINITY, f64::NEG_INFINITY]),
     ];
     let velocity = prop_oneof![20 => -0.05..0.05f64, 1 => Just(f64::NAN)];
-    prop::collection::vec(
-        (
-            value.clone(),
-            velocity.clone(),
-            -2.0..2.0f64,
-            value,
-            velocity,
-            prop::bool::weighted(0.05),
-        ),
-        2..len,
-    )
+    prop::collection::vec((value.clone(), velocity.clone(), -2.0..2.0f64, value, velocity), 2..len)
 }
 
 /// Which law a test runs: the three plain ones and a PID plus each compensator.
@@ -84,9 +73,9 @@ macro_rules! suite {
                 }
                 match kind {
                     Kind::Pid => pair(pid()),
-                    Kind::LimitedPid => pair(Pid::new(PidConfig { output_limits: limits(), ..config() }).unwrap()),
-                    Kind::ReversedPid => pair(ReversedPid::reversed(config(), VelocitySource::Measured, t(1e-4)).unwrap()),
-                    Kind::SlotineLi => pair(SlotineLi::new(SlotineLiConfig::new(t(0.055), t(15.0), t(100.0), t(1000.0))).unwrap()),
+                    Kind::LimitedPid => pair(Pid::new(PidConfig { output_limits: limits(), ..config() }, h()).unwrap()),
+                    Kind::ReversedPid => pair(ReversedPid::reversed(config(), VelocitySource::Measured, t(1e-4), h()).unwrap()),
+                    Kind::SlotineLi => pair(SlotineLi::new(SlotineLiConfig::new(t(0.055), t(15.0), t(100.0), t(1000.0)), h()).unwrap()),
                     Kind::Feedforward => compensated(feedforward()),
                     Kind::Observer => compensated(observer()),
                     Kind::LuGre => compensated(lugre()),
@@ -108,22 +97,16 @@ macro_rules! suite {
                 }
             }
 
-            /// The inputs of each sample and its period (1 ms, or 0.5 ms after an odd number of
-            /// changes).
-            fn inputs(samples: &[Sample]) -> Vec<(Reference<T>, Measurement<T>, Period<T>)> {
-                let periods = [Period::new(t(1e-3)).unwrap(), Period::new(t(5e-4)).unwrap()];
-                let mut which = 0;
+            /// The inputs of each sample.
+            fn inputs(samples: &[Sample]) -> Vec<(Reference<T>, Measurement<T>)> {
                 samples
                     .iter()
-                    .map(|s| {
-                        which ^= usize::from(s.5);
-                        (Reference::new(t(s.0), t(s.1), t(s.2)), Measurement::new(t(s.3), t(s.4)), periods[which])
-                    })
+                    .map(|s| (Reference::new(t(s.0), t(s.1), t(s.2)), Measurement::new(t(s.3), t(s.4))))
                     .collect()
             }
 
-            fn run(law: &mut dyn Controller<T>, inputs: &[(Reference<T>, Measurement<T>, Period<T>)]) -> Vec<([u64; 5], bool, bool)> {
-                inputs.iter().map(|(r, m, h)| bits(&law.step(r, m, *h))).collect()
+            fn run(law: &mut dyn Controller<T>, inputs: &[(Reference<T>, Measurement<T>)]) -> Vec<([u64; 5], bool, bool)> {
+                inputs.iter().map(|(r, m)| bits(&law.step(r, m))).collect()
             }
 
             proptest! {
@@ -152,10 +135,10 @@ macro_rules! suite {
                     let inputs = inputs(&samples);
                     for kind in KINDS {
                         let Some((mut alone, mut any)) = compensators(kind) else { continue };
-                        for (k, (r, m, h)) in inputs.iter().enumerate() {
+                        for (k, (r, m)) in inputs.iter().enumerate() {
                             let u = t(applied[k]);
-                            let expected = alone.compensate(r, m, u, *h);
-                            prop_assert_eq!(any.compensate(r, m, u, *h).to_bits(), expected.to_bits(), "{:?}", kind);
+                            let expected = alone.compensate(r, m, u);
+                            prop_assert_eq!(any.compensate(r, m, u).to_bits(), expected.to_bits(), "{:?}", kind);
                             prop_assert_eq!(any.compensation().to_bits(), alone.compensation().to_bits());
                             prop_assert_eq!(any.recovered(), alone.recovered());
                         }
@@ -172,8 +155,7 @@ macro_rules! suite {
                 ) {
                     let clean: Vec<Sample> = samples.iter().filter(|s| [s.0, s.1, s.3, s.4].iter().all(|x| x.is_finite())).copied().collect();
                     let at = at % (clean.len() + 1);
-                    let mut bad = clean.get(at).copied().unwrap_or((0.0, 0.0, 0.0, 0.0, 0.0, false));
-                    bad.5 = false;
+                    let mut bad = clean.get(at).copied().unwrap_or((0.0, 0.0, 0.0, 0.0, 0.0));
                     match field {
                         0 => bad.0 = f64::NAN,
                         1 => bad.1 = f64::INFINITY,

@@ -5,6 +5,11 @@ use approx::assert_relative_eq;
 use proptest::prelude::*;
 use stiction_controllers::*;
 
+/// The period the laws of these tests are built for: 1 ms.
+fn period() -> Period<f64> {
+    Period::new(1e-3).unwrap()
+}
+
 fn command_velocity_flips(velocities: &[f64]) -> usize {
     let mut latch = DirectionLatch::new(VelocitySource::Command, 0.0).unwrap();
     let at_rest = Measurement::new(0.0, 0.0);
@@ -51,7 +56,7 @@ proptest! {
 
 #[test]
 fn constructors_name_the_bad_parameter() {
-    let bad = |config: PidConfig<f64>| Pid::new(config).unwrap_err();
+    let bad = |config: PidConfig<f64>| Pid::new(config, period()).unwrap_err();
     let base = PidConfig::new(1.0, 1.0, 1.0);
     let gains = |kp, ki, kd| PidConfig { gains: Gains { kp, ki, kd }, ..base };
     assert_eq!(bad(gains(-1.0, 1.0, 1.0)), ConfigError::new("kp", ErrorKind::Negative));
@@ -80,11 +85,11 @@ fn constructors_name_the_bad_parameter() {
     }
     assert_eq!(Period::new(0.0f32).unwrap_err().kind, ErrorKind::NotPositive);
     assert_eq!(
-        ReversedPid::reversed(base, VelocitySource::Measured, -0.1).unwrap_err(),
+        ReversedPid::reversed(base, VelocitySource::Measured, -0.1, period()).unwrap_err(),
         ConfigError::new("hysteresis", ErrorKind::Negative)
     );
     let adaptive = SlotineLiConfig::new(0.05, 10.0, 100.0, 100.0);
-    let bad_adaptive = |c: SlotineLiConfig<f64>| SlotineLi::new(c).unwrap_err();
+    let bad_adaptive = |c: SlotineLiConfig<f64>| SlotineLi::new(c, period()).unwrap_err();
     assert_eq!(bad_adaptive(SlotineLiConfig { lambda: 0.0, ..adaptive }).parameter, "lambda");
     assert_eq!(bad_adaptive(SlotineLiConfig { gamma: -1.0, ..adaptive }).parameter, "gamma");
     assert_eq!(bad_adaptive(SlotineLiConfig { mass: f64::NAN, ..adaptive }).parameter, "mass");
@@ -106,7 +111,8 @@ fn constructors_name_the_bad_parameter() {
     );
     let multi = MultiAxisConfig::<f64, 2, 6>::uniform(1.0, 1.0, 1.0);
     let regressor = MassCoulombViscous::new(VelocitySource::Measured, SignShape::Hard).unwrap();
-    let err = MultiAxisSlotineLi::new(MultiAxisConfig { leakage: -1.0, ..multi }, regressor);
+    let err =
+        MultiAxisSlotineLi::new(MultiAxisConfig { leakage: -1.0, ..multi }, regressor, period());
     assert_eq!(err.unwrap_err().parameter, "leakage");
     assert_eq!(
         MassCoulombViscous::new(VelocitySource::Measured, SignShape::BoundaryLayer { width: 0.0 })
@@ -149,25 +155,24 @@ proptest! {
                 ..PidConfig::new(2e3, 1e5, 10.0)
             };
             match law {
-                0 => Box::new(Pid::new(pid).unwrap()),
-                1 => Box::new(ReversedPid::reversed(pid, VelocitySource::Measured, 1e-3).unwrap()),
-                _ => Box::new(SlotineLi::new(SlotineLiConfig::new(0.05, 20.0, 100.0, 1e3)).unwrap()),
+                0 => Box::new(Pid::new(pid, period()).unwrap()),
+                1 => Box::new(ReversedPid::reversed(pid, VelocitySource::Measured, 1e-3, period()).unwrap()),
+                _ => Box::new(SlotineLi::new(SlotineLiConfig::new(0.05, 20.0, 100.0, 1e3), period()).unwrap()),
             }
         };
         let (mut exposed, mut twin) = (make(), make());
-        let h = Period::new(1e-3).unwrap();
         let mut last = Output::default();
         for (sample, poison) in &samples {
             match poison {
                 Some((which, bad)) => {
                     let (r, m) = poisoned(*sample, *which, *bad);
-                    let held = exposed.step(&r, &m, h);
+                    let held = exposed.step(&r, &m);
                     prop_assert_eq!(held, last, "a non-finite sample holds the last output");
                 }
                 None => {
                     let (r, m) = poisoned(*sample, 0, sample.0);
-                    last = exposed.step(&r, &m, h);
-                    prop_assert_eq!(last, twin.step(&r, &m, h));
+                    last = exposed.step(&r, &m);
+                    prop_assert_eq!(last, twin.step(&r, &m));
                     prop_assert!(last.command.is_finite());
                 }
             }
@@ -181,14 +186,14 @@ fn huge_finite_inputs_never_produce_nan() {
         output_limits: Limits::symmetric(1.0).unwrap(),
         ..PidConfig::new(1e300, 1e300, 1e300)
     };
-    let mut pid = ReversedPid::reversed(config, VelocitySource::Measured, 0.0).unwrap();
     let h = Period::new(1e-3).unwrap();
+    let mut pid = ReversedPid::reversed(config, VelocitySource::Measured, 0.0, h).unwrap();
     for k in 0..50 {
         let x = if k % 2 == 0 { f64::MAX } else { -f64::MAX };
-        let out = pid.step(&Reference::new(x, x, x), &Measurement::new(-x, -x), h);
+        let out = pid.step(&Reference::new(x, x, x), &Measurement::new(-x, -x));
         assert!(!out.command.is_nan() && !pid.integral().is_nan());
     }
-    let out = pid.step(&Reference::setpoint(0.0), &Measurement::new(0.0, 0.0), h);
+    let out = pid.step(&Reference::setpoint(0.0), &Measurement::new(0.0, 0.0));
     assert!(out.command.is_finite());
 }
 
@@ -198,20 +203,20 @@ fn manual_mode_is_bumpless_both_ways() {
         output_limits: Limits::symmetric(5.0).unwrap(),
         ..PidConfig::new(100.0, 1000.0, 0.0)
     };
-    let mut pid = Pid::new(config).unwrap();
     let h = Period::new(1e-3).unwrap();
+    let mut pid = Pid::new(config, h).unwrap();
     let at = |x| Measurement::new(x, 0.0);
     let reference = Reference::setpoint(0.01);
     for _ in 0..10 {
-        pid.step(&reference, &at(0.0), h);
+        pid.step(&reference, &at(0.0));
     }
     pid.set_mode(Mode::Manual(0.7));
-    let manual = pid.step(&reference, &at(0.005), h);
+    let manual = pid.step(&reference, &at(0.005));
     assert_eq!(manual.command, 0.7);
     // The integrator tracked the manual output, so the law's own terms explain it.
     assert_relative_eq!(manual.terms.sum(), 0.7, max_relative = 1e-12);
     pid.set_mode(Mode::Automatic);
-    let back = pid.step(&reference, &at(0.005), h);
+    let back = pid.step(&reference, &at(0.005));
     // Same error as the manual sample: only the new integral increment K_I e h differs.
     assert_relative_eq!(back.command, 0.7 + 1000.0 * 0.005 * 1e-3, max_relative = 1e-12);
     // A NaN manual value is refused.
@@ -231,12 +236,11 @@ fn derivative_filter_is_first_order() {
     // approaches it as 1 - a^n with a = T_f / (T_f + h).
     let (tf, h) = (4e-3, 1e-3);
     let config = PidConfig { derivative_filter: tf, ..PidConfig::new(0.0, 0.0, 1.0) };
-    let mut pid = Pid::new(config).unwrap();
-    let period = Period::new(h).unwrap();
+    let mut pid = Pid::new(config, Period::new(h).unwrap()).unwrap();
     let a: f64 = tf / (tf + h);
-    pid.step(&Reference::setpoint(0.0), &Measurement::new(0.0, 0.0), period);
+    pid.step(&Reference::setpoint(0.0), &Measurement::new(0.0, 0.0));
     for n in 1..20 {
-        let out = pid.step(&Reference::setpoint(0.0), &Measurement::new(n as f64 * h, 0.0), period);
+        let out = pid.step(&Reference::setpoint(0.0), &Measurement::new(n as f64 * h, 0.0));
         // Within a few roundings of the closed form.
         assert_relative_eq!(out.terms.derivative, -(1.0 - a.powi(n)), max_relative = 1e-12);
     }
@@ -264,13 +268,13 @@ proptest! {
             anti_windup: AntiWindup::None,
             ..PidConfig::new(kp, ki, kd)
         };
-        let mut ours = Pid::new(config).unwrap();
         let h = Period::new(1.0).unwrap();
+        let mut ours = Pid::new(config, h).unwrap();
         for (k, &y) in measurements.iter().enumerate() {
             let r = setpoints[k * setpoints.len() / measurements.len()];
             theirs.setpoint(r);
             let expected = theirs.next_control_output(y);
-            let out = ours.step(&Reference::setpoint(r), &Measurement::new(y, 0.0), h);
+            let out = ours.step(&Reference::setpoint(r), &Measurement::new(y, 0.0));
             prop_assert_eq!(out.command, expected.output);
             prop_assert_eq!(out.terms.integral, expected.i);
         }

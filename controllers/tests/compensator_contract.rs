@@ -39,13 +39,20 @@ macro_rules! contract {
 
             coil_fixtures!();
 
-            /// Every compensator of `kind`, alone and added to a PID, behind the common trait.
+            /// Every compensator of `kind`, alone and added to a PID, behind the common trait, built
+            /// for `h`.
             fn laws(kind: Kind) -> [Box<dyn Controller<T>>; 2] {
+                laws_at(kind, h())
+            }
+
+            /// [`laws`] built for `period`.
+            fn laws_at(kind: Kind, period: Period<T>) -> [Box<dyn Controller<T>>; 2] {
+                let pid = pid_at(period);
                 match kind {
-                    Kind::Feedforward => [Box::new(Compensated::alone(feedforward())), Box::new(Compensated::new(pid(), feedforward(), limits()))],
-                    Kind::Observer => [Box::new(Compensated::alone(observer())), Box::new(Compensated::new(pid(), observer(), limits()))],
-                    Kind::LuGre => [Box::new(Compensated::alone(lugre())), Box::new(Compensated::new(pid(), lugre(), limits()))],
-                    Kind::Dither => [Box::new(Compensated::alone(dither())), Box::new(Compensated::new(pid(), dither(), limits()))],
+                    Kind::Feedforward => [Box::new(Compensated::alone(feedforward())), Box::new(Compensated::new(pid, feedforward(), limits()))],
+                    Kind::Observer => [Box::new(Compensated::alone(observer_at(period))), Box::new(Compensated::new(pid, observer_at(period), limits()))],
+                    Kind::LuGre => [Box::new(Compensated::alone(lugre_at(period))), Box::new(Compensated::new(pid, lugre_at(period), limits()))],
+                    Kind::Dither => [Box::new(Compensated::alone(dither_at(period))), Box::new(Compensated::new(pid, dither_at(period), limits()))],
                 }
             }
 
@@ -63,13 +70,12 @@ macro_rules! contract {
             /// The compensations of `compensator` over `samples`, each applying the command
             /// `applied` gives for its index.
             fn compensations(compensator: &mut dyn Compensator<T>, samples: &[Sample], applied: impl Fn(usize) -> T) -> Vec<T> {
-                let period = Period::new(t(1e-3)).unwrap();
                 samples
                     .iter()
                     .enumerate()
                     .map(|(k, s)| {
                         let (r, m) = inputs(s);
-                        compensator.compensate(&r, &m, applied(k), period)
+                        compensator.compensate(&r, &m, applied(k))
                     })
                     .collect()
             }
@@ -78,12 +84,12 @@ macro_rules! contract {
                 (Reference::new(t(s.0), t(s.1), t(s.2)), Measurement::new(t(s.3), t(s.4)))
             }
 
-            fn outputs(law: &mut dyn Controller<T>, samples: &[Sample], period: Period<T>) -> Vec<Output<T>> {
+            fn outputs(law: &mut dyn Controller<T>, samples: &[Sample]) -> Vec<Output<T>> {
                 samples
                     .iter()
                     .map(|s| {
                         let (r, m) = inputs(s);
-                        law.step(&r, &m, period)
+                        law.step(&r, &m)
                     })
                     .collect()
             }
@@ -121,13 +127,13 @@ macro_rules! contract {
                 );
 
                 let dob = |mass, force_constant, bandwidth| {
-                    DisturbanceObserver::new(DisturbanceObserverConfig::new(mass, force_constant, bandwidth)).unwrap_err()
+                    DisturbanceObserver::new(DisturbanceObserverConfig::new(mass, force_constant, bandwidth), h()).unwrap_err()
                 };
                 assert_eq!(dob(t(0.0), t(0.8), t(100.0)), error("mass", ErrorKind::NotPositive));
                 assert_eq!(dob(t(0.044), T::INFINITY, t(100.0)), error("force_constant", ErrorKind::NotFinite));
                 assert_eq!(dob(t(0.044), t(0.8), T::NAN), error("bandwidth", ErrorKind::NotFinite));
 
-                let lugre = |config: LuGreObserverConfig<T>| LuGreObserver::new(config).unwrap_err();
+                let lugre = |config: LuGreObserverConfig<T>| LuGreObserver::new(config, h()).unwrap_err();
                 let base = LuGreObserverConfig::new(map(), t(4e4), t(41.9), t(100.0), t(0.8));
                 let zero_coulomb = FrictionMap { coulomb: t(0.0), ..map() };
                 assert_eq!(lugre(LuGreObserverConfig { friction: zero_coulomb, ..base }), error("coulomb", ErrorKind::NotPositive));
@@ -163,9 +169,9 @@ macro_rules! contract {
                 // The largest levels in command units that are finite are accepted.
                 let largest = huge(T::MAX / t(2.0), T::MAX / t(2.0));
                 assert!(FrictionFeedforward::new(FeedforwardConfig::new(largest, t(1.0))).is_ok());
-                assert!(LuGreObserver::new(LuGreObserverConfig { friction: largest, force_constant: t(1.0), ..base }).is_ok());
+                assert!(LuGreObserver::new(LuGreObserverConfig { friction: largest, force_constant: t(1.0), ..base }, h()).is_ok());
 
-                let dither = |config: DitherConfig<T>| Dither::new(config).unwrap_err();
+                let dither = |config: DitherConfig<T>| Dither::new(config, h()).unwrap_err();
                 let base = DitherConfig::new(t(0.5), t(100.0));
                 assert_eq!(dither(DitherConfig { amplitude: t(-0.5), ..base }), error("amplitude", ErrorKind::Negative));
                 assert_eq!(dither(DitherConfig { frequency: t(0.0), ..base }), error("frequency", ErrorKind::NotPositive));
@@ -176,13 +182,14 @@ macro_rules! contract {
                 #![proptest_config(ProptestConfig::with_cases(64))]
 
                 /// Finite inputs give finite commands; the compensated sum stays within its
-                /// limits; each compensation stays within its law's bound.
+                /// limits; each compensation stays within its law's bound; at any period the
+                /// laws are built for.
                 #[test]
                 fn finite_inputs_give_bounded_finite_outputs(samples in samples(200), h in 1e-4..5e-3f64) {
                     let period = Period::new(t(h)).unwrap();
                     for kind in KINDS {
-                        let [mut alone, mut compensated] = laws(kind);
-                        for (out, s) in outputs(alone.as_mut(), &samples, period).iter().zip(&samples) {
+                        let [mut alone, mut compensated] = laws_at(kind, period);
+                        for (out, s) in outputs(alone.as_mut(), &samples).iter().zip(&samples) {
                             prop_assert!(out.command.is_finite(), "{kind:?} alone");
                             prop_assert_eq!(out.command, out.terms.feedforward);
                             let bound = match kind {
@@ -194,7 +201,7 @@ macro_rules! contract {
                             // One rounding of each term, relative to the bound.
                             prop_assert!(f64::from(out.command).abs() <= bound * (1.0 + 8.0 * f64::from(T::EPSILON)));
                         }
-                        for out in outputs(compensated.as_mut(), &samples, period) {
+                        for out in outputs(compensated.as_mut(), &samples) {
                             prop_assert!(out.command.is_finite() && out.command.abs() <= t(3.0), "{kind:?}");
                             prop_assert!(out.saturated || out.command == out.terms.sum());
                         }
@@ -222,11 +229,10 @@ macro_rules! contract {
                     }
                     let mut with_bad = samples.clone();
                     with_bad.insert(at, bad);
-                    let period = Period::new(t(1e-3)).unwrap();
                     for kind in KINDS {
                         for (mut law, mut twin) in laws(kind).into_iter().zip(laws(kind)) {
-                            let disturbed = outputs(law.as_mut(), &with_bad, period);
-                            let clean = outputs(twin.as_mut(), &samples, period);
+                            let disturbed = outputs(law.as_mut(), &with_bad);
+                            let clean = outputs(twin.as_mut(), &samples);
                             let previous = if at == 0 { Output::default() } else { disturbed[at - 1] };
                             prop_assert_eq!(disturbed[at], previous, "{:?}", kind);
                             prop_assert_eq!(&disturbed[..at], &clean[..at]);
@@ -269,12 +275,11 @@ macro_rules! contract {
                 /// After a reset each law repeats what it did when new.
                 #[test]
                 fn reset_returns_to_the_built_state(samples in samples(100)) {
-                    let period = Period::new(t(1e-3)).unwrap();
                     for kind in KINDS {
                         for mut law in laws(kind) {
-                            let first = outputs(law.as_mut(), &samples, period);
+                            let first = outputs(law.as_mut(), &samples);
                             law.reset();
-                            prop_assert_eq!(outputs(law.as_mut(), &samples, period), first, "{:?}", kind);
+                            prop_assert_eq!(outputs(law.as_mut(), &samples), first, "{:?}", kind);
                         }
                     }
                 }
@@ -283,7 +288,6 @@ macro_rules! contract {
                 /// reverses the command exactly, for every sign shape.
                 #[test]
                 fn feedforward_is_odd_in_the_motion(v in -0.05..0.05f64, a in -2.0..2.0f64, width in 1e-4..5e-3f64) {
-                    let h = Period::new(t(1e-3)).unwrap();
                     let shapes = [
                         SignShape::Hard,
                         SignShape::Tanh { width: t(width) },
@@ -294,8 +298,8 @@ macro_rules! contract {
                         let config = FeedforwardConfig { mass: t(0.044), sign, ..FeedforwardConfig::new(map(), t(0.8)) };
                         let mut ff = FrictionFeedforward::new(config).unwrap();
                         let rest = Measurement::default();
-                        let forward = ff.compensate(&Reference::new(t(0.0), t(v), t(a)), &rest, t(0.0), h);
-                        let backward = ff.compensate(&Reference::new(t(0.0), t(-v), t(-a)), &rest, t(0.0), h);
+                        let forward = ff.compensate(&Reference::new(t(0.0), t(v), t(a)), &rest, t(0.0));
+                        let backward = ff.compensate(&Reference::new(t(0.0), t(-v), t(-a)), &rest, t(0.0));
                         prop_assert_eq!(forward, -backward);
                         if let SignShape::DeadBand { .. } = sign {
                             if v.abs() <= width {
@@ -313,11 +317,10 @@ macro_rules! contract {
                 fn lugre_estimate_settles_on_the_steady_state(v in 1e-3..0.1f64, backward in any::<bool>()) {
                     let v = if backward { -v } else { v };
                     let mut observer = lugre();
-                    let h = Period::new(t(1e-3)).unwrap();
                     // The slowest relaxation, at 1 mm/s: g / (σ₀ |v|) ≈ 12 ms; 300 ms is 25 of them.
                     let (r, m) = (Reference::new(t(0.0), t(v), t(0.0)), Measurement::new(t(0.0), t(v)));
                     for _ in 0..300 {
-                        observer.compensate(&r, &m, t(0.0), h);
+                        observer.compensate(&r, &m, t(0.0));
                     }
                     let expected = map().level(t(v)) * t(v.signum()) + t(0.16) * t(v);
                     // f64: the relaxed transient (e^-25) and rounding, far below 1e-6 N. f32: the
@@ -333,10 +336,9 @@ macro_rules! contract {
                 // At rest (v = 0) the bristle estimate moves only by the correction k e: after
                 // n samples ẑ = n k e h and F̂ = σ₀ n k e h + σ₁ k e.
                 let mut observer = lugre();
-                let h = Period::new(t(1e-3)).unwrap();
                 let (r, m) = (Reference::setpoint(t(1e-5)), Measurement::new(t(0.0), t(0.0)));
                 for n in 1..=20 {
-                    observer.compensate(&r, &m, t(0.0), h);
+                    observer.compensate(&r, &m, t(0.0));
                     let expected = 4e4 * n as f64 * 100.0 * 1e-5 * 1e-3 + 41.9 * 100.0 * 1e-5;
                     // Rounding of n additions of k e h to ẑ, relative eps each.
                     let tolerance = expected * 4.0 * n as f64 * f64::from(T::EPSILON);
@@ -349,11 +351,10 @@ macro_rules! contract {
                 // 100 Hz from phase 1 rad at 1 kHz for 100 s: the accumulated phase stays on
                 // sin(φ₀ + 2π f k h) to within the rounding of k additions.
                 let config = DitherConfig { phase: t(1.0), ..DitherConfig::new(t(0.5), t(100.0)) };
-                let mut dither = Dither::new(config).unwrap();
-                let h = Period::new(t(1e-3)).unwrap();
+                let mut dither = Dither::new(config, h()).unwrap();
                 let (r, m) = (Reference::setpoint(t(0.0)), Measurement::default());
                 for k in 0..100_000u32 {
-                    let u = f64::from(dither.compensate(&r, &m, t(0.0), h));
+                    let u = f64::from(dither.compensate(&r, &m, t(0.0)));
                     // 100 Hz at 1 kHz repeats every 10 samples: the exact phase is φ₀ + 2π (k mod 10) / 10.
                     let exact = 0.5 * (1.0 + 2.0 * core::f64::consts::PI * f64::from(k % 10) / 10.0).sin();
                     // Each step rounds the phase (kept in [0, 2π)) by at most 4 eps·2π, and the
@@ -365,12 +366,12 @@ macro_rules! contract {
 
             #[test]
             fn dither_above_the_sampling_rate_aliases_as_a_sampled_sine() {
-                let h = Period::new(t(1e-3)).unwrap();
+                let h = h();
                 let (r, m) = (Reference::setpoint(t(0.0)), Measurement::default());
                 let run = |frequency: T, period: Period<T>, n: usize| {
                     let config = DitherConfig { phase: t(1.0), ..DitherConfig::new(t(0.5), frequency) };
-                    let mut dither = Dither::new(config).unwrap();
-                    (0..n).map(|_| dither.compensate(&r, &m, t(0.0), period)).collect::<Vec<T>>()
+                    let mut dither = Dither::new(config, period).unwrap();
+                    (0..n).map(|_| dither.compensate(&r, &m, t(0.0))).collect::<Vec<T>>()
                 };
                 // 1e300 Hz (f32: 1e30 Hz) at 1 kHz is a whole number of turns per sample (the
                 // exact product of the two floats is an integer): every sample is at the initial
@@ -379,8 +380,17 @@ macro_rules! contract {
                 let whole = if core::mem::size_of::<T>() == 8 { 1e300 } else { 1e30 };
                 let first = t(0.5) * t(1.0).sin();
                 assert_eq!(run(t(whole), h, 10), vec![first; 10]);
-                // So is any frequency over a period whose `f h` overflows.
-                assert_eq!(run(t(250.0), Period::new(T::MAX).unwrap(), 10), vec![first; 10]);
+                // So is any frequency at a period whose `f h` overflows (and so does `2π f h`):
+                // the phase repeats, with no recovery, where before the fix it overflowed and
+                // restarted from its initial value.
+                let longest = Period::new(T::MAX).unwrap();
+                assert_eq!(run(t(250.0), longest, 10), vec![first; 10]);
+                let config = DitherConfig { phase: t(1.0), ..DitherConfig::new(t(0.5), t(250.0)) };
+                let mut dither = Dither::new(config, longest).unwrap();
+                for _ in 0..3 {
+                    assert_eq!(dither.compensate(&r, &m, t(0.0)), first);
+                    assert!(!dither.recovered());
+                }
                 // 1250 Hz at 1 kHz aliases to 250 Hz: the samples of φ₀ + 2π k / 4.
                 for (k, u) in run(t(1250.0), h, 1000).into_iter().enumerate() {
                     let exact = 0.5 * (1.0 + core::f64::consts::FRAC_PI_2 * (k % 4) as f64).sin();
@@ -392,46 +402,21 @@ macro_rules! contract {
             }
 
             #[test]
-            fn dither_keeps_its_phase_over_a_period_whose_phase_overflows() {
-                // A sample over a period of MAX adds a whole number of turns: it repeats the
-                // phase, reports no recovery, and the dither goes on from where it was. Before
-                // the fix the phase overflowed and restarted from its initial value (recovered).
-                let config = DitherConfig { phase: t(1.0), ..DitherConfig::new(t(0.5), t(250.0)) };
-                let (r, m) = (Reference::setpoint(t(0.0)), Measurement::default());
-                let (h, longest) = (Period::new(t(1e-3)).unwrap(), Period::new(T::MAX).unwrap());
-                let mut dither = Dither::new(config).unwrap();
-                let mut twin = dither;
-                for _ in 0..3 {
-                    dither.compensate(&r, &m, t(0.0), h);
-                    twin.compensate(&r, &m, t(0.0), h);
-                }
-                for _ in 0..2 {
-                    let twins_next = { let mut copy = twin; copy.compensate(&r, &m, t(0.0), h) };
-                    assert_eq!(dither.compensate(&r, &m, t(0.0), longest), twins_next);
-                    assert!(!dither.recovered());
-                }
-                for _ in 0..8 {
-                    assert_eq!(dither.compensate(&r, &m, t(0.0), h), twin.compensate(&r, &m, t(0.0), h));
-                }
-            }
-
-            #[test]
             fn compensated_adds_the_compensation_and_limits_the_sum() {
                 // The PID asks 1 mm * 1000 A/m = 1 A; the feed-forward 0.6 N / 0.8 N/A = 0.75 A
                 // (a slow forward command: the Stribeck level is F_s).
-                let pid = Pid::new(PidConfig::new(t(1000.0), t(0.0), t(0.0))).unwrap();
+                let pid = Pid::new(PidConfig::new(t(1000.0), t(0.0), t(0.0)), h()).unwrap();
                 let config = FeedforwardConfig::new(FrictionMap::stribeck(t(0.4), t(0.6), t(1.0), t(0.0)), t(0.8));
-                let h = Period::new(t(1e-3)).unwrap();
                 let r = Reference::new(t(1e-3), t(1e-9), t(0.0));
                 let m = Measurement::default();
                 let mut wide = Compensated::new(pid, FrictionFeedforward::new(config).unwrap(), limits());
-                let out = wide.step(&r, &m, h);
+                let out = wide.step(&r, &m);
                 assert_eq!(out.terms.proportional, t(1.0));
                 assert!((out.terms.feedforward - t(0.75)).abs() <= t(1e-6));
                 assert_eq!(out.command, out.terms.sum());
                 assert!(!out.saturated);
                 let mut narrow = Compensated::new(pid, FrictionFeedforward::new(config).unwrap(), Limits::symmetric(t(1.5)).unwrap());
-                let out = narrow.step(&r, &m, h);
+                let out = narrow.step(&r, &m);
                 assert_eq!(out.command, t(1.5));
                 assert!(out.saturated);
                 assert_eq!(narrow.compensator().compensation(), out.terms.feedforward);
@@ -442,12 +427,11 @@ macro_rules! contract {
                 // Inside `Compensated` the observer sees the limited sum of the last sample: a
                 // held axis with 2 A applied (of which the PID asked for 2.5 A, clipped) carries
                 // 2 A * 0.8 N/A = 1.6 N of disturbance.
-                let pid = Pid::new(PidConfig::new(t(2500.0), t(0.0), t(0.0))).unwrap();
+                let pid = Pid::new(PidConfig::new(t(2500.0), t(0.0), t(0.0)), h()).unwrap();
                 let mut law = Compensated::new(pid, observer(), Limits::symmetric(t(2.0)).unwrap());
-                let h = Period::new(t(1e-3)).unwrap();
                 let (r, m) = (Reference::setpoint(t(1e-3)), Measurement::default());
                 for _ in 0..100 {
-                    law.step(&r, &m, h);
+                    law.step(&r, &m);
                 }
                 // 100 samples at g h = 0.5: settled to e^-50 of the step.
                 let estimate = law.compensator().estimate();

@@ -49,10 +49,15 @@ macro_rules! equivalence_suite {
                 x as T
             }
 
+            /// The period the laws are built for: 1 ms.
+            fn h() -> Period<T> {
+                Period::new(t(1e-3)).unwrap()
+            }
+
             fn integrator_only(ki: f64) -> ReversedPid<T> {
                 let config =
                     PidConfig { anti_windup: AntiWindup::None, ..PidConfig::new(0.0, t(ki), 0.0) };
-                ReversedPid::reversed(config, VelocitySource::Command, 0.0).unwrap()
+                ReversedPid::reversed(config, VelocitySource::Command, 0.0, h()).unwrap()
             }
 
             proptest! {
@@ -71,7 +76,7 @@ macro_rules! equivalence_suite {
                     for (k, (&vk, &sk)) in v.iter().zip(&signs).enumerate() {
                         let e = f64::from(t(errors[k % errors.len()]));
                         let reference = Reference::new(t(e), t(vk), 0.0);
-                        let out = pid.step(&reference, &Measurement::new(0.0, 0.0), h);
+                        let out = pid.step(&reference, &Measurement::new(0.0, 0.0));
                         let increment = f64::from(t(ki)) * e * f64::from(h.seconds());
                         weighted_sum += sk * increment;
                         let expected = sk * weighted_sum;
@@ -107,7 +112,7 @@ macro_rules! equivalence_suite {
                     let mut adaptive = SlotineLi::new(SlotineLiConfig {
                         velocity,
                         ..SlotineLiConfig::new(mass, kd, lambda, gamma)
-                    })
+                    }, h)
                     .unwrap();
                     let pd_with_reversed_e = ReversedPid::reversed(
                         PidConfig {
@@ -116,7 +121,7 @@ macro_rules! equivalence_suite {
                             ..PidConfig::new(kd * lambda, gamma * lambda, kd)
                         },
                         velocity,
-                        t(0.0),
+                        t(0.0), h,
                     );
                     let mut pd_with_reversed_e = pd_with_reversed_e.unwrap();
                     let mut reversed_e_rate = integrator_only(f64::from(gamma));
@@ -126,15 +131,15 @@ macro_rules! equivalence_suite {
                         let (vd, vm) = if measured_sign { (t(vk + ed), t(vk)) } else { (t(vk), t(vk - ed)) };
                         let reference = Reference::new(t(e), vd, t(acc));
                         let measured = Measurement::new(0.0, vm);
-                        let expected_out = adaptive.step(&reference, &measured, h);
-                        let pd = pd_with_reversed_e.step(&reference, &measured, h);
+                        let expected_out = adaptive.step(&reference, &measured);
+                        let pd = pd_with_reversed_e.step(&reference, &measured);
                         // The reversed integral of e' is the same law fed velocities as positions.
                         let rate_ref = Reference::new(vd, vd, 0.0);
                         let rate_meas = Measurement::new(vm, vm);
                         let rate_out = if measured_sign {
-                            reversed_e_rate_measured(&mut reversed_e_rate, &rate_ref, &rate_meas, h)
+                            reversed_e_rate_measured(&mut reversed_e_rate, &rate_ref, &rate_meas)
                         } else {
-                            reversed_e_rate.step(&rate_ref, &rate_meas, h)
+                            reversed_e_rate.step(&rate_ref, &rate_meas)
                         };
                         let inertia = mass * (t(acc) + lambda * (vd - vm));
                         let composed = pd.command + rate_out.command + inertia;
@@ -156,12 +161,11 @@ macro_rules! equivalence_suite {
                 law: &mut ReversedPid<T>,
                 reference: &Reference<T>,
                 measurement: &Measurement<T>,
-                h: Period<T>,
             ) -> Output<T> {
                 // Feeding the measured velocity as the command velocity makes the command-velocity
                 // latch see the same sign sequence as a measured-velocity latch.
                 let reference = Reference { velocity: measurement.velocity, ..*reference };
-                law.step(&reference, measurement, h)
+                law.step(&reference, measurement)
             }
 
             proptest! {
@@ -181,7 +185,7 @@ macro_rules! equivalence_suite {
                     let mut paper = SlotineLi::new(SlotineLiConfig {
                         velocity: VelocitySource::Measured,
                         ..SlotineLiConfig::new(mass, kd, lambda, gamma)
-                    })
+                    }, h)
                     .unwrap();
                     let config = MultiAxisConfig::<T, 1, 3> {
                         // Mass and viscous estimates frozen at (m̂, 0): only δ̂ adapts.
@@ -190,14 +194,14 @@ macro_rules! equivalence_suite {
                         ..MultiAxisConfig::uniform(kd, lambda, 0.0)
                     };
                     let regressor = MassCoulombViscous::new(VelocitySource::Measured, SignShape::Hard).unwrap();
-                    let mut general = MultiAxisSlotineLi::new(config, regressor).unwrap();
+                    let mut general = MultiAxisSlotineLi::new(config, regressor, h).unwrap();
                     for (k, &(e, ed, speed, forward, acc)) in samples.iter().enumerate() {
                         // Velocities are never exactly zero here, where sgn(0) = 0 in the regressor
                         // but the latch keeps its last sign.
                         let vm = if forward { t(speed) } else { -t(speed) };
                         let reference = Reference::new(t(e), vm + t(ed), t(acc));
                         let measured = Measurement::new(0.0, vm);
-                        let expected = paper.step(&reference, &measured, h);
+                        let expected = paper.step(&reference, &measured);
                         let out = general.step(
                             &Reference {
                                 position: Vector1::new(reference.position),
@@ -205,7 +209,6 @@ macro_rules! equivalence_suite {
                                 acceleration: Vector1::new(reference.acceleration),
                             },
                             &Measurement { position: Vector1::new(0.0), velocity: Vector1::new(vm) },
-                            h,
                         );
                         let magnitude = expected.terms.proportional.abs() + expected.terms.derivative.abs()
                             + expected.terms.integral.abs() + expected.terms.feedforward.abs();
@@ -228,23 +231,25 @@ equivalence_suite!(f64_suite, f64);
 proptest! {
     /// A plain configuration's own path (the textbook law, see the cost notes in `pid.rs`) gives
     /// the general law's outputs to the bit: the same gains with output limits that are never
-    /// reached take the general way. Through skipped (non-finite) samples, period changes,
-    /// reversals and resets, for the PID and the reversed PID.
+    /// reached take the general way. Through skipped (non-finite) samples, reversals and resets,
+    /// for the PID and the reversed PID, at two periods.
     #[test]
     fn the_plain_path_is_the_general_law(
         samples in prop::collection::vec(
-            (-1e-3..1e-3f64, -0.1..0.1f64, -0.1..0.1f64, prop_oneof![Just(1e-3), Just(2.5e-4)], 0..20u8),
+            (-1e-3..1e-3f64, -0.1..0.1f64, -0.1..0.1f64, 0..20u8),
             1..200,
         ),
+        h in prop_oneof![Just(1e-3), Just(2.5e-4)],
         (kp, ki, kd) in (0.0..3000.0f64, 0.0..3e5f64, 0.0..30.0f64),
     ) {
         let plain = PidConfig::new(kp, ki, kd);
         let general = PidConfig { output_limits: Limits::new(-f64::MAX, f64::MAX).unwrap(), ..plain };
+        let h = Period::new(h).unwrap();
         let build = |config| {
-            (Pid::new(config).unwrap(), ReversedPid::reversed(config, VelocitySource::Command, 0.0).unwrap())
+            (Pid::new(config, h).unwrap(), ReversedPid::reversed(config, VelocitySource::Command, 0.0, h).unwrap())
         };
         let ((mut pid, mut reversed), (mut pid_general, mut reversed_general)) = (build(plain), build(general));
-        for (k, &(x, v, measured_velocity, h, kind)) in samples.iter().enumerate() {
+        for (k, &(x, v, measured_velocity, kind)) in samples.iter().enumerate() {
             if kind == 1 {
                 pid.reset();
                 reversed.reset();
@@ -255,11 +260,10 @@ proptest! {
             // One sample in twenty has a NaN measurement, which both skip.
             let position = if kind == 0 { f64::NAN } else { 0.3 * x };
             let measured = Measurement::new(position, measured_velocity);
-            let h = Period::new(h).unwrap();
-            prop_assert_eq!(pid.step(&reference, &measured, h), pid_general.step(&reference, &measured, h), "PID, sample {}", k);
+            prop_assert_eq!(pid.step(&reference, &measured), pid_general.step(&reference, &measured), "PID, sample {}", k);
             prop_assert_eq!(
-                reversed.step(&reference, &measured, h),
-                reversed_general.step(&reference, &measured, h),
+                reversed.step(&reference, &measured),
+                reversed_general.step(&reference, &measured),
                 "reversed PID, sample {}", k
             );
         }

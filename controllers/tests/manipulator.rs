@@ -257,7 +257,7 @@ fn lyapunov(
         + 0.5 * error.component_div(gamma).dot(&error)
 }
 
-/// Runs the closed loop for `steps` periods of `h` from the path's start (offset by `offset` in
+/// Runs the closed loop for `steps` periods of `h` (the one `law` is built for) from the path's start (offset by `offset` in
 /// position), calling `each` after every period with the law and the period's accounting.
 fn run(
     path: &Path,
@@ -268,7 +268,6 @@ fn run(
 ) {
     let MultiAxisConfig { kd, lambda, gamma, .. } = *law.config();
     let lambda = &lambda;
-    let period = Period::new(h).unwrap();
     let [q0, v0, _] = path.at(0.0);
     let mut x = State { q: q0 + offset, v: v0 };
     let dt = h / SUBSTEPS as f64;
@@ -278,7 +277,7 @@ fn run(
         let estimate_before = *law.estimate();
         let v_before = lyapunov(path, lambda, t, &x, &estimate_before, &gamma);
         let reference = Reference { position: qd, velocity: vd, acceleration: ad };
-        let out = law.step(&reference, &Measurement { position: x.q, velocity: x.v }, period);
+        let out = law.step(&reference, &Measurement { position: x.q, velocity: x.v });
         let u = out.command;
         let [s, ..] = sliding(path, lambda, t, &x);
         // The law's own increment `h Γ Yᵀ s`: `½ h² |Yᵀ s|²_Γ` is `½ dᵀ Γ⁻¹ d`.
@@ -387,7 +386,7 @@ proptest! {
         // (the worst period's share of its bound, the discretisation's share of D, and
         // sum(excess) / D, where V(T) - V(0) = sum(excess) - D)
         let measure = |h: f64| {
-            let mut law = MultiAxisSlotineLi::new(config, Arm).unwrap();
+            let mut law = MultiAxisSlotineLi::new(config, Arm, Period::new(h).unwrap()).unwrap();
             let mut tally = Tally::default();
             let steps = (3.0 / h).round() as usize;
             run(&path, &mut law, Vector2::from(c.offset), (h, steps), |_, p| tally.add(p));
@@ -417,6 +416,7 @@ fn estimates_converge_under_persistent_excitation() {
     let mut law = MultiAxisSlotineLi::new(
         MultiAxisConfig { initial_estimate: initial, ..config(gamma) },
         Arm,
+        Period::new(H).unwrap(),
     )
     .unwrap();
     let steps = 120_000;
@@ -452,6 +452,7 @@ fn projection_keeps_estimates_within_bounds() {
     let mut law = MultiAxisSlotineLi::new(
         MultiAxisConfig { initial_estimate: initial, lower, upper, ..config(gamma) },
         Arm,
+        Period::new(H).unwrap(),
     )
     .unwrap();
     let mut on_bound = [false; P];

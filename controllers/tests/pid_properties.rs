@@ -60,6 +60,11 @@ macro_rules! pid_suite {
                 x as T
             }
 
+            /// The period the laws are built for: 1 ms.
+            fn period() -> Period<T> {
+                Period::new(t(1e-3)).unwrap()
+            }
+
             fn config(c: &PidConfig<f64>) -> PidConfig<T> {
                 let limits = |l: &Limits<f64>| Limits::new(t(l.min()), t(l.max())).unwrap();
                 PidConfig {
@@ -84,9 +89,9 @@ macro_rules! pid_suite {
 
             pub(crate) fn law(c: &PidConfig<f64>, reversed: bool) -> Box<dyn Controller<T>> {
                 if reversed {
-                    Box::new(ReversedPid::reversed(config(c), VelocitySource::Command, 0.0).unwrap())
+                    Box::new(ReversedPid::reversed(config(c), VelocitySource::Command, 0.0, period()).unwrap())
                 } else {
-                    Box::new(Pid::new(config(c)).unwrap())
+                    Box::new(Pid::new(config(c), period()).unwrap())
                 }
             }
 
@@ -113,15 +118,14 @@ macro_rules! pid_suite {
                 c: &PidConfig<T>,
                 inputs: &[(Reference<T>, Measurement<T>)],
             ) -> Result<usize, TestCaseError> {
-                let mut pid = Pid::new(*c).unwrap();
                 let h = t(1e-3);
-                let period = Period::new(h).unwrap();
+                let mut pid = Pid::new(*c, Period::new(h).unwrap()).unwrap();
                 let mut held_samples = 0;
                 for (r, m) in inputs {
                     let start = pid.integral();
                     let error = r.position - m.position;
                     let candidate = c.integrator_limits.clamp(start + c.gains.ki * error * h);
-                    let out = pid.step(r, m, period);
+                    let out = pid.step(r, m);
                     let unlimited = Terms { integral: candidate, ..out.terms }.sum();
                     let excess = unlimited - c.output_limits.clamp(unlimited);
                     let held = excess * (candidate - start) > 0.0;
@@ -161,7 +165,6 @@ macro_rules! pid_suite {
                     b in samples(80),
                     beta in 0.0..1.0f64,
                 ) {
-                    let h = Period::new(t(1e-3)).unwrap();
                     let (mut la, mut lb, mut lab) = (law(&c, reversed), law(&c, reversed), law(&c, reversed));
                     for (k, (sa, sb)) in a.iter().zip(b.iter().cycle()).enumerate() {
                         let sb = (sb.0, beta * sa.1, sb.2, sb.3, sb.4);
@@ -169,7 +172,7 @@ macro_rules! pid_suite {
                         let (ra, ma) = input(sa, 1.0);
                         let (rb, mb) = input(&sb, 1.0);
                         let (rab, mab) = input(&sab, 1.0);
-                        let (oa, ob, oab) = (la.step(&ra, &ma, h), lb.step(&rb, &mb, h), lab.step(&rab, &mab, h));
+                        let (oa, ob, oab) = (la.step(&ra, &ma), lb.step(&rb, &mb), lab.step(&rab, &mab));
                         // Each sample rounds a few times on terms bounded by the magnitudes (inputs
                         // are rounded to T too); the integrator and derivative filter accumulate
                         // that over k samples, and differencing divides position rounding by h.
@@ -194,10 +197,9 @@ macro_rules! pid_suite {
                         ..c
                     };
                     let mut l = law(&c, reversed);
-                    let h = Period::new(t(1e-3)).unwrap();
                     for sample in &s {
                         let (r, m) = input(sample, 10.0);
-                        let out = l.step(&r, &m, h);
+                        let out = l.step(&r, &m);
                         prop_assert!(out.command >= t(lo) && out.command <= t(lo + width));
                     }
                 }
@@ -237,9 +239,8 @@ macro_rules! pid_suite {
                         anti_windup: aw,
                         ..PidConfig::new(kp, ki, 0.0)
                     };
-                    let mut pid = Pid::new(config(&c)).unwrap();
+                    let mut pid = Pid::new(config(&c), period()).unwrap();
                     let h = 1e-3;
-                    let period = Period::new(t(h)).unwrap();
                     let p = kp * error;
                     let step = (ki * error * h).abs();
                     let bound = match aw {
@@ -256,7 +257,7 @@ macro_rules! pid_suite {
                         }
                     }.min(ilim);
                     for _ in 0..2000 {
-                        pid.step(&Reference::setpoint(t(error)), &Measurement::new(0.0, 0.0), period);
+                        pid.step(&Reference::setpoint(t(error)), &Measurement::new(0.0, 0.0));
                         let i = f64::from(pid.integral()).abs();
                         // Relative rounding of the bound's own arithmetic.
                         prop_assert!(i <= bound * (1.0 + 64.0 * EPS), "|I| = {i} > {bound}");
@@ -279,9 +280,9 @@ macro_rules! pid_suite {
                     let gains = Gains { kp: t(kp), ki: t(ki), kd: t(kd) };
                     let bump = if reversed {
                         bump_after_gain_change(
-                            ReversedPid::reversed(config(&c), VelocitySource::Command, 0.0).unwrap(), gains, &s)
+                            ReversedPid::reversed(config(&c), VelocitySource::Command, 0.0, period()).unwrap(), gains, &s)
                     } else {
-                        bump_after_gain_change(Pid::new(config(&c)).unwrap(), gains, &s)
+                        bump_after_gain_change(Pid::new(config(&c), period()).unwrap(), gains, &s)
                     };
                     let (r, m) = input(s.last().unwrap(), 1.0);
                     let error = f64::from(r.position - m.position);
@@ -302,15 +303,14 @@ macro_rules! pid_suite {
                 gains: Gains<T>,
                 s: &[Sample],
             ) -> (Output<T>, Output<T>) {
-                let h = Period::new(t(1e-3)).unwrap();
                 for sample in s {
                     let (r, m) = input(sample, 1.0);
-                    changed.step(&r, &m, h);
+                    changed.step(&r, &m);
                 }
                 let mut kept = changed;
                 changed.set_gains(gains).unwrap();
                 let (r, m) = input(s.last().unwrap(), 1.0);
-                (changed.step(&r, &m, h), kept.step(&r, &m, h))
+                (changed.step(&r, &m), kept.step(&r, &m))
             }
         }
     };
@@ -329,17 +329,15 @@ proptest! {
     ) {
         let mut l64 = f64_suite::law(&c, reversed);
         let mut l32 = f32_suite::law(&c, reversed);
-        let (h64, h32) = (Period::new(1e-3).unwrap(), Period::new(1e-3f32).unwrap());
         let mut scale = 0.0f64;
         for (k, sample) in s.iter().enumerate() {
             let (r, rv, ra, y, yv) = *sample;
             // Round the inputs to f32 first so both runs see the same numbers.
             let q = |x: f64| f64::from(x as f32);
-            let o64 = l64.step(&Reference::new(q(r), q(rv), q(ra)), &Measurement::new(q(y), q(yv)), h64);
+            let o64 = l64.step(&Reference::new(q(r), q(rv), q(ra)), &Measurement::new(q(y), q(yv)));
             let o32 = l32.step(
                 &Reference::new(r as f32, rv as f32, ra as f32),
                 &Measurement::new(y as f32, yv as f32),
-                h32,
             );
             // Each sample rounds a few times on terms bounded by `scale` (the differenced rate
             // divides position rounding by h); the integrator and filter accumulate it over k.

@@ -32,7 +32,7 @@ fn back_calculation_with_large_tracking_gains_stays_bounded_and_never_freezes() 
     // K_b h = 3 and 5: the explicit update diverged (factor 1 - K_b h < -1 per sample).
     for tracking_gain in [3000.0, 5000.0] {
         for step in [2e-3, 5e-3] {
-            let mut pid = Pid::new(coil_config(tracking_gain)).unwrap();
+            let mut pid = Pid::new(coil_config(tracking_gain), period()).unwrap();
             let reference = Reference::setpoint(step);
             let (kp, ki) = (2606.0, 1.09e5);
             let pushed = ki * step * H; // what one sample integrates, A
@@ -41,7 +41,7 @@ fn back_calculation_with_large_tracking_gains_stays_bounded_and_never_freezes() 
             // tracking removes exactly one sample's integration from the excess.
             let settled = 3.0 - kp * step - pushed + pushed / fraction;
             for k in 0..2000 {
-                let out = pid.step(&reference, &at_rest(), period());
+                let out = pid.step(&reference, &at_rest());
                 assert_eq!(out.command, 3.0, "K_b {tracking_gain}, step {step}, sample {k}");
                 assert!(!out.recovered);
                 // Between zero and the settled value, never beyond (no overshoot).
@@ -52,9 +52,9 @@ fn back_calculation_with_large_tracking_gains_stays_bounded_and_never_freezes() 
             assert_relative_eq!(pid.integral(), settled, max_relative = 1e-12);
             // Back on target the controller follows: the derivative's kick (-2 m/s, -41 A)
             // saturates it once, then the integral alone is tracked back within the limits.
-            let mut out = pid.step(&Reference::setpoint(0.0), &at_rest(), period());
+            let mut out = pid.step(&Reference::setpoint(0.0), &at_rest());
             for _ in 0..20 {
-                out = pid.step(&Reference::setpoint(0.0), &at_rest(), period());
+                out = pid.step(&Reference::setpoint(0.0), &at_rest());
             }
             assert!(pid.integral().abs() <= 3.0 + 1e-9);
             // Twenty samples of convergence by exp(-K_b h) <= exp(-3) leave e^-60 of an excess
@@ -69,9 +69,9 @@ fn back_calculation_is_the_exact_tracking_update() {
     // One saturated sample from rest with a small K_b: the integrator loses the fraction
     // 1 - exp(-K_b h) of the excess, which equals the old explicit K_b h to first order.
     let tracking_gain = 10.0;
-    let mut pid = Pid::new(coil_config(tracking_gain)).unwrap();
+    let mut pid = Pid::new(coil_config(tracking_gain), period()).unwrap();
     let step = 2e-3;
-    pid.step(&Reference::setpoint(step), &at_rest(), period());
+    pid.step(&Reference::setpoint(step), &at_rest());
     let candidate = 1.09e5 * step * H;
     let excess = 2606.0 * step + candidate - 3.0;
     let exact = candidate + (-tracking_gain * H).exp_m1() * excess;
@@ -89,8 +89,8 @@ fn behaves_like_fresh<C: Controller<f64>>(law: &mut C, mut twin: C, skip: usize)
     for k in 0..50 {
         let reference = Reference::new(1e-3 * (k as f64 * 0.1).sin(), 1e-3, 0.0);
         let measurement = Measurement::new(0.5e-3, 1e-3 * (k as f64 * 0.3).cos());
-        let ours = law.step(&reference, &measurement, period());
-        let fresh = twin.step(&reference, &measurement, period());
+        let ours = law.step(&reference, &measurement);
+        let fresh = twin.step(&reference, &measurement);
         assert!(ours.command.is_finite());
         if k >= skip {
             // The same operations on the same values: equal to the last bit.
@@ -112,7 +112,7 @@ fn recovers_from_overflow<C: Controller<f64> + Copy>(
     let mut law = fresh;
     let mut reported = false;
     for k in 1..10_000 {
-        let out = law.step(&Reference::setpoint(extreme), &at_rest(), period());
+        let out = law.step(&Reference::setpoint(extreme), &at_rest());
         assert!(out.command.is_finite());
         reported |= out.recovered;
         if reported && reset(&law) {
@@ -129,18 +129,19 @@ fn pid_driven_into_overflow_returns_to_normal_control() {
     // the sum with P (3.9e306 A) after about 1070 samples, then itself. Before the fix the PID
     // then kept the integral near 1.75e308 A for ever, commanding that from normal samples.
     let config = PidConfig::new(2606.0, 1.09e5, 20.7);
-    let fresh = Pid::new(config).unwrap();
+    let fresh = Pid::new(config, period()).unwrap();
     let samples = recovers_from_overflow(fresh, 1.5e303, |pid| pid.integral() == 0.0, 2);
     assert!(samples > 1000, "{samples}");
 }
 
 #[test]
 fn reversed_pid_driven_into_overflow_returns_to_normal_control() {
-    let fresh = ReversedPid::reversed(coil_config(3000.0), VelocitySource::Command, 0.0).unwrap();
+    let fresh =
+        ReversedPid::reversed(coil_config(3000.0), VelocitySource::Command, 0.0, period()).unwrap();
     let fresh = {
         // Without limits, as above; the reversal latch sees no motion and stays positive.
         let config = PidConfig { output_limits: Limits::unbounded(), ..*fresh.config() };
-        ReversedPid::reversed(config, VelocitySource::Command, 0.0).unwrap()
+        ReversedPid::reversed(config, VelocitySource::Command, 0.0, period()).unwrap()
     };
     let samples = recovers_from_overflow(fresh, 1.5e303, |pid| pid.integral() == 0.0, 2);
     assert!(samples > 1000, "{samples}");
@@ -150,10 +151,10 @@ fn reversed_pid_driven_into_overflow_returns_to_normal_control() {
 fn pid_with_an_overflowing_derivative_filter_restarts_it() {
     // A differenced jump of 2e306 m within 1 ms: the rate overflows and the filter restarts.
     let config = PidConfig { derivative_filter: 1e-3, ..PidConfig::new(0.0, 0.0, 1.0) };
-    let fresh = Pid::new(config).unwrap();
+    let fresh = Pid::new(config, period()).unwrap();
     let mut pid = fresh;
-    pid.step(&Reference::setpoint(-1e306), &at_rest(), period());
-    let out = pid.step(&Reference::setpoint(1e306), &at_rest(), period());
+    pid.step(&Reference::setpoint(-1e306), &at_rest());
+    let out = pid.step(&Reference::setpoint(1e306), &at_rest());
     assert!(out.recovered && out.command.is_finite());
     // The filter and the differencing restarted as after a reset: equal from the first sample.
     behaves_like_fresh(&mut pid, fresh, 0);
@@ -164,20 +165,21 @@ fn slotine_li_driven_into_overflow_returns_to_normal_control() {
     // 100 e of adaptation per sample at e = 1.5e303 m: the estimate overflows the sum with the
     // P term after about 1200 samples, then itself. Before the fix it stayed near 1.8e308 A (no
     // leakage), commanding that for ever.
-    let fresh = SlotineLi::new(SlotineLiConfig::new(0.055, 20.7, 100.0, 1000.0)).unwrap();
+    let fresh = SlotineLi::new(SlotineLiConfig::new(0.055, 20.7, 100.0, 1000.0), period()).unwrap();
     let samples = recovers_from_overflow(fresh, 1.5e303, |law| law.estimate() == 0.0, 0);
     assert!(samples > 1000, "{samples}");
 }
 
 #[test]
 fn disturbance_observer_driven_into_overflow_returns_to_normal_control() {
-    let observer = DisturbanceObserver::new(DisturbanceObserverConfig::new(0.044, 0.8, 300.0));
+    let observer =
+        DisturbanceObserver::new(DisturbanceObserverConfig::new(0.044, 0.8, 300.0), period());
     let fresh = Compensated::alone(observer.unwrap());
     let mut dob = fresh;
     // A velocity of -1e308 m/s, then rest: M dv / h overflows. Before the fix the observer kept
     // -1e308 as its previous velocity and rejected every later sample.
-    dob.step(&Reference::setpoint(0.0), &Measurement::new(0.0, -1e308), period());
-    let out = dob.step(&Reference::setpoint(0.0), &at_rest(), period());
+    dob.step(&Reference::setpoint(0.0), &Measurement::new(0.0, -1e308));
+    let out = dob.step(&Reference::setpoint(0.0), &at_rest());
     assert!(out.recovered && out.command == 0.0);
     behaves_like_fresh(&mut dob, fresh, 0);
 }
@@ -189,26 +191,27 @@ fn lugre_observer_driven_into_overflow_returns_to_normal_control() {
     // overflowed again.
     let friction = FrictionMap::stribeck(0.4, 0.6, 1e-3, 0.16);
     let config = LuGreObserverConfig::new(friction, 4e4, 41.9, 1e6, 0.8);
-    let fresh = Compensated::alone(LuGreObserver::new(config).unwrap());
+    let fresh = Compensated::alone(LuGreObserver::new(config, period()).unwrap());
     let relaxed = |o: &Compensated<f64, _, LuGreObserver<f64>>| o.compensator().deflection() == 0.0;
     let samples = recovers_from_overflow(fresh, 1e300, relaxed, 0);
     assert!(samples > 1, "{samples}");
 }
 
 #[test]
-fn dither_over_a_period_whose_phase_overflows_keeps_its_phase() {
+fn dither_at_a_period_whose_phase_overflows_keeps_its_phase() {
     // 2π f h overflows for a period of 1e300 s: the exact product, a whole number of turns,
     // leaves the phase where it was. Before the fix the phase restarted from its initial value
-    // (reported as a recovery), so that over periods that long the dither was frozen at it.
-    let dither = Dither::new(DitherConfig { phase: 1.0, ..DitherConfig::new(0.5, 1e10) });
+    // (reported as a recovery), so that at periods that long the dither was frozen at it.
+    let config = DitherConfig { phase: 1.0, ..DitherConfig::new(0.5, 1e10) };
+    let dither = Dither::new(config, Period::new(1e300).unwrap());
     let mut dither = Compensated::alone(dither.unwrap());
-    dither.step(&Reference::setpoint(0.0), &at_rest(), period());
-    let twin = dither;
-    let out = dither.step(&Reference::setpoint(0.0), &at_rest(), Period::new(1e300).unwrap());
-    assert!(!out.recovered);
-    // The extreme sample is the twin's next one, repeated: from then on they agree.
-    assert_eq!(out, { twin }.step(&Reference::setpoint(0.0), &at_rest(), period()));
-    behaves_like_fresh(&mut dither, twin, 0);
+    let first = dither.step(&Reference::setpoint(0.0), &at_rest());
+    assert_eq!(first.command, 0.5 * 1.0_f64.sin());
+    for _ in 0..3 {
+        let out = dither.step(&Reference::setpoint(0.0), &at_rest());
+        assert!(!out.recovered);
+        assert_eq!(out, first);
+    }
 }
 
 #[test]
@@ -228,7 +231,7 @@ fn an_overflow_names_the_parameter_that_was_set() {
     for x in edges![f64; 1e307, 1e-307, 2.0] {
         let slotine = SlotineLiConfig::new(0.055, 20.7, 100.0, 500.0);
         for (name, config) in each_field!(slotine, x => mass, kd, lambda, gamma) {
-            names(SlotineLi::new(config).map(drop), name);
+            names(SlotineLi::new(config, period()).map(drop), name);
         }
         let map = FrictionMap::stribeck(0.4, 0.6, 1e-3, 0.16);
         let maps = each_field!(map, x => coulomb, stiction, stribeck_velocity, viscous);
@@ -236,11 +239,11 @@ fn an_overflow_names_the_parameter_that_was_set() {
             let ff = FeedforwardConfig::new(friction, 0.8);
             names(FrictionFeedforward::new(ff).map(drop), name);
             let lugre = LuGreObserverConfig::new(friction, 4e4, 41.9, 100.0, 0.8);
-            names(LuGreObserver::new(lugre).map(drop), name);
+            names(LuGreObserver::new(lugre, period()).map(drop), name);
         }
         let lugre = LuGreObserverConfig::new(map, 4e4, 41.9, 100.0, 0.8);
         for (name, config) in each_field!(lugre, x => stiffness, damping, gain, force_constant) {
-            names(LuGreObserver::new(config).map(drop), name);
+            names(LuGreObserver::new(config, period()).map(drop), name);
         }
     }
 }
@@ -261,38 +264,39 @@ fn an_overflowed_output_holds_no_nan_term() {
     let extreme = (Reference::new(max, max, 0.0), Measurement::new(min, min));
     let skipped = (Reference::setpoint(f64::NAN), at_rest());
     let mut laws: [Box<dyn Controller<f64>>; 3] = [
-        Box::new(SlotineLi::new(SlotineLiConfig::new(0.0, 20.7, 100.0, 500.0)).unwrap()),
-        Box::new(SlotineLi::new(SlotineLiConfig::new(0.055, 0.0, 100.0, 500.0)).unwrap()),
-        Box::new(Pid::new(PidConfig::new(0.0, 1.09e5, 20.7)).unwrap()),
+        Box::new(SlotineLi::new(SlotineLiConfig::new(0.0, 20.7, 100.0, 500.0), period()).unwrap()),
+        Box::new(SlotineLi::new(SlotineLiConfig::new(0.055, 0.0, 100.0, 500.0), period()).unwrap()),
+        Box::new(Pid::new(PidConfig::new(0.0, 1.09e5, 20.7), period()).unwrap()),
     ];
     for law in &mut laws {
-        no_nan(law.step(&extreme.0, &extreme.1, period()));
-        no_nan(law.step(&skipped.0, &skipped.1, period()));
+        no_nan(law.step(&extreme.0, &extreme.1));
+        no_nan(law.step(&skipped.0, &skipped.1));
     }
 }
 
 #[test]
 fn compensated_reports_the_compensators_recovery() {
-    let pid = Pid::new(PidConfig::new(1.0, 0.0, 0.0)).unwrap();
-    let dob = DisturbanceObserver::new(DisturbanceObserverConfig::new(0.044, 0.8, 300.0)).unwrap();
+    let pid = Pid::new(PidConfig::new(1.0, 0.0, 0.0), period()).unwrap();
+    let dob = DisturbanceObserver::new(DisturbanceObserverConfig::new(0.044, 0.8, 300.0), period())
+        .unwrap();
     let mut law = Compensated::new(pid, dob, Limits::symmetric(3.0).unwrap());
-    law.step(&Reference::setpoint(0.0), &Measurement::new(0.0, -1e308), period());
-    assert!(law.step(&Reference::setpoint(0.0), &at_rest(), period()).recovered);
-    assert!(!law.step(&Reference::setpoint(0.0), &at_rest(), period()).recovered);
+    law.step(&Reference::setpoint(0.0), &Measurement::new(0.0, -1e308));
+    assert!(law.step(&Reference::setpoint(0.0), &at_rest()).recovered);
+    assert!(!law.step(&Reference::setpoint(0.0), &at_rest()).recovered);
 }
 
 #[test]
 fn set_gains_rejects_a_rescale_that_overflows() {
-    let mut pid = Pid::new(PidConfig::new(0.0, 0.0, 0.0)).unwrap();
-    pid.step(&Reference::setpoint(2.0), &at_rest(), period());
+    let mut pid = Pid::new(PidConfig::new(0.0, 0.0, 0.0), period()).unwrap();
+    pid.step(&Reference::setpoint(2.0), &at_rest());
     let err = pid.set_gains(Gains { kp: f64::MAX, ki: 0.0, kd: 0.0 }).unwrap_err();
     assert_eq!((err.parameter, err.kind), ("kp", ErrorKind::Overflow));
     assert_eq!(pid.integral(), 0.0);
     assert_eq!(pid.config().gains, Gains { kp: 0.0, ki: 0.0, kd: 0.0 });
     // The derivative part is checked too: a 2e3 m/s rate times -MAX.
-    let mut pid = Pid::new(PidConfig::new(0.0, 0.0, 0.0)).unwrap();
-    pid.step(&Reference::setpoint(0.0), &at_rest(), period());
-    pid.step(&Reference::setpoint(2.0), &at_rest(), period());
+    let mut pid = Pid::new(PidConfig::new(0.0, 0.0, 0.0), period()).unwrap();
+    pid.step(&Reference::setpoint(0.0), &at_rest());
+    pid.step(&Reference::setpoint(2.0), &at_rest());
     let err = pid.set_gains(Gains { kp: 0.0, ki: 0.0, kd: f64::MAX }).unwrap_err();
     assert_eq!((err.parameter, err.kind), ("kd", ErrorKind::Overflow));
 }
@@ -327,22 +331,22 @@ fn reciprocals_and_products_of_parameters_must_be_finite() {
         "force_constant",
     );
     let dob = DisturbanceObserverConfig::new(0.044, tiny, 300.0);
-    overflow(DisturbanceObserver::new(dob).map(drop), "force_constant");
+    overflow(DisturbanceObserver::new(dob, period()).map(drop), "force_constant");
     let lugre = LuGreObserverConfig::new(map, 4e4, 41.9, 2.0, tiny);
-    overflow(LuGreObserver::new(lugre).map(drop), "force_constant");
+    overflow(LuGreObserver::new(lugre, period()).map(drop), "force_constant");
     let lugre = LuGreObserverConfig::new(FrictionMap::coulomb(1e-10, 0.0), 1e300, 0.0, 2.0, 0.8);
-    overflow(LuGreObserver::new(lugre).map(drop), "stiffness");
+    overflow(LuGreObserver::new(lugre, period()).map(drop), "stiffness");
     // An ordinary stiffness over the smallest Coulomb level: the level is the extreme one.
     let tiny = FrictionMap::coulomb(f64::MIN_POSITIVE, 0.0);
     let lugre = LuGreObserverConfig::new(tiny, 4e4, 0.0, 2.0, 0.8);
-    overflow(LuGreObserver::new(lugre).map(drop), "coulomb");
+    overflow(LuGreObserver::new(lugre, period()).map(drop), "coulomb");
     // K_D Λ = 1.8e307 * 100 overflows the proportional gain.
     let slotine = SlotineLiConfig::new(0.055, 1.8e307, 100.0, 500.0);
-    overflow(SlotineLi::new(slotine).map(drop), "kd");
+    overflow(SlotineLi::new(slotine, period()).map(drop), "kd");
     // An ordinary K_D times Λ = MAX: `lambda` is the one to change.
     let slotine = SlotineLiConfig::new(0.055, 20.7, f64::MAX, 500.0);
-    overflow(SlotineLi::new(slotine).map(drop), "lambda");
-    overflow(Dither::new(DitherConfig::new(0.5, f64::MAX)).map(drop), "frequency");
+    overflow(SlotineLi::new(slotine, period()).map(drop), "lambda");
+    overflow(Dither::new(DitherConfig::new(0.5, f64::MAX), period()).map(drop), "frequency");
 }
 
 #[test]
@@ -354,9 +358,8 @@ fn derivative_filter_with_huge_time_constant_and_period_keeps_its_gain() {
         derivative_filter: f64::MAX,
         ..PidConfig::new(0.0, 0.0, 1.0)
     };
-    let mut pid = Pid::new(config).unwrap();
-    let h = Period::new(f64::MAX / 2.0).unwrap();
-    let out = pid.step(&Reference::new(0.0, 1.0, 0.0), &at_rest(), h);
+    let mut pid = Pid::new(config, Period::new(f64::MAX / 2.0).unwrap()).unwrap();
+    let out = pid.step(&Reference::new(0.0, 1.0, 0.0), &at_rest());
     // Two roundings (a quotient and a sum) on a value of order 1.
     assert_relative_eq!(out.terms.derivative, 1.0 / 3.0, max_relative = 1e-15);
 }
@@ -366,7 +369,7 @@ fn multi_axis_slotine_li_driven_into_overflow_returns_to_normal_control() {
     use nalgebra::{Vector1, Vector3};
     let regressor = MassCoulombViscous::new(VelocitySource::Command, SignShape::Hard).unwrap();
     let config = MultiAxisConfig::<f64, 1, 3>::uniform(20.0, 50.0, 10.0);
-    let fresh = MultiAxisSlotineLi::new(config, regressor).unwrap();
+    let fresh = MultiAxisSlotineLi::new(config, regressor, period()).unwrap();
     let mut law = fresh;
     let sample = |position: f64, velocity: f64| {
         let reference = Reference {
@@ -384,7 +387,7 @@ fn multi_axis_slotine_li_driven_into_overflow_returns_to_normal_control() {
     loop {
         samples += 1;
         assert!(samples < 10_000, "no recovery");
-        let out = law.step(&reference, &measurement, period());
+        let out = law.step(&reference, &measurement);
         assert!(out.command.iter().all(|x| x.is_finite()));
         if out.recovered && *law.estimate() == Vector3::zeros() {
             break;
@@ -395,10 +398,7 @@ fn multi_axis_slotine_li_driven_into_overflow_returns_to_normal_control() {
     for k in 0..50 {
         let (reference, measurement) = sample(1e-3 * (k as f64 * 0.1).sin(), 1e-3);
         // The same operations on the same values: equal to the last bit.
-        assert_eq!(
-            law.step(&reference, &measurement, period()),
-            twin.step(&reference, &measurement, period())
-        );
+        assert_eq!(law.step(&reference, &measurement), twin.step(&reference, &measurement));
     }
 }
 
@@ -411,7 +411,7 @@ fn multi_axis_slotine_li_skips_a_non_finite_regressor_keeping_its_estimates() {
     use nalgebra::Vector1;
     let regressor = MassCoulombViscous::new(VelocitySource::Command, SignShape::Hard).unwrap();
     let config = MultiAxisConfig::<f64, 1, 3>::uniform(20.0, 50.0, 10.0);
-    let mut law = MultiAxisSlotineLi::new(config, regressor).unwrap();
+    let mut law = MultiAxisSlotineLi::new(config, regressor, period()).unwrap();
     let reference = |acceleration: f64| Reference {
         position: Vector1::new(1e-4),
         velocity: Vector1::new(1e-3),
@@ -421,14 +421,14 @@ fn multi_axis_slotine_li_skips_a_non_finite_regressor_keeping_its_estimates() {
         position: Vector1::zeros(),
         velocity: Vector1::new(velocity),
     };
-    let mut last = law.step(&reference(0.1), &at(1e-4), period());
+    let mut last = law.step(&reference(0.1), &at(1e-4));
     for _ in 0..10 {
-        last = law.step(&reference(0.1), &at(1e-4), period());
+        last = law.step(&reference(0.1), &at(1e-4));
     }
     let learnt = *law.estimate();
     assert!(learnt.iter().all(|&x| x != 0.0), "{learnt}");
     let twin = law;
-    let out = law.step(&reference(f64::MAX), &at(-1e307), period());
+    let out = law.step(&reference(f64::MAX), &at(-1e307));
     assert!(out.recovered);
     assert_eq!((out.command, out.model, out.feedback), (last.command, last.model, last.feedback));
     assert_eq!(law, twin);

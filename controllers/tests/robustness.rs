@@ -173,19 +173,27 @@ macro_rules! suite {
                 [t.proportional, t.integral, t.derivative, t.feedforward].iter().all(|x| !x.is_nan())
             }
 
-            /// The stepping checks for an accepted law; returns the number of steps run.
-            fn check<C: Controller<T> + Clone + PartialEq + Debug>(built: C) -> usize {
+            /// The period of the nominal configurations: 1 ms.
+            fn h() -> Period<T> {
+                Period::new(1e-3).unwrap()
+            }
+
+            /// The stepping checks for a law `build` makes of an accepted configuration, built
+            /// for each of the [`periods`]; returns the number of steps run.
+            fn check<C: Controller<T> + Clone + PartialEq + Debug>(
+                build: impl Fn(Period<T>) -> Result<C, ConfigError>,
+            ) -> usize {
                 let mut steps = 0;
-                let h = Period::new(1e-3).unwrap();
                 for period in periods() {
+                    let built = build(period).unwrap_or_else(|e| panic!("{period:?}: {e}"));
                     let mut law = built.clone();
                     for k in 0..5 {
                         let (r, m) = normal(k);
-                        assert!(law.step(&r, &m, period).command.is_finite(), "{law:?}");
+                        assert!(law.step(&r, &m).command.is_finite(), "{law:?}");
                         steps += 1;
                     }
                     for (r, m) in extreme() {
-                        let out = law.step(&r, &m, period);
+                        let out = law.step(&r, &m);
                         assert!(out.command.is_finite(), "{r:?} {m:?} {period:?}: {out:?}\n{law:?}");
                         assert!(no_nan_term(&out), "{r:?} {m:?} {period:?}: {out:?}\n{law:?}");
                         steps += 1;
@@ -193,16 +201,16 @@ macro_rules! suite {
                     // Back to normal samples: the law keeps commanding finite values.
                     for k in 0..5 {
                         let (r, m) = normal(k);
-                        assert!(law.step(&r, &m, h).command.is_finite(), "{law:?}");
+                        assert!(law.step(&r, &m).command.is_finite(), "{law:?}");
                         steps += 1;
                     }
                     // Non-finite samples are ignored without a trace.
                     let twin = law.clone();
-                    let last = law.step(&normal(0).0, &normal(0).1, h);
+                    let last = law.step(&normal(0).0, &normal(0).1);
                     let mut twin_after = twin.clone();
-                    twin_after.step(&normal(0).0, &normal(0).1, h);
+                    twin_after.step(&normal(0).0, &normal(0).1);
                     for (r, m) in non_finite() {
-                        assert_eq!(law.step(&r, &m, period), last);
+                        assert_eq!(law.step(&r, &m), last);
                         assert_eq!(law, twin_after);
                         steps += 1;
                     }
@@ -211,7 +219,7 @@ macro_rules! suite {
                     let mut fresh = built.clone();
                     for k in 0..5 {
                         let (r, m) = normal(k);
-                        assert_eq!(law.step(&r, &m, h), fresh.step(&r, &m, h));
+                        assert_eq!(law.step(&r, &m), fresh.step(&r, &m));
                         steps += 2;
                     }
                 }
@@ -224,28 +232,29 @@ macro_rules! suite {
             type Field<C> = (&'static str, &'static [&'static str], fn(&mut C, T) -> Result<(), ConfigError>);
 
             /// Tries every edge value in every field of `nominal`, one at a time; `build` turns a
-            /// configuration into a checked law. Returns the number of configurations tried.
+            /// configuration into a checked law for a period. Returns the number of
+            /// configurations tried.
             fn one_at_a_time<C: Copy + Debug, L: Controller<T> + Clone + PartialEq + Debug>(
                 nominal: C,
                 fields: &[Field<C>],
-                build: impl Fn(C) -> Result<L, ConfigError>,
+                build: impl Fn(C, Period<T>) -> Result<L, ConfigError>,
             ) -> usize {
-                let built = build(nominal).unwrap_or_else(|e| panic!("nominal {nominal:?}: {e}"));
-                check(built);
+                build(nominal, h()).unwrap_or_else(|e| panic!("nominal {nominal:?}: {e}"));
+                check(|period| build(nominal, period));
                 let mut tried = 1;
                 for &(name, related, set) in fields {
                     for value in EDGES {
                         tried += 1;
                         let mut config = nominal;
-                        let result = set(&mut config, value).and_then(|()| build(config));
+                        let result = set(&mut config, value).and_then(|()| build(config, h()));
                         match result {
                             Err(e) => assert!(
                                 e.parameter == name || related.contains(&e.parameter),
                                 "{name} = {value:e}: error names {}",
                                 e.parameter
                             ),
-                            Ok(law) => {
-                                check(law);
+                            Ok(_) => {
+                                check(|period| build(config, period));
                             }
                         }
                     }
@@ -259,7 +268,7 @@ macro_rules! suite {
                 nominal: C,
                 fields: &[Field<C>],
                 choice: &[usize],
-                build: impl Fn(C) -> Result<L, ConfigError>,
+                build: impl Fn(C, Period<T>) -> Result<L, ConfigError>,
             ) {
                 let mut config = nominal;
                 let mut names: Vec<&str> = Vec::new();
@@ -275,10 +284,10 @@ macro_rules! suite {
                     }
                 }
                 count(1, 0);
-                match build(config) {
+                match build(config, h()) {
                     Err(e) => assert!(names.contains(&e.parameter), "{config:?}: {e}"),
-                    Ok(law) => {
-                        check(law);
+                    Ok(_) => {
+                        check(|period| build(config, period));
                     }
                 }
             }
@@ -323,17 +332,17 @@ macro_rules! suite {
                     for anti_windup in [AntiWindup::None, AntiWindup::Clamping, AntiWindup::BackCalculation { tracking_gain: 3000.0 }] {
                         let nominal = PidConfig { derivative_source: source, anti_windup, ..pid_nominal() };
                         tried += one_at_a_time(nominal, &PID_FIELDS, Pid::new);
-                        tried += one_at_a_time(nominal, &PID_FIELDS, |c| ReversedPid::reversed(c, VelocitySource::Measured, 0.0));
+                        tried += one_at_a_time(nominal, &PID_FIELDS, |c, p| ReversedPid::reversed(c, VelocitySource::Measured, 0.0, p));
                     }
                 }
                 // The sign sources' bands.
                 for band in EDGES {
                     for velocity in [VelocitySource::Command, VelocitySource::Measured] {
                         tried += 1;
-                        match ReversedPid::reversed(pid_nominal(), velocity, band) {
+                        match ReversedPid::reversed(pid_nominal(), velocity, band, h()) {
                             Err(e) => assert_eq!(e.parameter, "hysteresis"),
-                            Ok(law) => {
-                                check(law);
+                            Ok(_) => {
+                                check(|p| ReversedPid::reversed(pid_nominal(), velocity, band, p));
                             }
                         }
                     }
@@ -350,9 +359,9 @@ macro_rules! suite {
                 for setpoint in finite_edges() {
                     for value in EDGES {
                         for which in 0..3 {
-                            let mut pid = Pid::new(pid_nominal()).unwrap();
-                            pid.step(&Reference::setpoint(setpoint), &Measurement::new(0.0, 0.0), h);
-                            pid.step(&Reference::setpoint(-setpoint), &Measurement::new(0.0, 0.0), h);
+                            let mut pid = Pid::new(pid_nominal(), h).unwrap();
+                            pid.step(&Reference::setpoint(setpoint), &Measurement::new(0.0, 0.0));
+                            pid.step(&Reference::setpoint(-setpoint), &Measurement::new(0.0, 0.0));
                             let before = pid;
                             let mut gains = pid.config().gains;
                             match which {
@@ -368,10 +377,10 @@ macro_rules! suite {
                                 Ok(()) => assert!(pid.integral().is_finite()),
                             }
                             pid.set_mode(Mode::Manual(value));
-                            let out = pid.step(&Reference::setpoint(setpoint), &Measurement::new(0.0, 0.0), h);
+                            let out = pid.step(&Reference::setpoint(setpoint), &Measurement::new(0.0, 0.0));
                             assert!(out.command.is_finite() && pid.integral().is_finite());
                             pid.set_mode(Mode::Automatic);
-                            let out = pid.step(&normal(1).0, &normal(1).1, h);
+                            let out = pid.step(&normal(1).0, &normal(1).1);
                             assert!(out.command.is_finite());
                             steps += 4;
                         }
@@ -471,8 +480,9 @@ macro_rules! suite {
 
             // --- Compensators, alone and added to a PID ---------------------------------------
 
-            fn with_pid<K: Compensator<T> + Clone + PartialEq + Debug>(compensator: K) -> Compensated<T, Pid<T>, K> {
-                Compensated::new(Pid::new(pid_nominal()).unwrap(), compensator, Limits::symmetric(3.0).unwrap())
+            /// `compensator` added to the nominal PID built for `period`.
+            fn with_pid<K: Compensator<T> + Clone + PartialEq + Debug>(compensator: K, period: Period<T>) -> Compensated<T, Pid<T>, K> {
+                Compensated::new(Pid::new(pid_nominal(), period).unwrap(), compensator, Limits::symmetric(3.0).unwrap())
             }
 
             fn map() -> FrictionMap<T> {
@@ -536,25 +546,25 @@ macro_rules! suite {
                 let mut tried = 0;
                 for velocity in [VelocitySource::Command, VelocitySource::Measured] {
                     let ff = FeedforwardConfig { velocity, ..feedforward_nominal() };
-                    tried += one_at_a_time(ff, &FEEDFORWARD_FIELDS, |c| FrictionFeedforward::new(c).map(Compensated::alone));
-                    tried += one_at_a_time(ff, &FEEDFORWARD_FIELDS, |c| FrictionFeedforward::new(c).map(with_pid));
+                    tried += one_at_a_time(ff, &FEEDFORWARD_FIELDS, |c, _| FrictionFeedforward::new(c).map(Compensated::alone));
+                    tried += one_at_a_time(ff, &FEEDFORWARD_FIELDS, |c, p| FrictionFeedforward::new(c).map(|k| with_pid(k, p)));
                     let lugre = LuGreObserverConfig { velocity, ..lugre_nominal() };
-                    tried += one_at_a_time(lugre, &LUGRE_FIELDS, |c| LuGreObserver::new(c).map(Compensated::alone));
-                    tried += one_at_a_time(lugre, &LUGRE_FIELDS, |c| LuGreObserver::new(c).map(with_pid));
+                    tried += one_at_a_time(lugre, &LUGRE_FIELDS, |c, p| LuGreObserver::new(c, p).map(Compensated::alone));
+                    tried += one_at_a_time(lugre, &LUGRE_FIELDS, |c, p| LuGreObserver::new(c, p).map(|k| with_pid(k, p)));
                 }
-                tried += one_at_a_time(observer_nominal(), &OBSERVER_FIELDS, |c| DisturbanceObserver::new(c).map(Compensated::alone));
-                tried += one_at_a_time(observer_nominal(), &OBSERVER_FIELDS, |c| DisturbanceObserver::new(c).map(with_pid));
-                tried += one_at_a_time(dither_nominal(), &DITHER_FIELDS, |c| Dither::new(c).map(Compensated::alone));
-                tried += one_at_a_time(dither_nominal(), &DITHER_FIELDS, |c| Dither::new(c).map(with_pid));
+                tried += one_at_a_time(observer_nominal(), &OBSERVER_FIELDS, |c, p| DisturbanceObserver::new(c, p).map(Compensated::alone));
+                tried += one_at_a_time(observer_nominal(), &OBSERVER_FIELDS, |c, p| DisturbanceObserver::new(c, p).map(|k| with_pid(k, p)));
+                tried += one_at_a_time(dither_nominal(), &DITHER_FIELDS, |c, p| Dither::new(c, p).map(Compensated::alone));
+                tried += one_at_a_time(dither_nominal(), &DITHER_FIELDS, |c, p| Dither::new(c, p).map(|k| with_pid(k, p)));
                 // The wrapper's own limits.
                 let fields: [Field<Limits<T>>; 3] = [
                     ("min", &[], |c, v| { *c = Limits::new(v, c.max())?; Ok(()) }),
                     ("max", &["min"], |c, v| { *c = Limits::new(c.min(), v)?; Ok(()) }),
                     ("bound", &[], |c, v| { *c = Limits::symmetric(v)?; Ok(()) }),
                 ];
-                let dither = Dither::new(dither_nominal()).unwrap();
-                tried += one_at_a_time(Limits::symmetric(3.0).unwrap(), &fields, |limits| {
-                    Ok(Compensated::new(Pid::new(PidConfig::new(2606.0, 1.09e5, 20.7))?, dither, limits))
+                tried += one_at_a_time(Limits::symmetric(3.0).unwrap(), &fields, |limits, p| {
+                    let dither = Dither::new(dither_nominal(), p)?;
+                    Ok(Compensated::new(Pid::new(PidConfig::new(2606.0, 1.09e5, 20.7), p)?, dither, limits))
                 });
                 assert!(tried > 800);
                 report("compensators");
@@ -562,8 +572,10 @@ macro_rules! suite {
 
             // --- Multi-axis Slotine-Li ----------------------------------------------------------
 
-            fn multi_check<R: Regressor<T, 2, 6> + Copy + PartialEq + Debug>(law: MultiAxisSlotineLi<T, R, 2, 6>) -> usize {
-                let h = Period::new(1e-3).unwrap();
+            /// [`check`] for the multi-axis law `build` makes for a period.
+            fn multi_check<R: Regressor<T, 2, 6> + Copy + PartialEq + Debug>(
+                build: impl Fn(Period<T>) -> MultiAxisSlotineLi<T, R, 2, 6>,
+            ) -> usize {
                 let vector = |(r, m): (Reference<T>, Measurement<T>)| {
                     (
                         Reference { position: Vector2::repeat(r.position), velocity: Vector2::repeat(r.velocity), acceleration: Vector2::repeat(r.acceleration) },
@@ -572,20 +584,20 @@ macro_rules! suite {
                 };
                 let mut steps = 0;
                 for period in periods() {
-                    let mut law = law;
+                    let mut law = build(period);
                     for sample in (0..5).map(normal).chain(extreme()).chain((0..5).map(normal)) {
                         let (r, m) = vector(sample);
-                        let out = law.step(&r, &m, period);
+                        let out = law.step(&r, &m);
                         assert!(out.command.iter().all(|x| x.is_finite()), "{out:?}");
                         steps += 1;
                     }
                     let (r, m) = vector(normal(1));
                     let mut twin = law;
-                    let last = law.step(&r, &m, h);
-                    twin.step(&r, &m, h);
+                    let last = law.step(&r, &m);
+                    twin.step(&r, &m);
                     for sample in non_finite() {
                         let (r, m) = vector(sample);
-                        assert_eq!(law.step(&r, &m, h), last);
+                        assert_eq!(law.step(&r, &m), last);
                         assert_eq!(law, twin);
                         steps += 1;
                     }
@@ -622,19 +634,20 @@ macro_rules! suite {
                             tried += 1;
                             let mut config = nominal;
                             set(&mut config, value);
-                            match MultiAxisSlotineLi::new(config, regressor) {
+                            match MultiAxisSlotineLi::new(config, regressor, h()) {
                                 // Bounds that exclude the initial estimate name the estimate; an
                                 // upper bound below the lower one names the lower one.
                                 Err(e) => assert!(e.parameter == name || (["initial_estimate", "lower"].contains(&e.parameter) && ["lower", "upper"].contains(&name)), "{name}: {e}"),
-                                Ok(law) => {
+                                Ok(_) => {
+                                    let build = |regressor| move |p| MultiAxisSlotineLi::new(config, regressor, p).unwrap();
                                     // Stepped for one boundary layer, and for every layer
                                     // at one value: enough to cover both, in a tenth the time.
                                     if width == 1.0 || value == 0.5 {
-                                        multi_check(law);
+                                        multi_check(build(regressor));
                                     }
                                     // The coupled regressor, once per configuration.
                                     if width == 1.0 {
-                                        multi_check(MultiAxisSlotineLi::new(config, Coupled).unwrap());
+                                        multi_check(move |p| MultiAxisSlotineLi::new(config, Coupled, p).unwrap());
                                     }
                                 }
                             }
@@ -658,7 +671,7 @@ macro_rules! suite {
                 #[test]
                 fn pid_combinations(choice in choices(PID_FIELDS.len())) {
                     combined(pid_nominal(), &PID_FIELDS, &choice, Pid::new);
-                    combined(pid_nominal(), &PID_FIELDS, &choice, |c| ReversedPid::reversed(c, VelocitySource::Command, 0.0));
+                    combined(pid_nominal(), &PID_FIELDS, &choice, |c, p| ReversedPid::reversed(c, VelocitySource::Command, 0.0, p));
                 }
 
                 #[test]
@@ -668,10 +681,10 @@ macro_rules! suite {
 
                 #[test]
                 fn compensator_combinations(choice in choices(8)) {
-                    combined(feedforward_nominal(), &FEEDFORWARD_FIELDS, &choice, |c| FrictionFeedforward::new(c).map(with_pid));
-                    combined(observer_nominal(), &OBSERVER_FIELDS, &choice, |c| DisturbanceObserver::new(c).map(with_pid));
-                    combined(lugre_nominal(), &LUGRE_FIELDS, &choice, |c| LuGreObserver::new(c).map(with_pid));
-                    combined(dither_nominal(), &DITHER_FIELDS, &choice, |c| Dither::new(c).map(with_pid));
+                    combined(feedforward_nominal(), &FEEDFORWARD_FIELDS, &choice, |c, p| FrictionFeedforward::new(c).map(|k| with_pid(k, p)));
+                    combined(observer_nominal(), &OBSERVER_FIELDS, &choice, |c, p| DisturbanceObserver::new(c, p).map(|k| with_pid(k, p)));
+                    combined(lugre_nominal(), &LUGRE_FIELDS, &choice, |c, p| LuGreObserver::new(c, p).map(|k| with_pid(k, p)));
+                    combined(dither_nominal(), &DITHER_FIELDS, &choice, |c, p| Dither::new(c, p).map(|k| with_pid(k, p)));
                 }
             }
         }

@@ -160,8 +160,7 @@ file_form! {
 
 file_form! {
     VelocityEstimatorConfigFile for VelocityEstimatorConfig<T>,
-        checked by |config| config.build().map(|_| config);
-    period: T => "period_s",
+        checked by |config| config.validate();
     filter: VelocityFilter<T> => "filter",
 }
 

@@ -155,12 +155,12 @@ impl<T: Real> PositionSensor<T> {
 /// In files: `"difference"` or `{ first-order = { time_constant_s = ... } }`.
 ///
 /// ```
-/// use stiction_plants::{VelocityEstimatorConfig, VelocityFilter};
+/// use stiction_plants::{Period, VelocityEstimator, VelocityEstimatorConfig, VelocityFilter};
 ///
 /// // A 10 ms low-pass at 1 kHz on a 1 mm/s ramp: after 100 ms the estimate has risen to
 /// // 1 - exp(-10) of the ramp's speed; 1e-12 m/s allows for rounding.
 /// let filter = VelocityFilter::FirstOrder { time_constant: 1e-2 };
-/// let mut estimator = VelocityEstimatorConfig { period: 1e-3, filter }.build()?;
+/// let mut estimator = VelocityEstimator::new(VelocityEstimatorConfig { filter }, Period::new(1e-3)?)?;
 /// estimator.update(0.0);
 /// for k in 1..=100 {
 ///     estimator.update(f64::from(k) * 1e-6);
@@ -185,49 +185,46 @@ pub enum VelocityFilter<T> {
     },
 }
 
-/// Parameters of a [`VelocityEstimator`].
+/// Parameters of a [`VelocityEstimator`]: the filter. The sample period is not one of them: the
+/// estimator is built for the period of the loop that samples it ([`VelocityEstimator::new`]).
 ///
-/// In files: `period_s`, `filter`.
+/// In files: `filter`.
 ///
 /// ```
-/// use stiction_plants::{VelocityEstimatorConfig, VelocityFilter};
+/// use stiction_plants::{Period, VelocityEstimator, VelocityEstimatorConfig, VelocityFilter};
 ///
 /// let filter = VelocityFilter::FirstOrder { time_constant: 0.0 };
-/// let err = VelocityEstimatorConfig { period: 1e-3, filter }.build().unwrap_err();
+/// let config = VelocityEstimatorConfig { filter };
+/// let err = VelocityEstimator::new(config, Period::new(1e-3).unwrap()).unwrap_err();
 /// assert_eq!(err.parameter, "time_constant");
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct VelocityEstimatorConfig<T> {
-    /// Sample period `T` (s), `> 0`.
-    pub period: T,
     /// The estimate.
     pub filter: VelocityFilter<T>,
 }
 
 impl<T: Real> VelocityEstimatorConfig<T> {
-    /// Validates the parameters.
+    /// Checks the parameters.
     ///
     /// # Errors
-    /// A [`ConfigError`] naming `period` or `time_constant` when not finite and positive.
-    pub fn build(self) -> Result<VelocityEstimator<T>, ConfigError> {
-        let period = Period::named("period", self.period)?.seconds();
-        let smoothing = match self.filter {
-            VelocityFilter::Difference => T::zero(),
-            VelocityFilter::FirstOrder { time_constant } => {
-                (-period / positive("time_constant", time_constant)?).exp()
-            }
-        };
-        Ok(VelocityEstimator { period, smoothing, previous: None, estimate: T::zero() })
+    /// A [`ConfigError`] naming `time_constant` when not finite and positive.
+    pub fn validate(self) -> Result<Self, ConfigError> {
+        if let VelocityFilter::FirstOrder { time_constant } = self.filter {
+            positive("time_constant", time_constant)?;
+        }
+        Ok(self)
     }
 }
 
-/// A velocity estimate (m/s) from position samples (m) taken every period.
+/// A velocity estimate (m/s) from position samples (m) taken every period, the one it is built
+/// for.
 ///
 /// ```
-/// use stiction_plants::{VelocityEstimatorConfig, VelocityFilter};
+/// use stiction_plants::{Period, VelocityEstimator, VelocityEstimatorConfig, VelocityFilter};
 ///
-/// let config = VelocityEstimatorConfig { period: 1e-3_f64, filter: VelocityFilter::Difference };
-/// let mut estimator = config.build()?;
+/// let config = VelocityEstimatorConfig { filter: VelocityFilter::Difference };
+/// let mut estimator = VelocityEstimator::new(config, Period::new(1e-3_f64)?)?;
 /// assert_eq!(estimator.update(0.0), 0.0); // no predecessor yet
 /// // One 5 um quantization step in 1 ms: 5 mm/s. 1e-15 m/s: rounding of the division.
 /// assert!((estimator.update(5e-6) - 5e-3).abs() < 1e-15);
@@ -245,6 +242,20 @@ pub struct VelocityEstimator<T> {
 }
 
 impl<T: Real> VelocityEstimator<T> {
+    /// The estimator of a checked configuration for samples every `period`; the low-pass pole
+    /// `a = exp(-T / tau)` is computed here, once.
+    ///
+    /// # Errors
+    /// A [`ConfigError`] naming `time_constant` when not finite and positive.
+    pub fn new(config: VelocityEstimatorConfig<T>, period: Period<T>) -> Result<Self, ConfigError> {
+        let period = period.seconds();
+        let smoothing = match config.validate()?.filter {
+            VelocityFilter::Difference => T::zero(),
+            VelocityFilter::FirstOrder { time_constant } => (-period / time_constant).exp(),
+        };
+        Ok(Self { period, smoothing, previous: None, estimate: T::zero() })
+    }
+
     /// Takes the next position sample (m) and returns the velocity estimate (m/s).
     ///
     /// The first sample has no predecessor and gives zero. A non-finite sample is skipped: the

@@ -319,30 +319,25 @@ macro_rules! robustness {
                         }
                         cases += 1;
                     }
-                    for (name, config) in [
+                    // Each estimate with the period it is built for (s).
+                    for (name, config, period) in [
+                        ("period", VelocityEstimatorConfig { filter: VelocityFilter::Difference }, x),
                         (
                             "period",
                             VelocityEstimatorConfig {
-                                period: x,
-                                filter: VelocityFilter::Difference,
-                            },
-                        ),
-                        (
-                            "period",
-                            VelocityEstimatorConfig {
-                                period: x,
                                 filter: VelocityFilter::FirstOrder { time_constant: 5e-3 },
                             },
+                            x,
                         ),
                         (
                             "time_constant",
                             VelocityEstimatorConfig {
-                                period: 1e-3,
                                 filter: VelocityFilter::FirstOrder { time_constant: x },
                             },
+                            1e-3,
                         ),
                     ] {
-                        let built = config.build();
+                        let built = Period::new(period).and_then(|p| VelocityEstimator::new(config, p));
                         named(&built, &[name]);
                         if let Ok(mut estimator) = built {
                             for p in positions.iter().chain(&positions) {

@@ -63,10 +63,8 @@ fn delay_reports_the_previous_sample() {
 
 #[test]
 fn difference_is_exact_on_a_ramp() {
-    let mut estimator =
-        VelocityEstimatorConfig { period: 1e-3, filter: VelocityFilter::Difference }
-            .build()
-            .unwrap();
+    let config = VelocityEstimatorConfig { filter: VelocityFilter::Difference };
+    let mut estimator = VelocityEstimator::new(config, Period::new(1e-3).unwrap()).unwrap();
     assert_eq!(estimator.update(0.0), 0.0, "no predecessor: zero");
     for k in 1..100 {
         let v = estimator.update(2e-3 * k as f64 * 1e-3);
@@ -79,11 +77,9 @@ fn difference_is_exact_on_a_ramp() {
 #[test]
 fn first_order_filter_follows_its_exponential_step_response() {
     let (period, tau) = (1e-3, 5e-3);
-    let config = VelocityEstimatorConfig {
-        period,
-        filter: VelocityFilter::FirstOrder { time_constant: tau },
-    };
-    let mut estimator = config.build().unwrap();
+    let config =
+        VelocityEstimatorConfig { filter: VelocityFilter::FirstOrder { time_constant: tau } };
+    let mut estimator = VelocityEstimator::new(config, Period::new(period).unwrap()).unwrap();
     estimator.update(0.0);
     // A ramp of 1 m/s from k = 0: the difference is a step of 1 m/s held over each period, so
     // the estimate is exactly 1 - exp(-k T / tau) at sample k.
@@ -102,8 +98,9 @@ fn bad_sensor_parameters_are_named() {
     let name = |c: PositionSensorConfig<f64>| c.build().err().unwrap().parameter;
     assert_eq!(name(PositionSensorConfig { resolution: -1e-6, ..p }), "resolution");
     assert_eq!(name(PositionSensorConfig { noise_std: f64::NAN, ..p }), "noise_std");
-    let v = |period, filter| {
-        VelocityEstimatorConfig { period, filter }.build().err().unwrap().parameter
+    let v = |period: f64, filter| {
+        let config = VelocityEstimatorConfig { filter };
+        Period::new(period).and_then(|p| VelocityEstimator::new(config, p)).unwrap_err().parameter
     };
     assert_eq!(v(0.0, VelocityFilter::Difference), "period");
     assert_eq!(v(1e-3, VelocityFilter::FirstOrder { time_constant: -1.0 }), "time_constant");
@@ -114,7 +111,8 @@ fn huge_finite_samples_saturate_and_the_estimate_recovers() {
     // A regression: update(0) then update(1e306) at 1 ms gave inf, then NaN for ever
     // (0 * inf in the filter). Now the estimate saturates at f64::MAX and comes back.
     for filter in [VelocityFilter::Difference, VelocityFilter::FirstOrder { time_constant: 5e-3 }] {
-        let mut estimator = VelocityEstimatorConfig { period: 1e-3_f64, filter }.build().unwrap();
+        let config = VelocityEstimatorConfig { filter };
+        let mut estimator = VelocityEstimator::new(config, Period::new(1e-3_f64).unwrap()).unwrap();
         estimator.update(0.0);
         let up = estimator.update(1e306);
         let down = estimator.update(-1e306);
@@ -135,6 +133,6 @@ fn huge_finite_samples_saturate_and_the_estimate_recovers() {
 
 #[test]
 fn a_period_without_a_finite_rate_is_rejected() {
-    let config = VelocityEstimatorConfig { period: 5e-324, filter: VelocityFilter::Difference };
-    assert_eq!(config.build().unwrap_err(), ConfigError::new("period", ErrorKind::Overflow));
+    // The estimator is built for a `Period`, which refuses a rate that overflows.
+    assert_eq!(Period::new(5e-324).unwrap_err(), ConfigError::new("period", ErrorKind::Overflow));
 }

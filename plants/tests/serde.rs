@@ -149,12 +149,12 @@ proptest! {
     #[test]
     fn sensor_configs_round_trip(resolution in non_negative(), noise_std in non_negative(),
                                  delayed in any::<bool>(), seed in any::<u64>(),
-                                 period in 1e-6..1.0, tau in prop::option::of(positive())) {
+                                 tau in prop::option::of(positive())) {
         round_trip(&PositionSensorConfig { resolution, noise_std, delayed, seed });
         let filter = tau.map_or(VelocityFilter::Difference,
                                 |time_constant| VelocityFilter::FirstOrder { time_constant });
-        let estimator = VelocityEstimatorConfig { period, filter };
-        prop_assert!(estimator.build().is_ok());
+        let estimator = VelocityEstimatorConfig { filter };
+        prop_assert!(estimator.validate().is_ok());
         round_trip(&estimator);
     }
 }
@@ -222,10 +222,15 @@ fn an_invalid_value_is_rejected_naming_the_parameter() {
     let message = rejection::<PositionSensorConfig<f64>>(sensor);
     assert!(message.contains("invalid `resolution`: must not be negative"), "{message}");
 
-    let json = r#"{"period_s": 1e-3, "filter": {"first-order": {"time_constant_s": 0.0}}}"#;
+    let json = r#"{"filter": {"first-order": {"time_constant_s": 0.0}}}"#;
     let message =
         serde_json::from_str::<VelocityEstimatorConfig<f64>>(json).unwrap_err().to_string();
     assert!(message.contains("invalid `time_constant`: must be greater than zero"), "{message}");
+    // The estimate is built for its loop's period: a period of its own is no longer a key.
+    let json = r#"{"period_s": 1e-3, "filter": "difference"}"#;
+    let message =
+        serde_json::from_str::<VelocityEstimatorConfig<f64>>(json).unwrap_err().to_string();
+    assert!(message.contains("unknown field `period_s`"), "{message}");
 }
 
 #[test]

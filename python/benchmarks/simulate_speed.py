@@ -58,7 +58,7 @@ def sine(seconds, amplitude=1.5e-3, frequency=1.0):
 
 def run_stiction(position, velocity, friction=FRICTION):
     """`stiction.simulate` of the loop: its record (a dict of arrays)."""
-    pid = stiction.Pid(stiction.pid_config(*GAINS))
+    pid = stiction.Pid(stiction.pid_config(*GAINS), period_s=1e-3)
     return stiction.simulate(pid, stiction.Stribeck(friction), ACTUATOR, position, velocity)
 
 

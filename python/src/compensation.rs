@@ -1,5 +1,7 @@
 //! The Slotine-Li adaptive law and the friction compensators added to a PID: built from their
-//! configurations, stepped one sample at a time from Python, or handed whole to `simulate`.
+//! configurations for a period (a compensator for its controller's), stepped one sample at a
+//! time from Python, or handed whole to `simulate` (which builds them again for its loop's
+//! period).
 
 use pyo3::exceptions::PyTypeError;
 use pyo3::prelude::*;
@@ -7,10 +9,11 @@ use pyo3::types::{PyDict, PyTuple};
 use stiction::controllers::{
     AnyCompensator, Compensated, Compensator, Controller, DisturbanceObserver,
     DisturbanceObserverConfig, Dither, DitherConfig, FeedforwardConfig, FrictionFeedforward,
-    Limits, LuGreObserver, LuGreObserverConfig, Measurement, Reference, SlotineLi, SlotineLiConfig,
+    Limits, LuGreObserver, LuGreObserverConfig, Measurement, Period, Reference, SlotineLi,
+    SlotineLiConfig,
 };
 
-use crate::controller::{Law, PyPid, step};
+use crate::controller::{Law, PyPid, period, reduce, step};
 use crate::convert::{from_args, from_py, to_py};
 use crate::errors::from_config;
 
@@ -19,22 +22,23 @@ use crate::errors::from_config;
 /// estimate times the direction's sign. Built from its configuration (`mass_a_s2_per_m`,
 /// `kd_a_s_per_m`, `lambda_per_s`, `gamma_a_per_m`, `initial_estimate_a`, `velocity`,
 /// `hysteresis_m_s`, optional `sign`, `projection_a`, `leakage_per_s`, `dead_zone_m_s`,
-/// `output_limits_a`; see `design(...)["slotine_li"]`).
+/// `output_limits_a`; see `design(...)["slotine_li"]`), for the period `period_s` (s).
 #[pyclass(module = "stiction", name = "SlotineLi")]
 #[derive(Clone)]
 pub struct PySlotineLi(pub SlotineLi<f64>);
 
 #[pymethods]
 impl PySlotineLi {
-    /// Builds the law from a configuration dict or keywords.
+    /// Builds the law from a configuration dict or keywords, for the period `period_s` (s).
     #[new]
-    #[pyo3(signature = (config = None, **kwargs))]
+    #[pyo3(signature = (config = None, *, period_s, **kwargs))]
     fn new(
         config: Option<&Bound<'_, PyAny>>,
+        period_s: f64,
         kwargs: Option<&Bound<'_, PyDict>>,
     ) -> PyResult<Self> {
         let config: SlotineLiConfig<f64> = from_args(config, kwargs)?;
-        SlotineLi::new(config).map(Self).map_err(from_config)
+        SlotineLi::new(config, period(period_s)?).map(Self).map_err(from_config)
     }
 
     /// The configuration as a dict, as in a configuration file.
@@ -42,18 +46,23 @@ impl PySlotineLi {
         to_py(py, self.0.config())
     }
 
-    /// Pickles as a fresh law of the same configuration (the state is not kept).
+    /// Pickles as a fresh law of the same configuration and period (the state is not kept).
     fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<Bound<'py, PyTuple>> {
         let dict = slf.borrow().to_dict(slf.py())?;
-        (slf.get_type(), (dict,)).into_pyobject(slf.py())
+        reduce(slf.get_type().as_any(), slf.borrow().0.period(), (dict,))
     }
 
-    /// One control period, as `Pid.step`: the references (m, m/s, m/s²), the measured position
-    /// (m) and velocity (m/s) and the period (s); returns `command` and its terms (A): the PD
-    /// on the sliding variable as `proportional` and `derivative`, the friction estimate times
-    /// the sign as `integral`, the inertia feed-forward as `feedforward`.
-    #[pyo3(signature = (reference_position, reference_velocity, position, velocity, period, reference_acceleration = 0.0))]
-    #[allow(clippy::too_many_arguments)] // the signals of one sample, as Python passes them
+    /// The period the law is built for (s).
+    #[getter]
+    fn period_s(&self) -> f64 {
+        self.0.period().seconds()
+    }
+
+    /// One control period, as `Pid.step`: the references (m, m/s, m/s²) and the measured
+    /// position (m) and velocity (m/s); returns `command` and its terms (A): the PD on the
+    /// sliding variable as `proportional` and `derivative`, the friction estimate times the
+    /// sign as `integral`, the inertia feed-forward as `feedforward`.
+    #[pyo3(signature = (reference_position, reference_velocity, position, velocity, reference_acceleration = 0.0))]
     fn step<'py>(
         &mut self,
         py: Python<'py>,
@@ -61,12 +70,11 @@ impl PySlotineLi {
         reference_velocity: f64,
         position: f64,
         velocity: f64,
-        period: f64,
         reference_acceleration: f64,
     ) -> PyResult<Bound<'py, PyDict>> {
         let reference =
             Reference::new(reference_position, reference_velocity, reference_acceleration);
-        step(py, &mut self.0, &reference, &Measurement::new(position, velocity), period)
+        step(py, &mut self.0, &reference, &Measurement::new(position, velocity))
     }
 
     /// The friction estimate `delta` (A).
@@ -82,13 +90,14 @@ impl PySlotineLi {
 }
 
 /// Declares the Python class of a compensator: its configuration (validated as the Rust one),
-/// `to_dict`, pickling through the dict and equality; the state lives in a `Compensated`.
+/// `to_dict`, pickling through the dict and equality; the compensator itself is built for its
+/// controller's period, and keeps its state, in a `Compensated`.
 macro_rules! compensator_class {
-    ($class:ident, $name:literal, $law:ident, $config:ident, $doc:literal) => {
+    ($class:ident, $name:literal, $config:ident, $doc:literal) => {
         #[doc = $doc]
         #[pyclass(module = "stiction", name = $name, frozen, eq)]
         #[derive(Clone, PartialEq)]
-        pub struct $class(pub $law<f64>);
+        pub struct $class(pub $config<f64>);
 
         #[pymethods]
         impl $class {
@@ -100,12 +109,12 @@ macro_rules! compensator_class {
                 kwargs: Option<&Bound<'_, PyDict>>,
             ) -> PyResult<Self> {
                 let config: $config<f64> = from_args(config, kwargs)?;
-                $law::new(config).map(Self).map_err(from_config)
+                config.validate().map(Self).map_err(from_config)
             }
 
             /// The configuration as a dict, as in a configuration file.
             fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
-                to_py(py, self.0.config())
+                to_py(py, &self.0)
             }
 
             /// Pickles as the class called with its dict.
@@ -124,7 +133,6 @@ macro_rules! compensator_class {
 compensator_class!(
     PyFrictionFeedforward,
     "FrictionFeedforward",
-    FrictionFeedforward,
     FeedforwardConfig,
     "Friction feed-forward `(m x_d'' + F(v)) / K_t` (A): `friction` (a map of `coulomb_n`, \
      `stiction_n` (N), `stribeck_velocity_m_s` (m/s), `viscous_n_s_per_m` (N s/m)), `mass_kg`, \
@@ -134,7 +142,6 @@ compensator_class!(
 compensator_class!(
     PyDisturbanceObserver,
     "DisturbanceObserver",
-    DisturbanceObserver,
     DisturbanceObserverConfig,
     "The disturbance observer `d / K_t` (A), `d = Q(s)(K_t u - M x'')`, `Q = g / (s + g)`: \
      `mass_kg`, `force_constant_n_per_a`, `bandwidth_rad_s` (g, rad/s), `estimate_limits_n` (N)."
@@ -142,7 +149,6 @@ compensator_class!(
 compensator_class!(
     PyLuGreObserver,
     "LuGreObserver",
-    LuGreObserver,
     LuGreObserverConfig,
     "The LuGre observer `F / K_t` (A) of an observed bristle state: `friction` (a map, as the \
      feed-forward's), `stiffness_n_per_m` (N/m), `damping_n_s_per_m` (N s/m), `gain_per_s` \
@@ -151,28 +157,31 @@ compensator_class!(
 compensator_class!(
     PyDither,
     "Dither",
-    Dither,
     DitherConfig,
     "A dither `A sin(2 pi f t + phase)` (A): `amplitude_a` (A), `frequency_hz` (Hz), \
      `phase_rad` (rad)."
 );
 
-/// The compensator of any of the four classes.
-fn compensation(compensator: &Bound<'_, PyAny>) -> PyResult<AnyCompensator<f64>> {
-    if let Ok(k) = compensator.cast::<PyFrictionFeedforward>() {
-        Ok(k.get().0.into())
+/// The compensator of any of the four classes, built for `period`.
+fn compensation(
+    compensator: &Bound<'_, PyAny>,
+    period: Period<f64>,
+) -> PyResult<AnyCompensator<f64>> {
+    let built = if let Ok(k) = compensator.cast::<PyFrictionFeedforward>() {
+        FrictionFeedforward::new(k.get().0).map(Into::into)
     } else if let Ok(k) = compensator.cast::<PyDisturbanceObserver>() {
-        Ok(k.get().0.into())
+        DisturbanceObserver::new(k.get().0, period).map(Into::into)
     } else if let Ok(k) = compensator.cast::<PyLuGreObserver>() {
-        Ok(k.get().0.into())
+        LuGreObserver::new(k.get().0, period).map(Into::into)
     } else if let Ok(k) = compensator.cast::<PyDither>() {
-        Ok(k.get().0.into())
+        Dither::new(k.get().0, period).map(Into::into)
     } else {
-        Err(PyTypeError::new_err(
+        return Err(PyTypeError::new_err(
             "compensator must be a FrictionFeedforward, DisturbanceObserver, LuGreObserver or \
              Dither",
-        ))
-    }
+        ));
+    };
+    built.map_err(from_config)
 }
 
 /// A PID with a compensator: the PID's command plus the compensation, clamped to the output
@@ -183,13 +192,23 @@ pub type CompensatedLaw = Compensated<f64, Law, AnyCompensator<f64>>;
 /// friction compensator (`compensator`: a `FrictionFeedforward`, `DisturbanceObserver`,
 /// `LuGreObserver` or `Dither`), their sum clamped to `output_limits_a` (a dict of `min` and
 /// `max`, A; by default the controller's output limits), as the method comparison builds its
-/// compensated methods. The compensation is reported in the `feedforward` term.
+/// compensated methods; the compensator is built for the controller's period. The compensation
+/// is reported in the `feedforward` term.
 #[pyclass(module = "stiction", name = "Compensated")]
 pub struct PyCompensated {
     /// The law.
     pub law: CompensatedLaw,
     controller: Py<PyPid>,
     compensator: Py<PyAny>,
+}
+
+impl PyCompensated {
+    /// The same law built afresh for `period`: its controller's and its compensator's.
+    pub fn law_for(&self, py: Python<'_>, period: Period<f64>) -> PyResult<CompensatedLaw> {
+        let feedback = self.controller.bind(py).borrow().law_for(period)?;
+        let compensation = compensation(self.compensator.bind(py), period)?;
+        Ok(Compensated::new(feedback, compensation, self.law.output_limits()))
+    }
 }
 
 #[pymethods]
@@ -211,8 +230,9 @@ impl PyCompensated {
             Some(limits) => from_py(limits)?,
             None => feedback.output_limits(),
         };
+        let compensation = compensation(compensator, feedback.period())?;
         Ok(Self {
-            law: Compensated::new(feedback, compensation(compensator)?, limits),
+            law: Compensated::new(feedback, compensation, limits),
             controller: controller.clone().unbind(),
             compensator: compensator.clone().unbind(),
         })
@@ -237,9 +257,14 @@ impl PyCompensated {
         (slf.get_type(), parts).into_pyobject(py)
     }
 
+    /// The period the law is built for (its controller's), s.
+    #[getter]
+    fn period_s(&self) -> f64 {
+        self.law.controller().period().seconds()
+    }
+
     /// One control period, as `Pid.step`; the compensation is in `feedforward`.
-    #[pyo3(signature = (reference_position, reference_velocity, position, velocity, period, reference_acceleration = 0.0))]
-    #[allow(clippy::too_many_arguments)] // the signals of one sample, as Python passes them
+    #[pyo3(signature = (reference_position, reference_velocity, position, velocity, reference_acceleration = 0.0))]
     fn step<'py>(
         &mut self,
         py: Python<'py>,
@@ -247,12 +272,11 @@ impl PyCompensated {
         reference_velocity: f64,
         position: f64,
         velocity: f64,
-        period: f64,
         reference_acceleration: f64,
     ) -> PyResult<Bound<'py, PyDict>> {
         let reference =
             Reference::new(reference_position, reference_velocity, reference_acceleration);
-        step(py, &mut self.law, &reference, &Measurement::new(position, velocity), period)
+        step(py, &mut self.law, &reference, &Measurement::new(position, velocity))
     }
 
     /// The compensator's last compensation (A).

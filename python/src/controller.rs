@@ -1,5 +1,6 @@
-//! The PID and the reversed-integral PID: built from their configuration, stepped one sample at
-//! a time from Python, or handed whole to `simulate`.
+//! The PID and the reversed-integral PID: built from their configuration for a period, stepped
+//! one sample at a time from Python, or handed whole to `simulate` (which builds them again for
+//! its loop's period).
 
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyString, PyTuple};
@@ -24,17 +25,33 @@ fn output_dict<'py>(py: Python<'py>, output: &Output<f64>) -> PyResult<Bound<'py
     Ok(dict)
 }
 
-/// One control period of any law from Python: the period (s) checked (`ConfigError` naming
-/// `period`), the output as a dict.
+/// One control period of any law from Python, the output as a dict.
 pub fn step<'py, C: Controller<f64>>(
     py: Python<'py>,
     law: &mut C,
     reference: &Reference<f64>,
     measurement: &Measurement<f64>,
-    period: f64,
 ) -> PyResult<Bound<'py, PyDict>> {
-    let period = Period::named("period", period).map_err(from_config)?;
-    output_dict(py, &law.step(reference, measurement, period))
+    output_dict(py, &law.step(reference, measurement))
+}
+
+/// A period given in seconds from Python, checked (`ConfigError` naming `period_s`).
+pub fn period(seconds: f64) -> PyResult<Period<f64>> {
+    Period::named("period_s", seconds).map_err(from_config)
+}
+
+/// `(functools.partial(cls, period_s=...), args)`: what `__reduce__` returns for a law built
+/// for a period, since the period is a keyword-only argument.
+pub fn reduce<'py>(
+    cls: &Bound<'py, PyAny>,
+    period: Period<f64>,
+    args: impl IntoPyObject<'py>,
+) -> PyResult<Bound<'py, PyTuple>> {
+    let py = cls.py();
+    let keywords = PyDict::new(py);
+    keywords.set_item("period_s", period.seconds())?;
+    let partial = py.import("functools")?.getattr("partial")?.call((cls,), Some(&keywords))?;
+    (partial, args).into_pyobject(py)
 }
 
 /// A default configuration's dict: `PidConfig::new(kp, ki, kd)`, a parallel PID on the error with
@@ -59,15 +76,10 @@ pub enum Law {
 
 impl Controller<f64> for Law {
     #[inline]
-    fn step(
-        &mut self,
-        reference: &Reference<f64>,
-        measurement: &Measurement<f64>,
-        period: Period<f64>,
-    ) -> Output<f64> {
+    fn step(&mut self, reference: &Reference<f64>, measurement: &Measurement<f64>) -> Output<f64> {
         match self {
-            Self::Plain(pid) => pid.step(reference, measurement, period),
-            Self::Reversed(pid) => pid.step(reference, measurement, period),
+            Self::Plain(pid) => pid.step(reference, measurement),
+            Self::Reversed(pid) => pid.step(reference, measurement),
         }
     }
 
@@ -91,30 +103,56 @@ impl Law {
             Self::Reversed(pid) => pid.config(),
         }
     }
+
+    /// The period the law is built for.
+    pub fn period(&self) -> Period<f64> {
+        match self {
+            Self::Plain(pid) => pid.period(),
+            Self::Reversed(pid) => pid.period(),
+        }
+    }
 }
 
 /// The conventional PID, and the base of `ReversedPid` (a PID with a reversal rule, as in
 /// Rust's `Pid<T, R>`): stepping, the integrator and the reset are the same for both. Its
 /// configuration is the files' (`gains` with `kp_a_per_m`, `ki_a_per_m_s`, `kd_a_s_per_m`, the
-/// weights, limits and anti-windup); see `pid_config`.
+/// weights, limits and anti-windup); see `pid_config`. Built for the period it is stepped at,
+/// `period_s` (s).
 #[pyclass(module = "stiction", name = "Pid", subclass)]
 #[derive(Clone)]
 pub struct PyPid {
     /// The controller.
     pub law: Law,
+    /// The reversed PID's direction latch (velocity source and hysteresis, m/s); `None` for the
+    /// conventional PID.
+    reversal: Option<(VelocitySource, f64)>,
+}
+
+impl PyPid {
+    /// The same controller built afresh for `period`.
+    pub fn law_for(&self, period: Period<f64>) -> PyResult<Law> {
+        let config = *self.law.config();
+        Ok(match self.reversal {
+            None => Law::Plain(Pid::new(config, period).map_err(from_config)?),
+            Some((velocity, hysteresis)) => Law::Reversed(
+                ReversedPid::reversed(config, velocity, hysteresis, period).map_err(from_config)?,
+            ),
+        })
+    }
 }
 
 #[pymethods]
 impl PyPid {
-    /// Builds the PID from a configuration dict or keywords.
+    /// Builds the PID from a configuration dict or keywords, for the period `period_s` (s).
     #[new]
-    #[pyo3(signature = (config = None, **kwargs))]
+    #[pyo3(signature = (config = None, *, period_s, **kwargs))]
     fn new(
         config: Option<&Bound<'_, PyAny>>,
+        period_s: f64,
         kwargs: Option<&Bound<'_, PyDict>>,
     ) -> PyResult<Self> {
-        let pid = Pid::new(from_args(config, kwargs)?).map_err(from_config)?;
-        Ok(Self { law: Law::Plain(pid) })
+        let pid = Pid::new(from_args(config, kwargs)?, period(period_s)?).map_err(from_config)?;
+        Ok(Self { law: Law::Plain(pid), reversal: None })
     }
 
     /// The configuration as a dict, as in a configuration file.
@@ -122,17 +160,21 @@ impl PyPid {
         to_py(py, self.law.config())
     }
 
-    /// Pickles as a fresh PID of the same configuration (the state is not kept).
+    /// Pickles as a fresh PID of the same configuration and period (the state is not kept).
     fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<Bound<'py, PyTuple>> {
         let dict = slf.borrow().to_dict(slf.py())?;
-        (slf.get_type(), (dict,)).into_pyobject(slf.py())
+        reduce(slf.get_type().as_any(), slf.borrow().law.period(), (dict,))
     }
 
-    /// One control period: the references (m, m/s, m/s²), the measured position (m) and
-    /// velocity (m/s) and the period (s, `ConfigError` naming `period` if invalid); returns
-    /// `command` and its terms (A).
-    #[pyo3(signature = (reference_position, reference_velocity, position, velocity, period, reference_acceleration = 0.0))]
-    #[allow(clippy::too_many_arguments)] // the signals of one sample, as Python passes them
+    /// The period the controller is built for (s).
+    #[getter]
+    fn period_s(&self) -> f64 {
+        self.law.period().seconds()
+    }
+
+    /// One control period (`period_s` after the previous one): the references (m, m/s, m/s²)
+    /// and the measured position (m) and velocity (m/s); returns `command` and its terms (A).
+    #[pyo3(signature = (reference_position, reference_velocity, position, velocity, reference_acceleration = 0.0))]
     fn step<'py>(
         &mut self,
         py: Python<'py>,
@@ -140,13 +182,12 @@ impl PyPid {
         reference_velocity: f64,
         position: f64,
         velocity: f64,
-        period: f64,
         reference_acceleration: f64,
     ) -> PyResult<Bound<'py, PyDict>> {
         let reference =
             Reference::new(reference_position, reference_velocity, reference_acceleration);
         let measurement = Measurement::new(position, velocity);
-        step(py, &mut self.law, &reference, &measurement, period)
+        step(py, &mut self.law, &reference, &measurement)
     }
 
     /// The integrator's state (A).
@@ -176,7 +217,8 @@ struct ReversedPidFile {
 /// every reversal of the direction of motion. Built from `config` (a PID configuration dict),
 /// `velocity`, the velocity whose sign is the direction (`"command"`, the default and the
 /// paper's, or `"measured"`), and `hysteresis_m_s`, the half-width of the direction latch's
-/// hysteresis band (m/s, default 0). A `Pid`: it steps, resets and shows its integrator alike.
+/// hysteresis band (m/s, default 0), for the period `period_s` (s). A `Pid`: it steps, resets
+/// and shows its integrator alike.
 #[pyclass(module = "stiction", name = "ReversedPid", extends = PyPid)]
 pub struct PyReversedPid {
     velocity: VelocitySource,
@@ -186,18 +228,22 @@ pub struct PyReversedPid {
 #[pymethods]
 impl PyReversedPid {
     /// Builds the controller from the PID's configuration dict, the velocity source's name and
-    /// the hysteresis (m/s); `ReversedPid(**controller.to_dict())` rebuilds one.
+    /// the hysteresis (m/s), for the period `period_s` (s);
+    /// `ReversedPid(**controller.to_dict(), period_s=controller.period_s)` rebuilds one.
     #[new]
-    #[pyo3(signature = (config, velocity = "command", hysteresis_m_s = 0.0))]
+    #[pyo3(signature = (config, velocity = "command", hysteresis_m_s = 0.0, *, period_s))]
     fn new(
         config: &Bound<'_, PyAny>,
         velocity: &str,
         hysteresis_m_s: f64,
+        period_s: f64,
     ) -> PyResult<PyClassInitializer<Self>> {
         let velocity: VelocitySource = from_py(&PyString::new(config.py(), velocity).into_any())?;
-        let pid = ReversedPid::reversed(from_py(config)?, velocity, hysteresis_m_s)
-            .map_err(from_config)?;
-        let base = PyClassInitializer::from(PyPid { law: Law::Reversed(pid) });
+        let pid =
+            ReversedPid::reversed(from_py(config)?, velocity, hysteresis_m_s, period(period_s)?)
+                .map_err(from_config)?;
+        let reversal = Some((velocity, hysteresis_m_s));
+        let base = PyClassInitializer::from(PyPid { law: Law::Reversed(pid), reversal });
         Ok(base.add_subclass(Self { velocity, hysteresis: hysteresis_m_s }))
     }
 
@@ -211,12 +257,14 @@ impl PyReversedPid {
         to_py(py, &file)
     }
 
-    /// Pickles as a fresh controller of the same configuration (the state is not kept).
+    /// Pickles as a fresh controller of the same configuration and period (the state is not
+    /// kept).
     fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<Bound<'py, PyTuple>> {
         let py = slf.py();
         let this = slf.borrow();
         let config = to_py(py, this.as_super().law.config())?;
         let velocity = to_py(py, &this.velocity)?;
-        (slf.get_type(), (config, velocity, this.hysteresis)).into_pyobject(py)
+        let period = this.as_super().law.period();
+        reduce(slf.get_type().as_any(), period, (config, velocity, this.hysteresis))
     }
 }

@@ -5,7 +5,7 @@ use pyo3::exceptions::{PyTypeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use serde::Deserialize;
-use stiction::controllers::{Controller, ErrorKind};
+use stiction::controllers::{Controller, ErrorKind, SlotineLi};
 use stiction::plants::{
     ActuatorConfig, ConfigError, PositionSensorConfig, VelocityEstimatorConfig, VelocityFilter,
 };
@@ -69,22 +69,21 @@ fn reference(
     Ok(samples)
 }
 
-/// Runs `controller` from its initial state along `path` with the GIL released.
+/// Runs `controller` (as built) along `path` with the GIL released.
 fn run<C: Controller<f64> + Send>(
     py: Python<'_>,
-    mut controller: C,
+    controller: C,
     axis: &Axis,
     sensing: &SensingConfig,
     path: &Tabulated<'_, f64>,
 ) -> PyResult<AxisRecord> {
-    controller.reset();
     let duration = path.duration().unwrap_or(0.0);
     // The loop holds no Python object: other threads run meanwhile (a sweep on a thread pool).
     py.detach(|| simulate_axis(axis, sensing, controller, path, duration)).map_err(to_py)
 }
 
-/// Simulates one axis: `controller` (a `Pid`, `ReversedPid`, `SlotineLi` or `Compensated`, run
-/// from its initial state) on an actuator (`actuator`, its configuration dict: `mass_kg`,
+/// Simulates one axis: `controller` (a `Pid`, `ReversedPid`, `SlotineLi` or `Compensated`, built
+/// afresh from its configuration for the actuator's period, the loop's) on an actuator (`actuator`, its configuration dict: `mass_kg`,
 /// `force_constant_n_per_a`, `damping_n_s_per_m`, optional `current_limit_a`, `load_n`,
 /// `period_s`, `substeps`) with
 /// `friction` (a model), sensed by `sensing` (a dict of `position` and `velocity`; by default an
@@ -118,10 +117,7 @@ pub fn simulate<'py>(
         }
         None => SensingConfig {
             position: PositionSensorConfig::ideal(),
-            velocity: VelocityEstimatorConfig {
-                period: actuator.period.seconds(),
-                filter: VelocityFilter::Difference,
-            },
+            velocity: VelocityEstimatorConfig { filter: VelocityFilter::Difference },
         },
     };
     let samples = reference(
@@ -130,16 +126,18 @@ pub fn simulate<'py>(
         reference_acceleration.as_ref(),
     )?;
     let path = Tabulated::new(actuator.period.seconds(), &samples).map_err(from_config)?;
-    // Each law runs its own monomorphic loop.
+    // Each law runs its own monomorphic loop, built for the loop's period.
+    let period = actuator.period;
     let record = if let Ok(pid) = controller.cast::<PyPid>() {
-        match pid.borrow().law {
+        match pid.borrow().law_for(period)? {
             Law::Plain(pid) => run(py, pid, &axis, &sensing, &path)?,
             Law::Reversed(pid) => run(py, pid, &axis, &sensing, &path)?,
         }
     } else if let Ok(law) = controller.cast::<PySlotineLi>() {
-        run(py, law.borrow().0, &axis, &sensing, &path)?
+        let config = *law.borrow().0.config();
+        run(py, SlotineLi::new(config, period).map_err(from_config)?, &axis, &sensing, &path)?
     } else if let Ok(law) = controller.cast::<PyCompensated>() {
-        run(py, law.borrow().law, &axis, &sensing, &path)?
+        run(py, law.borrow().law_for(py, period)?, &axis, &sensing, &path)?
     } else {
         return Err(PyTypeError::new_err(
             "controller must be a Pid, ReversedPid, SlotineLi or Compensated",

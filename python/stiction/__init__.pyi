@@ -146,22 +146,26 @@ def pid_config(kp: float, ki: float, kd: float) -> dict[str, Any]:
 
 @disjoint_base
 class Pid:
-    """The conventional PID, from a PID configuration (see `pid_config`); the base of
-    `ReversedPid`."""
+    """The conventional PID, from a PID configuration (see `pid_config`), built for the period
+    `period_s` (s) it is stepped at; the base of `ReversedPid`."""
 
-    def __new__(cls, config: Config | None = None, **kwargs: Any) -> Self: ...
+    def __new__(
+        cls, config: Config | None = None, *, period_s: float, **kwargs: Any
+    ) -> Self: ...
     def to_dict(self) -> dict[str, Any]: ...
+    @property
+    def period_s(self) -> float:
+        """The period it is built for (s)."""
     def step(
         self,
         reference_position: float,
         reference_velocity: float,
         position: float,
         velocity: float,
-        period: float,
         reference_acceleration: float = 0.0,
     ) -> dict[str, float]:
-        """One period: references (m, m/s, m/s²), measurement (m, m/s), period (s); the
-        command and its terms (A)."""
+        """One period: references (m, m/s, m/s²), measurement (m, m/s); the command and its
+        terms (A)."""
     @property
     def integral(self) -> float:
         """The integrator's state (A)."""
@@ -177,6 +181,8 @@ class ReversedPid(Pid):
         config: Config,
         velocity: Literal["command", "measured"] = "command",
         hysteresis_m_s: float = 0.0,
+        *,
+        period_s: float,
     ) -> Self: ...
     def to_dict(self) -> dict[str, Any]:
         """`config`, `velocity`, `hysteresis_m_s`: `ReversedPid(**d)` rebuilds it."""
@@ -186,17 +192,22 @@ class SlotineLi:
     """The Slotine-Li adaptive friction compensation (Eqs. 2 and 8), from its configuration
     (`mass_a_s2_per_m`, `kd_a_s_per_m`, `lambda_per_s`, `gamma_a_per_m`, `initial_estimate_a`,
     `velocity`, `hysteresis_m_s`, optional `sign`, `projection_a`, `leakage_per_s`,
-    `dead_zone_m_s`, `output_limits_a`; see `design(...)["slotine_li"]`)."""
+    `dead_zone_m_s`, `output_limits_a`; see `design(...)["slotine_li"]`), built for the period
+    `period_s` (s)."""
 
-    def __new__(cls, config: Config | None = None, **kwargs: Any) -> Self: ...
+    def __new__(
+        cls, config: Config | None = None, *, period_s: float, **kwargs: Any
+    ) -> Self: ...
     def to_dict(self) -> dict[str, Any]: ...
+    @property
+    def period_s(self) -> float:
+        """The period it is built for (s)."""
     def step(
         self,
         reference_position: float,
         reference_velocity: float,
         position: float,
         velocity: float,
-        period: float,
         reference_acceleration: float = 0.0,
     ) -> dict[str, float]:
         """As `Pid.step`; the friction estimate times the sign is `integral`, the inertia
@@ -237,8 +248,8 @@ Compensator = FrictionFeedforward | DisturbanceObserver | LuGreObserver | Dither
 @final
 class Compensated:
     """A `Pid` or `ReversedPid` plus a compensator, their sum clamped to `output_limits_a`
-    (`{"min": A, "max": A}`, by default the controller's output limits); the compensation is
-    reported in the `feedforward` term."""
+    (`{"min": A, "max": A}`, by default the controller's output limits), the compensator built
+    for the controller's period; the compensation is reported in the `feedforward` term."""
 
     def __new__(
         cls,
@@ -248,13 +259,15 @@ class Compensated:
     ) -> Self: ...
     def to_dict(self) -> dict[str, Any]:
         """`controller`, `compensator` (their dicts) and `output_limits_a`."""
+    @property
+    def period_s(self) -> float:
+        """The period it is built for, its controller's (s)."""
     def step(
         self,
         reference_position: float,
         reference_velocity: float,
         position: float,
         velocity: float,
-        period: float,
         reference_acceleration: float = 0.0,
     ) -> dict[str, float]:
         """As `Pid.step`."""

@@ -44,30 +44,38 @@ from ._native import (
 ACTUATOR = paper_actuator()
 
 # The single-axis methods, by their names in the method comparison: each builds its controller
-# from a `method_design` dict, as Rust's `MethodDesign::build` does.
+# from a `method_design` dict for a period (s), as Rust's `MethodDesign::build` does.
 METHODS = {
-    "pid": lambda d: Pid(d["pid"]),
-    "reversed-integral": lambda d: ReversedPid(
-        d["pid"], velocity="command", hysteresis_m_s=d["reversal_hysteresis_m_s"]
+    "pid": lambda d, period_s: Pid(d["pid"], period_s=period_s),
+    "reversed-integral": lambda d, period_s: ReversedPid(
+        d["pid"],
+        velocity="command",
+        hysteresis_m_s=d["reversal_hysteresis_m_s"],
+        period_s=period_s,
     ),
-    "slotine-li": lambda d: SlotineLi(d["slotine_li"]),
-    "friction-feedforward": lambda d: Compensated(
-        Pid(d["pid"]), FrictionFeedforward(d["feedforward"])
+    "slotine-li": lambda d, period_s: SlotineLi(d["slotine_li"], period_s=period_s),
+    "friction-feedforward": lambda d, period_s: Compensated(
+        Pid(d["pid"], period_s=period_s), FrictionFeedforward(d["feedforward"])
     ),
-    "disturbance-observer": lambda d: Compensated(
-        Pid(d["pid"]), DisturbanceObserver(d["observer"])
+    "disturbance-observer": lambda d, period_s: Compensated(
+        Pid(d["pid"], period_s=period_s), DisturbanceObserver(d["observer"])
     ),
-    "lu-gre-observer": lambda d: Compensated(Pid(d["pid"]), LuGreObserver(d["lugre"])),
-    "dither": lambda d: Compensated(Pid(d["pid"]), Dither(d["dither"])),
+    "lu-gre-observer": lambda d, period_s: Compensated(
+        Pid(d["pid"], period_s=period_s), LuGreObserver(d["lugre"])
+    ),
+    "dither": lambda d, period_s: Compensated(
+        Pid(d["pid"], period_s=period_s), Dither(d["dither"])
+    ),
 }
 
 
 def controller(method, actuator, bandwidth_rad_s, friction):
     """The controller of `method` (a key of `METHODS`) for the axis `actuator`, designed by the
     method comparison's rules (`method_design`) at `bandwidth_rad_s` (rad/s) within the
-    actuator's current limit, nominally for `friction`."""
+    actuator's current limit, nominally for `friction`, built for the actuator's period."""
     limit = actuator.get("current_limit_a", math.inf)
-    return METHODS[method](method_design(actuator, bandwidth_rad_s, limit, friction))
+    design = method_design(actuator, bandwidth_rad_s, limit, friction)
+    return METHODS[method](design, actuator["period_s"])
 
 
 def case(coulomb_n, bandwidth_hz, method, actuator=ACTUATOR, duration_s=2.0):

@@ -8,8 +8,8 @@ from . import Controller, Friction
 ACTUATOR: dict[str, Any]
 """The paper's voice coil, `paper_actuator()`: 0.044 kg, 0.8 N/A, 3 A, 1 kHz, 10 sub-steps."""
 
-METHODS: dict[str, Callable[[Mapping[str, Any]], Controller]]
-"""The single-axis methods by name, each from a `method_design` dict."""
+METHODS: dict[str, Callable[[Mapping[str, Any], float], Controller]]
+"""The single-axis methods by name, each from a `method_design` dict and a period (s)."""
 
 def controller(
     method: str, actuator: Mapping[str, Any], bandwidth_rad_s: float, friction: Friction

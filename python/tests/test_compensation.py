@@ -35,8 +35,8 @@ def slotine_li_config(mass, kd, lambda_, gamma):
 
 def test_slotine_li_adapts_as_in_the_rust_example():
     # The `SlotineLi` doc example: 10 um behind a forward move, the estimate grows.
-    law = stiction.SlotineLi(slotine_li_config(0.055, 25.0, 100.0, 500.0))
-    out = law.step(1e-5, 1e-3, 0.0, 1e-3, 1e-3)
+    law = stiction.SlotineLi(slotine_li_config(0.055, 25.0, 100.0, 500.0), period_s=1e-3)
+    out = law.step(1e-5, 1e-3, 0.0, 1e-3)
     assert law.estimate > 0.0
     assert out["integral"] == law.estimate
     # phi = e' + lambda e = 1e-3 m/s, so one backward-Euler step of Eq. 8 gives
@@ -62,9 +62,9 @@ def test_friction_feedforward_as_in_the_rust_example():
         velocity="command",
         sign="hard",
     )
-    pid = stiction.Pid(stiction.pid_config(2600.0, 1.1e5, 20.7))
+    pid = stiction.Pid(stiction.pid_config(2600.0, 1.1e5, 20.7), period_s=1e-3)
     law = stiction.Compensated(pid, feedforward, {"min": -3.0, "max": 3.0})
-    out = law.step(0.0, 1e-3, 0.0, 1e-3, 1e-3)
+    out = law.step(0.0, 1e-3, 0.0, 1e-3)
     assert out["command"] == 0.5
     assert out["feedforward"] == 0.5
     assert law.compensation == 0.5
@@ -73,10 +73,10 @@ def test_friction_feedforward_as_in_the_rust_example():
 def test_dither_as_in_the_rust_example():
     # 0.5 A at 250 Hz sampled at 1 kHz: 0, 0.5, 0, -0.5 (sin of multiples of pi/2, to 1e-12).
     law = stiction.Compensated(
-        stiction.Pid(stiction.pid_config(0.0, 0.0, 0.0)),
+        stiction.Pid(stiction.pid_config(0.0, 0.0, 0.0), period_s=1e-3),
         stiction.Dither(amplitude_a=0.5, frequency_hz=250.0, phase_rad=0.0),
     )
-    commands = [law.step(0.0, 0.0, 0.0, 0.0, 1e-3)["command"] for _ in range(4)]
+    commands = [law.step(0.0, 0.0, 0.0, 0.0)["command"] for _ in range(4)]
     np.testing.assert_allclose(commands, [0.0, 0.5, 0.0, -0.5], atol=1e-12)
 
 
@@ -95,7 +95,6 @@ def test_stepping_equals_the_simulation(method, stribeck):
             record["reference_velocity_m_s"][k],
             record["measured_m"][k],
             record["velocity_estimate_m_s"][k],
-            1e-3,
         )
         # The same Rust law on the same inputs: bit for bit.
         assert out["command"] == record["command_a"][k], k
@@ -120,15 +119,15 @@ def test_every_method_tracks_the_sine(method, stribeck):
 @pytest.mark.parametrize("method", sorted(METHODS))
 def test_every_method_pickles_and_restarts(method, stribeck):
     law = controller(method, LIMITED, 2.0 * math.pi * 20.0, stribeck)
-    first = law.step(1e-4, 1e-3, 0.0, 0.0, 1e-3)
-    law.step(2e-4, 1e-3, 0.0, 0.0, 1e-3)
+    first = law.step(1e-4, 1e-3, 0.0, 0.0)
+    law.step(2e-4, 1e-3, 0.0, 0.0)
     copy = pickle.loads(pickle.dumps(law))
     assert type(copy) is type(law)
     assert copy.to_dict() == law.to_dict()
     # The copy is fresh: its first step is the original's first.
-    assert copy.step(1e-4, 1e-3, 0.0, 0.0, 1e-3) == first
+    assert copy.step(1e-4, 1e-3, 0.0, 0.0) == first
     law.reset()
-    assert law.step(1e-4, 1e-3, 0.0, 0.0, 1e-3) == first
+    assert law.step(1e-4, 1e-3, 0.0, 0.0) == first
 
 
 def test_compensators_rebuild_from_their_dicts(stribeck):
@@ -143,13 +142,13 @@ def test_compensators_rebuild_from_their_dicts(stribeck):
         assert compensator.to_dict() == design[key]
         assert cls(**compensator.to_dict()) == compensator
         assert pickle.loads(pickle.dumps(compensator)) == compensator
-    law = stiction.SlotineLi(design["slotine_li"])
-    assert stiction.SlotineLi(**law.to_dict()).to_dict() == design["slotine_li"]
+    law = stiction.SlotineLi(design["slotine_li"], period_s=1e-3)
+    assert stiction.SlotineLi(**law.to_dict(), period_s=1e-3).to_dict() == design["slotine_li"]
 
 
 def test_the_compensated_limits_default_to_the_pid_s(stribeck):
     design = stiction.method_design(LIMITED, 2.0 * math.pi * 20.0, 3.0, stribeck)
-    law = stiction.Compensated(stiction.Pid(design["pid"]), stiction.Dither(design["dither"]))
+    law = stiction.Compensated(stiction.Pid(design["pid"], period_s=1e-3), stiction.Dither(design["dither"]))
     assert law.to_dict()["output_limits_a"] == {"min": -3.0, "max": 3.0}
     assert law.to_dict()["controller"] == design["pid"]
 
@@ -160,7 +159,7 @@ def test_a_bad_compensator_parameter_names_it(stribeck):
         stiction.DisturbanceObserver({**design["observer"], "bandwidth_rad_s": -1.0})
     assert raised.value.parameter == "bandwidth"
     with pytest.raises(stiction.ConfigError) as raised:
-        stiction.SlotineLi({**design["slotine_li"], "lambda_per_s": math.nan})
+        stiction.SlotineLi({**design["slotine_li"], "lambda_per_s": math.nan}, period_s=1e-3)
     assert raised.value.parameter == "lambda"
     with pytest.raises(TypeError, match="missing field"):
         stiction.Dither(amplitude_a=0.5)
@@ -169,14 +168,14 @@ def test_a_bad_compensator_parameter_names_it(stribeck):
 def test_wrong_parts_are_type_errors(stribeck):
     design = stiction.method_design(LIMITED, 2.0 * math.pi * 20.0, 3.0, stribeck)
     with pytest.raises(TypeError, match="compensator"):
-        stiction.Compensated(stiction.Pid(design["pid"]), stribeck)
+        stiction.Compensated(stiction.Pid(design["pid"], period_s=1e-3), stribeck)
     with pytest.raises(TypeError, match="controller"):
         stiction.Compensated(
-            stiction.SlotineLi(design["slotine_li"]), stiction.Dither(design["dither"])
+            stiction.SlotineLi(design["slotine_li"], period_s=1e-3), stiction.Dither(design["dither"])
         )
     with pytest.raises(stiction.ConfigError):
         stiction.Compensated(
-            stiction.Pid(design["pid"]),
+            stiction.Pid(design["pid"], period_s=1e-3),
             stiction.Dither(design["dither"]),
             {"min": 1.0, "max": -1.0},
         )
@@ -184,19 +183,19 @@ def test_wrong_parts_are_type_errors(stribeck):
 
 @pytest.mark.parametrize("period", [0.0, -1e-3, math.nan])
 def test_a_bad_period_is_a_config_error(period, stribeck):
+    design = stiction.method_design(LIMITED, 2.0 * math.pi * 20.0, 3.0, stribeck)
     for method in ("slotine-li", "dither"):
-        law = controller(method, LIMITED, 2.0 * math.pi * 20.0, stribeck)
         with pytest.raises(stiction.ConfigError) as raised:
-            law.step(0.0, 0.0, 0.0, 0.0, period)
-        assert raised.value.parameter == "period"
+            METHODS[method](design, period)
+        assert raised.value.parameter == "period_s"
 
 
 def test_a_non_finite_sample_does_not_poison_the_state(stribeck):
     for method in sorted(METHODS):
         law = controller(method, LIMITED, 2.0 * math.pi * 20.0, stribeck)
-        law.step(1e-4, 1e-3, 0.0, 0.0, 1e-3)
-        law.step(1e-4, 1e-3, math.nan, 0.0, 1e-3)
-        assert math.isfinite(law.step(1e-4, 1e-3, 0.0, 0.0, 1e-3)["command"]), method
+        law.step(1e-4, 1e-3, 0.0, 0.0)
+        law.step(1e-4, 1e-3, math.nan, 0.0)
+        assert math.isfinite(law.step(1e-4, 1e-3, 0.0, 0.0)["command"]), method
 
 
 def test_design_gives_the_pole_placement_gains():

@@ -50,7 +50,10 @@ def test_a_case_runs_the_rust_loop_of_its_design():
     actuator, friction = stiction.paper_actuator(), stiction.Stribeck.paper(0.4)
     design = stiction.method_design(actuator, 2.0 * math.pi * 20.0, 3.0, friction)
     controller = stiction.ReversedPid(
-        design["pid"], velocity="command", hysteresis_m_s=design["reversal_hysteresis_m_s"]
+        design["pid"],
+        velocity="command",
+        hysteresis_m_s=design["reversal_hysteresis_m_s"],
+        period_s=1e-3,
     )
     t = np.arange(2001) * 1e-3
     w = 2.0 * math.pi

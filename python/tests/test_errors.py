@@ -100,7 +100,7 @@ def test_numpy_scalars_are_accepted(actuator_config):
     assert model.to_dict() == {"coulomb_n": 0.4, "viscous_n_s_per_m": 0.0}
     # An integer field (`substeps`) from a numpy integer.
     config = {**actuator_config, "substeps": np.int64(3)}
-    record = stiction.simulate(stiction.Pid(stiction.pid_config(1.0, 0.0, 0.0)), model, config, [0.0])
+    record = stiction.simulate(stiction.Pid(stiction.pid_config(1.0, 0.0, 0.0), period_s=1e-3), model, config, [0.0])
     assert record["time_s"].shape == (1,)
 
 

@@ -57,10 +57,10 @@ def sum_of_sines_log():
     pid = stiction.design(PAPER_ACTUATOR, 2.0 * math.pi * 20.0, 3.0)["pid"]
     sensing = {
         "position": {"resolution_m": 0.0, "noise_std_m": 0.0, "delayed": False, "seed": 0},
-        "velocity": {"period_s": 1e-3, "filter": {"first-order": {"time_constant_s": 1e-3}}},
+        "velocity": {"filter": {"first-order": {"time_constant_s": 1e-3}}},
     }
     record = stiction.simulate(
-        stiction.Pid(pid),
+        stiction.Pid(pid, period_s=1e-3),
         stiction.Stribeck(TRUTH),
         PAPER_ACTUATOR,
         reference["position"],

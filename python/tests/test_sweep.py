@@ -26,7 +26,7 @@ def cases():
         stiction.Coulomb(coulomb_n=level, viscous_n_s_per_m=0.16) for level in (0.2, 0.4)
     ]
     controllers = [
-        kind(stiction.pid_config(kp, 50.0 * kp, kp / 200.0))
+        kind(stiction.pid_config(kp, 50.0 * kp, kp / 200.0), period_s=1e-3)
         for kind in (stiction.Pid, stiction.ReversedPid)
         for kp in (2000.0, 3000.0)
     ]

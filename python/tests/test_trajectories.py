@@ -153,7 +153,7 @@ def test_a_profile_drives_the_simulation():
     }
     design = stiction.design(actuator, 2.0 * math.pi * 20.0)
     record = stiction.simulate(
-        stiction.ReversedPid(design["pid"]),
+        stiction.ReversedPid(design["pid"], period_s=1e-3),
         stiction.Coulomb(coulomb_n=0.2, viscous_n_s_per_m=0.0),
         actuator,
         reference["position"],

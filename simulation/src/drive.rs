@@ -1,9 +1,7 @@
 //! One servo axis in simulation: its controller, its actuator, and the sensors it reads.
 
 use crate::Error;
-use stiction_controllers::{
-    ConfigError, Controller, ErrorKind, Measurement, Output, Period, Reference,
-};
+use stiction_controllers::{Controller, Measurement, Output, Period, Reference};
 use stiction_plants::{
     Actuator, FrictionModel, PositionSensor, PositionSensorConfig, State, VelocityEstimator,
     VelocityEstimatorConfig,
@@ -14,7 +12,7 @@ use stiction_plants::{
 pub struct SensingConfig {
     /// The position sensor (resolution, noise, delay, seed).
     pub position: PositionSensorConfig<f64>,
-    /// The velocity estimate from successive readings.
+    /// The velocity estimate from successive readings (built for the drive's period).
     pub velocity: VelocityEstimatorConfig<f64>,
 }
 
@@ -38,22 +36,18 @@ pub(crate) struct JointSensing {
 }
 
 impl JointSensing {
-    /// The sensing of a joint sampled every `period`, at rest at `position` (m).
+    /// The sensing of a joint sampled every `period` (the velocity estimate built for it), at
+    /// rest at `position` (m).
     ///
     /// # Errors
-    /// An invalid sensor configuration, or a velocity estimate whose sample period is not
-    /// `period` (a [`ConfigError`] naming `period`).
+    /// An invalid sensor or velocity estimate configuration.
     pub(crate) fn new(
         sensing: &SensingConfig,
         period: Period<f64>,
         position: f64,
     ) -> Result<Self, Error> {
-        if sensing.velocity.period != period.seconds() {
-            let other = "control_period";
-            return Err(ConfigError::new("period", ErrorKind::Mismatch { other }).into());
-        }
-        let mut joint =
-            Self { sensor: sensing.position.build()?, velocity: sensing.velocity.build()? };
+        let velocity = VelocityEstimator::new(sensing.velocity, period)?;
+        let mut joint = Self { sensor: sensing.position.build()?, velocity };
         // Prime the velocity estimate so that the first difference starts from rest here.
         let first = joint.sensor.measure(position);
         joint.velocity.update(first);
@@ -75,22 +69,21 @@ impl JointSensing {
 pub struct Servo<C> {
     controller: C,
     sensing: JointSensing,
-    period: Period<f64>,
 }
 
 impl<C: Controller<f64>> Servo<C> {
-    /// A servo running every `period`, its joint at rest at `position` (m).
+    /// A servo running every `period` (the controller built for it, the velocity estimate built
+    /// here for it), its joint at rest at `position` (m).
     ///
     /// # Errors
-    /// An invalid sensor configuration, or a velocity estimate whose sample period is not
-    /// `period` (a [`ConfigError`] naming `period`).
+    /// An invalid sensor or velocity estimate configuration.
     pub fn new(
         controller: C,
         sensing: &SensingConfig,
         period: Period<f64>,
         position: f64,
     ) -> Result<Self, Error> {
-        Ok(Self { controller, sensing: JointSensing::new(sensing, period, position)?, period })
+        Ok(Self { controller, sensing: JointSensing::new(sensing, period, position)? })
     }
 
     /// Measures the joint at its true `position` (m) and runs the controller: what it measured
@@ -106,7 +99,7 @@ impl<C: Controller<f64>> Servo<C> {
         reference: &Reference<f64>,
     ) -> (Measurement<f64>, Output<f64>) {
         let measurement = self.sensing.measure(position);
-        (measurement, self.controller.step(reference, &measurement, self.period))
+        (measurement, self.controller.step(reference, &measurement))
     }
 
     /// The controller.
@@ -123,11 +116,11 @@ pub struct Drive<C, F> {
 }
 
 impl<C: Controller<f64>, F: FrictionModel<f64>> Drive<C, F> {
-    /// A drive whose actuator starts at rest at `position` (m).
+    /// A drive whose actuator starts at rest at `position` (m), sampled at the actuator's period
+    /// (the controller built for it, the velocity estimate built here for it).
     ///
     /// # Errors
-    /// An invalid sensor configuration, or a velocity estimate whose sample period is not the
-    /// actuator's control period (a [`ConfigError`] naming `period`).
+    /// An invalid sensor or velocity estimate configuration.
     pub fn new(
         controller: C,
         mut actuator: Actuator<f64, F>,

@@ -27,7 +27,6 @@ use crate::Error;
 pub struct JointSpaceServo<R, const P: usize> {
     law: MultiAxisSlotineLi<f64, R, 6, P>,
     sensing: [JointSensing; 6],
-    period: Period<f64>,
     force_constants: Joints<f64>,
     limits: Limits<f64>,
 }
@@ -37,9 +36,8 @@ impl<R: Regressor<f64, 6, P>, const P: usize> JointSpaceServo<R, P> {
     /// at `start` (m), with the joints' `force_constants` (N/A) and the current `limits` (A).
     ///
     /// # Errors
-    /// An invalid sensor configuration, a velocity estimate whose sample period is not
-    /// `period` (a [`ConfigError`](stiction_plants::ConfigError) naming `period`), or a force
-    /// constant that is not positive and finite (naming `force_constant`).
+    /// An invalid sensor or velocity estimate configuration, or a force constant that is not
+    /// positive and finite (naming `force_constant`).
     pub fn new(
         law: MultiAxisSlotineLi<f64, R, 6, P>,
         sensing: &[SensingConfig; 6],
@@ -51,7 +49,7 @@ impl<R: Regressor<f64, 6, P>, const P: usize> JointSpaceServo<R, P> {
             stiction_core::validate::finite("force_constant", positive("force_constant", k)?)?;
         }
         let sensing = super::host::try_array(|j| JointSensing::new(&sensing[j], period, start[j]))?;
-        Ok(Self { law, sensing, period, force_constants: Joints::from(force_constants), limits })
+        Ok(Self { law, sensing, force_constants: Joints::from(force_constants), limits })
     }
 
     /// The law.
@@ -76,7 +74,7 @@ impl<R: Regressor<f64, 6, P>, const P: usize> JointControl for JointSpaceServo<R
             velocity: sample.velocity,
             acceleration: sample.acceleration,
         };
-        let out = self.law.step(&reference, &measurement, self.period);
+        let out = self.law.step(&reference, &measurement);
         let c = self.law.config();
         let error = reference.position - measurement.position;
         core::array::from_fn(|j| {

@@ -47,10 +47,8 @@ impl AxisSimulation {
     #[must_use]
     pub fn paper(friction: Friction<f64>, sensor: PositionSensorConfig<f64>) -> Self {
         let actuator = ActuatorConfig::paper();
-        let velocity = VelocityEstimatorConfig {
-            period: actuator.period.seconds(),
-            filter: VelocityFilter::FirstOrder { time_constant: 1e-3 },
-        };
+        let velocity =
+            VelocityEstimatorConfig { filter: VelocityFilter::FirstOrder { time_constant: 1e-3 } };
         Self {
             axis: Axis { actuator, friction },
             sensing: SensingConfig { position: sensor, velocity },
@@ -90,7 +88,6 @@ impl AxisSimulation {
         let period = Period::new(STIFF_PERIOD)?;
         let actuator = ActuatorConfig { period, substeps: STIFF_SUBSTEPS, ..actuator };
         let velocity = VelocityEstimatorConfig {
-            period: STIFF_PERIOD,
             filter: VelocityFilter::FirstOrder { time_constant: STIFF_PERIOD },
         };
         let design = PolePlacement::of(&actuator, STIFF_BANDWIDTH)?;
@@ -114,7 +111,7 @@ impl AxisSimulation {
         path: &impl Trajectory<Scalar = f64, Point = f64>,
         duration: f64,
     ) -> Result<MeasuredLog, Error> {
-        self.run(Pid::new(self.pid)?, path, duration)
+        self.run(Pid::new(self.pid, self.axis.actuator.period)?, path, duration)
     }
 
     /// The axis running `experiment` under the PID, the PID's command replaced by the ramp's
@@ -130,7 +127,8 @@ impl AxisSimulation {
     /// # Errors
     /// As [`record`](Self::record).
     pub fn record_experiment(&self, experiment: &Experiment) -> Result<MeasuredLog, Error> {
-        let controller = RampOverride::new(Pid::new(self.pid)?, experiment);
+        let period = self.axis.actuator.period;
+        let controller = RampOverride::new(Pid::new(self.pid, period)?, experiment, period);
         self.run(controller, experiment, experiment.duration())
     }
 
@@ -156,10 +154,12 @@ impl AxisSimulation {
 /// A controller that plays the experiment's open-loop ramps in place of `inner`'s command and
 /// hands back to `inner` (reset, so that it starts from the axis where it is rather than from
 /// state it gathered before the ramp) once the axis has moved `breakaway_travel` or the ramp has
-/// ended. It counts its own steps to know the time: step `k` is at `k h`, as in the drive's loop.
+/// ended. It counts its own steps to know the time: step `k` is at `k h`, as in the drive's loop,
+/// for the period `h` it is built for.
 struct RampOverride<'a, C> {
     inner: C,
     experiment: &'a Experiment,
+    period: Period<f64>,
     step: u64,
     /// The ramp under way.
     ramp: Option<Ramp>,
@@ -177,8 +177,8 @@ struct Ramp {
 }
 
 impl<'a, C: Controller<f64>> RampOverride<'a, C> {
-    fn new(inner: C, experiment: &'a Experiment) -> Self {
-        Self { inner, experiment, step: 0, ramp: None }
+    fn new(inner: C, experiment: &'a Experiment, period: Period<f64>) -> Self {
+        Self { inner, experiment, period, step: 0, ramp: None }
     }
 
     /// Whether the loop is open: a ramp under way and the axis not yet broken away.
@@ -201,13 +201,8 @@ impl<'a, C: Controller<f64>> RampOverride<'a, C> {
 }
 
 impl<C: Controller<f64>> Controller<f64> for RampOverride<'_, C> {
-    fn step(
-        &mut self,
-        reference: &Reference<f64>,
-        measurement: &Measurement<f64>,
-        period: Period<f64>,
-    ) -> Output<f64> {
-        let t = self.step as f64 * period.seconds();
+    fn step(&mut self, reference: &Reference<f64>, measurement: &Measurement<f64>) -> Output<f64> {
+        let t = self.step as f64 * self.period.seconds();
         self.step += 1;
         let was_open = self.open();
         self.ramp = self.ramp_at(t, measurement.position);
@@ -219,7 +214,7 @@ impl<C: Controller<f64>> Controller<f64> for RampOverride<'_, C> {
         if was_open {
             self.inner.reset();
         }
-        self.inner.step(reference, measurement, period)
+        self.inner.step(reference, measurement)
     }
 
     fn reset(&mut self) {

@@ -6,7 +6,7 @@
 //! PID with the same gains; the radial error of the measured plate centre is compared.
 
 use nalgebra::Vector3;
-use stiction_controllers::{Controller, Gains, Pid, PidConfig};
+use stiction_controllers::{Controller, Gains, Period, Pid, PidConfig};
 use stiction_kinematics::{ParallelMechanism, ThreePrps, ThreePrpsParams};
 use stiction_plants::{
     PositionSensorConfig, StribeckConfig, VelocityEstimatorConfig, VelocityFilter,
@@ -174,12 +174,12 @@ impl CircleScenario {
                 self.simulate_manipulator(mechanism, path, duration, design)?
             }
             Method::Pid => {
-                self.simulate_path(mechanism, path, duration, || Ok(Pid::new(design.pid)?))?
+                self.simulate_path(mechanism, path, duration, |h| Ok(Pid::new(design.pid, h)?))?
             }
             Method::ReversedIntegral => {
-                self.simulate_path(mechanism, path, duration, || design.reversed())?
+                self.simulate_path(mechanism, path, duration, |h| design.reversed(h))?
             }
-            _ => self.simulate_path(mechanism, path, duration, || design.build(method))?,
+            _ => self.simulate_path(mechanism, path, duration, |h| design.build(method, h))?,
         };
         Ok(CircleRun::new(method, self, record))
     }
@@ -232,14 +232,14 @@ impl CircleScenario {
     }
 
     /// Runs the six-joint loop along `path` for `duration` (s), each joint under a fresh
-    /// `controller()`, with this scenario's plant (six axes, or the
-    /// [`coupled_plant`](Self::coupled_plant)) and sensing.
+    /// `controller(period)` built for the loop's control period, with this scenario's plant (six
+    /// axes, or the [`coupled_plant`](Self::coupled_plant)) and sensing.
     pub(crate) fn simulate_path<C, P>(
         &self,
         mechanism: ThreePrps<f64>,
         path: P,
         duration: f64,
-        mut controller: impl FnMut() -> Result<C, Error>,
+        mut controller: impl FnMut(Period<f64>) -> Result<C, Error>,
     ) -> Result<Record, Error>
     where
         C: Controller<f64>,
@@ -251,14 +251,19 @@ impl CircleScenario {
             let period = self.axis.actuator.period;
             let mut coupled =
                 CoupledLoop::new(mechanism, path, self.rates(), plant, |joint, start| {
-                    Servo::new(controller()?, &self.sensing(joint), period, start)
+                    Servo::new(controller(period)?, &self.sensing(joint), period, start)
                         .map_err(Error::from)
                 })?;
             return Ok(coupled.run_recording(duration, self.recording)?);
         }
         let mut closed_loop = ClosedLoop::new(mechanism, path, self.rates(), |joint, start| {
-            Drive::new(controller()?, self.axis.build()?, &self.sensing(joint), start)
-                .map_err(Error::from)
+            Drive::new(
+                controller(self.axis.actuator.period)?,
+                self.axis.build()?,
+                &self.sensing(joint),
+                start,
+            )
+            .map_err(Error::from)
         })?;
         Ok(closed_loop.run_recording(duration, self.recording)?)
     }
@@ -276,7 +281,6 @@ impl CircleScenario {
                 ..self.sensor
             },
             velocity: VelocityEstimatorConfig {
-                period: self.axis.actuator.period.seconds(),
                 filter: VelocityFilter::FirstOrder { time_constant: self.velocity_filter },
             },
         }

@@ -429,6 +429,6 @@ where
     if method == Method::ManipulatorSlotineLi {
         scenario.simulate_manipulator(mechanism, path, duration, design)
     } else {
-        scenario.simulate_path(mechanism, path, duration, || design.build(method))
+        scenario.simulate_path(mechanism, path, duration, |h| design.build(method, h))
     }
 }

@@ -81,7 +81,7 @@ impl CircleScenario {
         }
         let plant = self.coupled_plant(&mechanism)?;
         let actuator = self.axis.actuator;
-        let law = design.manipulator(plant.body(), actuator.force_constant)?;
+        let law = design.manipulator(plant.body(), actuator.force_constant, actuator.period)?;
         let sensing = core::array::from_fn(|joint| self.sensing(joint));
         let drive = ([actuator.force_constant; 6], design.slotine_li.output_limits);
         let mut coupled =

@@ -75,13 +75,16 @@ impl EstimateScenario {
         let sensing = SensingConfig {
             position,
             velocity: VelocityEstimatorConfig {
-                period: actuator.period.seconds(),
                 filter: VelocityFilter::FirstOrder { time_constant: 1e-3 },
             },
         };
         let start = sine.sample(0.0).position;
-        let mut drive =
-            Drive::new(Pid::new(config)?, Actuator::new(actuator, friction)?, &sensing, start)?;
+        let mut drive = Drive::new(
+            Pid::new(config, actuator.period)?,
+            Actuator::new(actuator, friction)?,
+            &sensing,
+            start,
+        )?;
         let ticks = (self.duration / actuator.period.seconds()).round() as usize;
         let mut run = EstimateRun { coulomb: self.coulomb, ..EstimateRun::default() };
         for k in 0..ticks {

@@ -24,7 +24,7 @@ use serde::Serialize;
 use stiction_controllers::{
     AnyLaw, Compensated, DisturbanceObserver, DisturbanceObserverConfig, Dither, DitherConfig,
     FeedforwardConfig, FrictionFeedforward, LuGreObserver, LuGreObserverConfig, MultiAxisConfig,
-    MultiAxisSlotineLi, Pid, PidConfig, ReversedPid, SignShape, SlotineLi, SlotineLiConfig,
+    MultiAxisSlotineLi, Period, Pid, PidConfig, ReversedPid, SignShape, SlotineLi, SlotineLiConfig,
     VelocitySource,
 };
 
@@ -167,45 +167,45 @@ impl MethodDesign {
         }
     }
 
-    /// One joint's controller for `method`.
+    /// One joint's controller for `method`, sampled every `period`.
     ///
     /// # Errors
     /// An invalid parameter of the design; [`Error::Scenario`] for
     /// [`Method::ManipulatorSlotineLi`], which is no one joint's controller (see
     /// [`manipulator`](Self::manipulator)).
-    pub fn build(&self, method: Method) -> Result<AnyLaw<f64>, Error> {
-        let pid = || Pid::new(self.pid);
+    pub fn build(&self, method: Method, period: Period<f64>) -> Result<AnyLaw<f64>, Error> {
+        let pid = || Pid::new(self.pid, period);
         let compensated =
             |compensator| Ok(Compensated::new(pid()?, compensator, self.pid.output_limits).into());
         match method {
             Method::Pid => Ok(pid()?.into()),
-            Method::ReversedIntegral => Ok(self.reversed()?.into()),
-            Method::SlotineLi => Ok(SlotineLi::new(self.slotine_li)?.into()),
+            Method::ReversedIntegral => Ok(self.reversed(period)?.into()),
+            Method::SlotineLi => Ok(SlotineLi::new(self.slotine_li, period)?.into()),
             Method::FrictionFeedforward => {
                 compensated(FrictionFeedforward::new(self.feedforward)?.into())
             }
             Method::DisturbanceObserver => {
-                compensated(DisturbanceObserver::new(self.observer)?.into())
+                compensated(DisturbanceObserver::new(self.observer, period)?.into())
             }
-            Method::LuGreObserver => compensated(LuGreObserver::new(self.lugre)?.into()),
-            Method::Dither => compensated(Dither::new(self.dither)?.into()),
+            Method::LuGreObserver => compensated(LuGreObserver::new(self.lugre, period)?.into()),
+            Method::Dither => compensated(Dither::new(self.dither, period)?.into()),
             Method::ManipulatorSlotineLi => Err(Error::Scenario(MANIPULATOR_ONLY_COUPLED)),
         }
     }
 
     /// [`Method::ReversedIntegral`]'s controller as its own type (for a loop that calls it
-    /// directly rather than through [`AnyLaw`]).
+    /// directly rather than through [`AnyLaw`]), sampled every `period`.
     ///
     /// # Errors
     /// An invalid PID configuration or hysteresis.
-    pub fn reversed(&self) -> Result<ReversedPid<f64>, Error> {
+    pub fn reversed(&self, period: Period<f64>) -> Result<ReversedPid<f64>, Error> {
         let velocity = VelocitySource::Command;
-        Ok(ReversedPid::reversed(self.pid, velocity, self.reversal_hysteresis)?)
+        Ok(ReversedPid::reversed(self.pid, velocity, self.reversal_hysteresis, period)?)
     }
 
     /// [`Method::ManipulatorSlotineLi`] for `body` with every joint's force constant
     /// `force_constant` (N/A): the one-axis [`slotine_li`](Self::slotine_li) law carried over
-    /// to the six joints of the rigid body.
+    /// to the six joints of the rigid body, sampled every `period`.
     ///
     /// As the one-axis law knows its axis's mass and adapts only its friction estimate, this
     /// one knows the body (its [`PrpsRegressor::parameters`] are the initial estimates, with
@@ -224,6 +224,7 @@ impl MethodDesign {
         &self,
         body: &PrpsBody,
         force_constant: f64,
+        period: Period<f64>,
     ) -> Result<MultiAxisSlotineLi<f64, PrpsRegressor, 6, PRPS_PARAMETERS>, Error> {
         let sl = self.slotine_li.validate()?;
         let sign = sl.sign.unwrap_or(SignShape::DeadBand { width: sl.hysteresis });
@@ -243,7 +244,7 @@ impl MethodDesign {
             config.lower[j] = sl.projection.min() * force_constant;
             config.upper[j] = sl.projection.max() * force_constant;
         }
-        Ok(MultiAxisSlotineLi::new(config, regressor)?)
+        Ok(MultiAxisSlotineLi::new(config, regressor, period)?)
     }
 }
 
@@ -289,8 +290,9 @@ mod tests {
         let pole = crate::tuning::paper_design();
         let lugre = FrictionKind::LuGre.build(0.4).unwrap();
         let design = MethodDesign::paper(&pole, 3.0, &lugre);
+        let h = Period::new(1e-3).unwrap();
         for method in Method::ALL {
-            let built = design.build(method).unwrap();
+            let built = design.build(method, h).unwrap();
             let kind = match built {
                 AnyLaw::Compensated(law) => law.compensator().name(),
                 law => law.name(),
@@ -309,7 +311,7 @@ mod tests {
         }
         let bad = MethodDesign { dither: DitherConfig::new(0.5, 0.0), ..design };
         assert!(
-            matches!(bad.build(Method::Dither), Err(Error::Config(e)) if e.parameter == "frequency")
+            matches!(bad.build(Method::Dither, h), Err(Error::Config(e)) if e.parameter == "frequency")
         );
     }
 }

@@ -320,7 +320,6 @@ impl Setup {
         SensingConfig {
             position: self.sensor,
             velocity: VelocityEstimatorConfig {
-                period: self.actuator.period.seconds(),
                 filter: VelocityFilter::FirstOrder {
                     time_constant: self.velocity_estimate.time_constant,
                 },

@@ -32,12 +32,16 @@ pub fn batch<T: Real>() -> Vec<(Reference<T>, Measurement<T>)> {
         .collect()
 }
 
+/// The period every bench's law is built for: [`H`].
+pub fn period<T: Real>() -> Period<T> {
+    Period::new(nalgebra::convert(H)).unwrap()
+}
+
 /// Steps `law` through `batch`; the summed commands keep the work observable.
 pub fn run<T: Real, C: Controller<T>>(law: &mut C, batch: &[(Reference<T>, Measurement<T>)]) -> T {
-    let period = Period::new(nalgebra::convert(H)).unwrap();
     let mut sum = T::zero();
     for (reference, measured) in batch {
-        sum += law.step(black_box(reference), black_box(measured), period).command;
+        sum += law.step(black_box(reference), black_box(measured)).command;
     }
     sum
 }

@@ -80,10 +80,9 @@ fn full_pid_config() -> PidConfig<f32> {
 #[inline(always)]
 fn run<C: Controller<f32>>(name: &str, law: &mut C, batch: &Batch) -> f32 {
     black_box(name);
-    let period = Period::new(H as f32).unwrap();
     let mut sum = 0.0;
     for (reference, measured) in batch {
-        sum += law.step(black_box(reference), black_box(measured), period).command;
+        sum += law.step(black_box(reference), black_box(measured)).command;
     }
     sum
 }
@@ -178,12 +177,13 @@ fn main() -> ! {
         hprintln!("{:<24} {:8.1} instructions per step ({} ticks)", name, per_step, ticks);
     };
 
+    let period = Period::new(H as f32).unwrap();
     let mut reversed =
-        ReversedPid::reversed(full_pid_config(), VelocitySource::Command, 0.0).unwrap();
+        ReversedPid::reversed(full_pid_config(), VelocitySource::Command, 0.0, period).unwrap();
     report("reversed_pid_full_f32", ticks(|| run_reversed_full(&mut reversed, &batch)));
-    let mut full = Pid::new(full_pid_config()).unwrap();
+    let mut full = Pid::new(full_pid_config(), period).unwrap();
     report("pid_full_f32", ticks(|| run_pid_full(&mut full, &batch)));
-    let mut plain = Pid::new(plain_pid_config()).unwrap();
+    let mut plain = Pid::new(plain_pid_config(), period).unwrap();
     report("pid_plain_f32", ticks(|| run_pid_plain(&mut plain, &batch)));
     report("loop_only_f32", ticks(|| run_loop_only(&batch)));
     hprintln!("{} rounds of {} samples per law", ROUNDS, SAMPLES);

@@ -1,7 +1,7 @@
 //! [`AnyCompensator`]: the four compensators behind one type.
 
 use super::{DisturbanceObserver, Dither, FrictionFeedforward, LuGreObserver, Sampled};
-use crate::{Measurement, Period, Real, Reference};
+use crate::{Measurement, Real, Reference};
 
 /// Any of the crate's four compensators, chosen at run time, as one [`Compensator`].
 ///
@@ -15,14 +15,14 @@ use crate::{Measurement, Period, Real, Reference};
 /// use stiction_controllers::*;
 ///
 /// let map = FrictionMap::coulomb(0.4, 0.0); // F_c in N, F_v in N s/m
+/// let h = Period::new(1e-3)?;
 /// let mut compensators: [AnyCompensator<f64>; 2] = [
 ///     FrictionFeedforward::new(FeedforwardConfig::new(map, 0.8))?.into(), // K_t, N/A
-///     Dither::new(DitherConfig::new(0.2, 250.0))?.into(),                // 0.2 A at 250 Hz
+///     Dither::new(DitherConfig::new(0.2, 250.0), h)?.into(),             // 0.2 A at 250 Hz
 /// ];
-/// let h = Period::new(1e-3)?;
 /// let moving = (Reference::new(0.0, 1e-3, 0.0), Measurement::new(0.0, 1e-3));
 /// let first: Vec<f64> =
-///     compensators.iter_mut().map(|k| k.compensate(&moving.0, &moving.1, 0.0, h)).collect();
+///     compensators.iter_mut().map(|k| k.compensate(&moving.0, &moving.1, 0.0)).collect();
 /// // 0.4 N / 0.8 N/A of feed-forward; the dither starts at phase 0.
 /// assert_eq!(first, [0.5, 0.0]);
 /// assert_eq!(compensators[0].name(), "friction-feedforward");
@@ -80,8 +80,8 @@ impl<T: Real> Sampled for AnyCompensator<T> {
     }
 
     #[inline]
-    fn sample(&mut self, r: &Reference<T>, m: &Measurement<T>, applied: T, h: Period<T>) -> T {
-        dispatch!(self, k => Sampled::sample(k, r, m, applied, h))
+    fn sample(&mut self, r: &Reference<T>, m: &Measurement<T>, applied: T) -> T {
+        dispatch!(self, k => Sampled::sample(k, r, m, applied))
     }
 
     fn clear(&mut self) {

@@ -6,7 +6,8 @@ use crate::{
     validate::{derived, finite, non_negative, positive},
 };
 
-/// Configuration of [`Dither`], checked once by [`Dither::new`].
+/// Configuration of [`Dither`], checked once by [`Dither::new`] (which also takes the period
+/// the dither is sampled at).
 ///
 /// In files: `amplitude_a`, `frequency_hz`, `phase_rad`.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -58,10 +59,9 @@ impl<T: Real> DitherConfig<T> {
 /// ```
 /// use stiction_controllers::*;
 /// // 0.5 A at 250 Hz, sampled at 1 kHz: 0, 0.5, 0, -0.5, 0, ...
-/// let mut dither = Dither::new(DitherConfig::new(0.5, 250.0))?;
-/// let h = Period::new(1e-3)?;
+/// let mut dither = Dither::new(DitherConfig::new(0.5, 250.0), Period::new(1e-3)?)?;
 /// let (r, m) = (Reference::setpoint(0.0), Measurement::default());
-/// let samples: Vec<f64> = (0..4).map(|_| dither.compensate(&r, &m, 0.0, h)).collect();
+/// let samples: Vec<f64> = (0..4).map(|_| dither.compensate(&r, &m, 0.0)).collect();
 /// assert!((samples[1] - 0.5).abs() < 1e-12 && (samples[3] + 0.5).abs() < 1e-12);
 /// assert!(samples[0].abs() < 1e-12 && samples[2].abs() < 1e-12);
 /// # Ok::<(), ConfigError>(())
@@ -73,15 +73,27 @@ pub struct Dither<T> {
     initial_phase: T,
     /// The phase of the next sample, rad, in `[0, 2π)`.
     phase: T,
+    /// The phase advance per period, `2π f h`, rad (may be a turn or more, or infinite).
+    advance: T,
+    /// The advance reduced to `[0, 2π]` ([`aliased`]), for an `advance` of a turn or more.
+    aliased_advance: T,
     last: T,
 }
 
 impl<T: Real> Dither<T> {
-    /// The dither for a checked configuration.
-    pub fn new(config: DitherConfig<T>) -> Result<Self, ConfigError> {
+    /// The dither for a checked configuration, sampled every `period`.
+    pub fn new(config: DitherConfig<T>, period: Period<T>) -> Result<Self, ConfigError> {
         let config = config.validate()?;
         let initial_phase = wrap(config.phase);
-        Ok(Self { config, initial_phase, phase: initial_phase, last: T::zero() })
+        let h = period.seconds();
+        Ok(Self {
+            config,
+            initial_phase,
+            phase: initial_phase,
+            advance: T::two_pi() * config.frequency * h,
+            aliased_advance: aliased(config.frequency, h),
+            last: T::zero(),
+        })
     }
 
     /// The configuration in use.
@@ -102,10 +114,8 @@ fn wrap<T: Real>(phase: T) -> T {
 
 /// The phase advance of a sample of `period` at `frequency` whose `2π f h` is a turn or more (or
 /// overflowed), reduced to `[0, 2π]`: `2π` times the fractional part of `f h`, which the
-/// product's rounding error holds once `f h` is too large to have one of its own. Out of line:
-/// only a frequency at or above the sampling rate needs it.
-#[cold]
-#[inline(never)]
+/// product's rounding error holds once `f h` is too large to have one of its own. Computed once,
+/// when the dither is built; only a frequency at or above the sampling rate uses it.
 fn aliased<T: Real>(frequency: T, period: T) -> T {
     let turns = frequency * period;
     if !turns.is_finite() {
@@ -127,18 +137,16 @@ impl<T: Real> Sampled for Dither<T> {
         _reference: &Reference<T>,
         _measurement: &Measurement<T>,
         _applied: T,
-        period: Period<T>,
     ) -> T {
         let command = self.config.amplitude * self.phase.sin();
-        let advance = T::two_pi() * self.config.frequency * period.seconds();
-        let next = self.phase + advance;
+        let next = self.phase + self.advance;
         // Below Nyquist the step is under a turn: one comparison keeps the phase in range.
         self.phase = if next < T::two_pi() {
             next
-        } else if advance < T::two_pi() {
+        } else if self.advance < T::two_pi() {
             wrap(next)
         } else {
-            wrap(self.phase + aliased(self.config.frequency, period.seconds()))
+            wrap(self.phase + self.aliased_advance)
         };
         self.last = command;
         command

@@ -1,7 +1,7 @@
 //! Model-based friction feed-forward ([`FrictionFeedforward`]).
 
 use crate::{
-    ConfigError, Measurement, Period, Real, Reference, SignShape, VelocitySource,
+    ConfigError, Measurement, Real, Reference, SignShape, VelocitySource,
     compensation::{FrictionMap, Sampled, force_constant},
     validate::non_negative,
 };
@@ -69,12 +69,11 @@ impl<T: Real> FeedforwardConfig<T> {
 ///     ..FeedforwardConfig::new(FrictionMap::stribeck(0.4, 0.6, 1e-3, 0.16), 0.8)
 /// };
 /// let mut ff: FrictionFeedforward<f64> = FrictionFeedforward::new(config)?;
-/// let h = Period::new(1e-3)?;
 /// // Fast and not accelerating: (0.4 N + 0.16 N s/m * 0.05 m/s) / 0.8 N/A.
-/// let u = ff.compensate(&Reference::new(0.0, 0.05, 0.0), &Measurement::default(), 0.0, h);
+/// let u = ff.compensate(&Reference::new(0.0, 0.05, 0.0), &Measurement::default(), 0.0);
 /// assert!((u - 0.51).abs() < 1e-9);
 /// // A dwell of the command adds nothing.
-/// assert_eq!(ff.compensate(&Reference::setpoint(0.0), &Measurement::default(), 0.0, h), 0.0);
+/// assert_eq!(ff.compensate(&Reference::setpoint(0.0), &Measurement::default(), 0.0), 0.0);
 /// # Ok::<(), ConfigError>(())
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -86,7 +85,7 @@ pub struct FrictionFeedforward<T> {
 }
 
 impl<T: Real> FrictionFeedforward<T> {
-    /// The feed-forward for a checked configuration.
+    /// The feed-forward for a checked configuration (a static map: it needs no period).
     pub fn new(config: FeedforwardConfig<T>) -> Result<Self, ConfigError> {
         let config = config.validate()?;
         Ok(Self {
@@ -115,13 +114,7 @@ impl<T: Real> FrictionFeedforward<T> {
 impl<T: Real> Sampled for FrictionFeedforward<T> {
     type Scalar = T;
 
-    fn sample(
-        &mut self,
-        reference: &Reference<T>,
-        measurement: &Measurement<T>,
-        _applied: T,
-        _period: Period<T>,
-    ) -> T {
+    fn sample(&mut self, reference: &Reference<T>, measurement: &Measurement<T>, _applied: T) -> T {
         let command = self.force(reference, measurement) * self.inverse_force_constant;
         if command.is_finite() {
             self.last = command;

@@ -97,12 +97,11 @@ impl<T: Real> LuGreObserverConfig<T> {
 /// // The paper's coil with LuGre friction at 0.4 N (σ₀ = 4e4 N/m, σ₁ = 41.9 N s/m).
 /// let friction = FrictionMap::stribeck(0.4_f64, 0.6, 1e-3, 0.16);
 /// let config = LuGreObserverConfig::new(friction, 4e4, 41.9, 2.0, 0.8);
-/// let mut observer = LuGreObserver::new(config)?;
-/// let h = Period::new(1e-3)?;
+/// let mut observer = LuGreObserver::new(config, Period::new(1e-3)?)?;
 /// // Sliding steadily forward at 20 mm/s on target: F̂ settles at the steady state, 0.4032 N.
 /// let (r, m) = (Reference::new(0.0, 0.02, 0.0), Measurement::new(0.0, 0.02));
 /// for _ in 0..50 {
-///     observer.compensate(&r, &m, 0.0, h);
+///     observer.compensate(&r, &m, 0.0);
 /// }
 /// assert!((observer.force() - 0.4032).abs() < 1e-6);
 /// # Ok::<(), ConfigError>(())
@@ -110,6 +109,8 @@ impl<T: Real> LuGreObserverConfig<T> {
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct LuGreObserver<T> {
     config: LuGreObserverConfig<T>,
+    /// The period the observer is sampled at, s.
+    period: T,
     observed: Observed<Bristles<T>, T>,
 }
 
@@ -130,9 +131,13 @@ impl<T: Real> Bristles<T> {
 }
 
 impl<T: Real> LuGreObserver<T> {
-    /// The observer for a checked configuration, bristles relaxed.
-    pub fn new(config: LuGreObserverConfig<T>) -> Result<Self, ConfigError> {
-        Ok(Self { config: config.validate()?, observed: Observed::new(Bristles::relaxed()) })
+    /// The observer for a checked configuration, sampled every `period`, bristles relaxed.
+    pub fn new(config: LuGreObserverConfig<T>, period: Period<T>) -> Result<Self, ConfigError> {
+        Ok(Self {
+            config: config.validate()?,
+            period: period.seconds(),
+            observed: Observed::new(Bristles::relaxed()),
+        })
     }
 
     /// The configuration in use.
@@ -167,15 +172,8 @@ fn relaxation<T: Real>(x: T) -> (T, T) {
 impl<T: Real> Sampled for LuGreObserver<T> {
     type Scalar = T;
 
-    fn sample(
-        &mut self,
-        reference: &Reference<T>,
-        measurement: &Measurement<T>,
-        _applied: T,
-        period: Period<T>,
-    ) -> T {
-        let c = &self.config;
-        let h = period.seconds();
+    fn sample(&mut self, reference: &Reference<T>, measurement: &Measurement<T>, _applied: T) -> T {
+        let (c, h) = (&self.config, self.period);
         let velocity = c.velocity.select(reference, measurement);
         let error = reference.position - measurement.position;
         let rate = c.stiffness * velocity.abs() / c.friction.level(velocity);

@@ -25,15 +25,15 @@
 //! use stiction_controllers::*;
 //!
 //! // A PID with Coulomb-friction feed-forward for the paper's coil (0.8 N/A, 0.4 N of friction).
-//! let pid = Pid::new(PidConfig::new(2600.0, 1.1e5, 20.7))?;        // A/m, A/(m s), A s/m
+//! let h = Period::new(1e-3)?;
+//! let pid = Pid::new(PidConfig::new(2600.0, 1.1e5, 20.7), h)?;     // A/m, A/(m s), A s/m
 //! let feedforward = FrictionFeedforward::new(FeedforwardConfig::new(
 //!     FrictionMap::coulomb(0.4, 0.0), // F_c in N, F_v in N s/m
 //!     0.8,                            // K_t, N/A
 //! ))?;
 //! let mut law = Compensated::new(pid, feedforward, Limits::symmetric(3.0)?); // ±3 A
-//! let h = Period::new(1e-3)?;
 //! // On target and moving forward: the feed-forward alone drives 0.4 N / 0.8 N/A = 0.5 A.
-//! let out = law.step(&Reference::new(0.0, 1e-3, 0.0), &Measurement::new(0.0, 1e-3), h);
+//! let out = law.step(&Reference::new(0.0, 1e-3, 0.0), &Measurement::new(0.0, 1e-3));
 //! assert_eq!(out.command, 0.5);
 //! assert_eq!(out.terms.feedforward, 0.5);
 //! # Ok::<(), ConfigError>(())
@@ -55,7 +55,7 @@ pub use map::FrictionMap;
 pub use observer::{DisturbanceObserver, DisturbanceObserverConfig};
 
 use crate::{
-    ConfigError, Controller, Law, Limits, Measurement, Output, Period, Real, Reference, Terms,
+    ConfigError, Controller, Law, Limits, Measurement, Output, Real, Reference, Terms,
     signal::skipped, validate::finite_rate,
 };
 
@@ -77,7 +77,8 @@ fn force_constant<T: Real>(value: T) -> Result<T, ConfigError> {
 /// is added to knows, and a feedback law's `step` has no such input. [`Compensated`] is the
 /// controller; [`Compensated::alone`] runs a compensator without feedback.
 pub trait Compensator<T: Real> {
-    /// Runs one sample and returns the compensation, U.
+    /// Runs one sample, one period (the one the compensator was built for) after the previous
+    /// one, and returns the compensation, U.
     ///
     /// `applied` is the total command (U) applied over the previous period, after the output
     /// limits: what the actuator actually received, which an observer needs to attribute the
@@ -87,7 +88,6 @@ pub trait Compensator<T: Real> {
         reference: &Reference<T>,
         measurement: &Measurement<T>,
         applied: T,
-        period: Period<T>,
     ) -> T;
 
     /// The compensation returned by the latest [`compensate`](Self::compensate), U (zero after
@@ -112,7 +112,7 @@ pub(crate) use sampled::Sampled;
 /// a non-finite input is skipped) has one home, the [`Compensator`] implementation for every
 /// [`Sampled`], as [`Law`] is the one for the controllers. Not nameable outside the crate.
 mod sampled {
-    use crate::{Measurement, Period, Real, Reference};
+    use crate::{Measurement, Real, Reference};
 
     /// A compensator of this crate: what [`Compensator`](super::Compensator) needs of it (the
     /// scalar an associated type, for the reason [`Law`](crate::Law) gives).
@@ -132,7 +132,6 @@ mod sampled {
             r: &Reference<Self::Scalar>,
             m: &Measurement<Self::Scalar>,
             applied: Self::Scalar,
-            h: Period<Self::Scalar>,
         ) -> Self::Scalar;
 
         /// Back to the state after construction.
@@ -153,12 +152,11 @@ impl<T: Real, K: Sampled<Scalar = T>> Compensator<T> for K {
         reference: &Reference<T>,
         measurement: &Measurement<T>,
         applied: T,
-        period: Period<T>,
     ) -> T {
         if skipped(reference, measurement) || !applied.is_finite() {
             self.last()
         } else {
-            self.sample(reference, measurement, applied, period)
+            self.sample(reference, measurement, applied)
         }
     }
 
@@ -191,14 +189,14 @@ impl<T: Real, K: Sampled<Scalar = T>> Compensator<T> for K {
 ///
 /// ```
 /// use stiction_controllers::*;
-/// let pid = Pid::new(PidConfig::new(1000.0, 0.0, 0.0))?; // A/m
-/// let dither = Dither::new(DitherConfig::new(0.2, 250.0))?; // 0.2 A at 250 Hz
-/// let mut law = Compensated::new(pid, dither, Limits::symmetric(1.0)?);
 /// let h = Period::new(1e-3)?;
+/// let pid = Pid::new(PidConfig::new(1000.0, 0.0, 0.0), h)?; // A/m
+/// let dither = Dither::new(DitherConfig::new(0.2, 250.0), h)?; // 0.2 A at 250 Hz
+/// let mut law = Compensated::new(pid, dither, Limits::symmetric(1.0)?);
 /// let at_rest = Measurement::new(0.0, 0.0);
 /// // 1 mm of error asks for 1 A; the dither's quarter-period sample adds 0.2 A, clipped at 1 A.
-/// law.step(&Reference::setpoint(1e-3), &at_rest, h); // dither phase 0: adds 0
-/// let out = law.step(&Reference::setpoint(1e-3), &at_rest, h);
+/// law.step(&Reference::setpoint(1e-3), &at_rest); // dither phase 0: adds 0
+/// let out = law.step(&Reference::setpoint(1e-3), &at_rest);
 /// assert!(out.saturated && out.command == 1.0);
 /// # Ok::<(), ConfigError>(())
 /// ```
@@ -258,9 +256,9 @@ impl<T: Real, C: Controller<T>, K: Compensator<T>> Law for Compensated<T, C, K> 
         self.last
     }
 
-    fn sample(&mut self, r: &Reference<T>, m: &Measurement<T>, h: Period<T>) -> Output<T> {
-        let feedback = self.controller.step(r, m, h);
-        let compensation = self.compensator.compensate(r, m, self.last.command, h);
+    fn sample(&mut self, r: &Reference<T>, m: &Measurement<T>) -> Output<T> {
+        let feedback = self.controller.step(r, m);
+        let compensation = self.compensator.compensate(r, m, self.last.command);
         let terms =
             Terms { feedforward: feedback.terms.feedforward + compensation, ..feedback.terms };
         let unlimited = feedback.command + compensation;
@@ -284,7 +282,7 @@ impl<T: Real, C: Controller<T>, K: Compensator<T>> Law for Compensated<T, C, K> 
 pub struct NoFeedback;
 
 impl<T: Real> Controller<T> for NoFeedback {
-    fn step(&mut self, _: &Reference<T>, _: &Measurement<T>, _: Period<T>) -> Output<T> {
+    fn step(&mut self, _: &Reference<T>, _: &Measurement<T>) -> Output<T> {
         Output::default()
     }
 

@@ -67,12 +67,11 @@ impl<T: Real> DisturbanceObserverConfig<T> {
 /// ```
 /// use stiction_controllers::*;
 /// let config = DisturbanceObserverConfig::new(0.044, 0.8, 300.0); // kg, N/A, rad/s
-/// let mut dob = DisturbanceObserver::new(config)?;
-/// let h = Period::new(1e-3)?;
+/// let mut dob = DisturbanceObserver::new(config, Period::new(1e-3)?)?;
 /// let r = Reference::setpoint(0.0);
 /// // 0.5 A applied and the axis does not accelerate: 0.4 N of friction is holding it.
-/// dob.compensate(&r, &Measurement::new(0.0, 0.0), 0.5, h);
-/// dob.compensate(&r, &Measurement::new(0.0, 0.0), 0.5, h);
+/// dob.compensate(&r, &Measurement::new(0.0, 0.0), 0.5);
+/// dob.compensate(&r, &Measurement::new(0.0, 0.0), 0.5);
 /// let expected = 0.4 * (1.0 - (-300.0_f64 * 1e-3).exp());
 /// assert!((dob.estimate() - expected).abs() < 1e-12);
 /// # Ok::<(), ConfigError>(())
@@ -80,7 +79,7 @@ impl<T: Real> DisturbanceObserverConfig<T> {
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct DisturbanceObserver<T> {
     config: DisturbanceObserverConfig<T>,
-    /// The period the filter pole was computed for, s.
+    /// The period the observer is sampled at, s.
     period: T,
     /// `a = exp(-g h)` for that period.
     pole: T,
@@ -104,18 +103,19 @@ impl<T: Real> Estimate<T> {
 }
 
 impl<T: Real> DisturbanceObserver<T> {
-    /// The observer for a checked configuration.
-    pub fn new(config: DisturbanceObserverConfig<T>) -> Result<Self, ConfigError> {
+    /// The observer for a checked configuration, sampled every `period`.
+    pub fn new(
+        config: DisturbanceObserverConfig<T>,
+        period: Period<T>,
+    ) -> Result<Self, ConfigError> {
         let config = config.validate()?;
-        // Any valid period works as the initial cache: the first step replaces it.
-        let mut observer = Self {
+        let period = period.seconds();
+        Ok(Self {
             config,
-            period: T::one(),
-            pole: T::zero(),
+            period,
+            pole: (-config.bandwidth * period).exp(),
             observed: Observed::new(Estimate::initial()),
-        };
-        observer.set_period(T::one());
-        Ok(observer)
+        })
     }
 
     /// The configuration in use.
@@ -129,26 +129,12 @@ impl<T: Real> DisturbanceObserver<T> {
     pub fn estimate(&self) -> T {
         self.observed.state.estimate
     }
-
-    fn set_period(&mut self, period: T) {
-        self.period = period;
-        self.pole = (-self.config.bandwidth * period).exp();
-    }
 }
 
 impl<T: Real> Sampled for DisturbanceObserver<T> {
     type Scalar = T;
 
-    fn sample(
-        &mut self,
-        _reference: &Reference<T>,
-        measurement: &Measurement<T>,
-        applied: T,
-        period: Period<T>,
-    ) -> T {
-        if period.seconds() != self.period {
-            self.set_period(period.seconds());
-        }
+    fn sample(&mut self, _reference: &Reference<T>, measurement: &Measurement<T>, applied: T) -> T {
         let c = &self.config;
         let velocity = measurement.velocity;
         let state = self.observed.state;
