@@ -1,7 +1,7 @@
 //! The circle on the coupled rigid body: the coupled loop against the decoupled one, and
 //! gravity on the vertical joints.
 
-use stiction::controllers::{Pid, PidConfig};
+use stiction::controllers::{Period, Pid, PidConfig};
 use stiction::dynamics::{Dynamics, PrpsBody};
 use stiction::plants::{
     Actuator, CoupledConfig, CoupledPlant, IndependentMasses, JointConfig, PositionSensorConfig,
@@ -27,8 +27,8 @@ fn sensing() -> SensingConfig {
     }
 }
 
-fn pid() -> Pid<f64> {
-    Pid::new(PidConfig::new(2606.0, 1.09e5, 20.7), paper::actuator().period).unwrap()
+fn pid(period: Period<f64>) -> Pid<f64> {
+    Pid::new(PidConfig::new(2606.0, 1.09e5, 20.7), period).unwrap()
 }
 
 /// The coupled loop on six independent masses is the decoupled loop: the same host, sensing
@@ -45,19 +45,19 @@ fn the_coupled_loop_on_independent_masses_is_the_decoupled_loop() {
     let circle = || scenario.circle(&mechanism).unwrap();
     let friction = StribeckConfig::paper(0.4).build().unwrap();
     let actuator = paper::actuator();
-    let mut decoupled = ClosedLoop::new(mechanism, circle(), paper::rates(), |_, start| {
-        Drive::new(pid(), Actuator::new(actuator, friction)?, &sensing(), start)
+    let mut decoupled = ClosedLoop::new(mechanism, circle(), paper::rates(), |_, start, period| {
+        Drive::new(pid(period), Actuator::new(actuator, friction)?, &sensing(), start)
     })
     .unwrap();
     let joint = JointConfig::paper();
     let config = CoupledConfig { joints: [joint; 6], ..CoupledConfig::paper() };
     let body = IndependentMasses::new([actuator.mass; 6]).unwrap();
     let plant = CoupledPlant::new(config, body, [friction; 6]).unwrap();
-    let period = actuator.period;
-    let mut coupled = CoupledLoop::new(mechanism, circle(), paper::rates(), plant, |_, start| {
-        Servo::new(pid(), &sensing(), period, start)
-    })
-    .unwrap();
+    let mut coupled =
+        CoupledLoop::new(mechanism, circle(), paper::rates(), plant, |_, start, period| {
+            Servo::new(pid(period), &sensing(), period, start)
+        })
+        .unwrap();
     let (a, b) = (decoupled.run(0.5).unwrap(), coupled.run(0.5).unwrap());
     assert_eq!(a.time, b.time);
     assert_eq!(a.joint_reference, b.joint_reference);

@@ -52,9 +52,9 @@ fn the_loop_refuses_actuators_at_another_period() {
     let centre = mechanism.home().translation.vector;
     let circle = Circle::builder(centre, 1.5e-3, 1.0).build().unwrap();
     let slow = ActuatorConfig { period: Period::new(2e-3).unwrap(), ..paper::actuator() };
-    let result = ClosedLoop::new(mechanism, circle, paper::rates(), |_, start| {
+    let result = ClosedLoop::new(mechanism, circle, paper::rates(), |_, start, period| {
         let actuator = Actuator::new(slow, CoulombConfig::new(0.4).build()?)?;
-        Drive::new(pid(slow.period), actuator, &sensing(), start)
+        Drive::new(pid(period), actuator, &sensing(), start)
     });
     assert_eq!(result.err(), Some(mismatch()));
 }

@@ -105,8 +105,9 @@ where
     M: ParallelMechanism<f64>,
     P: Trajectory<Scalar = f64, Point = Vector3<f64>>,
 {
-    /// Assembles the loop. `make_drive(joint, start)` builds the drive of each joint with its
-    /// actuator at rest at `start` (m), the joint's position at the path's start.
+    /// Assembles the loop. `make_drive(joint, start, period)` builds the drive of each joint with
+    /// its actuator at rest at `start` (m), the joint's position at the path's start, for the
+    /// loop's control `period` (its controller built for it).
     ///
     /// # Errors
     /// The start of the path out of reach, an invalid drive, or an actuator whose period is not
@@ -116,11 +117,11 @@ where
         mechanism: M,
         path: P,
         rates: Rates,
-        mut make_drive: impl FnMut(usize, f64) -> Result<Drive<C, F>, E>,
+        mut make_drive: impl FnMut(usize, f64, Period<f64>) -> Result<Drive<C, F>, E>,
     ) -> Result<Self, E> {
         let (host, start) = Host::new(mechanism, path, rates)?;
         let drives = try_array(|joint| {
-            let drive = make_drive(joint, start[joint])?;
+            let drive = make_drive(joint, start[joint], rates.control_period())?;
             check_period(drive.actuator().config().period, rates)?;
             Ok::<_, E>(drive)
         })?;
@@ -163,7 +164,9 @@ impl<C: Controller<f64>, F: FrictionModel<f64>> JointTicks for [Drive<C, F>; 6] 
 }
 
 /// The loop's clock and each actuator's integration period must be one and the same: a
-/// [`ConfigError`] naming `period` otherwise.
+/// [`ConfigError`] naming `period` otherwise. The controllers and velocity estimates are built
+/// for the loop's period and cannot differ from it; a plant still reads its period from its own
+/// configuration (the actuator's `period_s` of a file), so that one is checked here.
 pub(crate) fn check_period(period: Period<f64>, rates: Rates) -> Result<(), Error> {
     if period == rates.control_period() {
         Ok(())

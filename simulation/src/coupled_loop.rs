@@ -4,7 +4,7 @@
 //! or one controller of all six ([`JointControl`]).
 
 use nalgebra::{Vector3, Vector6};
-use stiction_controllers::{Controller, Measurement, Output};
+use stiction_controllers::{Controller, Measurement, Output, Period};
 use stiction_kinematics::{Joints, ParallelMechanism};
 use stiction_plants::{CoupledPlant, FrictionModel, RigidBody};
 use stiction_trajectories::{Sample, Trajectory};
@@ -66,7 +66,8 @@ where
     P: Trajectory<Scalar = f64, Point = Vector3<f64>>,
 {
     /// Assembles the loop: `plant` is placed at rest at the joints of the path's start, and
-    /// `make_servo(joint, start)` builds each joint's servo for its joint at `start` (m).
+    /// `make_servo(joint, start, period)` builds each joint's servo for its joint at `start`
+    /// (m), running at the loop's control `period` (its controller built for it).
     ///
     /// # Errors
     /// The start of the path out of reach, an invalid servo, or a plant whose period is not the
@@ -77,10 +78,10 @@ where
         path: P,
         rates: Rates,
         plant: CoupledPlant<f64, B, F, 6>,
-        mut make_servo: impl FnMut(usize, f64) -> Result<Servo<C>, E>,
+        mut make_servo: impl FnMut(usize, f64, Period<f64>) -> Result<Servo<C>, E>,
     ) -> Result<Self, E> {
-        Self::with_control(mechanism, path, rates, plant, |start| {
-            try_array(|joint| make_servo(joint, start[joint]))
+        Self::with_control(mechanism, path, rates, plant, |start, period| {
+            try_array(|joint| make_servo(joint, start[joint], period))
         })
     }
 
@@ -99,8 +100,8 @@ where
     P: Trajectory<Scalar = f64, Point = Vector3<f64>>,
 {
     /// Assembles the loop under one control of all joints: `plant` is placed at rest at the
-    /// joints of the path's start, and `make_control(start)` builds the control for the joints
-    /// at `start` (m).
+    /// joints of the path's start, and `make_control(start, period)` builds the control for the
+    /// joints at `start` (m), running at the loop's control `period`.
     ///
     /// # Errors
     /// As [`new`](CoupledLoop::new), and what `make_control` returns, in its error type.
@@ -109,12 +110,12 @@ where
         path: P,
         rates: Rates,
         mut plant: CoupledPlant<f64, B, F, 6>,
-        make_control: impl FnOnce(&Joints<f64>) -> Result<K, E>,
+        make_control: impl FnOnce(&Joints<f64>, Period<f64>) -> Result<K, E>,
     ) -> Result<Self, E> {
         let (host, start) = Host::new(mechanism, path, rates)?;
         check_period(plant.config().period, rates)?;
         plant.reset(&start, &Joints::zeros());
-        let control = make_control(&start)?;
+        let control = make_control(&start, rates.control_period())?;
         Ok(Self { joints: CoupledJoints { control, plant }, host })
     }
 

@@ -3,7 +3,7 @@
 
 use nalgebra::Vector6;
 use stiction_controllers::{
-    Limits, Measurement, MultiAxisSlotineLi, Output, Period, Reference, Regressor, Terms,
+    Limits, Measurement, MultiAxisSlotineLi, Output, Reference, Regressor, Terms,
 };
 use stiction_core::validate::positive;
 use stiction_kinematics::Joints;
@@ -32,8 +32,9 @@ pub struct JointSpaceServo<R, const P: usize> {
 }
 
 impl<R: Regressor<f64, 6, P>, const P: usize> JointSpaceServo<R, P> {
-    /// `law` running every `period` on the joints sensed as `sensing` (joint by joint), at rest
-    /// at `start` (m), with the joints' `force_constants` (N/A) and the current `limits` (A).
+    /// `law` running every period it is built for on the joints sensed as `sensing` (joint by
+    /// joint, the velocity estimates built here for that period), at rest at `start` (m), with
+    /// the joints' `force_constants` (N/A) and the current `limits` (A).
     ///
     /// # Errors
     /// An invalid sensor or velocity estimate configuration, or a force constant that is not
@@ -41,13 +42,13 @@ impl<R: Regressor<f64, 6, P>, const P: usize> JointSpaceServo<R, P> {
     pub fn new(
         law: MultiAxisSlotineLi<f64, R, 6, P>,
         sensing: &[SensingConfig; 6],
-        period: Period<f64>,
         (force_constants, limits): ([f64; 6], Limits<f64>),
         start: &Joints<f64>,
     ) -> Result<Self, Error> {
         for k in force_constants {
             stiction_core::validate::finite("force_constant", positive("force_constant", k)?)?;
         }
+        let period = law.period();
         let sensing = super::host::try_array(|j| JointSensing::new(&sensing[j], period, start[j]))?;
         Ok(Self { law, sensing, force_constants: Joints::from(force_constants), limits })
     }

@@ -248,22 +248,16 @@ impl CircleScenario {
         if self.dynamics == Dynamics::Coupled {
             // The joints of the coupled plant, each under a servo of its own.
             let plant = self.coupled_plant(&mechanism)?;
-            let period = self.axis.actuator.period;
             let mut coupled =
-                CoupledLoop::new(mechanism, path, self.rates(), plant, |joint, start| {
+                CoupledLoop::new(mechanism, path, self.rates(), plant, |joint, start, period| {
                     Servo::new(controller(period)?, &self.sensing(joint), period, start)
                         .map_err(Error::from)
                 })?;
             return Ok(coupled.run_recording(duration, self.recording)?);
         }
-        let mut closed_loop = ClosedLoop::new(mechanism, path, self.rates(), |joint, start| {
-            Drive::new(
-                controller(self.axis.actuator.period)?,
-                self.axis.build()?,
-                &self.sensing(joint),
-                start,
-            )
-            .map_err(Error::from)
+        let mut closed_loop = ClosedLoop::new(mechanism, path, self.rates(), |joint, start, h| {
+            Drive::new(controller(h)?, self.axis.build()?, &self.sensing(joint), start)
+                .map_err(Error::from)
         })?;
         Ok(closed_loop.run_recording(duration, self.recording)?)
     }

@@ -80,13 +80,13 @@ impl CircleScenario {
             return Err(Error::Scenario(MANIPULATOR_ONLY_COUPLED));
         }
         let plant = self.coupled_plant(&mechanism)?;
-        let actuator = self.axis.actuator;
-        let law = design.manipulator(plant.body(), actuator.force_constant, actuator.period)?;
+        let (body, force_constant) = (plant.body().clone(), self.axis.actuator.force_constant);
         let sensing = core::array::from_fn(|joint| self.sensing(joint));
-        let drive = ([actuator.force_constant; 6], design.slotine_li.output_limits);
+        let drive = ([force_constant; 6], design.slotine_li.output_limits);
         let mut coupled =
-            CoupledLoop::with_control(mechanism, path, self.rates(), plant, |start| {
-                JointSpaceServo::new(law, &sensing, actuator.period, drive, start)
+            CoupledLoop::with_control(mechanism, path, self.rates(), plant, |start, period| {
+                let law = design.manipulator(&body, force_constant, period)?;
+                Ok::<_, Error>(JointSpaceServo::new(law, &sensing, drive, start)?)
             })?;
         Ok(coupled.run_recording(duration, self.recording)?)
     }
