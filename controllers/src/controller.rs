@@ -79,7 +79,7 @@ mod law {
 }
 
 impl<T: Real, L: Law<Scalar = T>> Controller<T> for L {
-    // Inlined, with each law's sample, so that a caller's loop can keep the state in registers.
+    // Inlined, with each law's sample, so that a caller's loop makes no call per sample.
     #[inline]
     fn step(&mut self, reference: &Reference<T>, measurement: &Measurement<T>) -> Output<T> {
         if let Some(output) = self.fast(reference, measurement) {

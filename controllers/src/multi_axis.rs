@@ -265,10 +265,10 @@ impl<T: Real, R: Regressor<T, N, P>, const N: usize, const P: usize>
         self.last = None;
     }
 
-    /// Runs one sample, one period after the previous one. A non-finite input, or a regressor with a non-finite entry, holds the
-    /// last output (zero before the first sample) and leaves the estimates untouched; the latter
-    /// is reported as [`MultiAxisOutput::recovered`], since the command it would have given
-    /// is not finite.
+    /// Runs one sample, one period after the previous one. A non-finite input, or a regressor
+    /// with a non-finite entry, holds the last output (zero before the first sample) and leaves
+    /// the estimates untouched; the latter is reported as [`MultiAxisOutput::recovered`], since
+    /// the command it would have given is not finite.
     pub fn step(
         &mut self,
         reference: &Reference<SVector<T, N>>,

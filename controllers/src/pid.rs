@@ -726,6 +726,13 @@ impl<T: Real, R: IntegratorReversal<T>> Law for Pid<T, R> {
     /// [`sample`](Law::sample).
     #[inline]
     fn fast(&mut self, r: &Reference<T>, m: &Measurement<T>) -> Option<Output<T>> {
+        // An optimisation barrier, no instruction of its own: the PID is read from memory at
+        // each sample. Without it nothing in a caller's loop writes the gains and the period's
+        // coefficients, so the compiler hoists them all into registers and carries the state
+        // there too, more values than the registers hold, and the spills cost more than the
+        // loads (under callgrind, `examples/step_counts.rs`: 69 instead of 56 instructions per
+        // plain step, 131 instead of 117 for the full configuration).
+        core::hint::black_box(&mut *self);
         if !R::NEVER_REVERSES || !self.plain {
             return None;
         }

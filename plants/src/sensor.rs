@@ -160,7 +160,8 @@ impl<T: Real> PositionSensor<T> {
 /// // A 10 ms low-pass at 1 kHz on a 1 mm/s ramp: after 100 ms the estimate has risen to
 /// // 1 - exp(-10) of the ramp's speed; 1e-12 m/s allows for rounding.
 /// let filter = VelocityFilter::FirstOrder { time_constant: 1e-2 };
-/// let mut estimator = VelocityEstimator::new(VelocityEstimatorConfig { filter }, Period::new(1e-3)?)?;
+/// let config = VelocityEstimatorConfig { filter };
+/// let mut estimator = VelocityEstimator::new(config, Period::new(1e-3)?)?;
 /// estimator.update(0.0);
 /// for k in 1..=100 {
 ///     estimator.update(f64::from(k) * 1e-6);

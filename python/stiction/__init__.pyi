@@ -300,7 +300,8 @@ def simulate(
     reference_acceleration: npt.ArrayLike | None = None,
     sensing: Config | None = None,
 ) -> dict[str, FloatArray]:
-    """One axis in closed loop, run in Rust; the references one sample per control period (m,
+    """One axis in closed loop, run in Rust, `controller` built afresh from its configuration for
+    the actuator's period (the loop's); the references one sample per control period (m,
     m/s, m/s²). Returns the record's columns: `time_s`, `reference_m`,
     `reference_velocity_m_s`, `measured_m`, `velocity_estimate_m_s`, `position_m`,
     `velocity_m_s`, `command_a`, `current_a`, `proportional_a`, `integral_a`, `derivative_a`,
