@@ -290,7 +290,7 @@ fn margins(
     let frequencies = (0..=14).map(|i| crossover * 0.5 * 1.1_f64.powi(i)).collect();
     let stream = Sinestream::new(frequencies, amplitude);
     let make = || {
-        let pid = Pid::new(pid)?;
+        let pid = Pid::new(pid, axis.actuator.period)?;
         Ok(LoopUnderTest::new(pid, axis.build()?, &setup.sensing(), 0.0, Measured::OpenLoop)?)
     };
     let responses = sinestream::<_, stiction::Error>(&stream, make)?;

@@ -136,7 +136,7 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
     };
     let axis = setup.axis();
     let make = || {
-        let pid = Pid::new(pid)?;
+        let pid = Pid::new(pid, axis.actuator.period)?;
         Ok(LoopUnderTest::new(pid, axis.build()?, &setup.sensing(), 0.0, measured)?)
     };
     let responses = match args.chirp {

@@ -115,7 +115,7 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
         PolePlacement::of(&setup.actuator, setup.bandwidth()).map_err(|e| changes.explain(e))?;
     let mut methods = MethodDesign::paper(&design, setup.actuator.current_limit, &setup.friction);
     methods.pid.gains = gains(&args, setup.controller.gains.unwrap_or(design.gains()))?;
-    let build = || methods.build(args.method.into());
+    let build = || methods.build(args.method.into(), setup.actuator.period);
     build().map_err(|e| changes.explain(e))?;
     setup.sensor.build().map_err(|e| changes.explain(e))?;
     if args.continuous && args.method != MethodArg::Pid {

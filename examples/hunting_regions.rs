@@ -97,7 +97,7 @@ fn both(
     let config = design.pid_config(axis.actuator.current_limit);
     let plant = StandstillPlant::new(&axis)?;
     let starts = default_offsets(&plant, config.gains.kp);
-    let pid = || Pid::new(config).expect("the design's PID is valid");
+    let pid = || Pid::new(config, axis.actuator.period).expect("the design's PID is valid");
     let predicted = hunting::analyse(&axis, &sensing, pid, 0.0, &starts)?;
     let simulated = starts
         .iter()

@@ -89,7 +89,7 @@ fn measured_margins(pid: PidConfig<f64>, coulomb: f64, amplitude: f64) -> (f64, 
     let frequencies = (0..=16).map(|i| CROSSOVER_HZ * 0.7 * 1.05_f64.powi(i)).collect();
     let stream = Sinestream::new(frequencies, amplitude);
     let make = || {
-        let pid = Pid::new(pid).unwrap();
+        let pid = Pid::new(pid, axis.actuator.period).unwrap();
         LoopUnderTest::new(pid, axis.build()?, &sensing(), 0.0, Measured::OpenLoop)
     };
     let responses = sinestream::<_, stiction::simulation::Error>(&stream, make).unwrap();
@@ -143,8 +143,10 @@ fn the_frequency_response_matches_the_linear_axis_up_to_a_third_of_nyquist() {
     let frequencies: Vec<f64> =
         (0..29).map(|i| 1.2_f64.powi(i)).filter(|&f| f <= 1.0 / (6.0 * h)).collect();
     for measured in [Measured::Plant, Measured::OpenLoop] {
-        let make =
-            || LoopUnderTest::new(Pid::new(pid).unwrap(), axis.build()?, &ideal, 0.0, measured);
+        let make = || {
+            let pid = Pid::new(pid, axis.actuator.period).unwrap();
+            LoopUnderTest::new(pid, axis.build()?, &ideal, 0.0, measured)
+        };
         let exact = |w: f64| match measured {
             Measured::Plant => sampled_axis(&axis.actuator, w),
             Measured::OpenLoop => exact_open_loop(&pid, w, h),
@@ -186,7 +188,7 @@ fn with_friction_the_response_depends_on_the_amplitude_and_the_spread_says_so() 
         let axis = coil(coulomb);
         let make = || {
             LoopUnderTest::new(
-                Pid::new(pid).unwrap(),
+                Pid::new(pid, axis.actuator.period).unwrap(),
                 axis.build()?,
                 &sensing(),
                 0.0,

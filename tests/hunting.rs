@@ -24,7 +24,7 @@ fn paper_axis(ratio: f64) -> Axis {
 /// The pole-placement PID of `axis` at `hz`, as every method here starts from.
 fn pid(axis: &Axis, hz: f64) -> Pid<f64> {
     let design = PolePlacement::of(&axis.actuator, TWO_PI * hz).unwrap();
-    Pid::new(design.pid_config(axis.actuator.current_limit)).unwrap()
+    Pid::new(design.pid_config(axis.actuator.current_limit), axis.actuator.period).unwrap()
 }
 
 /// The analysis and the simulator from the same start: three proportional bands off.
@@ -83,7 +83,7 @@ fn the_continuous_cycle_is_the_limit_of_the_sampled_one() {
     let period = stiction::controllers::Period::new(1e-4).unwrap();
     let actuator = ActuatorConfig { period, substeps: 4, ..ActuatorConfig::paper() };
     let axis = Axis { actuator, ..paper_axis(1.5) };
-    let velocity = VelocityEstimatorConfig { period: 1e-4, filter: VelocityFilter::Difference };
+    let velocity = VelocityEstimatorConfig { filter: VelocityFilter::Difference };
     let sensing = SensingConfig { velocity, ..Setup::paper().sensing() };
     let design = PolePlacement::of(&actuator, TWO_PI * 20.0).unwrap();
     let plant = StandstillPlant::new(&axis).unwrap();
@@ -93,7 +93,7 @@ fn the_continuous_cycle_is_the_limit_of_the_sampled_one() {
     assert_eq!(cycles.len(), 1);
     let cycle = &cycles[0];
     assert!(cycle.slope.abs() < 1.0 && cycle.orbit.stable);
-    let pid = Pid::new(design.pid_config(3.0)).unwrap();
+    let pid = Pid::new(design.pid_config(3.0), period).unwrap();
     let sampled = analyse_sampled(&plant, pid, &sensing, period, 0.0, 3.0 * band, 2_000_000);
     let sampled = sampled.unwrap().orbit().cloned().expect("it hunts");
     // 2 %: the sampled loop's lag of half a period (0.05 ms) against the loop's 8 ms.
@@ -160,7 +160,8 @@ proptest! {
         let plant = StandstillPlant::new(&axis).unwrap();
         let start = default_offsets(&plant, config.gains.kp)[1];
         let sensing = Setup::paper().sensing();
-        let lp = SampledLoop::new(Pid::new(config).unwrap(), &sensing, actuator.period, 0.0, start)
+        let pid = Pid::new(config, actuator.period).unwrap();
+        let lp = SampledLoop::new(pid, &sensing, actuator.period, 0.0, start)
             .unwrap();
         let (outcome, lp) = run_sampled(&plant, lp, actuator.period.seconds(), RUN_TICKS);
         let Outcome::Hunts(orbit) = outcome else {

@@ -81,7 +81,7 @@ fn run<T: stiction_controllers::Real>(
     let mut ticks = 0;
     while tuner.running() && ticks < limit {
         let measured = Measurement::new(c(mass.x), c(mass.v));
-        let u = tuner.step(&reference, &measured, tuner.config().period).command;
+        let u = tuner.step(&reference, &measured).command;
         mass.step(u.to_f64(), H);
         ticks += 1;
         if core::mem::discriminant(tuner.phase())
@@ -182,7 +182,7 @@ macro_rules! scalar_suite {
                 let before = tuner;
                 let reference = Reference::setpoint(0.0);
                 for bad in [<$t>::NAN, <$t>::INFINITY, <$t>::NEG_INFINITY] {
-                    let out = tuner.step(&reference, &Measurement::new(bad, 0.0), config().period);
+                    let out = tuner.step(&reference, &Measurement::new(bad, 0.0));
                     assert_eq!(out, before.step_output());
                     assert_eq!(tuner, before);
                 }
@@ -209,11 +209,7 @@ impl<T: stiction_controllers::Real> LastOutput<T> for Autotuner<T> {
     fn step_output(&self) -> stiction_controllers::Output<T> {
         let mut copy = *self;
         let nan = T::zero() / T::zero();
-        copy.step(
-            &Reference::setpoint(nan),
-            &Measurement::new(T::zero(), T::zero()),
-            self.config().period,
-        )
+        copy.step(&Reference::setpoint(nan), &Measurement::new(T::zero(), T::zero()))
     }
 }
 
@@ -276,7 +272,7 @@ fn a_stuck_axis_fails_with_no_oscillation() {
     assert_eq!(phases.last(), Some(&Phase::Failed(Failure::NoOscillation)));
     assert_eq!(ticks, 200);
     // Failed: the command is the bias alone from then on.
-    let out = tuner.step(&Reference::setpoint(0.0), &Measurement::new(0.0, 0.0), config().period);
+    let out = tuner.step(&Reference::setpoint(0.0), &Measurement::new(0.0, 0.0));
     assert_eq!(out.command, 0.0);
 }
 
@@ -312,7 +308,7 @@ fn a_plant_that_is_no_mass_gives_no_design() {
     let mut x = 0.0;
     let mut ticks = 0;
     while tuner.running() && ticks < 100_000 {
-        let u = tuner.step(&reference, &Measurement::new(x, 0.0), config().period).command;
+        let u = tuner.step(&reference, &Measurement::new(x, 0.0)).command;
         x += 0.05 * u * H;
         ticks += 1;
     }
@@ -398,7 +394,7 @@ proptest! {
         let reference = Reference::setpoint(0.0);
         for (pick, scale) in picks {
             let x = if EDGES[pick].is_finite() { EDGES[pick] * scale } else { scale * 1e-3 };
-            let out = tuner.step(&reference, &Measurement::new(x, 0.0), config().period);
+            let out = tuner.step(&reference, &Measurement::new(x, 0.0));
             prop_assert!([0.0, 1.5, -1.5].contains(&out.command), "{out:?}");
             if let Phase::Done(tuning) = tuner.phase() {
                 prop_assert!(tuning.ultimate.gain.is_finite() && tuning.gains.kp.is_finite());

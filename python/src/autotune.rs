@@ -63,7 +63,7 @@ pub fn autotune<'py>(
 ) -> PyResult<Bound<'py, PyDict>> {
     let actuator: ActuatorConfig<f64> = from_py(actuator)?;
     let axis = Axis { actuator, friction: friction::extract(friction)? };
-    let sensing = sensing_of(&actuator, sensing)?;
+    let sensing = sensing_of(sensing)?;
     let base = AutotuneConfig::new(
         actuator.period,
         relay_amplitude_a,

@@ -81,13 +81,13 @@ pub fn frequency_response<'py>(
     };
     let actuator: ActuatorConfig<f64> = from_py(actuator)?;
     let axis = Axis { actuator, friction: friction::extract(friction)? };
-    let sensing = sensing_of(&actuator, sensing)?;
+    let sensing = sensing_of(sensing)?;
     let stream = Sinestream {
         amplitudes: amplitudes.as_array().to_vec(),
         ..Sinestream::new(frequencies_hz.as_array().to_vec(), 0.0)
     };
     let visitor = Stream { py, axis: &axis, sensing: &sensing, stream: &stream, measured };
-    let responses = with_law(controller, visitor)?;
+    let responses = with_law(controller, actuator.period, visitor)?;
     let list = PyList::empty(py);
     for response in &responses {
         list.append(response_dict(py, response, measured)?)?;

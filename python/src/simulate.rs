@@ -5,7 +5,7 @@ use pyo3::exceptions::{PyTypeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use serde::Deserialize;
-use stiction::controllers::{Controller, ErrorKind};
+use stiction::controllers::{Controller, ErrorKind, Period, SlotineLi};
 use stiction::plants::{
     ActuatorConfig, ConfigError, PositionSensorConfig, VelocityEstimatorConfig, VelocityFilter,
 };
@@ -28,11 +28,8 @@ struct SensingFile {
 }
 
 /// `sensing` (a dict of `position` and `velocity`) as the drive's sensing; by default an ideal
-/// sensor and the backward difference at the actuator's period.
-pub(crate) fn sensing_of(
-    actuator: &ActuatorConfig<f64>,
-    sensing: Option<&Bound<'_, PyAny>>,
-) -> PyResult<SensingConfig> {
+/// sensor and the backward difference (at the period the drive is built for).
+pub(crate) fn sensing_of(sensing: Option<&Bound<'_, PyAny>>) -> PyResult<SensingConfig> {
     Ok(match sensing {
         Some(sensing) => {
             let file: SensingFile = from_py(sensing)?;
@@ -40,10 +37,7 @@ pub(crate) fn sensing_of(
         }
         None => SensingConfig {
             position: PositionSensorConfig::ideal(),
-            velocity: VelocityEstimatorConfig {
-                period: actuator.period.seconds(),
-                filter: VelocityFilter::Difference,
-            },
+            velocity: VelocityEstimatorConfig { filter: VelocityFilter::Difference },
         },
     })
 }
@@ -56,20 +50,23 @@ pub(crate) trait LawVisitor {
     fn visit<C: Controller<f64> + Clone + Send>(self, law: C) -> PyResult<Self::Output>;
 }
 
-/// `visitor` on the law of `controller` (a `Pid`, `ReversedPid`, `SlotineLi` or `Compensated`).
+/// `visitor` on the law of `controller` (a `Pid`, `ReversedPid`, `SlotineLi` or `Compensated`),
+/// built for the loop's `period`.
 pub(crate) fn with_law<V: LawVisitor>(
     controller: &Bound<'_, PyAny>,
+    period: Period<f64>,
     visitor: V,
 ) -> PyResult<V::Output> {
     if let Ok(pid) = controller.cast::<PyPid>() {
-        match pid.borrow().law {
+        match pid.borrow().law_for(period)? {
             Law::Plain(pid) => visitor.visit(pid),
             Law::Reversed(pid) => visitor.visit(pid),
         }
     } else if let Ok(law) = controller.cast::<PySlotineLi>() {
-        visitor.visit(law.borrow().0)
+        let config = *law.borrow().0.config();
+        visitor.visit(SlotineLi::new(config, period).map_err(from_config)?)
     } else if let Ok(law) = controller.cast::<PyCompensated>() {
-        visitor.visit(law.borrow().law)
+        visitor.visit(law.borrow().law_for(controller.py(), period)?)
     } else {
         Err(PyTypeError::new_err("controller must be a Pid, ReversedPid, SlotineLi or Compensated"))
     }
@@ -117,22 +114,21 @@ fn reference(
     Ok(samples)
 }
 
-/// Runs `controller` from its initial state along `path` with the GIL released.
+/// Runs `controller` (as built) along `path` with the GIL released.
 fn run<C: Controller<f64> + Send>(
     py: Python<'_>,
-    mut controller: C,
+    controller: C,
     axis: &Axis,
     sensing: &SensingConfig,
     path: &Tabulated<'_, f64>,
 ) -> PyResult<AxisRecord> {
-    controller.reset();
     let duration = path.duration().unwrap_or(0.0);
     // The loop holds no Python object: other threads run meanwhile (a sweep on a thread pool).
     py.detach(|| simulate_axis(axis, sensing, controller, path, duration)).map_err(to_py)
 }
 
-/// Simulates one axis: `controller` (a `Pid`, `ReversedPid`, `SlotineLi` or `Compensated`, run
-/// from its initial state) on an actuator (`actuator`, its configuration dict: `mass_kg`,
+/// Simulates one axis: `controller` (a `Pid`, `ReversedPid`, `SlotineLi` or `Compensated`, built
+/// afresh from its configuration for the actuator's period, the loop's) on an actuator (`actuator`, its configuration dict: `mass_kg`,
 /// `force_constant_n_per_a`, `damping_n_s_per_m`, optional `current_limit_a`, `load_n`,
 /// `period_s`, `substeps`) with
 /// `friction` (a model), sensed by `sensing` (a dict of `position` and `velocity`; by default an
@@ -160,7 +156,7 @@ pub fn simulate<'py>(
 ) -> PyResult<Bound<'py, PyDict>> {
     let actuator: ActuatorConfig<f64> = from_py(actuator)?;
     let axis = Axis { actuator, friction: friction::extract(friction)? };
-    let sensing = sensing_of(&actuator, sensing)?;
+    let sensing = sensing_of(sensing)?;
     let samples = reference(
         &reference_position,
         reference_velocity.as_ref(),
@@ -180,7 +176,11 @@ pub fn simulate<'py>(
             run(self.py, law, self.axis, self.sensing, self.path)
         }
     }
-    let record = with_law(controller, Run { py, axis: &axis, sensing: &sensing, path: &path })?;
+    let record = with_law(
+        controller,
+        actuator.period,
+        Run { py, axis: &axis, sensing: &sensing, path: &path },
+    )?;
     record_dict(py, &record)
 }
 

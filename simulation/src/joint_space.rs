@@ -3,7 +3,7 @@
 
 use nalgebra::Vector6;
 use stiction_controllers::{
-    Limits, Measurement, MultiAxisSlotineLi, Output, Period, Reference, Regressor, Terms,
+    Limits, Measurement, MultiAxisSlotineLi, Output, Reference, Regressor, Terms,
 };
 use stiction_core::validate::positive;
 use stiction_kinematics::Joints;
@@ -27,31 +27,30 @@ use crate::Error;
 pub struct JointSpaceServo<R, const P: usize> {
     law: MultiAxisSlotineLi<f64, R, 6, P>,
     sensing: [JointSensing; 6],
-    period: Period<f64>,
     force_constants: Joints<f64>,
     limits: Limits<f64>,
 }
 
 impl<R: Regressor<f64, 6, P>, const P: usize> JointSpaceServo<R, P> {
-    /// `law` running every `period` on the joints sensed as `sensing` (joint by joint), at rest
-    /// at `start` (m), with the joints' `force_constants` (N/A) and the current `limits` (A).
+    /// `law` running every period it is built for on the joints sensed as `sensing` (joint by
+    /// joint, the velocity estimates built here for that period), at rest at `start` (m), with
+    /// the joints' `force_constants` (N/A) and the current `limits` (A).
     ///
     /// # Errors
-    /// An invalid sensor configuration, a velocity estimate whose sample period is not
-    /// `period` (a [`ConfigError`](stiction_plants::ConfigError) naming `period`), or a force
-    /// constant that is not positive and finite (naming `force_constant`).
+    /// An invalid sensor or velocity estimate configuration, or a force constant that is not
+    /// positive and finite (naming `force_constant`).
     pub fn new(
         law: MultiAxisSlotineLi<f64, R, 6, P>,
         sensing: &[SensingConfig; 6],
-        period: Period<f64>,
         (force_constants, limits): ([f64; 6], Limits<f64>),
         start: &Joints<f64>,
     ) -> Result<Self, Error> {
         for k in force_constants {
             stiction_core::validate::finite("force_constant", positive("force_constant", k)?)?;
         }
+        let period = law.period();
         let sensing = super::host::try_array(|j| JointSensing::new(&sensing[j], period, start[j]))?;
-        Ok(Self { law, sensing, period, force_constants: Joints::from(force_constants), limits })
+        Ok(Self { law, sensing, force_constants: Joints::from(force_constants), limits })
     }
 
     /// The law.
@@ -76,7 +75,7 @@ impl<R: Regressor<f64, 6, P>, const P: usize> JointControl for JointSpaceServo<R
             velocity: sample.velocity,
             acceleration: sample.acceleration,
         };
-        let out = self.law.step(&reference, &measurement, self.period);
+        let out = self.law.step(&reference, &measurement);
         let c = self.law.config();
         let error = reference.position - measurement.position;
         core::array::from_fn(|j| {

@@ -120,8 +120,9 @@ pub(crate) fn respond(request: &Request) -> Result<Response, PageError> {
     } else {
         let from = setup.path.duration / 2.0;
         for &method in &methods {
-            let record =
-                setup.run_axis(design.build(method).map_err(explain)?).map_err(explain_run)?;
+            let record = setup
+                .run_axis(design.build(method, setup.actuator.period).map_err(explain)?)
+                .map_err(explain_run)?;
             let label = method.label();
             response.rows.push(row(
                 method,

@@ -602,9 +602,8 @@ impl<T: Real> Law for Autotuner<T> {
         self.last
     }
 
-    /// One relay sample. The period argument is not used: the tuner is built for its
-    /// configuration's period.
-    fn sample(&mut self, r: &Reference<T>, m: &Measurement<T>, _h: Period<T>) -> Output<T> {
+    /// One relay sample, one period (the configuration's) after the previous one.
+    fn sample(&mut self, r: &Reference<T>, m: &Measurement<T>) -> Output<T> {
         if !self.running() {
             return self.last;
         }

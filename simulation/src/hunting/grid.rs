@@ -70,7 +70,7 @@ impl Grid {
                     let outcomes = starts
                         .iter()
                         .map(|&start| {
-                            let pid = Pid::new(config)?;
+                            let pid = Pid::new(config, period)?;
                             analyse_sampled(&plant, pid, sensing, period, 0.0, start, RUN_TICKS)
                         })
                         .collect::<Result<Vec<_>, HuntingError>>()?;
