@@ -121,7 +121,7 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
         Phase::Failed(failure) => return Err(failed(failure, &args, &given, &changes)),
         _ => unreachable!("run_autotune runs to the end"),
     };
-    let linear = linear_ultimate(&Autotuner::new(config)?, &setup.actuator);
+    let linear = linear_ultimate(&Autotuner::new(config, setup.actuator.period)?, &setup.actuator);
     let tuned = Setup {
         controller: stiction::setup::ControllerDesign {
             gains: Some(tuning.gains),
@@ -183,13 +183,9 @@ fn tuner_config(
         phase_margin: args.phase_margin_deg.to_radians(),
         derivative_filter: h * pole / (1.0 - pole),
         timeout: args.timeout,
-        ..AutotuneConfig::new(
-            period,
-            args.relay_amplitude,
-            std::f64::consts::TAU * args.crossover_hz,
-        )
+        ..AutotuneConfig::new(args.relay_amplitude, std::f64::consts::TAU * args.crossover_hz)
     };
-    config.validate()
+    config.validate(period)
 }
 
 /// The relay and the bias, and the measuring injection, within the actuator's current limit:

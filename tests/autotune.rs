@@ -23,10 +23,9 @@ const CROSSOVER_HZ: f64 = 20.0;
 const MARGIN_DEG: f64 = 45.0;
 
 fn config() -> AutotuneConfig<f64> {
-    let period = Setup::paper().actuator.period;
     AutotuneConfig {
         phase_margin: MARGIN_DEG.to_radians(),
-        ..AutotuneConfig::new(period, RELAY_A, std::f64::consts::TAU * CROSSOVER_HZ)
+        ..AutotuneConfig::new(RELAY_A, std::f64::consts::TAU * CROSSOVER_HZ)
     }
 }
 
@@ -60,7 +59,11 @@ fn error_percent(estimate: Ultimate<f64>, truth: Ultimate<f64>) -> (f64, f64) {
 #[test]
 fn the_corrected_ultimate_point_stays_within_5_percent_up_to_30_percent_friction() {
     let axis = coil(0.0);
-    let truth = linear_ultimate(&Autotuner::new(config()).unwrap(), &axis.actuator).unwrap();
+    let truth = linear_ultimate(
+        &Autotuner::new(config(), Setup::paper().actuator.period).unwrap(),
+        &axis.actuator,
+    )
+    .unwrap();
     println!("linear loop: K_u = {:.1} A/m, T_u = {:.3} ms", truth.gain, truth.period * 1e3);
     println!("F_c / (K_t d)  corrected K_u, T_u %   uncorrected %     describing function %");
     for share in [0.0, 0.1, 0.2, 0.3] {
@@ -211,7 +214,11 @@ fn hysteresis_and_sensor_noise_leave_the_correction_within_5_percent() {
     // fundamentals (the reversal follows the held switch however late it came), and the noise
     // adds to the distance travelled the energy balance divides by.
     let axis = coil(0.3 * RELAY_A * 0.8);
-    let truth = linear_ultimate(&Autotuner::new(config()).unwrap(), &axis.actuator).unwrap();
+    let truth = linear_ultimate(
+        &Autotuner::new(config(), Setup::paper().actuator.period).unwrap(),
+        &axis.actuator,
+    )
+    .unwrap();
     let noisy = SensingConfig {
         position: PositionSensorConfig { noise_std: 2e-6, ..PositionSensorConfig::paper() },
         ..sensing()

@@ -62,10 +62,15 @@ impl Mass {
 
 const H: f64 = 1e-3;
 
-/// The tuner of the paper's coil: 1.5 A of relay for a 20 Hz crossover at 1 kHz.
+/// The tuner of the paper's coil: 1.5 A of relay for a 20 Hz crossover (at 1 kHz, [`period`]).
 fn config<T: stiction_controllers::Real>() -> AutotuneConfig<T> {
     let c = |x: f64| nalgebra::convert::<f64, T>(x);
-    AutotuneConfig::new(Period::new(c(H)).unwrap(), c(1.5), c(2.0 * core::f64::consts::PI * 20.0))
+    AutotuneConfig::new(c(1.5), c(2.0 * core::f64::consts::PI * 20.0))
+}
+
+/// The period every tuner here runs at, 1 ms.
+fn period<T: stiction_controllers::Real>() -> Period<T> {
+    Period::new(nalgebra::convert::<f64, T>(H)).unwrap()
 }
 
 /// Runs `tuner` on `mass` until it ends (at most `limit` periods): the phases in the order
@@ -130,7 +135,7 @@ macro_rules! scalar_suite {
 
             #[test]
             fn the_phases_come_in_order_and_end_done() {
-                let mut tuner = Autotuner::<$t>::new(config()).unwrap();
+                let mut tuner = Autotuner::<$t>::new(config(), period()).unwrap();
                 let (phases, ticks) = run(&mut tuner, &mut Mass::new(18.18, 0.0), 100_000);
                 let names: Vec<_> = phases.iter().map(|p| core::mem::discriminant(p)).collect();
                 let expected = [
@@ -147,10 +152,10 @@ macro_rules! scalar_suite {
 
             #[test]
             fn a_frictionless_mass_gives_its_gain_and_ultimate_point() {
-                let mut tuner = Autotuner::<$t>::new(config()).unwrap();
+                let mut tuner = Autotuner::<$t>::new(config(), period()).unwrap();
                 run(&mut tuner, &mut Mass::new(18.18, 0.0), 100_000);
                 let tuning = done(tuner.phase());
-                let exact = truth(&Autotuner::new(config()).unwrap(), 18.18);
+                let exact = truth(&Autotuner::new(config(), period()).unwrap(), 18.18);
                 // The model of the hold is exact to (ωh)^4 / 12 (1e-4 at 50 Hz); the rest is
                 // the scalar's rounding through some hundred sums (1e-5 relative for f32).
                 let tolerance: f64 = $tolerance;
@@ -176,7 +181,7 @@ macro_rules! scalar_suite {
 
             #[test]
             fn a_skipped_sample_leaves_the_tuner_as_it_was() {
-                let mut tuner = Autotuner::<$t>::new(config()).unwrap();
+                let mut tuner = Autotuner::<$t>::new(config(), period()).unwrap();
                 let mut mass = Mass::new(18.18, 0.0);
                 run(&mut tuner, &mut mass, 120);
                 let before = tuner;
@@ -190,7 +195,7 @@ macro_rules! scalar_suite {
 
             #[test]
             fn reset_restarts_the_experiment() {
-                let fresh = Autotuner::<$t>::new(config()).unwrap();
+                let fresh = Autotuner::<$t>::new(config(), period()).unwrap();
                 let mut tuner = fresh;
                 run(&mut tuner, &mut Mass::new(18.18, 0.0), 100_000);
                 tuner.reset();
@@ -221,9 +226,9 @@ fn coulomb_friction_is_identified_and_corrected_for() {
     // Friction at 10, 20 and 30 % of the relay's 1.5 A: the energy balance gives it within 3 %
     // (the sub-steps' sticking rule and the sampled cycles' edges), and the corrected ultimate
     // point is within 2 % where the plain describing function is off by 45 % and more.
-    let exact = truth(&Autotuner::new(config()).unwrap(), 18.18);
+    let exact = truth(&Autotuner::new(config(), period()).unwrap(), 18.18);
     for share in [0.1, 0.2, 0.3] {
-        let mut tuner = Autotuner::<f64>::new(config()).unwrap();
+        let mut tuner = Autotuner::<f64>::new(config(), period()).unwrap();
         run(&mut tuner, &mut Mass::new(18.18, share * 1.5), 100_000);
         let tuning = done(tuner.phase());
         assert!(
@@ -247,11 +252,11 @@ fn a_bias_cancels_a_constant_load() {
     // A load of 0.5 A pulling the axis back, and the bias that holds it: the same result as
     // without either (to the rounding of the energy sums).
     let plain = {
-        let mut tuner = Autotuner::<f64>::new(config()).unwrap();
+        let mut tuner = Autotuner::<f64>::new(config(), period()).unwrap();
         run(&mut tuner, &mut Mass::new(18.18, 0.3), 100_000);
         done(tuner.phase())
     };
-    let mut tuner = Autotuner::new(AutotuneConfig { bias: 0.5, ..config() }).unwrap();
+    let mut tuner = Autotuner::new(AutotuneConfig { bias: 0.5, ..config() }, period()).unwrap();
     run(&mut tuner, &mut Mass { load: 0.5, ..Mass::new(18.18, 0.3) }, 100_000);
     let biased = done(tuner.phase());
     assert!(
@@ -265,7 +270,8 @@ fn a_bias_cancels_a_constant_load() {
 fn a_stuck_axis_fails_with_no_oscillation() {
     // Friction above the relay's amplitude: the axis never moves, the relay never switches,
     // and after the longest period (200 ms) the tuner says so.
-    let mut tuner = Autotuner::new(AutotuneConfig { max_period: 0.2, ..config::<f64>() }).unwrap();
+    let mut tuner =
+        Autotuner::new(AutotuneConfig { max_period: 0.2, ..config::<f64>() }, period()).unwrap();
     let mut mass = Mass::new(18.18, 2.0);
     mass.x = -1e-4; // an error the relay pushes against
     let (phases, ticks) = run(&mut tuner, &mut mass, 100_000);
@@ -280,11 +286,11 @@ fn a_stuck_axis_fails_with_no_oscillation() {
 fn an_oscillation_beyond_the_limit_fails_as_too_large() {
     // The 1.5 A relay swings the filtered error by about 0.9 mm; 0.2 mm is allowed.
     let limited = AutotuneConfig { max_amplitude: 2e-4, ..config::<f64>() };
-    let mut tuner = Autotuner::new(limited).unwrap();
+    let mut tuner = Autotuner::new(limited, period()).unwrap();
     let (phases, _) = run(&mut tuner, &mut Mass::new(18.18, 0.0), 100_000);
     assert_eq!(phases.last(), Some(&Phase::Failed(Failure::TooLarge)));
     // A reversed actuator (negative gain) runs away: too large as well, not a hang.
-    let mut tuner = Autotuner::new(config::<f64>()).unwrap();
+    let mut tuner = Autotuner::new(config::<f64>(), period()).unwrap();
     let (phases, ticks) = run(&mut tuner, &mut Mass::new(-18.18, 0.0), 100_000);
     assert_eq!(phases.last(), Some(&Phase::Failed(Failure::TooLarge)), "{ticks}");
 }
@@ -292,7 +298,8 @@ fn an_oscillation_beyond_the_limit_fails_as_too_large() {
 #[test]
 fn an_experiment_longer_than_the_timeout_fails() {
     // 0.2 s is ten of the 20 ms cycles; the experiment needs sixteen.
-    let mut tuner = Autotuner::new(AutotuneConfig { timeout: 0.2, ..config::<f64>() }).unwrap();
+    let mut tuner =
+        Autotuner::new(AutotuneConfig { timeout: 0.2, ..config::<f64>() }, period()).unwrap();
     let (phases, ticks) = run(&mut tuner, &mut Mass::new(18.18, 0.0), 100_000);
     assert_eq!(phases.last(), Some(&Phase::Failed(Failure::Timeout)));
     assert_eq!(ticks, 200);
@@ -303,7 +310,7 @@ fn a_plant_that_is_no_mass_gives_no_design() {
     // A velocity-driven axis (an integrator, -90 degrees) oscillates under the relay too, but
     // its phase is above the mass's -180 degrees: no delay fits it, and the tuner says so
     // rather than designing for a mass it does not have.
-    let mut tuner = Autotuner::new(config::<f64>()).unwrap();
+    let mut tuner = Autotuner::new(config::<f64>(), period()).unwrap();
     let reference = Reference::setpoint(0.0);
     let mut x = 0.0;
     let mut ticks = 0;
@@ -324,7 +331,7 @@ fn each_bad_parameter_is_named() {
             relay_amplitude, hysteresis, bias, crossover, phase_margin, derivative_filter,
             max_amplitude, max_period, timeout);
         for (name, config) in fields {
-            if let Err(e) = Autotuner::new(config) {
+            if let Err(e) = Autotuner::new(config, period()) {
                 assert_eq!(e.parameter, name, "{x}: {e}");
             } else {
                 // Accepted: a value the parameter allows (a finite bias, a zero hysteresis).
@@ -332,14 +339,14 @@ fn each_bad_parameter_is_named() {
             }
         }
     }
-    let bad = |config| Autotuner::<f64>::new(config).unwrap_err();
+    let bad = |config| Autotuner::<f64>::new(config, period()).unwrap_err();
     let error = |name, kind| ConfigError::new(name, kind);
     // 0.3 / h is the most the probe's corners allow at 1 kHz.
     assert_eq!(
         bad(AutotuneConfig { crossover: 301.0, ..base }),
         error("crossover", ErrorKind::OutOfRange)
     );
-    assert!(Autotuner::new(AutotuneConfig { crossover: 299.0, ..base }).is_ok());
+    assert!(Autotuner::new(AutotuneConfig { crossover: 299.0, ..base }, period()).is_ok());
     // So low that the probe's lead is 0 / 0 (it was a NaN filter that never switched).
     for tiny in [1e-300, 5e-324] {
         let overflow = error("crossover", ErrorKind::Overflow);
@@ -367,7 +374,7 @@ fn each_bad_parameter_is_named() {
 
 #[test]
 fn the_designed_pid_is_the_pid_config() {
-    let mut tuner = Autotuner::<f64>::new(config()).unwrap();
+    let mut tuner = Autotuner::<f64>::new(config(), period()).unwrap();
     run(&mut tuner, &mut Mass::new(18.18, 0.0), 100_000);
     let tuning = done(tuner.phase());
     let pid = tuning.pid_config();
@@ -390,7 +397,7 @@ proptest! {
         picks in prop::collection::vec((0usize..15, -1.0..1.0f64), 1..3000),
     ) {
         const EDGES: [f64; 15] = stiction_testkit::edges![f64; 1e-3, -1e-3, 2e-4];
-        let mut tuner = Autotuner::<f64>::new(config()).unwrap();
+        let mut tuner = Autotuner::<f64>::new(config(), period()).unwrap();
         let reference = Reference::setpoint(0.0);
         for (pick, scale) in picks {
             let x = if EDGES[pick].is_finite() { EDGES[pick] * scale } else { scale * 1e-3 };
@@ -408,7 +415,7 @@ proptest! {
     /// promises).
     #[test]
     fn any_mass_and_friction_level_is_tuned(gain in 6.0..55.0f64, share in 0.0..0.3f64) {
-        let mut tuner = Autotuner::<f64>::new(config()).unwrap();
+        let mut tuner = Autotuner::<f64>::new(config(), period()).unwrap();
         run(&mut tuner, &mut Mass::new(gain, share * 1.5), 100_000);
         let tuning = done(tuner.phase());
         let exact = truth(&tuner, gain);

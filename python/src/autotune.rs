@@ -64,11 +64,7 @@ pub fn autotune<'py>(
     let actuator: ActuatorConfig<f64> = from_py(actuator)?;
     let axis = Axis { actuator, friction: friction::extract(friction)? };
     let sensing = sensing_of(sensing)?;
-    let base = AutotuneConfig::new(
-        actuator.period,
-        relay_amplitude_a,
-        core::f64::consts::TAU * crossover_hz,
-    );
+    let base = AutotuneConfig::new(relay_amplitude_a, core::f64::consts::TAU * crossover_hz);
     let config = AutotuneConfig {
         phase_margin: phase_margin_deg.to_radians(),
         hysteresis: hysteresis_m,
@@ -98,7 +94,8 @@ pub fn autotune<'py>(
         }
         _ => unreachable!("run_autotune runs the experiment to its end"),
     };
-    let linear = linear_ultimate(&Autotuner::new(config).map_err(named)?, &actuator);
+    let linear =
+        linear_ultimate(&Autotuner::new(config, actuator.period).map_err(named)?, &actuator);
     let dict = PyDict::new(py);
     dict.set_item("ultimate_gain_a_per_m", tuning.ultimate.gain)?;
     dict.set_item("ultimate_period_s", tuning.ultimate.period)?;

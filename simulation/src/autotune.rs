@@ -23,24 +23,19 @@ pub struct AutotuneRun {
 /// tuner fails with a timeout by then).
 ///
 /// # Errors
-/// An invalid tuner configuration, an invalid sensor, or a velocity estimate at another period
-/// than the actuator's; a tuner period other than the actuator's (naming `period`).
+/// An invalid tuner configuration (for the actuator's period) or an invalid sensor.
 pub fn run_autotune<F: FrictionModel<f64>>(
     config: AutotuneConfig<f64>,
     actuator: Actuator<f64, F>,
     sensing: &SensingConfig,
     setpoint: f64,
 ) -> Result<AutotuneRun, Error> {
-    let tuner = Autotuner::new(config)?;
-    if config.period != actuator.config().period {
-        let other = "control_period";
-        let kind = stiction_core::ErrorKind::Mismatch { other };
-        return Err(stiction_core::ConfigError::new("period", kind).into());
-    }
+    let period = actuator.config().period;
+    let tuner = Autotuner::new(config, period)?;
     let mut drive = Drive::new(tuner, actuator, sensing, setpoint)?;
     let reference = Reference::setpoint(setpoint);
     // The tuner fails with a timeout after this many periods; one more is a safe bound.
-    let limit = (config.timeout / config.period.seconds()).ceil() as usize + 1;
+    let limit = (config.timeout / period.seconds()).ceil() as usize + 1;
     let mut ticks = 0;
     while drive.controller().running() && ticks < limit {
         drive.tick(&reference);

@@ -78,12 +78,12 @@
 //!
 //! // A frictionless mass of K_t / m = 18 m/(A s²), sampled at 1 kHz, tuned for 20 Hz.
 //! let h = 1e-3;
-//! let config = AutotuneConfig::new(Period::new(h)?, 1.0, 2.0 * core::f64::consts::PI * 20.0);
-//! let mut tuner = Autotuner::new(config)?;
+//! let config = AutotuneConfig::new(1.0, 2.0 * core::f64::consts::PI * 20.0);
+//! let mut tuner = Autotuner::new(config, Period::new(h)?)?;
 //! let (mut x, mut v) = (0.0, 0.0);
 //! let reference = Reference::setpoint(0.0);
 //! while tuner.running() {
-//!     let u = tuner.step(&reference, &Measurement::new(x, v), config.period).command;
+//!     let u = tuner.step(&reference, &Measurement::new(x, v)).command;
 //!     x += v * h + 0.5 * 18.0 * u * h * h;
 //!     v += 18.0 * u * h;
 //! }
@@ -108,8 +108,6 @@ use stiction_core::validate::{finite, non_negative, positive};
 /// In command units `U` (A for a current-driven axis) and SI.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct AutotuneConfig<T> {
-    /// The sample period the tuner runs at (it is built for this one).
-    pub period: Period<T>,
     /// The relay's amplitude `d`, U, `> 0`.
     pub relay_amplitude: T,
     /// The relay's hysteresis `ε` on the filtered error, m, `>= 0`: larger than the sensor's
@@ -139,14 +137,13 @@ pub struct AutotuneConfig<T> {
 }
 
 impl<T: Real> AutotuneConfig<T> {
-    /// A tuner at `period` with relay amplitude `relay_amplitude` (U) for a crossover of
+    /// A tuner with relay amplitude `relay_amplitude` (U) for a crossover of
     /// `crossover` (rad/s): no hysteresis or bias, a 50 degree margin, a derivative filter of a
     /// tenth of the crossover's period over 2π, 4 settling and 6 measured cycles, a 10 mm limit,
     /// a 1 s longest period and a 30 s timeout.
     #[must_use]
-    pub fn new(period: Period<T>, relay_amplitude: T, crossover: T) -> Self {
+    pub fn new(relay_amplitude: T, crossover: T) -> Self {
         Self {
-            period,
             relay_amplitude,
             hysteresis: T::zero(),
             bias: T::zero(),
@@ -161,7 +158,8 @@ impl<T: Real> AutotuneConfig<T> {
         }
     }
 
-    /// Checks every parameter; the error names the first one that is wrong.
+    /// Checks every parameter for a tuner sampled every `period`; the error names the first one
+    /// that is wrong.
     ///
     /// # Errors
     /// A [`ConfigError`] naming the parameter: not finite, negative or not positive as each
@@ -171,8 +169,8 @@ impl<T: Real> AutotuneConfig<T> {
     /// `(0, 1.4)` rad; a `crossover` so low against the period that the probe filter cannot be
     /// computed ([`ErrorKind::Overflow`]); zero `cycles` or `settle_cycles`; a `timeout` or `max_period` shorter
     /// than a period or longer than `u32::MAX` periods (out of range).
-    pub fn validate(self) -> Result<Self, ConfigError> {
-        let h = self.period.seconds();
+    pub fn validate(self, period: Period<T>) -> Result<Self, ConfigError> {
+        let h = period.seconds();
         positive("relay_amplitude", self.relay_amplitude)?;
         non_negative("hysteresis", self.hysteresis)?;
         finite("bias", self.bias)?;
@@ -319,6 +317,8 @@ struct Sums<T> {
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Autotuner<T> {
     config: AutotuneConfig<T>,
+    /// The sample period it is built for.
+    period: Period<T>,
     probe: Probe<T>,
     /// The longest period and the timeout in periods.
     max_period: T,
@@ -342,15 +342,16 @@ pub struct Autotuner<T> {
 }
 
 impl<T: Real> Autotuner<T> {
-    /// A tuner; rejects an invalid configuration.
+    /// A tuner sampled every `period`; rejects an invalid configuration.
     ///
     /// # Errors
     /// As [`AutotuneConfig::validate`].
-    pub fn new(config: AutotuneConfig<T>) -> Result<Self, ConfigError> {
-        let config = config.validate()?;
-        let h = config.period.seconds();
+    pub fn new(config: AutotuneConfig<T>, period: Period<T>) -> Result<Self, ConfigError> {
+        let config = config.validate(period)?;
+        let h = period.seconds();
         let mut tuner = Self {
             config,
+            period,
             probe: Probe::new(config.crossover, h),
             max_period: samples("max_period", config.max_period, h)?,
             timeout: samples("timeout", config.timeout, h)?,
@@ -375,6 +376,12 @@ impl<T: Real> Autotuner<T> {
     #[must_use]
     pub fn config(&self) -> &AutotuneConfig<T> {
         &self.config
+    }
+
+    /// The sample period it is built for.
+    #[must_use]
+    pub fn period(&self) -> Period<T> {
+        self.period
     }
 
     /// Where the experiment stands.
@@ -403,7 +410,7 @@ impl<T: Real> Autotuner<T> {
     /// crossing is the ultimate point (for computing the true one from a model).
     #[must_use]
     pub fn probe_response(&self, w: T) -> (T, T) {
-        let r = self.probe.response(w, self.config.period.seconds());
+        let r = self.probe.response(w, self.period.seconds());
         (r.re, r.im)
     }
 
@@ -472,7 +479,7 @@ impl<T: Real> Autotuner<T> {
                 self.cycles = 0;
             }
             Phase::Measuring if self.cycles >= self.config.cycles => {
-                let h = self.config.period.seconds();
+                let h = self.period.seconds();
                 let period = count_of::<T>(self.sums.samples) * h / count_of(self.cycles);
                 self.step = Complex::cis(-lit::<T>(core::f64::consts::TAU) / period * h);
                 self.sums = Sums { rotation: Complex::real(T::one()), ..self.sums };
@@ -502,7 +509,7 @@ impl<T: Real> Autotuner<T> {
     fn analyse(&self) -> Option<Tuning<T>> {
         let c = &self.config;
         let s = &self.sums;
-        let h = c.period.seconds();
+        let h = self.period.seconds();
         let pi: T = lit(core::f64::consts::PI);
         let n = count_of::<T>(s.samples);
         let oscillation_period = n * h / count_of(self.cycles);
@@ -544,7 +551,7 @@ impl<T: Real> Autotuner<T> {
     /// The linear loop's ultimate point with the plant `mass`: the frequency above the probe's
     /// centre where `H Z P` crosses -180 degrees.
     fn ultimate(&self, mass: &Mass<T>, w: T) -> Option<Ultimate<T>> {
-        let h = self.config.period.seconds();
+        let h = self.period.seconds();
         let lag = mass.delay + h / lit(2.0);
         if !(mass.gain > T::zero() && lag > T::zero()) {
             return None;
@@ -564,7 +571,7 @@ impl<T: Real> Autotuner<T> {
     /// PID gains for the requested crossover and margin on `mass`.
     fn design(&self, mass: &Mass<T>) -> Option<Gains<T>> {
         let c = &self.config;
-        let (h, wc) = (c.period.seconds(), c.crossover);
+        let (h, wc) = (self.period.seconds(), c.crossover);
         let plant = mass.sampled(wc, h);
         // The phase the PID must add at the crossover: the margin plus the plant's lag beyond
         // -180 degrees (measured from -180 degrees so that no wrap of the angle intervenes).
