@@ -13,10 +13,9 @@ use std::path::{Path, PathBuf};
 
 use clap::Parser;
 use stiction::figures::{self, Panel, Series, colours};
-use stiction::identification::{AxisSimulation, Experiment, ExperimentConfig};
-use stiction::plants::identify::{
-    Directions, Estimate, IdentifyConfig, IdentifyError, Log, Report, WarningKind,
-    friction_samples, identify,
+use stiction::identification::{
+    AxisSimulation, Directions, Estimate, Experiment, ExperimentConfig, IdentifyConfig,
+    IdentifyError, Log, Report, WarningKind, friction_samples, identify,
 };
 use stiction::plants::{ActuatorConfig, Friction, FrictionModel, StribeckConfig};
 use stiction::{MeasuredLog, Setup};
@@ -70,8 +69,8 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
         })?;
         (log, kt)
     };
-    let c = log.columns();
-    let view = Log { time: &c.time, position: &c.position, current: &c.current, velocity: None };
+    // From the positions alone, as on a real axis (a simulated log's velocity is the truth).
+    let view = Log { velocity: None, ..log.view() };
     let config = IdentifyConfig::for_period(force_constant, log.median_period());
     let report = identify(&view, &config).map_err(|e| common::OptionError {
         option: option_of(&e, &args),
@@ -134,9 +133,9 @@ fn simulate(args: &Args) -> Result<(MeasuredLog, PathBuf), Box<dyn std::error::E
     let sensor = args.sensor.config();
     sensor.build().map_err(|e| common::explain(e.into()))?;
     let axis = AxisSimulation::stiff(ActuatorConfig::paper(), truth.build()?.into(), sensor)
-        .map_err(common::explain)?;
+        .map_err(|e| common::explain(e.into()))?;
     let experiment = Experiment::new(ExperimentConfig::stiff_axis())?;
-    let log = axis.record_experiment(&experiment).map_err(common::explain)?;
+    let log = axis.record_experiment(&experiment).map_err(|e| common::explain(e.into()))?;
     let path = args.out.join("experiment_log.csv");
     log.write_path(&path)?;
     Ok((log, path))
@@ -234,7 +233,7 @@ fn summary(r: &Report, written: &[PathBuf]) -> serde_json::Value {
 fn figure(
     out: &Path,
     r: &Report,
-    samples: &[stiction::plants::identify::FrictionSample],
+    samples: &[stiction::identification::FrictionSample],
 ) -> Result<Vec<PathBuf>, Box<dyn std::error::Error>> {
     // Every tenth sample: enough to show the cloud, few enough for a readable SVG.
     let points = samples.iter().step_by(10).map(|s| (s.velocity * 1e3, s.force)).collect();

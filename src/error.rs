@@ -56,6 +56,16 @@ impl From<stiction_simulation::Error> for Error {
     }
 }
 
+impl From<stiction_identification::RecordError> for Error {
+    fn from(e: stiction_identification::RecordError) -> Self {
+        match e {
+            stiction_identification::RecordError::Config(e) => Self::Config(e),
+            stiction_identification::RecordError::Simulation(e) => e.into(),
+            stiction_identification::RecordError::Log(e) => Self::Log(e),
+        }
+    }
+}
+
 impl From<LogError> for Error {
     fn from(e: LogError) -> Self {
         Self::Log(e)

@@ -14,9 +14,10 @@
 //! - here: the paper's constants ([`paper`]) and its gains ([`tuning`]), the circle
 //!   experiment ([`CircleScenario`]), the integrator as a friction estimator
 //!   ([`EstimateScenario`], Fig. 2);
-//! - logs of one axis in and out: [`MeasuredLog`] reads and writes a recording as CSV;
-//!   [`identification`] gives the experiment to record one on a real axis, and records it (or a
-//!   sum of sines) on the built-in plant;
+//! - [`identification`] (the `stiction-identification` crate, with the paper's preset
+//!   [`identification::paper_simulation`]): logs of one axis in and out ([`MeasuredLog`] reads
+//!   and writes a recording as CSV), the experiment to record one on a real axis, recording it
+//!   (or a sum of sines) on the built-in plant, and the fits ([`identification::identify`]);
 //! - the method comparison: seven controllers ([`Method`], built by [`MethodDesign`]) against
 //!   three friction models and four plant conditions on two paths ([`MethodComparison`]).
 //!
@@ -37,7 +38,7 @@ pub use stiction_trajectories as trajectories;
 
 mod error;
 pub mod identification;
-pub mod measured_log;
+pub use stiction_identification::measured_log;
 pub mod paper;
 pub mod setup;
 

@@ -6,10 +6,9 @@
 
 use stiction::design::PolePlacement;
 use stiction::identification::{
-    AxisSimulation, Experiment, ExperimentConfig, STIFF_BANDWIDTH, STIFF_PERIOD, SumOfSines,
-};
-use stiction::plants::identify::{
-    Direction, Estimate, IdentifyConfig, Log, Report, WarningKind, identify, parameter_name,
+    AxisSimulation, Direction, Estimate, Experiment, ExperimentConfig, IdentifyConfig, Log, Report,
+    STIFF_BANDWIDTH, STIFF_PERIOD, SumOfSines, WarningKind, identify, paper_simulation,
+    parameter_name,
 };
 use stiction::plants::{ActuatorConfig, Friction, PositionSensorConfig, StribeckConfig};
 use stiction::trajectories::{MotionLimits, Sequence, Shape};
@@ -176,7 +175,7 @@ fn experiment_with_a_fine_noisy_sensor() {
 fn experiment_with_the_papers_sensor() {
     let coarse =
         PositionSensorConfig { resolution: 5e-6, noise_std: 1e-6, delayed: false, seed: 3 };
-    let simulation = AxisSimulation::paper(friction(), coarse);
+    let simulation = paper_simulation(friction(), coarse);
     let log = simulation.record_experiment(&Experiment::new(short()).unwrap()).unwrap();
     let report = identified(&through_csv(&log));
     let mut checked = LINEAR.to_vec();
@@ -205,7 +204,7 @@ fn sum_of_sines_gives_mass_coulomb_and_viscous_and_warns_of_the_rest() {
     for (label, sensor, tolerance) in
         [("sines, noise-free", PositionSensorConfig::ideal(), 0.02), ("sines, noisy", coarse, 0.1)]
     {
-        let log = AxisSimulation::paper(friction(), sensor).record(&sines, 8.0).unwrap();
+        let log = paper_simulation(friction(), sensor).record(&sines, 8.0).unwrap();
         let report = identified(&through_csv(&log));
         check(label, &report, tolerance, &LINEAR);
         println!("{label}: {:?}", report.warnings);

@@ -4,7 +4,8 @@
 use approx::assert_relative_eq;
 use stiction::controllers::{ErrorKind, Period};
 use stiction::identification::{
-    AxisSimulation, Experiment, ExperimentConfig, MAX_SPEEDS, Segment, SumOfSines,
+    AxisSimulation, Experiment, ExperimentConfig, MAX_SPEEDS, RecordError, Segment, SumOfSines,
+    paper_simulation,
 };
 use stiction::plants::{Friction, PositionSensorConfig, StribeckConfig};
 use stiction::trajectories::Trajectory;
@@ -176,7 +177,7 @@ fn the_experiment_exports_its_samples_as_csv() {
 }
 
 fn simulation(sensor: PositionSensorConfig<f64>) -> AxisSimulation {
-    AxisSimulation::paper(friction(), sensor)
+    paper_simulation(friction(), sensor)
 }
 
 #[test]
@@ -279,8 +280,8 @@ fn a_sum_of_sines_under_the_pid_moves_both_ways_over_a_range_of_speeds() {
     assert_eq!(error.parameter, "period");
     assert_eq!(Rates::MAX_TICKS, 600_000);
     let error = simulation(PositionSensorConfig::ideal()).record(&sines, 601.0).unwrap_err();
-    assert!(matches!(error, stiction::Error::Config(e) if e.parameter == "duration"));
+    assert!(matches!(error, RecordError::Config(e) if e.parameter == "duration"));
     let bad = PositionSensorConfig { resolution: -1e-6, ..PositionSensorConfig::ideal() };
     let error = simulation(bad).record(&sines, 1.0).unwrap_err();
-    assert!(matches!(error, stiction::Error::Config(e) if e.parameter == "resolution"), "{error}");
+    assert!(matches!(error, RecordError::Config(e) if e.parameter == "resolution"), "{error}");
 }

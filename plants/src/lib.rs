@@ -83,12 +83,6 @@
 //! by an active-set iteration), so a joint held by its friction stays exactly at rest while the
 //! force its neighbours' motion puts on it is within its breakaway force. On
 //! [`IndependentMasses`] it reduces to independent [`Actuator`]s.
-//! # Identification
-//!
-//! [`identify`] fits the mass and the friction of an axis to a logged run (positions and coil
-//! currents), with standard errors and warnings for what the log does not excite; the
-//! [`identify::Report`] converts into the configurations above.
-//!
 //! # Sensors
 //!
 //! [`PositionSensor`] quantizes (5 um for the paper), adds seeded Gaussian noise and can delay
@@ -134,7 +128,6 @@ mod coupled;
 #[cfg(feature = "serde")]
 mod files;
 mod friction;
-pub mod identify;
 mod integrate;
 mod sensor;
 mod state;

@@ -1,12 +1,14 @@
-//! Friction identification from numpy arrays (`stiction::plants::identify`), reported with the
+//! Friction identification from numpy arrays (`stiction::identification`), reported with the
 //! keys of the `identify` example's JSON, and the identification experiment recorded on the
 //! built-in plant.
 
 use numpy::{AllowTypeChange, PyArray1, PyArrayLike1};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
-use stiction::identification::{AxisSimulation, Experiment, ExperimentConfig};
-use stiction::plants::identify::{Directions, Estimate, IdentifyConfig, Log, Report, identify};
+use stiction::identification::{
+    AxisSimulation, Directions, Estimate, Experiment, ExperimentConfig, IdentifyConfig,
+    IdentifyError, Report, identify,
+};
 use stiction::plants::{ActuatorConfig, PositionSensorConfig, StribeckConfig};
 use stiction::{LogColumns, MeasuredLog};
 
@@ -80,11 +82,10 @@ pub fn identify_log<'py>(
         force: None,
     };
     let log = MeasuredLog::new(columns, 2).map_err(|e| StictionError::new_err(e.to_string()))?;
-    let c = log.columns();
-    let view = Log { time: &c.time, position: &c.position, current: &c.current, velocity: None };
+    let view = log.view();
     let config = IdentifyConfig::for_period(force_constant_n_per_a, log.median_period());
     let report = py.detach(|| identify(&view, &config)).map_err(|e| match e {
-        stiction::plants::identify::IdentifyError::Config(e) => from_config(e),
+        IdentifyError::Config(e) => from_config(e),
         other => StictionError::new_err(other.to_string()),
     })?;
     report_dict(py, &report)

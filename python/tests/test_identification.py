@@ -39,7 +39,7 @@ KEYS = [
 
 
 def sum_of_sines_log():
-    """`AxisSimulation::paper(friction, ideal).record(&sines, 8.0)` of the Rust test: the sum of
+    """`paper_simulation(friction, ideal).record(&sines, 8.0)` of the Rust test: the sum of
     0.5 mm at 1 s, 0.4 mm at 0.37 s and 0.2 mm at 0.13 s (each ramped in over its period) under
     the 20 Hz pole-placement PID of the paper's 1 kHz axis, the velocity filtered over 1 ms."""
     t = np.arange(8001) * 1e-3

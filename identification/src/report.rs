@@ -3,14 +3,14 @@
 
 use core::fmt;
 
-use crate::{ActuatorConfig, CoulombConfig, Friction, LuGreConfig, StribeckConfig};
+use stiction_plants::{ActuatorConfig, CoulombConfig, Friction, LuGreConfig, StribeckConfig};
 
 use super::IdentifyError;
 
 /// An estimate and its standard error (same unit).
 ///
 /// ```
-/// use stiction_plants::identify::Estimate;
+/// use stiction_identification::Estimate;
 ///
 /// let mass = Estimate { value: 0.045, std_error: 0.0009 }; // kg
 /// assert!((mass.relative_error() - 0.02).abs() < 1e-15); // 1e-15: rounding of the quotient
@@ -70,7 +70,7 @@ pub fn parameter_name(parameter: &'static str, direction: Direction) -> &'static
 /// friction at a negative velocity is `-F_c,negative + F_v,negative v`.
 ///
 /// ```
-/// use stiction_plants::identify::{Direction, Directions, Estimate};
+/// use stiction_identification::{Direction, Directions, Estimate};
 ///
 /// let coulomb = Directions {
 ///     positive: Some(Estimate { value: 0.40, std_error: 0.003 }),
@@ -128,7 +128,7 @@ impl Directions {
 /// The linear fit outside the Stribeck region, which starts the nonlinear one.
 ///
 /// ```
-/// # use stiction_plants::identify::{IdentifyConfig, Log, identify};
+/// # use stiction_identification::{IdentifyConfig, Log, identify};
 /// # use stiction_plants::{Actuator, ActuatorConfig, CoulombConfig};
 /// # let mut coil = Actuator::new(ActuatorConfig::paper(), CoulombConfig::paper(0.4).build()?)?;
 /// # let (mut time, mut position, mut current) = (vec![], vec![], vec![]);
@@ -167,7 +167,7 @@ pub struct LinearFit {
 /// How many samples went where.
 ///
 /// ```
-/// # use stiction_plants::identify::{IdentifyConfig, Log, identify};
+/// # use stiction_identification::{IdentifyConfig, Log, identify};
 /// # use stiction_plants::{Actuator, ActuatorConfig, CoulombConfig};
 /// # let mut coil = Actuator::new(ActuatorConfig::paper(), CoulombConfig::paper(0.4).build()?)?;
 /// # let (mut time, mut position, mut current) = (vec![], vec![], vec![]);
@@ -210,7 +210,7 @@ pub struct SampleCounts {
 /// What the data say too little about, and about which parameter.
 ///
 /// ```
-/// # use stiction_plants::identify::{IdentifyConfig, Log, identify};
+/// # use stiction_identification::{IdentifyConfig, Log, identify};
 /// # use stiction_plants::{Actuator, ActuatorConfig, CoulombConfig};
 /// # let mut coil = Actuator::new(ActuatorConfig::paper(), CoulombConfig::paper(0.4).build()?)?;
 /// # let (mut time, mut position, mut current) = (vec![], vec![], vec![]);
@@ -224,7 +224,7 @@ pub struct SampleCounts {
 /// # }
 /// # let log = Log { time: &time, position: &position, current: &current, velocity: None };
 /// # let report = identify(&log, &IdentifyConfig::new(0.8)).unwrap();
-/// use stiction_plants::identify::{Warning, WarningKind};
+/// use stiction_identification::{Warning, WarningKind};
 ///
 /// // In [`Report`]'s log the axis starts from rest once, forward: nothing says how it breaks
 /// // away backward.
@@ -244,7 +244,7 @@ pub struct Warning {
 /// Why a parameter is poorly determined.
 ///
 /// ```
-/// # use stiction_plants::identify::{IdentifyConfig, Log, identify};
+/// # use stiction_identification::{IdentifyConfig, Log, identify};
 /// # use stiction_plants::{Actuator, ActuatorConfig, CoulombConfig};
 /// # let mut coil = Actuator::new(ActuatorConfig::paper(), CoulombConfig::paper(0.4).build()?)?;
 /// # let (mut time, mut position, mut current) = (vec![], vec![], vec![]);
@@ -258,7 +258,7 @@ pub struct Warning {
 /// # }
 /// # let log = Log { time: &time, position: &position, current: &current, velocity: None };
 /// # let report = identify(&log, &IdentifyConfig::new(0.8)).unwrap();
-/// use stiction_plants::identify::WarningKind;
+/// use stiction_identification::WarningKind;
 ///
 /// // [`Report`]'s log has exact positions: no quantization, and no presliding (a Coulomb plant)
 /// // for the bristle stiffness.
@@ -370,7 +370,7 @@ impl fmt::Display for Warning {
 /// [method](super#method)).
 ///
 /// ```
-/// use stiction_plants::identify::{IdentifyConfig, Log, identify};
+/// use stiction_identification::{IdentifyConfig, Log, identify};
 /// use stiction_plants::{Actuator, ActuatorConfig, CoulombConfig};
 ///
 /// // Two seconds of the paper's coil (0.044 kg) with 0.4 N Coulomb and 0.16 N s/m viscous

@@ -10,7 +10,7 @@ use super::log::check_period;
 /// How the logged current relates to the sample times.
 ///
 /// ```
-/// use stiction_plants::identify::{CurrentTiming, IdentifyConfig};
+/// use stiction_identification::{CurrentTiming, IdentifyConfig};
 ///
 /// // A controller's log holds each current over its period: the default.
 /// assert_eq!(IdentifyConfig::new(0.8).current_timing, CurrentTiming::Held);
@@ -48,7 +48,7 @@ pub const WINDOW_SPAN: f64 = 31e-3;
 /// - `bristle_damping_ratio = 0.5`: that of the published LuGre example (0.4996).
 ///
 /// ```
-/// use stiction_plants::identify::{IdentifyConfig, IdentifyError, Log, identify};
+/// use stiction_identification::{IdentifyConfig, IdentifyError, Log, identify};
 ///
 /// // At 2 kHz the default 31 ms window is 63 samples.
 /// assert_eq!(IdentifyConfig::for_period(0.8, 5e-4).window, 63);

@@ -23,7 +23,7 @@
 //! round-trips exactly.
 //!
 //! ```
-//! use stiction::{LogError, MeasuredLog};
+//! use stiction_identification::{LogError, MeasuredLog};
 //! let csv = "time_s,position_m,current_a\n0,0,0.1\n0.001,1e-6,0.2\n0.002,3e-6,0.2\n";
 //! let log = MeasuredLog::read(csv.as_bytes(), 3)?;
 //! assert_eq!(log.position(), [0.0, 1e-6, 3e-6]);
@@ -47,11 +47,8 @@ use stiction_core::Period;
 
 use stiction_simulation::CsvNumber;
 
-/// How far a time step may be from the log's median step, as a fraction of the median: 1 %.
-/// Identification differentiates the positions at the median period; a step 1 % off changes
-/// a velocity estimate by about 1 %, within what the fit tolerates, while a dropped sample
-/// (a step of twice the median) would double it.
-pub const MAX_SPACING_DEVIATION: f64 = 0.01;
+pub use crate::log::MAX_SPACING_DEVIATION;
+use crate::log::{Log, irregular_step, median_step};
 
 /// The columns of a log, as given to [`MeasuredLog::new`]: one value per row in each, the
 /// optional ones `None` when not measured.
@@ -260,6 +257,19 @@ impl MeasuredLog {
         self.columns.force.as_deref()
     }
 
+    /// The log as [`identify`](crate::identify) reads it: time, position, current and the
+    /// velocity column if present (a simulated log's velocity is the plant's truth: set it to
+    /// `None` to identify from the positions alone, as from a real axis).
+    #[must_use]
+    pub fn view(&self) -> Log<'_> {
+        Log {
+            time: &self.columns.time,
+            position: &self.columns.position,
+            current: &self.columns.current,
+            velocity: self.velocity(),
+        }
+    }
+
     /// All columns.
     #[must_use]
     pub fn columns(&self) -> &LogColumns {
@@ -292,16 +302,12 @@ impl MeasuredLog {
         if time.len() < minimum {
             return Err(LogError::TooFewRows { rows: time.len(), minimum });
         }
-        let mut steps: Vec<f64> = time.windows(2).map(|w| w[1] - w[0]).collect();
-        let middle = steps.len() / 2;
-        let median = *steps.select_nth_unstable_by(middle, f64::total_cmp).1;
-        let off =
-            |k: usize| ((time[k] - time[k - 1]) - median).abs() > MAX_SPACING_DEVIATION * median;
+        let median = median_step(time);
         // The period everything downstream steps or differentiates by: what `Period` accepts
         // (a log from -1.7e308 s to 1.7e308 s has infinite steps, one of 5e-324 s steps an
         // infinite rate).
         Period::new(median).map_err(|e| LogError::InvalidPeriod { median, kind: e.kind })?;
-        if let Some(row) = (1..time.len()).find(|&k| off(k)) {
+        if let Some(row) = irregular_step(time, median) {
             let spacing = time[row] - time[row - 1];
             return Err(LogError::IrregularSpacing { line: line(row), spacing, median });
         }

@@ -30,7 +30,7 @@ use super::IdentifyError;
 /// A Savitzky-Golay filter: window of `2M + 1` samples, polynomial order `p < 2M + 1`.
 ///
 /// ```
-/// use stiction_plants::identify::SavitzkyGolay;
+/// use stiction_identification::SavitzkyGolay;
 ///
 /// // A cubic fit differentiates a parabola exactly: x = t^2 sampled every 1 ms has x' = 2t and
 /// // x'' = 2 at every full window. 1e-9: rounding, amplified by 1 / T^2 for the second derivative.
@@ -40,7 +40,7 @@ use super::IdentifyError;
 /// assert!(acceleration.iter().all(|a| (a - 2.0).abs() < 1e-9));
 /// // The window must be odd.
 /// assert!(SavitzkyGolay::new(8, 3).is_err());
-/// # Ok::<(), stiction_plants::identify::IdentifyError>(())
+/// # Ok::<(), stiction_identification::IdentifyError>(())
 /// ```
 #[derive(Clone, Debug, PartialEq)]
 pub struct SavitzkyGolay {

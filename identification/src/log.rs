@@ -1,4 +1,6 @@
-//! The logged samples of one axis, checked, and their derivatives at each full window.
+//! The one view of a logged axis ([`Log`]), the one spacing rule every log is checked by
+//! ([`MAX_SPACING_DEVIATION`]), and the samples the fits see: the log's derivatives at each
+//! full window.
 
 use stiction_core::validate::finite_rate;
 use stiction_core::{ConfigError, ErrorKind, Period};
@@ -6,10 +8,40 @@ use stiction_core::{ConfigError, ErrorKind, Period};
 use super::differentiate::SavitzkyGolay;
 use super::{CurrentTiming, IdentifyConfig, IdentifyError};
 
-/// One axis's sampled log. All columns have the length of `time`.
+/// How far a time step may be from the log's *median* step, as a fraction of the median: 1 %.
+/// The differentiators assume uniform sampling; a step 1 % off changes a velocity estimate by
+/// about 1 %, within what the fit tolerates, while a dropped sample (a step of twice the
+/// median) would double it.
+///
+/// Why the median and not the mean: a fault is one step, and the median of the steps does not
+/// move with it, so the error names the faulty step. The mean does: in a short log one dropped
+/// sample pulls it far enough that good steps fail first (four rows 1, 1 and 2 ms apart have a
+/// mean of 1.33 ms, 25 % from every step). Both [`Log`] (in [`identify`](crate::identify)) and
+/// [`MeasuredLog`](crate::MeasuredLog) check by this rule. The differentiators still divide by
+/// the mean step, `(t_n - t_0) / n`: within the rule it is within 1 % of the median, and it is
+/// the clock's rate over the whole log, which timestamp jitter does not bias step by step.
+pub const MAX_SPACING_DEVIATION: f64 = 0.01;
+
+/// The median step of `time` (at least two values).
+pub(crate) fn median_step(time: &[f64]) -> f64 {
+    let mut steps: Vec<f64> = time.windows(2).map(|w| w[1] - w[0]).collect();
+    let middle = steps.len() / 2;
+    *steps.select_nth_unstable_by(middle, f64::total_cmp).1
+}
+
+/// The first index `k` whose step `time[k] - time[k - 1]` is more than
+/// [`MAX_SPACING_DEVIATION`] off `median`, if any.
+pub(crate) fn irregular_step(time: &[f64], median: f64) -> Option<usize> {
+    (1..time.len())
+        .find(|&k| ((time[k] - time[k - 1]) - median).abs() > MAX_SPACING_DEVIATION * median)
+}
+
+/// One axis's sampled log, borrowed: the view [`identify`](crate::identify) reads, of columns
+/// held anywhere (a [`MeasuredLog`](crate::MeasuredLog) gives one with
+/// [`view`](crate::MeasuredLog::view)). All columns have the length of `time`.
 ///
 /// ```
-/// use stiction_plants::identify::{IdentifyConfig, IdentifyError, Log, identify};
+/// use stiction_identification::{IdentifyConfig, IdentifyError, Log, identify};
 ///
 /// let time: Vec<f64> = (0..100).map(|k| f64::from(k) * 1e-3).collect();
 /// let position = vec![0.0; 100];
@@ -21,7 +53,8 @@ use super::{CurrentTiming, IdentifyConfig, IdentifyError};
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Log<'a> {
-    /// Sample times (s): strictly increasing, each interval within 1 % of the mean.
+    /// Sample times (s): strictly increasing, each interval within [`MAX_SPACING_DEVIATION`]
+    /// of the median.
     pub time: &'a [f64],
     /// Measured position (m).
     pub position: &'a [f64],
@@ -194,7 +227,8 @@ fn longest_flat(x: &[f64]) -> usize {
     longest
 }
 
-/// Checks the columns and returns the mean period.
+/// Checks the columns and returns the mean period (see [`MAX_SPACING_DEVIATION`] for why the
+/// mean).
 fn check(log: &Log<'_>, filter: &SavitzkyGolay) -> Result<f64, IdentifyError> {
     let n = log.time.len();
     let columns = [
@@ -223,11 +257,10 @@ fn check(log: &Log<'_>, filter: &SavitzkyGolay) -> Result<f64, IdentifyError> {
         return Err(IdentifyError::TimeNotIncreasing { index: k + 1 });
     }
     let period = check_period((log.time[n - 1] - log.time[0]) / (n - 1) as f64)?;
-    for (k, w) in log.time.windows(2).enumerate() {
-        let interval = w[1] - w[0];
-        if (interval - period).abs() > 0.01 * period {
-            return Err(IdentifyError::NotUniform { index: k + 1, interval, period });
-        }
+    let median = median_step(log.time);
+    if let Some(index) = irregular_step(log.time, median) {
+        let interval = log.time[index] - log.time[index - 1];
+        return Err(IdentifyError::NotUniform { index, interval, median });
     }
     Ok(period)
 }

@@ -189,8 +189,8 @@ impl ExperimentConfig {
 /// the segment (the reference holds at `start`).
 ///
 /// ```
-/// use stiction::controllers::Period;
-/// use stiction::identification::{Experiment, ExperimentConfig};
+/// use stiction_core::Period;
+/// use stiction_identification::{Experiment, ExperimentConfig};
 /// let experiment = Experiment::new(ExperimentConfig::paper_axis())?;
 /// assert!((experiment.duration() - 104.6).abs() < 0.1);
 /// // The file a drive plays, sampled at 1 kHz: a header and one row per millisecond.

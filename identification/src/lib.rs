@@ -1,4 +1,20 @@
-//! Friction identification: from one axis's sampled log (time, position, coil current) and
+//! Friction identification of one servo axis, from the experiment to the configurations:
+//!
+//! - [`Experiment`]: what to run on a real axis (slow force ramps to breakaway, constant-speed
+//!   moves both ways), exported as CSV for the drive to play; [`SumOfSines`], a second
+//!   excitation; [`AxisSimulation`], both recorded on the built-in plant so that the workflow
+//!   can be tried, and checked against known parameters, without hardware.
+//! - [`MeasuredLog`]: a log read from and written to CSV ([`measured_log`] has the format), and
+//!   [`Log`], the one borrowed view of a log's columns that [`identify`] reads, with the one
+//!   spacing rule both check ([`MAX_SPACING_DEVIATION`]).
+//! - [`identify`]: the fits, below.
+//!
+//! It sits above `stiction-simulation` (it records on the simulated axis) and below the paper:
+//! nothing here knows the paper's presets, which the facade `stiction` adds.
+//!
+//! # The fits
+//!
+//! From one axis's sampled log (time, position, coil current) and
 //! its force constant, the moving mass, the static friction map per direction, the breakaway
 //! forces and LuGre's presliding parameters, with standard errors and warnings for what the
 //! data do not excite.
@@ -49,7 +65,7 @@
 //! # Example
 //!
 //! ```
-//! use stiction_plants::identify::{identify, IdentifyConfig, Log};
+//! use stiction_identification::{identify, IdentifyConfig, Log};
 //!
 //! // A 0.05 kg axis with 0.3 N Coulomb and 1.5 N s/m viscous friction, driven by a sine of
 //! // force through a 0.8 N/A coil, logged at 1 kHz (positions in closed form).
@@ -68,7 +84,7 @@
 //!     .collect();
 //! let log = Log { time: &time, position: &position, current: &current, velocity: None };
 //! let mut config = IdentifyConfig::new(kt);
-//! config.current_timing = stiction_plants::identify::CurrentTiming::Sampled;
+//! config.current_timing = stiction_identification::CurrentTiming::Sampled;
 //! let report = identify(&log, &config).unwrap();
 //! assert!((report.mass.value - m).abs() < 1e-3 * m);
 //! let coulomb = report.coulomb_config().unwrap();
@@ -81,15 +97,22 @@ mod breakaway;
 mod config;
 mod differentiate;
 mod error;
+mod experiments;
 mod linear;
 mod log;
+pub mod measured_log;
 mod report;
 mod stribeck;
 
 pub use config::{CurrentTiming, IdentifyConfig, WINDOW_SPAN};
 pub use differentiate::SavitzkyGolay;
 pub use error::IdentifyError;
-pub use log::Log;
+pub use experiments::{
+    AxisSimulation, Experiment, ExperimentConfig, ExperimentSample, MAX_SPEEDS, RecordError,
+    STIFF_BANDWIDTH, STIFF_PERIOD, STIFF_SUBSTEPS, Segment, SumOfSines,
+};
+pub use log::{Log, MAX_SPACING_DEVIATION};
+pub use measured_log::{LogColumns, LogError, MeasuredLog};
 pub use report::{
     Direction, Directions, Estimate, LinearFit, Report, SampleCounts, Warning, WarningKind,
     parameter_name,
@@ -109,7 +132,7 @@ const ASYMMETRY_FLOOR: f64 = 0.01;
 /// `K_t i - m a` for a given mass, both through the fit's smoothing.
 ///
 /// ```
-/// use stiction_plants::identify::{IdentifyConfig, Log, friction_samples};
+/// use stiction_identification::{IdentifyConfig, Log, friction_samples};
 ///
 /// // A 0.05 kg axis pushed at 2 m/s^2 against 0.3 N of friction, moving forward at 10 mm/s
 /// // and up: every sample's friction, `K_t i - m a`, is the 0.3 N (1e-9 N: the rounding of the
@@ -121,7 +144,7 @@ const ASYMMETRY_FLOOR: f64 = 0.01;
 /// let log = Log { time: &time, position: &position, current: &current, velocity: None };
 /// let samples = friction_samples(&log, &IdentifyConfig::new(kt), m)?;
 /// assert!(samples.iter().all(|s| s.velocity > v0 && (s.force - 0.3).abs() < 1e-9));
-/// # Ok::<(), stiction_plants::identify::IdentifyError>(())
+/// # Ok::<(), stiction_identification::IdentifyError>(())
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct FrictionSample {

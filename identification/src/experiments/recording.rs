@@ -10,11 +10,14 @@ use stiction_plants::{
 };
 use stiction_trajectories::Trajectory;
 
+use core::fmt;
+
+use stiction_core::ConfigError;
+use stiction_simulation::design::PolePlacement;
+use stiction_simulation::{Axis, AxisSample, SensingConfig, simulate_axis};
+
 use super::Experiment;
-use crate::design::PolePlacement;
-use crate::simulation::{Axis, AxisSample, SensingConfig, simulate_axis};
-use crate::tuning::paper_design;
-use crate::{Error, LogColumns, MeasuredLog};
+use crate::{LogColumns, LogError, MeasuredLog};
 
 /// The control period of [`AxisSimulation::stiff`], s: 20 kHz (see there for why).
 pub const STIFF_PERIOD: f64 = 5e-5;
@@ -40,21 +43,26 @@ pub struct AxisSimulation {
 }
 
 impl AxisSimulation {
-    /// The paper's actuator ([`ActuatorConfig::paper`]: 0.044 kg, 0.8 N/A, 3 A, 1 ms, 10
-    /// sub-steps, more if the friction model needs them) with `friction` and the position
-    /// sensor `sensor`, a velocity estimate filtered over 1 ms, and the 20 Hz pole-placement
-    /// PID ([`paper_design`](crate::tuning::paper_design)).
+    /// The axis of `actuator` with `friction` and the position sensor `sensor`, a velocity
+    /// estimate filtered over one control period, and the PID of `design` at the actuator's
+    /// current limit. The facade's `stiction::identification::paper_simulation` is this with
+    /// the paper's actuator and 20 Hz design.
     #[must_use]
-    pub fn paper(friction: Friction<f64>, sensor: PositionSensorConfig<f64>) -> Self {
-        let actuator = ActuatorConfig::paper();
+    pub fn new(
+        actuator: ActuatorConfig<f64>,
+        friction: Friction<f64>,
+        sensor: PositionSensorConfig<f64>,
+        design: &PolePlacement,
+    ) -> Self {
+        let period = actuator.period.seconds();
         let velocity = VelocityEstimatorConfig {
-            period: actuator.period.seconds(),
-            filter: VelocityFilter::FirstOrder { time_constant: 1e-3 },
+            period,
+            filter: VelocityFilter::FirstOrder { time_constant: period },
         };
         Self {
             axis: Axis { actuator, friction },
             sensing: SensingConfig { position: sensor, velocity },
-            pid: paper_design().pid_config(actuator.current_limit),
+            pid: design.pid_config(actuator.current_limit),
         }
     }
 
@@ -76,29 +84,20 @@ impl AxisSimulation {
     /// so it wants a sensor of a tenth of a micrometre: with 0.1 um steps and 20 nm of noise
     /// every parameter is identified within 1 %, with 0.5 um steps the loop's jitter already
     /// hides `v_s` and the exponent. A coarser sensor needs a gentler loop (such as
-    /// [`paper`](Self::paper)), and then the axis stick-slips through the falling part of the
+    /// the facade's `paper_simulation`), and then the axis stick-slips through the falling part of the
     /// curve, whose `v_s` and exponent the identification reports as poorly determined.
     ///
     /// # Errors
-    /// A [`ConfigError`](crate::controllers::ConfigError) for a non-positive mass or force
-    /// constant of `actuator`.
+    /// A [`ConfigError`] for a non-positive mass or force constant of `actuator`.
     pub fn stiff(
         actuator: ActuatorConfig<f64>,
         friction: Friction<f64>,
         sensor: PositionSensorConfig<f64>,
-    ) -> Result<Self, Error> {
+    ) -> Result<Self, ConfigError> {
         let period = Period::new(STIFF_PERIOD)?;
         let actuator = ActuatorConfig { period, substeps: STIFF_SUBSTEPS, ..actuator };
-        let velocity = VelocityEstimatorConfig {
-            period: STIFF_PERIOD,
-            filter: VelocityFilter::FirstOrder { time_constant: STIFF_PERIOD },
-        };
         let design = PolePlacement::of(&actuator, STIFF_BANDWIDTH)?;
-        Ok(Self {
-            axis: Axis { actuator, friction },
-            sensing: SensingConfig { position: sensor, velocity },
-            pid: design.pid_config(actuator.current_limit),
-        })
+        Ok(Self::new(actuator, friction, sensor, &design))
     }
 
     /// The axis following `path` from rest at its start for `duration` (s) under the PID,
@@ -106,14 +105,15 @@ impl AxisSimulation {
     /// columns.
     ///
     /// # Errors
-    /// An invalid configuration (a [`ConfigError`](crate::controllers::ConfigError) naming its
-    /// parameter), or a `duration` that is negative, not finite, or longer than
-    /// [`Rates::MAX_TICKS`](crate::Rates::MAX_TICKS) control periods (naming `duration`).
+    /// An invalid configuration (a [`ConfigError`] naming its parameter), or a `duration` that
+    /// is negative, not finite, or longer than
+    /// [`Rates::MAX_TICKS`](stiction_simulation::Rates::MAX_TICKS) control periods (naming
+    /// `duration`).
     pub fn record(
         &self,
         path: &impl Trajectory<Scalar = f64, Point = f64>,
         duration: f64,
-    ) -> Result<MeasuredLog, Error> {
+    ) -> Result<MeasuredLog, RecordError> {
         self.run(Pid::new(self.pid)?, path, duration)
     }
 
@@ -129,7 +129,7 @@ impl AxisSimulation {
     ///
     /// # Errors
     /// As [`record`](Self::record).
-    pub fn record_experiment(&self, experiment: &Experiment) -> Result<MeasuredLog, Error> {
+    pub fn record_experiment(&self, experiment: &Experiment) -> Result<MeasuredLog, RecordError> {
         let controller = RampOverride::new(Pid::new(self.pid)?, experiment);
         self.run(controller, experiment, experiment.duration())
     }
@@ -139,8 +139,9 @@ impl AxisSimulation {
         controller: C,
         path: &impl Trajectory<Scalar = f64, Point = f64>,
         duration: f64,
-    ) -> Result<MeasuredLog, Error> {
-        let record = simulate_axis(&self.axis, &self.sensing, controller, path, duration)?;
+    ) -> Result<MeasuredLog, RecordError> {
+        let record = simulate_axis(&self.axis, &self.sensing, controller, path, duration)
+            .map_err(RecordError::from)?;
         let column = |f: fn(&AxisSample) -> f64| record.samples.iter().map(f).collect();
         let log = LogColumns {
             time: column(|s| s.time),
@@ -150,6 +151,52 @@ impl AxisSimulation {
             force: Some(column(|s| s.friction)),
         };
         Ok(MeasuredLog::new(log, 2)?)
+    }
+}
+
+/// What recording a log on the built-in plant can fail with.
+#[derive(Debug, Clone, PartialEq)]
+pub enum RecordError {
+    /// An invalid configuration of the axis, its sensing, the PID or the run, naming its
+    /// parameter.
+    Config(ConfigError),
+    /// A simulation failure other than a configuration (the single-axis simulation has none
+    /// today: its error type is shared with the mechanism's loop, whose kinematics can fail).
+    Simulation(stiction_simulation::Error),
+    /// The recorded columns do not make a valid log (too few rows for a short `duration`).
+    Log(LogError),
+}
+
+impl fmt::Display for RecordError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Self::Config(e) => write!(f, "{e}"),
+            Self::Simulation(e) => write!(f, "{e}"),
+            Self::Log(e) => write!(f, "log: {e}"),
+        }
+    }
+}
+
+impl std::error::Error for RecordError {}
+
+impl From<ConfigError> for RecordError {
+    fn from(e: ConfigError) -> Self {
+        Self::Config(e)
+    }
+}
+
+impl From<LogError> for RecordError {
+    fn from(e: LogError) -> Self {
+        Self::Log(e)
+    }
+}
+
+impl From<stiction_simulation::Error> for RecordError {
+    fn from(e: stiction_simulation::Error) -> Self {
+        match e {
+            stiction_simulation::Error::Config(e) => Self::Config(e),
+            other => Self::Simulation(other),
+        }
     }
 }
 

@@ -8,7 +8,7 @@ use stiction_core::ConfigError;
 /// the fit needs (each variant names what is missing).
 ///
 /// ```
-/// use stiction_plants::identify::{IdentifyConfig, IdentifyError, Log, identify};
+/// use stiction_identification::{IdentifyConfig, IdentifyError, Log, identify};
 ///
 /// // A 1 kHz log whose clock stands still at sample 50.
 /// let mut time: Vec<f64> = (0..200).map(|k| f64::from(k) * 1e-3).collect();
@@ -44,15 +44,16 @@ pub enum IdentifyError {
         /// The later sample's index.
         index: usize,
     },
-    /// The interval ending at `index` differs from the mean period by more than 1 %: the
-    /// differentiators assume uniform sampling.
+    /// The interval ending at `index` differs from the median interval by more than
+    /// [`MAX_SPACING_DEVIATION`](crate::MAX_SPACING_DEVIATION): the differentiators assume
+    /// uniform sampling.
     NotUniform {
         /// The later sample's index.
         index: usize,
         /// The interval (s).
         interval: f64,
-        /// The mean period (s).
-        period: f64,
+        /// The median interval (s).
+        median: f64,
     },
     /// The mean period is not one the differentiators can divide by: as
     /// [`Period`](stiction_core::Period) requires, it must be finite and positive with a finite
@@ -124,10 +125,10 @@ impl fmt::Display for IdentifyError {
             Self::TimeNotIncreasing { index } => {
                 write!(f, "`time` does not increase at sample {index}")
             }
-            Self::NotUniform { index, interval, period } => write!(
+            Self::NotUniform { index, interval, median } => write!(
                 f,
                 "the interval of {interval} s ending at sample {index} is more than 1 % off the \
-                 mean period of {period} s"
+                 median interval of {median} s"
             ),
             Self::PeriodOutOfRange { period } => write!(
                 f,
