@@ -27,7 +27,9 @@
 //!    sides of the dynamics are seen through one filter.
 //! 2. A sample *slides* when every speed in its window exceeds
 //!    [`rest_speed`](IdentifyConfig::rest_speed) with one sign: stops and reversals, whose
-//!    force jumps no smoothing can follow, are left out.
+//!    force jumps no smoothing can follow, are left out. The speeds are the smoothed ones, and
+//!    what the unsmoothed readings allow (equal readings of a quantized sensor, each
+//!    interval's displacement of a continuous one), which smoothing cannot hide.
 //! 3. Linear least squares (SVD) of `K_t i = m a + d F_c,d + F_v,d v` over the samples whose
 //!    whole window slides faster than [`sliding_speed`](IdentifyConfig::sliding_speed), per
 //!    direction `d`: the mass, Coulomb and viscous friction.
@@ -39,15 +41,25 @@
 //!    `d (K_t i - m a - d F_c,d - F_v,d v) = (F_s,d - F_c,d) exp(-|v / v_s|^a)`, for `v_s`,
 //!    `a`, and `F_s,d` where step 4 found no breakaway (a static map sticks until the force
 //!    exceeds `F_s`, so the breakaway measures it; the curve's limit at `v -> 0` would be an
-//!    extrapolation). The optimiser works on `ln v_s` and `ln a`. A static level that comes
+//!    extrapolation). The optimiser works on `ln v_s` and `ln a`. When the readings are fine
+//!    enough (their noise on an unsmoothed velocity a tenth of `rest_speed` or less), the curve
+//!    is carried through the smoothing: each sample's model is the window's mean of the curve
+//!    at the unsmoothed velocities, as its force is the window's mean of the friction, so that
+//!    a speed changing within the window (a stick-slip crossing of the region) does not
+//!    flatten the curve; noisier readings, whose noise would bias a curve through them, keep
+//!    the curve at the smoothed speed. A static level that comes
 //!    out below the Coulomb level is reported ([`WarningKind::NoStiction`]) and set to
 //!    Coulomb's; when no direction has stiction, the curve is left undetermined and the map is
 //!    Coulomb's ([`Report::friction`]).
 //!
-//! Standard errors are `sqrt(diag(s^2 (J^T J)^-1))` with the residual variance `s^2`; they
-//! assume independent residuals, which the smoothing makes optimistic by about the square root
-//! of the window for noise-dominated fits, and the curve's are conditional on step 3 (but carry
-//! the held breakaway's: the curve is refitted with each `F_s` one standard error off).
+//! Standard errors are robust to correlated residuals: the larger of the white-residual
+//! `sqrt(diag(s^2 (J^T J)^-1))` and a sandwich estimate whose middle sums the scores `J_t r_t`
+//! over blocks of four windows of consecutive samples (a batch-means, time-clustered
+//! covariance), since smoothing, feedback and a nearly right model all correlate residuals
+//! over many samples. The mass's also carries the timing a log is checked to
+//! ([`MAX_SPACING_DEVIATION`] of a period: an offset `tau` between positions and currents is a
+//! mass of `F_v tau`, which no residual shows). The curve's are conditional on step 3 (but
+//! carry the held breakaway's: the curve is refitted with each `F_s` one standard error off).
 //!
 //! # What the data must contain
 //!
@@ -59,8 +71,10 @@
 //! A caution on the Stribeck region: where the map falls with speed, steady sliding is
 //! unstable (the slope of -170 N s/m at 0.7 mm/s of a 0.2 N drop over `v_s = 1 mm/s` on
 //! 0.044 kg grows as `exp(3900 t)`), so a sampled position loop there stick-slips and the axis
-//! crosses that region within a sample or two. The log then shows the curve's tail only, and
-//! the standard errors of `F_s`, `v_s` and `a` say how little that determines them.
+//! crosses that region within a sample or two. Through a coarse sensor the log then shows the
+//! curve's tail only, and the standard errors of `F_s`, `v_s` and `a` say how little that
+//! determines them; through a fine one, the crossings, fitted through the smoothing, show the
+//! curve.
 //!
 //! # Example
 //!
@@ -184,8 +198,9 @@ pub fn friction_samples(
 pub fn identify(log: &Log<'_>, config: &IdentifyConfig) -> Result<Report, IdentifyError> {
     let filter = config.validate(log.time.len())?;
     let samples = Samples::new(log, config, &filter)?;
-    let speeds = samples.window_speeds();
+    let speeds = samples.window_speeds(config.rest_speed);
     let point = |k: usize| Point {
+        sample: k,
         acceleration: samples.acceleration[k],
         velocity: samples.velocity[k],
         direction: speeds[k].0,
@@ -208,7 +223,9 @@ pub fn identify(log: &Log<'_>, config: &IdentifyConfig) -> Result<Report, Identi
         fast.into_iter().filter(|q| directions.iter().any(|&d| q.moves(d))).collect();
     let points: Vec<Point> =
         points.into_iter().filter(|q| directions.iter().any(|&d| q.moves(d))).collect();
-    let linear = linear::fit(&fast, &directions)?;
+    let block = linear::block_length(config.window, samples.len());
+    let timing = MAX_SPACING_DEVIATION * samples.period;
+    let linear = linear::fit(&fast, &directions, block, timing)?;
     let slow = points.len() - fast.len();
 
     let mut warnings = Vec::new();
@@ -238,7 +255,10 @@ pub fn identify(log: &Log<'_>, config: &IdentifyConfig) -> Result<Report, Identi
     };
     let breakaway = breakaway::estimate(&samples, config.rest_speed);
     report.breakaway = breakaway.forces;
-    fit_stribeck(&mut report, &points, &directions, config, &mut warnings);
+    let ln_speed = through_speeds(&samples, config);
+    let through = (!ln_speed.is_empty())
+        .then_some(stribeck::Through { ln_speed: &ln_speed, kernel: &samples.kernel });
+    fit_stribeck(&mut report, &points, &directions, config, through, &mut warnings);
     no_stiction(&mut report, &mut warnings);
     report.samples.rest = breakaway.rest;
     report.samples.breakaways = breakaway.starts;
@@ -255,6 +275,7 @@ fn fit_stribeck(
     points: &[Point],
     directions: &[Direction],
     config: &IdentifyConfig,
+    through: Option<stribeck::Through<'_>>,
     warnings: &mut Vec<Warning>,
 ) {
     let stribeck_names = |warnings: &mut Vec<Warning>, kind: WarningKind| {
@@ -273,7 +294,10 @@ fn fit_stribeck(
     let ratio = config.sliding_speed / config.rest_speed;
     let starts: Vec<f64> =
         (0..5).map(|k| config.rest_speed * ratio.powf(f64::from(k) / 4.0)).collect();
-    let fit = |held: &Directions| stribeck::fit(points, directions, &report.linear, held, &starts);
+    let block = linear::block_length(config.window, report.samples.differentiated);
+    let fit = |held: &Directions| {
+        stribeck::fit(points, directions, &report.linear, held, &starts, through, block)
+    };
     match fit(&report.breakaway) {
         None => stribeck_names(warnings, WarningKind::NotConverged),
         Some(Err(IdentifyError::SingularFit { parameter })) => warnings.push(Warning {
@@ -288,6 +312,17 @@ fn fit_stribeck(
             report.exponent = Some(exponent);
             report.rms_residual = curve.rms_residual;
         }
+    }
+}
+
+/// The logarithms of the unsmoothed speeds for the curve's fit through the smoothing
+/// ([`stribeck::Through`]), when the readings are fine enough ([`Samples::fine`]); empty when
+/// not: noisier logs keep the curve at the smoothed speed.
+fn through_speeds(samples: &Samples, config: &IdentifyConfig) -> Vec<f64> {
+    if samples.fine(config.rest_speed) {
+        samples.raw_velocity.iter().map(|v| v.abs().ln()).collect()
+    } else {
+        Vec::new()
     }
 }
 

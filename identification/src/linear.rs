@@ -11,6 +11,8 @@ use super::report::{Direction, Directions, Estimate, LinearFit, parameter_name};
 /// force `K_t i` (N).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub(super) struct Point {
+    /// Its index among the samples (the centres of full windows).
+    pub sample: usize,
     pub acceleration: f64,
     pub velocity: f64,
     pub direction: f64,
@@ -24,8 +26,20 @@ impl Point {
     }
 }
 
-/// The fitted parameters' standard errors from the Jacobian `j` (one row per residual) and the
-/// residuals: `sqrt(diag(s^2 (J^T J)^-1))` with `s^2 = RSS / (n - p)`.
+/// The fitted parameters' standard errors from the Jacobian `j` (one row per residual), the
+/// residuals, and each row's sample (its index in time): the larger of the white-residual
+/// error `sqrt(diag(s^2 (J^T J)^-1))`, `s^2 = RSS / (n - p)`, and a residual-correlation-robust
+/// one, the sandwich `(J^T J)^-1 (sum_b g_b g_b^T) (J^T J)^-1` over blocks `b` of
+/// [`block_length`] consecutive samples with `g_b = sum_(t in b) J_t r_t` (a batch-means, or
+/// time-clustered, estimate of the long-run covariance of the scores).
+///
+/// Why robust: the residuals are not independent. The smoothing spreads each sample's noise
+/// over a window, a quantized sensor under feedback gives errors that follow the loop, and a
+/// model that is only nearly right leaves residuals that run in one direction for a whole
+/// move; the white-residual errors were then a hundred times too small. Blocks much longer than
+/// those correlations keep almost all of it inside a block. Why never below the white-residual
+/// error: with few blocks the robust estimate is itself uncertain, and can come out below it
+/// by chance.
 ///
 /// # Errors
 /// [`IdentifyError::SingularFit`] naming the parameter that the data do not separate from the
@@ -35,6 +49,8 @@ impl Point {
 pub(super) fn standard_errors(
     j: &DMatrix<f64>,
     residuals: &DVector<f64>,
+    samples: &[usize],
+    block: usize,
     names: &[&'static str],
 ) -> Result<Vec<f64>, IdentifyError> {
     let (n, p) = j.shape();
@@ -53,12 +69,46 @@ pub(super) fn standard_errors(
     }
     let s2 = residuals.norm_squared() / (n.saturating_sub(p).max(1)) as f64;
     // (J^T J)^-1 = D^-1 V S^-2 V^T D^-1 for J = U S V^T D.
-    Ok((0..p)
-        .map(|c| {
-            let var: f64 = (0..p).map(|k| (v_t[(k, c)] / svd.singular_values[k]).powi(2)).sum();
-            (s2 * var).sqrt() / norms[c]
-        })
-        .collect())
+    let inverse = DMatrix::from_fn(p, p, |a, b| {
+        let sum: f64 =
+            (0..p).map(|k| v_t[(k, a)] * v_t[(k, b)] / svd.singular_values[k].powi(2)).sum();
+        sum / (norms[a] * norms[b])
+    });
+    let robust = &inverse * block_scores(j, residuals, samples, block) * &inverse;
+    Ok((0..p).map(|c| (s2 * inverse[(c, c)]).max(robust[(c, c)]).sqrt()).collect())
+}
+
+/// The length (samples) of the blocks of [`standard_errors`]: four smoothing windows (the
+/// smoothing alone correlates residuals over one), and at most a twentieth of the samples' span
+/// (`span`), so that at least twenty blocks estimate the covariance.
+pub(super) fn block_length(window: usize, span: usize) -> usize {
+    (4 * window).min(span / 20).max(1)
+}
+
+/// `sum_b g_b g_b^T` with `g_b = sum_(t in b) J_t r_t` over the blocks `sample / block` (rows
+/// in time order).
+fn block_scores(
+    j: &DMatrix<f64>,
+    residuals: &DVector<f64>,
+    samples: &[usize],
+    block: usize,
+) -> DMatrix<f64> {
+    let p = j.ncols();
+    let mut sum = DMatrix::zeros(p, p);
+    let mut g = DVector::zeros(p);
+    let mut current = None;
+    for (t, &sample) in samples.iter().enumerate() {
+        let b = sample / block;
+        if current != Some(b) {
+            sum += &g * g.transpose();
+            g.fill(0.0);
+            current = Some(b);
+        }
+        for c in 0..p {
+            g[c] += j[(t, c)] * residuals[t];
+        }
+    }
+    sum + &g * g.transpose()
 }
 
 /// The most sweeps the SVD may take: a matrix of five columns converges in about seven (random
@@ -106,11 +156,22 @@ pub(super) fn regressors(point: &Point, directions: &[Direction]) -> Vec<f64> {
 }
 
 /// The least-squares fit over `points` (each sliding faster than the Stribeck region), with
-/// the `directions` that have data.
+/// the `directions` that have data, standard errors over blocks of `block` samples (see
+/// [`standard_errors`]), and the mass's widened by what a timing error of `timing` (s) between
+/// the positions and the currents does to it: `F_v v(t + tau) = F_v v + F_v tau a`, a mass
+/// of `F_v tau` that no residual shows (it is exactly collinear with the acceleration). The
+/// caller's `timing` is the spacing a log may have off its median step
+/// ([`MAX_SPACING_DEVIATION`](crate::MAX_SPACING_DEVIATION) of it): a log is only known to be
+/// timed that well.
 ///
 /// # Errors
 /// [`IdentifyError::SingularFit`] when the data do not separate a parameter.
-pub(super) fn fit(points: &[Point], directions: &[Direction]) -> Result<LinearFit, IdentifyError> {
+pub(super) fn fit(
+    points: &[Point],
+    directions: &[Direction],
+    block: usize,
+    timing: f64,
+) -> Result<LinearFit, IdentifyError> {
     let names = linear_names(directions);
     let p = names.len();
     let rows = points.iter().flat_map(|q| regressors(q, directions));
@@ -122,7 +183,10 @@ pub(super) fn fit(points: &[Point], directions: &[Direction]) -> Result<LinearFi
     let theta =
         svd.solve(&y, 1e-12).map_err(|_| IdentifyError::SingularFit { parameter: "mass" })?;
     let residuals = &x * &theta - &y;
-    let errors = standard_errors(&x, &residuals, &names)?;
+    let samples: Vec<usize> = points.iter().map(|q| q.sample).collect();
+    let mut errors = standard_errors(&x, &residuals, &samples, block, &names)?;
+    let viscous = (0..directions.len()).map(|i| theta[2 + 2 * i].abs()).fold(0.0, f64::max);
+    errors[0] = errors[0].hypot(viscous * timing);
     let estimate = |k: usize| Estimate { value: theta[k], std_error: errors[k] };
     let mut coulomb = Directions::default();
     let mut viscous = Directions::default();

@@ -87,6 +87,16 @@ pub(super) struct Samples {
     /// The quantization step of the readings (m), if they are quantized (see [`quantum`]);
     /// zero if not.
     pub resolution: f64,
+    /// The standard deviation of the readings' error (m), from their quantization and their
+    /// noise (see [`reading_error`]); infinite when the velocity is measured, whose noise the
+    /// positions do not tell.
+    pub reading_error: f64,
+    /// The unsmoothed velocity (m/s) at the log's samples `1..n-1`: the central difference of
+    /// the positions (or the measured velocity). The smoothed `velocity` is the curvature
+    /// kernel over it: sample `k`'s is taps `k..k + 2M - 1` of this.
+    pub raw_velocity: Vec<f64>,
+    /// The curvature kernel (see [`SavitzkyGolay::curvature_kernel`]).
+    pub kernel: Vec<f64>,
     /// `M`.
     pub half_width: usize,
 }
@@ -121,10 +131,11 @@ impl Samples {
             |f: &dyn Fn(usize) -> f64| -> Vec<f64> { (1..x.len() - 1).map(f).collect() };
         let central = differences(&|k| (x[k + 1] - x[k - 1]) / (2.0 * period));
         let second = differences(&|k| (x[k + 1] - 2.0 * x[k] + x[k - 1]) / (period * period));
-        let velocity = match log.velocity {
-            Some(v) => smooth(&v[1..v.len() - 1]),
-            None => smooth(&central),
+        let raw_velocity = match log.velocity {
+            Some(v) => v[1..v.len() - 1].to_vec(),
+            None => central,
         };
+        let velocity = smooth(&raw_velocity);
         let acceleration = smooth(&second);
         let smoothed_force = smooth(&force[1..force.len() - 1]);
         // The fits sum the squares of every column (a sum that overflows made the SVD loop
@@ -149,6 +160,10 @@ impl Samples {
             return Err(error.into());
         }
         let resolution = quantum(log.position);
+        let reading_error = match log.velocity {
+            Some(_) => f64::INFINITY,
+            None => reading_error(log.position, resolution),
+        };
         Ok(Self {
             period,
             position: centre(log.position),
@@ -158,8 +173,21 @@ impl Samples {
             velocity,
             acceleration,
             resolution,
+            reading_error,
+            raw_velocity,
+            kernel: h,
             half_width: m,
         })
+    }
+
+    /// Whether the readings are fine enough for the unsmoothed velocities, their central
+    /// differences, to stand for the motion at `rest_speed`: their noise, `sqrt(2)` readings'
+    /// errors over two periods, a tenth of it or less. Then it biases a curve through them by
+    /// under 1 % of its drop at the slowest sliding speed (a curve through a noisy speed is off
+    /// by `F'' var / 2`, and it bends over `rest_speed` at the least), and a stop shows in each
+    /// interval's displacement.
+    pub(super) fn fine(&self, rest_speed: f64) -> bool {
+        self.reading_error / (core::f64::consts::SQRT_2 * self.period) <= 0.1 * rest_speed
     }
 
     /// The number of samples (centres of full windows).
@@ -172,24 +200,46 @@ impl Samples {
     /// sample slides at `speed` when the bound exceeds it, so that no slower motion (a stop,
     /// a reversal, the Stribeck region) is smoothed into it.
     ///
-    /// The bound is the smallest smoothed speed in the window, and, when the readings stay
-    /// equal over `L` consecutive intervals of the window's positions, at most
-    /// `resolution / (L T)`: smoothing hides a stop after fast motion (the window's mean
-    /// speed stays high), the unchanged readings of a held mass do not.
-    pub(super) fn window_speeds(&self) -> Vec<(f64, f64)> {
+    /// The bound is the smallest smoothed speed in the window, and at most what the
+    /// unsmoothed readings allow: smoothing hides a stop after fast motion (the window's mean
+    /// speed stays high), the readings do not. Quantized readings that stay equal over `L`
+    /// consecutive intervals of the window's positions bound it by `resolution / (L T)` (the
+    /// unchanged readings of a held mass); [fine](Self::fine) continuous readings bound it by
+    /// each interval's displacement in the sample's direction plus three standard errors of a
+    /// difference of two readings, over `T` (coarser ones could not tell a stop from motion at
+    /// `rest_speed` by it). Without the second, a continuous noise-free log of an axis that
+    /// stick-slips slid in every window whose smoothed speeds stayed up, stops and all.
+    pub(super) fn window_speeds(&self, rest_speed: f64) -> Vec<(f64, f64)> {
         let m = self.half_width;
         let n = self.len();
+        let fine = self.resolution == 0.0 && self.fine(rest_speed);
+        let allowance = 3.0 * core::f64::consts::SQRT_2 * self.reading_error;
+        // The least displacement of each window's 2M intervals, forward and backward.
+        let steps: Vec<f64> = self.log_position.windows(2).map(|w| w[1] - w[0]).collect();
+        let (least_forward, least_backward) = if fine {
+            let backward: Vec<f64> = steps.iter().map(|d| -d).collect();
+            (sliding_min(&steps, 2 * m), sliding_min(&backward, 2 * m))
+        } else {
+            (Vec::new(), Vec::new())
+        };
         (0..n)
             .map(|k| {
                 let s = self.velocity[k].signum();
                 let window = &self.velocity[k.saturating_sub(m)..(k + m + 1).min(n)];
                 let smoothed = window.iter().map(|v| s * v).fold(f64::INFINITY, f64::min);
                 // The window's positions are the log's k..=k + 2M.
-                let held = longest_flat(&self.log_position[k..=k + 2 * m]);
+                let positions = &self.log_position[k..=k + 2 * m];
+                let held = longest_flat(positions);
                 let slowest = if held > 0 {
                     smoothed.min(self.resolution / (held as f64 * self.period))
                 } else {
                     smoothed
+                };
+                let slowest = if fine {
+                    let least = if s > 0.0 { least_forward[k] } else { least_backward[k] };
+                    slowest.min((least + allowance) / self.period)
+                } else {
+                    slowest
                 };
                 if slowest > 0.0 { (s, slowest) } else { (0.0, 0.0) }
             })
@@ -206,6 +256,47 @@ fn quantum(x: &[f64]) -> f64 {
     let q = steps.iter().copied().fold(f64::INFINITY, f64::min);
     let whole = steps.iter().filter(|&&d| ((d / q).round() - d / q).abs() < 1e-3).count();
     if q.is_finite() && whole as f64 >= 0.99 * steps.len() as f64 { q } else { 0.0 }
+}
+
+/// The least of each `width` consecutive values of `x` (`x.len() - width + 1` of them), in
+/// one pass: a queue of the indices of the values that can still be a later window's least
+/// (a window of 620 samples at 20 kHz made the direct minimum most of an identification's time).
+fn sliding_min(x: &[f64], width: usize) -> Vec<f64> {
+    let mut queue: std::collections::VecDeque<usize> = std::collections::VecDeque::new();
+    let mut out = Vec::with_capacity((x.len() + 1).saturating_sub(width));
+    for (j, &v) in x.iter().enumerate() {
+        while queue.back().is_some_and(|&b| x[b] >= v) {
+            queue.pop_back();
+        }
+        queue.push_back(j);
+        if queue.front().is_some_and(|&f| f + width <= j) {
+            queue.pop_front();
+        }
+        if j + 1 >= width {
+            out.push(x[*queue.front().expect("holds j")]);
+        }
+    }
+    out
+}
+
+/// The standard deviation of the error of readings `x` (m) with quantization step
+/// `resolution`: the larger of the quantization's `q / sqrt(12)` and the white noise that the
+/// third differences show, `median |d3 x| / (0.6745 sqrt(20))` (a third difference of white
+/// noise has `sqrt(20)` times its standard deviation, and the median absolute value of a
+/// normal variable is 0.6745 of its standard deviation; the median ignores the few large third
+/// differences where motion starts or stops). Smooth motion adds its third derivative times
+/// `T^3` to a third difference, so a fast, strongly curved log reads as noisier than it is:
+/// the side on which the fit stays careful.
+fn reading_error(x: &[f64], resolution: f64) -> f64 {
+    let mut third: Vec<f64> =
+        x.windows(4).map(|w| (w[3] - 3.0 * w[2] + 3.0 * w[1] - w[0]).abs()).collect();
+    let noise = if third.is_empty() {
+        0.0
+    } else {
+        let middle = third.len() / 2;
+        *third.select_nth_unstable_by(middle, f64::total_cmp).1 / (0.6745 * 20f64.sqrt())
+    };
+    noise.max(resolution / 12f64.sqrt())
 }
 
 /// The first index of `x` by which the running sum of its squares is not finite, if any.

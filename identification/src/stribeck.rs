@@ -29,7 +29,8 @@ pub(super) struct StribeckFit {
     pub rms_residual: f64,
 }
 
-/// One sliding sample for the curve: speed, its logarithm, direction index, excess force (N).
+/// One sliding sample for the curve: speed, its logarithm, direction index, excess force (N),
+/// and the first of its window's unsmoothed velocities ([`Through`]).
 #[derive(Clone, Copy, Debug, PartialEq)]
 struct Excess {
     speed: f64,
@@ -37,7 +38,40 @@ struct Excess {
     ln_speed: f64,
     direction: usize,
     force: f64,
+    first: usize,
+    /// The least `ln |v_j|` of its window's unsmoothed velocities ([`Through`]; its own
+    /// `ln_speed` without).
+    least_ln_speed: f64,
 }
+
+/// Beyond this `u = (|v| / v_s)^a` the curve's factor `exp(-u)` (below 4e-18) and its
+/// derivatives are taken as zero: a sample whose window is all that fast adds nothing to the
+/// fit through the smoothing, and skipping it keeps that fit as fast as the one at the smoothed
+/// speeds (the fast samples are most of a log).
+const NEGLIGIBLE_DECAY: f64 = 40.0;
+
+/// The curve carried through the smoothing: the unsmoothed speeds' logarithms and the kernel
+/// that smooths them into each sample's velocity (and the force into its force).
+///
+/// Why: the force a sample sees is the window's mean of `F(v(t))`, and `F(mean v)` differs
+/// from it by about `F'' var(v) / 2` wherever the speed changes within the window. Through the
+/// Stribeck region, where the curve bends most, a stick-slipping axis changes speed by its whole
+/// range within a window: the curve fitted to `F(mean v)` came out flatter and slower (`v_s`
+/// 0.6 of the truth, exponent 1.2 for 2). Smoothing the model as the data are smoothed, the
+/// mean over the window of the curve at each unsmoothed velocity, removes that bias; it needs
+/// unsmoothed velocities whose noise is small beside the speeds the fit uses, otherwise their
+/// noise biases the curve instead (see [`fit`]'s caller).
+#[derive(Clone, Copy, Debug)]
+pub(super) struct Through<'a> {
+    /// `ln |v_j|` of each unsmoothed velocity (`-inf` at rest).
+    pub ln_speed: &'a [f64],
+    /// The smoothing kernel: sample `k`'s velocity is `sum_i h_i v_(k+i)`.
+    pub kernel: &'a [f64],
+}
+
+/// A sample's curve factor `g = exp(-(|v| / v_s)^a)` and its derivatives by `ln v_s` and by
+/// `ln a`: `(g, a u g, -a ln(|v| / v_s) u g)` with `u = (|v| / v_s)^a`.
+type Decay = (f64, f64, f64);
 
 /// The problem for the optimiser. Parameters: `F_s,d` of each direction without a breakaway
 /// (in `free` order), then `ln v_s`, `ln a`.
@@ -45,6 +79,9 @@ struct Problem<'a> {
     samples: &'a [Excess],
     /// Per direction: `F_c,d`, and `Some(F_s,d)` if held, `None` if fitted.
     levels: &'a [(f64, Option<f64>)],
+    through: Option<Through<'a>>,
+    /// The block length of the standard errors ([`standard_errors`]).
+    block: usize,
     theta: LmVector<f64>,
 }
 
@@ -66,15 +103,50 @@ impl Problem<'_> {
         let p = self.theta.len();
         (self.theta[p - 2], self.theta[p - 1].exp())
     }
+
+    /// Each sample's [`Decay`] under the current parameters: at its smoothed speed, or through
+    /// the smoothing (the unsmoothed speeds' decays once each, then each window's mean).
+    fn decays(&self) -> Vec<Decay> {
+        let shape = self.shape();
+        let Some(through) = self.through else {
+            return self.samples.iter().map(|q| decay(q.ln_speed, shape)).collect();
+        };
+        // The speed beyond which `u` exceeds NEGLIGIBLE_DECAY, as a logarithm.
+        let cut = shape.0 + NEGLIGIBLE_DECAY.ln() / shape.1;
+        let zero = (0.0, 0.0, 0.0);
+        let raw: Vec<Decay> = through
+            .ln_speed
+            .iter()
+            .map(|&l| if l < cut { decay(l, shape) } else { zero })
+            .collect();
+        let h = through.kernel;
+        self.samples
+            .iter()
+            .map(|q| {
+                if q.least_ln_speed >= cut {
+                    return zero;
+                }
+                raw[q.first..q.first + h.len()]
+                    .iter()
+                    .zip(h)
+                    .fold(zero, |(g, gv, ga), (d, w)| (g + w * d.0, gv + w * d.1, ga + w * d.2))
+            })
+            .collect()
+    }
+
+    fn drop(&self, q: &Excess) -> f64 {
+        self.stiction(q.direction) - self.levels[q.direction].0
+    }
 }
 
-/// `(ln(|v| / v_s), u = (|v| / v_s)^a, e = exp(-u))` of sample `q` under the `shape`: two
-/// exponentials a sample, the logarithms being precomputed (the transcendental functions were
-/// most of an identification's time).
-fn decay(q: &Excess, (ln_v_s, a): (f64, f64)) -> (f64, f64, f64) {
-    let log_ratio = q.ln_speed - ln_v_s;
+/// The [`Decay`] at a speed of logarithm `ln_speed` under the `shape` `(ln v_s, a)`: two
+/// exponentials, the logarithms being precomputed (the transcendental functions were most of an
+/// identification's time). At rest (`ln_speed = -inf`) `u = 0`, and so are both derivatives.
+fn decay(ln_speed: f64, (ln_v_s, a): (f64, f64)) -> Decay {
+    let log_ratio = ln_speed - ln_v_s;
     let u = (a * log_ratio).exp();
-    (log_ratio, u, (-u).exp())
+    let g = (-u).exp();
+    if u == 0.0 { (g, 0.0, 0.0) } else { (g, a * u * g, -a * log_ratio * u * g) }
 }
 
 impl LeastSquaresProblem<f64, Dyn, Dyn> for Problem<'_> {
@@ -91,28 +163,23 @@ impl LeastSquaresProblem<f64, Dyn, Dyn> for Problem<'_> {
     }
 
     fn residuals(&self) -> Option<LmVector<f64>> {
-        let shape = self.shape();
-        let r = self.samples.iter().map(|q| {
-            let drop = self.stiction(q.direction) - self.levels[q.direction].0;
-            drop * decay(q, shape).2 - q.force
-        });
+        let decays = self.decays();
+        let r = self.samples.iter().zip(&decays).map(|(q, d)| self.drop(q) * d.0 - q.force);
         let r = LmVector::from_iterator(self.samples.len(), r);
         r.iter().all(|x| x.is_finite()).then_some(r)
     }
 
     fn jacobian(&self) -> Option<LmMatrix<f64>> {
         let p = self.theta.len();
-        let shape = self.shape();
-        let a = shape.1;
+        let decays = self.decays();
         let mut j = LmMatrix::zeros(self.samples.len(), p);
-        for (r, q) in self.samples.iter().enumerate() {
-            let drop = self.stiction(q.direction) - self.levels[q.direction].0;
-            let (log_ratio, u, e) = decay(q, shape);
+        for (r, (q, &(g, g_v, g_a))) in self.samples.iter().zip(&decays).enumerate() {
+            let drop = self.drop(q);
             if let Some(c) = self.free_index(q.direction) {
-                j[(r, c)] = e;
+                j[(r, c)] = g;
             }
-            j[(r, p - 2)] = drop * e * a * u;
-            j[(r, p - 1)] = -drop * e * a * log_ratio * u;
+            j[(r, p - 2)] = drop * g_v;
+            j[(r, p - 1)] = drop * g_a;
         }
         j.iter().all(|x| x.is_finite()).then_some(j)
     }
@@ -130,10 +197,17 @@ pub(super) fn fit(
     linear: &LinearFit,
     breakaway: &Directions,
     starts: &[f64],
+    through: Option<Through<'_>>,
+    block: usize,
 ) -> Option<Result<StribeckFit, IdentifyError>> {
     let level = |d: Direction, e: &Directions| e.get(d).map_or(0.0, |e| e.value);
+    // Through the smoothing each sample costs a window of taps: one sample in `stride`, about
+    // 32 a window. Neighbours a small part of a window apart share nearly all their data, so
+    // the thinned fit loses little (and the standard errors assume no independence of them).
+    let stride = through.map_or(1, |t| (t.kernel.len() + 1).div_ceil(32));
     let samples: Vec<Excess> = points
         .iter()
+        .filter(|q| q.sample % stride == 0)
         .map(|q| {
             let i = directions.iter().position(|&d| q.moves(d)).expect("fitted directions");
             let d = directions[i];
@@ -141,11 +215,17 @@ pub(super) fn fit(
                 + q.direction * level(d, &linear.coulomb)
                 + level(d, &linear.viscous) * q.velocity;
             let speed = q.velocity.abs();
+            let least_ln_speed = through.map_or(speed.ln(), |t| {
+                let window = &t.ln_speed[q.sample..q.sample + t.kernel.len()];
+                window.iter().copied().fold(f64::INFINITY, f64::min)
+            });
             Excess {
                 speed,
                 ln_speed: speed.ln(),
                 direction: i,
                 force: q.direction * (q.force - held),
+                first: q.sample,
+                least_ln_speed,
             }
         })
         .collect();
@@ -166,7 +246,8 @@ pub(super) fn fit(
     let best = starts
         .iter()
         .filter_map(|&v_s| {
-            let problem = Problem { samples: &samples, levels: &levels, theta: initial(v_s) };
+            let problem =
+                Problem { samples: &samples, levels: &levels, through, block, theta: initial(v_s) };
             // At most 30 (p + 1) evaluations: a curve the data show converges in a few dozen,
             // and one they do not show (no excess force) would wander for the default 100.
             let (problem, report) = LevenbergMarquardt::new().with_patience(30).minimize(problem);
@@ -206,7 +287,8 @@ fn statistics(
     let mut names: Vec<&'static str> =
         free.iter().map(|&d| parameter_name("stiction", d)).collect();
     names.extend(["stribeck_velocity", "exponent"]);
-    let errors = standard_errors(&j, &r, &names)?;
+    let samples: Vec<usize> = problem.samples.iter().map(|q| q.first).collect();
+    let errors = standard_errors(&j, &r, &samples, problem.block, &names)?;
     let theta = &problem.theta;
     let p = theta.len();
     let mut stiction = Directions::default();

@@ -216,16 +216,20 @@ const WELL_DETERMINED: [&str; 9] = [
     "breakaway_negative",
 ];
 
-/// `v_s` and `a` lie within three of their standard errors of the truth, and the report warns
-/// that they are poorly determined.
+/// `v_s` and `a` lie within three of their standard errors of the truth. Through a coarse
+/// sensor the report warns that they are poorly determined; noise-free (`clean`) they are
+/// within 5 % and not warned of.
 ///
-/// Why not 2 %: where the Stribeck curve falls, steady sliding is unstable (its slope, down to
-/// -170 N s/m at 0.7 mm/s, makes the mass's own pole 3900 1/s, far beyond any 1 kHz loop), so
-/// at every reference speed below about 2 mm/s the axis stick-slips, crossing the curve within
-/// a sample or two, and the log holds only the curve's tail above 2 mm/s, where
-/// `(F_s - F_c) exp(-(v / v_s)^2)` is below 4 mN. That tail fixes `v_s` and `a` only loosely,
-/// and the report's standard errors say so: what can be tested is that they do.
-fn check_curve(report: &Report) {
+/// Why the coarse sensor leaves them poorly determined: where the Stribeck curve falls,
+/// steady sliding is unstable (its slope, down to -170 N s/m at 0.7 mm/s, makes the mass's own
+/// pole 3900 1/s, far beyond any 1 kHz loop), so at every reference speed below about 2 mm/s
+/// the axis stick-slips, crossing the curve within a sample or two. Through the 31-sample
+/// smoothing those crossings show only the curve's tail above 2 mm/s, where
+/// `(F_s - F_c) exp(-(v / v_s)^2)` is below 4 mN, which fixes `v_s` and `a` only loosely, and
+/// the report's standard errors say so. Noise-free, the fit carries the curve through the
+/// smoothing at the unsmoothed velocities, so the crossings themselves determine it (measured:
+/// 2.7 % and 2.8 %).
+fn check_curve(report: &Report, clean: bool) {
     let f = friction();
     for (name, estimate, truth) in [
         ("stribeck_velocity", report.stribeck_velocity, f.stribeck_velocity),
@@ -233,13 +237,13 @@ fn check_curve(report: &Report) {
     ] {
         let e = estimate.expect(name);
         assert!((e.value - truth).abs() <= 3.0 * e.std_error, "{name}: {e:?}");
-        assert!(
-            warnings_about(report, name)
-                .iter()
-                .any(|k| matches!(k, WarningKind::PoorlyDetermined { .. })),
-            "{name}: {:?}",
-            report.warnings
-        );
+        let poorly = warnings_about(report, name)
+            .iter()
+            .any(|k| matches!(k, WarningKind::PoorlyDetermined { .. }));
+        assert_eq!(poorly, !clean, "{name}: {:?}", report.warnings);
+        if clean {
+            assert!(e.relative_error_to(truth) <= 0.05, "{name}: {e:?}");
+        }
     }
 }
 
@@ -255,7 +259,7 @@ fn experiment_noise_free() {
     let run = experiment(PositionSensorConfig::ideal());
     let report = identify(&run.log(), &IdentifyConfig::new(FORCE_CONSTANT)).unwrap();
     check(&report, 0.02, &WELL_DETERMINED);
-    check_curve(&report);
+    check_curve(&report, true);
     // A static map has no presliding: the report says so.
     for name in ["stiffness", "damping"] {
         assert!(matches!(warnings_about(&report, name)[..], [WarningKind::NoPresliding { .. }]));
@@ -290,7 +294,7 @@ fn experiment_quantized_and_noisy() {
     let run = experiment(coarse());
     let report = identify(&run.log(), &IdentifyConfig::new(FORCE_CONSTANT)).unwrap();
     check(&report, 0.1, &WELL_DETERMINED);
-    check_curve(&report);
+    check_curve(&report, false);
 }
 
 /// The sum of sines gives the mass, Coulomb and viscous friction within the same tolerances
