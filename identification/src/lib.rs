@@ -47,7 +47,11 @@
 //!    at the unsmoothed velocities, as its force is the window's mean of the friction, so that
 //!    a speed changing within the window (a stick-slip crossing of the region) does not
 //!    flatten the curve; noisier readings, whose noise would bias a curve through them, keep
-//!    the curve at the smoothed speed. A static level that comes
+//!    the curve at the smoothed speed. Through the smoothing, a curve that drops is then
+//!    refitted together with step 3's mass, Coulomb and viscous terms over every sliding
+//!    sample (a slowly decaying curve's tail in the fast samples had gone into Coulomb and
+//!    viscous friction); coarser logs keep step 3's terms, which their slow samples would
+//!    bias. A static level that comes
 //!    out below the Coulomb level is reported ([`WarningKind::NoStiction`]) and set to
 //!    Coulomb's; when no direction has stiction, the curve is left undetermined and the map is
 //!    Coulomb's ([`Report::friction`]).
@@ -58,8 +62,9 @@
 //! covariance), since smoothing, feedback and a nearly right model all correlate residuals
 //! over many samples. The mass's also carries the timing a log is checked to
 //! ([`MAX_SPACING_DEVIATION`] of a period: an offset `tau` between positions and currents is a
-//! mass of `F_v tau`, which no residual shows). The curve's are conditional on step 3 (but
-//! carry the held breakaway's: the curve is refitted with each `F_s` one standard error off).
+//! mass of `F_v tau`, which no residual shows). The curve's are conditional on step 3 where it
+//! is held (and carry the held breakaway's: the curve is refitted with each `F_s` one standard
+//! error off).
 //!
 //! # What the data must contain
 //!
@@ -307,10 +312,52 @@ fn fit_stribeck(
         Some(Err(_)) => stribeck_names(warnings, WarningKind::NotConverged),
         Some(Ok(curve)) => {
             let (v_s, exponent) = with_held_uncertainty(&curve, &report.breakaway, fit);
-            report.stiction = curve.stiction;
-            report.stribeck_velocity = Some(v_s);
-            report.exponent = Some(exponent);
-            report.rms_residual = curve.rms_residual;
+            let timing = MAX_SPACING_DEVIATION * report.period;
+            // Jointly only through the smoothing: the slow samples of coarser readings, whose
+            // smoothed velocities and accelerations the quantization biases, pulled the mass of
+            // a 5 um log 30 % off when they entered the linear terms' fit. And only for a curve
+            // that drops: one below the Coulomb level is dropped (`no_stiction`), and fitted
+            // jointly it pulled the mass of a contact without stiction 9 % off.
+            let drops = directions.iter().all(|&d| {
+                let level = |e: &Directions| e.get(d).map_or(0.0, |e| e.value);
+                level(&curve.stiction) > level(&report.linear.coulomb)
+            });
+            let together = through.filter(|_| drops).and_then(|through| {
+                stribeck::joint(
+                    points,
+                    directions,
+                    &report.linear,
+                    &curve,
+                    &report.breakaway,
+                    through,
+                    block,
+                    timing,
+                )
+            });
+            // The joint errors, widened by what holding the breakaway adds to the curve's
+            // (the shift of refitting with it one standard error off).
+            let widen = |joint: Estimate, held: Estimate, conditional: Estimate| {
+                let extra = (held.std_error.powi(2) - conditional.std_error.powi(2)).max(0.0);
+                Estimate { std_error: joint.std_error.hypot(extra.sqrt()), ..joint }
+            };
+            match together {
+                Some(Ok((linear, joint))) => {
+                    report.mass = linear.mass;
+                    report.coulomb = linear.coulomb;
+                    report.viscous = linear.viscous;
+                    report.stiction = joint.stiction;
+                    report.stribeck_velocity =
+                        Some(widen(joint.stribeck_velocity, v_s, curve.stribeck_velocity));
+                    report.exponent = Some(widen(joint.exponent, exponent, curve.exponent));
+                    report.rms_residual = joint.rms_residual;
+                }
+                _ => {
+                    report.stiction = curve.stiction;
+                    report.stribeck_velocity = Some(v_s);
+                    report.exponent = Some(exponent);
+                    report.rms_residual = curve.rms_residual;
+                }
+            }
         }
     }
 }

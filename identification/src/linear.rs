@@ -78,11 +78,14 @@ pub(super) fn standard_errors(
     Ok((0..p).map(|c| (s2 * inverse[(c, c)]).max(robust[(c, c)]).sqrt()).collect())
 }
 
-/// The length (samples) of the blocks of [`standard_errors`]: four smoothing windows (the
-/// smoothing alone correlates residuals over one), and at most a twentieth of the samples' span
-/// (`span`), so that at least twenty blocks estimate the covariance.
+/// The length (samples) of the blocks of [`standard_errors`]: a twentieth of the samples'
+/// `span`, and at least four smoothing windows (the smoothing alone correlates residuals over
+/// one). Why so long: the errors that matter run for a whole move (a quantized sensor's error
+/// under feedback at one speed, a model a little off over one range of speeds), so blocks
+/// shorter than a move see them as a bias, not as variation; twenty blocks still estimate the
+/// covariance (its standard error within about a sixth).
 pub(super) fn block_length(window: usize, span: usize) -> usize {
-    (4 * window).min(span / 20).max(1)
+    (span / 20).max(4 * window).max(1)
 }
 
 /// `sum_b g_b g_b^T` with `g_b = sum_(t in b) J_t r_t` over the blocks `sample / block` (rows

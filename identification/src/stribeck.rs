@@ -2,7 +2,7 @@
 //! linear fit held, the excess force of every sliding sample over them,
 //! `d (K_t i - m a - d F_c,d - F_v,d v) = (F_s,d - F_c,d) exp(-|v / v_s|^a)`, is fitted for
 //! `v_s`, `a` and, for each direction without a measured breakaway force, `F_s,d`, by the
-//! `levenberg-marquardt` crate (MINPACK's algorithm).
+//! `levenberg-marquardt` crate (MINPACK's algorithm); and [`joint`], all of them together.
 //!
 //! A direction with a breakaway force takes it as `F_s,d`: a static map sticks until the force
 //! exceeds `F_s`, so the breakaway is a direct measurement of it, where the curve's limit at
@@ -38,6 +38,10 @@ struct Excess {
     ln_speed: f64,
     direction: usize,
     force: f64,
+    /// The acceleration (m/s^2) and the force `K_t i` (N), both times the direction: the joint
+    /// fit's ([`joint`]).
+    acceleration: f64,
+    total_force: f64,
     first: usize,
     /// The least `ln |v_j|` of its window's unsmoothed velocities ([`Through`]; its own
     /// `ln_speed` without).
@@ -82,16 +86,29 @@ struct Problem<'a> {
     through: Option<Through<'a>>,
     /// The block length of the standard errors ([`standard_errors`]).
     block: usize,
+    /// Whether the mass, Coulomb and viscous friction are fitted too ([`joint`]): then they lead
+    /// the parameters, the mass, then `F_c,d` and `F_v,d` per direction.
+    joint: bool,
     theta: LmVector<f64>,
 }
 
 impl Problem<'_> {
+    /// The number of linear parameters leading `theta`.
+    fn linear(&self) -> usize {
+        if self.joint { 1 + 2 * self.levels.len() } else { 0 }
+    }
+
     /// The parameter index of direction `d`'s `F_s`, if fitted.
     fn free_index(&self, d: usize) -> Option<usize> {
         self.levels[d]
             .1
             .is_none()
-            .then(|| self.levels[..d].iter().filter(|l| l.1.is_none()).count())
+            .then(|| self.linear() + self.levels[..d].iter().filter(|l| l.1.is_none()).count())
+    }
+
+    /// `F_c,d`: fitted jointly, or held.
+    fn coulomb(&self, d: usize) -> f64 {
+        if self.joint { self.theta[1 + 2 * d] } else { self.levels[d].0 }
     }
 
     fn stiction(&self, d: usize) -> f64 {
@@ -135,7 +152,19 @@ impl Problem<'_> {
     }
 
     fn drop(&self, q: &Excess) -> f64 {
-        self.stiction(q.direction) - self.levels[q.direction].0
+        self.stiction(q.direction) - self.coulomb(q.direction)
+    }
+
+    /// Sample `q`'s residual with its curve factor `g`.
+    fn residual(&self, q: &Excess, g: f64) -> f64 {
+        let curve = self.drop(q) * g;
+        if self.joint {
+            let d = q.direction;
+            let (m, f_c, f_v) = (self.theta[0], self.theta[1 + 2 * d], self.theta[2 + 2 * d]);
+            m * q.acceleration + f_c + f_v * q.speed + curve - q.total_force
+        } else {
+            curve - q.force
+        }
     }
 }
 
@@ -164,7 +193,7 @@ impl LeastSquaresProblem<f64, Dyn, Dyn> for Problem<'_> {
 
     fn residuals(&self) -> Option<LmVector<f64>> {
         let decays = self.decays();
-        let r = self.samples.iter().zip(&decays).map(|(q, d)| self.drop(q) * d.0 - q.force);
+        let r = self.samples.iter().zip(&decays).map(|(q, d)| self.residual(q, d.0));
         let r = LmVector::from_iterator(self.samples.len(), r);
         r.iter().all(|x| x.is_finite()).then_some(r)
     }
@@ -175,6 +204,12 @@ impl LeastSquaresProblem<f64, Dyn, Dyn> for Problem<'_> {
         let mut j = LmMatrix::zeros(self.samples.len(), p);
         for (r, (q, &(g, g_v, g_a))) in self.samples.iter().zip(&decays).enumerate() {
             let drop = self.drop(q);
+            if self.joint {
+                let d = q.direction;
+                j[(r, 0)] = q.acceleration;
+                j[(r, 1 + 2 * d)] = 1.0 - g;
+                j[(r, 2 + 2 * d)] = q.speed;
+            }
             if let Some(c) = self.free_index(q.direction) {
                 j[(r, c)] = g;
             }
@@ -224,6 +259,8 @@ pub(super) fn fit(
                 ln_speed: speed.ln(),
                 direction: i,
                 force: q.direction * (q.force - held),
+                acceleration: q.direction * q.acceleration,
+                total_force: q.direction * q.force,
                 first: q.sample,
                 least_ln_speed,
             }
@@ -246,15 +283,138 @@ pub(super) fn fit(
     let best = starts
         .iter()
         .filter_map(|&v_s| {
-            let problem =
-                Problem { samples: &samples, levels: &levels, through, block, theta: initial(v_s) };
+            let problem = Problem {
+                samples: &samples,
+                levels: &levels,
+                through,
+                block,
+                joint: false,
+                theta: initial(v_s),
+            };
             // At most 30 (p + 1) evaluations: a curve the data show converges in a few dozen,
             // and one they do not show (no excess force) would wander for the default 100.
             let (problem, report) = LevenbergMarquardt::new().with_patience(30).minimize(problem);
             report.termination.was_successful().then_some((report.objective_function, problem))
         })
         .min_by(|a, b| a.0.total_cmp(&b.0))?;
-    Some(statistics(&best.1, directions, breakaway))
+    let problem = best.1;
+    Some(statistics(&problem, directions, breakaway))
+}
+
+/// The joint fit: the mass, Coulomb and viscous friction of `linear` and the curve of `curve`
+/// refitted together over all sliding `points` (one Levenberg-Marquardt run from them), the
+/// curve `through` the smoothing (see the caller for why only then).
+///
+/// Why: with the linear fit held, a slowly decaying curve's tail in the fast samples (a tenth
+/// of the drop at the sliding speed for exponent 1 and `v_s` 3 mm/s) went into the Coulomb and
+/// viscous terms, 2 % off and a hundred of their standard errors; and the curve's standard
+/// errors were conditional on the held terms. Returns the refitted linear terms (their standard
+/// errors the joint ones, the mass's widened by `timing` as in [`linear::fit`]) and curve, or
+/// `None` when the run does not converge.
+#[allow(clippy::too_many_arguments)]
+pub(super) fn joint(
+    points: &[Point],
+    directions: &[Direction],
+    linear: &LinearFit,
+    curve: &StribeckFit,
+    breakaway: &Directions,
+    through: Through<'_>,
+    block: usize,
+    timing: f64,
+) -> Option<Result<(LinearFit, StribeckFit), IdentifyError>> {
+    let level = |d: Direction, e: &Directions| e.get(d).map_or(0.0, |e| e.value);
+    let mut samples: Vec<Excess> = Vec::new();
+    let stride = (through.kernel.len() + 1).div_ceil(32);
+    for q in points.iter().filter(|q| q.sample % stride == 0) {
+        let i = directions.iter().position(|&d| q.moves(d)).expect("fitted directions");
+        let speed = q.velocity.abs();
+        let window = &through.ln_speed[q.sample..q.sample + through.kernel.len()];
+        let least_ln_speed = window.iter().copied().fold(f64::INFINITY, f64::min);
+        samples.push(Excess {
+            speed,
+            ln_speed: speed.ln(),
+            direction: i,
+            force: 0.0,
+            acceleration: q.direction * q.acceleration,
+            total_force: q.direction * q.force,
+            first: q.sample,
+            least_ln_speed,
+        });
+    }
+    let levels: Vec<(f64, Option<f64>)> =
+        directions.iter().map(|&d| (0.0, breakaway.get(d).map(|e| e.value))).collect();
+    let mut theta = vec![linear.mass.value];
+    for &d in directions {
+        theta.extend([level(d, &linear.coulomb), level(d, &linear.viscous)]);
+    }
+    for (&d, l) in directions.iter().zip(&levels) {
+        if l.1.is_none() {
+            theta.push(level(d, &curve.stiction));
+        }
+    }
+    theta.extend([curve.stribeck_velocity.value.ln(), curve.exponent.value.ln()]);
+    let problem = Problem {
+        samples: &samples,
+        levels: &levels,
+        through: Some(through),
+        block,
+        joint: true,
+        theta: LmVector::from_vec(theta),
+    };
+    let (problem, report) = LevenbergMarquardt::new().with_patience(30).minimize(problem);
+    if !report.termination.was_successful() {
+        return None;
+    }
+    Some(joint_statistics(&problem, directions, breakaway, samples.len(), timing))
+}
+
+/// The joint fit's estimates and standard errors.
+fn joint_statistics(
+    problem: &Problem<'_>,
+    directions: &[Direction],
+    breakaway: &Directions,
+    rows: usize,
+    timing: f64,
+) -> Result<(LinearFit, StribeckFit), IdentifyError> {
+    let residuals = problem.residuals().ok_or(IdentifyError::NotConverged)?;
+    let jacobian = problem.jacobian().ok_or(IdentifyError::NotConverged)?;
+    let r = nalgebra::DVector::from_column_slice(residuals.as_slice());
+    let (n, cols) = jacobian.shape();
+    let j = nalgebra::DMatrix::from_column_slice(n, cols, jacobian.as_slice());
+    let mut names = super::linear::linear_names(directions);
+    for (i, &d) in directions.iter().enumerate() {
+        if problem.free_index(i).is_some() {
+            names.push(parameter_name("stiction", d));
+        }
+    }
+    names.extend(["stribeck_velocity", "exponent"]);
+    let samples: Vec<usize> = problem.samples.iter().map(|q| q.first).collect();
+    let mut errors = standard_errors(&j, &r, &samples, problem.block, &names)?;
+    let theta = &problem.theta;
+    let viscous = (0..directions.len()).map(|i| theta[2 + 2 * i].abs()).fold(0.0, f64::max);
+    errors[0] = errors[0].hypot(viscous * timing);
+    let estimate = |k: usize| Estimate { value: theta[k], std_error: errors[k] };
+    let (mut coulomb, mut viscous, mut stiction) =
+        (Directions::default(), Directions::default(), Directions::default());
+    for (i, &d) in directions.iter().enumerate() {
+        coulomb.set(d, estimate(1 + 2 * i));
+        viscous.set(d, estimate(2 + 2 * i));
+        let level = match problem.free_index(i) {
+            Some(c) => estimate(c),
+            None => breakaway.get(d).expect("held directions have a breakaway"),
+        };
+        stiction.set(d, level);
+    }
+    let p = theta.len();
+    let rms_residual = rms(&r);
+    let linear = LinearFit { mass: estimate(0), coulomb, viscous, rms_residual, samples: rows };
+    let curve = StribeckFit {
+        stiction,
+        stribeck_velocity: exp_estimate(theta[p - 2], errors[p - 2]),
+        exponent: exp_estimate(theta[p - 1], errors[p - 1]),
+        rms_residual,
+    };
+    Ok((linear, curve))
 }
 
 /// A start for a fitted `F_s - F_c`: the mean excess of the slowest tenth of the direction's
