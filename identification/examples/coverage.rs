@@ -20,11 +20,19 @@ fn main() -> ExitCode {
                 return ExitCode::FAILURE;
             }
         },
+        (Some("--logs"), None) => {
+            eprintln!("error: --logs: needs a number of logs");
+            return ExitCode::FAILURE;
+        }
         (Some(other), _) => {
             eprintln!("error: `{other}`: the only option is `--logs N`");
             return ExitCode::FAILURE;
         }
     };
+    if let Some(extra) = args.next() {
+        eprintln!("error: `{extra}`: the only option is `--logs N`");
+        return ExitCode::FAILURE;
+    }
     let (rows, failed) = coverage::table(0..logs);
     for line in coverage::render(&rows, failed) {
         println!("{line}");

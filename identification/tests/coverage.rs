@@ -31,10 +31,10 @@ const EXPECTED: &str = "\
 | `coulomb_negative` | 7 | 0 | 57.1 % | 85.7 % |
 | `viscous_positive` | 7 | 1 | 83.3 % | 100.0 % |
 | `viscous_negative` | 7 | 0 | 57.1 % | 85.7 % |
-| `breakaway_positive` | 7 | 7 | 100.0 % | 100.0 % |
-| `breakaway_negative` | 7 | 7 | 100.0 % | 100.0 % |
+| `breakaway_positive` | 7 | 7 | - | - |
+| `breakaway_negative` | 7 | 7 | - | - |
 | `stribeck_velocity` | 7 | 5 | 0.0 % | 0.0 % |
-| `exponent` | 7 | 7 | 100.0 % | 100.0 % |
+| `exponent` | 7 | 7 | - | - |
 
 Logs refused (too little fast sliding, or a recording error): 1.";
 

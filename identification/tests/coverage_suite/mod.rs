@@ -178,7 +178,8 @@ impl Row {
         self.logs - self.flagged
     }
 
-    /// The fraction of unflagged logs within `k` standard errors (1 when none is unflagged).
+    /// The fraction of unflagged logs `within` (a count of them) standard errors (1 when none is
+    /// unflagged).
     #[must_use]
     pub fn fraction(&self, within: usize) -> f64 {
         if self.unflagged() == 0 { 1.0 } else { within as f64 / self.unflagged() as f64 }
@@ -232,12 +233,20 @@ pub fn render(rows: &[Row; 9], failed: usize) -> Vec<String> {
         "| --- | ---: | ---: | ---: | ---: |".to_owned(),
     ];
     for (name, row) in PARAMETERS.iter().zip(rows) {
+        // No unflagged log: nothing to count.
+        let percent = |within: usize| {
+            if row.unflagged() == 0 {
+                "-".to_owned()
+            } else {
+                format!("{:.1} %", 100.0 * row.fraction(within))
+            }
+        };
         lines.push(format!(
-            "| `{name}` | {} | {} | {:.1} % | {:.1} % |",
+            "| `{name}` | {} | {} | {} | {} |",
             row.logs,
             row.flagged,
-            100.0 * row.fraction(row.within_2),
-            100.0 * row.fraction(row.within_3)
+            percent(row.within_2),
+            percent(row.within_3)
         ));
     }
     lines.push(String::new());
