@@ -28,6 +28,7 @@ mod error;
 mod estimate;
 mod friction;
 mod methods;
+mod recording;
 pub mod tuning;
 
 pub use circle::{CircleRun, CircleScenario, Comparison, RunSummary};
@@ -37,6 +38,7 @@ pub use error::Error;
 pub use estimate::{EstimateRun, EstimateScenario};
 pub use friction::{NominalFriction, axis};
 pub use methods::{COMMAND_BAND, Method, MethodDesign};
+pub use recording::paper_simulation;
 pub use stiction_core::{ConfigError, ErrorKind, Real};
 
 /// The README's example, compiled and run as a doc test.

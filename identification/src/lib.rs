@@ -1,4 +1,20 @@
-//! Friction identification: from one axis's sampled log (time, position, coil current) and
+//! Friction identification of one servo axis, from the experiment to the configurations:
+//!
+//! - [`Experiment`]: what to run on a real axis (slow force ramps to breakaway, constant-speed
+//!   moves both ways), exported as CSV for the drive to play; [`SumOfSines`], a second
+//!   excitation; [`AxisSimulation`], both recorded on the built-in plant so that the workflow
+//!   can be tried, and checked against known parameters, without hardware.
+//! - [`MeasuredLog`]: a log read from and written to CSV ([`measured_log`] has the format), and
+//!   [`Log`], the one borrowed view of a log's columns that [`identify`] reads, with the one
+//!   spacing rule both check ([`MAX_SPACING_DEVIATION`]).
+//! - [`identify`]: the fits, below.
+//!
+//! It sits above `stiction-simulation` (it records on the simulated axis) and below the paper:
+//! nothing here knows the paper's presets, which the facade `stiction` adds.
+//!
+//! # The fits
+//!
+//! From one axis's sampled log (time, position, coil current) and
 //! its force constant, the moving mass, the static friction map per direction, the breakaway
 //! forces and LuGre's presliding parameters, with standard errors and warnings for what the
 //! data do not excite.
@@ -11,7 +27,9 @@
 //!    sides of the dynamics are seen through one filter.
 //! 2. A sample *slides* when every speed in its window exceeds
 //!    [`rest_speed`](IdentifyConfig::rest_speed) with one sign: stops and reversals, whose
-//!    force jumps no smoothing can follow, are left out.
+//!    force jumps no smoothing can follow, are left out. The speeds are the smoothed ones, and
+//!    what the unsmoothed readings allow (equal readings of a quantized sensor, each
+//!    interval's displacement of a continuous one), which smoothing cannot hide.
 //! 3. Linear least squares (SVD) of `K_t i = m a + d F_c,d + F_v,d v` over the samples whose
 //!    whole window slides faster than [`sliding_speed`](IdentifyConfig::sliding_speed), per
 //!    direction `d`: the mass, Coulomb and viscous friction.
@@ -23,15 +41,30 @@
 //!    `d (K_t i - m a - d F_c,d - F_v,d v) = (F_s,d - F_c,d) exp(-|v / v_s|^a)`, for `v_s`,
 //!    `a`, and `F_s,d` where step 4 found no breakaway (a static map sticks until the force
 //!    exceeds `F_s`, so the breakaway measures it; the curve's limit at `v -> 0` would be an
-//!    extrapolation). The optimiser works on `ln v_s` and `ln a`. A static level that comes
+//!    extrapolation). The optimiser works on `ln v_s` and `ln a`. When the readings are fine
+//!    enough (their noise on an unsmoothed velocity a tenth of `rest_speed` or less), the curve
+//!    is carried through the smoothing: each sample's model is the window's mean of the curve
+//!    at the unsmoothed velocities, as its force is the window's mean of the friction, so that
+//!    a speed changing within the window (a stick-slip crossing of the region) does not
+//!    flatten the curve; noisier readings, whose noise would bias a curve through them, keep
+//!    the curve at the smoothed speed. Through the smoothing, a curve that drops is then
+//!    refitted together with step 3's mass, Coulomb and viscous terms over every sliding
+//!    sample (a slowly decaying curve's tail in the fast samples had gone into Coulomb and
+//!    viscous friction); coarser logs keep step 3's terms, which their slow samples would
+//!    bias. A static level that comes
 //!    out below the Coulomb level is reported ([`WarningKind::NoStiction`]) and set to
 //!    Coulomb's; when no direction has stiction, the curve is left undetermined and the map is
 //!    Coulomb's ([`Report::friction`]).
 //!
-//! Standard errors are `sqrt(diag(s^2 (J^T J)^-1))` with the residual variance `s^2`; they
-//! assume independent residuals, which the smoothing makes optimistic by about the square root
-//! of the window for noise-dominated fits, and the curve's are conditional on step 3 (but carry
-//! the held breakaway's: the curve is refitted with each `F_s` one standard error off).
+//! Standard errors are robust to correlated residuals: the larger of the white-residual
+//! `sqrt(diag(s^2 (J^T J)^-1))` and a sandwich estimate whose middle sums the scores `J_t r_t`
+//! over blocks of four windows of consecutive samples (a batch-means, time-clustered
+//! covariance), since smoothing, feedback and a nearly right model all correlate residuals
+//! over many samples. The mass's also carries the timing a log is checked to
+//! ([`MAX_SPACING_DEVIATION`] of a period: an offset `tau` between positions and currents is a
+//! mass of `F_v tau`, which no residual shows). The curve's are conditional on step 3 where it
+//! is held (and carry the held breakaway's: the curve is refitted with each `F_s` one standard
+//! error off).
 //!
 //! # What the data must contain
 //!
@@ -43,13 +76,15 @@
 //! A caution on the Stribeck region: where the map falls with speed, steady sliding is
 //! unstable (the slope of -170 N s/m at 0.7 mm/s of a 0.2 N drop over `v_s = 1 mm/s` on
 //! 0.044 kg grows as `exp(3900 t)`), so a sampled position loop there stick-slips and the axis
-//! crosses that region within a sample or two. The log then shows the curve's tail only, and
-//! the standard errors of `F_s`, `v_s` and `a` say how little that determines them.
+//! crosses that region within a sample or two. Through a coarse sensor the log then shows the
+//! curve's tail only, and the standard errors of `F_s`, `v_s` and `a` say how little that
+//! determines them; through a fine one, the crossings, fitted through the smoothing, show the
+//! curve.
 //!
 //! # Example
 //!
 //! ```
-//! use stiction_plants::identify::{identify, IdentifyConfig, Log};
+//! use stiction_identification::{identify, IdentifyConfig, Log};
 //!
 //! // A 0.05 kg axis with 0.3 N Coulomb and 1.5 N s/m viscous friction, driven by a sine of
 //! // force through a 0.8 N/A coil, logged at 1 kHz (positions in closed form).
@@ -68,7 +103,7 @@
 //!     .collect();
 //! let log = Log { time: &time, position: &position, current: &current, velocity: None };
 //! let mut config = IdentifyConfig::new(kt);
-//! config.current_timing = stiction_plants::identify::CurrentTiming::Sampled;
+//! config.current_timing = stiction_identification::CurrentTiming::Sampled;
 //! let report = identify(&log, &config).unwrap();
 //! assert!((report.mass.value - m).abs() < 1e-3 * m);
 //! let coulomb = report.coulomb_config().unwrap();
@@ -81,15 +116,22 @@ mod breakaway;
 mod config;
 mod differentiate;
 mod error;
+mod experiments;
 mod linear;
 mod log;
+pub mod measured_log;
 mod report;
 mod stribeck;
 
 pub use config::{CurrentTiming, IdentifyConfig, WINDOW_SPAN};
 pub use differentiate::SavitzkyGolay;
 pub use error::IdentifyError;
-pub use log::Log;
+pub use experiments::{
+    AxisSimulation, Experiment, ExperimentConfig, ExperimentSample, MAX_SPEEDS, RecordError,
+    STIFF_BANDWIDTH, STIFF_PERIOD, STIFF_SUBSTEPS, Segment, SumOfSines,
+};
+pub use log::{Log, MAX_SPACING_DEVIATION};
+pub use measured_log::{LogColumns, LogError, MeasuredLog};
 pub use report::{
     Direction, Directions, Estimate, LinearFit, Report, SampleCounts, Warning, WarningKind,
     parameter_name,
@@ -109,7 +151,7 @@ const ASYMMETRY_FLOOR: f64 = 0.01;
 /// `K_t i - m a` for a given mass, both through the fit's smoothing.
 ///
 /// ```
-/// use stiction_plants::identify::{IdentifyConfig, Log, friction_samples};
+/// use stiction_identification::{IdentifyConfig, Log, friction_samples};
 ///
 /// // A 0.05 kg axis pushed at 2 m/s^2 against 0.3 N of friction, moving forward at 10 mm/s
 /// // and up: every sample's friction, `K_t i - m a`, is the 0.3 N (1e-9 N: the rounding of the
@@ -121,7 +163,7 @@ const ASYMMETRY_FLOOR: f64 = 0.01;
 /// let log = Log { time: &time, position: &position, current: &current, velocity: None };
 /// let samples = friction_samples(&log, &IdentifyConfig::new(kt), m)?;
 /// assert!(samples.iter().all(|s| s.velocity > v0 && (s.force - 0.3).abs() < 1e-9));
-/// # Ok::<(), stiction_plants::identify::IdentifyError>(())
+/// # Ok::<(), stiction_identification::IdentifyError>(())
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct FrictionSample {
@@ -161,8 +203,9 @@ pub fn friction_samples(
 pub fn identify(log: &Log<'_>, config: &IdentifyConfig) -> Result<Report, IdentifyError> {
     let filter = config.validate(log.time.len())?;
     let samples = Samples::new(log, config, &filter)?;
-    let speeds = samples.window_speeds();
+    let speeds = samples.window_speeds(config.rest_speed);
     let point = |k: usize| Point {
+        sample: k,
         acceleration: samples.acceleration[k],
         velocity: samples.velocity[k],
         direction: speeds[k].0,
@@ -185,7 +228,9 @@ pub fn identify(log: &Log<'_>, config: &IdentifyConfig) -> Result<Report, Identi
         fast.into_iter().filter(|q| directions.iter().any(|&d| q.moves(d))).collect();
     let points: Vec<Point> =
         points.into_iter().filter(|q| directions.iter().any(|&d| q.moves(d))).collect();
-    let linear = linear::fit(&fast, &directions)?;
+    let block = linear::block_length(config.window, samples.len());
+    let timing = MAX_SPACING_DEVIATION * samples.period;
+    let linear = linear::fit(&fast, &directions, block, timing)?;
     let slow = points.len() - fast.len();
 
     let mut warnings = Vec::new();
@@ -215,7 +260,10 @@ pub fn identify(log: &Log<'_>, config: &IdentifyConfig) -> Result<Report, Identi
     };
     let breakaway = breakaway::estimate(&samples, config.rest_speed);
     report.breakaway = breakaway.forces;
-    fit_stribeck(&mut report, &points, &directions, config, &mut warnings);
+    let ln_speed = through_speeds(&samples, config);
+    let through = (!ln_speed.is_empty())
+        .then_some(stribeck::Through { ln_speed: &ln_speed, kernel: &samples.kernel });
+    fit_stribeck(&mut report, &points, &directions, config, through, &mut warnings);
     no_stiction(&mut report, &mut warnings);
     report.samples.rest = breakaway.rest;
     report.samples.breakaways = breakaway.starts;
@@ -232,6 +280,7 @@ fn fit_stribeck(
     points: &[Point],
     directions: &[Direction],
     config: &IdentifyConfig,
+    through: Option<stribeck::Through<'_>>,
     warnings: &mut Vec<Warning>,
 ) {
     let stribeck_names = |warnings: &mut Vec<Warning>, kind: WarningKind| {
@@ -250,7 +299,10 @@ fn fit_stribeck(
     let ratio = config.sliding_speed / config.rest_speed;
     let starts: Vec<f64> =
         (0..5).map(|k| config.rest_speed * ratio.powf(f64::from(k) / 4.0)).collect();
-    let fit = |held: &Directions| stribeck::fit(points, directions, &report.linear, held, &starts);
+    let block = linear::block_length(config.window, report.samples.differentiated);
+    let fit = |held: &Directions| {
+        stribeck::fit(points, directions, &report.linear, held, &starts, through, block)
+    };
     match fit(&report.breakaway) {
         None => stribeck_names(warnings, WarningKind::NotConverged),
         Some(Err(IdentifyError::SingularFit { parameter })) => warnings.push(Warning {
@@ -260,11 +312,64 @@ fn fit_stribeck(
         Some(Err(_)) => stribeck_names(warnings, WarningKind::NotConverged),
         Some(Ok(curve)) => {
             let (v_s, exponent) = with_held_uncertainty(&curve, &report.breakaway, fit);
-            report.stiction = curve.stiction;
-            report.stribeck_velocity = Some(v_s);
-            report.exponent = Some(exponent);
-            report.rms_residual = curve.rms_residual;
+            let timing = MAX_SPACING_DEVIATION * report.period;
+            // Jointly only through the smoothing: the slow samples of coarser readings, whose
+            // smoothed velocities and accelerations the quantization biases, pulled the mass of
+            // a 5 um log 30 % off when they entered the linear terms' fit. And only for a curve
+            // that drops: one below the Coulomb level is dropped (`no_stiction`), and fitted
+            // jointly it pulled the mass of a contact without stiction 9 % off.
+            let drops = directions.iter().all(|&d| {
+                let level = |e: &Directions| e.get(d).map_or(0.0, |e| e.value);
+                level(&curve.stiction) > level(&report.linear.coulomb)
+            });
+            let together = through.filter(|_| drops).and_then(|through| {
+                stribeck::joint(
+                    points,
+                    directions,
+                    &report.linear,
+                    &curve,
+                    &report.breakaway,
+                    through,
+                    block,
+                    timing,
+                )
+            });
+            // The joint errors, widened by what holding the breakaway adds to the curve's
+            // (the shift of refitting with it one standard error off).
+            let widen = |joint: Estimate, held: Estimate, conditional: Estimate| {
+                let extra = (held.std_error.powi(2) - conditional.std_error.powi(2)).max(0.0);
+                Estimate { std_error: joint.std_error.hypot(extra.sqrt()), ..joint }
+            };
+            match together {
+                Some(Ok((linear, joint))) => {
+                    report.mass = linear.mass;
+                    report.coulomb = linear.coulomb;
+                    report.viscous = linear.viscous;
+                    report.stiction = joint.stiction;
+                    report.stribeck_velocity =
+                        Some(widen(joint.stribeck_velocity, v_s, curve.stribeck_velocity));
+                    report.exponent = Some(widen(joint.exponent, exponent, curve.exponent));
+                    report.rms_residual = joint.rms_residual;
+                }
+                _ => {
+                    report.stiction = curve.stiction;
+                    report.stribeck_velocity = Some(v_s);
+                    report.exponent = Some(exponent);
+                    report.rms_residual = curve.rms_residual;
+                }
+            }
         }
+    }
+}
+
+/// The logarithms of the unsmoothed speeds for the curve's fit through the smoothing
+/// ([`stribeck::Through`]), when the readings are fine enough ([`Samples::fine`]); empty when
+/// not: noisier logs keep the curve at the smoothed speed.
+fn through_speeds(samples: &Samples, config: &IdentifyConfig) -> Vec<f64> {
+    if samples.fine(config.rest_speed) {
+        samples.raw_velocity.iter().map(|v| v.abs().ln()).collect()
+    } else {
+        Vec::new()
     }
 }
 
