@@ -66,13 +66,18 @@
 //!
 //! - `std` (default): use the standard library's math. Without it the crate is `no_std` and uses
 //!   `libm`.
-//! - `serde`: configuration files: [`MotionLimits`], [`SineBuilder`] and [`CircleBuilder`]
-//!   implement `Serialize` and `Deserialize`; reading validates (a builder is built), each
-//!   dimensional field named by its unit (`period_s`, `velocity_m_s`). Without `std`, too.
+//! - `serde`: configuration files: [`MotionLimits`], [`SineBuilder`], [`CircleBuilder`],
+//!   [`ProfileConfig`], [`PolynomialConfig`], [`SynchronizedConfig`] and [`Sequence`] (the
+//!   sequence itself: it keeps what each segment was asked for) implement `Serialize` and
+//!   `Deserialize`; reading validates (the move is built), each dimensional field named by its
+//!   unit (`period_s`, `velocity_m_s`), an error about an entry of a list by its place
+//!   (`segments[2].duration`, `limits[1].velocity`). Without `std`, too.
 #![no_std]
 
 mod circle;
 mod error;
+#[cfg(feature = "serde")]
+mod files;
 pub mod interpolate;
 mod phase;
 mod polynomial;
@@ -90,14 +95,14 @@ pub use circle::{Circle, CircleBuilder};
 pub use interpolate::{
     CatmullRomInterpolator, FineInterpolator, HermiteInterpolator, LinearInterpolator,
 };
-pub use polynomial::Polynomial;
-pub use profile::{MotionLimits, Profile};
+pub use polynomial::{Polynomial, PolynomialConfig};
+pub use profile::{MotionLimits, Profile, ProfileConfig};
 pub use sample::Sample;
 pub use scalar::{Scalar, Value};
 pub use sequence::{Sequence, Shape};
 pub use sine::{Sine, SineBuilder};
 pub use stiction_core::{ConfigError, ErrorKind, Period, Real};
-pub use sync::Synchronized;
+pub use sync::{AxisLimits, Synchronized, SynchronizedConfig};
 pub use tabulated::Tabulated;
 pub use trajectory::{Reversals, Trajectory};
 

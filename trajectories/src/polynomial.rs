@@ -310,3 +310,246 @@ impl<T: Scalar> Reversals for Polynomial<T> {
         events.into_iter().take(count).filter(move |&t| t >= t0 && t <= t1)
     }
 }
+
+/// What a [`Polynomial`] is built from: one of its constructors and that constructor's
+/// arguments (m, m/s, m/s², s).
+///
+/// In files (feature `serde`): the constructor in `kind` and its arguments by their units:
+/// `{kind = "cubic", x0_m, v0_m_s, x1_m, v1_m_s, duration_s}`,
+/// `{kind = "quintic", start, end, duration_s}` with the states `start` and `end` as tables of
+/// `position_m`, `velocity_m_s` and `acceleration_m_s2` (the rates zero when left out), or
+/// `{kind = "minimum_jerk", x0_m, x1_m, duration_s}`. Read through [`build`](Self::build), so a
+/// file that does not build is rejected; a key of another constructor is an unknown key.
+///
+/// ```
+/// use stiction_trajectories::{Polynomial, PolynomialConfig};
+/// let config = PolynomialConfig::MinimumJerk { x0: 0.0, x1: 2e-3, duration: 0.5 };
+/// assert_eq!(config.build()?, Polynomial::minimum_jerk(0.0, 2e-3, 0.5)?);
+/// # #[cfg(feature = "serde")] {
+/// let file = "kind = \"minimum_jerk\"\nx0_m = 0.0\nx1_m = 2e-3\nduration_s = 0.5\n";
+/// assert_eq!(toml::from_str::<PolynomialConfig<f64>>(file).unwrap(), config);
+/// let bad = toml::from_str::<PolynomialConfig<f64>>(&file.replace("0.5", "0.0"));
+/// assert!(bad.unwrap_err().to_string().contains("invalid `duration`"));
+/// # }
+/// # Ok::<(), stiction_trajectories::ConfigError>(())
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum PolynomialConfig<T> {
+    /// [`Polynomial::cubic`]`(x0, v0, x1, v1, duration)`.
+    Cubic {
+        /// The start position (m).
+        x0: T,
+        /// The start velocity (m/s).
+        v0: T,
+        /// The end position (m).
+        x1: T,
+        /// The end velocity (m/s).
+        v1: T,
+        /// The duration (s).
+        duration: T,
+    },
+    /// [`Polynomial::quintic`]`(start, end, duration)`.
+    Quintic {
+        /// The start state (m, m/s, m/s²).
+        start: Sample<T>,
+        /// The end state.
+        end: Sample<T>,
+        /// The duration (s).
+        duration: T,
+    },
+    /// [`Polynomial::minimum_jerk`]`(x0, x1, duration)`.
+    MinimumJerk {
+        /// The start position (m).
+        x0: T,
+        /// The end position (m).
+        x1: T,
+        /// The duration (s).
+        duration: T,
+    },
+}
+
+impl<T: Scalar> PolynomialConfig<T> {
+    /// The move, from its constructor.
+    ///
+    /// # Errors
+    ///
+    /// The constructor's.
+    pub fn build(self) -> Result<Polynomial<T>, ConfigError> {
+        match self {
+            Self::Cubic { x0, v0, x1, v1, duration } => Polynomial::cubic(x0, v0, x1, v1, duration),
+            Self::Quintic { start, end, duration } => Polynomial::quintic(start, end, duration),
+            Self::MinimumJerk { x0, x1, duration } => Polynomial::minimum_jerk(x0, x1, duration),
+        }
+    }
+}
+
+/// The file form of [`PolynomialConfig`] (feature `serde`): one table with every constructor's
+/// keys, each but `kind` and `duration_s` optional, checked against `kind` once read (serde's
+/// internally tagged enums buffer the table, which needs `alloc`).
+#[cfg(feature = "serde")]
+mod file {
+    use serde::de::Error as _;
+    use serde::{Deserialize, Deserializer, Serialize, Serializer};
+
+    use super::PolynomialConfig;
+    use crate::{Sample, Scalar};
+
+    #[derive(Clone, Copy, Serialize, Deserialize)]
+    #[serde(rename_all = "snake_case")]
+    enum Kind {
+        Cubic,
+        Quintic,
+        MinimumJerk,
+    }
+
+    /// A boundary state; the rates zero when left out.
+    #[derive(Serialize, Deserialize)]
+    #[serde(
+        deny_unknown_fields,
+        bound(serialize = "T: Scalar + Serialize", deserialize = "T: Scalar + Deserialize<'de>")
+    )]
+    struct StateFile<T> {
+        position_m: T,
+        #[serde(default = "T::zero")]
+        velocity_m_s: T,
+        #[serde(default = "T::zero")]
+        acceleration_m_s2: T,
+    }
+
+    #[derive(Serialize, Deserialize)]
+    #[serde(
+        deny_unknown_fields,
+        bound(serialize = "T: Scalar + Serialize", deserialize = "T: Scalar + Deserialize<'de>")
+    )]
+    struct PolynomialFile<T> {
+        kind: Kind,
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        x0_m: Option<T>,
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        v0_m_s: Option<T>,
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        x1_m: Option<T>,
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        v1_m_s: Option<T>,
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        start: Option<StateFile<T>>,
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        end: Option<StateFile<T>>,
+        duration_s: T,
+    }
+
+    const CUBIC: &[&str] = &["kind", "x0_m", "v0_m_s", "x1_m", "v1_m_s", "duration_s"];
+    const QUINTIC: &[&str] = &["kind", "start", "end", "duration_s"];
+    const MINIMUM_JERK: &[&str] = &["kind", "x0_m", "x1_m", "duration_s"];
+
+    impl<T: Scalar> StateFile<T> {
+        fn sample(self) -> Sample<T> {
+            let (position, velocity, acceleration) =
+                (self.position_m, self.velocity_m_s, self.acceleration_m_s2);
+            Sample { position, velocity, acceleration }
+        }
+
+        fn of(sample: Sample<T>) -> Self {
+            let Sample { position, velocity, acceleration } = sample;
+            Self { position_m: position, velocity_m_s: velocity, acceleration_m_s2: acceleration }
+        }
+    }
+
+    impl<T: Scalar> PolynomialFile<T> {
+        /// The configuration `kind` names, if the table has its keys and no other's.
+        fn config<E: serde::de::Error>(self) -> Result<PolynomialConfig<T>, E> {
+            let keys = match self.kind {
+                Kind::Cubic => CUBIC,
+                Kind::Quintic => QUINTIC,
+                Kind::MinimumJerk => MINIMUM_JERK,
+            };
+            let given = [
+                ("x0_m", self.x0_m.is_some()),
+                ("v0_m_s", self.v0_m_s.is_some()),
+                ("x1_m", self.x1_m.is_some()),
+                ("v1_m_s", self.v1_m_s.is_some()),
+                ("start", self.start.is_some()),
+                ("end", self.end.is_some()),
+            ];
+            if let Some((key, _)) = given.iter().find(|(key, given)| *given && !keys.contains(key))
+            {
+                return Err(E::unknown_field(key, keys));
+            }
+            let duration = self.duration_s;
+            Ok(match self.kind {
+                Kind::Cubic => PolynomialConfig::Cubic {
+                    x0: needed(self.x0_m, "x0_m")?,
+                    v0: needed(self.v0_m_s, "v0_m_s")?,
+                    x1: needed(self.x1_m, "x1_m")?,
+                    v1: needed(self.v1_m_s, "v1_m_s")?,
+                    duration,
+                },
+                Kind::Quintic => PolynomialConfig::Quintic {
+                    start: needed(self.start, "start")?.sample(),
+                    end: needed(self.end, "end")?.sample(),
+                    duration,
+                },
+                Kind::MinimumJerk => PolynomialConfig::MinimumJerk {
+                    x0: needed(self.x0_m, "x0_m")?,
+                    x1: needed(self.x1_m, "x1_m")?,
+                    duration,
+                },
+            })
+        }
+
+        fn of(config: PolynomialConfig<T>) -> Self {
+            let none = Self {
+                kind: Kind::Cubic,
+                x0_m: None,
+                v0_m_s: None,
+                x1_m: None,
+                v1_m_s: None,
+                start: None,
+                end: None,
+                duration_s: T::zero(),
+            };
+            match config {
+                PolynomialConfig::Cubic { x0, v0, x1, v1, duration } => Self {
+                    x0_m: Some(x0),
+                    v0_m_s: Some(v0),
+                    x1_m: Some(x1),
+                    v1_m_s: Some(v1),
+                    duration_s: duration,
+                    ..none
+                },
+                PolynomialConfig::Quintic { start, end, duration } => Self {
+                    kind: Kind::Quintic,
+                    start: Some(StateFile::of(start)),
+                    end: Some(StateFile::of(end)),
+                    duration_s: duration,
+                    ..none
+                },
+                PolynomialConfig::MinimumJerk { x0, x1, duration } => Self {
+                    kind: Kind::MinimumJerk,
+                    x0_m: Some(x0),
+                    x1_m: Some(x1),
+                    duration_s: duration,
+                    ..none
+                },
+            }
+        }
+    }
+
+    /// The value of the key `key` of the constructor, which the table must give.
+    fn needed<X, E: serde::de::Error>(value: Option<X>, key: &'static str) -> Result<X, E> {
+        value.ok_or_else(|| E::missing_field(key))
+    }
+
+    impl<T: Scalar + Serialize> Serialize for PolynomialConfig<T> {
+        fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+            PolynomialFile::of(*self).serialize(serializer)
+        }
+    }
+
+    impl<'de, T: Scalar + Deserialize<'de>> Deserialize<'de> for PolynomialConfig<T> {
+        fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
+            let config = PolynomialFile::<T>::deserialize(deserializer)?.config()?;
+            config.build().map(|_| config).map_err(D::Error::custom)
+        }
+    }
+}

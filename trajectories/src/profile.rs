@@ -432,11 +432,124 @@ impl<T: Scalar> Reversals for Profile<T> {
     }
 }
 
+/// What a [`Profile`] is built from: the ends of the move and its limits, and optionally its
+/// duration ([`Profile::with_duration`]; without one, [`Profile::new`]'s fastest move).
+///
+/// In files (feature `serde`): `start_m`, `end_m`, `limits` (a table of [`MotionLimits`]) and
+/// `duration_s` (left out for the fastest move); read through [`build`](Self::build), so a
+/// file that does not build is rejected.
+///
+/// ```
+/// use stiction_trajectories::{MotionLimits, ProfileConfig, Trajectory};
+/// let config = ProfileConfig {
+///     start: 0.0,
+///     end: 1.0,
+///     limits: MotionLimits::new(1.0, 1.0),
+///     duration: Some(3.0),
+/// };
+/// assert_eq!(config.build()?.duration(), Some(3.0));
+/// # #[cfg(feature = "serde")] {
+/// let file = "start_m = 0.0\nend_m = 1.0\nduration_s = 3.0\n\
+///             limits = { velocity_m_s = 1.0, acceleration_m_s2 = 1.0 }\n";
+/// assert_eq!(toml::from_str::<ProfileConfig<f64>>(file).unwrap(), config);
+/// # }
+/// # Ok::<(), stiction_trajectories::ConfigError>(())
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ProfileConfig<T> {
+    /// Where the move starts, at rest (m).
+    pub start: T,
+    /// Where it ends, at rest (m).
+    pub end: T,
+    /// Its kinematic limits.
+    pub limits: MotionLimits<T>,
+    /// How long it takes (s), or `None` for the fastest move within the limits.
+    pub duration: Option<T>,
+}
+
+impl<T: Scalar> ProfileConfig<T> {
+    /// The move.
+    ///
+    /// # Errors
+    ///
+    /// As [`Profile::new`], or [`Profile::with_duration`] when a duration is given.
+    pub fn build(self) -> Result<Profile<T>, ConfigError> {
+        match self.duration {
+            None => Profile::new(self.start, self.end, self.limits),
+            Some(duration) => Profile::with_duration(self.start, self.end, self.limits, duration),
+        }
+    }
+}
+
 #[cfg(feature = "serde")]
-stiction_core::file_form! {
-    MotionLimitsFile for MotionLimits<T: Scalar>, checked by |limits| limits.validated();
-    velocity: T => "velocity_m_s",
-    acceleration: T => "acceleration_m_s2",
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    jerk: Option<T> => "jerk_m_s3",
+pub(crate) use file::UncheckedLimits;
+
+/// The file forms of [`MotionLimits`] and [`ProfileConfig`] (feature `serde`).
+#[cfg(feature = "serde")]
+mod file {
+    use serde::{Deserialize, Deserializer, Serialize, Serializer, de::Error as _};
+
+    use super::{MotionLimits, ProfileConfig};
+    use crate::Scalar;
+
+    stiction_core::file_form! {
+        MotionLimitsFile for MotionLimits<T: Scalar>, checked by |limits| limits.validated();
+        velocity: T => "velocity_m_s",
+        acceleration: T => "acceleration_m_s2",
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        jerk: Option<T> => "jerk_m_s3",
+    }
+
+    /// Motion limits read from a file without their check, for a reader that checks them where
+    /// it can name their place in the file (`limits[1].velocity`, `segments[0].velocity`).
+    #[derive(Clone, Copy)]
+    pub(crate) struct UncheckedLimits<T>(pub(crate) MotionLimits<T>);
+
+    impl<T: Scalar + Serialize> Serialize for UncheckedLimits<T> {
+        fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+            self.0.serialize(serializer)
+        }
+    }
+
+    impl<'de, T: Scalar + Deserialize<'de>> Deserialize<'de> for UncheckedLimits<T> {
+        fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
+            let file = MotionLimitsFile::<T>::deserialize(deserializer)?;
+            let (velocity, acceleration, jerk) = (file.velocity, file.acceleration, file.jerk);
+            Ok(Self(MotionLimits { velocity, acceleration, jerk }))
+        }
+    }
+
+    #[derive(Serialize, Deserialize)]
+    #[serde(
+        deny_unknown_fields,
+        bound(serialize = "T: Scalar + Serialize", deserialize = "T: Scalar + Deserialize<'de>")
+    )]
+    struct ProfileFile<T> {
+        start_m: T,
+        end_m: T,
+        limits: MotionLimits<T>,
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        duration_s: Option<T>,
+    }
+
+    impl<T: Scalar + Serialize> Serialize for ProfileConfig<T> {
+        fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+            let Self { start, end, limits, duration } = *self;
+            ProfileFile { start_m: start, end_m: end, limits, duration_s: duration }
+                .serialize(serializer)
+        }
+    }
+
+    impl<'de, T: Scalar + Deserialize<'de>> Deserialize<'de> for ProfileConfig<T> {
+        fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
+            let file = ProfileFile::<T>::deserialize(deserializer)?;
+            let config = Self {
+                start: file.start_m,
+                end: file.end_m,
+                limits: file.limits,
+                duration: file.duration_s,
+            };
+            config.build().map(|_| config).map_err(D::Error::custom)
+        }
+    }
 }

@@ -68,6 +68,15 @@ impl<T: Scalar> Motion<T> {
     }
 }
 
+/// A segment as it was asked for: what it was built from, and what a file writes back.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Step<P: Value> {
+    /// [`Sequence::move_to`] the target with the shape.
+    Move(P, Shape<P::Scalar>),
+    /// [`Sequence::dwell`] for the duration (s).
+    Dwell(P::Scalar),
+}
+
 #[derive(Clone, Copy, Debug, PartialEq)]
 struct Segment<P: Value> {
     /// Start time (s).
@@ -76,6 +85,7 @@ struct Segment<P: Value> {
     /// `to - from`.
     delta: P,
     motion: Motion<P::Scalar>,
+    step: Step<P>,
 }
 
 /// Moves along straight lines and dwells, joined end to start: at most `N` segments, stored
@@ -91,6 +101,13 @@ struct Segment<P: Value> {
 /// refused ([`ErrorKind::Overflow`] naming its `duration`, or for a [`Shape::Limited`] move its
 /// `target`).
 ///
+/// In files (feature `serde`): `start_m` (a number for a scalar, a list for a vector) and
+/// `segments` (left out for none), each a move `{move_to_m = target, shape = shape}` with
+/// `shape` one of `{cubic_s = T}`, `{minimum_jerk_s = T}` or `{limits = limits}` (a table of
+/// [`MotionLimits`]), or a rest `{dwell_s = T}`. A sequence writes the segments it was given
+/// (it keeps each target and shape) and reads them through [`move_to`](Self::move_to) and
+/// [`dwell`](Self::dwell), so an error names the segment: `segments[2].duration`.
+///
 /// ```
 /// use stiction_trajectories::{Sequence, Shape, Trajectory};
 /// // Out 2 mm, rest 0.2 s, back: a scalar axis, up to 4 segments.
@@ -100,6 +117,15 @@ struct Segment<P: Value> {
 ///     .move_to(0.0, Shape::MinimumJerk { duration: 0.5 })?;
 /// assert_eq!(seq.duration(), Some(1.2));
 /// assert_eq!(seq.sample(0.6).position, 2e-3);
+/// # #[cfg(feature = "serde")] {
+/// // The same in a file.
+/// let file = "start_m = 0.0\nsegments = [\
+///             { move_to_m = 2e-3, shape = { minimum_jerk_s = 0.5 } }, { dwell_s = 0.2 },\
+///             { move_to_m = 0.0, shape = { minimum_jerk_s = 0.5 } }]\n";
+/// assert_eq!(toml::from_str::<Sequence<f64, 4>>(file).unwrap(), seq);
+/// let bad = toml::from_str::<Sequence<f64, 4>>(&file.replace("0.2", "-0.2"));
+/// assert!(bad.unwrap_err().to_string().contains("invalid `segments[1].duration`"));
+/// # }
 /// # Ok::<(), stiction_trajectories::ConfigError>(())
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -122,6 +148,7 @@ impl<P: Value, const N: usize> Sequence<P, N> {
             from: start,
             delta: P::zeros(),
             motion: Motion::Dwell(zero::<P::Scalar>()),
+            step: Step::Dwell(zero::<P::Scalar>()),
         };
         Ok(Self { start, segments: [idle; N], len: 0 })
     }
@@ -139,16 +166,20 @@ impl<P: Value, const N: usize> Sequence<P, N> {
         let from = self.end();
         let delta = target - from;
         let (zero, one) = (zero::<P::Scalar>(), one::<P::Scalar>());
+        // The unit move's end is the target's doing.
+        let unit = |e: ConfigError| if e.parameter == "x1" { e.renamed("target") } else { e };
         let (motion, sets_duration) = match shape {
             Shape::Cubic { duration } => {
-                (scaled(delta, Polynomial::cubic(zero, zero, one, zero, duration)?)?, "duration")
+                let cubic = Polynomial::cubic(zero, zero, one, zero, duration).map_err(unit)?;
+                (scaled(delta, cubic)?, "duration")
             }
             Shape::MinimumJerk { duration } => {
-                (scaled(delta, Polynomial::minimum_jerk(zero, one, duration)?)?, "duration")
+                let quintic = Polynomial::minimum_jerk(zero, one, duration).map_err(unit)?;
+                (scaled(delta, quintic)?, "duration")
             }
             Shape::Limited(limits) => (limited(delta.euclidean_norm(), limits)?, "target"),
         };
-        self.push(from, delta, motion, sets_duration)
+        self.push(from, delta, motion, sets_duration, Step::Move(target, shape))
     }
 
     /// Append a rest of `duration` (s, not negative) at the current end.
@@ -159,24 +190,25 @@ impl<P: Value, const N: usize> Sequence<P, N> {
     pub fn dwell(self, duration: P::Scalar) -> Result<Self, ConfigError> {
         let duration = non_negative("duration", duration)?;
         let from = self.end();
-        self.push(from, P::zeros(), Motion::Dwell(duration), "duration")
+        self.push(from, P::zeros(), Motion::Dwell(duration), "duration", Step::Dwell(duration))
     }
 
-    /// Appends the segment, if there is room and it ends at a finite time (else an overflow of
-    /// `sets_duration`, the parameter that sets its duration).
+    /// Appends the segment made by `step`, if there is room and it ends at a finite time (else
+    /// an overflow of `sets_duration`, the parameter that sets its duration).
     fn push(
         mut self,
         from: P,
         delta: P,
         motion: Motion<P::Scalar>,
         sets_duration: &'static str,
+        step: Step<P>,
     ) -> Result<Self, ConfigError> {
         let start = self.total_duration();
         let Some(slot) = self.segments.get_mut(self.len) else {
             return Err(ConfigError::new("segments", ErrorKind::CapacityExceeded { capacity: N }));
         };
         derived(sets_duration, start, start + motion.duration())?;
-        *slot = Segment { start, from, delta, motion };
+        *slot = Segment { start, from, delta, motion, step };
         self.len += 1;
         Ok(self)
     }
@@ -290,4 +322,265 @@ fn limited<T: Scalar>(length: T, limits: MotionLimits<T>) -> Result<Motion<T>, C
         }
     }
     Ok(Motion::Profile(profile))
+}
+
+/// The file form of [`Sequence`] (feature `serde`): `start_m` and the list `segments`, each a
+/// move `{move_to_m, shape}` with `shape` one of `{cubic_s}`, `{minimum_jerk_s}` or `{limits}`,
+/// or a rest `{dwell_s}`.
+///
+/// Read without `alloc`: the segments go into an inline list of `N` until the start is known
+/// (a table's keys come in any order), then the sequence is built from them in order.
+#[cfg(feature = "serde")]
+mod file {
+    use core::fmt;
+    use core::marker::PhantomData;
+
+    use serde::de::{self, DeserializeSeed, Error as _, MapAccess, SeqAccess, Unexpected, Visitor};
+    use serde::ser::SerializeStruct;
+    use serde::{Deserialize, Deserializer, Serialize, Serializer};
+
+    use super::{Segment, Sequence, Shape, Step};
+    use crate::files::At;
+    use crate::profile::UncheckedLimits;
+    use crate::{ConfigError, ErrorKind, Scalar, Value};
+
+    /// How a move travels, in a file: a table of one key (an externally tagged enum).
+    #[derive(Serialize, Deserialize)]
+    #[serde(bound(
+        serialize = "T: Scalar + Serialize",
+        deserialize = "T: Scalar + Deserialize<'de>"
+    ))]
+    enum ShapeFile<T> {
+        #[serde(rename = "cubic_s")]
+        Cubic(T),
+        #[serde(rename = "minimum_jerk_s")]
+        MinimumJerk(T),
+        /// Read unchecked: the move checks them, naming the segment.
+        #[serde(rename = "limits")]
+        Limited(UncheckedLimits<T>),
+    }
+
+    /// A segment in a file: `move_to_m` with a `shape`, or `dwell_s` alone.
+    #[derive(Serialize, Deserialize)]
+    #[serde(
+        deny_unknown_fields,
+        bound(
+            serialize = "P: Value + Serialize, P::Scalar: Serialize",
+            deserialize = "P: Value + Deserialize<'de>, P::Scalar: Deserialize<'de>"
+        )
+    )]
+    struct SegmentFile<P: Value> {
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        move_to_m: Option<P>,
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        shape: Option<ShapeFile<P::Scalar>>,
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        dwell_s: Option<P::Scalar>,
+    }
+
+    const SEGMENT: &str = "a move (`move_to_m` with a `shape`) or a rest (`dwell_s` alone)";
+
+    impl<P: Value> SegmentFile<P> {
+        fn of(step: Step<P>) -> Self {
+            let none = Self { move_to_m: None, shape: None, dwell_s: None };
+            match step {
+                Step::Move(target, shape) => {
+                    let shape = match shape {
+                        Shape::Cubic { duration } => ShapeFile::Cubic(duration),
+                        Shape::MinimumJerk { duration } => ShapeFile::MinimumJerk(duration),
+                        Shape::Limited(limits) => ShapeFile::Limited(UncheckedLimits(limits)),
+                    };
+                    Self { move_to_m: Some(target), shape: Some(shape), ..none }
+                }
+                Step::Dwell(duration) => Self { dwell_s: Some(duration), ..none },
+            }
+        }
+
+        fn step<E: de::Error>(self) -> Result<Step<P>, E> {
+            match (self.move_to_m, self.shape, self.dwell_s) {
+                (Some(target), Some(shape), None) => Ok(Step::Move(
+                    target,
+                    match shape {
+                        ShapeFile::Cubic(duration) => Shape::Cubic { duration },
+                        ShapeFile::MinimumJerk(duration) => Shape::MinimumJerk { duration },
+                        ShapeFile::Limited(limits) => Shape::Limited(limits.0),
+                    },
+                )),
+                (None, None, Some(duration)) => Ok(Step::Dwell(duration)),
+                _ => Err(E::invalid_type(Unexpected::Map, &SEGMENT)),
+            }
+        }
+    }
+
+    /// The segments, written as their steps.
+    struct Segments<'a, P: Value>(&'a [Segment<P>]);
+
+    impl<P: Value + Serialize> Serialize for Segments<'_, P>
+    where
+        P::Scalar: Serialize,
+    {
+        fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+            serializer.collect_seq(self.0.iter().map(|s| SegmentFile::of(s.step)))
+        }
+    }
+
+    impl<P: Value + Serialize, const N: usize> Serialize for Sequence<P, N>
+    where
+        P::Scalar: Serialize,
+    {
+        fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+            let mut file = serializer.serialize_struct("Sequence", 2)?;
+            file.serialize_field("start_m", &self.start)?;
+            file.serialize_field("segments", &Segments(self.segments()))?;
+            file.end()
+        }
+    }
+
+    impl<P: Value, const N: usize> Sequence<P, N> {
+        /// The sequence from `start` through `steps`; an error about a segment names it.
+        fn of_steps(start: P, steps: &[Step<P>]) -> Result<Self, SequenceError> {
+            let mut sequence = Self::new(start).map_err(SequenceError::Whole)?;
+            for (i, &step) in steps.iter().enumerate() {
+                let next = match step {
+                    Step::Move(target, shape) => sequence.move_to(target, shape),
+                    Step::Dwell(duration) => sequence.dwell(duration),
+                };
+                sequence = next.map_err(|e| SequenceError::Segment(i, e))?;
+            }
+            Ok(sequence)
+        }
+    }
+
+    /// An error of the sequence's start or its length, or of segment `i`.
+    enum SequenceError {
+        Whole(ConfigError),
+        Segment(usize, ConfigError),
+    }
+
+    impl fmt::Display for SequenceError {
+        fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+            match *self {
+                Self::Whole(error) => error.fmt(f),
+                Self::Segment(i, error) => {
+                    let field = Some(error.parameter);
+                    At { name: "segments", index: Some(i), field, reason: error.kind }.fmt(f)
+                }
+            }
+        }
+    }
+
+    const FIELDS: &[&str] = &["start_m", "segments"];
+
+    /// A key of a sequence's table.
+    enum Key {
+        Start,
+        Segments,
+    }
+
+    impl<'de> Deserialize<'de> for Key {
+        fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
+            struct KeyVisitor;
+
+            impl Visitor<'_> for KeyVisitor {
+                type Value = Key;
+
+                fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+                    f.write_str("`start_m` or `segments`")
+                }
+
+                fn visit_str<E: de::Error>(self, key: &str) -> Result<Key, E> {
+                    match key {
+                        "start_m" => Ok(Key::Start),
+                        "segments" => Ok(Key::Segments),
+                        other => Err(E::unknown_field(other, FIELDS)),
+                    }
+                }
+            }
+
+            deserializer.deserialize_identifier(KeyVisitor)
+        }
+    }
+
+    /// Reads the list of segments into `steps`, giving how many there were; more than `N` is
+    /// the error `Sequence::move_to` and `dwell` give.
+    struct Steps<'a, P: Value, const N: usize>(&'a mut [Step<P>; N]);
+
+    impl<'de, P: Value + Deserialize<'de>, const N: usize> DeserializeSeed<'de> for Steps<'_, P, N>
+    where
+        P::Scalar: Deserialize<'de>,
+    {
+        type Value = usize;
+
+        fn deserialize<D: Deserializer<'de>>(self, deserializer: D) -> Result<usize, D::Error> {
+            deserializer.deserialize_seq(self)
+        }
+    }
+
+    impl<'de, P: Value + Deserialize<'de>, const N: usize> Visitor<'de> for Steps<'_, P, N>
+    where
+        P::Scalar: Deserialize<'de>,
+    {
+        type Value = usize;
+
+        fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+            write!(f, "a list of at most {N} segments")
+        }
+
+        fn visit_seq<A: SeqAccess<'de>>(self, mut seq: A) -> Result<usize, A::Error> {
+            let mut len = 0;
+            while let Some(segment) = seq.next_element::<SegmentFile<P>>()? {
+                let Some(slot) = self.0.get_mut(len) else {
+                    let full = ErrorKind::CapacityExceeded { capacity: N };
+                    return Err(A::Error::custom(ConfigError::new("segments", full)));
+                };
+                *slot = segment.step()?;
+                len += 1;
+            }
+            Ok(len)
+        }
+    }
+
+    /// A sequence's table.
+    struct SequenceVisitor<P, const N: usize>(PhantomData<P>);
+
+    impl<'de, P: Value + Deserialize<'de>, const N: usize> Visitor<'de> for SequenceVisitor<P, N>
+    where
+        P::Scalar: Deserialize<'de>,
+    {
+        type Value = Sequence<P, N>;
+
+        fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+            f.write_str("a table of `start_m` and `segments`")
+        }
+
+        fn visit_map<A: MapAccess<'de>>(self, mut map: A) -> Result<Self::Value, A::Error> {
+            let mut steps = [Step::Dwell(crate::scalar::zero::<P::Scalar>()); N];
+            let (mut start, mut len) = (None, None);
+            while let Some(key) = map.next_key::<Key>()? {
+                match key {
+                    Key::Start if start.is_some() => {
+                        return Err(A::Error::duplicate_field("start_m"));
+                    }
+                    Key::Segments if len.is_some() => {
+                        return Err(A::Error::duplicate_field("segments"));
+                    }
+                    Key::Start => start = Some(map.next_value::<P>()?),
+                    Key::Segments => len = Some(map.next_value_seed(Steps(&mut steps))?),
+                }
+            }
+            let start = start.ok_or_else(|| A::Error::missing_field("start_m"))?;
+            let steps = &steps[..len.unwrap_or(0)];
+            Sequence::of_steps(start, steps).map_err(A::Error::custom)
+        }
+    }
+
+    impl<'de, P: Value + Deserialize<'de>, const N: usize> Deserialize<'de> for Sequence<P, N>
+    where
+        P::Scalar: Deserialize<'de>,
+    {
+        fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
+            let visitor = SequenceVisitor::<P, N>(PhantomData);
+            deserializer.deserialize_struct("Sequence", FIELDS, visitor)
+        }
+    }
 }
