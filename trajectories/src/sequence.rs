@@ -340,6 +340,7 @@ mod file {
     use serde::{Deserialize, Deserializer, Serialize, Serializer};
 
     use super::{Segment, Sequence, Shape, Step};
+    use crate::error::finite;
     use crate::files::At;
     use crate::profile::UncheckedLimits;
     use crate::{ConfigError, ErrorKind, Scalar, Value};
@@ -564,7 +565,12 @@ mod file {
                     Key::Segments if len.is_some() => {
                         return Err(A::Error::duplicate_field("segments"));
                     }
-                    Key::Start => start = Some(map.next_value::<P>()?),
+                    // Checked as read: in a reader that keeps the file's order (JSON, a Python
+                    // dict) a bad start is reported before the segments that follow it.
+                    Key::Start => {
+                        let point = finite("start", map.next_value::<P>()?);
+                        start = Some(point.map_err(A::Error::custom)?);
+                    }
                     Key::Segments => len = Some(map.next_value_seed(Steps(&mut steps))?),
                 }
             }
