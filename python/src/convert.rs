@@ -190,9 +190,12 @@ impl<'de> Deserializer<'de> for Plain {
         visitor: V,
     ) -> Result<V::Value, ReadError> {
         // Externally tagged, as in the files: a unit variant by its name, any other as a table
-        // of one entry.
+        // of one entry (serde's map access reads the first entry and would drop the others).
         match self {
             Self::Str(s) => visitor.visit_enum(s.into_deserializer()),
+            Self::Map(entries) if entries.len() != 1 => {
+                Err(de::Error::invalid_length(entries.len(), &"a table of one entry, the variant"))
+            }
             Self::Map(entries) => visitor
                 .visit_enum(MapAccessDeserializer::new(MapDeserializer::new(entries.into_iter()))),
             other => other.deserialize_any(visitor),

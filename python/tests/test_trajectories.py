@@ -527,13 +527,10 @@ def test_bad_sequences_name_their_parameter():
         "segments[0].jerk",
         lambda: sequence({"move_to_m": 1.0, "shape": {"limits": {**LIMITS, "jerk_m_s3": -1.0}}}),
     )
-    # A point in space among scalars, and the reverse.
-    raises_config(
-        "segments[0].target",
-        lambda: sequence({"move_to_m": [0.0, 0.0, 1.0], "shape": {"cubic_s": 1.0}}),
-    )
-    raises_config("segments[0].target", lambda: sequence(move, start_m=[0.0, 0.0, 0.0]))
     for bad in (
+        # A point in space among scalars, and the reverse: the start sets the points' type.
+        lambda: sequence({"move_to_m": [0.0, 0.0, 1.0], "shape": {"cubic_s": 1.0}}),
+        lambda: sequence(move, start_m=[0.0, 0.0, 0.0]),
         lambda: sequence({"move_to_m": [0.0, 1.0], "shape": {"cubic_s": 1.0}}),
         lambda: sequence({"move_to_m": "far", "shape": {"cubic_s": 1.0}}),
         lambda: sequence({"move_to_m": 1.0}),
