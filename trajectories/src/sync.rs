@@ -255,18 +255,24 @@ mod file {
     /// the axis.
     struct LimitsFile<T, const N: usize>(AxisLimits<T, N>);
 
+    /// The `N` positions of `name`, another number of them an error naming it.
+    fn axes<'de, D: Deserializer<'de>, T: Scalar + Deserialize<'de>, const N: usize>(
+        deserializer: D,
+        name: &'static str,
+    ) -> Result<SVector<T, N>, D::Error> {
+        deserializer.deserialize_seq(Exactly { name, fill: T::zero() }).map(SVector::from)
+    }
+
     fn start<'de, D: Deserializer<'de>, T: Scalar + Deserialize<'de>, const N: usize>(
         deserializer: D,
     ) -> Result<SVector<T, N>, D::Error> {
-        let axes = Exactly { name: "start", fill: T::zero() };
-        deserializer.deserialize_seq(axes).map(SVector::from)
+        axes(deserializer, "start")
     }
 
     fn end<'de, D: Deserializer<'de>, T: Scalar + Deserialize<'de>, const N: usize>(
         deserializer: D,
     ) -> Result<SVector<T, N>, D::Error> {
-        let axes = Exactly { name: "end", fill: T::zero() };
-        deserializer.deserialize_seq(axes).map(SVector::from)
+        axes(deserializer, "end")
     }
 
     impl<T: Scalar + Serialize, const N: usize> Serialize for LimitsFile<T, N> {
