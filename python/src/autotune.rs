@@ -73,7 +73,7 @@ pub fn autotune<'py>(
         timeout: timeout_s,
         ..base
     }
-    .validate()
+    .validate(actuator.period)
     .map_err(named)?;
     let plant = axis.build().map_err(error_to_py)?;
     let run = py.detach(|| run_autotune(config, plant, &sensing, 0.0)).map_err(error_to_py)?;
