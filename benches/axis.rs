@@ -24,7 +24,7 @@ use std::time::Duration;
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use stiction::controllers::Pid;
-use stiction::simulate_axis;
+use stiction::simulation::simulate_axis;
 use stiction::trajectories::Tabulated;
 
 #[path = "common/axis_baseline.rs"]

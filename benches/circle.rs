@@ -14,7 +14,8 @@ use std::time::Duration;
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use stiction::dynamics::Dynamics;
-use stiction::{CircleScenario, Method, Recording};
+use stiction::simulation::Recording;
+use stiction::{CircleScenario, Method};
 
 #[path = "common/circle_baseline.rs"]
 mod circle_baseline;

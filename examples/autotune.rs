@@ -21,16 +21,17 @@ use std::io::{self, Write};
 use std::path::PathBuf;
 
 use clap::Parser;
+use stiction::Setup;
 use stiction::controllers::autotune::{
     AutotuneConfig, Autotuner, Failure, Phase, Tuning, Ultimate,
 };
 use stiction::controllers::{Period, Pid, PidConfig};
 use stiction::design::PolePlacement;
+use stiction::paper::MethodDesign;
 use stiction::simulation::autotune::{linear_ultimate, run_autotune};
 use stiction::simulation::frequency_response::{
     LoopUnderTest, Margins, Measured, Sinestream, sinestream,
 };
-use stiction::{MethodDesign, Setup};
 use stiction_core::validate;
 
 /// A relay autotune of one simulated axis.

@@ -10,9 +10,11 @@ use std::path::{Path, PathBuf};
 
 use clap::{Parser, ValueEnum};
 use stiction::design::PolePlacement;
-use stiction::figures::{self, Panel, Series, colours};
+use stiction::paper::MethodDesign;
 use stiction::setup::PathShape;
-use stiction::{AxisRecord, ErrorStats, Method, MethodDesign, Setup, Travel};
+use stiction::simulation::figures::{self, Panel, Series, colours};
+use stiction::simulation::{AxisRecord, ErrorStats, Travel};
+use stiction::{Method, Setup};
 use stiction_core::validate;
 
 /// One axis under each chosen method along one path.
@@ -306,7 +308,7 @@ fn figures_of(out: &Path, runs: &[Run]) -> Result<Vec<PathBuf>, figures::PlotErr
     Ok(figures::write(&out.join("tracking_error"), &[panel])?.to_vec())
 }
 
-/// Writes each run's time series (see `stiction::AXIS_CSV_HEADER`).
+/// Writes each run's time series (see `stiction::simulation::AXIS_CSV_HEADER`).
 fn write_csv(path: &Path, runs: &[Run]) -> Result<Vec<PathBuf>, Box<dyn std::error::Error>> {
     let fail = |e: &dyn std::fmt::Display, file: &Path| common::OptionError {
         option: "--csv",

@@ -22,8 +22,8 @@
 use std::hint::black_box;
 
 use stiction::controllers::{Pid, PidConfig};
+use stiction::simulation::{Axis, Rates, SensingConfig, simulate_axis};
 use stiction::trajectories::Sine;
-use stiction::{Axis, Rates, SensingConfig, simulate_axis};
 
 #[path = "../benches/common/axis_baseline.rs"]
 mod axis_baseline;

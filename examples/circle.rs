@@ -10,8 +10,10 @@ use std::path::PathBuf;
 
 use clap::Parser;
 use stiction::dynamics::Dynamics;
-use stiction::figures::{self, Panel, Series, colours};
-use stiction::{CircleRun, CircleScenario, Comparison, Method, Recording, paper};
+use stiction::paper::{CircleRun, Comparison};
+use stiction::simulation::Recording;
+use stiction::simulation::figures::{self, Panel, Series, colours};
+use stiction::{CircleScenario, Method, paper};
 
 /// PID against reversed-integral PID on the 3-PRPS drawing the paper's 1.5 mm circle.
 #[derive(Debug, Parser)]
@@ -63,7 +65,7 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
     let mut written = write_figures(&args.out, &comparison)?;
     if let (Some(file), Some(path)) = (csv, &args.csv) {
         let runs = [&comparison.pid, &comparison.reversed].map(|r| (r.method.label(), &r.record));
-        stiction::write_time_series(io::BufWriter::new(file), runs)?;
+        stiction::simulation::write_time_series(io::BufWriter::new(file), runs)?;
         written.push(path.clone());
     }
     let mut out = common::stdout();

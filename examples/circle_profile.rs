@@ -13,7 +13,8 @@ use stiction_app::cli as common;
 use std::hint::black_box;
 
 use clap::{Parser, ValueEnum};
-use stiction::{CircleScenario, Method, Recording};
+use stiction::simulation::Recording;
+use stiction::{CircleScenario, Method};
 
 /// Runs the bench's 2 s PID circle for an instruction count.
 #[derive(Parser)]

@@ -21,10 +21,9 @@ use indicatif::{ProgressBar, ProgressStyle};
 use plotters::prelude::*;
 use rayon::prelude::*;
 use stiction::dynamics::Dynamics;
-use stiction::{
-    CaseResult, CircleScenario, Method, MethodComparison, MethodDesign, PathKind,
-    figures::PlotError,
-};
+use stiction::paper::{CaseResult, MethodDesign, PathKind};
+use stiction::simulation::figures::PlotError;
+use stiction::{CircleScenario, Method, MethodComparison};
 
 /// Every method against every friction model and condition, on two paths.
 #[derive(Debug, Parser)]
@@ -448,11 +447,11 @@ fn draw_legend<B: DrawingBackend>(
     Ok(())
 }
 
-fn short_condition(condition: stiction::Condition) -> &'static str {
+fn short_condition(condition: stiction::paper::Condition) -> &'static str {
     match condition {
-        stiction::Condition::Nominal => "nom.",
-        stiction::Condition::FrictionHigh => "+50%",
-        stiction::Condition::FrictionLow => "-50%",
-        stiction::Condition::Sensor => "sensor",
+        stiction::paper::Condition::Nominal => "nom.",
+        stiction::paper::Condition::FrictionHigh => "+50%",
+        stiction::paper::Condition::FrictionLow => "-50%",
+        stiction::paper::Condition::Sensor => "sensor",
     }
 }

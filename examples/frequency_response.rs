@@ -14,14 +14,15 @@ use std::io::{self, Write};
 use std::path::{Path, PathBuf};
 
 use clap::{Parser, ValueEnum};
+use stiction::Setup;
 use stiction::controllers::{Pid, PidConfig};
 use stiction::design::PolePlacement;
-use stiction::figures::{self, Panel, Series, colours};
+use stiction::paper::MethodDesign;
+use stiction::simulation::figures::{self, Panel, Series, colours};
 use stiction::simulation::frequency_response::{
     Chirp, FrequencyResponse, LoopUnderTest, Measured, Sinestream, amplitude_spread, chirp,
     sinestream,
 };
-use stiction::{MethodDesign, Setup};
 use stiction_core::validate;
 
 /// The frequency response of one simulated axis under its PID.

@@ -12,11 +12,12 @@ use std::path::{Path, PathBuf};
 
 use clap::{Parser, ValueEnum};
 use stiction::design::PolePlacement;
-use stiction::figures::{self, Panel, Series, colours};
+use stiction::paper::MethodDesign;
+use stiction::simulation::figures::{self, Panel, Series, colours};
 use stiction::simulation::hunting::{
     self, ContinuousLoop, HuntingError, Orbit, Outcome, StandstillPlant, grid::with_ratio,
 };
-use stiction::{Method, MethodDesign, Setup};
+use stiction::{Method, Setup};
 use stiction_core::validate;
 
 /// Whether, how far and how often the axis hunts at a fixed setpoint.

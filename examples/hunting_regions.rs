@@ -15,7 +15,7 @@ use rayon::prelude::*;
 use stiction::Setup;
 use stiction::controllers::Pid;
 use stiction::design::PolePlacement;
-use stiction::figures::{self, Panel, Series, colours};
+use stiction::simulation::figures::{self, Panel, Series, colours};
 use stiction::simulation::hunting::{
     self, Grid, Outcome, RUN_TICKS, StandstillPlant, default_offsets, grid::with_ratio,
     simulate_standstill,

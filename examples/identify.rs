@@ -12,12 +12,12 @@ use std::io::{self, Write};
 use std::path::{Path, PathBuf};
 
 use clap::Parser;
-use stiction::figures::{self, Panel, Series, colours};
 use stiction::identification::{
     AxisSimulation, Directions, Estimate, Experiment, ExperimentConfig, IdentifyConfig,
     IdentifyError, Log, Report, WarningKind, friction_samples, identify,
 };
 use stiction::plants::{ActuatorConfig, Friction, FrictionModel, StribeckConfig};
+use stiction::simulation::figures::{self, Panel, Series, colours};
 use stiction::{MeasuredLog, Setup};
 use stiction_core::validate;
 

@@ -9,8 +9,9 @@ use std::io::Write;
 use std::path::PathBuf;
 
 use clap::Parser;
-use stiction::figures::{self, Panel, Series, colours};
-use stiction::{EstimateRun, EstimateScenario, paper};
+use stiction::paper;
+use stiction::paper::{EstimateRun, EstimateScenario};
+use stiction::simulation::figures::{self, Panel, Series, colours};
 
 /// The integrator as a friction estimator (Fig. 2, Table 1).
 #[derive(Debug, Parser)]

@@ -10,8 +10,9 @@ use std::io::Write;
 use std::path::PathBuf;
 
 use clap::Parser;
-use stiction::figures::{self, Panel, Series, colours};
-use stiction::{CircleScenario, Record};
+use stiction::CircleScenario;
+use stiction::simulation::Record;
+use stiction::simulation::figures::{self, Panel, Series, colours};
 
 /// Integrator outputs of joint q0 under both laws (Fig. 9).
 #[derive(Debug, Parser)]

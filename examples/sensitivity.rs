@@ -12,7 +12,9 @@ use std::io::{self, Write};
 use std::path::PathBuf;
 
 use clap::Parser;
-use stiction::{CircleScenario, Comparison, FrictionKind, Recording, paper};
+use stiction::paper::Comparison;
+use stiction::simulation::Recording;
+use stiction::{CircleScenario, FrictionKind, paper};
 
 /// PID / reversed-integral error ratios as one setting of the circle scenario varies.
 #[derive(Debug, Parser)]

@@ -1,25 +1,25 @@
 //! **stiction**: friction-compensating motion control around the reversed-integral controller.
 //!
-//! This facade re-exports the library crates and glues them into what the paper's
-//! experiments need:
+//! This facade re-exports the workspace's crates under one name, each as a module:
 //!
-//! - [`controllers`]: PID, reversed-integral PID, Slotine-Li adaptive (`no_std`);
-//! - [`plants`]: friction models, voice-coil actuators, sensors;
+//! - [`controllers`]: PID, reversed-integral PID, Slotine-Li adaptive, the friction
+//!   compensators and the relay autotuner (`no_std`);
+//! - [`plants`]: friction models, voice-coil actuators, sensors, coupled joints;
 //! - [`kinematics`]: the 3-PRPS manipulator and a Stewart-Gough platform;
 //! - [`trajectories`]: reference generators and fine interpolation;
-//! - [`simulation`] (the `stiction-simulation` crate, its items also here at the root): a
-//!   [`Drive`] (controller + actuator + sensors), the multi-rate [`ClosedLoop`] of the
-//!   manipulator, figures of merit ([`ErrorStats`], [`radial_errors`]), plots ([`figures`]),
-//!   gain design for any axis ([`design`]), the 3-PRPS as one rigid body ([`dynamics`]);
-//! - here: the paper's constants ([`paper`]) and its gains ([`tuning`]), the circle
-//!   experiment ([`CircleScenario`]), the integrator as a friction estimator
-//!   ([`EstimateScenario`], Fig. 2);
-//! - [`identification`] (the `stiction-identification` crate, with the paper's preset
-//!   [`paper::paper_simulation`]): logs of one axis in and out ([`MeasuredLog`] reads
-//!   and writes a recording as CSV), the experiment to record one on a real axis, recording it
-//!   (or a sum of sines) on the built-in plant, and the fits ([`identification::identify`]);
-//! - the method comparison: seven controllers ([`Method`], built by [`MethodDesign`]) against
-//!   three friction models and four plant conditions on two paths ([`MethodComparison`]).
+//! - [`simulation`]: drives, single-axis runs, the multi-rate closed loop, records, metrics,
+//!   figures, gain design ([`design`]), the 3-PRPS as one rigid body ([`dynamics`]), the
+//!   frequency response and the hunting analysis;
+//! - [`identification`]: logs of one axis in and out ([`MeasuredLog`]), the experiment, its
+//!   recording on the built-in plant, and the fits ([`identification::identify`]);
+//! - [`paper`]: the paper's constants, gains and scenarios: the circle ([`CircleScenario`]), the
+//!   integrator as friction estimator, the comparison of the methods ([`Method`],
+//!   [`MethodComparison`]);
+//! - [`app`]: the examples' configuration file ([`Setup`]) and command-line layer.
+//!
+//! The root holds only the names nearly every user needs: the circle, the methods and their
+//! comparison, the configuration file, the friction kinds, the measured log and one [`Error`]
+//! that every crate's error converts into.
 //!
 //! ```
 //! use stiction::CircleScenario;
@@ -44,20 +44,8 @@ pub use stiction_identification::measured_log;
 
 pub use error::Error;
 pub use measured_log::{LogColumns, LogError, MeasuredLog};
-#[cfg(feature = "figures")]
-pub use simulation::figures;
-pub use simulation::{
-    AXIS_CSV_HEADER, Axis, AxisRecord, AxisSample, ClosedLoop, CoupledLoop, Drive, ErrorStats,
-    Following, JointControl, JointSpaceServo, NotFollowed, PlateSample, RadialSample, Rates,
-    Record, Recording, SensingConfig, Servo, Tick, Travel, angular_distance, distance_to_multiple,
-    peak_angles, radial_errors, simulate_axis, time_series_header, write_time_series,
-};
 pub use stiction_app::{Setup, setup};
-pub use stiction_paper::{
-    Case, CaseResult, CircleRun, CircleScenario, Comparison, Condition, EstimateRun,
-    EstimateScenario, Method, MethodComparison, MethodDesign, NominalFriction, PathKind,
-    PointToPoint, tuning,
-};
+pub use stiction_paper::{CircleScenario, Method, MethodComparison};
 pub use stiction_plants::FrictionKind;
 
 /// The README's Rust examples, compiled and run as doc tests.

@@ -4,9 +4,10 @@
 //! gain.
 
 use stiction::controllers::{AntiWindup, DerivativeSource, Limits, Pid, PidConfig, Reference};
+use stiction::paper;
 use stiction::plants::{Actuator, PositionSensorConfig, StribeckConfig};
 use stiction::plants::{VelocityEstimatorConfig, VelocityFilter};
-use stiction::{Drive, SensingConfig, paper};
+use stiction::simulation::{Drive, SensingConfig};
 
 /// Runs a 5 mm step for 2 s under a back-calculation PID with `tracking_gain` (1/s) and returns
 /// the final position (m), the largest |integral term| seen (A), and the largest

@@ -6,15 +6,16 @@
 
 use approx::{abs_diff_eq, relative_eq};
 use nalgebra::Complex;
+use stiction::Setup;
 use stiction::controllers::autotune::{AutotuneConfig, Autotuner, Phase, Tuning, Ultimate};
 use stiction::controllers::{Pid, PidConfig};
 use stiction::plants::{CoulombConfig, PositionSensorConfig};
 use stiction::simulation::Axis;
+use stiction::simulation::SensingConfig;
 use stiction::simulation::autotune::{linear_ultimate, run_autotune};
 use stiction::simulation::frequency_response::{
     Chirp, LoopUnderTest, Measured, Sinestream, amplitude_spread, chirp, sampled_axis, sinestream,
 };
-use stiction::{SensingConfig, Setup};
 
 /// The relay's amplitude, A.
 const RELAY_A: f64 = 1.5;

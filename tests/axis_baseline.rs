@@ -7,8 +7,8 @@ mod axis_baseline;
 
 use axis_baseline::{Plant, State, positions, tabulate};
 use stiction::controllers::Pid;
+use stiction::simulation::{Axis, AxisRecord, simulate_axis};
 use stiction::trajectories::Tabulated;
-use stiction::{Axis, AxisRecord, simulate_axis};
 
 /// Each tick's state at its start and command, as bit patterns (so that `-0.0` and `0.0`
 /// differ).

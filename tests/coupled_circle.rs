@@ -3,14 +3,13 @@
 
 use stiction::controllers::{Period, Pid, PidConfig};
 use stiction::dynamics::{Dynamics, PrpsBody};
+use stiction::paper::{Case, Condition, PathKind};
 use stiction::plants::{
     Actuator, CoupledConfig, CoupledPlant, IndependentMasses, JointConfig, PositionSensorConfig,
     RigidBody, StribeckConfig, VelocityEstimatorConfig, VelocityFilter,
 };
-use stiction::{
-    Case, CircleScenario, ClosedLoop, Condition, CoupledLoop, Drive, FrictionKind, Method,
-    MethodComparison, PathKind, Record, SensingConfig, Servo, paper,
-};
+use stiction::simulation::{ClosedLoop, CoupledLoop, Drive, Record, SensingConfig, Servo};
+use stiction::{CircleScenario, FrictionKind, Method, MethodComparison, paper};
 
 fn coupled() -> CircleScenario {
     CircleScenario { dynamics: Dynamics::Coupled, ..CircleScenario::paper() }

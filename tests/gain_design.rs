@@ -8,12 +8,12 @@ use stiction::controllers::{Gains, Pid, Reference, SlotineLi};
 use stiction::design::{
     DesignWarning, MAX_BANDWIDTH_PER_SAMPLE, MAX_EIGEN_ITERATIONS, PolePlacement,
 };
+use stiction::paper::tuning::{PAPER_BANDWIDTH, least_damping_ratio, paper_design};
 use stiction::plants::{
     Actuator, ActuatorConfig, CoulombConfig, Period, PositionSensorConfig, VelocityEstimatorConfig,
     VelocityFilter,
 };
-use stiction::tuning::{PAPER_BANDWIDTH, least_damping_ratio, paper_design};
-use stiction::{Drive, SensingConfig};
+use stiction::simulation::{Drive, SensingConfig};
 use stiction_testkit::edges;
 
 fn axis_at(period: f64, hz: f64) -> PolePlacement {

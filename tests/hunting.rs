@@ -12,7 +12,7 @@ use stiction::simulation::hunting::{
     ContinuousLoop, HuntingError, Outcome, RUN_TICKS, SampledLoop, StandstillPlant,
     analyse_sampled, default_offsets, run_sampled, simulate_standstill,
 };
-use stiction::{Axis, SensingConfig};
+use stiction::simulation::{Axis, SensingConfig};
 
 const TWO_PI: f64 = 2.0 * std::f64::consts::PI;
 

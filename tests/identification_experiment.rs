@@ -2,14 +2,15 @@
 //! its recording (and a sum of sines) on the built-in plant.
 
 use approx::assert_relative_eq;
+use stiction::MeasuredLog;
 use stiction::controllers::{ErrorKind, Period};
 use stiction::identification::{
     AxisSimulation, Experiment, ExperimentConfig, MAX_SPEEDS, RecordError, Segment, SumOfSines,
 };
 use stiction::paper::paper_simulation;
 use stiction::plants::{Friction, PositionSensorConfig, StribeckConfig};
+use stiction::simulation::Rates;
 use stiction::trajectories::Trajectory;
-use stiction::{MeasuredLog, Rates};
 
 /// A short experiment for tests: 2 mm moves at 0.5, 1.7, 5.8 and 20 mm/s.
 fn short() -> ExperimentConfig {

@@ -9,8 +9,9 @@ use stiction::plants::{
     VelocityFilter,
 };
 use stiction::simulation::Error;
+use stiction::simulation::{ClosedLoop, Drive, SensingConfig};
 use stiction::trajectories::Circle;
-use stiction::{CircleScenario, ClosedLoop, Drive, SensingConfig, paper};
+use stiction::{CircleScenario, paper};
 
 fn sensing() -> SensingConfig {
     SensingConfig {

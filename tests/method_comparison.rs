@@ -14,10 +14,10 @@ use stiction::controllers::{
     AnyLaw, Controller, DirectionLatch, Measurement, Period, Reference, VelocitySource,
 };
 use stiction::kinematics::ParallelMechanism;
+use stiction::paper::{Case, Condition, MethodDesign, PathKind};
+use stiction::simulation::Record;
 use stiction::trajectories::Trajectory;
-use stiction::{
-    Case, CircleScenario, Condition, Method, MethodComparison, MethodDesign, PathKind, Record,
-};
+use stiction::{CircleScenario, Method, MethodComparison};
 
 #[test]
 fn the_matrix_holds_every_case_once() {

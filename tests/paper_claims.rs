@@ -6,8 +6,10 @@
 //! - the PID's error peaks recur every 60 degrees, one per joint reversal;
 //! - Fig. 2: just before each reversal `K_t u_I` is within 2 % of the Coulomb level.
 
+use stiction::paper::EstimateScenario;
 use stiction::plants::PositionSensorConfig;
-use stiction::{CircleScenario, EstimateScenario, FrictionKind, distance_to_multiple, paper};
+use stiction::simulation::distance_to_multiple;
+use stiction::{CircleScenario, FrictionKind, paper};
 
 const STICTION_MODELS: [FrictionKind; 3] =
     [FrictionKind::Stribeck, FrictionKind::Karnopp, FrictionKind::LuGre];

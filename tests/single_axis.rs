@@ -2,12 +2,13 @@
 //! run too long to record refused (moved here from the simulation crate's unit tests, since
 //! they run on the paper's friction presets and gains).
 
+use stiction::FrictionKind;
 use stiction::controllers::Pid;
+use stiction::paper::tuning::paper_design;
 use stiction::plants::{PositionSensorConfig, VelocityEstimatorConfig, VelocityFilter};
 use stiction::simulation::Error;
+use stiction::simulation::{AXIS_CSV_HEADER, SensingConfig, simulate_axis};
 use stiction::trajectories::Sine;
-use stiction::tuning::paper_design;
-use stiction::{AXIS_CSV_HEADER, FrictionKind, SensingConfig, simulate_axis};
 
 fn sensing() -> SensingConfig {
     SensingConfig {

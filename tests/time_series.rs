@@ -3,7 +3,8 @@
 
 mod common;
 
-use stiction::{CircleScenario, Method, Record, time_series_header, write_time_series};
+use stiction::simulation::{Record, time_series_header, write_time_series};
+use stiction::{CircleScenario, Method};
 
 /// A short circle (0.5 s per revolution: 1.5 s, 1500 ticks) under the PID.
 fn record() -> Record {

@@ -24,8 +24,8 @@ use stiction::plants::{
 
 #[path = "stribeck_mass.rs"]
 mod stribeck_mass;
+use stiction::simulation::{Axis, SensingConfig};
 use stiction::trajectories::{Sample, Sine, Trajectory};
-use stiction::{Axis, SensingConfig};
 pub use stribeck_mass::State;
 use stribeck_mass::StribeckMass;
 

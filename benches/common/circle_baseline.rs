@@ -15,10 +15,11 @@
 //! test checks the bench's loop itself.
 
 use nalgebra::{Isometry3, SVector, Translation3, Vector3};
+use stiction::CircleScenario;
 use stiction::kinematics::{ForwardConfig, ParallelMechanism};
 use stiction::paper::{CIRCLE_RADIUS, CONTROL_TICKS_PER_HOST_PERIOD};
+use stiction::simulation::ErrorStats;
 use stiction::trajectories::Trajectory;
-use stiction::{CircleScenario, ErrorStats};
 
 #[path = "stribeck_mass.rs"]
 mod stribeck_mass;

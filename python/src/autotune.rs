@@ -2,7 +2,7 @@
 
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
-use stiction::Axis;
+use stiction::simulation::Axis;
 use stiction::controllers::autotune::{AutotuneConfig, Autotuner, Failure, Phase};
 use stiction::plants::{ActuatorConfig, ConfigError};
 use stiction::simulation::autotune::{linear_ultimate, run_autotune};

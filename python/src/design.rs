@@ -3,7 +3,7 @@
 
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
-use stiction::MethodDesign;
+use stiction::paper::MethodDesign;
 use stiction::design::PolePlacement;
 use stiction::plants::ActuatorConfig;
 

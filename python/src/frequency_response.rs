@@ -10,7 +10,7 @@ use stiction::plants::ActuatorConfig;
 use stiction::simulation::frequency_response::{
     FrequencyResponse, LoopUnderTest, Measured, Sinestream, sinestream,
 };
-use stiction::{Axis, SensingConfig};
+use stiction::simulation::{Axis, SensingConfig};
 
 use crate::convert::from_py;
 use crate::errors::to_py;

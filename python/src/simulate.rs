@@ -10,7 +10,7 @@ use stiction::plants::{
     ActuatorConfig, ConfigError, PositionSensorConfig, VelocityEstimatorConfig, VelocityFilter,
 };
 use stiction::trajectories::{Sample, Tabulated, Trajectory};
-use stiction::{AXIS_CSV_HEADER, Axis, AxisRecord, SensingConfig, simulate_axis};
+use stiction::simulation::{AXIS_CSV_HEADER, Axis, AxisRecord, SensingConfig, simulate_axis};
 
 use crate::compensation::{PyCompensated, PySlotineLi};
 use crate::controller::{Law, PyPid};

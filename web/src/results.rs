@@ -2,8 +2,10 @@
 //! series of the plots, the friction map and the tuned `axis.toml`.
 
 use serde::Serialize;
+use stiction::paper::CircleRun;
 use stiction::plants::{FrictionModel, StribeckConfig};
-use stiction::{CircleRun, ErrorStats, Following, Method, Setup, paper};
+use stiction::simulation::{ErrorStats, Following};
+use stiction::{Method, Setup, paper};
 
 use crate::options::{PageError, Path, Request};
 

@@ -143,7 +143,7 @@ fn the_reversal_marks_are_where_the_horizontal_joints_reverse() {
             let p = plate.expect("plate samples").reference;
             let angle = p.y.atan2(p.x).to_degrees().rem_euclid(360.0);
             // Within the angle the plate turns in one 8 ms host period (5.8 degrees at 0.5 s).
-            let off = stiction::distance_to_multiple(angle, spacing);
+            let off = stiction::simulation::distance_to_multiple(angle, spacing);
             assert!(off <= 6.0, "joint {joint} reverses at {angle:.1} deg");
             reversals += 1;
         }
