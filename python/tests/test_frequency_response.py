@@ -13,7 +13,7 @@ def linear_axis():
 
 
 def test_the_plant_of_a_linear_axis_is_the_exact_sampled_mass():
-    pid = stiction.Pid(stiction.pid_config(400.0, 6000.0, 6.0))
+    pid = stiction.Pid(stiction.pid_config(400.0, 6000.0, 6.0), period_s=1e-3)
     actuator = stiction.paper_actuator()
     frequencies = np.array([2.0, 10.0, 50.0, 150.0])
     (r,) = stiction.frequency_response(
@@ -35,7 +35,7 @@ def test_the_plant_of_a_linear_axis_is_the_exact_sampled_mass():
 
 
 def test_the_open_loop_gives_crossover_and_margin_and_friction_its_amplitude_dependence():
-    pid = stiction.Pid(stiction.pid_config(400.0, 6000.0, 6.0))
+    pid = stiction.Pid(stiction.pid_config(400.0, 6000.0, 6.0), period_s=1e-3)
     actuator = stiction.paper_actuator()
     frequencies = np.geomspace(5.0, 60.0, 12)
     (linear,) = stiction.frequency_response(pid, linear_axis(), actuator, frequencies, [0.2])
@@ -49,7 +49,7 @@ def test_the_open_loop_gives_crossover_and_margin_and_friction_its_amplitude_dep
 
 
 def test_bad_arguments_are_named():
-    pid = stiction.Pid(stiction.pid_config(400.0, 6000.0, 6.0))
+    pid = stiction.Pid(stiction.pid_config(400.0, 6000.0, 6.0), period_s=1e-3)
     actuator = stiction.paper_actuator()
     with pytest.raises(stiction.ConfigError) as error:
         stiction.frequency_response(pid, linear_axis(), actuator, [10.0], [-1.0])
@@ -76,7 +76,7 @@ def test_the_autotuner_corrects_for_friction_and_tunes_a_pid_that_runs():
     df = result["ultimate_gain_a_per_m_describing_function"]
     assert df / result["ultimate_gain_a_per_m_linear"] > 2.0
     assert abs(result["coulomb_friction_a"] - 0.45) < 0.05 * 0.45
-    pid = stiction.Pid(result["pid"])
+    pid = stiction.Pid(result["pid"], period_s=1e-3)
     (r,) = stiction.frequency_response(
         pid, linear_axis(), actuator, np.geomspace(14.0, 28.0, 9), [0.2]
     )
