@@ -150,8 +150,8 @@ fn circle(response: &mut Response, runs: &[CircleRun], from: f64) {
     response.columns =
         vec!["controller", "max radial mm", "rms radial mm", "max tracking mm", "rms tracking mm"];
     for run in runs {
-        let label = format!("{:?}", run.method);
-        response.rows.push(row(run.method, &label, &[run.radial, run.tracking], &run.following));
+        let label = run.method.label();
+        response.rows.push(row(run.method, label, &[run.radial, run.tracking], &run.following));
         let mut radial: Vec<_> = run.radial_errors.iter().map(|s| (s.angle_deg, s.error)).collect();
         // Sorted by angle, so that the line goes round the circle once.
         radial.sort_by(|a, b| a.0.total_cmp(&b.0));
