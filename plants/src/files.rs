@@ -6,9 +6,10 @@
 use stiction_core::{file_form, file_form_as};
 
 use crate::{
-    ActuatorConfig, ConfigError, Coulomb, CoulombConfig, Dahl, DahlConfig, ErrorKind, Gms,
-    GmsConfig, GmsElement, Karnopp, KarnoppConfig, LuGre, LuGreConfig, Period,
-    PositionSensorConfig, Real, Stribeck, StribeckConfig, VelocityEstimatorConfig, VelocityFilter,
+    ActuatorConfig, CoggingConfig, CoilConfig, ConfigError, Coulomb, CoulombConfig, Dahl,
+    DahlConfig, DriveConfig, ErrorKind, Gms, GmsConfig, GmsElement, Karnopp, KarnoppConfig, LuGre,
+    LuGreConfig, Period, PositionSensorConfig, Real, SensorSide, Stribeck, StribeckConfig,
+    TransmissionConfig, VelocityEstimatorConfig, VelocityFilter,
 };
 
 file_form! {
@@ -25,6 +26,41 @@ file_form! {
     load: T => "load_n",
     period: Period<T> => "period_s",
     substeps: u32 => "substeps",
+}
+
+file_form! {
+    CoilConfigFile for CoilConfig<T>, checked by |config| config.validate();
+    resistance: T => "resistance_ohm",
+    inductance: T => "inductance_h",
+    back_emf: T => "back_emf_v_s_per_m",
+    supply: T => "supply_v",
+    bandwidth: T => "bandwidth_hz",
+    loop_rate: T => "loop_rate_hz",
+}
+
+file_form! {
+    TransmissionConfigFile for TransmissionConfig<T>, checked by |config| config.validate();
+    load_mass: T => "load_mass_kg",
+    resonance: T => "resonance_hz",
+    damping_ratio: T => "damping_ratio",
+    sensor: SensorSide => "sensor",
+}
+
+file_form! {
+    CoggingConfigFile for CoggingConfig<T>, checked by |config| config.validate();
+    amplitude: T => "amplitude_n",
+    pitch: T => "pitch_m",
+}
+
+// Each element is left out for none; its checks against the actuator are the drive's.
+file_form! {
+    DriveConfigFile for DriveConfig<T>, checked by |config| config.validate();
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    coil: Option<CoilConfig<T>> => "coil",
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    transmission: Option<TransmissionConfig<T>> => "transmission",
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    cogging: Option<CoggingConfig<T>> => "cogging",
 }
 
 file_form! {

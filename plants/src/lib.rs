@@ -131,6 +131,7 @@
 mod actuator;
 mod axes;
 mod coupled;
+mod drive;
 #[cfg(feature = "serde")]
 mod files;
 mod friction;
@@ -142,6 +143,7 @@ mod state;
 pub use actuator::{Actuator, ActuatorConfig};
 pub use axes::Axes;
 pub use coupled::{CoupledConfig, CoupledPlant, IndependentMasses, JointConfig, RigidBody};
+pub use drive::{CoggingConfig, CoilConfig, Drive, DriveConfig, SensorSide, TransmissionConfig};
 pub use friction::{
     Bristles, Coulomb, CoulombConfig, Dahl, DahlConfig, Friction, FrictionKind, FrictionModel, Gms,
     GmsConfig, GmsElement, Karnopp, KarnoppConfig, LuGre, LuGreConfig, SteadyState, Stiction,

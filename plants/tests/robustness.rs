@@ -392,6 +392,67 @@ macro_rules! robustness {
                 assert!((axes.positions() - before).iter().all(|d| *d > 0.0));
                 println!("{}: axes_and_recovery_after_faults ran 251 cases", stringify!($t));
             }
+
+            /// A drive, stepped with the currents (and, if it was built, with the actuator's
+            /// unlimited current): the states, current and voltage stay finite and every
+            /// non-finite current is a fault. Returns the cases run.
+            fn drive<F: FrictionModel<T> + Copy>(
+                actuator: ActuatorConfig<T>,
+                config: DriveConfig<T>,
+                friction: F,
+            ) -> usize {
+                let Ok(mut drive) = Drive::new(actuator, config, friction) else {
+                    return 1;
+                };
+                let mut faults = 0;
+                for k in 0..40 {
+                    let i = CURRENTS[k % CURRENTS.len()];
+                    faults += u64::from(!i.is_finite());
+                    let s = drive.step(i);
+                    let (m, l) = (drive.motor(), drive.load());
+                    for x in [s.position, s.velocity, m.position, m.velocity, l.position, l.velocity] {
+                        assert!(x.is_finite(), "{config:?} {i}");
+                    }
+                    assert!(drive.current().is_finite() && drive.voltage().is_finite());
+                }
+                assert!(drive.faults() >= faults, "every non-finite current is a fault");
+                41
+            }
+
+            /// Every parameter of every drive element at each edge, in the real drive on the
+            /// paper's actuator (with and without a current limit) and with LuGre friction: an
+            /// error names the parameter (or, as for the actuator, one of `LIMITS`), an accepted drive
+            /// stays finite.
+            #[test]
+            fn drive_configs() {
+                let mut cases = 0;
+                let coulomb: Friction<T> = CoulombConfig::new(0.4).build().unwrap().into();
+                let lugre: Friction<T> = LuGreConfig::paper(0.4).build().unwrap().into();
+                let paper = ActuatorConfig::<T>::paper();
+                let unlimited = ActuatorConfig { current_limit: T::INFINITY, ..paper };
+                let real = DriveConfig::<T>::real();
+                let (coil, t, cog) = (CoilConfig::real(), TransmissionConfig::real(), CoggingConfig::real());
+                for x in EDGES {
+                    let coils = each_field!(coil, x => resistance, inductance, back_emf, supply, bandwidth, loop_rate)
+                        .map(|(name, c)| (name, DriveConfig { coil: Some(c), ..real }));
+                    let transmissions = each_field!(t, x => load_mass, resonance, damping_ratio)
+                        .map(|(name, c)| (name, DriveConfig { transmission: Some(c), ..real }));
+                    let coggings = each_field!(cog, x => amplitude, pitch)
+                        .map(|(name, c)| (name, DriveConfig { cogging: Some(c), ..real }));
+                    let configs = coils.into_iter().chain(transmissions).chain(coggings);
+                    for (name, config) in configs {
+                        for actuator in [paper, unlimited] {
+                            for friction in [coulomb, lugre] {
+                                // As `Actuator::new`, a mass too light for the friction names the limit.
+                                let names = [name, LIMITS[0], LIMITS[1], LIMITS[2], LIMITS[3]];
+                                named(&Drive::new(actuator, config, friction), &names);
+                                cases += drive(actuator, config, friction);
+                            }
+                        }
+                    }
+                }
+                println!("{}: drive_configs ran {cases} cases", stringify!($t));
+            }
         }
     };
 }

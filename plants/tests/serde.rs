@@ -321,3 +321,79 @@ fn a_gms_file_is_validated_naming_the_key() {
     let message = rejection::<FrictionFile>(&nine);
     assert!(message.contains("invalid `elements`: the capacity of 8 is exhausted"), "{message}");
 }
+
+/// The real drive's file as a user writes it, and as it is written.
+const REAL_DRIVE: &str = r#"[coil]
+resistance_ohm = 3.5
+inductance_h = 0.001
+back_emf_v_s_per_m = 0.8
+supply_v = 24.0
+bandwidth_hz = 1500.0
+loop_rate_hz = 20000.0
+
+[transmission]
+load_mass_kg = 0.03
+resonance_hz = 400.0
+damping_ratio = 0.02
+sensor = "load"
+
+[cogging]
+amplitude_n = 0.12
+pitch_m = 0.002
+"#;
+
+#[test]
+fn a_drive_file_reads_and_writes_the_real_drive_and_an_empty_one_is_ideal() {
+    assert_eq!(toml::from_str::<DriveConfig<f64>>(REAL_DRIVE).unwrap(), DriveConfig::real());
+    assert_eq!(toml::to_string(&DriveConfig::<f64>::real()).unwrap(), REAL_DRIVE);
+    assert_eq!(round_trip(&DriveConfig::<f64>::paper()), "");
+    let motor =
+        TransmissionConfig { sensor: SensorSide::Motor, ..TransmissionConfig::<f64>::real() };
+    let coil_and_motor =
+        DriveConfig { coil: Some(CoilConfig::real()), transmission: Some(motor), cogging: None };
+    assert!(round_trip(&coil_and_motor).contains("sensor = \"motor\""));
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(64))]
+
+    /// Any valid drive configuration comes back exactly through TOML and JSON.
+    #[test]
+    fn drive_configs_round_trip(
+        coil in prop::option::of((positive(), positive(), non_negative(), 1e-3..1e3, positive(), positive())),
+        transmission in prop::option::of((positive(), positive(), 0.0..=1.0, proptest::bool::ANY)),
+        cogging in prop::option::of((non_negative(), 1e-6..1.0)),
+    ) {
+        let coil = coil.map(|(resistance, inductance, back_emf, supply, bandwidth, loop_rate)| {
+            CoilConfig { resistance, inductance, back_emf, supply, bandwidth, loop_rate }
+        });
+        let transmission = transmission.map(|(load_mass, resonance, damping_ratio, motor)| {
+            let sensor = if motor { SensorSide::Motor } else { SensorSide::Load };
+            TransmissionConfig { load_mass, resonance, damping_ratio, sensor }
+        });
+        let cogging = cogging.map(|(amplitude, pitch)| CoggingConfig { amplitude, pitch });
+        let config = DriveConfig { coil, transmission, cogging };
+        // Only the configurations the drive's own checks accept are files.
+        prop_assume!(toml::from_str::<DriveConfig<f64>>(&toml::to_string(&config).unwrap()).is_ok());
+        round_trip(&config);
+    }
+}
+
+#[test]
+fn an_invalid_drive_value_or_key_is_rejected_naming_it() {
+    let cases = [
+        (
+            "resistance_ohm = 3.5",
+            "resistance_ohm = 0.0",
+            "invalid `resistance`: must be greater than zero",
+        ),
+        ("damping_ratio = 0.02", "damping_ratio = 2.0", "invalid `damping_ratio`"),
+        ("pitch_m = 0.002", "pitch_m = -0.002", "invalid `pitch`: must be greater than zero"),
+        ("supply_v = 24.0", "supply_volts = 24.0", "unknown field `supply_volts`"),
+        ("sensor = \"load\"", "sensor = \"belt\"", "unknown variant `belt`"),
+    ];
+    for (from, to, expected) in cases {
+        let message = rejection::<DriveConfig<f64>>(&REAL_DRIVE.replace(from, to));
+        assert!(message.contains(expected), "{message}");
+    }
+}
