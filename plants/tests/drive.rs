@@ -57,6 +57,7 @@ proptest! {
         for &i in &currents {
             prop_assert_eq!(bits(drive.step(i)), bits(actuator.step(i)));
             prop_assert_eq!(drive.current().to_bits(), actuator.current().to_bits());
+            prop_assert_eq!(drive.friction_force().to_bits(), actuator.friction_force().to_bits());
             prop_assert_eq!(drive.faults(), actuator.faults());
         }
         prop_assert_eq!(bits(drive.motor()), bits(drive.load()));
@@ -327,6 +328,9 @@ fn cogging_repeats_with_its_pitch_and_has_detents() {
     drive.reset(start);
     for _ in 0..100 {
         assert_eq!(bits(drive.step(0.05)), bits(start));
+        // Held, the friction balances the coil's 0.04 N and the cogging's -0.12 N at a quarter
+        // pitch; 1e-12: the mean of the period's equal sub-step forces rounds.
+        assert_relative_eq!(drive.friction_force(), 0.04 - 0.12, max_relative = 1e-12);
     }
 }
 
@@ -397,4 +401,27 @@ fn invalid_parameters_are_named() {
     let lugre = LuGreConfig { stiffness: 4e9, ..LuGreConfig::paper(0.4) }.build().unwrap();
     let err = Drive::new(paper, DriveConfig::real(), lugre).unwrap_err();
     assert!(matches!(err.kind, ErrorKind::TooSmall { .. } | ErrorKind::TooStiff { .. }), "{err}");
+}
+
+/// Sliding through the real drive at a steady speed, the friction the momentum balance reports
+/// is the Coulomb level: the coil, the spring and the cogging average out of it.
+#[test]
+fn the_friction_force_of_a_sliding_real_drive_is_the_coulomb_level() {
+    let friction = CoulombConfig::new(0.3).build().unwrap();
+    let mut drive = Drive::new(ActuatorConfig::paper(), DriveConfig::real(), friction).unwrap();
+    drive.reset(State { position: 0.0, velocity: 0.05 });
+    let mut mean = 0.0;
+    for k in 0..400 {
+        // A speed loop holds about 50 mm/s.
+        let command = 0.375 + 20.0 * (0.05 - drive.state().velocity);
+        drive.step(command);
+        if k >= 200 {
+            mean += drive.friction_force() / 200.0;
+        }
+    }
+    println!("mean friction while sliding: {mean:.6} N (0.3 N set)");
+    assert!(drive.load().velocity > 0.0);
+    // 1e-3 relative: the mean over 200 periods of a force that is exactly 0.3 N while sliding,
+    // but for the momentum left in the ringing of the masses.
+    assert_relative_eq!(mean, 0.3, max_relative = 1e-3);
 }

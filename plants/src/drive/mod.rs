@@ -152,6 +152,10 @@ struct Train<T, F> {
     samples: u32,
     per_sample: u32,
     reference: T,
+    /// The friction mass's state at the start of the last period and the mean force on it
+    /// (besides friction and damping) over the period, for [`Drive::friction_force`].
+    start: State<T>,
+    applied: T,
     faults: u64,
 }
 
@@ -262,18 +266,35 @@ impl<T: Real, F: FrictionModel<T>> Drive<T, F> {
         }
     }
 
-    /// The actuator's validated configuration.
+    /// The mean friction force (N) on the mass with the friction (the load) over the last
+    /// period, from its momentum balance `F = F_applied - (m dv + b dx) / period`, with the
+    /// applied force the period's mean (that of the actuator when ideal).
     #[must_use]
-    pub fn actuator(&self) -> &ActuatorConfig<T> {
+    pub fn friction_force(&self) -> T {
+        match &self.inner {
+            Inner::Ideal(actuator) => actuator.friction_force(),
+            Inner::Train(train) => {
+                let (start, end) = (train.start, train.mass);
+                let mass = train.transmission.as_ref().map_or(train.actuator.mass, |t| t.load_mass);
+                let (dv, dx) = (end.velocity - start.velocity, end.position - start.position);
+                let momentum = mass * dv + train.actuator.damping * dx;
+                train.applied - momentum / train.actuator.period.seconds()
+            }
+        }
+    }
+
+    /// The actuator's validated configuration (as [`Actuator::config`]).
+    #[must_use]
+    pub fn config(&self) -> &ActuatorConfig<T> {
         match &self.inner {
             Inner::Ideal(actuator) => actuator.config(),
             Inner::Train(train) => &train.actuator,
         }
     }
 
-    /// The drive's validated configuration.
+    /// The drive train's validated configuration.
     #[must_use]
-    pub fn config(&self) -> DriveConfig<T> {
+    pub fn elements(&self) -> DriveConfig<T> {
         match &self.inner {
             Inner::Ideal(_) => DriveConfig::paper(),
             Inner::Train(train) => train.drive,
@@ -287,6 +308,13 @@ impl<T: Real, F: FrictionModel<T>> Drive<T, F> {
             Inner::Ideal(actuator) => actuator.friction(),
             Inner::Train(train) => &train.friction,
         }
+    }
+}
+
+/// An actuator is the ideal drive, stepping as it did.
+impl<T, F> From<Actuator<T, F>> for Drive<T, F> {
+    fn from(actuator: Actuator<T, F>) -> Self {
+        Self { inner: Inner::Ideal(actuator) }
     }
 }
 
@@ -342,6 +370,8 @@ impl<T: Real, F: FrictionModel<T>> Train<T, F> {
             samples,
             per_sample,
             reference: T::zero(),
+            start: State::default(),
+            applied: T::zero(),
             faults: 0,
         })
     }
@@ -359,14 +389,17 @@ impl<T: Real, F: FrictionModel<T>> Train<T, F> {
                 T::zero()
             };
         let start = (self.mass, self.transmission.map(|t| t.motor), self.coil);
+        let mut applied = T::zero();
         for _ in 0..self.samples {
             if let Some(coil) = &mut self.coil {
                 coil.sample(self.reference);
             }
             for _ in 0..self.per_sample {
-                self.substep();
+                applied += self.substep();
             }
         }
+        let substeps = lit::<T>(f64::from(self.samples * self.per_sample));
+        (self.start, self.applied) = (start.0, applied / substeps);
         let finite = |s: State<T>| s.position.is_finite() && s.velocity.is_finite();
         let current_finite = self.coil.as_ref().is_none_or(|c| c.current().is_finite());
         let motor_finite = self.transmission.as_ref().is_none_or(|t| finite(t.motor));
@@ -390,9 +423,10 @@ impl<T: Real, F: FrictionModel<T>> Train<T, F> {
         }
     }
 
-    /// One sub-step: the coil, the cogging and the transmission's force held over it.
+    /// One sub-step: the coil, the cogging and the transmission's force held over it; returns
+    /// the force (N) it applied to the mass with the friction.
     #[inline]
-    fn substep(&mut self) {
+    fn substep(&mut self) -> T {
         let h = self.h;
         let motor = self.transmission.as_ref().map_or(self.mass, |t| t.motor);
         let current = self.coil.as_mut().map_or(self.reference, |c| c.advance(motor.velocity));
@@ -407,7 +441,9 @@ impl<T: Real, F: FrictionModel<T>> Train<T, F> {
             }
             None => motor_force,
         };
-        integrate::period(state, friction, steps, applied + self.actuator.load);
+        let applied = applied + self.actuator.load;
+        integrate::period(state, friction, steps, applied);
+        applied
     }
 
     fn reset(&mut self, state: State<T>) {
@@ -420,7 +456,7 @@ impl<T: Real, F: FrictionModel<T>> Train<T, F> {
             coil.reset();
         }
         self.friction.reset();
-        self.reference = T::zero();
+        (self.reference, self.start, self.applied) = (T::zero(), self.mass, T::zero());
     }
 }
 
