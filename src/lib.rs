@@ -49,7 +49,8 @@ pub use simulation::{
     AXIS_CSV_HEADER, Axis, AxisRecord, AxisSample, ClosedLoop, CoupledLoop, Drive, ErrorStats,
     Following, JointControl, JointSpaceServo, NotFollowed, PlateSample, RadialSample, Rates,
     Record, Recording, SensingConfig, Servo, Tick, Travel, angular_distance, distance_to_multiple,
-    peak_angles, radial_errors, simulate_axis, time_series_header, write_time_series,
+    peak_angles, radial_errors, simulate_axis, simulate_axis_with_drive, time_series_header,
+    write_time_series,
 };
 pub use stiction_app::{Setup, setup};
 pub use stiction_paper::{

@@ -9,6 +9,9 @@ use stiction_plants::{
     VelocityEstimatorConfig,
 };
 
+/// The plant a drive steps: an actuator, or a drive train around one.
+type Plant<F> = stiction_plants::Drive<f64, F>;
+
 /// How a drive measures its axis: a position sensor and a velocity estimate from its readings.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SensingConfig {
@@ -115,11 +118,12 @@ impl<C: Controller<f64>> Servo<C> {
     }
 }
 
-/// A controller closed around an actuator through sensors, stepped once per control period.
+/// A controller closed around an actuator (or a drive train:
+/// [`with_plant`](Drive::with_plant)) through sensors, stepped once per control period.
 #[derive(Debug, Clone)]
 pub struct Drive<C, F> {
     servo: Servo<C>,
-    actuator: Actuator<f64, F>,
+    actuator: Plant<F>,
 }
 
 impl<C: Controller<f64>, F: FrictionModel<f64>> Drive<C, F> {
@@ -130,7 +134,22 @@ impl<C: Controller<f64>, F: FrictionModel<f64>> Drive<C, F> {
     /// actuator's control period (a [`ConfigError`] naming `period`).
     pub fn new(
         controller: C,
-        mut actuator: Actuator<f64, F>,
+        actuator: Actuator<f64, F>,
+        sensing: &SensingConfig,
+        position: f64,
+    ) -> Result<Self, Error> {
+        Self::with_plant(controller, actuator.into(), sensing, position)
+    }
+
+    /// A drive whose plant, an actuator or a drive train
+    /// ([`stiction_plants::Drive`]), starts at rest at `position` (m); the controller reads the
+    /// side the plant's sensor is on.
+    ///
+    /// # Errors
+    /// As [`Drive::new`].
+    pub fn with_plant(
+        controller: C,
+        mut actuator: Plant<F>,
         sensing: &SensingConfig,
         position: f64,
     ) -> Result<Self, Error> {
@@ -152,8 +171,8 @@ impl<C: Controller<f64>, F: FrictionModel<f64>> Drive<C, F> {
         self.servo.controller()
     }
 
-    /// The actuator.
-    pub fn actuator(&self) -> &Actuator<f64, F> {
+    /// The plant: the actuator, or the drive train around it.
+    pub fn actuator(&self) -> &Plant<F> {
         &self.actuator
     }
 }

@@ -8,6 +8,8 @@ use stiction_trajectories::Trajectory;
 
 use nalgebra::Vector3;
 
+use stiction_plants::DriveConfig;
+
 use super::{Axis, Drive, ErrorStats, Following, Rates, SensingConfig};
 use crate::CsvTable;
 use crate::Error;
@@ -146,6 +148,27 @@ where
     C: Controller<f64>,
     P: Trajectory<Scalar = f64, Point = f64>,
 {
+    simulate_axis_with_drive(axis, &DriveConfig::paper(), sensing, controller, path, duration)
+}
+
+/// [`simulate_axis`] with the drive train `drive` around the axis's actuator: with
+/// [`DriveConfig::paper`] the same run bit for bit; otherwise the controller reads the side the
+/// sensor is on, and the record's true position and velocity are that side's.
+///
+/// # Errors
+/// As [`simulate_axis`], and an invalid drive train (see [`stiction_plants::Drive::new`]).
+pub fn simulate_axis_with_drive<C, P>(
+    axis: &Axis,
+    drive: &DriveConfig<f64>,
+    sensing: &SensingConfig,
+    controller: C,
+    path: &P,
+    duration: f64,
+) -> Result<AxisRecord, Error>
+where
+    C: Controller<f64>,
+    P: Trajectory<Scalar = f64, Point = f64>,
+{
     let h = axis.actuator.period.seconds();
     non_negative("duration", duration)?;
     let longest = Rates::MAX_TICKS as f64 * h;
@@ -154,7 +177,8 @@ where
     // division); at most MAX_TICKS + 1.
     let ticks = (duration / h + 1e-9).floor() as usize + 1;
     let start = path.sample(0.0).position;
-    let mut drive = Drive::new(controller, axis.build()?, sensing, start)?;
+    let plant = stiction_plants::Drive::new(axis.actuator_config(), *drive, axis.friction)?;
+    let mut drive = Drive::with_plant(controller, plant, sensing, start)?;
     let mut samples = Vec::with_capacity(ticks);
     for k in 0..ticks {
         let time = k as f64 * h;
