@@ -74,6 +74,21 @@
 //! A non-finite current is a fault: the period runs with zero current and is counted in
 //! [`Actuator::faults`]; the state never becomes NaN.
 //!
+//! # Drive train
+//!
+//! [`Drive`] puts the axis's actuator and friction into the drive train of a machine, each
+//! element optional ([`DriveConfig`]): a voltage-driven coil `L di/dt = V - R i - K_e v` under a
+//! PI current loop at its own rate with a bandwidth and the supply voltage as its limit
+//! ([`CoilConfig`]), the controller's current command its reference; a compliant transmission,
+//! the motor's and the load's masses through a spring and a damper, with a resonance, an
+//! anti-resonance and the sensor on either side ([`TransmissionConfig`]); and cogging, a force
+//! periodic in position ([`CoggingConfig`]). [`DriveConfig::paper`] has none and steps as the
+//! [`Actuator`] bit for bit; [`DriveConfig::real`] has all three (a 1.5 kHz current loop at
+//! 24 V, a 400 Hz resonance with 2 % damping, the load on the sensor's side, 5 % cogging at a
+//! 2 mm pitch). A configuration carries no period: the drive is built for the actuator's. The
+//! friction acts on the load and is integrated by the actuator's schemes, exact stick-slip
+//! included, over sub-steps of the current loop's samples.
+//!
 //! # Coupled joints
 //!
 //! [`CoupledPlant`] integrates a rigid body driven by `N` joints,

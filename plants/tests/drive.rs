@@ -425,3 +425,50 @@ fn the_friction_force_of_a_sliding_real_drive_is_the_coulomb_level() {
     // but for the momentum left in the ringing of the masses.
     assert_relative_eq!(mean, 0.3, max_relative = 1e-3);
 }
+
+/// The largest position difference (m) between the `f32` and the `f64` drive of `config` with
+/// `friction` (its Coulomb and viscous levels) over 1 s of a 0.8 A, 2 Hz current sine, and the
+/// `f64` drive's final position.
+fn f32_against_f64(
+    config: DriveConfig<f64>,
+    narrow: DriveConfig<f32>,
+    (coulomb, viscous): (f32, f32),
+) -> (f64, f64) {
+    let friction = CoulombConfig::<f32> { coulomb, viscous }.build().unwrap();
+    let mut single = Drive::new(ActuatorConfig::paper(), narrow, friction).unwrap();
+    let (coulomb, viscous) = (f64::from(coulomb), f64::from(viscous));
+    let friction = CoulombConfig::<f64> { coulomb, viscous }.build().unwrap();
+    let mut double = Drive::new(ActuatorConfig::paper(), config, friction).unwrap();
+    let mut worst: f64 = 0.0;
+    for k in 0..1000 {
+        let i = 0.8 * (core::f64::consts::TAU * 2.0 * k as f64 * 1e-3).sin();
+        let (a, b) = (single.step(i as f32), double.step(i));
+        worst = worst.max((f64::from(a.position) - b.position).abs());
+    }
+    (worst, double.state().position)
+}
+
+/// The real drive in `f32` follows the `f64` one. Without cogging, with viscous friction,
+/// within 1 um: f32 rounding (1e-7 relative) on centimetres of motion over 20 000 sub-steps, as
+/// the ideal drive. Cogging is a force of the absolute position, which `f32` resolves to 1 nm
+/// at centimetres: each sub-step's rounding perturbs the force, and the driven motion through
+/// the detents amplifies perturbations (a 1e-12 m offset of the start grows 300-fold in 1 s in
+/// `f64`), so the two precisions part by micrometres (30 um bound); through stick-slip, where a
+/// stop that happens in one precision and not in the other adds to it, by a tenth of a
+/// millimetre (0.2 mm bound).
+#[test]
+fn the_real_drive_in_f32_follows_f64() {
+    let (real, real32) = (DriveConfig::real(), DriveConfig::real());
+    let smooth = DriveConfig { cogging: None, ..real };
+    let smooth32 = DriveConfig { cogging: None, ..real32 };
+    let (viscous, position) = f32_against_f64(smooth, smooth32, (0.0, 1.0));
+    let (cogging, _) = f32_against_f64(real, real32, (0.0, 1.0));
+    let (ideal, _) = f32_against_f64(DriveConfig::paper(), DriveConfig::paper(), (0.3, 0.0));
+    let (sticking, _) = f32_against_f64(real, real32, (0.3, 0.0));
+    println!(
+        "f32 against f64 over 1 s, viscous: no cogging {viscous:.3e} m, real {cogging:.3e} m; \
+         0.3 N Coulomb: ideal {ideal:.3e} m, real {sticking:.3e} m"
+    );
+    assert!(viscous < 1e-6 && position.abs() > 1e-3, "{viscous}");
+    assert!(cogging < 3e-5 && ideal < 1e-6 && sticking < 2e-4, "{cogging} {ideal} {sticking}");
+}

@@ -206,7 +206,7 @@ impl<T: Real, F: FrictionModel<T>> Drive<T, F> {
     #[must_use]
     pub fn motor(&self) -> State<T> {
         match &self.inner {
-            Inner::Train(Train { transmission: Some(t), .. }) => t.motor,
+            Inner::Train(train @ Train { transmission: Some(t), .. }) => t.motor(train.mass),
             _ => self.load(),
         }
     }
@@ -388,7 +388,7 @@ impl<T: Real, F: FrictionModel<T>> Train<T, F> {
                 self.faults += 1;
                 T::zero()
             };
-        let start = (self.mass, self.transmission.map(|t| t.motor), self.coil);
+        let start = (self.mass, self.transmission, self.coil);
         let mut applied = T::zero();
         for _ in 0..self.samples {
             if let Some(coil) = &mut self.coil {
@@ -402,14 +402,11 @@ impl<T: Real, F: FrictionModel<T>> Train<T, F> {
         (self.start, self.applied) = (start.0, applied / substeps);
         let finite = |s: State<T>| s.position.is_finite() && s.velocity.is_finite();
         let current_finite = self.coil.as_ref().is_none_or(|c| c.current().is_finite());
-        let motor_finite = self.transmission.as_ref().is_none_or(|t| finite(t.motor));
+        let motor_finite = self.transmission.as_ref().is_none_or(|t| finite(t.motor(self.mass)));
         if !(finite(self.mass) && motor_finite && current_finite) {
             // Only reachable with forces past the float range: refuse the period.
             self.faults += 1;
-            (self.mass, self.coil) = (start.0, start.2);
-            if let (Some(t), Some(motor)) = (&mut self.transmission, start.1) {
-                t.motor = motor;
-            }
+            (self.mass, self.transmission, self.coil) = start;
             self.friction.reset();
         }
         self.sensed()
@@ -418,7 +415,7 @@ impl<T: Real, F: FrictionModel<T>> Train<T, F> {
     /// The state of the mass the sensor reads.
     fn sensed(&self) -> State<T> {
         match &self.transmission {
-            Some(t) if t.sensor == SensorSide::Motor => t.motor,
+            Some(t) if t.sensor == SensorSide::Motor => t.motor(self.mass),
             _ => self.mass,
         }
     }
@@ -428,21 +425,21 @@ impl<T: Real, F: FrictionModel<T>> Train<T, F> {
     #[inline]
     fn substep(&mut self) -> T {
         let h = self.h;
-        let motor = self.transmission.as_ref().map_or(self.mass, |t| t.motor);
+        let motor = self.transmission.as_ref().map_or(self.mass, |t| t.motor(self.mass));
         let current = self.coil.as_mut().map_or(self.reference, |c| c.advance(motor.velocity));
         let cogging = self.cogging.as_ref().map_or(T::zero(), |c| c.force(motor.position));
         let motor_force = self.actuator.force_constant * current + cogging;
         let (state, friction, steps) = (&mut self.mass, &mut self.friction, &self.steps);
-        let applied = match &mut self.transmission {
-            Some(t) => {
-                let spring = t.force(*state, h);
-                t.advance(motor_force - spring, h);
-                spring
-            }
-            None => motor_force,
+        let Some(t) = &mut self.transmission else {
+            let applied = motor_force + self.actuator.load;
+            integrate::period(state, friction, steps, applied);
+            return applied;
         };
-        let applied = applied + self.actuator.load;
+        let (spring, load) = (t.force(*state, h), state.velocity);
+        let motor = t.accelerate(motor_force - spring, h);
+        let applied = spring + self.actuator.load;
         integrate::period(state, friction, steps, applied);
+        t.deflect(motor, load, state.velocity, h);
         applied
     }
 
@@ -450,7 +447,7 @@ impl<T: Real, F: FrictionModel<T>> Train<T, F> {
         let clean = |x: T| if x.is_finite() { x } else { T::zero() };
         self.mass = State { position: clean(state.position), velocity: clean(state.velocity) };
         if let Some(t) = &mut self.transmission {
-            t.motor = self.mass;
+            t.relax(self.mass.velocity);
         }
         if let Some(coil) = &mut self.coil {
             coil.reset();

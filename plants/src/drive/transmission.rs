@@ -102,7 +102,12 @@ pub(crate) struct Transmission<T> {
     /// The load's mass (kg), for the integration of its friction.
     pub(crate) load_mass: T,
     pub(crate) sensor: SensorSide,
-    pub(crate) motor: State<T>,
+    /// The motor's velocity (m/s).
+    velocity: T,
+    /// The spring's deflection `x_m - x_L` (m): a state of its own rather than the difference of
+    /// the two positions, which in `f32` at centimetres would round the micrometres of
+    /// deflection (and the spring force) to a few parts in ten thousand every sub-step.
+    deflection: T,
 }
 
 impl<T: Real> Transmission<T> {
@@ -127,30 +132,46 @@ impl<T: Real> Transmission<T> {
             damping,
             load_mass: load,
             sensor: config.sensor,
-            motor: State::default(),
+            velocity: T::zero(),
+            deflection: T::zero(),
         })
     }
 
+    /// The motor's state, with the load at `load`.
+    pub(crate) fn motor(&self, load: State<T>) -> State<T> {
+        State { position: load.position + self.deflection, velocity: self.velocity }
+    }
+
     /// The force (N) the transmission puts on the load over a sub-step of `h` (s) from `load`:
-    /// the spring at the positions of the sub-step's midpoint, predicted with the velocities,
+    /// the spring at the deflection of the sub-step's midpoint, predicted with the velocities,
     /// and the damper at the velocities. The midpoint makes the undamped scheme area-preserving
     /// (its step matrix has determinant 1, stable for `omega h < 2`): it adds no energy.
     #[inline]
     pub(crate) fn force(&self, load: State<T>, h: T) -> T {
-        let motor = self.motor;
-        let dv = motor.velocity - load.velocity;
-        let dx = motor.position - load.position + h * lit(0.5) * dv;
+        let dv = self.velocity - load.velocity;
+        let dx = self.deflection + h * lit(0.5) * dv;
         self.stiffness * dx + self.damping * dv
     }
 
-    /// Advances the motor over `h` (s) under the net force `force` (N): the velocity by it, the
-    /// position by the trapezoid of the velocities.
+    /// Accelerates the motor over `h` (s) under the net force `force` (N); returns its
+    /// velocity before.
     #[inline]
-    pub(crate) fn advance(&mut self, force: T, h: T) {
-        let v0 = self.motor.velocity;
-        let v1 = v0 + h * force * self.inverse_motor_mass;
-        self.motor.position += h * (v0 + v1) * lit(0.5);
-        self.motor.velocity = v1;
+    pub(crate) fn accelerate(&mut self, force: T, h: T) -> T {
+        let before = self.velocity;
+        self.velocity = before + h * force * self.inverse_motor_mass;
+        before
+    }
+
+    /// Advances the deflection over `h` (s) by the trapezoid of the relative velocity, from the
+    /// motor's velocity `motor` and the load's `load` before the sub-step and the load's `after`.
+    #[inline]
+    pub(crate) fn deflect(&mut self, motor: T, load: T, after: T, h: T) {
+        self.deflection += h * ((motor - load) + (self.velocity - after)) * lit(0.5);
+    }
+
+    /// The spring relaxed, the motor moving with the load at `velocity` (m/s).
+    pub(crate) fn relax(&mut self, velocity: T) {
+        (self.velocity, self.deflection) = (velocity, T::zero());
     }
 
     /// The resonance's angular frequency (rad/s) on the two masses.
