@@ -408,6 +408,8 @@ impl<T: Real, F: FrictionModel<T>> Train<T, F> {
             self.faults += 1;
             (self.mass, self.transmission, self.coil) = start;
             self.friction.reset();
+            // Held still: no mean force to report, and none that is not finite.
+            self.applied = T::zero();
         }
         self.sensed()
     }
