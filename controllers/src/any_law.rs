@@ -1,12 +1,13 @@
 //! [`AnyLaw`]: the crate's single-axis laws behind one type.
 
 use crate::{
-    AnyCompensator, Compensated, Law, Measurement, Output, Period, Pid, Real, Reference,
-    ReversedPid, SlotineLi,
+    AnyCompensator, Compensated, DwellReversedPid, Law, Measurement, Output, Period, Pid, Real,
+    Reference, ReversedPid, SlotineLi,
 };
 
 /// Any of the crate's single-axis laws, chosen at run time, as one [`Controller`]: the
-/// conventional PID, the reversed-integral PID, the Slotine-Li law, or a PID plus any
+/// conventional PID, the reversed-integral PID (the paper's, or the dwell-aware one), the
+/// Slotine-Li law, or a PID plus any
 /// compensator.
 ///
 /// For code that picks its law from an option or a file and still wants one concrete type (one
@@ -42,6 +43,8 @@ pub enum AnyLaw<T> {
     Pid(Pid<T>),
     /// A [`ReversedPid`].
     ReversedPid(ReversedPid<T>),
+    /// A [`DwellReversedPid`].
+    DwellReversedPid(DwellReversedPid<T>),
     /// A [`SlotineLi`] law.
     SlotineLi(SlotineLi<T>),
     /// A conventional PID plus any compensator.
@@ -54,6 +57,7 @@ macro_rules! dispatch {
         match $self {
             AnyLaw::Pid($law) => $body,
             AnyLaw::ReversedPid($law) => $body,
+            AnyLaw::DwellReversedPid($law) => $body,
             AnyLaw::SlotineLi($law) => $body,
             AnyLaw::Compensated($law) => $body,
         }
@@ -62,13 +66,14 @@ macro_rules! dispatch {
 
 impl<T> AnyLaw<T> {
     /// The kind of law held, as its type is named in kebab case (`"pid"`, `"reversed-pid"`,
-    /// `"slotine-li"`, `"compensated"`; the compensator of a compensated law names itself,
+    /// `"dwell-reversed-pid"`, `"slotine-li"`, `"compensated"`; the compensator of a compensated law names itself,
     /// [`AnyCompensator::name`]): a short name for tables and options.
     #[must_use]
     pub fn name(&self) -> &'static str {
         match self {
             Self::Pid(_) => "pid",
             Self::ReversedPid(_) => "reversed-pid",
+            Self::DwellReversedPid(_) => "dwell-reversed-pid",
             Self::SlotineLi(_) => "slotine-li",
             Self::Compensated(_) => "compensated",
         }
@@ -109,6 +114,12 @@ impl<T> From<Pid<T>> for AnyLaw<T> {
 impl<T> From<ReversedPid<T>> for AnyLaw<T> {
     fn from(law: ReversedPid<T>) -> Self {
         Self::ReversedPid(law)
+    }
+}
+
+impl<T> From<DwellReversedPid<T>> for AnyLaw<T> {
+    fn from(law: DwellReversedPid<T>) -> Self {
+        Self::DwellReversedPid(law)
     }
 }
 

@@ -5,6 +5,7 @@ use crate::{Measurement, Output, Period, Real, Reference, signal::skipped};
 /// A single-axis feedback law, sampled at a fixed or varying period.
 ///
 /// Implemented by [`Pid`](crate::Pid), [`ReversedPid`](crate::ReversedPid),
+/// [`DwellReversedPid`](crate::DwellReversedPid),
 /// [`SlotineLi`](crate::SlotineLi), [`Compensated`](crate::Compensated) and
 /// [`AnyLaw`](crate::AnyLaw) (any of them, chosen at run time), and by the relay
 /// [`Autotuner`](crate::autotune::Autotuner) that tunes a PID in the loop; generic code (a

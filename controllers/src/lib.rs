@@ -29,6 +29,7 @@
 //! | general (manipulator) form `u = Y(q, q', q_r', q_r'') â + K_D s`, `â' = Γ Yᵀ s`, projected | [`MultiAxisSlotineLi`], [`Regressor`] |
 //! | Eqs. 11-14: reversed integral | [`ReversedPid`] (integrator), [`DirectionLatch`] (sign; see [`sign`] for the vocabulary) |
 //! | Eq. 16: PD + reversed integral | [`ReversedPid`] with [`Gains::from_adaptive`] |
+//! | not in the paper: the reversed integral told of dwells by the reference (no hunting at a standstill) | [`DwellReversedPid`] |
 //! | conventional PID of Fig. 1 | [`Pid`] |
 //! | baselines (not in the paper): friction feed-forward, disturbance observer, LuGre observer, dither | [`FrictionFeedforward`], [`DisturbanceObserver`], [`LuGreObserver`], [`Dither`], added to any law by [`Compensated`] |
 //! | any of the above, chosen at run time (one type, no `dyn`) | [`AnyLaw`], [`AnyCompensator`] |
@@ -78,6 +79,7 @@ mod any_law;
 pub mod autotune;
 pub mod compensation;
 mod controller;
+mod dwell;
 #[cfg(feature = "serde")]
 mod files;
 mod limits;
@@ -95,6 +97,7 @@ pub use compensation::{
     LuGreObserverConfig, NoFeedback,
 };
 pub use controller::Controller;
+pub use dwell::{DwellConfig, DwellReversedPid};
 pub use limits::Limits;
 pub use multi_axis::{
     MassCoulombViscous, MultiAxisConfig, MultiAxisOutput, MultiAxisSlotineLi, Regressor,
