@@ -78,6 +78,8 @@ enum MethodArg {
     Pid,
     /// The reversed-integral PID.
     ReversedIntegral,
+    /// The reversed-integral PID told of dwells by the reference.
+    ReversedDwell,
     /// The Slotine-Li adaptive law.
     SlotineLi,
     /// PID plus friction feed-forward.
@@ -104,6 +106,7 @@ impl From<MethodArg> for Method {
         match m {
             MethodArg::Pid => Self::Pid,
             MethodArg::ReversedIntegral => Self::ReversedIntegral,
+            MethodArg::ReversedDwell => Self::ReversedDwell,
             MethodArg::SlotineLi => Self::SlotineLi,
             MethodArg::FrictionFeedforward => Self::FrictionFeedforward,
             MethodArg::DisturbanceObserver => Self::DisturbanceObserver,

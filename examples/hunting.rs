@@ -77,6 +77,8 @@ enum MethodArg {
     Pid,
     /// The reversed-integral PID.
     ReversedIntegral,
+    /// The reversed-integral PID told of dwells by the reference.
+    ReversedDwell,
     /// PID plus friction feed-forward.
     FrictionFeedforward,
     /// PID plus a disturbance observer.
@@ -90,6 +92,7 @@ impl From<MethodArg> for Method {
         match m {
             MethodArg::Pid => Self::Pid,
             MethodArg::ReversedIntegral => Self::ReversedIntegral,
+            MethodArg::ReversedDwell => Self::ReversedDwell,
             MethodArg::FrictionFeedforward => Self::FrictionFeedforward,
             MethodArg::DisturbanceObserver => Self::DisturbanceObserver,
             MethodArg::Dither => Self::Dither,

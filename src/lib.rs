@@ -17,7 +17,7 @@
 //! - logs of one axis in and out: [`MeasuredLog`] reads and writes a recording as CSV;
 //!   [`identification`] gives the experiment to record one on a real axis, and records it (or a
 //!   sum of sines) on the built-in plant;
-//! - the method comparison: seven controllers ([`Method`], built by [`MethodDesign`]) against
+//! - the method comparison: eight controllers ([`Method`], built by [`MethodDesign`]) against
 //!   three friction models and four plant conditions on two paths ([`MethodComparison`]).
 //!
 //! ```

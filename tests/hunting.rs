@@ -4,7 +4,9 @@
 use approx::assert_relative_eq;
 use proptest::prelude::*;
 use stiction::Setup;
-use stiction::controllers::{Controller, Pid};
+use stiction::controllers::{
+    Controller, DwellConfig, DwellReversedPid, Measurement, Pid, Reference,
+};
 use stiction::design::PolePlacement;
 use stiction::plants::{ActuatorConfig, LuGreConfig, VelocityEstimatorConfig, VelocityFilter};
 use stiction::simulation::hunting::grid::with_ratio;
@@ -196,5 +198,47 @@ proptest! {
             orbit.amplitude);
         prop_assert!((time - exact_time).abs() <= 0.01 * exact_time + h,
             "a cycle of {time} s against {exact_time} s");
+    }
+}
+
+/// The dwell-aware reversed integral of `axis` at `hz` as it arrives at a dwell: one sample of a
+/// move has taught it the nominal friction `F_c / K_t`, so it stops with that integral.
+fn dwell_law(axis: &Axis, hz: f64) -> DwellReversedPid<f64> {
+    let design = PolePlacement::of(&axis.actuator, TWO_PI * hz).unwrap();
+    let pid = design.pid_config(axis.actuator.current_limit);
+    let coulomb = StandstillPlant::new(axis).unwrap().coulomb / axis.actuator.force_constant;
+    let config = DwellConfig { initial_friction: coulomb, ..DwellConfig::new(pid, 1e-6, 0.02) };
+    let period = axis.actuator.period;
+    let mut law = DwellReversedPid::new(config, period).unwrap();
+    law.step(&Reference::new(0.0, 1e-3, 0.0), &Measurement::new(0.0, 1e-3), period);
+    assert!(law.integral() >= coulomb);
+    law
+}
+
+#[test]
+fn the_dwell_aware_reversed_integral_does_not_hunt_where_the_pid_does() {
+    let sensing = Setup::paper().sensing();
+    for ratio in [1.25, 1.6, 2.0] {
+        // 35 Hz is left out: there the analysis ends one start undecided (see the README).
+        for hz in [10.0, 20.0] {
+            let axis = paper_axis(ratio);
+            let plant = StandstillPlant::new(&axis).unwrap();
+            let period = axis.actuator.period;
+            let (pid_hunts, _) = both(&axis, &sensing, hz);
+            assert!(pid_hunts.orbit().is_some(), "the PID hunts at {ratio}, {hz} Hz");
+            // From rest at the setpoint and from each default offset, as `analyse` starts.
+            let mut starts = default_offsets(&plant, pid(&axis, hz).config().gains.kp).to_vec();
+            starts.push(0.0);
+            for start in starts {
+                let at = format!("F_s/F_c = {ratio}, {hz} Hz, from {start:e} m");
+                let law = dwell_law(&axis, hz);
+                let predicted =
+                    analyse_sampled(&plant, law, &sensing, period, 0.0, start, RUN_TICKS).unwrap();
+                let simulated =
+                    simulate_standstill(&axis, law, &sensing, 0.0, start, RUN_TICKS).unwrap();
+                assert_eq!(predicted, Outcome::Settles, "analysis at {at}");
+                assert_eq!(simulated, Outcome::Settles, "simulator at {at}");
+            }
+        }
     }
 }

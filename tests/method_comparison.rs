@@ -14,6 +14,7 @@ use stiction::controllers::{
     AnyLaw, Controller, DirectionLatch, Measurement, Period, Reference, VelocitySource,
 };
 use stiction::kinematics::ParallelMechanism;
+use stiction::plants::FrictionKind;
 use stiction::trajectories::Trajectory;
 use stiction::{
     Case, CircleScenario, Condition, Method, MethodComparison, MethodDesign, PathKind, Record,
@@ -23,7 +24,7 @@ use stiction::{
 fn the_matrix_holds_every_case_once() {
     let cases = MethodComparison::paper().cases();
     let distinct: HashSet<String> = cases.iter().map(|c| format!("{c:?}")).collect();
-    assert_eq!(cases.len(), 2 * 4 * 4 * 7); // paths x frictions x conditions x methods
+    assert_eq!(cases.len(), 2 * 4 * 4 * 8); // paths x frictions x conditions x methods
     assert_eq!(distinct.len(), cases.len());
 }
 
@@ -42,6 +43,54 @@ fn the_circles_own_gains_are_the_comparisons_pid() {
     let paper = MethodComparison::paper();
     let case = paper.cases()[0];
     assert_ne!(paper.design(&case).unwrap().pid.gains, gains);
+}
+
+/// Max errors of `method` and of `than` on `case`'s path, friction and condition, m.
+fn max_errors(comparison: &MethodComparison, case: Case, than: Method) -> (f64, f64) {
+    let of = |method| comparison.run(&Case { method, ..case }).unwrap().error.max;
+    (of(case.method), of(than))
+}
+
+#[test]
+fn the_dwell_aware_column_beats_the_pid_on_the_point_to_point_path() {
+    let comparison = MethodComparison::paper();
+    // The goals where the law reaches them: 5x on Coulomb, 3x with stiction (Karnopp's sensor
+    // case reaches 2x, the README says why), nominal and with the sensor.
+    let goals = [
+        (FrictionKind::Coulomb, Condition::Nominal, 5.0),
+        (FrictionKind::Coulomb, Condition::Sensor, 5.0),
+        (FrictionKind::Karnopp, Condition::Nominal, 3.0),
+        (FrictionKind::Karnopp, Condition::Sensor, 2.0),
+        (FrictionKind::LuGre, Condition::Nominal, 3.0),
+        (FrictionKind::LuGre, Condition::Sensor, 3.0),
+    ];
+    for (friction, condition, factor) in goals {
+        let case = Case {
+            path: PathKind::PointToPoint,
+            friction,
+            condition,
+            method: Method::ReversedDwell,
+        };
+        let (dwell, pid) = max_errors(&comparison, case, Method::Pid);
+        assert!(dwell * factor < pid, "{friction:?}, {condition:?}: {dwell:e} against {pid:e} m");
+    }
+}
+
+#[test]
+fn on_the_nominal_circle_the_dwell_aware_column_is_the_reversed_integral() {
+    let comparison = MethodComparison::paper();
+    for friction in [FrictionKind::Coulomb, FrictionKind::LuGre] {
+        let case = Case {
+            path: PathKind::Circle,
+            friction,
+            condition: Condition::Nominal,
+            method: Method::ReversedDwell,
+        };
+        let (dwell, reversed) = max_errors(&comparison, case, Method::ReversedIntegral);
+        // 1 %: the goal. At a reversal the circle's command velocity spends at most a sample in
+        // the band, where the law bleeds one sample and restores what it learnt.
+        approx::assert_relative_eq!(dwell, reversed, max_relative = 0.01);
+    }
 }
 
 #[test]

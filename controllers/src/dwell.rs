@@ -9,11 +9,21 @@
 //! - **while the reference moves** (`|x_d'| > band`) it is the reversed integral: `I` integrates
 //!   `K_I e h` and changes sign when the command velocity reverses;
 //! - **at the stop** (the first sample with `|x_d'| <= band`) it keeps the friction it learnt,
-//!   `δ̂ = d I` (`d = ±1` the direction of the move that ended), and from then on bleeds the
-//!   integral towards zero, `I ← I exp(-h / τ)`; inside the in-position band it integrates
-//!   nothing, beyond it (an axis pushed away during the dwell) as a PID does;
+//!   `δ̂ = d (I - L)` (`d = ±1` the direction of the move that ended, `L` the load below), and
+//!   from then on bleeds that part of the integral towards zero, `I - L ← (I - L) exp(-h / τ)`;
+//!   inside the in-position band it integrates nothing, beyond it (an axis pushed away, or a
+//!   standing load such as gravity) as a PID does, into the load `L`, which is kept through the
+//!   moves and neither bled nor reversed;
 //! - **at the dwell's end** (the first sample moving again) the integral restarts from the learnt
-//!   friction in the new move's direction, `I = d' δ̂`, whatever the dwell left.
+//!   friction in the new move's direction, `I = L + d' δ̂`, whatever the dwell left.
+//!
+//! Why these and not the other candidates, measured on the method comparison's point-to-point
+//! path (the table is in the workspace README's Hunting section): holding the integral at the stop leaves the axis
+//! pressed against friction at the sliding level, which sensor noise breaks loose; bleeding it
+//! releases that force without moving the axis. A breakaway pulse at a move's start makes the
+//! move lead its reference. Integrating at a dwell, even beyond a band, hunts again with
+//! stiction and keeps the force the axis stuck with as a load, so the in-position band is off
+//! (infinite) unless the axis has a standing load.
 //!
 //! Bleeding the integral cannot break the axis loose: sticking means `|K_P e + I| <= F_s / K_t`
 //! at the stop, and `K_P e + λ I` for `0 <= λ <= 1` lies between `K_P e + I` and `K_P e`, which is
@@ -45,7 +55,8 @@ pub struct DwellConfig<T> {
     /// still, s, `> 0`; infinite holds it.
     pub bleed_time_constant: T,
     /// Half-width of the in-position band, m, `> 0`: while the reference stands still the
-    /// integral integrates only the error beyond it; infinite integrates nothing.
+    /// integral integrates only the error beyond it, as a load kept through the moves;
+    /// infinite integrates nothing (for an axis without a standing load).
     pub in_position_band: T,
     /// The friction the law assumes before its first move has taught it one, in command units
     /// (U), `>= 0`: the first move starts from it as every later move starts from what the
@@ -84,8 +95,11 @@ impl<T: Real> DwellConfig<T> {
 struct DwellState<T> {
     /// The integral term in command units.
     integral: T,
-    /// The friction learnt by the last move, `d I` at its stop, in command units.
+    /// The friction learnt by the last move, `d (I - L)` at its stop, in command units.
     learnt: T,
+    /// The load `L` the integral holds at a standstill (what it integrated there beyond the
+    /// in-position band), in command units: kept through the moves, neither bled nor reversed.
+    held: T,
     /// The direction of the current or last move, `+1` or `-1`.
     direction: T,
     /// Whether the reference moved at the last sample.
@@ -98,6 +112,7 @@ impl<T: Real> DwellState<T> {
         Self {
             integral: T::zero(),
             learnt: initial_friction,
+            held: T::zero(),
             direction: T::one(),
             moving: false,
             last: Output::default(),
@@ -191,27 +206,30 @@ impl<T: Real> DwellReversedPid<T> {
         self.state.moving
     }
 
-    /// The integral this sample starts from, and the error it integrates, from the phase of the
-    /// reference: the reversed integral while it moves, the bled one at a standstill.
-    fn start(&mut self, r: &Reference<T>, error: T) -> (T, T) {
+    /// The integral this sample starts from and the error it integrates, from the phase of the
+    /// reference: the reversed integral while it moves, the bled one at a standstill; at a
+    /// standstill also the friction part of that start, what is not the held load.
+    fn start(&mut self, r: &Reference<T>, error: T) -> (T, T, Option<T>) {
         let state = &mut self.state;
         let moving = r.velocity.abs() > self.config.standstill_band;
         let was_moving = core::mem::replace(&mut state.moving, moving);
+        // Only the part above the load held at the dwells is friction, to restore or reverse.
+        let friction = state.integral - state.held;
         if moving {
             let direction = if r.velocity > T::zero() { T::one() } else { -T::one() };
             let reversed = direction != core::mem::replace(&mut state.direction, direction);
             let start = if !was_moving {
                 // The dwell's end: the learnt friction in the new direction.
-                direction * state.learnt
+                state.held + direction * state.learnt
             } else if reversed {
-                -state.integral
+                state.held - friction
             } else {
                 state.integral
             };
-            (start, error)
+            (start, error, None)
         } else {
             if was_moving {
-                state.learnt = state.direction * state.integral;
+                state.learnt = state.direction * friction;
             }
             let band = self.config.in_position_band;
             // The error beyond the in-position band (zero inside it; with an infinite band,
@@ -221,7 +239,8 @@ impl<T: Real> DwellReversedPid<T> {
             } else {
                 T::zero()
             };
-            (state.integral * self.bleed, beyond)
+            let bled = friction * self.bleed;
+            (state.held + bled, beyond, Some(bled))
         }
     }
 
@@ -257,10 +276,18 @@ impl<T: Real> Law for DwellReversedPid<T> {
     fn sample(&mut self, r: &Reference<T>, m: &Measurement<T>, _h: Period<T>) -> Output<T> {
         let others = Law::sample(&mut self.others, r, m, self.period);
         let mut recovered = others.recovered;
-        let (start, error) = self.start(r, r.position - m.position);
+        let (start, error, friction) = self.start(r, r.position - m.position);
         let (used, kept, unlimited) = self.integrate(start, error, others.terms.sum());
-        // An overflowing integrator restarts from zero, as the PID's.
+        // An overflowing integrator restarts from zero, as the PID's, and so does its load.
+        let restarted = !kept.is_finite();
         let (used, kept) = all_finite_or(used, kept, T::zero(), &mut recovered);
+        if let Some(friction) = friction {
+            // At a standstill what was integrated beyond the in-position band is load.
+            self.state.held = kept - friction;
+        }
+        if restarted || !self.state.held.is_finite() {
+            self.state.held = T::zero();
+        }
         let terms = Terms { integral: used, ..others.terms };
         let unlimited = if unlimited.is_finite() { unlimited } else { terms.sum() };
         let outputs = &self.config.pid.output_limits;

@@ -160,3 +160,30 @@ fn runs_in_f32() {
     dwell.step(&Reference::setpoint(0.0), &Measurement::new(0.0, 0.0), h);
     assert!(dwell.integral() < out.terms.integral);
 }
+
+#[test]
+fn what_a_dwell_integrates_beyond_the_band_is_a_load_kept_through_the_moves() {
+    let pid = PidConfig::new(2000.0, 2.0e5, 20.0);
+    let config = DwellConfig { in_position_band: 1e-5, ..DwellConfig::new(pid, 1e-6, 0.02) };
+    let mut dwell = DwellReversedPid::new(config, Period::new(H).unwrap()).unwrap();
+    // A standing load pushes the axis 30 um off: the integral takes it as load.
+    for _ in 0..10 {
+        step(&mut dwell, 0.0, 3e-5);
+    }
+    let load = dwell.integral();
+    approx::assert_relative_eq!(load, 10.0 * 2.0e5 * 2e-5 * H, max_relative = 1e-12); // rounding
+    // A move forwards learns friction on top of it; the stop bleeds only the friction.
+    step(&mut dwell, 1e-3, 1e-5);
+    let friction = dwell.integral() - load;
+    assert!(friction > 0.0);
+    step(&mut dwell, 0.0, 0.0);
+    approx::assert_relative_eq!(
+        dwell.integral(),
+        load + friction * (-H / 0.02).exp(),
+        max_relative = 1e-12
+    ); // rounding
+    approx::assert_relative_eq!(dwell.learnt(), friction, max_relative = 1e-12); // rounding
+    // The move backwards reverses the friction, not the load.
+    let out = step(&mut dwell, -1e-3, 0.0);
+    approx::assert_relative_eq!(out.terms.integral, load - friction, max_relative = 1e-12); // rounding
+}

@@ -196,7 +196,7 @@ pub struct CaseResult {
 /// use stiction_paper::{Case, Condition, Method, MethodComparison, PathKind};
 /// use stiction_plants::FrictionKind;
 /// let comparison = MethodComparison::paper();
-/// assert_eq!(comparison.cases().len(), 224);
+/// assert_eq!(comparison.cases().len(), 256);
 /// let case = |method| Case {
 ///     path: PathKind::Circle,
 ///     friction: FrictionKind::Coulomb,

@@ -6,7 +6,7 @@
 //! - its experiments as scenarios: the circle of Figs. 7 and 8 ([`CircleScenario`], on six
 //!   independent joints or on the 3-PRPS as one rigid body), the integrator as a friction
 //!   estimator of Fig. 2 ([`EstimateScenario`]);
-//! - the comparison of seven friction-compensation methods ([`Method`], built by
+//! - the comparison of eight friction-compensation methods ([`Method`], built by
 //!   [`MethodDesign`]) against four friction models and four plant conditions on two paths
 //!   ([`MethodComparison`]).
 //!
@@ -36,7 +36,7 @@ pub use constants::*;
 pub use error::Error;
 pub use estimate::{EstimateRun, EstimateScenario};
 pub use friction::{NominalFriction, axis};
-pub use methods::{COMMAND_BAND, Method, MethodDesign};
+pub use methods::{COMMAND_BAND, DWELL_BLEED, Method, MethodDesign};
 pub use stiction_core::{ConfigError, ErrorKind, Real};
 
 /// The README's example, compiled and run as a doc test.

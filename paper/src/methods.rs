@@ -1,4 +1,4 @@
-//! The seven friction-compensation methods of the comparison, built per joint from one design.
+//! The eight friction-compensation methods of the comparison, built per joint from one design.
 //!
 //! Every method shares the pole-placement PID gains of [`PolePlacement`] (all three closed-loop
 //! poles at `-ω`), so the comparison isolates what each adds against friction:
@@ -7,6 +7,7 @@
 //! | --- | --- |
 //! | [`Method::Pid`] | the conventional PID |
 //! | [`Method::ReversedIntegral`] | the same PID with a reversed integrator (Eqs. 11-16), command-velocity sign |
+//! | [`Method::ReversedDwell`] | the reversed integrator told of dwells by the reference ([`DwellReversedPid`]; not in the paper) |
 //! | [`Method::SlotineLi`] | the adaptive law of Eqs. 2 and 8, parameters from [`PolePlacement::slotine_li`] |
 //! | [`Method::FrictionFeedforward`] | PID + model-based feed-forward of the nominal friction map and mass |
 //! | [`Method::DisturbanceObserver`] | PID + Ohnishi's disturbance observer on the nominal mass |
@@ -23,9 +24,9 @@ use nalgebra::SVector;
 use serde::Serialize;
 use stiction_controllers::{
     AnyLaw, Compensated, DisturbanceObserver, DisturbanceObserverConfig, Dither, DitherConfig,
-    FeedforwardConfig, FrictionFeedforward, LuGreObserver, LuGreObserverConfig, MultiAxisConfig,
-    MultiAxisSlotineLi, Pid, PidConfig, ReversedPid, SignShape, SlotineLi, SlotineLiConfig,
-    VelocitySource,
+    DwellConfig, DwellReversedPid, FeedforwardConfig, FrictionFeedforward, LuGreObserver,
+    LuGreObserverConfig, MultiAxisConfig, MultiAxisSlotineLi, Period, Pid, PidConfig, ReversedPid,
+    SignShape, SlotineLi, SlotineLiConfig, VelocitySource,
 };
 
 use stiction_plants::Friction;
@@ -43,6 +44,9 @@ pub enum Method {
     Pid,
     /// The reversed-integral PID (Fig. 8).
     ReversedIntegral,
+    /// The reversed-integral PID told of dwells by the reference: the learnt friction kept at a
+    /// stop and restored in the next move's direction, the integral bled meanwhile.
+    ReversedDwell,
     /// The Slotine-Li adaptive law the reversed integral is derived from.
     SlotineLi,
     /// PID plus model-based friction feed-forward.
@@ -60,9 +64,10 @@ pub enum Method {
 
 impl Method {
     /// Every per-joint method, in the order of the comparison's tables.
-    pub const ALL: [Self; 7] = [
+    pub const ALL: [Self; 8] = [
         Self::Pid,
         Self::ReversedIntegral,
+        Self::ReversedDwell,
         Self::SlotineLi,
         Self::FrictionFeedforward,
         Self::DisturbanceObserver,
@@ -76,6 +81,7 @@ impl Method {
         match self {
             Self::Pid => "PID",
             Self::ReversedIntegral => "reversed",
+            Self::ReversedDwell => "reversed (dwell)",
             Self::SlotineLi => "Slotine-Li",
             Self::FrictionFeedforward => "friction FF",
             Self::DisturbanceObserver => "DOB",
@@ -86,7 +92,7 @@ impl Method {
     }
 }
 
-/// Everything the seven methods are built from; [`MethodDesign::paper`] gives the comparison's.
+/// Everything the eight methods are built from; [`MethodDesign::paper`] gives the comparison's.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct MethodDesign {
     /// The PID of every method except Slotine-Li (pole-placement gains, limits); its output
@@ -105,6 +111,19 @@ pub struct MethodDesign {
     /// Hysteresis of the reversed integral's direction latch on the command velocity, m/s (the
     /// comparison's: [`COMMAND_BAND`]).
     pub reversal_hysteresis: f64,
+    /// The dwell-aware reversed integral's time constant with which its integral bleeds at a
+    /// dwell, s (the comparison's: [`DWELL_BLEED`]); its PID is [`pid`](Self::pid), its
+    /// standstill band [`reversal_hysteresis`](Self::reversal_hysteresis).
+    pub dwell_bleed_time_constant: f64,
+    /// The dwell-aware reversed integral's in-position band, m (infinite: no integration at a
+    /// dwell).
+    pub in_position_band: f64,
+    /// The dwell-aware reversed integral's friction before its first move, A: the nominal
+    /// Coulomb level over the force constant, as the model-based compensators assume.
+    pub initial_friction: f64,
+    /// The control period the dwell-aware reversed integral is built for (the other laws take
+    /// theirs at every step).
+    pub period: Period<f64>,
 }
 
 impl MethodDesign {
@@ -164,6 +183,10 @@ impl MethodDesign {
             ),
             dither: DitherConfig::new(friction.map.coulomb / force_constant, 100.0),
             reversal_hysteresis: COMMAND_BAND,
+            dwell_bleed_time_constant: DWELL_BLEED,
+            in_position_band: f64::INFINITY,
+            initial_friction: friction.map.coulomb / force_constant,
+            period: pole.period(),
         }
     }
 
@@ -180,6 +203,7 @@ impl MethodDesign {
         match method {
             Method::Pid => Ok(pid()?.into()),
             Method::ReversedIntegral => Ok(self.reversed()?.into()),
+            Method::ReversedDwell => Ok(self.reversed_dwell()?.into()),
             Method::SlotineLi => Ok(SlotineLi::new(self.slotine_li)?.into()),
             Method::FrictionFeedforward => {
                 compensated(FrictionFeedforward::new(self.feedforward)?.into())
@@ -201,6 +225,19 @@ impl MethodDesign {
     pub fn reversed(&self) -> Result<ReversedPid<f64>, Error> {
         let velocity = VelocitySource::Command;
         Ok(ReversedPid::reversed(self.pid, velocity, self.reversal_hysteresis)?)
+    }
+
+    /// [`Method::ReversedDwell`]'s controller as its own type.
+    ///
+    /// # Errors
+    /// An invalid PID configuration, band, bleed time constant or in-position band.
+    pub fn reversed_dwell(&self) -> Result<DwellReversedPid<f64>, Error> {
+        let config = DwellConfig {
+            in_position_band: self.in_position_band,
+            initial_friction: self.initial_friction,
+            ..DwellConfig::new(self.pid, self.reversal_hysteresis, self.dwell_bleed_time_constant)
+        };
+        Ok(DwellReversedPid::new(config, self.period)?)
     }
 
     /// [`Method::ManipulatorSlotineLi`] for `body` with every joint's force constant
@@ -262,6 +299,9 @@ const COULOMB_PARAMETERS: core::ops::Range<usize> = 13..19;
 /// far below the paths' speeds (mm/s).
 pub const COMMAND_BAND: f64 = 1e-6;
 
+/// The time constant with which [`Method::ReversedDwell`]'s integral bleeds at a dwell, s.
+pub const DWELL_BLEED: f64 = 0.02;
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -294,6 +334,7 @@ mod tests {
             let expected = match method {
                 Method::Pid => "pid",
                 Method::ReversedIntegral => "reversed-pid",
+                Method::ReversedDwell => "dwell-reversed-pid",
                 Method::SlotineLi => "slotine-li",
                 Method::FrictionFeedforward => "friction-feedforward",
                 Method::DisturbanceObserver => "disturbance-observer",

@@ -20,7 +20,7 @@ fn method_name(method: Method) -> String {
     }
 }
 
-/// The method named `name`, one of the comparison's seven.
+/// The method named `name`, one of the comparison's eight.
 fn method(name: &str) -> PyResult<Method> {
     Method::ALL.into_iter().find(|&m| method_name(m) == name).ok_or_else(|| {
         let names: Vec<String> = Method::ALL.into_iter().map(method_name).collect();
@@ -35,9 +35,10 @@ fn run_json(run: &CircleRun) -> Value {
 }
 
 /// The paper's circle (1 s, one warm-up and one measured revolution, Stribeck friction at
-/// 0.4 N) under one of the seven methods: `pid`, `reversed-integral`, `slotine-li`,
-/// `friction-feedforward`, `disturbance-observer`, `lu-gre-observer`, `dither`. Returns its radial
-/// and tracking errors (m), the peak angles (degrees), forward-kinematics failures and travel.
+/// 0.4 N) under one of the eight methods: `pid`, `reversed-integral`, `reversed-dwell`,
+/// `slotine-li`, `friction-feedforward`, `disturbance-observer`, `lu-gre-observer`, `dither`.
+/// Returns its radial and tracking errors (m), the peak angles (degrees), forward-kinematics
+/// failures and travel.
 #[pyfunction]
 #[pyo3(signature = (method = "reversed-integral"))]
 pub fn circle<'py>(py: Python<'py>, method: &str) -> PyResult<Bound<'py, PyAny>> {

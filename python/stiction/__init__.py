@@ -87,13 +87,14 @@ Controller = Pid | ReversedPid | SlotineLi | Compensated
 Method = Literal[
     "pid",
     "reversed-integral",
+    "reversed-dwell",
     "slotine-li",
     "friction-feedforward",
     "disturbance-observer",
     "lu-gre-observer",
     "dither",
 ]
-"""The method comparison's seven single-axis methods, by name."""
+"""The method comparison's eight single-axis methods, by name."""
 
 __all__ = [
     "Circle",

@@ -330,6 +330,7 @@ def autotune(
 Method = Literal[
     "pid",
     "reversed-integral",
+    "reversed-dwell",
     "slotine-li",
     "friction-feedforward",
     "disturbance-observer",

@@ -113,6 +113,7 @@ def test_the_method_comparison_is_the_rust_one():
     methods = [
         "pid",
         "reversed-integral",
+        "reversed-dwell",
         "slotine-li",
         "friction-feedforward",
         "disturbance-observer",
@@ -121,7 +122,7 @@ def test_the_method_comparison_is_the_rust_one():
     ]
     table = comparison_table()
     cases = stiction.comparison_cases()
-    assert len(table) * len(methods) == len(cases) == 224
+    assert len(table) * len(methods) == len(cases) == 256
     for path, friction, condition, *cells in table:
         case = {
             "path": names["path"][path],
