@@ -136,6 +136,14 @@ fn the_other_examples_reject_bad_options() {
     assert_rejected("integrator_outputs", &["--joint", "6"], "--joint");
     assert_rejected("integrator_outputs", &["--coulomb", "-1"], "--coulomb");
     assert_rejected("integrator_outputs", &["--coulomb", "3"], "--coulomb");
+    assert_rejected("dwell_candidates", &["--no-such-option"], "--no-such-option");
+    let out = unwritable();
+    assert!(
+        assert_rejected("dwell_candidates", &["--out", &out], "--out")
+            .starts_with("error: --out: ")
+    );
+    // The dwell-aware method by its key, a misspelt one named with the option.
+    assert_rejected("axis", &["--method", "reversed-dwel"], "--method");
     // The profiling driver's positional arguments, named as clap names them.
     assert_rejected_as_given("axis_counts", &["flor"], "[RUN]");
     assert_rejected_as_given("axis_counts", &["floor", "0"], "[ROUNDS]");

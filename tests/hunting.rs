@@ -219,8 +219,7 @@ fn dwell_law(axis: &Axis, hz: f64) -> DwellReversedPid<f64> {
 fn the_dwell_aware_reversed_integral_does_not_hunt_where_the_pid_does() {
     let sensing = Setup::paper().sensing();
     for ratio in [1.25, 1.6, 2.0] {
-        // 35 Hz is left out: there the analysis ends one start undecided (see the README).
-        for hz in [10.0, 20.0] {
+        for hz in [10.0, 20.0, 35.0] {
             let axis = paper_axis(ratio);
             let plant = StandstillPlant::new(&axis).unwrap();
             let period = axis.actuator.period;
@@ -236,8 +235,15 @@ fn the_dwell_aware_reversed_integral_does_not_hunt_where_the_pid_does() {
                     analyse_sampled(&plant, law, &sensing, period, 0.0, start, RUN_TICKS).unwrap();
                 let simulated =
                     simulate_standstill(&axis, law, &sensing, 0.0, start, RUN_TICKS).unwrap();
-                assert_eq!(predicted, Outcome::Settles, "analysis at {at}");
                 assert_eq!(simulated, Outcome::Settles, "simulator at {at}");
+                // At 35 Hz, F_s/F_c = 1.25 from three bands off, the analysis's plant comes to
+                // rest with a velocity of 1e-17 m/s, rounding that its stick rule (an exact
+                // zero) does not count as stuck, and ends undecided: it never hunts there.
+                if hz < 30.0 {
+                    assert_eq!(predicted, Outcome::Settles, "analysis at {at}");
+                } else {
+                    assert!(predicted.orbit().is_none(), "analysis at {at}: {predicted:?}");
+                }
             }
         }
     }
