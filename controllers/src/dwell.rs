@@ -40,9 +40,9 @@ use crate::{
 
 /// Everything that configures a [`DwellReversedPid`]; checked once by its constructor.
 ///
-/// In files: `pid` (a [`PidConfig`] table), `standstill_band_m_per_s`, `bleed_time_constant_s`
+/// In files: `pid` (a [`PidConfig`] table), `standstill_band_m_s`, `bleed_time_constant_s`
 /// (left out: infinite, the integral held), `in_position_band_m` (left out: infinite, no
-/// integration at a dwell) and `initial_friction_a`.
+/// integration at a dwell) and `initial_friction_a` (left out: zero).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct DwellConfig<T> {
     /// The PID: gains, weights, derivative, feed-forward, limits and anti-windup (its manual mode

@@ -8,9 +8,9 @@ use stiction_core::file_form;
 use stiction_core::files::{infinity, is_infinity, is_negative_infinity, negative_infinity};
 
 use crate::{
-    AntiWindup, DerivativeSource, DisturbanceObserverConfig, DitherConfig, FeedforwardConfig,
-    FrictionMap, Gains, Limits, LuGreObserverConfig, MassCoulombViscous, MultiAxisConfig,
-    PidConfig, Real, SignShape, SlotineLiConfig, VelocitySource,
+    AntiWindup, DerivativeSource, DisturbanceObserverConfig, DitherConfig, DwellConfig,
+    FeedforwardConfig, FrictionMap, Gains, Limits, LuGreObserverConfig, MassCoulombViscous,
+    MultiAxisConfig, PidConfig, Real, SignShape, SlotineLiConfig, VelocitySource,
 };
 
 /// The file form of [`Limits`]: a bound left out is infinite, which JSON cannot write.
@@ -58,6 +58,19 @@ file_form! {
     output_limits: Limits<T> => "output_limits_a",
     integrator_limits: Limits<T> => "integrator_limits_a",
     anti_windup: AntiWindup<T> => "anti_windup",
+}
+
+// The infinite defaults left out, as a limit's infinite bound is: JSON cannot write them.
+file_form! {
+    DwellConfigFile for DwellConfig<T>, checked by |config| config.validate();
+    pid: PidConfig<T> => "pid",
+    standstill_band: T => "standstill_band_m_s",
+    #[serde(default = "infinity", skip_serializing_if = "is_infinity")]
+    bleed_time_constant: T => "bleed_time_constant_s",
+    #[serde(default = "infinity", skip_serializing_if = "is_infinity")]
+    in_position_band: T => "in_position_band_m",
+    #[serde(default)]
+    initial_friction: T => "initial_friction_a",
 }
 
 file_form! {

@@ -343,6 +343,33 @@ macro_rules! suite {
                 report("pid");
             }
 
+            // --- The dwell-aware reversed integral ------------------------------------------------
+
+            fn dwell_nominal(pid: PidConfig<T>) -> DwellConfig<T> {
+                DwellConfig { in_position_band: 1e-5, initial_friction: 0.5, ..DwellConfig::new(pid, 1e-6, 0.02) }
+            }
+
+            const DWELL_FIELDS: [Field<DwellConfig<T>>; 4] = [
+                field!("standstill_band" => standstill_band),
+                field!("bleed_time_constant" => bleed_time_constant),
+                field!("in_position_band" => in_position_band),
+                field!("initial_friction" => initial_friction),
+            ];
+
+            #[test]
+            fn dwell_reversed_pid_one_at_a_time() {
+                let h = Period::new(1e-3).unwrap();
+                let build = |c| DwellReversedPid::new(c, h);
+                let mut tried = 0;
+                for anti_windup in [AntiWindup::None, AntiWindup::Clamping, AntiWindup::BackCalculation { tracking_gain: 3000.0 }] {
+                    let pid = PidConfig { anti_windup, ..pid_nominal() };
+                    tried += one_at_a_time(pid, &PID_FIELDS, |c| build(dwell_nominal(c)));
+                    tried += one_at_a_time(dwell_nominal(pid), &DWELL_FIELDS, build);
+                }
+                assert!(tried > 500);
+                report("dwell");
+            }
+
             #[test]
             fn set_gains_and_manual_mode_never_store_non_finite_state() {
                 let h = Period::new(1e-3).unwrap();

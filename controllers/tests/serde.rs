@@ -180,6 +180,23 @@ proptest! {
     }
 
     #[test]
+    fn dwell_config_round_trips(pid in pid_config(), band in non_negative(), bleed in moderate(),
+                                in_position in moderate(), friction in non_negative(),
+                                infinite in prop::array::uniform2(any::<bool>())) {
+        let infinity = |yes: bool, value: f64| if yes { f64::INFINITY } else { value };
+        let config = DwellConfig {
+            in_position_band: infinity(infinite[1], in_position),
+            initial_friction: friction,
+            ..DwellConfig::new(pid, band, infinity(infinite[0], bleed))
+        };
+        prop_assert!(valid(config, DwellConfig::validate));
+        let toml = round_trip(&config);
+        // An infinite time constant or band is left out: JSON has no infinity.
+        prop_assert_eq!(toml.contains("bleed_time_constant_s"), !infinite[0]);
+        prop_assert_eq!(toml.contains("in_position_band_m"), !infinite[1]);
+    }
+
+    #[test]
     fn dither_config_round_trips(amplitude in non_negative(), frequency in moderate(),
                                  phase in finite()) {
         let config = DitherConfig { phase, ..DitherConfig::new(amplitude, frequency) };
@@ -261,6 +278,16 @@ fn an_invalid_value_is_rejected_naming_the_parameter() {
     let regressor = "velocity = \"measured\"\nsign = { tanh = { width_m_s = 0.0 } }\n";
     let message = rejection::<MassCoulombViscous<f64>>(regressor);
     assert!(message.contains("invalid `width`: must be greater than zero"), "{message}");
+
+    let dwell = DwellConfig::new(PidConfig::new(1.0, 1.0, 0.0), 1e-6, 0.5);
+    let text = toml::to_string(&dwell)
+        .unwrap()
+        .replace("bleed_time_constant_s = 0.5", "bleed_time_constant_s = 0.0");
+    let message = rejection::<DwellConfig<f64>>(&text);
+    assert!(
+        message.contains("invalid `bleed_time_constant`: must be greater than zero"),
+        "{message}"
+    );
 
     let message = rejection::<Limits<f64>>("min = 1.0\nmax = -1.0\n");
     assert!(message.contains("invalid `min`: has its minimum above its maximum"), "{message}");
