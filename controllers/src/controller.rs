@@ -9,6 +9,7 @@ use crate::{Measurement, Output, Real, Reference, signal::skipped};
 /// samples the law is the one owner of its period.
 ///
 /// Implemented by [`Pid`](crate::Pid), [`ReversedPid`](crate::ReversedPid),
+/// [`DwellReversedPid`](crate::DwellReversedPid),
 /// [`SlotineLi`](crate::SlotineLi), [`Compensated`](crate::Compensated) and
 /// [`AnyLaw`](crate::AnyLaw) (any of them, chosen at run time), and by the relay
 /// [`Autotuner`](crate::autotune::Autotuner) that tunes a PID in the loop; generic code (a

@@ -346,6 +346,7 @@ def autotune(
 Method = Literal[
     "pid",
     "reversed-integral",
+    "reversed-dwell",
     "slotine-li",
     "friction-feedforward",
     "disturbance-observer",
