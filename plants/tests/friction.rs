@@ -33,7 +33,11 @@ macro_rules! friction_tests {
 
             /// Piecewise-constant velocities (m/s) and their durations (s).
             fn velocity_steps(max: $t) -> impl Strategy<Value = Vec<($t, $t)>> {
-                proptest::collection::vec((-max..max, 1e-6..1e-3 as $t), 1..200)
+                // Drawn in f64 and rounded: proptest's own f32 range sampler can trip its
+                // internal assertion (`self.low - result < self.intervals.step`) on these ranges.
+                let max = f64::from(max);
+                let step = (-max..max, 1e-6..1e-3_f64).prop_map(|(v, dt)| (v as $t, dt as $t));
+                proptest::collection::vec(step, 1..200)
             }
 
             /// Drives a bristle model with `steps`; returns the work done on the contact
