@@ -2,9 +2,9 @@
 
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
-use stiction::simulation::Axis;
 use stiction::controllers::autotune::{AutotuneConfig, Autotuner, Failure, Phase};
 use stiction::plants::{ActuatorConfig, ConfigError};
+use stiction::simulation::Axis;
 use stiction::simulation::autotune::{linear_ultimate, run_autotune};
 
 use crate::convert::{from_py, to_py};

@@ -3,8 +3,8 @@
 
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
-use stiction::paper::MethodDesign;
 use stiction::design::PolePlacement;
+use stiction::paper::MethodDesign;
 use stiction::plants::ActuatorConfig;
 
 use crate::convert::{from_py, to_py};

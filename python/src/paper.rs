@@ -7,8 +7,8 @@ use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use serde_json::{Value, json};
 use stiction::paper::reported;
-use stiction::{CircleScenario, Method, MethodComparison};
 use stiction::paper::{Case, CircleRun, EstimateScenario};
+use stiction::{CircleScenario, Method, MethodComparison};
 
 use crate::convert::{json_to_py, to_py as to_py_value};
 use crate::errors::to_py;

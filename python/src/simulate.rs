@@ -9,8 +9,8 @@ use stiction::controllers::{Controller, ErrorKind, Period, SlotineLi};
 use stiction::plants::{
     ActuatorConfig, ConfigError, PositionSensorConfig, VelocityEstimatorConfig, VelocityFilter,
 };
-use stiction::trajectories::{Sample, Tabulated, Trajectory};
 use stiction::simulation::{AXIS_CSV_HEADER, Axis, AxisRecord, SensingConfig, simulate_axis};
+use stiction::trajectories::{Sample, Tabulated, Trajectory};
 
 use crate::compensation::{PyCompensated, PySlotineLi};
 use crate::controller::{Law, PyPid};
