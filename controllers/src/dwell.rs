@@ -122,8 +122,7 @@ impl<T: Real> DwellState<T> {
 
 /// The dwell-aware reversed-integral PID (see the [module docs](self)).
 ///
-/// Built for one sample period: it runs at the period it was built with, and the period a step is
-/// given is not read.
+/// Built for one sample period, which every step is one of.
 ///
 /// ```
 /// use stiction_controllers::*;
@@ -131,12 +130,12 @@ impl<T: Real> DwellState<T> {
 /// let h = Period::new(1e-3)?; // 1 kHz
 /// let mut law = DwellReversedPid::new(DwellConfig::new(pid, 1e-6, 0.02), h)?;
 /// let at_rest = Measurement::new(0.0, 0.0);
-/// law.step(&Reference::new(0.0, 1e-3, 0.0), &Measurement::new(-1e-4, 0.0), h); // moving
+/// law.step(&Reference::new(0.0, 1e-3, 0.0), &Measurement::new(-1e-4, 0.0)); // moving
 /// let learnt = law.integral();
 /// assert!(learnt > 0.0);
-/// law.step(&Reference::setpoint(0.0), &at_rest, h); // the stop: the integral bleeds
+/// law.step(&Reference::setpoint(0.0), &at_rest); // the stop: the integral bleeds
 /// assert!(law.integral() < learnt);
-/// law.step(&Reference::new(0.0, -1e-3, 0.0), &at_rest, h); // the next move, backwards
+/// law.step(&Reference::new(0.0, -1e-3, 0.0), &at_rest); // the next move, backwards
 /// assert_eq!(law.integral(), -learnt);
 /// # Ok::<(), ConfigError>(())
 /// ```
