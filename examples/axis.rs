@@ -200,10 +200,7 @@ fn settings(
 ) -> Result<Setup, Box<dyn std::error::Error>> {
     let config = &args.config;
     let set = |option| config.applies(given, option);
-    if set("--friction") || set("--coulomb") {
-        let friction = args.friction.build(args.coulomb).map_err(stiction::Error::from);
-        setup.friction = friction.map_err(common::explain)?;
-    }
+    config.apply_friction(given, (args.friction, args.coulomb), &mut setup)?;
     if set("--path") {
         setup.path.shape = args.path.into();
     }
@@ -217,14 +214,7 @@ fn settings(
         setup.path.duration = common::checked("--duration", args.duration, validate::positive)?;
     }
     args.sensor.apply(config, given, &mut setup);
-    if set("--bandwidth-hz") {
-        setup.controller.bandwidth =
-            common::checked("--bandwidth-hz", args.bandwidth_hz, validate::positive)?;
-    }
-    if set("--velocity-filter") {
-        setup.velocity_estimate.time_constant =
-            common::checked("--velocity-filter", args.velocity_filter, validate::positive)?;
-    }
+    config.apply_design(given, (args.bandwidth_hz, args.velocity_filter), &mut setup)?;
     Ok(setup)
 }
 

@@ -198,10 +198,7 @@ fn settings(
     mut setup: Setup,
 ) -> Result<Setup, Box<dyn std::error::Error>> {
     let config = &args.config;
-    if config.applies(given, "--friction") || config.applies(given, "--coulomb") {
-        let friction = args.friction.build(args.coulomb).map_err(stiction::Error::from);
-        setup.friction = friction.map_err(common::explain)?;
-    }
+    config.apply_friction(given, (args.friction, args.coulomb), &mut setup)?;
     args.sensor.apply(config, given, &mut setup);
     Ok(setup)
 }

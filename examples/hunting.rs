@@ -183,11 +183,7 @@ fn settings(
     mut setup: Setup,
 ) -> Result<Setup, Box<dyn std::error::Error>> {
     let config = &args.config;
-    let set = |option| config.applies(given, option);
-    if set("--friction") || set("--coulomb") {
-        let friction = args.friction.build(args.coulomb).map_err(stiction::Error::from);
-        setup.friction = friction.map_err(common::explain)?;
-    }
+    config.apply_friction(given, (args.friction, args.coulomb), &mut setup)?;
     if let Some(ratio) = args.stiction_ratio {
         let ratio = common::checked("--stiction-ratio", ratio, validate::finite)?;
         let bad = |message: String| common::OptionError { option: "--stiction-ratio", message };
@@ -200,14 +196,7 @@ fn settings(
         setup.friction = axis.friction;
     }
     args.sensor.apply(config, given, &mut setup);
-    if set("--bandwidth-hz") {
-        setup.controller.bandwidth =
-            common::checked("--bandwidth-hz", args.bandwidth_hz, validate::positive)?;
-    }
-    if set("--velocity-filter") {
-        setup.velocity_estimate.time_constant =
-            common::checked("--velocity-filter", args.velocity_filter, validate::positive)?;
-    }
+    config.apply_design(given, (args.bandwidth_hz, args.velocity_filter), &mut setup)?;
     Ok(setup)
 }
 

@@ -111,6 +111,44 @@ impl ConfigArgs {
     pub fn applies(&self, given: &[String], option: &str) -> bool {
         self.config.is_none() || gave(given, option)
     }
+
+    /// `--friction` (the model `friction`) at `--coulomb` (N) in `setup`, when either applies.
+    ///
+    /// # Errors
+    /// A level the model refuses, naming the option.
+    pub fn apply_friction(
+        &self,
+        given: &[String],
+        (friction, coulomb): (FrictionKind, f64),
+        setup: &mut Setup,
+    ) -> Result<(), Box<dyn std::error::Error>> {
+        if self.applies(given, "--friction") || self.applies(given, "--coulomb") {
+            setup.friction = friction.build(coulomb).map_err(explain)?;
+        }
+        Ok(())
+    }
+
+    /// `--bandwidth-hz` (Hz) and `--velocity-filter` (s) in `setup`'s controller design, where
+    /// they apply.
+    ///
+    /// # Errors
+    /// A value that is not positive, naming its option.
+    pub fn apply_design(
+        &self,
+        given: &[String],
+        (bandwidth_hz, velocity_filter): (f64, f64),
+        setup: &mut Setup,
+    ) -> Result<(), OptionError> {
+        if self.applies(given, "--bandwidth-hz") {
+            setup.controller.bandwidth =
+                checked("--bandwidth-hz", bandwidth_hz, validate::positive)?;
+        }
+        if self.applies(given, "--velocity-filter") {
+            setup.velocity_estimate.time_constant =
+                checked("--velocity-filter", velocity_filter, validate::positive)?;
+        }
+        Ok(())
+    }
 }
 
 /// Parses the command line. `--help` and `--version` print and exit as usual; a usage error
