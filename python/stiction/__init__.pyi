@@ -372,7 +372,7 @@ def estimate(coulomb_n: float = 0.4) -> dict[str, Any]:
     (s, N)), `worst_relative_error` after the 1 s ramp-in."""
 
 def comparison_cases() -> list[dict[str, str]]:
-    """The method comparison's 224 cases: dicts of `path`, `friction`, `condition`, `method`."""
+    """The method comparison's 256 cases: dicts of `path`, `friction`, `condition`, `method`."""
 
 def comparison_case(path: str, friction: str, condition: str, method: str) -> dict[str, Any]:
     """One comparison case on the 3-PRPS: `case`, `error` (`max`, `rms`, m: radial on the
