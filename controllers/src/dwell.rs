@@ -1,35 +1,4 @@
-//! The dwell-aware reversed integral: the paper's reversed integrator (Eqs. 13-14) told by the
-//! reference when the axis is meant to stand still.
-//!
-//! The paper's [`ReversedPid`](crate::ReversedPid) keeps integrating through a dwell. With
-//! stiction (`F_s > F_c`) the integral then hunts at the standstill as a PID's does, and when the
-//! next move starts, the latch negates whatever the hunting left, which may have the wrong sign
-//! for the new direction. [`DwellReversedPid`] separates the two phases by the command velocity:
-//!
-//! - **while the reference moves** (`|x_d'| > band`) it is the reversed integral: `I` integrates
-//!   `K_I e h` and changes sign when the command velocity reverses;
-//! - **at the stop** (the first sample with `|x_d'| <= band`) it keeps the friction it learnt,
-//!   `δ̂ = d (I - L)` (`d = ±1` the direction of the move that ended, `L` the load below), and
-//!   from then on bleeds that part of the integral towards zero, `I - L ← (I - L) exp(-h / τ)`;
-//!   inside the in-position band it integrates nothing, beyond it (an axis pushed away, or a
-//!   standing load such as gravity) as a PID does, into the load `L`, which is kept through the
-//!   moves and neither bled nor reversed;
-//! - **at the dwell's end** (the first sample moving again) the integral restarts from the learnt
-//!   friction in the new move's direction, `I = L + d' δ̂`, whatever the dwell left.
-//!
-//! Why these and not the other candidates, measured on the method comparison's point-to-point
-//! path (the table is in the workspace README's Hunting section): holding the integral at the stop leaves the axis
-//! pressed against friction at the sliding level, which sensor noise breaks loose; bleeding it
-//! releases that force without moving the axis. A breakaway pulse at a move's start makes the
-//! move lead its reference. Integrating at a dwell, even beyond a band, hunts again with
-//! stiction and keeps the force the axis stuck with as a load, so the in-position band is off
-//! (infinite) unless the axis has a standing load.
-//!
-//! Bleeding the integral cannot break the axis loose: sticking means `|K_P e + I| <= F_s / K_t`
-//! at the stop, and `K_P e + λ I` for `0 <= λ <= 1` lies between `K_P e + I` and `K_P e`, which is
-//! inside that band as well when the axis stopped close to the reference. With no integration
-//! inside the in-position band the standstill loop is a PD with friction, which has no limit
-//! cycle, so the axis cannot hunt at a dwell.
+//! The dwell-aware reversed integral ([`DwellReversedPid`]).
 
 use crate::{
     AntiWindup, ConfigError, Law, Limits, Measurement, Output, Period, Pid, PidConfig, Real,
@@ -120,7 +89,38 @@ impl<T: Real> DwellState<T> {
     }
 }
 
-/// The dwell-aware reversed-integral PID (see the [module docs](self)).
+/// The dwell-aware reversed-integral PID: the paper's reversed integrator (Eqs. 13-14) told by
+/// the reference when the axis is meant to stand still.
+///
+/// The paper's [`ReversedPid`](crate::ReversedPid) keeps integrating through a dwell. With
+/// stiction (`F_s > F_c`) the integral then hunts at the standstill as a PID's does, and when the
+/// next move starts, the latch negates whatever the hunting left, which may have the wrong sign
+/// for the new direction. [`DwellReversedPid`] separates the two phases by the command velocity:
+///
+/// - **while the reference moves** (`|x_d'| > band`) it is the reversed integral: `I` integrates
+///   `K_I e h` and changes sign when the command velocity reverses;
+/// - **at the stop** (the first sample with `|x_d'| <= band`) it keeps the friction it learnt,
+///   `δ̂ = d (I - L)` (`d = ±1` the direction of the move that ended, `L` the load below), and
+///   from then on bleeds that part of the integral towards zero, `I - L ← (I - L) exp(-h / τ)`;
+///   inside the in-position band it integrates nothing, beyond it (an axis pushed away, or a
+///   standing load such as gravity) as a PID does, into the load `L`, which is kept through the
+///   moves and neither bled nor reversed;
+/// - **at the dwell's end** (the first sample moving again) the integral restarts from the learnt
+///   friction in the new move's direction, `I = L + d' δ̂`, whatever the dwell left.
+///
+/// Why these and not the other candidates, measured on the method comparison's point-to-point
+/// path (the table is in the workspace README's Hunting section): holding the integral at the
+/// stop leaves the axis pressed against friction at the sliding level, which sensor noise breaks loose; bleeding it
+/// releases that force without moving the axis. A breakaway pulse at a move's start makes the
+/// move lead its reference. Integrating at a dwell, even beyond a band, hunts again with
+/// stiction and keeps the force the axis stuck with as a load, so the in-position band is off
+/// (infinite) unless the axis has a standing load.
+///
+/// Bleeding the integral cannot break the axis loose: sticking means `|K_P e + I| <= F_s / K_t`
+/// at the stop, and `K_P e + λ I` for `0 <= λ <= 1` lies between `K_P e + I` and `K_P e`, which is
+/// inside that band as well when the axis stopped close to the reference. With no integration
+/// inside the in-position band the standstill loop is a PD with friction, which has no limit
+/// cycle, so the axis cannot hunt at a dwell.
 ///
 /// Built for one sample period, which every step is one of.
 ///
