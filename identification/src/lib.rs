@@ -136,6 +136,7 @@ pub use report::{
     Direction, Directions, Estimate, LinearFit, Report, SampleCounts, Warning, WarningKind,
     parameter_name,
 };
+pub use stiction_core::{ConfigError, ErrorKind, Real};
 
 use linear::Point;
 use log::Samples;
