@@ -103,7 +103,8 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
     let file = args.config.setup()?;
     let changes = common::Changes::new(&given, &args.config, &file).naming(&TUNER_OPTIONS);
     let explain = |e: stiction::Error| changes.explain(e);
-    let setup = settings(&args, &given, file)?;
+    let mut setup = file;
+    args.config.apply_axis(&given, (args.friction, args.coulomb), &args.sensor, &mut setup)?;
     if args.config.print(&setup)? {
         return Ok(());
     }
@@ -150,18 +151,6 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
         common::write_paths(&mut out, &[file])?;
     }
     Ok(())
-}
-
-/// The setup: the paper's or the file's, with the options that apply.
-fn settings(
-    args: &Args,
-    given: &[String],
-    mut setup: Setup,
-) -> Result<Setup, Box<dyn std::error::Error>> {
-    let config = &args.config;
-    config.apply_friction(given, (args.friction, args.coulomb), &mut setup)?;
-    args.sensor.apply(config, given, &mut setup);
-    Ok(setup)
 }
 
 /// The tuner for `setup`'s axis. The PID it designs takes its derivative from the setup's

@@ -200,7 +200,7 @@ fn settings(
 ) -> Result<Setup, Box<dyn std::error::Error>> {
     let config = &args.config;
     let set = |option| config.applies(given, option);
-    config.apply_friction(given, (args.friction, args.coulomb), &mut setup)?;
+    config.apply_axis(given, (args.friction, args.coulomb), &args.sensor, &mut setup)?;
     if set("--path") {
         setup.path.shape = args.path.into();
     }
@@ -213,7 +213,6 @@ fn settings(
     if set("--duration") {
         setup.path.duration = common::checked("--duration", args.duration, validate::positive)?;
     }
-    args.sensor.apply(config, given, &mut setup);
     config.apply_design(given, (args.bandwidth_hz, args.velocity_filter), &mut setup)?;
     Ok(setup)
 }

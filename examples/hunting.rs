@@ -183,7 +183,7 @@ fn settings(
     mut setup: Setup,
 ) -> Result<Setup, Box<dyn std::error::Error>> {
     let config = &args.config;
-    config.apply_friction(given, (args.friction, args.coulomb), &mut setup)?;
+    config.apply_axis(given, (args.friction, args.coulomb), &args.sensor, &mut setup)?;
     if let Some(ratio) = args.stiction_ratio {
         let ratio = common::checked("--stiction-ratio", ratio, validate::finite)?;
         let bad = |message: String| common::OptionError { option: "--stiction-ratio", message };
@@ -195,7 +195,6 @@ fn settings(
         })?;
         setup.friction = axis.friction;
     }
-    args.sensor.apply(config, given, &mut setup);
     config.apply_design(given, (args.bandwidth_hz, args.velocity_filter), &mut setup)?;
     Ok(setup)
 }

@@ -112,19 +112,22 @@ impl ConfigArgs {
         self.config.is_none() || gave(given, option)
     }
 
-    /// `--friction` (the model `friction`) at `--coulomb` (N) in `setup`, when either applies.
+    /// The axis options in `setup`, where they apply: `--friction` (the model `friction`) at
+    /// `--coulomb` (N), and the sensor's options.
     ///
     /// # Errors
     /// A level the model refuses, naming the option.
-    pub fn apply_friction(
+    pub fn apply_axis(
         &self,
         given: &[String],
         (friction, coulomb): (FrictionKind, f64),
+        sensor: &SensorArgs,
         setup: &mut Setup,
     ) -> Result<(), Box<dyn std::error::Error>> {
         if self.applies(given, "--friction") || self.applies(given, "--coulomb") {
             setup.friction = friction.build(coulomb).map_err(explain)?;
         }
+        sensor.apply(self, given, setup);
         Ok(())
     }
 

@@ -39,8 +39,8 @@ const EXPECTED: &str = "\
 Logs refused (too little fast sliding, or a recording error): 1.";
 
 /// The full suite is the table in the README (the block marked with the example's command).
+/// About a minute of the test run on two cores: the README's numbers are worth it.
 #[test]
-#[ignore = "the full suite of 200 logs takes minutes"]
 fn the_readme_table_is_the_full_suite() {
     let readme = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/README.md"))
         .expect("the README");
