@@ -150,7 +150,10 @@ fn bounds(panel: &Panel) -> Result<(Range, Range), PlotError> {
         (x0, x1) = (x0 - 1.0, x1 + 1.0);
     }
     let pad = if y1 > y0 { 0.08 * (y1 - y0) } else { 1.0 };
-    let (y0, y1) = (y0 - pad, y1 + pad);
+    // Headroom for the legend: a band above the curves, so that an upper corner is free for it
+    // (see `emptiest_corner`) however the curves fill the plot.
+    let legend = if panel.series.iter().any(|s| !s.label.is_empty()) { 3.0 * pad } else { 0.0 };
+    let (y0, y1) = (y0 - pad, y1 + pad + legend);
     let usable = |low: f64, high: f64| low.is_finite() && high.is_finite() && low < high;
     if usable(x0, x1) && usable(y0, y1) {
         Ok(((x0, x1), (y0, y1)))
@@ -213,11 +216,35 @@ fn draw_panel<B: DrawingBackend>(
     }
     chart
         .configure_series_labels()
+        .position(emptiest_corner(panel, (x0, x1), (y0, y1)))
         .background_style(WHITE.mix(0.85))
         .border_style(BLACK)
         .label_font(("sans-serif", 14))
         .draw()
         .map_err(plot_error)
+}
+
+/// The corner of the plot whose box (a third of the width, a quarter of the height) the fewest
+/// points of `panel` fall in: where the legend hides the least of the curves.
+fn emptiest_corner(
+    panel: &Panel,
+    (x0, x1): (f64, f64),
+    (y0, y1): (f64, f64),
+) -> SeriesLabelPosition {
+    let (w, h) = ((x1 - x0) / 3.0, (y1 - y0) / 4.0);
+    let corners = [
+        (SeriesLabelPosition::UpperRight, x1 - w..=x1, y1 - h..=y1),
+        (SeriesLabelPosition::UpperLeft, x0..=x0 + w, y1 - h..=y1),
+        (SeriesLabelPosition::LowerRight, x1 - w..=x1, y0..=y0 + h),
+        (SeriesLabelPosition::LowerLeft, x0..=x0 + w, y0..=y0 + h),
+    ];
+    let points = || panel.series.iter().flat_map(|s| s.points.iter());
+    let inside =
+        |(_, xs, ys): &(_, std::ops::RangeInclusive<f64>, std::ops::RangeInclusive<f64>)| {
+            points().filter(|(x, y)| xs.contains(x) && ys.contains(y)).count()
+        };
+    // `min_by_key` keeps the first of equal counts: the upper right, plotters' usual place.
+    corners.into_iter().min_by_key(inside).map_or(SeriesLabelPosition::UpperRight, |c| c.0)
 }
 
 #[cfg(test)]
@@ -231,6 +258,18 @@ mod tests {
             y_label: "y".into(),
             series: vec![Series::line("s", points, colours::PID)],
         }
+    }
+
+    #[test]
+    fn the_legend_goes_to_the_corner_the_curves_leave_free() {
+        // A rising line fills the lower left and the upper right.
+        let rising = panel((0..=100).map(|i| (f64::from(i), f64::from(i))).collect());
+        let corner = emptiest_corner(&rising, (0.0, 100.0), (0.0, 100.0));
+        assert!(matches!(corner, SeriesLabelPosition::UpperLeft), "{corner:?}");
+        // A falling one fills the upper left and the lower right.
+        let falling = panel((0..=100).map(|i| (f64::from(i), f64::from(100 - i))).collect());
+        let corner = emptiest_corner(&falling, (0.0, 100.0), (0.0, 100.0));
+        assert!(matches!(corner, SeriesLabelPosition::UpperRight), "{corner:?}");
     }
 
     #[test]
@@ -260,12 +299,21 @@ mod tests {
 
     #[test]
     fn ordinary_ranges_are_padded() {
-        let ((x0, x1), (y0, y1)) = bounds(&panel(vec![(0.0, 1.0), (2.0, 3.0)])).unwrap();
+        // Lines without a legend entry: no headroom for one.
+        let unlabelled = |points| {
+            let mut panel = panel(points);
+            panel.series[0].label.clear();
+            panel
+        };
+        let ((x0, x1), (y0, y1)) = bounds(&unlabelled(vec![(0.0, 1.0), (2.0, 3.0)])).unwrap();
         // 8 % of the y extent either side; x unpadded. Exact in binary up to rounding of 0.16.
         assert_eq!((x0, x1), (0.0, 2.0));
         approx::assert_relative_eq!(y0, 0.84, max_relative = 1e-15);
         approx::assert_relative_eq!(y1, 3.16, max_relative = 1e-15);
         // A single point gets a unit range around it.
-        assert_eq!(bounds(&panel(vec![(5.0, 2.0)])).unwrap(), ((4.0, 6.0), (1.0, 3.0)));
+        assert_eq!(bounds(&unlabelled(vec![(5.0, 2.0)])).unwrap(), ((4.0, 6.0), (1.0, 3.0)));
+        // With a legend, three paddings more above the curves (0.48): room for it.
+        let (_, (_, y1)) = bounds(&panel(vec![(0.0, 1.0), (2.0, 3.0)])).unwrap();
+        approx::assert_relative_eq!(y1, 3.64, max_relative = 1e-15);
     }
 }
