@@ -3,6 +3,7 @@
 
 use std::fmt::Write;
 
+use rayon::prelude::*;
 use stiction_controllers::{Gains, Pid};
 use stiction_plants::{Friction, StribeckConfig};
 
@@ -55,8 +56,9 @@ impl Grid {
         integral_scales: &[f64],
         ratios: &[f64],
     ) -> Result<Self, HuntingError> {
-        let mut points =
-            Vec::with_capacity(bandwidths.len() * integral_scales.len() * ratios.len());
+        // The axes and designs first (cheap, and where a bad input is found), then the points'
+        // runs in parallel, each independent of the others and collected in order.
+        let mut jobs = Vec::with_capacity(bandwidths.len() * integral_scales.len() * ratios.len());
         for &ratio in ratios {
             let axis = with_ratio(axis, ratio)?;
             let plant = StandstillPlant::new(&axis)?;
@@ -65,28 +67,36 @@ impl Grid {
                 for &integral_scale in integral_scales {
                     let mut config = design.pid_config(axis.actuator.current_limit);
                     config.gains.ki *= integral_scale;
-                    let starts = default_offsets(&plant, config.gains.kp);
-                    let period = axis.actuator.period;
-                    let outcomes = starts
-                        .iter()
-                        .map(|&start| {
-                            let pid = Pid::new(config, period)?;
-                            analyse_sampled(&plant, pid, sensing, period, 0.0, start, RUN_TICKS)
-                        })
-                        .collect::<Result<Vec<_>, HuntingError>>()?;
-                    let outcome = verdict(&outcomes);
-                    points.push(GridPoint {
-                        bandwidth,
-                        integral_scale,
-                        ratio,
-                        gains: config.gains,
-                        axis,
-                        starts,
-                        outcome,
-                    });
+                    // Built once here so that a refused configuration is an error, not a panic.
+                    Pid::new(config, axis.actuator.period)?;
+                    jobs.push((ratio, bandwidth, integral_scale, axis, plant, config));
                 }
             }
         }
+        let points = jobs
+            .into_par_iter()
+            .map(|(ratio, bandwidth, integral_scale, axis, plant, config)| {
+                let starts = default_offsets(&plant, config.gains.kp);
+                let period = axis.actuator.period;
+                let outcomes = starts
+                    .iter()
+                    .map(|&start| {
+                        let pid = Pid::new(config, period)?;
+                        analyse_sampled(&plant, pid, sensing, period, 0.0, start, RUN_TICKS)
+                    })
+                    .collect::<Result<Vec<_>, HuntingError>>()?;
+                let outcome = verdict(&outcomes);
+                Ok(GridPoint {
+                    bandwidth,
+                    integral_scale,
+                    ratio,
+                    gains: config.gains,
+                    axis,
+                    starts,
+                    outcome,
+                })
+            })
+            .collect::<Result<Vec<_>, HuntingError>>()?;
         Ok(Self { points })
     }
 

@@ -35,15 +35,18 @@ pub(crate) const MAX_STEPS: usize = 200_000;
 /// Bisections locating an event: 60 halve any step below the rounding of its time.
 const BISECTIONS: usize = 60;
 
-/// One Dormand-Prince step of `dt` from `y`; the fifth-order result and the error estimate.
+/// One Dormand-Prince step of `dt` from `y`, whose slope `f(y)` is `slope`; the fifth-order
+/// result, the error estimate and the slope there (the last stage: the pair is first same as
+/// last, its last stage is evaluated at the result itself, bit for bit, so the next step reuses
+/// it instead of evaluating `f` again).
 fn step<const N: usize>(
     f: &impl Fn(&[f64; N]) -> [f64; N],
-    y: &[f64; N],
+    (y, slope): (&[f64; N], &[f64; N]),
     dt: f64,
     floor: &[f64; N],
-) -> ([f64; N], f64) {
+) -> ([f64; N], f64, [f64; N]) {
     let mut k = [[0.0; N]; 7];
-    k[0] = f(y);
+    k[0] = *slope;
     for s in 1..7 {
         let mut stage = *y;
         for (j, kj) in k.iter().enumerate().take(s) {
@@ -66,7 +69,7 @@ fn step<const N: usize>(
         let scale = y[i].abs().max(next[i].abs()).max(floor[i]);
         error = error.max(e.abs() / scale);
     }
-    (next, error)
+    (next, error, k[6])
 }
 
 /// How a phase ended.
@@ -94,10 +97,11 @@ pub(crate) fn integrate<const N: usize>(
     mut visit: impl FnMut(f64, &[f64; N]),
 ) -> Option<End<N>> {
     let (mut t, mut y, mut dt) = (0.0, y, scale.min(duration));
+    let mut slope = f(&y);
     for _ in 0..MAX_STEPS {
         let last = t + dt >= duration;
         let dt_now = if last { duration - t } else { dt };
-        let (next, error) = step(&f, &y, dt_now, &floor);
+        let (next, error, next_slope) = step(&f, (&y, &slope), dt_now, &floor);
         // The usual controller: grow or shrink by (tol / err)^(1/5) with a safety factor.
         let factor = (0.9 * (TOLERANCE / error.max(1e-300)).powf(0.2)).clamp(0.2, 5.0);
         if error > TOLERANCE && dt_now > 1e-15 * scale {
@@ -105,10 +109,10 @@ pub(crate) fn integrate<const N: usize>(
             continue;
         }
         if event(&next) <= 0.0 {
-            return Some(locate(&f, &event, (y, &floor), t, dt_now));
+            return Some(locate(&f, &event, (y, slope, &floor), t, dt_now));
         }
         t += dt_now;
-        y = next;
+        (y, slope) = (next, next_slope);
         visit(t, &y);
         if last {
             return Some(End::Elapsed { state: y });
@@ -123,7 +127,7 @@ pub(crate) fn integrate<const N: usize>(
 fn locate<const N: usize>(
     f: &impl Fn(&[f64; N]) -> [f64; N],
     event: &impl Fn(&[f64; N]) -> f64,
-    (y, floor): ([f64; N], &[f64; N]),
+    (y, slope, floor): ([f64; N], [f64; N], &[f64; N]),
     t: f64,
     dt: f64,
 ) -> End<N> {
@@ -133,7 +137,7 @@ fn locate<const N: usize>(
         if mid <= low || mid >= high {
             break;
         }
-        let (y_mid, _) = step(f, &y, mid, floor);
+        let (y_mid, _, _) = step(f, (&y, &slope), mid, floor);
         if event(&y_mid) > 0.0 {
             (low, state) = (mid, y_mid);
         } else {
