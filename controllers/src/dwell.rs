@@ -189,6 +189,12 @@ impl<T: Real> DwellReversedPid<T> {
         &self.config
     }
 
+    /// The period the law is built for.
+    #[must_use]
+    pub fn period(&self) -> Period<T> {
+        self.period
+    }
+
     /// The integral term, in command units.
     #[must_use]
     pub fn integral(&self) -> T {

@@ -228,12 +228,19 @@ impl MethodDesign {
     /// # Errors
     /// An invalid PID configuration, band, bleed time constant or in-position band.
     pub fn reversed_dwell(&self, period: Period<f64>) -> Result<DwellReversedPid<f64>, Error> {
-        let config = DwellConfig {
+        Ok(DwellReversedPid::new(self.dwell_config(), period)?)
+    }
+
+    /// The configuration of [`reversed_dwell`](Self::reversed_dwell)'s law: the PID, the
+    /// reversal hysteresis as the standstill band, the dwell's bleed, the in-position band and
+    /// the initial friction.
+    #[must_use]
+    pub fn dwell_config(&self) -> DwellConfig<f64> {
+        DwellConfig {
             in_position_band: self.in_position_band,
             initial_friction: self.initial_friction,
             ..DwellConfig::new(self.pid, self.reversal_hysteresis, self.dwell_bleed_time_constant)
-        };
-        Ok(DwellReversedPid::new(config, period)?)
+        }
     }
 
     /// [`Method::ManipulatorSlotineLi`] for `body` with every joint's force constant
