@@ -203,6 +203,11 @@ pub struct PyCompensated {
 }
 
 impl PyCompensated {
+    /// The gains of its feedback PID.
+    pub fn gains(&self, py: Python<'_>) -> stiction::controllers::Gains<f64> {
+        self.controller.bind(py).borrow().gains()
+    }
+
     /// The same law built afresh for `period`: its controller's and its compensator's.
     pub fn law_for(&self, py: Python<'_>, period: Period<f64>) -> PyResult<CompensatedLaw> {
         let feedback = self.controller.bind(py).borrow().law_for(period)?;

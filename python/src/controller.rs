@@ -129,6 +129,11 @@ pub struct PyPid {
 }
 
 impl PyPid {
+    /// The PID's gains (A/m, A/(m s), A s/m).
+    pub fn gains(&self) -> stiction::controllers::Gains<f64> {
+        self.law.config().gains
+    }
+
     /// The same controller built afresh for `period`.
     pub fn law_for(&self, period: Period<f64>) -> PyResult<Law> {
         let config = *self.law.config();

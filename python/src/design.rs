@@ -41,7 +41,7 @@ pub fn design<'py>(
 /// `bandwidth_rad_s` (rad/s) within `current_limit_a` (A), nominally with the friction model
 /// `friction`: a dict of the configurations every method is built from, each for its class:
 /// `pid` (`Pid`, and `ReversedPid` with `velocity="command"` and `hysteresis_m_s` =
-/// `reversal_hysteresis_m_s`), `slotine_li` (`SlotineLi`), `feedforward`
+/// `reversal_hysteresis_m_s`), `dwell` (`DwellReversedPid`), `slotine_li` (`SlotineLi`), `feedforward`
 /// (`FrictionFeedforward`), `observer` (`DisturbanceObserver`), `lugre` (`LuGreObserver`) and
 /// `dither` (`Dither`); a compensator is added to `Pid(pid)` with `Compensated`, within the
 /// PID's output limits.
@@ -60,6 +60,7 @@ pub fn method_design<'py>(
     let dict = PyDict::new(py);
     dict.set_item("pid", to_py(py, &design.pid)?)?;
     dict.set_item("reversal_hysteresis_m_s", design.reversal_hysteresis)?;
+    dict.set_item("dwell", to_py(py, &design.dwell_config())?)?;
     dict.set_item("slotine_li", to_py(py, &design.slotine_li)?)?;
     dict.set_item("feedforward", to_py(py, &design.feedforward)?)?;
     dict.set_item("observer", to_py(py, &design.observer)?)?;

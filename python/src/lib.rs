@@ -6,9 +6,11 @@ mod compensation;
 mod controller;
 mod convert;
 mod design;
+mod dwell;
 mod errors;
 mod frequency_response;
 mod friction;
+mod hunting;
 mod identification;
 mod kinematics;
 mod paper;
@@ -32,6 +34,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<friction::PyLuGre>()?;
     m.add_class::<controller::PyPid>()?;
     m.add_class::<controller::PyReversedPid>()?;
+    m.add_class::<dwell::PyDwellReversedPid>()?;
     m.add_class::<compensation::PySlotineLi>()?;
     m.add_class::<compensation::PyFrictionFeedforward>()?;
     m.add_class::<compensation::PyDisturbanceObserver>()?;
@@ -42,6 +45,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(simulate::simulate, m)?)?;
     m.add_function(wrap_pyfunction!(frequency_response::frequency_response, m)?)?;
     m.add_function(wrap_pyfunction!(autotune::autotune, m)?)?;
+    m.add_function(wrap_pyfunction!(hunting::hunting, m)?)?;
     m.add_function(wrap_pyfunction!(design::design, m)?)?;
     m.add_function(wrap_pyfunction!(design::method_design, m)?)?;
     m.add_function(wrap_pyfunction!(paper::circle, m)?)?;

@@ -15,6 +15,7 @@ use stiction::trajectories::{Sample, Tabulated, Trajectory};
 use crate::compensation::{PyCompensated, PySlotineLi};
 use crate::controller::{Law, PyPid};
 use crate::convert::from_py;
+use crate::dwell::PyDwellReversedPid;
 use crate::errors::{from_config, to_py};
 use crate::friction;
 
@@ -50,7 +51,8 @@ pub(crate) trait LawVisitor {
     fn visit<C: Controller<f64> + Clone + Send>(self, law: C) -> PyResult<Self::Output>;
 }
 
-/// `visitor` on the law of `controller` (a `Pid`, `ReversedPid`, `SlotineLi` or `Compensated`),
+/// `visitor` on the law of `controller` (a `Pid`, `ReversedPid`, `DwellReversedPid`, `SlotineLi`
+/// or `Compensated`),
 /// built for the loop's `period`.
 pub(crate) fn with_law<V: LawVisitor>(
     controller: &Bound<'_, PyAny>,
@@ -67,8 +69,12 @@ pub(crate) fn with_law<V: LawVisitor>(
         visitor.visit(SlotineLi::new(config, period).map_err(from_config)?)
     } else if let Ok(law) = controller.cast::<PyCompensated>() {
         visitor.visit(law.borrow().law_for(controller.py(), period)?)
+    } else if let Ok(law) = controller.cast::<PyDwellReversedPid>() {
+        visitor.visit(law.borrow().law_for(period)?)
     } else {
-        Err(PyTypeError::new_err("controller must be a Pid, ReversedPid, SlotineLi or Compensated"))
+        Err(PyTypeError::new_err(
+            "controller must be a Pid, ReversedPid, DwellReversedPid, SlotineLi or Compensated",
+        ))
     }
 }
 

@@ -2,11 +2,13 @@
 
 Friction models with exact stick-slip (`Coulomb`, `Stribeck`, `Karnopp`, `Dahl`, `LuGre`, the
 generalized Maxwell-slip `Gms`, each with the crates' preset `paper(coulomb_n)`), the paper's axis
-(`paper_actuator`), the PID and the reversed-integral PID (`Pid`, `ReversedPid`), the Slotine-Li
+(`paper_actuator`), the PID and the reversed-integral PID (`Pid`, `ReversedPid`) and its dwell-aware variant
+(`DwellReversedPid`), the Slotine-Li
 adaptive law (`SlotineLi`), the friction compensators (`FrictionFeedforward`, `DisturbanceObserver`,
 `LuGreObserver`, `Dither`) added to a PID by `Compensated`, gain design (`design`, `method_design`),
 a single-axis closed loop run in Rust (`simulate`) and its frequency response as numpy arrays
-(`frequency_response`), a relay autotuner that knows friction (`autotune`), parameter sweeps on
+(`frequency_response`), a relay autotuner that knows friction (`autotune`), the hunting analysis of an axis holding a
+setpoint (`hunting`), parameter sweeps on
 any executor (`stiction.sweep`), the paper's circle (`circle`, `compare`), its Fig. 2
 (`estimate`), the method comparison (`comparison_cases`, `comparison_case`), the kinematics of
 the 3-PRPS (`ThreePrps`) and of a Stewart-Gough platform (`StewartGough`), reference generators
@@ -33,6 +35,7 @@ from ._native import (
     Dahl,
     DisturbanceObserver,
     Dither,
+    DwellReversedPid,
     FrictionFeedforward,
     Gms,
     Karnopp,
@@ -59,6 +62,7 @@ from ._native import (
     design,
     estimate,
     frequency_response,
+    hunting,
     identification_experiment,
     identify,
     method_design,
@@ -81,7 +85,7 @@ Friction = Coulomb | Stribeck | Karnopp | Dahl | LuGre | Gms
 Compensator = FrictionFeedforward | DisturbanceObserver | LuGreObserver | Dither
 """Any of the compensators `Compensated` adds to a PID."""
 
-Controller = Pid | ReversedPid | SlotineLi | Compensated
+Controller = Pid | ReversedPid | DwellReversedPid | SlotineLi | Compensated
 """Any of the controllers `simulate` runs."""
 
 Method = Literal[
@@ -104,6 +108,7 @@ __all__ = [
     "Dahl",
     "DisturbanceObserver",
     "Dither",
+    "DwellReversedPid",
     "FrictionFeedforward",
     "Gms",
     "Karnopp",
@@ -130,6 +135,7 @@ __all__ = [
     "design",
     "estimate",
     "frequency_response",
+    "hunting",
     "identification_experiment",
     "identify",
     "method_design",

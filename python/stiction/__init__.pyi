@@ -16,6 +16,7 @@ __all__ = [
     "Dahl",
     "DisturbanceObserver",
     "Dither",
+    "DwellReversedPid",
     "FrictionFeedforward",
     "Gms",
     "Karnopp",
@@ -42,6 +43,7 @@ __all__ = [
     "design",
     "estimate",
     "frequency_response",
+    "hunting",
     "identification_experiment",
     "identify",
     "method_design",
@@ -190,6 +192,43 @@ class ReversedPid(Pid):
         """`config`, `velocity`, `hysteresis_m_s`: `ReversedPid(**d)` rebuilds it."""
 
 @final
+class DwellReversedPid:
+    """The dwell-aware reversed integral: the paper's reversed integral while the reference
+    moves; while it stands still (its velocity within `standstill_band_m_s`) the integral bleeds
+    with `bleed_time_constant_s` and integrates only the error beyond `in_position_band_m`, and
+    the next move restarts it from the learnt friction in its direction. From its configuration
+    (`pid`, `standstill_band_m_s`, optional `bleed_time_constant_s`, `in_position_band_m`,
+    `initial_friction_a`; see `method_design(...)["dwell"]`), built for the period `period_s`
+    (s)."""
+
+    def __new__(
+        cls, config: Config | None = None, *, period_s: float, **kwargs: Any
+    ) -> Self: ...
+    def to_dict(self) -> dict[str, Any]: ...
+    @property
+    def period_s(self) -> float:
+        """The period it is built for (s)."""
+    def step(
+        self,
+        reference_position: float,
+        reference_velocity: float,
+        position: float,
+        velocity: float,
+        reference_acceleration: float = 0.0,
+    ) -> dict[str, float]:
+        """As `Pid.step`; the reference velocity tells it whether the axis stands still."""
+    @property
+    def integral(self) -> float:
+        """The integral term (A)."""
+    @property
+    def learnt_a(self) -> float:
+        """The friction the last move learnt, signed by its direction (A)."""
+    @property
+    def moving(self) -> bool:
+        """Whether the reference moved at the last sample."""
+    def reset(self) -> None: ...
+
+@final
 class SlotineLi:
     """The Slotine-Li adaptive friction compensation (Eqs. 2 and 8), from its configuration
     (`mass_a_s2_per_m`, `kd_a_s_per_m`, `lambda_per_s`, `gamma_a_per_m`, `initial_estimate_a`,
@@ -278,7 +317,7 @@ class Compensated:
         """The compensator's last compensation (A)."""
     def reset(self) -> None: ...
 
-Controller = Pid | ReversedPid | SlotineLi | Compensated
+Controller = Pid | ReversedPid | DwellReversedPid | SlotineLi | Compensated
 
 def design(
     actuator: Config, bandwidth_rad_s: float, current_limit_a: float = ...
@@ -291,7 +330,7 @@ def method_design(
     actuator: Config, bandwidth_rad_s: float, current_limit_a: float, friction: Friction
 ) -> dict[str, Any]:
     """The method comparison's configurations for the axis, nominally with `friction`: `pid`,
-    `reversal_hysteresis_m_s` (m/s), `slotine_li`, `feedforward`, `observer`, `lugre`, `dither`."""
+    `reversal_hysteresis_m_s` (m/s), `dwell`, `slotine_li`, `feedforward`, `observer`, `lugre`, `dither`."""
 
 def simulate(
     controller: Controller,
@@ -323,6 +362,23 @@ def frequency_response(
     (complex: `control.frd(r["response"], 2 * np.pi * r["frequency_hz"])`), `magnitude_db`,
     `phase_deg`, `coherence`, `distortion`, and `crossover_hz`, `phase_margin_deg` for the open
     loop (`None` without a crossing)."""
+
+def hunting(
+    controller: Controller,
+    friction: Friction,
+    actuator: Config,
+    starts_m: list[float] | None = None,
+    continuous: bool = False,
+    sensing: Config | None = None,
+) -> dict[str, Any]:
+    """Whether the axis hunts holding a setpoint (the stick-slip limit cycle of integral action
+    and stiction; `friction` a `Coulomb` or `Stribeck` map) under `controller`, from rest at each
+    of `starts_m` (m off the setpoint; by default 1, 3, 10 and -2 proportional bands, which needs
+    a PID), sampled at the actuator's period through `sensing`, or with `continuous=True` in
+    continuous time (a `Pid`'s gains, ideal derivative). The `hunting` example's JSON: `hunts`,
+    `amplitude_m`, `period_s`, `stick_fraction` (`None` where it does not hunt), `orbits` (each:
+    `amplitude_m`, `center_m`, `period_s`, `stick_fraction`, `sticks_per_period`, `periodic`,
+    `stable`), `undecided_runs`."""
 
 def autotune(
     friction: Friction,
