@@ -5,16 +5,11 @@ import math
 import pickle
 
 import pytest
+from describing_function import PAPER_SENSING
 
 import stiction
 
 TWO_PI = 2.0 * math.pi
-# The paper's sensing (the examples' default setup): an ideal sensor, a first-order velocity
-# estimate of 1 ms.
-PAPER_SENSING = {
-    "position": {"resolution_m": 0.0, "noise_std_m": 0.0, "delayed": False, "seed": 1},
-    "velocity": {"filter": {"first-order": {"time_constant_s": 1e-3}}},
-}
 
 
 @pytest.fixture
