@@ -1,7 +1,8 @@
 //! The hunting analysis of a grid: the paper's axis (its Stribeck map, `v_s = 1 mm/s`) under
 //! the pole-placement PID at 10 bandwidths from 5 to 50 Hz times 10 ratios `F_s / F_c` from 1
-//! to 3, each point judged from the four default starts ([`Grid::run`]): 100 points, so that
-//! the time per thousand is ten times criterion's. Throughput is in grid points per second.
+//! to 3, each point judged from the four default starts ([`Grid::run`], the points in parallel):
+//! 100 points, so that the time per thousand is ten times criterion's. Throughput is in grid
+//! points per second.
 //!
 //! `cargo bench --bench hunting`
 
