@@ -120,6 +120,7 @@ mod experiments;
 mod linear;
 mod log;
 pub mod measured_log;
+mod output_error;
 mod report;
 mod stribeck;
 
@@ -130,10 +131,12 @@ pub use experiments::{
     AxisSimulation, Experiment, ExperimentConfig, ExperimentSample, MAX_SPEEDS, RecordError,
     STIFF_BANDWIDTH, STIFF_PERIOD, STIFF_SUBSTEPS, Segment, SumOfSines,
 };
+pub use experiments::{EXCESS_LEVELS, MAX_STEPS, StepExperiment, StepExperimentConfig};
 pub use log::{Log, MAX_SPACING_DEVIATION};
 pub use measured_log::{LogColumns, LogError, MeasuredLog};
+pub use output_error::{StepFit, StepFitConfig, fit_steps, step_runs};
 pub use report::{
-    Direction, Directions, Estimate, LinearFit, Report, SampleCounts, Warning, WarningKind,
+    Direction, Directions, Estimate, LinearFit, Report, SampleCounts, Source, Warning, WarningKind,
     parameter_name,
 };
 pub use stiction_core::{ConfigError, ErrorKind, Real};
@@ -258,6 +261,7 @@ pub fn identify(log: &Log<'_>, config: &IdentifyConfig) -> Result<Report, Identi
             ..SampleCounts::default()
         },
         warnings: Vec::new(),
+        sources: Vec::new(),
     };
     let breakaway = breakaway::estimate(&samples, config.rest_speed);
     report.breakaway = breakaway.forces;

@@ -321,6 +321,13 @@ fn longest_flat(x: &[f64]) -> usize {
 /// Checks the columns and returns the mean period (see [`MAX_SPACING_DEVIATION`] for why the
 /// mean).
 fn check(log: &Log<'_>, filter: &SavitzkyGolay) -> Result<f64, IdentifyError> {
+    // Enough for a few windows of sliding data beyond the edges.
+    check_columns(log, 4 * (2 * filter.half_width() + 1))
+}
+
+/// Checks the columns as [`check`] does, with at least `needed` rows, and returns the mean
+/// period.
+pub(super) fn check_columns(log: &Log<'_>, needed: usize) -> Result<f64, IdentifyError> {
     let n = log.time.len();
     let columns = [
         ("position", Some(log.position)),
@@ -339,8 +346,6 @@ fn check(log: &Log<'_>, filter: &SavitzkyGolay) -> Result<f64, IdentifyError> {
     if let Some(index) = log.time.iter().position(|x| !x.is_finite()) {
         return Err(IdentifyError::NotFinite { column: "time", index });
     }
-    // Enough for a few windows of sliding data beyond the edges.
-    let needed = 4 * (2 * filter.half_width() + 1);
     if n < needed {
         return Err(IdentifyError::TooFewSamples { got: n, needed });
     }

@@ -437,9 +437,51 @@ pub struct Report {
     pub samples: SampleCounts,
     /// What the data do not excite, one entry per parameter and reason.
     pub warnings: Vec<Warning>,
+    /// The experiments that determined parameters otherwise than [`Report::source`]'s default,
+    /// by parameter name (as in [`Warning::parameter`]); the last entry for a name counts.
+    pub sources: Vec<(&'static str, Source)>,
+}
+
+/// Which experiment, and which part of it, determined a parameter of a [`Report`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[non_exhaustive]
+pub enum Source {
+    /// The differentiated log's sliding samples: the constant-speed moves of the
+    /// [`Experiment`](crate::Experiment) (or whatever the log moved at).
+    SteadySpeeds,
+    /// The starts from rest: the force ramps of the [`Experiment`](crate::Experiment).
+    Ramps,
+    /// The output-error fit of the [`StepExperiment`](crate::StepExperiment)'s log
+    /// ([`Report::with_steps`]).
+    Steps,
+}
+
+impl Source {
+    /// Its name in tables and JSON: `steady speeds`, `ramps`, `steps (output error)`.
+    #[must_use]
+    pub fn label(self) -> &'static str {
+        match self {
+            Self::SteadySpeeds => "steady speeds",
+            Self::Ramps => "ramps",
+            Self::Steps => "steps (output error)",
+        }
+    }
 }
 
 impl Report {
+    /// The experiment that determined `parameter` (a name as in [`Warning::parameter`]): the
+    /// last entry of [`sources`](Self::sources) for it, else the ramps for the breakaway and
+    /// presliding, the steady speeds for the rest.
+    #[must_use]
+    pub fn source(&self, parameter: &str) -> Source {
+        let listed = self.sources.iter().rev().find(|(name, _)| *name == parameter);
+        match listed {
+            Some(&(_, source)) => source,
+            None if parameter.starts_with("breakaway") || parameter == "stiffness" => Source::Ramps,
+            None => Source::SteadySpeeds,
+        }
+    }
+
     /// Whether some warning names `parameter`.
     #[must_use]
     pub fn warns(&self, parameter: &str) -> bool {

@@ -7,7 +7,9 @@
 mod excitation;
 mod experiment;
 mod recording;
+mod step;
 
 pub use excitation::SumOfSines;
 pub use experiment::{Experiment, ExperimentConfig, ExperimentSample, MAX_SPEEDS, Segment};
 pub use recording::{AxisSimulation, RecordError, STIFF_BANDWIDTH, STIFF_PERIOD, STIFF_SUBSTEPS};
+pub use step::{EXCESS_LEVELS, MAX_STEPS, StepExperiment, StepExperimentConfig};

@@ -8,7 +8,7 @@ use stiction_controllers::{
 use stiction_plants::{
     ActuatorConfig, Friction, PositionSensorConfig, VelocityEstimatorConfig, VelocityFilter,
 };
-use stiction_trajectories::Trajectory;
+use stiction_trajectories::{Sample, Trajectory};
 
 use core::fmt;
 
@@ -16,7 +16,7 @@ use stiction_core::ConfigError;
 use stiction_simulation::design::PolePlacement;
 use stiction_simulation::{Axis, AxisSample, SensingConfig, simulate_axis};
 
-use super::Experiment;
+use super::{Experiment, StepExperiment};
 use crate::{LogColumns, LogError, MeasuredLog};
 
 /// The control period of [`AxisSimulation::stiff`], s: 20 kHz (see there for why).
@@ -132,6 +132,17 @@ impl AxisSimulation {
         let period = self.axis.actuator.period;
         let controller = RampOverride::new(Pid::new(self.pid, period)?, experiment, period);
         self.run(controller, experiment, experiment.duration())
+    }
+
+    /// The axis running the open-loop `steps` (the PID is not used): the step experiment's
+    /// current applied every control period from rest at 0, logged from 0 to its end with the
+    /// columns of [`record_experiment`](Self::record_experiment).
+    ///
+    /// # Errors
+    /// As [`record`](Self::record).
+    pub fn record_steps(&self, steps: &StepExperiment) -> Result<MeasuredLog, RecordError> {
+        let controller = OpenLoop { steps, period: self.axis.actuator.period, step: 0 };
+        self.run(controller, &AtRest { duration: steps.duration() }, steps.duration())
     }
 
     fn run<C: Controller<f64>>(
@@ -270,5 +281,44 @@ impl<C: Controller<f64>> Controller<f64> for RampOverride<'_, C> {
         self.inner.reset();
         self.step = 0;
         self.ramp = None;
+    }
+}
+
+/// A controller that ignores the measurement and plays the step experiment's currents, counting
+/// its own steps for the time as [`RampOverride`] does.
+struct OpenLoop<'a> {
+    steps: &'a StepExperiment,
+    period: Period<f64>,
+    step: u64,
+}
+
+impl Controller<f64> for OpenLoop<'_> {
+    fn step(&mut self, _: &Reference<f64>, _: &Measurement<f64>) -> Output<f64> {
+        let current = self.steps.current(self.step as f64 * self.period.seconds());
+        self.step += 1;
+        let terms = Terms { feedforward: current, ..Terms::default() };
+        Output { command: current, terms, ..Output::default() }
+    }
+
+    fn reset(&mut self) {
+        self.step = 0;
+    }
+}
+
+/// A reference resting at 0 for `duration` (s): the open-loop run's path, which nothing follows.
+struct AtRest {
+    duration: f64,
+}
+
+impl Trajectory for AtRest {
+    type Scalar = f64;
+    type Point = f64;
+
+    fn sample(&self, _: f64) -> Sample<f64> {
+        Sample::rest(0.0)
+    }
+
+    fn duration(&self) -> Option<f64> {
+        Some(self.duration)
     }
 }
