@@ -5,18 +5,22 @@
 //!
 //! `cargo run --release --example identify -- --data log.csv --force-constant 0.8`
 //! `cargo run --release --example identify -- --simulate` (no hardware: the built-in plant)
+//! `cargo run --release --example identify -- --simulate --experiment steps` (and the step
+//! experiment after it, for the Stribeck shape through a coarse sensor)
 
 use stiction_app::cli as common;
 
 use std::io::{self, Write};
 use std::path::{Path, PathBuf};
 
-use clap::Parser;
+use clap::{Parser, ValueEnum};
 use stiction::identification::{
     AxisSimulation, Directions, Estimate, Experiment, ExperimentConfig, IdentifyConfig,
-    IdentifyError, Log, Report, WarningKind, friction_samples, identify,
+    IdentifyError, Log, Report, StepExperimentConfig, StepFitConfig, WarningKind, friction_samples,
+    identify, step_runs,
 };
 use stiction::plants::{ActuatorConfig, Friction, FrictionModel, StribeckConfig};
+use stiction::simulation::design::PolePlacement;
 use stiction::simulation::figures::{self, Panel, Series, colours};
 use stiction::{MeasuredLog, Setup};
 use stiction_core::validate;
@@ -33,10 +37,17 @@ struct Args {
     #[arg(long, required_unless_present = "simulate")]
     force_constant: Option<f64>,
     /// Record the identification experiment on the built-in plant (0.044 kg, 0.8 N/A, Stribeck
-    /// F_c 0.4 N, F_s 0.6 N, v_s 1 mm/s, viscous 2 N s/m) under a 20 kHz, 250 Hz loop, write
-    /// its log to the output folder, and identify that.
+    /// F_c 0.4 N, F_s 0.6 N, v_s 1 mm/s, viscous 2 N s/m) under a 20 kHz, 250 Hz loop (with
+    /// `--experiment steps`: 1 kHz, 20 Hz), write its log to the output folder, and identify
+    /// that.
     #[arg(long, conflicts_with = "data")]
     simulate: bool,
+    /// With --simulate: the experiments recorded. `steps` adds three runs of the step
+    /// experiment at 1 kHz (current steps a few mN above the breakaway, open loop, through the
+    /// same sensor) after the steady-speed one, fitted by simulating them; its mass, friction
+    /// levels, v_s and exponent replace the steady-speed fit's.
+    #[arg(long, value_enum, default_value = "steady")]
+    experiment: ExperimentArg,
     #[command(flatten)]
     sensor: common::SensorArgs,
     /// Folder for the figure, the simulated log and axis.toml.
@@ -47,6 +58,21 @@ struct Args {
     json: bool,
 }
 
+/// The simulated experiments, as options.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+enum ExperimentArg {
+    /// The steady-speed experiment with its ramps, under the stiff 20 kHz loop.
+    Steady,
+    /// The steady-speed experiment, then the step experiment.
+    Steps,
+}
+
+/// The loop bandwidth of the steady-speed run before the steps, rad/s: the paper's 20 Hz.
+const PAPER_BANDWIDTH: f64 = 2.0 * std::f64::consts::PI * 20.0;
+
+/// Runs of the step experiment, each from the last one's fitted breakaway.
+const STEP_RUNS: usize = 3;
+
 fn main() -> std::process::ExitCode {
     common::main_with(run)
 }
@@ -54,6 +80,11 @@ fn main() -> std::process::ExitCode {
 fn run() -> Result<(), Box<dyn std::error::Error>> {
     let args = common::parse::<Args>()?.args;
     common::check_out(&args.out)?;
+    if args.experiment == ExperimentArg::Steps && !args.simulate {
+        // clap's `requires` does not hold an option with a default value to it.
+        let message = "`steps` is an experiment to simulate: it needs --simulate".into();
+        return Err(common::OptionError { option: "--experiment", message }.into());
+    }
     let mut written = Vec::new();
     let (log, force_constant) = if args.simulate {
         let (log, path) = simulate(&args)?;
@@ -76,6 +107,13 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
         option: option_of(&e, &args),
         message: e.to_string(),
     })?;
+    let report = if args.experiment == ExperimentArg::Steps {
+        let (report, paths) = steps(&args, report)?;
+        written.extend(paths);
+        report
+    } else {
+        report
+    };
     let samples = friction_samples(&view, &config, report.mass.value)?;
     written.extend(figure(&args.out, &report, &samples)?);
     // The report comes first even when the log does not make an axis: what it did determine,
@@ -121,20 +159,68 @@ fn log_option(args: &Args) -> &'static str {
     }
 }
 
-/// The experiment recorded on the built-in plant, and the log's path.
-fn simulate(args: &Args) -> Result<(MeasuredLog, PathBuf), Box<dyn std::error::Error>> {
-    let truth = StribeckConfig {
+/// The plant of `--simulate`.
+fn truth() -> StribeckConfig<f64> {
+    StribeckConfig {
         coulomb: 0.4,
         stiction: 0.6,
         stribeck_velocity: 1e-3,
         exponent: 2.0,
         viscous: 2.0,
+    }
+}
+
+/// The step experiment's runs on the built-in plant at 1 kHz (the paper's actuator, open
+/// loop), from the steady-speed `report`'s breakaway, fitted together; the combined report and
+/// the logs' paths.
+fn steps(
+    args: &Args,
+    report: Report,
+) -> Result<(Report, Vec<PathBuf>), Box<dyn std::error::Error>> {
+    let actuator = ActuatorConfig::<f64>::paper();
+    let bound = StepExperimentConfig::breakaway_bound(&report).ok_or(common::OptionError {
+        option: log_option(args),
+        message: "the steady-speed log shows no breakaway to set the steps by".into(),
+    })?;
+    let first = StepExperimentConfig::paper_axis(bound / actuator.force_constant);
+    // Open loop: the PID of the design is not used.
+    let design = PolePlacement::of(&actuator, PAPER_BANDWIDTH)?;
+    let axis =
+        AxisSimulation::new(actuator, truth().build()?.into(), args.sensor.config(), &design);
+    let record = |steps: &_| {
+        axis.record_steps(steps)
+            .map_err(|e| Box::new(stiction::Error::from(e)) as Box<dyn std::error::Error>)
     };
+    let fit_config = StepFitConfig::new(actuator.force_constant);
+    let (logs, fit) = step_runs(first, STEP_RUNS, &report, &fit_config, record)?;
+    let mut paths = Vec::new();
+    for (k, log) in logs.iter().enumerate() {
+        let path = args.out.join(format!("step_log_{}.csv", k + 1));
+        log.write_path(&path)?;
+        paths.push(path);
+    }
+    Ok((report.with_steps(&fit), paths))
+}
+
+/// The experiment recorded on the built-in plant, and the log's path.
+fn simulate(args: &Args) -> Result<(MeasuredLog, PathBuf), Box<dyn std::error::Error>> {
+    let truth = truth();
     let sensor = args.sensor.config();
     sensor.build().map_err(|e| common::explain(e))?;
-    let axis = AxisSimulation::stiff(ActuatorConfig::paper(), truth.build()?.into(), sensor)
-        .map_err(common::explain)?;
-    let experiment = Experiment::new(ExperimentConfig::stiff_axis())?;
+    let friction = truth.build()?.into();
+    let (axis, experiment) = if args.experiment == ExperimentArg::Steps {
+        // The paper's 1 kHz axis under a 20 Hz pole placement, as the step experiment's runs:
+        // through a coarse sensor the stiff loop's jitter leaves a start the step fit cannot
+        // use (a mass and Coulomb levels tens of per cent off).
+        let actuator = ActuatorConfig::paper();
+        let design = PolePlacement::of(&actuator, PAPER_BANDWIDTH)?;
+        let axis = AxisSimulation::new(actuator, friction, sensor, &design);
+        (axis, Experiment::new(ExperimentConfig::paper_axis())?)
+    } else {
+        let axis = AxisSimulation::stiff(ActuatorConfig::paper(), friction, sensor)
+            .map_err(common::explain)?;
+        (axis, Experiment::new(ExperimentConfig::stiff_axis())?)
+    };
     let log = axis
         .record_experiment(&experiment)
         .map_err(|e| common::explain(stiction::Error::from(e)))?;
@@ -194,13 +280,16 @@ fn print_table(out: &mut impl Write, r: &Report) -> io::Result<()> {
         r.period * 1e3,
         r.force_constant
     )?;
-    writeln!(out, "{:<28} {:>14} {:>14}  unit", "parameter", "value", "std error")?;
-    for (name, _, estimate, unit) in rows(r) {
+    writeln!(out, "{:<28} {:>14} {:>14}  {:<6} source", "parameter", "value", "std error", "unit")?;
+    for (name, key, estimate, unit) in rows(r) {
+        let source = r.source(parameter_of(key)).label();
         match estimate {
-            Some(e) => {
-                writeln!(out, "{name:<28} {:>14.6e} {:>14.2e}  {unit}", e.value, e.std_error)?
-            }
-            None => writeln!(out, "{name:<28} {:>14} {:>14}  {unit}", "-", "-")?,
+            Some(e) => writeln!(
+                out,
+                "{name:<28} {:>14.6e} {:>14.2e}  {unit:<6} {source}",
+                e.value, e.std_error
+            )?,
+            None => writeln!(out, "{name:<28} {:>14} {:>14}  {unit:<6} {source}", "-", "-")?,
         }
     }
     if let Some(damping) = r.damping {
@@ -224,10 +313,29 @@ fn summary(r: &Report, written: &[PathBuf]) -> serde_json::Value {
     values.insert("rms_residual_n".into(), r.rms_residual.into());
     values.insert("force_constant_n_per_a".into(), r.force_constant.into());
     values.insert("std_errors".into(), errors.into());
+    let sources: serde_json::Map<String, serde_json::Value> = rows(r)
+        .into_iter()
+        .map(|(_, key, ..)| (key.to_owned(), r.source(parameter_of(key)).label().into()))
+        .collect();
+    values.insert("sources".into(), sources.into());
     let warnings: Vec<String> = r.warnings.iter().map(ToString::to_string).collect();
     values.insert("warnings".into(), warnings.into());
     values.insert("files".into(), serde_json::to_value(written).unwrap_or_default());
     values.into()
+}
+
+/// The parameter name of a JSON key (the key less its unit): `stribeck_velocity_m_s` is
+/// `stribeck_velocity`; a mean over the directions is its positive direction's.
+fn parameter_of(key: &str) -> &str {
+    let units = ["_m_s", "_n_s_per_m", "_n_per_m", "_kg", "_n"];
+    let name = units.iter().find_map(|u| key.strip_suffix(u)).unwrap_or(key);
+    match name {
+        "coulomb" => "coulomb_positive",
+        "viscous" => "viscous_positive",
+        "stiction" => "stiction_positive",
+        "breakaway" => "breakaway_positive",
+        name => name,
+    }
 }
 
 /// The measured friction force against velocity, with the fitted map (Stribeck's, or

@@ -341,6 +341,38 @@ fn identify_reads_a_log_names_its_faults_and_writes_an_axis_file() {
     assert!(folder.join("friction_map.svg").is_file());
 }
 
+/// `--experiment steps`: the step experiment after the steady-speed one, through the paper's
+/// 5 um sensor with 1 um of noise; its v_s and exponent within the 10 % of the goal (the step
+/// suite of the identification crate has the 20-seed figures), and each parameter's source in
+/// the JSON. A bad value, or the option without `--simulate`, names `--experiment`.
+#[test]
+fn identify_runs_the_step_experiment_and_names_the_sources() {
+    let folder = scratch("identify-steps");
+    let out = folder.to_str().expect("utf-8");
+    assert_rejected(
+        "identify",
+        &["--simulate", "--experiment", "ramp", "--out", out],
+        "--experiment",
+    );
+    let args = ["--data", "log.csv", "--force-constant", "0.8", "--experiment", "steps"];
+    assert_rejected("identify", &args, "--experiment");
+    let args = ["--simulate", "--experiment", "steps", "--resolution", "5e-6", "--noise", "1e-6"];
+    let outcome = run("identify", &[&args[..], &["--json", "--out", out]].concat());
+    assert!(outcome.status.success(), "stderr {:?}", outcome.stderr);
+    let json: serde_json::Value = serde_json::from_str(&outcome.stdout).expect("JSON");
+    let v_s = json["stribeck_velocity_m_s"].as_f64().unwrap();
+    let exponent = json["exponent"].as_f64().unwrap();
+    assert!((v_s / 1e-3 - 1.0).abs() < 0.1 && (exponent / 2.0 - 1.0).abs() < 0.1, "{json}");
+    let sources = &json["sources"];
+    assert_eq!(sources["stribeck_velocity_m_s"], "steps (output error)", "{json}");
+    assert_eq!(sources["breakaway_positive_n"], "ramps", "{json}");
+    assert!(folder.join("step_log_3.csv").is_file());
+    // Without the steps, the steady speeds determined the curve.
+    let outcome = run("identify", &["--simulate", "--json", "--out", out]);
+    let json: serde_json::Value = serde_json::from_str(&outcome.stdout).expect("JSON");
+    assert_eq!(json["sources"]["exponent"], "steady speeds", "{json}");
+}
+
 /// A log of `rows` rows `(time, position, current)` written as CSV in `folder`, every number
 /// in its shortest exact form (even the subnormal ones a `MeasuredLog` would reject).
 fn write_log(folder: &Path, name: &str, rows: impl Iterator<Item = (f64, f64, f64)>) -> String {
