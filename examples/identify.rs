@@ -13,7 +13,7 @@ use std::path::{Path, PathBuf};
 
 use clap::Parser;
 use stiction::identification::{
-    AxisSimulation, Directions, Estimate, Experiment, ExperimentConfig, IdentifyConfig,
+    AxisSimulation, Direction, Directions, Estimate, Experiment, ExperimentConfig, IdentifyConfig,
     IdentifyError, Log, Report, WarningKind, friction_samples, identify,
 };
 use stiction::plants::{ActuatorConfig, Friction, FrictionModel, StribeckConfig};
@@ -224,14 +224,16 @@ fn summary(r: &Report, written: &[PathBuf]) -> serde_json::Value {
     values.insert("rms_residual_n".into(), r.rms_residual.into());
     values.insert("force_constant_n_per_a".into(), r.force_constant.into());
     values.insert("std_errors".into(), errors.into());
+    values.insert("curve".into(), serde_json::to_value(&r.curve).unwrap_or_default());
     let warnings: Vec<String> = r.warnings.iter().map(ToString::to_string).collect();
     values.insert("warnings".into(), warnings.into());
     values.insert("files".into(), serde_json::to_value(written).unwrap_or_default());
     values.into()
 }
 
-/// The measured friction force against velocity, with the fitted map (Stribeck's, or
-/// Coulomb's where the data show no stiction above it).
+/// The measured friction force against velocity, with the fitted curve of each direction and
+/// its band of two standard errors either side (where the report has them; else the fitted
+/// symmetric map: Stribeck's, or Coulomb's where the data show no stiction above it).
 fn figure(
     out: &Path,
     r: &Report,
@@ -240,7 +242,10 @@ fn figure(
     // Every tenth sample: enough to show the cloud, few enough for a readable SVG.
     let points = samples.iter().step_by(10).map(|s| (s.velocity * 1e3, s.force)).collect();
     let mut series = vec![Series::dots("measured (K_t i - m a)", points, colours::COMMAND)];
-    if let Ok(map) = r.friction() {
+    let curves = band_series(r);
+    if !curves.is_empty() {
+        series.extend(curves);
+    } else if let Ok(map) = r.friction() {
         let top = samples.iter().map(|s| s.velocity.abs()).fold(0.0, f64::max);
         let curve = (-400..=400)
             .filter(|&k| k != 0)
@@ -262,6 +267,26 @@ fn figure(
         series,
     };
     Ok(figures::write(&out.join("friction_map"), &[panel])?.to_vec())
+}
+
+/// Each direction's fitted curve (solid) and its band of two standard errors (dashed), signed
+/// as the force on the axis is (the report's are magnitudes); one legend entry each.
+fn band_series(r: &Report) -> Vec<Series> {
+    let mut series = Vec::new();
+    for d in Direction::BOTH {
+        let Some(c) = r.curve.get(d) else { continue };
+        let sign = d.signum::<f64>();
+        let line = |offset: f64| -> Vec<(f64, f64)> {
+            let force = c.force_n.iter().zip(&c.std_error_n).map(|(f, s)| f + offset * s);
+            c.speeds_m_s.iter().zip(force).map(|(v, f)| (sign * v * 1e3, sign * f)).collect()
+        };
+        let (curve, band) =
+            if series.is_empty() { ("fitted curve", "+-2 standard errors") } else { ("", "") };
+        series.push(Series::line(curve, line(0.0), colours::PID));
+        series.push(Series::dashed(band, line(2.0), colours::REVERSED));
+        series.push(Series::dashed("", line(-2.0), colours::REVERSED));
+    }
+    series
 }
 
 /// The identified axis as a configuration file: the paper's setup with the identified mass,

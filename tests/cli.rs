@@ -325,6 +325,14 @@ fn identify_reads_a_log_names_its_faults_and_writes_an_axis_file() {
     }
     // Noise-free, the mass is the plant's to well within 2 % (the end-to-end test's bound).
     assert!((json["mass_kg"].as_f64().unwrap() / 0.044 - 1.0).abs() < 0.02, "{json}");
+    // The fitted curve per direction, a force and a standard error at each speed.
+    for direction in ["positive", "negative"] {
+        let curve = &json["curve"][direction];
+        let column = |key: &str| curve[key].as_array().map_or(0, Vec::len);
+        let speeds = column("speeds_m_s");
+        assert!(speeds > 1, "{direction}: {curve}");
+        assert_eq!((column("force_n"), column("std_error_n")), (speeds, speeds), "{curve}");
+    }
     let log = folder.join("experiment_log.csv");
     let reread = run(
         "identify",

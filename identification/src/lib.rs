@@ -114,6 +114,7 @@
 
 mod breakaway;
 mod config;
+mod curve;
 mod differentiate;
 mod error;
 mod experiments;
@@ -124,6 +125,7 @@ mod report;
 mod stribeck;
 
 pub use config::{CurrentTiming, IdentifyConfig, WINDOW_SPAN};
+pub use curve::{CURVE_POINTS, Curve, Curves};
 pub use differentiate::SavitzkyGolay;
 pub use error::IdentifyError;
 pub use experiments::{
@@ -231,7 +233,7 @@ pub fn identify(log: &Log<'_>, config: &IdentifyConfig) -> Result<Report, Identi
         points.into_iter().filter(|q| directions.iter().any(|&d| q.moves(d))).collect();
     let block = linear::block_length(config.window, samples.len());
     let timing = MAX_SPACING_DEVIATION * samples.period;
-    let linear = linear::fit(&fast, &directions, block, timing)?;
+    let (linear, correlation) = linear::fit(&fast, &directions, block, timing)?;
     let slow = points.len() - fast.len();
 
     let mut warnings = Vec::new();
@@ -247,6 +249,7 @@ pub fn identify(log: &Log<'_>, config: &IdentifyConfig) -> Result<Report, Identi
         breakaway: Directions::default(),
         stiffness: None,
         damping: None,
+        curve: Curves::default(),
         rms_residual: linear.rms_residual,
         linear,
         samples: SampleCounts {
@@ -264,8 +267,21 @@ pub fn identify(log: &Log<'_>, config: &IdentifyConfig) -> Result<Report, Identi
     let ln_speed = through_speeds(&samples, config);
     let through = (!ln_speed.is_empty())
         .then_some(stribeck::Through { ln_speed: &ln_speed, kernel: &samples.kernel });
-    fit_stribeck(&mut report, &points, &directions, config, through, &mut warnings);
+    let mut correlations = vec![correlation];
+    fit_stribeck(
+        &mut report,
+        &points,
+        &directions,
+        config,
+        through,
+        &mut warnings,
+        &mut correlations,
+    );
     no_stiction(&mut report, &mut warnings);
+    let top = Direction::BOTH.map(|d| {
+        points.iter().filter(|q| q.moves(d)).map(|q| q.velocity.abs()).fold(0.0, f64::max)
+    });
+    report.curve = curve::band(&report, &warnings, &correlations, config.rest_speed, top);
     report.samples.rest = breakaway.rest;
     report.samples.breakaways = breakaway.starts;
     report.stiffness = breakaway.stiffness;
@@ -275,7 +291,8 @@ pub fn identify(log: &Log<'_>, config: &IdentifyConfig) -> Result<Report, Identi
     Ok(report)
 }
 
-/// Step 4: the Stribeck fit, when the Stribeck region has data.
+/// Step 4: the Stribeck fit, when the Stribeck region has data. `correlations` (the linear
+/// fit's) gets the curve's fit's, or becomes the joint fit's alone (for the curve's band).
 fn fit_stribeck(
     report: &mut Report,
     points: &[Point],
@@ -283,6 +300,7 @@ fn fit_stribeck(
     config: &IdentifyConfig,
     through: Option<stribeck::Through<'_>>,
     warnings: &mut Vec<Warning>,
+    correlations: &mut Vec<linear::Correlation>,
 ) {
     let stribeck_names = |warnings: &mut Vec<Warning>, kind: WarningKind| {
         let names = directions.iter().map(|&d| parameter_name("stiction", d));
@@ -351,12 +369,14 @@ fn fit_stribeck(
                         Some(widen(joint.stribeck_velocity, v_s, curve.stribeck_velocity));
                     report.exponent = Some(widen(joint.exponent, exponent, curve.exponent));
                     report.rms_residual = joint.rms_residual;
+                    *correlations = vec![joint.correlation];
                 }
                 _ => {
                     report.stiction = curve.stiction;
                     report.stribeck_velocity = Some(v_s);
                     report.exponent = Some(exponent);
                     report.rms_residual = curve.rms_residual;
+                    correlations.push(curve.correlation);
                 }
             }
         }

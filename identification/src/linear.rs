@@ -46,13 +46,16 @@ impl Point {
 /// others: the largest component of the right singular vector of the smallest singular value,
 /// when that value is below `1e-9` of the largest (columns scaled to unit norm first, so that
 /// units do not matter).
+///
+/// With them, the parameters' [`Correlation`]: the sandwich's, the covariance the errors come
+/// from (the white-residual one's where the sandwich has a zero variance: an exact log).
 pub(super) fn standard_errors(
     j: &DMatrix<f64>,
     residuals: &DVector<f64>,
     samples: &[usize],
     block: usize,
     names: &[&'static str],
-) -> Result<Vec<f64>, IdentifyError> {
+) -> Result<(Vec<f64>, Correlation), IdentifyError> {
     let (n, p) = j.shape();
     let norms: Vec<f64> = j.column_iter().map(|c| c.norm()).collect();
     if let Some(k) = norms.iter().position(|&x| !(x.is_finite() && x > 0.0)) {
@@ -75,7 +78,43 @@ pub(super) fn standard_errors(
         sum / (norms[a] * norms[b])
     });
     let robust = &inverse * block_scores(j, residuals, samples, block) * &inverse;
-    Ok((0..p).map(|c| (s2 * inverse[(c, c)]).max(robust[(c, c)]).sqrt()).collect())
+    let errors = (0..p).map(|c| (s2 * inverse[(c, c)]).max(robust[(c, c)]).sqrt()).collect();
+    let determined = (0..p).all(|c| robust[(c, c)] > 0.0);
+    let covariance = if determined { robust } else { inverse };
+    Ok((errors, Correlation::of(names, &covariance)))
+}
+
+/// The correlations of a fit's parameters, by name: what [`standard_errors`] leaves out and the
+/// standard error of a function of several parameters needs (the fitted curve's, by the delta
+/// method). A correlation is unchanged by a parameter's scaling, so those of `ln v_s` and
+/// `ln a` are those of `v_s` and `a`.
+#[derive(Clone, Debug, PartialEq)]
+pub(super) struct Correlation {
+    names: Vec<&'static str>,
+    matrix: DMatrix<f64>,
+}
+
+impl Correlation {
+    /// The correlation matrix of `covariance`, its rows and columns named by `names`.
+    fn of(names: &[&'static str], covariance: &DMatrix<f64>) -> Self {
+        let p = names.len();
+        let sd: Vec<f64> = (0..p).map(|c| covariance[(c, c)].sqrt()).collect();
+        let matrix =
+            DMatrix::from_fn(
+                p,
+                p,
+                |a, b| {
+                    if a == b { 1.0 } else { covariance[(a, b)] / (sd[a] * sd[b]) }
+                },
+            );
+        Self { names: names.to_vec(), matrix }
+    }
+
+    /// The correlation of parameters `a` and `b`, if this fit has both.
+    pub fn get(&self, a: &str, b: &str) -> Option<f64> {
+        let index = |name: &str| self.names.iter().position(|&n| n == name);
+        Some(self.matrix[(index(a)?, index(b)?)])
+    }
 }
 
 /// The length (samples) of the blocks of [`standard_errors`]: a twentieth of the samples'
@@ -167,6 +206,8 @@ pub(super) fn regressors(point: &Point, directions: &[Direction]) -> Vec<f64> {
 /// ([`MAX_SPACING_DEVIATION`](crate::MAX_SPACING_DEVIATION) of it): a log is only known to be
 /// timed that well.
 ///
+/// Returns the fit and its parameters' [`Correlation`].
+///
 /// # Errors
 /// [`IdentifyError::SingularFit`] when the data do not separate a parameter.
 pub(super) fn fit(
@@ -174,7 +215,7 @@ pub(super) fn fit(
     directions: &[Direction],
     block: usize,
     timing: f64,
-) -> Result<LinearFit, IdentifyError> {
+) -> Result<(LinearFit, Correlation), IdentifyError> {
     let names = linear_names(directions);
     let p = names.len();
     let rows = points.iter().flat_map(|q| regressors(q, directions));
@@ -187,7 +228,7 @@ pub(super) fn fit(
         svd.solve(&y, 1e-12).map_err(|_| IdentifyError::SingularFit { parameter: "mass" })?;
     let residuals = &x * &theta - &y;
     let samples: Vec<usize> = points.iter().map(|q| q.sample).collect();
-    let mut errors = standard_errors(&x, &residuals, &samples, block, &names)?;
+    let (mut errors, correlation) = standard_errors(&x, &residuals, &samples, block, &names)?;
     let viscous = (0..directions.len()).map(|i| theta[2 + 2 * i].abs()).fold(0.0, f64::max);
     errors[0] = errors[0].hypot(viscous * timing);
     let estimate = |k: usize| Estimate { value: theta[k], std_error: errors[k] };
@@ -197,13 +238,14 @@ pub(super) fn fit(
         coulomb.set(d, estimate(1 + 2 * i));
         viscous.set(d, estimate(2 + 2 * i));
     }
-    Ok(LinearFit {
+    let fit = LinearFit {
         mass: estimate(0),
         coulomb,
         viscous,
         rms_residual: rms(&residuals),
         samples: points.len(),
-    })
+    };
+    Ok((fit, correlation))
 }
 
 #[cfg(test)]

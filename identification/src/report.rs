@@ -6,6 +6,7 @@ use core::fmt;
 use stiction_plants::{ActuatorConfig, CoulombConfig, Friction, LuGreConfig, StribeckConfig};
 
 use super::IdentifyError;
+use super::curve::Curves;
 
 /// An estimate and its standard error (same unit).
 ///
@@ -428,6 +429,9 @@ pub struct Report {
     /// configured damping ratio `zeta` of the bristle-mass oscillation `m x'' + (sigma_1 + F_v)
     /// x' + sigma_0 x = 0` (the linearized presliding dynamics), clamped at zero.
     pub damping: Option<f64>,
+    /// The fitted friction curve per direction on a grid of speeds, with its standard error
+    /// (see [`Curve`](crate::Curve)).
+    pub curve: Curves,
     /// Residual rms (N) of the whole map over all sliding samples (of the linear fit over its
     /// samples when there is no Stribeck fit).
     pub rms_residual: f64,

@@ -15,11 +15,11 @@ use levenberg_marquardt::{LeastSquaresProblem, LevenbergMarquardt};
 use nalgebra_lm::{DMatrix as LmMatrix, DVector as LmVector, Dyn, storage::Owned};
 
 use super::IdentifyError;
-use super::linear::{Point, rms, standard_errors};
+use super::linear::{Correlation, Point, rms, standard_errors};
 use super::report::{Direction, Directions, Estimate, LinearFit, parameter_name};
 
 /// The Stribeck fit's estimates.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq)]
 pub(super) struct StribeckFit {
     /// `F_s` per direction: fitted, or the breakaway force given.
     pub stiction: Directions,
@@ -27,6 +27,8 @@ pub(super) struct StribeckFit {
     pub exponent: Estimate,
     /// The rms (N) of the whole map's residuals over the sliding samples.
     pub rms_residual: f64,
+    /// The fitted parameters' correlations (for [`joint`], the linear terms' too).
+    pub correlation: Correlation,
 }
 
 /// One sliding sample for the curve: speed, its logarithm, direction index, excess force (N),
@@ -389,7 +391,7 @@ fn joint_statistics(
     }
     names.extend(["stribeck_velocity", "exponent"]);
     let samples: Vec<usize> = problem.samples.iter().map(|q| q.first).collect();
-    let mut errors = standard_errors(&j, &r, &samples, problem.block, &names)?;
+    let (mut errors, correlation) = standard_errors(&j, &r, &samples, problem.block, &names)?;
     let theta = &problem.theta;
     let viscous = (0..directions.len()).map(|i| theta[2 + 2 * i].abs()).fold(0.0, f64::max);
     errors[0] = errors[0].hypot(viscous * timing);
@@ -413,6 +415,7 @@ fn joint_statistics(
         stribeck_velocity: exp_estimate(theta[p - 2], errors[p - 2]),
         exponent: exp_estimate(theta[p - 1], errors[p - 1]),
         rms_residual,
+        correlation,
     };
     Ok((linear, curve))
 }
@@ -448,7 +451,7 @@ fn statistics(
         free.iter().map(|&d| parameter_name("stiction", d)).collect();
     names.extend(["stribeck_velocity", "exponent"]);
     let samples: Vec<usize> = problem.samples.iter().map(|q| q.first).collect();
-    let errors = standard_errors(&j, &r, &samples, problem.block, &names)?;
+    let (errors, correlation) = standard_errors(&j, &r, &samples, problem.block, &names)?;
     let theta = &problem.theta;
     let p = theta.len();
     let mut stiction = Directions::default();
@@ -464,6 +467,7 @@ fn statistics(
         stribeck_velocity: exp_estimate(theta[p - 2], errors[p - 2]),
         exponent: exp_estimate(theta[p - 1], errors[p - 1]),
         rms_residual: rms(&r),
+        correlation,
     })
 }
 
