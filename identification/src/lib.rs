@@ -142,6 +142,7 @@ pub use stiction_core::{ConfigError, ErrorKind, Real};
 
 use linear::Point;
 use log::Samples;
+use rayon::prelude::*;
 
 /// Relative standard error above which an estimate is [`WarningKind::PoorlyDetermined`].
 const POORLY_DETERMINED: f64 = 0.1;
@@ -322,7 +323,14 @@ fn fit_stribeck(
     let fit = |held: &Directions| {
         stribeck::fit(points, directions, &report.linear, held, &starts, through, block)
     };
-    match fit(&report.breakaway) {
+    // The fit and its refits with the breakaway moved (see `with_held_uncertainty`) do not
+    // depend on each other: run together, on a log of a million rows they were seconds apart.
+    let moved = [-1.0, 1.0].map(|side| moved_breakaway(&report.breakaway, side));
+    let (main, refits) = rayon::join(
+        || fit(&report.breakaway),
+        || moved.par_iter().map(|held| held.as_ref().map(fit)).collect::<Vec<_>>(),
+    );
+    match main {
         None => stribeck_names(warnings, WarningKind::NotConverged),
         Some(Err(IdentifyError::SingularFit { parameter })) => warnings.push(Warning {
             parameter,
@@ -330,7 +338,7 @@ fn fit_stribeck(
         }),
         Some(Err(_)) => stribeck_names(warnings, WarningKind::NotConverged),
         Some(Ok(curve)) => {
-            let (v_s, exponent) = with_held_uncertainty(&curve, &report.breakaway, fit);
+            let (v_s, exponent) = with_held_uncertainty(&curve, &refits);
             let timing = MAX_SPACING_DEVIATION * report.period;
             // Jointly only through the smoothing: the slow samples of coarser readings, whose
             // smoothed velocities and accelerations the quantization biases, pulled the mass of
@@ -439,25 +447,19 @@ fn no_stiction(report: &mut Report, warnings: &mut Vec<Warning>) {
 /// under added: the fit's own standard errors are conditional on the held `F_s`, which moves
 /// them far more than the sliding samples' scatter when those are clean. Each direction's
 /// breakaway is moved by its standard error both ways (all together, the worst case for a
-/// shared curve), the curve refitted, and the larger change of each parameter added in
-/// quadrature; a refit that fails leaves the conditional error.
+/// shared curve, [`moved_breakaway`]), the curve refitted (`refits`, `None` without a
+/// breakaway), and the larger change of each parameter added in quadrature; a refit that fails
+/// leaves the conditional error.
 fn with_held_uncertainty(
     curve: &stribeck::StribeckFit,
-    breakaway: &Directions,
-    fit: impl Fn(&Directions) -> Option<Result<stribeck::StribeckFit, IdentifyError>>,
+    refits: &[Option<Option<Result<stribeck::StribeckFit, IdentifyError>>>],
 ) -> (Estimate, Estimate) {
     let (mut v_s, mut exponent) = (curve.stribeck_velocity, curve.exponent);
-    for side in [-1.0, 1.0] {
-        let mut held = Directions::default();
-        for d in Direction::BOTH {
-            if let Some(e) = breakaway.get(d) {
-                held.set(d, Estimate { value: e.value + side * e.std_error, ..e });
-            }
-        }
-        if held == *breakaway {
+    for refit in refits {
+        let Some(refit) = refit else {
             return (v_s, exponent);
-        }
-        let Some(Ok(moved)) = fit(&held) else { continue };
+        };
+        let Some(Ok(moved)) = refit else { continue };
         let widen = |e: &mut Estimate, conditional: Estimate, moved: Estimate| {
             let shift = moved.value - e.value;
             e.std_error = e.std_error.max(conditional.std_error.hypot(shift));
@@ -466,6 +468,18 @@ fn with_held_uncertainty(
         widen(&mut exponent, curve.exponent, moved.exponent);
     }
     (v_s, exponent)
+}
+
+/// Every direction's breakaway force moved by `side` (-1 or 1) standard errors, or `None`
+/// without a breakaway force (nothing held to move).
+fn moved_breakaway(breakaway: &Directions, side: f64) -> Option<Directions> {
+    let mut held = Directions::default();
+    for d in Direction::BOTH {
+        if let Some(e) = breakaway.get(d) {
+            held.set(d, Estimate { value: e.value + side * e.std_error, ..e });
+        }
+    }
+    (held != *breakaway).then_some(held)
 }
 
 /// LuGre's `sigma_1 = 2 zeta sqrt(sigma_0 m) - F_v` (see [`Report::damping`]).

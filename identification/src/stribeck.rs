@@ -13,6 +13,7 @@
 
 use levenberg_marquardt::{LeastSquaresProblem, LevenbergMarquardt};
 use nalgebra_lm::{DMatrix as LmMatrix, DVector as LmVector, Dyn, storage::Owned};
+use rayon::prelude::*;
 
 use super::IdentifyError;
 use super::linear::{Correlation, Point, rms, standard_errors};
@@ -92,6 +93,27 @@ struct Problem<'a> {
     /// the parameters, the mass, then `F_c,d` and `F_v,d` per direction.
     joint: bool,
     theta: LmVector<f64>,
+    /// Each sample's [`Decay`] at `theta`, computed once when the parameters are set: the
+    /// optimiser asks for the residuals and then the Jacobian at the same parameters, and the
+    /// decays were most of both.
+    decays: Vec<Decay>,
+}
+
+impl<'a> Problem<'a> {
+    /// The problem at `theta`, its decays computed.
+    fn new(
+        samples: &'a [Excess],
+        levels: &'a [(f64, Option<f64>)],
+        through: Option<Through<'a>>,
+        block: usize,
+        joint: bool,
+        theta: LmVector<f64>,
+    ) -> Self {
+        let mut problem =
+            Self { samples, levels, through, block, joint, theta, decays: Vec::new() };
+        problem.decays = problem.decays();
+        problem
+    }
 }
 
 impl Problem<'_> {
@@ -133,33 +155,40 @@ impl Problem<'_> {
         // The speed beyond which `u` exceeds NEGLIGIBLE_DECAY, as a logarithm.
         let cut = shape.0 + NEGLIGIBLE_DECAY.ln() / shape.1;
         let zero = (0.0, 0.0, 0.0);
-        let raw: Vec<Decay> = through
-            .ln_speed
-            .iter()
-            .map(|&l| if l < cut { decay(l, shape) } else { zero })
-            .collect();
+        let raw_decay = |l: f64| if l < cut { decay(l, shape) } else { zero };
         let h = through.kernel;
-        self.samples
-            .iter()
-            .map(|q| {
-                if q.least_ln_speed >= cut {
-                    return zero;
-                }
-                raw[q.first..q.first + h.len()]
-                    .iter()
-                    .zip(h)
-                    .fold(zero, |(g, gv, ga), (d, w)| (g + w * d.0, gv + w * d.1, ga + w * d.2))
-            })
-            .collect()
+        // The unsmoothed speeds' decays only over the windows of the samples that need them
+        // (those slow enough somewhere in their window), a run of overlapping windows at a
+        // time: `raw[i]` is unsmoothed speed `base + i`, and `run` the run's samples. Most of a
+        // log is fast, at rest or reversing, and computing every speed's decay was most of the
+        // fit's time.
+        let (mut raw, mut base, mut run): (Vec<Decay>, usize, Vec<usize>) = (vec![], 0, vec![]);
+        let mut out = vec![zero; self.samples.len()];
+        for (k, q) in self.samples.iter().enumerate() {
+            if q.least_ln_speed >= cut {
+                continue;
+            }
+            if q.first < base || q.first > base + raw.len() {
+                window_means(self.samples, &run, &raw, base, h, &mut out);
+                (run, base) = (Vec::new(), q.first);
+                raw.clear();
+            }
+            let end = q.first + h.len();
+            let from = (base + raw.len()).min(end);
+            raw.extend(through.ln_speed[from..end].iter().map(|&l| raw_decay(l)));
+            run.push(k);
+        }
+        window_means(self.samples, &run, &raw, base, h, &mut out);
+        out
     }
 
-    fn drop(&self, q: &Excess) -> f64 {
-        self.stiction(q.direction) - self.coulomb(q.direction)
+    /// Each direction's drop `F_s,d - F_c,d`, once per evaluation of all samples.
+    fn drops(&self) -> Vec<f64> {
+        (0..self.levels.len()).map(|d| self.stiction(d) - self.coulomb(d)).collect()
     }
 
-    /// Sample `q`'s residual with its curve factor `g`.
-    fn residual(&self, q: &Excess, g: f64) -> f64 {
-        let curve = self.drop(q) * g;
+    /// Sample `q`'s residual with its `curve`, the drop times the curve factor.
+    fn residual(&self, q: &Excess, curve: f64) -> f64 {
         if self.joint {
             let d = q.direction;
             let (m, f_c, f_v) = (self.theta[0], self.theta[1 + 2 * d], self.theta[2 + 2 * d]);
@@ -167,6 +196,40 @@ impl Problem<'_> {
         } else {
             curve - q.force
         }
+    }
+}
+
+/// Into `out`, the mean over each window of the samples `run` (indices into `samples`) of the
+/// decays `raw` (`raw[i]` that of unsmoothed speed `base + i`) under the kernel `h`.
+///
+/// Four samples at a time: one window's sums wait on each addition, and four independent ones
+/// keep the adder busy (each sum still adds tap by tap, in the same order, so the rounding is
+/// that of one sample at a time).
+fn window_means(
+    samples: &[Excess],
+    run: &[usize],
+    raw: &[Decay],
+    base: usize,
+    h: &[f64],
+    out: &mut [Decay],
+) {
+    let window = |k: usize| &raw[samples[k].first - base..samples[k].first - base + h.len()];
+    let add = |(g, gv, ga): Decay, w: f64, d: &Decay| (g + w * d.0, gv + w * d.1, ga + w * d.2);
+    let mut groups = run.chunks_exact(4);
+    for group in &mut groups {
+        let windows = [window(group[0]), window(group[1]), window(group[2]), window(group[3])];
+        let mut sums = [(0.0, 0.0, 0.0); 4];
+        for (i, &w) in h.iter().enumerate() {
+            for (sum, window) in sums.iter_mut().zip(&windows) {
+                *sum = add(*sum, w, &window[i]);
+            }
+        }
+        for (&k, sum) in group.iter().zip(sums) {
+            out[k] = sum;
+        }
+    }
+    for &k in groups.remainder() {
+        out[k] = window(k).iter().zip(h).fold((0.0, 0.0, 0.0), |sum, (d, &w)| add(sum, w, d));
     }
 }
 
@@ -187,6 +250,7 @@ impl LeastSquaresProblem<f64, Dyn, Dyn> for Problem<'_> {
 
     fn set_params(&mut self, x: &LmVector<f64>) {
         self.theta.copy_from(x);
+        self.decays = self.decays();
     }
 
     fn params(&self) -> LmVector<f64> {
@@ -194,25 +258,30 @@ impl LeastSquaresProblem<f64, Dyn, Dyn> for Problem<'_> {
     }
 
     fn residuals(&self) -> Option<LmVector<f64>> {
-        let decays = self.decays();
-        let r = self.samples.iter().zip(&decays).map(|(q, d)| self.residual(q, d.0));
+        let drops = self.drops();
+        let r = self
+            .samples
+            .iter()
+            .zip(&self.decays)
+            .map(|(q, d)| self.residual(q, drops[q.direction] * d.0));
         let r = LmVector::from_iterator(self.samples.len(), r);
         r.iter().all(|x| x.is_finite()).then_some(r)
     }
 
     fn jacobian(&self) -> Option<LmMatrix<f64>> {
         let p = self.theta.len();
-        let decays = self.decays();
         let mut j = LmMatrix::zeros(self.samples.len(), p);
-        for (r, (q, &(g, g_v, g_a))) in self.samples.iter().zip(&decays).enumerate() {
-            let drop = self.drop(q);
+        let drops = self.drops();
+        let free: Vec<Option<usize>> = (0..self.levels.len()).map(|d| self.free_index(d)).collect();
+        for (r, (q, &(g, g_v, g_a))) in self.samples.iter().zip(&self.decays).enumerate() {
+            let drop = drops[q.direction];
             if self.joint {
                 let d = q.direction;
                 j[(r, 0)] = q.acceleration;
                 j[(r, 1 + 2 * d)] = 1.0 - g;
                 j[(r, 2 + 2 * d)] = q.speed;
             }
-            if let Some(c) = self.free_index(q.direction) {
+            if let Some(c) = free[q.direction] {
                 j[(r, c)] = g;
             }
             j[(r, p - 2)] = drop * g_v;
@@ -282,23 +351,19 @@ pub(super) fn fit(
         theta.extend([v_s.ln(), 2f64.ln()]);
         LmVector::from_vec(theta)
     };
-    let best = starts
-        .iter()
-        .filter_map(|&v_s| {
-            let problem = Problem {
-                samples: &samples,
-                levels: &levels,
-                through,
-                block,
-                joint: false,
-                theta: initial(v_s),
-            };
+    // The starts in parallel (they are independent), collected in their order: the least
+    // objective, the first of equal ones, is the one a sequential loop picks.
+    let runs: Vec<Option<(f64, Problem<'_>)>> = starts
+        .par_iter()
+        .map(|&v_s| {
+            let problem = Problem::new(&samples, &levels, through, block, false, initial(v_s));
             // At most 30 (p + 1) evaluations: a curve the data show converges in a few dozen,
             // and one they do not show (no excess force) would wander for the default 100.
             let (problem, report) = LevenbergMarquardt::new().with_patience(30).minimize(problem);
             report.termination.was_successful().then_some((report.objective_function, problem))
         })
-        .min_by(|a, b| a.0.total_cmp(&b.0))?;
+        .collect();
+    let best = runs.into_iter().flatten().min_by(|a, b| a.0.total_cmp(&b.0))?;
     let problem = best.1;
     Some(statistics(&problem, directions, breakaway))
 }
@@ -355,14 +420,8 @@ pub(super) fn joint(
         }
     }
     theta.extend([curve.stribeck_velocity.value.ln(), curve.exponent.value.ln()]);
-    let problem = Problem {
-        samples: &samples,
-        levels: &levels,
-        through: Some(through),
-        block,
-        joint: true,
-        theta: LmVector::from_vec(theta),
-    };
+    let theta = LmVector::from_vec(theta);
+    let problem = Problem::new(&samples, &levels, Some(through), block, true, theta);
     let (problem, report) = LevenbergMarquardt::new().with_patience(30).minimize(problem);
     if !report.termination.was_successful() {
         return None;
