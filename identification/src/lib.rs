@@ -114,6 +114,7 @@
 
 mod breakaway;
 mod config;
+mod curve;
 mod differentiate;
 mod error;
 mod experiments;
@@ -125,6 +126,7 @@ mod report;
 mod stribeck;
 
 pub use config::{CurrentTiming, IdentifyConfig, WINDOW_SPAN};
+pub use curve::{CURVE_POINTS, Curve, Curves};
 pub use differentiate::SavitzkyGolay;
 pub use error::IdentifyError;
 pub use experiments::{
@@ -143,6 +145,7 @@ pub use stiction_core::{ConfigError, ErrorKind, Real};
 
 use linear::Point;
 use log::Samples;
+use rayon::prelude::*;
 
 /// Relative standard error above which an estimate is [`WarningKind::PoorlyDetermined`].
 const POORLY_DETERMINED: f64 = 0.1;
@@ -234,7 +237,7 @@ pub fn identify(log: &Log<'_>, config: &IdentifyConfig) -> Result<Report, Identi
         points.into_iter().filter(|q| directions.iter().any(|&d| q.moves(d))).collect();
     let block = linear::block_length(config.window, samples.len());
     let timing = MAX_SPACING_DEVIATION * samples.period;
-    let linear = linear::fit(&fast, &directions, block, timing)?;
+    let (linear, correlation) = linear::fit(&fast, &directions, block, timing)?;
     let slow = points.len() - fast.len();
 
     let mut warnings = Vec::new();
@@ -250,6 +253,7 @@ pub fn identify(log: &Log<'_>, config: &IdentifyConfig) -> Result<Report, Identi
         breakaway: Directions::default(),
         stiffness: None,
         damping: None,
+        curve: Curves::default(),
         rms_residual: linear.rms_residual,
         linear,
         samples: SampleCounts {
@@ -268,8 +272,21 @@ pub fn identify(log: &Log<'_>, config: &IdentifyConfig) -> Result<Report, Identi
     let ln_speed = through_speeds(&samples, config);
     let through = (!ln_speed.is_empty())
         .then_some(stribeck::Through { ln_speed: &ln_speed, kernel: &samples.kernel });
-    fit_stribeck(&mut report, &points, &directions, config, through, &mut warnings);
+    let mut correlations = vec![correlation];
+    fit_stribeck(
+        &mut report,
+        &points,
+        &directions,
+        config,
+        through,
+        &mut warnings,
+        &mut correlations,
+    );
     no_stiction(&mut report, &mut warnings);
+    let top = Direction::BOTH.map(|d| {
+        points.iter().filter(|q| q.moves(d)).map(|q| q.velocity.abs()).fold(0.0, f64::max)
+    });
+    report.curve = curve::band(&report, &warnings, &correlations, config.rest_speed, top);
     report.samples.rest = breakaway.rest;
     report.samples.breakaways = breakaway.starts;
     report.stiffness = breakaway.stiffness;
@@ -279,7 +296,8 @@ pub fn identify(log: &Log<'_>, config: &IdentifyConfig) -> Result<Report, Identi
     Ok(report)
 }
 
-/// Step 4: the Stribeck fit, when the Stribeck region has data.
+/// Step 4: the Stribeck fit, when the Stribeck region has data. `correlations` (the linear
+/// fit's) gets the curve's fit's, or becomes the joint fit's alone (for the curve's band).
 fn fit_stribeck(
     report: &mut Report,
     points: &[Point],
@@ -287,6 +305,7 @@ fn fit_stribeck(
     config: &IdentifyConfig,
     through: Option<stribeck::Through<'_>>,
     warnings: &mut Vec<Warning>,
+    correlations: &mut Vec<linear::Correlation>,
 ) {
     let stribeck_names = |warnings: &mut Vec<Warning>, kind: WarningKind| {
         let names = directions.iter().map(|&d| parameter_name("stiction", d));
@@ -308,7 +327,14 @@ fn fit_stribeck(
     let fit = |held: &Directions| {
         stribeck::fit(points, directions, &report.linear, held, &starts, through, block)
     };
-    match fit(&report.breakaway) {
+    // The fit and its refits with the breakaway moved (see `with_held_uncertainty`) do not
+    // depend on each other: run together, on a log of a million rows they were seconds apart.
+    let moved = [-1.0, 1.0].map(|side| moved_breakaway(&report.breakaway, side));
+    let (main, refits) = rayon::join(
+        || fit(&report.breakaway),
+        || moved.par_iter().map(|held| held.as_ref().map(fit)).collect::<Vec<_>>(),
+    );
+    match main {
         None => stribeck_names(warnings, WarningKind::NotConverged),
         Some(Err(IdentifyError::SingularFit { parameter })) => warnings.push(Warning {
             parameter,
@@ -316,7 +342,7 @@ fn fit_stribeck(
         }),
         Some(Err(_)) => stribeck_names(warnings, WarningKind::NotConverged),
         Some(Ok(curve)) => {
-            let (v_s, exponent) = with_held_uncertainty(&curve, &report.breakaway, fit);
+            let (v_s, exponent) = with_held_uncertainty(&curve, &refits);
             let timing = MAX_SPACING_DEVIATION * report.period;
             // Jointly only through the smoothing: the slow samples of coarser readings, whose
             // smoothed velocities and accelerations the quantization biases, pulled the mass of
@@ -355,12 +381,14 @@ fn fit_stribeck(
                         Some(widen(joint.stribeck_velocity, v_s, curve.stribeck_velocity));
                     report.exponent = Some(widen(joint.exponent, exponent, curve.exponent));
                     report.rms_residual = joint.rms_residual;
+                    *correlations = vec![joint.correlation];
                 }
                 _ => {
                     report.stiction = curve.stiction;
                     report.stribeck_velocity = Some(v_s);
                     report.exponent = Some(exponent);
                     report.rms_residual = curve.rms_residual;
+                    correlations.push(curve.correlation);
                 }
             }
         }
@@ -423,25 +451,19 @@ fn no_stiction(report: &mut Report, warnings: &mut Vec<Warning>) {
 /// under added: the fit's own standard errors are conditional on the held `F_s`, which moves
 /// them far more than the sliding samples' scatter when those are clean. Each direction's
 /// breakaway is moved by its standard error both ways (all together, the worst case for a
-/// shared curve), the curve refitted, and the larger change of each parameter added in
-/// quadrature; a refit that fails leaves the conditional error.
+/// shared curve, [`moved_breakaway`]), the curve refitted (`refits`, `None` without a
+/// breakaway), and the larger change of each parameter added in quadrature; a refit that fails
+/// leaves the conditional error.
 fn with_held_uncertainty(
     curve: &stribeck::StribeckFit,
-    breakaway: &Directions,
-    fit: impl Fn(&Directions) -> Option<Result<stribeck::StribeckFit, IdentifyError>>,
+    refits: &[Option<Option<Result<stribeck::StribeckFit, IdentifyError>>>],
 ) -> (Estimate, Estimate) {
     let (mut v_s, mut exponent) = (curve.stribeck_velocity, curve.exponent);
-    for side in [-1.0, 1.0] {
-        let mut held = Directions::default();
-        for d in Direction::BOTH {
-            if let Some(e) = breakaway.get(d) {
-                held.set(d, Estimate { value: e.value + side * e.std_error, ..e });
-            }
-        }
-        if held == *breakaway {
+    for refit in refits {
+        let Some(refit) = refit else {
             return (v_s, exponent);
-        }
-        let Some(Ok(moved)) = fit(&held) else { continue };
+        };
+        let Some(Ok(moved)) = refit else { continue };
         let widen = |e: &mut Estimate, conditional: Estimate, moved: Estimate| {
             let shift = moved.value - e.value;
             e.std_error = e.std_error.max(conditional.std_error.hypot(shift));
@@ -450,6 +472,18 @@ fn with_held_uncertainty(
         widen(&mut exponent, curve.exponent, moved.exponent);
     }
     (v_s, exponent)
+}
+
+/// Every direction's breakaway force moved by `side` (-1 or 1) standard errors, or `None`
+/// without a breakaway force (nothing held to move).
+fn moved_breakaway(breakaway: &Directions, side: f64) -> Option<Directions> {
+    let mut held = Directions::default();
+    for d in Direction::BOTH {
+        if let Some(e) = breakaway.get(d) {
+            held.set(d, Estimate { value: e.value + side * e.std_error, ..e });
+        }
+    }
+    (held != *breakaway).then_some(held)
 }
 
 /// LuGre's `sigma_1 = 2 zeta sqrt(sigma_0 m) - F_v` (see [`Report::damping`]).

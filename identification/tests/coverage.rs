@@ -1,6 +1,5 @@
 //! The coverage of the reported standard errors (`tests/coverage_suite/mod.rs`): a fast subset here,
-//! the full suite of 200 logs against the table in the crate's README (ignored by default: it
-//! takes minutes; `cargo test --release -p stiction-identification --test coverage -- --ignored`).
+//! the full suite of 200 logs against the table in the crate's README (about a minute).
 
 #[path = "coverage_suite/mod.rs"]
 mod coverage;
