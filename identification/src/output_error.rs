@@ -422,7 +422,8 @@ fn statistics(problem: &Problem<'_>) -> Result<StepFit, IdentifyError> {
     let rows: Vec<usize> = (0..n).collect();
     let names: Vec<&'static str> =
         NAMES.into_iter().chain(std::iter::repeat_n("offset", p - PHYSICAL)).collect();
-    let errors = linear::standard_errors(&j, &r, &rows, linear::block_length(1, n), &names)?;
+    // The correlations are not kept: the step fit reports each parameter on its own.
+    let (errors, _) = linear::standard_errors(&j, &r, &rows, linear::block_length(1, n), &names)?;
     let theta = &problem.theta;
     let estimate = |k: usize| Estimate { value: theta[k], std_error: errors[k] };
     let exp = |k: usize| {
