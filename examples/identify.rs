@@ -207,6 +207,9 @@ fn print_table(out: &mut impl Write, r: &Report) -> io::Result<()> {
         writeln!(out, "{:<28} {damping:>14.6e} {:>14}  N s/m", "bristle damping sigma_1", "")?;
     }
     writeln!(out, "{:<28} {:>14.6e} {:>14}  N", "rms residual", r.rms_residual, "")?;
+    if let Some(choice) = r.exponent_choice {
+        writeln!(out, "exponent model: {choice}")?;
+    }
     for warning in &r.warnings {
         writeln!(out, "warning: {warning}")?;
     }
@@ -224,6 +227,15 @@ fn summary(r: &Report, written: &[PathBuf]) -> serde_json::Value {
     values.insert("rms_residual_n".into(), r.rms_residual.into());
     values.insert("force_constant_n_per_a".into(), r.force_constant.into());
     values.insert("std_errors".into(), errors.into());
+    // Which Stribeck exponent the data prefer: `preferred` is null when they cannot tell.
+    let choice = r.exponent_choice.map(|c| {
+        serde_json::json!({
+            "preferred": c.preferred.map(|m| m.name()),
+            "bic": { "free": c.free, "exponent_1": c.exponent_1, "exponent_2": c.exponent_2 },
+            "overdispersion": c.overdispersion,
+        })
+    });
+    values.insert("exponent_choice".into(), choice.into());
     let warnings: Vec<String> = r.warnings.iter().map(ToString::to_string).collect();
     values.insert("warnings".into(), warnings.into());
     values.insert("files".into(), serde_json::to_value(written).unwrap_or_default());

@@ -323,6 +323,10 @@ fn identify_reads_a_log_names_its_faults_and_writes_an_axis_file() {
     ] {
         assert!(json[key].is_number(), "{key}: {json}");
     }
+    // The exponent's model choice: a model's name, or null when the data cannot tell.
+    let preferred = &json["exponent_choice"]["preferred"];
+    assert!(preferred.is_null() || ["free", "1", "2"].contains(&preferred.as_str().unwrap_or("")));
+    assert!(json["exponent_choice"]["bic"]["free"].is_number(), "{json}");
     // Noise-free, the mass is the plant's to well within 2 % (the end-to-end test's bound).
     assert!((json["mass_kg"].as_f64().unwrap() / 0.044 - 1.0).abs() < 0.02, "{json}");
     let log = folder.join("experiment_log.csv");

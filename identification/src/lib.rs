@@ -66,6 +66,19 @@
 //! is held (and carry the held breakaway's: the curve is refitted with each `F_s` one standard
 //! error off).
 //!
+//! The residuals cannot show a bias that is the same in every block, and the coverage suite
+//! (`tests/coverage_suite/mod.rs`) found such biases far above those errors: the curve's tail
+//! in the fast samples, and what the smoothing window does to a quantized sensor's velocities
+//! and accelerations under feedback. Two systematic errors are therefore added in quadrature:
+//! where the linear terms are held under the curve, the least-squares image of the fitted
+//! curve's tail in the fast samples (its bias on them, with the curve refitted under the terms
+//! less it for `v_s`'s and the exponent's), and for every linear term the largest move when the
+//! sliding threshold is doubled or the window made half as long again (a systematic error by
+//! variation of the method's free choices).
+//!
+//! The curve's exponent is also fitted held at 1 and at 2, and a quasi-likelihood BIC says
+//! which the data prefer, or that they cannot tell ([`ModelChoice`]).
+//!
 //! # What the data must contain
 //!
 //! Motion both ways over a range of speeds with accelerations (for the mass); speeds between
@@ -133,8 +146,8 @@ pub use experiments::{
 pub use log::{Log, MAX_SPACING_DEVIATION};
 pub use measured_log::{LogColumns, LogError, MeasuredLog};
 pub use report::{
-    Direction, Directions, Estimate, LinearFit, Report, SampleCounts, Warning, WarningKind,
-    parameter_name,
+    Direction, Directions, Estimate, ExponentModel, LinearFit, ModelChoice, Report, SampleCounts,
+    Warning, WarningKind, parameter_name,
 };
 pub use stiction_core::{ConfigError, ErrorKind, Real};
 
@@ -232,6 +245,7 @@ pub fn identify(log: &Log<'_>, config: &IdentifyConfig) -> Result<Report, Identi
     let block = linear::block_length(config.window, samples.len());
     let timing = MAX_SPACING_DEVIATION * samples.period;
     let linear = linear::fit(&fast, &directions, block, timing)?;
+    let shifts = Shifts::of(log, config, &speeds, &fast, &linear, block, timing);
     let slow = points.len() - fast.len();
 
     let mut warnings = Vec::new();
@@ -244,6 +258,7 @@ pub fn identify(log: &Log<'_>, config: &IdentifyConfig) -> Result<Report, Identi
         stiction: Directions::default(),
         stribeck_velocity: None,
         exponent: None,
+        exponent_choice: None,
         breakaway: Directions::default(),
         stiffness: None,
         damping: None,
@@ -264,7 +279,11 @@ pub fn identify(log: &Log<'_>, config: &IdentifyConfig) -> Result<Report, Identi
     let ln_speed = through_speeds(&samples, config);
     let through = (!ln_speed.is_empty())
         .then_some(stribeck::Through { ln_speed: &ln_speed, kernel: &samples.kernel });
-    fit_stribeck(&mut report, &points, &directions, config, through, &mut warnings);
+    let jointly = fit_stribeck(&mut report, &points, &directions, config, through, &mut warnings);
+    if !jointly {
+        tail_uncertainty(&mut report, &fast, &points, &directions, config, through);
+    }
+    shifts.widen(&mut report);
     no_stiction(&mut report, &mut warnings);
     report.samples.rest = breakaway.rest;
     report.samples.breakaways = breakaway.starts;
@@ -275,6 +294,109 @@ pub fn identify(log: &Log<'_>, config: &IdentifyConfig) -> Result<Report, Identi
     Ok(report)
 }
 
+/// How far the linear terms move when the fit's two free choices move: the speed above which
+/// a sample counts as outside the Stribeck region (doubled), and the smoothing window (half as
+/// long again). Neither has a right value, and each moves a bias the residuals cannot show:
+/// the threshold a slowly decaying curve's tail left in the fast samples (for `v_s` 5 mm/s and
+/// exponent 0.5 a third of the drop at 5 mm/s), the window the smoothing of transients and what
+/// a quantized sensor under feedback does to the smoothed velocity and acceleration (their
+/// noise shrinks as the window grows, and with it the errors-in-variables bias). Measured over
+/// the coverage suite (`tests/coverage_suite/mod.rs`), these biases are a few 1e-4 to 1e-2 of
+/// the estimates, while the residuals' errors of a long fine log are a few 1e-5: every reported
+/// linear term's standard error carries the larger of the two moves in quadrature, a
+/// systematic error by variation of the method.
+#[derive(Clone, Copy, Debug, Default)]
+struct Shifts {
+    mass: f64,
+    /// Per direction, in [`Direction::BOTH`]'s order.
+    coulomb: [f64; 2],
+    viscous: [f64; 2],
+}
+
+impl Shifts {
+    /// The moves of `linear`, fitted over `fast` of `log` (whose samples' window `speeds` they
+    /// are).
+    fn of(
+        log: &Log<'_>,
+        config: &IdentifyConfig,
+        speeds: &[(f64, f64)],
+        fast: &[Point],
+        linear: &LinearFit,
+        block: usize,
+        timing: f64,
+    ) -> Self {
+        let mut shifts = Self::default();
+        let faster: Vec<Point> = fast
+            .iter()
+            .filter(|q| speeds[q.sample].1 > 2.0 * config.sliding_speed)
+            .copied()
+            .collect();
+        if let Some(fit) = refit(&faster, config.window, block, timing) {
+            shifts.include(&fit, linear);
+        }
+        let wider = IdentifyConfig { window: (3 * config.window / 2) | 1, ..*config };
+        let varied = wider.validate(log.time.len()).and_then(|f| Samples::new(log, &wider, &f));
+        if let Ok(other) = varied {
+            let speeds = other.window_speeds(config.rest_speed);
+            let fast: Vec<Point> = (0..other.len())
+                .filter(|&k| speeds[k].1 > config.sliding_speed)
+                .map(|k| Point {
+                    sample: k,
+                    acceleration: other.acceleration[k],
+                    velocity: other.velocity[k],
+                    direction: speeds[k].0,
+                    force: other.smoothed_force[k],
+                })
+                .collect();
+            if let Some(fit) = refit(&fast, wider.window, block, timing) {
+                shifts.include(&fit, linear);
+            }
+        }
+        shifts
+    }
+
+    /// Takes in the moves of `fit` from `linear`.
+    fn include(&mut self, fit: &LinearFit, linear: &LinearFit) {
+        let moved = |a: Option<Estimate>, b: Option<Estimate>| match (a, b) {
+            (Some(a), Some(b)) => (a.value - b.value).abs(),
+            _ => 0.0,
+        };
+        self.mass = self.mass.max((fit.mass.value - linear.mass.value).abs());
+        for (i, d) in Direction::BOTH.into_iter().enumerate() {
+            self.coulomb[i] = self.coulomb[i].max(moved(fit.coulomb.get(d), linear.coulomb.get(d)));
+            self.viscous[i] = self.viscous[i].max(moved(fit.viscous.get(d), linear.viscous.get(d)));
+        }
+    }
+
+    /// Adds the moves to the reported linear terms' standard errors.
+    fn widen(&self, report: &mut Report) {
+        let widen = |e: &mut Estimate, shift: f64| e.std_error = e.std_error.hypot(shift);
+        widen(&mut report.mass, self.mass);
+        for (i, d) in Direction::BOTH.into_iter().enumerate() {
+            for (values, shift) in
+                [(&mut report.coulomb, self.coulomb[i]), (&mut report.viscous, self.viscous[i])]
+            {
+                if let Some(mut e) = values.get(d) {
+                    widen(&mut e, shift);
+                    values.set(d, e);
+                }
+            }
+        }
+    }
+}
+
+/// The linear fit over `points` in the directions that have a couple of windows of them, if
+/// any has.
+fn refit(points: &[Point], window: usize, block: usize, timing: f64) -> Option<LinearFit> {
+    let directions: Vec<Direction> = Direction::BOTH
+        .into_iter()
+        .filter(|&d| points.iter().filter(|q| q.moves(d)).count() >= 2 * window)
+        .collect();
+    let points: Vec<Point> =
+        points.iter().filter(|q| directions.iter().any(|&d| q.moves(d))).copied().collect();
+    (!directions.is_empty()).then(|| linear::fit(&points, &directions, block, timing).ok())?
+}
+
 /// Step 4: the Stribeck fit, when the Stribeck region has data.
 fn fit_stribeck(
     report: &mut Report,
@@ -283,7 +405,7 @@ fn fit_stribeck(
     config: &IdentifyConfig,
     through: Option<stribeck::Through<'_>>,
     warnings: &mut Vec<Warning>,
-) {
+) -> bool {
     let stribeck_names = |warnings: &mut Vec<Warning>, kind: WarningKind| {
         let names = directions.iter().map(|&d| parameter_name("stiction", d));
         for parameter in names.chain(["stribeck_velocity", "exponent"]) {
@@ -293,7 +415,7 @@ fn fit_stribeck(
     let slow = report.samples.slow;
     if slow < 2 * config.window {
         stribeck_names(warnings, WarningKind::NoLowSpeedData { samples: slow });
-        return;
+        return false;
     }
     // Starts for v_s spread over the slow speeds, log-spaced (the fit is least sure of where
     // the curve sits).
@@ -341,6 +463,23 @@ fn fit_stribeck(
                 let extra = (held.std_error.powi(2) - conditional.std_error.powi(2)).max(0.0);
                 Estimate { std_error: joint.std_error.hypot(extra.sqrt()), ..joint }
             };
+            // The exponent's model choice, on the curve and linear terms reported (the joint
+            // ones held give the joint fit's residuals).
+            let (chosen_linear, chosen_curve, jointly) = match &together {
+                Some(Ok((linear, joint))) => (linear, joint, true),
+                _ => (&report.linear, &curve, false),
+            };
+            report.exponent_choice = stribeck::choose_exponent(
+                points,
+                directions,
+                chosen_linear,
+                &report.breakaway,
+                through,
+                block,
+                chosen_curve,
+                jointly,
+                exponent.relative_error(),
+            );
             match together {
                 Some(Ok((linear, joint))) => {
                     report.mass = linear.mass;
@@ -351,6 +490,7 @@ fn fit_stribeck(
                         Some(widen(joint.stribeck_velocity, v_s, curve.stribeck_velocity));
                     report.exponent = Some(widen(joint.exponent, exponent, curve.exponent));
                     report.rms_residual = joint.rms_residual;
+                    return true;
                 }
                 _ => {
                     report.stiction = curve.stiction;
@@ -360,6 +500,83 @@ fn fit_stribeck(
                 }
             }
         }
+    }
+    false
+}
+
+/// What the curve's tail in the `fast` samples does to the linear terms held under it (when
+/// they were not refitted with the curve): the least-squares fit of the tail
+/// `d (F_s,d - F_c,d) exp(-|v / v_s|^a)` at those samples on the linear regressors is the bias
+/// it leaves in them, and none of their residuals shows it (with two speeds per direction above
+/// `sliding_speed`, as a short experiment has, the linear terms take up any tail exactly). The
+/// tail is taken at the fitted curve and at its slowest decay within a standard error (`v_s`
+/// up, the exponent down: the curve fitted under biased linear terms is itself too steep), the
+/// larger bias of each term added in quadrature to its standard error. The curve is then
+/// refitted under the linear terms less that bias, and its move added to `v_s`'s and the
+/// exponent's errors.
+fn tail_uncertainty(
+    report: &mut Report,
+    fast: &[Point],
+    points: &[Point],
+    directions: &[Direction],
+    config: &IdentifyConfig,
+    through: Option<stribeck::Through<'_>>,
+) {
+    let (Some(v_s), Some(exponent)) = (report.stribeck_velocity, report.exponent) else { return };
+    let drop = |d: Direction| {
+        let level = |e: &Directions| e.get(d).map_or(0.0, |e| e.value);
+        (level(&report.stiction) - level(&report.linear.coulomb)).max(0.0)
+    };
+    let tail = |v_s: f64, a: f64| -> Option<Vec<f64>> {
+        let values: Vec<f64> = fast
+            .iter()
+            .map(|q| {
+                let d = if q.direction > 0.0 { Direction::Positive } else { Direction::Negative };
+                q.direction * drop(d) * (-(q.velocity.abs() / v_s).powf(a)).exp()
+            })
+            .collect();
+        linear::project(fast, directions, &values)
+    };
+    let slowest = (v_s.value + v_s.std_error, (exponent.value - exponent.std_error).max(0.1));
+    let (Some(at_fit), Some(at_slowest)) =
+        (tail(v_s.value, exponent.value), tail(slowest.0, slowest.1))
+    else {
+        return;
+    };
+    let bias: Vec<f64> =
+        at_fit.iter().zip(&at_slowest).map(|(a, b)| a.abs().max(b.abs())).collect();
+    let widen = |e: Estimate, b: f64| Estimate { std_error: e.std_error.hypot(b), ..e };
+    let mut corrected = report.linear;
+    report.mass = widen(report.mass, bias[0]);
+    corrected.mass.value -= at_fit[0];
+    for (i, &d) in directions.iter().enumerate() {
+        for (reported, held, k) in [
+            (&mut report.coulomb, &mut corrected.coulomb, 1 + 2 * i),
+            (&mut report.viscous, &mut corrected.viscous, 2 + 2 * i),
+        ] {
+            if let (Some(e), Some(h)) = (reported.get(d), held.get(d)) {
+                reported.set(d, widen(e, bias[k]));
+                held.set(d, Estimate { value: h.value - at_fit[k], ..h });
+            }
+        }
+    }
+    let block = linear::block_length(config.window, report.samples.differentiated);
+    let refit = stribeck::fit(
+        points,
+        directions,
+        &corrected,
+        &report.breakaway,
+        &[v_s.value],
+        through,
+        block,
+    );
+    if let Some(Ok(moved)) = refit {
+        let shift = |e: Estimate, m: Estimate| Estimate {
+            std_error: e.std_error.hypot(m.value - e.value),
+            ..e
+        };
+        report.stribeck_velocity = Some(shift(v_s, moved.stribeck_velocity));
+        report.exponent = Some(shift(exponent, moved.exponent));
     }
 }
 
@@ -409,6 +626,7 @@ fn no_stiction(report: &mut Report, warnings: &mut Vec<Warning>) {
         report.rms_residual = report.linear.rms_residual;
     }
     report.exponent = None;
+    report.exponent_choice = None;
     let kind = WarningKind::NoStiction { difference: mean.value, std_error: mean.std_error };
     for parameter in ["stribeck_velocity", "exponent"] {
         warnings.push(Warning { parameter, kind });

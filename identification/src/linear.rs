@@ -53,6 +53,21 @@ pub(super) fn standard_errors(
     block: usize,
     names: &[&'static str],
 ) -> Result<Vec<f64>, IdentifyError> {
+    let (white, robust) = variances(j, residuals, samples, block, names)?;
+    Ok(white.iter().zip(&robust).map(|(w, r)| w.max(*r).sqrt()).collect())
+}
+
+/// The white-residual and the block-robust variances of [`standard_errors`], apart.
+///
+/// # Errors
+/// As [`standard_errors`].
+pub(super) fn variances(
+    j: &DMatrix<f64>,
+    residuals: &DVector<f64>,
+    samples: &[usize],
+    block: usize,
+    names: &[&'static str],
+) -> Result<(Vec<f64>, Vec<f64>), IdentifyError> {
     let (n, p) = j.shape();
     let norms: Vec<f64> = j.column_iter().map(|c| c.norm()).collect();
     if let Some(k) = norms.iter().position(|&x| !(x.is_finite() && x > 0.0)) {
@@ -75,7 +90,7 @@ pub(super) fn standard_errors(
         sum / (norms[a] * norms[b])
     });
     let robust = &inverse * block_scores(j, residuals, samples, block) * &inverse;
-    Ok((0..p).map(|c| (s2 * inverse[(c, c)]).max(robust[(c, c)]).sqrt()).collect())
+    Ok(((0..p).map(|c| s2 * inverse[(c, c)]).collect(), (0..p).map(|c| robust[(c, c)]).collect()))
 }
 
 /// The length (samples) of the blocks of [`standard_errors`]: a twentieth of the samples'
@@ -204,6 +219,22 @@ pub(super) fn fit(
         rms_residual: rms(&residuals),
         samples: points.len(),
     })
+}
+
+/// The least-squares coefficients of `values` (one per point) on the regressors of `points`
+/// ([`regressors`], in [`linear_names`] order): what a term of the force the model lacks puts
+/// into the fitted terms. `None` when the regressors are singular.
+pub(super) fn project(
+    points: &[Point],
+    directions: &[Direction],
+    values: &[f64],
+) -> Option<Vec<f64>> {
+    let p = linear_names(directions).len();
+    let rows = points.iter().flat_map(|q| regressors(q, directions));
+    let x = DMatrix::from_row_iterator(points.len(), p, rows);
+    let y = DVector::from_column_slice(values);
+    let theta = svd(x, true).ok()?.solve(&y, 1e-12).ok()?;
+    Some(theta.iter().copied().collect())
 }
 
 #[cfg(test)]

@@ -360,6 +360,106 @@ impl fmt::Display for Warning {
     }
 }
 
+/// A model of the Stribeck curve's exponent that [`ModelChoice`] compares.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ExponentModel {
+    /// The exponent fitted with the rest (the report's [`exponent`](Report::exponent)).
+    Free,
+    /// The exponent held at 1 (an exponential decay).
+    One,
+    /// The exponent held at 2 (a Gaussian decay, LuGre's curve).
+    Two,
+}
+
+/// Which exponent of the Stribeck curve the data prefer: the Bayesian information criterion
+/// (BIC) of the curve with its exponent free, held at 1 and held at 2, each fitted to the same
+/// sliding samples with the same held terms. Lower is better; only differences matter.
+///
+/// BIC, not AIC, since the question is whether the exponent *is* a round value: BIC picks a
+/// true held model as the log grows, AIC keeps preferring the free one by chance. In its
+/// quasi-likelihood form, `RSS / (c s^2) + k ln n` (`s^2` the free fit's residual variance):
+/// the residuals are neither white nor only noise (the smoothing, the loop), and the
+/// overdispersion `c`, the ratio of the reported exponent's variance to its white-residual
+/// one, keeps the likelihood ratio at what the reported standard errors support. A model is preferred when its criterion is at least 2 below every other's (below
+/// 2 a difference is "not worth more than a bare mention" on Kass and Raftery's scale);
+/// otherwise the data cannot tell ([`preferred`](Self::preferred) is `None`).
+///
+/// ```
+/// use stiction_identification::{ExponentModel, ModelChoice};
+///
+/// let choice = ModelChoice {
+///     free: Some(-1200.0),
+///     exponent_1: Some(-1150.0),
+///     exponent_2: Some(-1203.0),
+///     overdispersion: 40.0,
+///     preferred: None,
+/// };
+/// // Exponent 2 is 3 below the free fit: a preference (the threshold is 2) if nothing were
+/// // closer, but so is the free fit, 1.5 below... the report's `preferred` is set by
+/// // `identify`; here only the differences are read.
+/// assert_eq!(choice.difference(ExponentModel::Free, ExponentModel::Two), Some(3.0));
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ModelChoice {
+    /// BIC with the exponent free (`None` if not evaluated).
+    pub free: Option<f64>,
+    /// BIC with the exponent held at 1 (`None` when that fit did not converge).
+    pub exponent_1: Option<f64>,
+    /// BIC with the exponent held at 2 (`None` when that fit did not converge).
+    pub exponent_2: Option<f64>,
+    /// The overdispersion `c` the criterion divides the log-likelihood by (at least 1).
+    pub overdispersion: f64,
+    /// The model whose criterion is at least 2 below every other's, if one is.
+    pub preferred: Option<ExponentModel>,
+}
+
+impl ModelChoice {
+    /// The BIC of `model`.
+    #[must_use]
+    pub fn bic(&self, model: ExponentModel) -> Option<f64> {
+        match model {
+            ExponentModel::Free => self.free,
+            ExponentModel::One => self.exponent_1,
+            ExponentModel::Two => self.exponent_2,
+        }
+    }
+
+    /// `BIC(a) - BIC(b)`: positive when the data prefer `b`.
+    #[must_use]
+    pub fn difference(&self, a: ExponentModel, b: ExponentModel) -> Option<f64> {
+        Some(self.bic(a)? - self.bic(b)?)
+    }
+}
+
+impl ExponentModel {
+    /// The model's name in reports and JSON: `free`, `1` or `2`.
+    #[must_use]
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Free => "free",
+            Self::One => "1",
+            Self::Two => "2",
+        }
+    }
+}
+
+impl fmt::Display for ModelChoice {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self.preferred {
+            Some(model) => write!(f, "the data prefer the exponent {}", model.name())?,
+            None => write!(f, "the data cannot tell the exponent's models apart")?,
+        }
+        write!(f, " (quasi-BIC")?;
+        for model in [ExponentModel::Free, ExponentModel::One, ExponentModel::Two] {
+            match self.bic(model) {
+                Some(b) => write!(f, ", {}: {b:.1}", model.name())?,
+                None => write!(f, ", {}: not converged", model.name())?,
+            }
+        }
+        write!(f, ")")
+    }
+}
+
 /// An identified axis.
 ///
 /// The dynamics are `K_t i = m a + F(v)` with, per direction `d = sign(v)`,
@@ -415,6 +515,8 @@ pub struct Report {
     pub stribeck_velocity: Option<Estimate>,
     /// Stribeck exponent `a`, both directions.
     pub exponent: Option<Estimate>,
+    /// Which exponent the data prefer (free, 1 or 2), when the curve was fitted.
+    pub exponent_choice: Option<ModelChoice>,
     /// Breakaway force (N) per direction. Each start from rest brackets it, between the largest
     /// force held at rest before it and the largest force until the axis slides; the estimate
     /// is the largest lower bound, and its "standard error" the distance to the smallest upper

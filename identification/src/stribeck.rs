@@ -15,8 +15,10 @@ use levenberg_marquardt::{LeastSquaresProblem, LevenbergMarquardt};
 use nalgebra_lm::{DMatrix as LmMatrix, DVector as LmVector, Dyn, storage::Owned};
 
 use super::IdentifyError;
-use super::linear::{Point, rms, standard_errors};
-use super::report::{Direction, Directions, Estimate, LinearFit, parameter_name};
+use super::linear::{Point, rms, standard_errors, variances};
+use super::report::{
+    Direction, Directions, Estimate, ExponentModel, LinearFit, ModelChoice, parameter_name,
+};
 
 /// The Stribeck fit's estimates.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -89,6 +91,8 @@ struct Problem<'a> {
     /// Whether the mass, Coulomb and viscous friction are fitted too ([`joint`]): then they lead
     /// the parameters, the mass, then `F_c,d` and `F_v,d` per direction.
     joint: bool,
+    /// The exponent, when held ([`choose_exponent`]): then `theta` ends at `ln v_s`.
+    exponent: Option<f64>,
     theta: LmVector<f64>,
 }
 
@@ -118,7 +122,10 @@ impl Problem<'_> {
     /// The curve's shape, `(ln v_s, a)`, taken once per evaluation of all samples.
     fn shape(&self) -> (f64, f64) {
         let p = self.theta.len();
-        (self.theta[p - 2], self.theta[p - 1].exp())
+        match self.exponent {
+            Some(a) => (self.theta[p - 1], a),
+            None => (self.theta[p - 2], self.theta[p - 1].exp()),
+        }
     }
 
     /// Each sample's [`Decay`] under the current parameters: at its smoothed speed, or through
@@ -213,8 +220,12 @@ impl LeastSquaresProblem<f64, Dyn, Dyn> for Problem<'_> {
             if let Some(c) = self.free_index(q.direction) {
                 j[(r, c)] = g;
             }
-            j[(r, p - 2)] = drop * g_v;
-            j[(r, p - 1)] = drop * g_a;
+            if self.exponent.is_some() {
+                j[(r, p - 1)] = drop * g_v;
+            } else {
+                j[(r, p - 2)] = drop * g_v;
+                j[(r, p - 1)] = drop * g_a;
+            }
         }
         j.iter().all(|x| x.is_finite()).then_some(j)
     }
@@ -235,6 +246,49 @@ pub(super) fn fit(
     through: Option<Through<'_>>,
     block: usize,
 ) -> Option<Result<StribeckFit, IdentifyError>> {
+    let (samples, levels) = excess(points, directions, linear, breakaway, through);
+    let initial = |v_s: f64| {
+        let mut theta: Vec<f64> = levels
+            .iter()
+            .enumerate()
+            .filter(|(_, l)| l.1.is_none())
+            .map(|(i, l)| l.0 + slowest_excess(&samples, i))
+            .collect();
+        theta.extend([v_s.ln(), 2f64.ln()]);
+        LmVector::from_vec(theta)
+    };
+    let best = starts
+        .iter()
+        .filter_map(|&v_s| {
+            let problem = Problem {
+                samples: &samples,
+                levels: &levels,
+                through,
+                block,
+                joint: false,
+                exponent: None,
+                theta: initial(v_s),
+            };
+            // At most 30 (p + 1) evaluations: a curve the data show converges in a few dozen,
+            // and one they do not show (no excess force) would wander for the default 100.
+            let (problem, report) = LevenbergMarquardt::new().with_patience(30).minimize(problem);
+            report.termination.was_successful().then_some((report.objective_function, problem))
+        })
+        .min_by(|a, b| a.0.total_cmp(&b.0))?;
+    let problem = best.1;
+    Some(statistics(&problem, directions, breakaway))
+}
+
+/// The sliding samples of the curve's fit ([`fit`]), and per direction its held `F_c,d` and
+/// `F_s,d` (`None` where fitted).
+#[allow(clippy::type_complexity)]
+fn excess(
+    points: &[Point],
+    directions: &[Direction],
+    linear: &LinearFit,
+    breakaway: &Directions,
+    through: Option<Through<'_>>,
+) -> (Vec<Excess>, Vec<(f64, Option<f64>)>) {
     let level = |d: Direction, e: &Directions| e.get(d).map_or(0.0, |e| e.value);
     // Through the smoothing each sample costs a window of taps: one sample in `stride`, about
     // 32 a window. Neighbours a small part of a window apart share nearly all their data, so
@@ -270,35 +324,7 @@ pub(super) fn fit(
         .iter()
         .map(|&d| (level(d, &linear.coulomb), breakaway.get(d).map(|e| e.value)))
         .collect();
-    let initial = |v_s: f64| {
-        let mut theta: Vec<f64> = levels
-            .iter()
-            .enumerate()
-            .filter(|(_, l)| l.1.is_none())
-            .map(|(i, l)| l.0 + slowest_excess(&samples, i))
-            .collect();
-        theta.extend([v_s.ln(), 2f64.ln()]);
-        LmVector::from_vec(theta)
-    };
-    let best = starts
-        .iter()
-        .filter_map(|&v_s| {
-            let problem = Problem {
-                samples: &samples,
-                levels: &levels,
-                through,
-                block,
-                joint: false,
-                theta: initial(v_s),
-            };
-            // At most 30 (p + 1) evaluations: a curve the data show converges in a few dozen,
-            // and one they do not show (no excess force) would wander for the default 100.
-            let (problem, report) = LevenbergMarquardt::new().with_patience(30).minimize(problem);
-            report.termination.was_successful().then_some((report.objective_function, problem))
-        })
-        .min_by(|a, b| a.0.total_cmp(&b.0))?;
-    let problem = best.1;
-    Some(statistics(&problem, directions, breakaway))
+    (samples, levels)
 }
 
 /// The joint fit: the mass, Coulomb and viscous friction of `linear` and the curve of `curve`
@@ -359,6 +385,7 @@ pub(super) fn joint(
         through: Some(through),
         block,
         joint: true,
+        exponent: None,
         theta: LmVector::from_vec(theta),
     };
     let (problem, report) = LevenbergMarquardt::new().with_patience(30).minimize(problem);
@@ -471,4 +498,117 @@ fn statistics(
 fn exp_estimate(x: f64, std_error: f64) -> Estimate {
     let value = x.exp();
     Estimate { value, std_error: value * std_error }
+}
+
+/// How much lower one model's criterion must be than every other's for the data to prefer
+/// it: 2, below which a difference is "not worth more than a bare mention" on Kass and
+/// Raftery's scale of BIC differences (a Bayes factor under e).
+pub(super) const MODEL_CHOICE_THRESHOLD: f64 = 2.0;
+
+/// The model choice for the curve's exponent: the curve of `curve` (fitted with the exponent
+/// free over `points`, with the terms of `linear` held, or fitted with it when `joint`),
+/// against the same fit with the exponent held at 1 and at 2 (started from `curve`'s and
+/// `linear`'s values), by a quasi-likelihood Bayesian information criterion,
+/// `RSS / (c s^2) + k ln n` over the `n` fitted samples, `k` the fitted parameters, `s^2` the
+/// free fit's residual variance.
+///
+/// Why BIC and not AIC: the question is whether the exponent *is* one of the round values a
+/// model would hold it at, and BIC is consistent for that (it picks the held model when it is
+/// true, as the log grows) where AIC keeps preferring the free one by chance. Why the
+/// quasi-likelihood form with the overdispersion `c` (as QAIC is AIC's): the residuals are
+/// neither white nor only noise (the smoothing, the loop, the method's own small biases), and
+/// the plain likelihood ratio held a noise-free log of exponent 1 to 1.012 by a ratio of
+/// residual sums of 13. `c` is the ratio of the variance of `ln a` the report gives,
+/// `log_exponent_error^2` (block-robust, with the held breakaway's uncertainty), to its
+/// white-residual variance at the free optimum (at least 1): with it the criterion's
+/// difference between the free and a held model is about `z^2 - ln n`, `z` the held exponent's
+/// distance from the free one in the report's standard errors.
+#[allow(clippy::too_many_arguments)]
+pub(super) fn choose_exponent(
+    points: &[Point],
+    directions: &[Direction],
+    linear: &LinearFit,
+    breakaway: &Directions,
+    through: Option<Through<'_>>,
+    block: usize,
+    curve: &StribeckFit,
+    joint: bool,
+    log_exponent_error: f64,
+) -> Option<ModelChoice> {
+    let (samples, mut levels) = excess(points, directions, linear, breakaway, through);
+    let rows = samples.len() as f64;
+    let level = |d: Direction, e: &Directions| e.get(d).map_or(0.0, |e| e.value);
+    let mut theta = Vec::new();
+    if joint {
+        // The linear terms lead the parameters, and no level is held but the breakaway.
+        theta.push(linear.mass.value);
+        for &d in directions {
+            theta.extend([level(d, &linear.coulomb), level(d, &linear.viscous)]);
+        }
+        levels.iter_mut().for_each(|l| l.0 = 0.0);
+    }
+    for (&d, l) in directions.iter().zip(&levels) {
+        if l.1.is_none() {
+            theta.push(level(d, &curve.stiction));
+        }
+    }
+    theta.push(curve.stribeck_velocity.value.ln());
+    let problem = |exponent: Option<f64>, theta: Vec<f64>| Problem {
+        samples: &samples,
+        levels: &levels,
+        through,
+        block,
+        joint,
+        exponent,
+        theta: LmVector::from_vec(theta),
+    };
+    let mut free = theta.clone();
+    free.push(curve.exponent.value.ln());
+    let free = problem(None, free);
+    let overdispersion = overdispersion(&free, log_exponent_error)?;
+    let variance = free.residuals()?.norm_squared() / (rows - free.theta.len() as f64).max(1.0);
+    let criterion = |problem: &Problem<'_>| {
+        let rss = problem.residuals()?.norm_squared();
+        let k = problem.theta.len() as f64;
+        Some(rss / (overdispersion * variance) + k * rows.ln())
+    };
+    let held = |a: f64| {
+        let (problem, report) =
+            LevenbergMarquardt::new().with_patience(30).minimize(problem(Some(a), theta.clone()));
+        report.termination.was_successful().then(|| criterion(&problem)).flatten()
+    };
+    let (free, exponent_1, exponent_2) = (criterion(&free), held(1.0), held(2.0));
+    let mut ranked: Vec<(ExponentModel, f64)> = [
+        (ExponentModel::Free, free),
+        (ExponentModel::One, exponent_1),
+        (ExponentModel::Two, exponent_2),
+    ]
+    .into_iter()
+    .filter_map(|(m, b)| b.map(|b| (m, b)))
+    .collect();
+    ranked.sort_by(|a, b| a.1.total_cmp(&b.1));
+    let best = *ranked.first()?;
+    let margin = ranked.get(1).map_or(f64::INFINITY, |second| second.1 - best.1);
+    Some(ModelChoice {
+        free,
+        exponent_1,
+        exponent_2,
+        overdispersion,
+        preferred: (margin >= MODEL_CHOICE_THRESHOLD).then_some(best.0),
+    })
+}
+
+/// The ratio of `log_exponent_error^2` to the white-residual variance of `ln a` in `problem`
+/// (the free curve at its optimum), at least 1; `None` when the fit is singular there.
+fn overdispersion(problem: &Problem<'_>, log_exponent_error: f64) -> Option<f64> {
+    let residuals = problem.residuals()?;
+    let jacobian = problem.jacobian()?;
+    let r = nalgebra::DVector::from_column_slice(residuals.as_slice());
+    let (rows, cols) = jacobian.shape();
+    let j = nalgebra::DMatrix::from_column_slice(rows, cols, jacobian.as_slice());
+    let samples: Vec<usize> = problem.samples.iter().map(|q| q.first).collect();
+    let names = vec!["exponent"; cols];
+    let (white, _) = variances(&j, &r, &samples, problem.block, &names).ok()?;
+    let ratio = log_exponent_error.powi(2) / white[cols - 1];
+    Some(if ratio.is_finite() { ratio.max(1.0) } else { 1.0 })
 }

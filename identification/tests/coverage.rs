@@ -26,11 +26,11 @@ fn the_first_logs_of_the_suite_give_their_recorded_table() {
 const EXPECTED: &str = "\
 | parameter | logs | flagged | within 2 se | within 3 se |
 | --- | ---: | ---: | ---: | ---: |
-| `mass` | 7 | 0 | 42.9 % | 71.4 % |
-| `coulomb_positive` | 7 | 0 | 57.1 % | 100.0 % |
-| `coulomb_negative` | 7 | 0 | 57.1 % | 85.7 % |
-| `viscous_positive` | 7 | 1 | 83.3 % | 100.0 % |
-| `viscous_negative` | 7 | 0 | 57.1 % | 85.7 % |
+| `mass` | 7 | 0 | 71.4 % | 85.7 % |
+| `coulomb_positive` | 7 | 0 | 71.4 % | 100.0 % |
+| `coulomb_negative` | 7 | 0 | 71.4 % | 100.0 % |
+| `viscous_positive` | 7 | 2 | 80.0 % | 100.0 % |
+| `viscous_negative` | 7 | 1 | 83.3 % | 100.0 % |
 | `breakaway_positive` | 7 | 7 | - | - |
 | `breakaway_negative` | 7 | 7 | - | - |
 | `stribeck_velocity` | 7 | 5 | 0.0 % | 0.0 % |
