@@ -392,12 +392,12 @@ pub enum ExponentModel {
 ///     exponent_1: Some(-1150.0),
 ///     exponent_2: Some(-1203.0),
 ///     overdispersion: 40.0,
-///     preferred: None,
+///     preferred: Some(ExponentModel::Two),
 /// };
-/// // Exponent 2 is 3 below the free fit: a preference (the threshold is 2) if nothing were
-/// // closer, but so is the free fit, 1.5 below... the report's `preferred` is set by
-/// // `identify`; here only the differences are read.
+/// // Exponent 2 is 3 below the free fit and 53 below exponent 1: more than the threshold of 2
+/// // below every other, so `identify` would prefer it.
 /// assert_eq!(choice.difference(ExponentModel::Free, ExponentModel::Two), Some(3.0));
+/// assert_eq!(choice.to_string(), "the data prefer the exponent 2 (quasi-BIC, free: -1200.0, 1: -1150.0, 2: -1203.0)");
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ModelChoice {
