@@ -56,6 +56,41 @@ pub(super) fn standard_errors(
     block: usize,
     names: &[&'static str],
 ) -> Result<(Vec<f64>, Correlation), IdentifyError> {
+    let (white, robust) = covariances(j, residuals, samples, block, names)?;
+    let p = names.len();
+    let errors = (0..p).map(|c| white[(c, c)].max(robust[(c, c)]).sqrt()).collect();
+    let determined = (0..p).all(|c| robust[(c, c)] > 0.0);
+    let covariance = if determined { robust } else { white };
+    Ok((errors, Correlation::of(names, &covariance)))
+}
+
+/// The white-residual and the block-robust variances of [`standard_errors`], apart.
+///
+/// # Errors
+/// As [`standard_errors`].
+pub(super) fn variances(
+    j: &DMatrix<f64>,
+    residuals: &DVector<f64>,
+    samples: &[usize],
+    block: usize,
+    names: &[&'static str],
+) -> Result<(Vec<f64>, Vec<f64>), IdentifyError> {
+    let (white, robust) = covariances(j, residuals, samples, block, names)?;
+    Ok((white.diagonal().iter().copied().collect(), robust.diagonal().iter().copied().collect()))
+}
+
+/// The white-residual covariance `s^2 (J^T J)^-1` and the block-robust sandwich of
+/// [`standard_errors`].
+///
+/// # Errors
+/// As [`standard_errors`].
+fn covariances(
+    j: &DMatrix<f64>,
+    residuals: &DVector<f64>,
+    samples: &[usize],
+    block: usize,
+    names: &[&'static str],
+) -> Result<(DMatrix<f64>, DMatrix<f64>), IdentifyError> {
     let (n, p) = j.shape();
     let norms: Vec<f64> = j.column_iter().map(|c| c.norm()).collect();
     if let Some(k) = norms.iter().position(|&x| !(x.is_finite() && x > 0.0)) {
@@ -78,10 +113,7 @@ pub(super) fn standard_errors(
         sum / (norms[a] * norms[b])
     });
     let robust = &inverse * block_scores(j, residuals, samples, block) * &inverse;
-    let errors = (0..p).map(|c| (s2 * inverse[(c, c)]).max(robust[(c, c)]).sqrt()).collect();
-    let determined = (0..p).all(|c| robust[(c, c)] > 0.0);
-    let covariance = if determined { robust } else { inverse };
-    Ok((errors, Correlation::of(names, &covariance)))
+    Ok((inverse * s2, robust))
 }
 
 /// The correlations of a fit's parameters, by name: what [`standard_errors`] leaves out and the
@@ -246,6 +278,22 @@ pub(super) fn fit(
         samples: points.len(),
     };
     Ok((fit, correlation))
+}
+
+/// The least-squares coefficients of `values` (one per point) on the regressors of `points`
+/// ([`regressors`], in [`linear_names`] order): what a term of the force the model lacks puts
+/// into the fitted terms. `None` when the regressors are singular.
+pub(super) fn project(
+    points: &[Point],
+    directions: &[Direction],
+    values: &[f64],
+) -> Option<Vec<f64>> {
+    let p = linear_names(directions).len();
+    let rows = points.iter().flat_map(|q| regressors(q, directions));
+    let x = DMatrix::from_row_iterator(points.len(), p, rows);
+    let y = DVector::from_column_slice(values);
+    let theta = svd(x, true).ok()?.solve(&y, 1e-12).ok()?;
+    Some(theta.iter().copied().collect())
 }
 
 #[cfg(test)]
