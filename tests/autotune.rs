@@ -40,7 +40,7 @@ fn sensing() -> SensingConfig {
 /// times the level) is linear and would count as plant, not as the friction the goal is about.
 fn coil(coulomb: f64) -> Axis {
     let friction = CoulombConfig { coulomb, viscous: 0.0 }.build().unwrap().into();
-    Axis { actuator: Setup::paper().actuator, friction }
+    Axis { friction, ..Setup::paper().axis() }
 }
 
 /// The tuner's result on the coil with Coulomb friction at `share` of the relay's force.

@@ -5,10 +5,10 @@ use stiction::controllers::{Period, Pid, PidConfig};
 use stiction::dynamics::{Dynamics, PrpsBody};
 use stiction::paper::{Case, Condition, PathKind};
 use stiction::plants::{
-    Actuator, CoupledConfig, CoupledPlant, IndependentMasses, JointConfig, PositionSensorConfig,
-    RigidBody, StribeckConfig, VelocityEstimatorConfig, VelocityFilter,
+    Actuator, CoupledConfig, CoupledPlant, DriveConfig, IndependentMasses, JointConfig,
+    PositionSensorConfig, RigidBody, StribeckConfig, VelocityEstimatorConfig, VelocityFilter,
 };
-use stiction::simulation::{ClosedLoop, CoupledLoop, Drive, Record, SensingConfig, Servo};
+use stiction::simulation::{Axis, ClosedLoop, CoupledLoop, Drive, Record, SensingConfig, Servo};
 use stiction::{CircleScenario, FrictionKind, Method, MethodComparison, paper};
 
 fn coupled() -> CircleScenario {
@@ -237,4 +237,23 @@ fn the_comparison_on_the_coupled_plant_takes_the_static_maps() {
         Err(stiction::paper::Error::Config(e)) => assert_eq!(e.parameter, "friction"),
         other => panic!("{other:?}"),
     }
+}
+
+/// The coupled plant's joints are ideal current sources on one rigid body: a scenario whose
+/// axis has a drive train (a current loop, a resonance, cogging) is refused on it, naming
+/// `drive`, not run as if ideal; the six independent axes run it.
+#[test]
+fn the_coupled_plant_refuses_a_real_drive_naming_it() {
+    let real = Axis { drive: DriveConfig::real(), ..CircleScenario::paper().axis };
+    let scenario = CircleScenario { axis: real, ..coupled() };
+    match scenario.run(Method::Pid) {
+        Err(stiction::paper::Error::Config(e)) => assert_eq!(e.parameter, "drive"),
+        other => panic!("{:?}", other.map(|r| r.radial)),
+    }
+    let decoupled = CircleScenario { dynamics: Dynamics::Decoupled, ..scenario };
+    let run = decoupled.run(Method::Pid).unwrap();
+    let ideal = CircleScenario::paper().run(Method::Pid).unwrap();
+    println!("PID max radial error: ideal {:?}, real drive {:?}", ideal.radial, run.radial);
+    assert!(run.following.verdict().is_ok(), "{:?}", run.following);
+    assert!(run.radial.max.is_finite() && run.radial.max != ideal.radial.max, "{:?}", run.radial);
 }

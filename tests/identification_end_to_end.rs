@@ -244,13 +244,14 @@ fn gains_from_the_identified_plant_reproduce_the_circle_ratios() {
     let report = identified(&through_csv(&log));
     let paper = CircleScenario::paper();
     let true_plant = CircleScenario {
-        axis: Axis { actuator: ActuatorConfig::paper(), friction: friction() },
+        axis: Axis { actuator: ActuatorConfig::paper(), friction: friction(), ..paper.axis },
         ..paper
     };
     let identified_plant = CircleScenario {
         axis: Axis {
             actuator: report.actuator_config(ActuatorConfig::paper()).unwrap(),
             friction: report.stribeck_config().unwrap().build().unwrap().into(),
+            ..paper.axis
         },
         ..paper
     };

@@ -4,14 +4,16 @@
 
 use stiction::FrictionKind;
 use stiction::controllers::Pid;
+use stiction::controllers::Reference;
 use stiction::paper::tuning::paper_design;
 use stiction::plants::{
-    CoggingConfig, DriveConfig, PositionSensorConfig, VelocityEstimatorConfig, VelocityFilter,
+    Actuator, CoggingConfig, DriveConfig, PositionSensorConfig, State, VelocityEstimatorConfig,
+    VelocityFilter,
 };
 use stiction::simulation::{
-    AXIS_CSV_HEADER, AxisRecord, Error, SensingConfig, simulate_axis, simulate_axis_with_drive,
+    AXIS_CSV_HEADER, Axis, AxisRecord, Error, SensingConfig, Servo, simulate_axis,
 };
-use stiction::trajectories::Sine;
+use stiction::trajectories::{Sine, Trajectory};
 
 fn sensing() -> SensingConfig {
     SensingConfig {
@@ -58,8 +60,8 @@ fn a_run_too_long_to_record_is_refused() {
     }
 }
 
-/// The single-axis run through a drive train: the paper's (ideal) drive gives the run of
-/// `simulate_axis` bit for bit, for every friction model; the real drive (current loop,
+/// The single-axis run through the axis's drive train: the paper's (ideal) drive gives the
+/// actuator's run bit for bit, for every friction model; the real drive (current loop,
 /// resonance, cogging) runs the same PID to a finite, different record, the sensor on the load.
 #[test]
 fn the_paper_drive_runs_the_same_axis_bit_for_bit_and_the_real_drive_runs() {
@@ -69,25 +71,41 @@ fn the_paper_drive_runs_the_same_axis_bit_for_bit_and_the_real_drive_runs() {
     let paper = DriveConfig::paper();
     for kind in FrictionKind::ALL {
         let axis = stiction::paper::axis(kind, 0.4).unwrap();
-        let ideal = simulate_axis(&axis, &sensing(), pid, &sine, 1.0).unwrap();
-        let drive = simulate_axis_with_drive(&axis, &paper, &sensing(), pid, &sine, 1.0).unwrap();
-        // The records as bit patterns: `-0.0` and `0.0` differ.
-        let bits = |r: &AxisRecord| -> Vec<u64> {
-            r.samples.iter().flat_map(|s| s.row()).map(f64::to_bits).collect()
+        assert_eq!(axis.drive, paper, "{kind}");
+        let record = simulate_axis(&axis, &sensing(), pid, &sine, 1.0).unwrap();
+        // The same loop by hand on the bare actuator, compared as bit patterns (`-0.0` and
+        // `0.0` differ): position before each tick and the command of each.
+        let mut actuator = Actuator::new(axis.actuator_config(), axis.friction).unwrap();
+        let start = sine.sample(0.0).position;
+        actuator.reset(State { position: start, velocity: 0.0 });
+        let mut servo = Servo::new(pid, &sensing(), period, start).unwrap();
+        let by_hand: Vec<[u64; 2]> = (0..record.samples.len())
+            .map(|k| {
+                let wanted = sine.sample(k as f64 * period.seconds());
+                let reference =
+                    Reference::new(wanted.position, wanted.velocity, wanted.acceleration);
+                let before = actuator.state().position;
+                let (_, output) = servo.control(before, &reference);
+                actuator.step(output.command);
+                [before.to_bits(), output.command.to_bits()]
+            })
+            .collect();
+        let bits = |r: &AxisRecord| -> Vec<[u64; 2]> {
+            r.samples.iter().map(|s| [s.position.to_bits(), s.command.to_bits()]).collect()
         };
-        assert_eq!(bits(&ideal), bits(&drive), "{kind}");
+        assert_eq!(bits(&record), by_hand, "{kind}");
     }
     let axis = stiction::paper::axis(FrictionKind::Stribeck, 0.4).unwrap();
     let ideal = simulate_axis(&axis, &sensing(), pid, &sine, 2.0).unwrap().tracking(1.0);
-    let real = DriveConfig::real();
-    let record = simulate_axis_with_drive(&axis, &real, &sensing(), pid, &sine, 2.0).unwrap();
+    let real = Axis { drive: DriveConfig::real(), ..axis };
+    let record = simulate_axis(&real, &sensing(), pid, &sine, 2.0).unwrap();
     assert!(record.samples.iter().all(|s| s.row().iter().all(|x| x.is_finite())));
     let error = record.tracking(1.0);
     println!("max error: ideal {:.4} mm, real drive {:.4} mm", ideal.max * 1e3, error.max * 1e3);
     assert!(error.max > 1e-6 && error.max < 1e-3 && error.max != ideal.max, "{error:?}");
     // A bad drive is named.
     let bad = DriveConfig { cogging: Some(CoggingConfig { pitch: 0.0, amplitude: 0.1 }), ..paper };
-    match simulate_axis_with_drive(&axis, &bad, &sensing(), pid, &sine, 1.0) {
+    match simulate_axis(&Axis { drive: bad, ..axis }, &sensing(), pid, &sine, 1.0) {
         Err(Error::Config(e)) => assert_eq!(e.parameter, "pitch"),
         other => panic!("{:?}", other.map(|r| r.samples.len())),
     }

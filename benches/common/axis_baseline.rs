@@ -18,7 +18,7 @@
 
 use stiction::controllers::PidConfig;
 use stiction::plants::{
-    ActuatorConfig, Friction, Period, PositionSensorConfig, StribeckConfig,
+    ActuatorConfig, DriveConfig, Friction, Period, PositionSensorConfig, StribeckConfig,
     VelocityEstimatorConfig, VelocityFilter,
 };
 
@@ -48,7 +48,12 @@ pub fn simulate_speed_loop() -> (Axis, PidConfig<f64>, SensingConfig, Sine<f64>)
         velocity: VelocityEstimatorConfig { filter: VelocityFilter::Difference },
     };
     let sine = Sine::builder(1.5e-3, 1.0).ramp_time(0.0).accept_velocity_step().build().unwrap();
-    (Axis { actuator, friction }, PidConfig::new(3000.0, 1.5e5, 15.0), sensing, sine)
+    (
+        Axis { actuator, friction, drive: DriveConfig::paper() },
+        PidConfig::new(3000.0, 1.5e5, 15.0),
+        sensing,
+        sine,
+    )
 }
 
 /// `path` sampled at `0, h, ..., duration` (s, `h` the `period`): one sample per control

@@ -10,7 +10,8 @@ use stiction_controllers::{Controller, Gains, Period, Pid, PidConfig};
 use stiction_core::validate;
 use stiction_kinematics::{ParallelMechanism, ThreePrps, ThreePrpsParams};
 use stiction_plants::{
-    FrictionKind, PositionSensorConfig, StribeckConfig, VelocityEstimatorConfig, VelocityFilter,
+    DriveConfig, FrictionKind, PositionSensorConfig, StribeckConfig, VelocityEstimatorConfig,
+    VelocityFilter,
 };
 use stiction_trajectories::{Circle, Trajectory};
 
@@ -26,7 +27,8 @@ use stiction_simulation::{
 /// Everything the circle experiment can vary; [`CircleScenario::paper`] gives the defaults.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct CircleScenario {
-    /// The plant of every joint: actuator and friction.
+    /// The plant of every joint: actuator, friction and drive train (ideal in
+    /// [`paper`](Self::paper); another runs the six independent axes only).
     pub axis: Axis,
     /// Period of one revolution at full speed, s.
     pub circle_period: f64,
@@ -64,6 +66,7 @@ impl CircleScenario {
             axis: Axis {
                 actuator: paper::actuator(),
                 friction: StribeckConfig::paper(0.4).build().expect("the preset is valid").into(),
+                drive: DriveConfig::paper(),
             },
             circle_period: paper::CIRCLE_PERIOD,
             warmup_revolutions: 1.0,

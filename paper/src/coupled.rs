@@ -30,7 +30,9 @@ impl CircleScenario {
     ///
     /// # Errors
     /// A [`ConfigError`] naming `damping` or `load` if the axis has either (the coupled plant
-    /// has neither: viscous damping belongs in its friction, the load is gravity's), or naming
+    /// has neither: viscous damping belongs in its friction, the load is gravity's), `drive` if
+    /// its drive train is not ideal (the coupled plant's joints are ideal current sources on
+    /// one rigid body), or naming
     /// what the body or the plant rejects (a friction model that is not a static map, ...).
     pub fn coupled_plant(
         &self,
@@ -42,6 +44,9 @@ impl CircleScenario {
         }
         if actuator.load != 0.0 {
             return Err(ConfigError::new("load", ErrorKind::OutOfRange).into());
+        }
+        if !self.axis.drive.is_ideal() {
+            return Err(ConfigError::new("drive", ErrorKind::OutOfRange).into());
         }
         let masses =
             PrpsBodyConfig::matched(mechanism, Disc::paper(), actuator.mass, STANDARD_GRAVITY)?;

@@ -12,7 +12,8 @@ use stiction_simulation::Axis;
 /// # Errors
 /// An invalid level (negative or not finite).
 pub fn axis(kind: FrictionKind, coulomb: f64) -> Result<Axis, Error> {
-    Ok(Axis { actuator: super::actuator(), friction: kind.build(coulomb)? })
+    let drive = stiction_plants::DriveConfig::paper();
+    Ok(Axis { actuator: super::actuator(), friction: kind.build(coulomb)?, drive })
 }
 
 /// The friction a model-based compensator assumes for a joint: the plant's friction kind at its

@@ -62,7 +62,8 @@ pub fn autotune<'py>(
     sensing: Option<&Bound<'py, PyAny>>,
 ) -> PyResult<Bound<'py, PyDict>> {
     let actuator: ActuatorConfig<f64> = from_py(actuator)?;
-    let axis = Axis { actuator, friction: friction::extract(friction)? };
+    let drive = stiction::plants::DriveConfig::paper();
+    let axis = Axis { actuator, friction: friction::extract(friction)?, drive };
     let sensing = sensing_of(sensing)?;
     let base = AutotuneConfig::new(relay_amplitude_a, core::f64::consts::TAU * crossover_hz);
     let config = AutotuneConfig {

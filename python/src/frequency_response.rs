@@ -80,7 +80,8 @@ pub fn frequency_response<'py>(
         }
     };
     let actuator: ActuatorConfig<f64> = from_py(actuator)?;
-    let axis = Axis { actuator, friction: friction::extract(friction)? };
+    let drive = stiction::plants::DriveConfig::paper();
+    let axis = Axis { actuator, friction: friction::extract(friction)?, drive };
     let sensing = sensing_of(sensing)?;
     let stream = Sinestream {
         amplitudes: amplitudes.as_array().to_vec(),

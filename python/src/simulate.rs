@@ -155,7 +155,8 @@ pub fn simulate<'py>(
     sensing: Option<&Bound<'py, PyAny>>,
 ) -> PyResult<Bound<'py, PyDict>> {
     let actuator: ActuatorConfig<f64> = from_py(actuator)?;
-    let axis = Axis { actuator, friction: friction::extract(friction)? };
+    let drive = stiction::plants::DriveConfig::paper();
+    let axis = Axis { actuator, friction: friction::extract(friction)?, drive };
     let sensing = sensing_of(sensing)?;
     let samples = reference(
         &reference_position,

@@ -4,7 +4,7 @@
 use nalgebra::Complex;
 use stiction_controllers::Reference;
 use stiction_controllers::autotune::{AutotuneConfig, Autotuner, Phase, Ultimate};
-use stiction_plants::{Actuator, ActuatorConfig, FrictionModel};
+use stiction_plants::{ActuatorConfig, Drive as Plant, FrictionModel};
 
 use crate::frequency_response::sampled_axis;
 use crate::{Drive, Error, SensingConfig};
@@ -18,7 +18,8 @@ pub struct AutotuneRun {
     pub ticks: usize,
 }
 
-/// Runs a tuner built from `config` on `actuator` (any friction model) sensed by `sensing`,
+/// Runs a tuner built from `config` on `actuator` (an actuator or a drive train as
+/// [`Axis::build`](crate::Axis::build) gives it, any friction model) sensed by `sensing`,
 /// from rest at `setpoint` (m), until it is done or fails; at most its timeout's periods (the
 /// tuner fails with a timeout by then).
 ///
@@ -26,10 +27,11 @@ pub struct AutotuneRun {
 /// An invalid tuner configuration (for the actuator's period) or an invalid sensor.
 pub fn run_autotune<F: FrictionModel<f64>>(
     config: AutotuneConfig<f64>,
-    actuator: Actuator<f64, F>,
+    actuator: impl Into<Plant<f64, F>>,
     sensing: &SensingConfig,
     setpoint: f64,
 ) -> Result<AutotuneRun, Error> {
+    let actuator = actuator.into();
     let period = actuator.config().period;
     let tuner = Autotuner::new(config, period)?;
     let mut drive = Drive::new(tuner, actuator, sensing, setpoint)?;

@@ -1,18 +1,22 @@
-//! One axis as simulated: its actuator and its friction, for any of the crate's models.
+//! One axis as simulated: its actuator, its friction, for any of the crate's models, and its
+//! drive train.
 
-use stiction_plants::{Actuator, ActuatorConfig, Friction, FrictionModel};
+use stiction_plants::{ActuatorConfig, Drive, DriveConfig, Friction, FrictionModel};
 
 use crate::Error;
 
-/// The plant of one axis: a voice-coil actuator and its friction model. Both are the plants
-/// crate's types, so a configuration file or an identification result that produces them
-/// produces an axis.
+/// The plant of one axis: a voice-coil actuator, its friction model and its drive train. All
+/// are the plants crate's types, so a configuration file or an identification result that
+/// produces them produces an axis.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Axis {
     /// The actuator: mass, force constant, damping, current limit, load, period, sub-steps.
     pub actuator: ActuatorConfig<f64>,
     /// The friction model (already validated: it is built).
     pub friction: Friction<f64>,
+    /// The drive train around the actuator: [`DriveConfig::paper`] (ideal, the paper's) or one
+    /// with a current loop, a compliant transmission or cogging ([`DriveConfig::real`]).
+    pub drive: DriveConfig<f64>,
 }
 
 impl Axis {
@@ -31,13 +35,14 @@ impl Axis {
         ActuatorConfig { substeps: config.substeps.max(needed as u32), ..config }
     }
 
-    /// A fresh actuator of this axis, at rest at zero.
+    /// A fresh plant of this axis, its actuator in its drive train, at rest at zero: with the
+    /// ideal drive it steps as the [`Actuator`](stiction_plants::Actuator) does, bit for bit.
     ///
     /// # Errors
-    /// An invalid actuator parameter, or a friction model the actuator cannot integrate at any
-    /// allowed sub-step.
-    pub fn build(&self) -> Result<Actuator<f64, Friction<f64>>, Error> {
-        Ok(Actuator::new(self.actuator_config(), self.friction)?)
+    /// An invalid actuator parameter, a friction model the actuator cannot integrate at any
+    /// allowed sub-step, or an invalid drive train (see [`Drive::new`]).
+    pub fn build(&self) -> Result<Drive<f64, Friction<f64>>, Error> {
+        Ok(Drive::new(self.actuator_config(), self.drive, self.friction)?)
     }
 
     /// The friction's Coulomb (sliding) level `F_c`, N.

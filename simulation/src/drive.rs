@@ -3,7 +3,7 @@
 use crate::Error;
 use stiction_controllers::{Controller, Measurement, Output, Period, Reference};
 use stiction_plants::{
-    Actuator, FrictionModel, PositionSensor, PositionSensorConfig, State, VelocityEstimator,
+    FrictionModel, PositionSensor, PositionSensorConfig, State, VelocityEstimator,
     VelocityEstimatorConfig,
 };
 
@@ -111,8 +111,8 @@ impl<C: Controller<f64>> Servo<C> {
     }
 }
 
-/// A controller closed around an actuator (or a drive train:
-/// [`with_plant`](Drive::with_plant)) through sensors, stepped once per control period.
+/// A controller closed around an actuator or a drive train through sensors, stepped once per
+/// control period.
 #[derive(Debug, Clone)]
 pub struct Drive<C, F> {
     servo: Servo<C>,
@@ -120,32 +120,20 @@ pub struct Drive<C, F> {
 }
 
 impl<C: Controller<f64>, F: FrictionModel<f64>> Drive<C, F> {
-    /// A drive whose actuator starts at rest at `position` (m), sampled at the actuator's period
-    /// (the controller built for it, the velocity estimate built here for it).
+    /// A drive whose plant, an [`Actuator`](stiction_plants::Actuator) or a drive train ([`stiction_plants::Drive`], as
+    /// [`Axis::build`](crate::Axis::build) gives it), starts at rest at `position` (m), sampled
+    /// at the actuator's period (the controller built for it, the velocity estimate built here
+    /// for it); the controller reads the side the plant's sensor is on.
     ///
     /// # Errors
     /// An invalid sensor or velocity estimate configuration.
     pub fn new(
         controller: C,
-        actuator: Actuator<f64, F>,
+        actuator: impl Into<Plant<F>>,
         sensing: &SensingConfig,
         position: f64,
     ) -> Result<Self, Error> {
-        Self::with_plant(controller, actuator.into(), sensing, position)
-    }
-
-    /// A drive whose plant, an actuator or a drive train
-    /// ([`stiction_plants::Drive`]), starts at rest at `position` (m); the controller reads the
-    /// side the plant's sensor is on.
-    ///
-    /// # Errors
-    /// As [`Drive::new`].
-    pub fn with_plant(
-        controller: C,
-        mut actuator: Plant<F>,
-        sensing: &SensingConfig,
-        position: f64,
-    ) -> Result<Self, Error> {
+        let mut actuator = actuator.into();
         actuator.reset(State { position, velocity: 0.0 });
         let servo = Servo::new(controller, sensing, actuator.config().period, position)?;
         Ok(Self { servo, actuator })

@@ -22,7 +22,7 @@ use nalgebra::Complex;
 use stiction_controllers::{Controller, Reference};
 use stiction_core::validate::{at_most, non_negative, positive, too_small};
 use stiction_core::{ConfigError, ErrorKind};
-use stiction_plants::{Actuator, ActuatorConfig, FrictionModel};
+use stiction_plants::{ActuatorConfig, Drive, FrictionModel};
 
 use crate::{Error, SensingConfig, Servo};
 
@@ -52,23 +52,26 @@ pub enum Measured {
 #[derive(Debug, Clone)]
 pub struct LoopUnderTest<C, F> {
     servo: Servo<C>,
-    actuator: Actuator<f64, F>,
+    actuator: Drive<f64, F>,
     setpoint: Reference<f64>,
     measured: Measured,
 }
 
 impl<C: Controller<f64>, F: FrictionModel<f64>> LoopUnderTest<C, F> {
-    /// The loop of `controller` around `actuator` sensed by `sensing`, at rest at `setpoint` (m).
+    /// The loop of `controller` around `actuator` (an actuator, or a drive train as
+    /// [`Axis::build`](crate::Axis::build) gives it) sensed by `sensing`, at rest at `setpoint`
+    /// (m).
     ///
     /// # Errors
     /// An invalid sensor, or a velocity estimate at another period than the actuator's.
     pub fn new(
         controller: C,
-        mut actuator: Actuator<f64, F>,
+        actuator: impl Into<Drive<f64, F>>,
         sensing: &SensingConfig,
         setpoint: f64,
         measured: Measured,
     ) -> Result<Self, Error> {
+        let mut actuator = actuator.into();
         actuator.reset(stiction_plants::State { position: setpoint, velocity: 0.0 });
         let servo = Servo::new(controller, sensing, actuator.config().period, setpoint)?;
         Ok(Self { servo, actuator, setpoint: Reference::setpoint(setpoint), measured })

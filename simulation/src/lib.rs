@@ -49,9 +49,7 @@ pub use metrics::{
     radial_errors,
 };
 pub use record::{PlateSample, Record, Recording};
-pub use single_axis::{
-    AXIS_CSV_HEADER, AxisRecord, AxisSample, simulate_axis, simulate_axis_with_drive,
-};
+pub use single_axis::{AXIS_CSV_HEADER, AxisRecord, AxisSample, simulate_axis};
 pub use stiction_core::{ConfigError, ErrorKind, Period, Real};
 pub use time_series::{time_series_header, write_time_series};
 

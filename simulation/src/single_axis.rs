@@ -8,8 +8,6 @@ use stiction_trajectories::Trajectory;
 
 use nalgebra::Vector3;
 
-use stiction_plants::DriveConfig;
-
 use super::{Axis, Drive, ErrorStats, Following, Rates, SensingConfig};
 use crate::CsvTable;
 use crate::Error;
@@ -129,37 +127,18 @@ impl AxisRecord {
     }
 }
 
-/// Runs `controller` on a fresh actuator of `axis` sensed by `sensing` along `path` for
-/// `duration` (s), from rest at the path's start, and records every period: samples at
-/// `0, h, ..., ` up to `duration`.
+/// Runs `controller` on a fresh plant of `axis` ([`Axis::build`]: its actuator in its drive
+/// train) sensed by `sensing` along `path` for `duration` (s), from rest at the path's start,
+/// and records every period: samples at `0, h, ..., ` up to `duration`. With a drive train the
+/// controller reads the side the sensor is on, and the record's true position and velocity are
+/// that side's.
 ///
 /// # Errors
-/// An invalid axis or sensing configuration, a velocity estimate at another period than the
+/// An invalid axis (drive train included) or sensing configuration, a velocity estimate at another period than the
 /// actuator's, or a `duration` that is negative or longer than a record holds
 /// ([`Rates::MAX_TICKS`] periods), naming `duration`.
 pub fn simulate_axis<C, P>(
     axis: &Axis,
-    sensing: &SensingConfig,
-    controller: C,
-    path: &P,
-    duration: f64,
-) -> Result<AxisRecord, Error>
-where
-    C: Controller<f64>,
-    P: Trajectory<Scalar = f64, Point = f64>,
-{
-    simulate_axis_with_drive(axis, &DriveConfig::paper(), sensing, controller, path, duration)
-}
-
-/// [`simulate_axis`] with the drive train `drive` around the axis's actuator: with
-/// [`DriveConfig::paper`] the same run bit for bit; otherwise the controller reads the side the
-/// sensor is on, and the record's true position and velocity are that side's.
-///
-/// # Errors
-/// As [`simulate_axis`], and an invalid drive train (see [`stiction_plants::Drive::new`]).
-pub fn simulate_axis_with_drive<C, P>(
-    axis: &Axis,
-    drive: &DriveConfig<f64>,
     sensing: &SensingConfig,
     controller: C,
     path: &P,
@@ -177,8 +156,7 @@ where
     // division); at most MAX_TICKS + 1.
     let ticks = (duration / h + 1e-9).floor() as usize + 1;
     let start = path.sample(0.0).position;
-    let plant = stiction_plants::Drive::new(axis.actuator_config(), *drive, axis.friction)?;
-    let mut drive = Drive::with_plant(controller, plant, sensing, start)?;
+    let mut drive = Drive::new(controller, axis.build()?, sensing, start)?;
     let mut samples = Vec::with_capacity(ticks);
     for k in 0..ticks {
         let time = k as f64 * h;

@@ -5,7 +5,7 @@ use stiction_plants::FrictionKind;
 use super::Setup;
 
 /// What each section is, by its TOML name.
-const SECTIONS: [(&str, &str); 10] = [
+const SECTIONS: [(&str, &str); 13] = [
     (
         "actuator",
         "The voice-coil actuator: m x'' = K_t clamp(i, -i_max, i_max) + F_load - b x' - F_friction",
@@ -15,6 +15,18 @@ const SECTIONS: [(&str, &str); 10] = [
     (
         "friction.elements",
         "A GMS element (1 to 8): a spring that sticks until its share of the Stribeck level, then slips",
+    ),
+    (
+        "drive.coil",
+        "The drive's coil: L di/dt = V - R i - K_e v under a PI current loop (leave out: an ideal current source)",
+    ),
+    (
+        "drive.transmission",
+        "The drive's compliant transmission: motor and load masses on a spring and damper (leave out: rigid)",
+    ),
+    (
+        "drive.cogging",
+        "The drive's cogging: -amplitude sin(2 pi x / pitch) on the motor (leave out: none)",
     ),
     ("sensor", "The position sensor (the manipulator's joint i seeds its noise with seed + i)"),
     (
@@ -35,7 +47,7 @@ const SECTIONS: [(&str, &str); 10] = [
 
 /// What each key means, with its unit and range: by `section.key` where the name alone is
 /// ambiguous, else by the key.
-const KEYS: [(&str, &str); 34] = [
+const KEYS: [(&str, &str); 46] = [
     ("mass_kg", "moving mass, kg, > 0"),
     ("force_constant_n_per_a", "force constant K_t, N/A, > 0"),
     ("actuator.damping_n_s_per_m", "viscous damping b, N s/m, >= 0"),
@@ -55,6 +67,21 @@ const KEYS: [(&str, &str); 34] = [
     ("weight", "the element's share of the Stribeck level, > 0; the shares sum to 1"),
     ("damping_cutoff_m_s", "speed above which the bristle damping fades, m/s, > 0 (optional)"),
     ("band_m_s", "Karnopp's stick band half-width, m/s, > 0"),
+    ("resistance_ohm", "winding resistance R, ohm, > 0"),
+    ("inductance_h", "winding inductance L, H, > 0"),
+    ("back_emf_v_s_per_m", "back-EMF constant K_e, V s/m, >= 0 (in SI units the force constant)"),
+    ("supply_v", "supply voltage, V, > 0: the loop's voltage limit"),
+    (
+        "drive.coil.bandwidth_hz",
+        "current loop's closed-loop bandwidth, Hz, > 0, at most loop_rate_hz / 2",
+    ),
+    ("loop_rate_hz", "current loop's sample rate, Hz, > 0 (a whole number of samples a period)"),
+    ("load_mass_kg", "load's mass (with the friction), kg, > 0 and below the actuator's mass"),
+    ("resonance_hz", "resonance of the two masses, Hz, > 0"),
+    ("damping_ratio", "resonance's damping ratio, 0 to 1"),
+    ("sensor", "the mass the position sensor reads: motor | load"),
+    ("amplitude_n", "cogging amplitude, N, >= 0"),
+    ("pitch_m", "cogging period in position, m, > 0"),
     ("resolution_m", "quantization step, m, >= 0 (0: none)"),
     ("noise_std_m", "standard deviation of Gaussian noise, m, >= 0"),
     ("delayed", "whether a reading is one sample old"),
@@ -143,7 +170,8 @@ mod tests {
     fn every_section_and_key_is_commented_and_the_file_reads_back() {
         let gains = Some(Gains { kp: 1.0, ki: 2.0, kd: 3.0 });
         for friction in every_model() {
-            let mut setup = Setup { friction, ..Setup::paper() };
+            let drive = stiction_plants::DriveConfig::real();
+            let mut setup = Setup { friction, drive, ..Setup::paper() };
             setup.controller.gains = gains;
             let text = commented(&setup);
             for line in text.lines().filter(|l| !l.starts_with('#') && !l.is_empty()) {

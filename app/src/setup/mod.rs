@@ -1,5 +1,5 @@
-//! The configuration file of the examples: one axis (actuator, friction, sensor, velocity
-//! estimate), its controller design and the experiments' paths, in TOML.
+//! The configuration file of the examples: one axis (actuator, friction, drive train, sensor,
+//! velocity estimate), its controller design and the experiments' paths, in TOML.
 //!
 //! Every section is optional and defaults to the paper's reproduction ([`Setup::paper`]); the
 //! leaf crates' configurations read themselves through their own validation (feature `serde`),
@@ -20,6 +20,27 @@
 //! # Ok::<(), stiction_app::SetupError>(())
 //! ```
 //!
+//! The drive train is the section `[drive]` with the optional tables `[drive.coil]`,
+//! `[drive.transmission]` and `[drive.cogging]` (the plants crate's [`DriveConfig`] file form);
+//! left out, the drive is ideal, the paper's. The `real drive` of the comparison is
+//! `--print-config --drive real`'s file:
+//!
+//! ```
+//! use stiction_app::Setup;
+//! use stiction_plants::DriveConfig;
+//!
+//! let real = Setup { drive: DriveConfig::real(), ..Setup::paper() };
+//! assert_eq!(Setup::from_toml(&real.to_commented_toml())?, real);
+//! let cogging = Setup::from_toml("[drive.cogging]\namplitude_n = 0.12\npitch_m = 0.002\n")?;
+//! assert!(cogging.drive.coil.is_none() && cogging.drive.cogging.is_some());
+//! // A value checked against the actuator is named by its key: 20 kHz is 20 samples a period.
+//! let text = "[drive.coil]\nresistance_ohm = 3.5\ninductance_h = 0.001\n\
+//!     back_emf_v_s_per_m = 0.8\nsupply_v = 24.0\nbandwidth_hz = 1500.0\nloop_rate_hz = 100.0\n";
+//! let error = Setup::from_toml(text).unwrap_err();
+//! assert!(error.to_string().starts_with("drive.coil.loop_rate_hz: "), "{error}");
+//! # Ok::<(), stiction_app::SetupError>(())
+//! ```
+//!
 //! [`Setup::to_commented_toml`] writes a complete, commented file of the current settings, a
 //! starting point for one's own.
 
@@ -32,7 +53,8 @@ use serde::{Deserialize, Serialize};
 use stiction_controllers::Gains;
 use stiction_core::validate;
 use stiction_plants::{
-    ActuatorConfig, Friction, PositionSensorConfig, VelocityEstimatorConfig, VelocityFilter,
+    ActuatorConfig, Drive, DriveConfig, Friction, PositionSensorConfig, VelocityEstimatorConfig,
+    VelocityFilter,
 };
 use stiction_trajectories::{Sequence, Shape, Sine};
 
@@ -51,6 +73,10 @@ pub struct Setup {
     pub actuator: ActuatorConfig<f64>,
     /// The friction model, tagged by `model`.
     pub friction: Friction<f64>,
+    /// The drive train: ideal ([`DriveConfig::paper`], left out of a file) or with a current
+    /// loop, a compliant transmission or cogging.
+    #[serde(skip_serializing_if = "DriveConfig::is_ideal")]
+    pub drive: DriveConfig<f64>,
     /// The position sensor (each joint of the manipulator seeds its noise with `seed + i`).
     pub sensor: PositionSensorConfig<f64>,
     /// The velocity estimate from the sensor's readings.
@@ -175,6 +201,7 @@ impl Setup {
         Self {
             actuator: circle.axis.actuator,
             friction: circle.axis.friction,
+            drive: circle.axis.drive,
             sensor: circle.sensor,
             velocity_estimate: VelocityEstimate { time_constant: circle.velocity_filter },
             controller: ControllerDesign {
@@ -299,13 +326,39 @@ impl Setup {
             };
             return Err(SetupError::Invalid { key: key.to_owned(), error });
         }
+        self.validate_drive()?;
         Ok(self)
     }
 
-    /// The axis: this actuator and friction.
+    /// Checks the drive train against the actuator it drives (its loop rate against the
+    /// period, its load against the mass, the sub-steps its resonance needs), naming the key
+    /// that made it fail; each element's own values are checked as the file is read. An
+    /// actuator or friction error is left for the run, which names it as for the ideal drive.
+    fn validate_drive(&self) -> Result<(), SetupError> {
+        const KEYS: [(&str, &str); 5] = [
+            ("loop_rate", "drive.coil.loop_rate_hz"),
+            ("bandwidth", "drive.coil.bandwidth_hz"),
+            ("inductance", "drive.coil.inductance_h"),
+            ("load_mass", "drive.transmission.load_mass_kg"),
+            ("resonance", "drive.transmission.resonance_hz"),
+        ];
+        if self.drive.is_ideal() {
+            return Ok(());
+        }
+        let Err(error) = Drive::new(self.axis().actuator_config(), self.drive, self.friction)
+        else {
+            return Ok(());
+        };
+        match KEYS.iter().find(|(parameter, _)| *parameter == error.parameter) {
+            Some((_, key)) => Err(SetupError::Invalid { key: (*key).to_owned(), error }),
+            None => Ok(()),
+        }
+    }
+
+    /// The axis: this actuator, friction and drive train.
     #[must_use]
     pub fn axis(&self) -> Axis {
-        Axis { actuator: self.actuator, friction: self.friction }
+        Axis { actuator: self.actuator, friction: self.friction, drive: self.drive }
     }
 
     /// The pole placement's bandwidth, rad/s.

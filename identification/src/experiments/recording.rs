@@ -6,7 +6,8 @@ use stiction_controllers::{
     Controller, Measurement, Output, Period, Pid, PidConfig, Reference, Terms,
 };
 use stiction_plants::{
-    ActuatorConfig, Friction, PositionSensorConfig, VelocityEstimatorConfig, VelocityFilter,
+    ActuatorConfig, DriveConfig, Friction, PositionSensorConfig, VelocityEstimatorConfig,
+    VelocityFilter,
 };
 use stiction_trajectories::Trajectory;
 
@@ -59,7 +60,7 @@ impl AxisSimulation {
             filter: VelocityFilter::FirstOrder { time_constant: period },
         };
         Self {
-            axis: Axis { actuator, friction },
+            axis: Axis { actuator, friction, drive: DriveConfig::paper() },
             sensing: SensingConfig { position: sensor, velocity },
             pid: design.pid_config(actuator.current_limit),
         }

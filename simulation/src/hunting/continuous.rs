@@ -355,7 +355,8 @@ mod tests {
     fn paper_loop(stribeck_velocity: f64) -> ContinuousLoop {
         let friction = StribeckConfig { stribeck_velocity, ..StribeckConfig::paper(0.4) };
         let friction = friction.build().unwrap().into();
-        let axis = crate::Axis { actuator: ActuatorConfig::paper(), friction };
+        let drive = stiction_plants::DriveConfig::paper();
+        let axis = crate::Axis { actuator: ActuatorConfig::paper(), friction, drive };
         let plant = StandstillPlant::new(&axis).unwrap();
         let design =
             crate::design::PolePlacement::of(&axis.actuator, 2.0 * core::f64::consts::PI * 20.0);

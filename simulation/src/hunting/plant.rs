@@ -70,10 +70,15 @@ impl StandstillPlant {
     /// The plant of `axis`.
     ///
     /// # Errors
-    /// An invalid actuator ([`Axis::build`]'s error), or a friction model that is not a static
-    /// map.
+    /// An invalid actuator ([`Axis::build`]'s error), a drive train that is not ideal (a
+    /// [`ConfigError`](stiction_core::ConfigError) naming `drive`: the analysis is of the rigid
+    /// mass under an ideal current source), or a friction model that is not a static map.
     pub fn new(axis: &Axis) -> Result<Self, HuntingError> {
         axis.build()?;
+        if !axis.drive.is_ideal() {
+            let kind = stiction_core::ErrorKind::OutOfRange;
+            return Err(stiction_core::ConfigError::new("drive", kind).into());
+        }
         let a = &axis.actuator;
         let (viscous, saturation_speed) = match axis.friction {
             Friction::Coulomb(c) => (c.config().viscous, 0.0),
@@ -286,7 +291,11 @@ mod tests {
     use stiction_plants::{ActuatorConfig, CoulombConfig, StribeckConfig};
 
     fn axis(friction: Friction<f64>, substeps: u32) -> Axis {
-        Axis { actuator: ActuatorConfig { substeps, ..ActuatorConfig::paper() }, friction }
+        Axis {
+            actuator: ActuatorConfig { substeps, ..ActuatorConfig::paper() },
+            friction,
+            drive: stiction_plants::DriveConfig::paper(),
+        }
     }
 
     #[test]
