@@ -61,6 +61,8 @@ struct Args {
     json: bool,
     #[command(flatten)]
     config: common::ConfigArgs,
+    #[command(flatten)]
+    drive: common::DriveArgs,
 }
 
 /// The paths, as options.
@@ -214,6 +216,7 @@ fn settings(
         setup.path.duration = common::checked("--duration", args.duration, validate::positive)?;
     }
     config.apply_design(given, (args.bandwidth_hz, args.velocity_filter), &mut setup)?;
+    args.drive.apply(&mut setup)?;
     Ok(setup)
 }
 

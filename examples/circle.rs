@@ -23,6 +23,8 @@ struct Args {
     circle: common::CircleArgs,
     #[command(flatten)]
     config: common::ConfigArgs,
+    #[command(flatten)]
+    drive: common::DriveArgs,
     /// Folder for the figures.
     #[arg(long, default_value = "out/circle")]
     out: PathBuf,
@@ -48,7 +50,8 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
     let common::Parsed { args, given } = common::parse::<Args>()?;
     let file = args.config.setup()?;
     let changes = common::Changes::new(&given, &args.config, &file);
-    let setup = args.circle.apply(&args.config, &given, file)?;
+    let mut setup = args.circle.apply(&args.config, &given, file)?;
+    args.drive.apply(&mut setup)?;
     if args.config.print(&setup)? {
         return Ok(());
     }
@@ -56,6 +59,7 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
         common::circle_scenario(&setup, &changes, common::period_from_file(&args.config, &given))?;
     let scenario = CircleScenario { dynamics: args.dynamics, ..scenario };
     common::check_coupled_friction(&scenario)?;
+    common::check_coupled_drive(&scenario, &given)?;
     common::check_out(&args.out)?;
     // Created before the run, so that a bad path fails at once, not after the simulation.
     let csv = args.csv.as_ref().map(|path| create_csv(path)).transpose()?;

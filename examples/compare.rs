@@ -5,6 +5,9 @@
 //! With `--dynamics coupled`, on the coupled rigid body: its static friction maps only, and the
 //! manipulator Slotine-Li beside the seven.
 //!
+//! With `--real-drive`, the same under the `real drive` condition alone (a current loop, a
+//! resonance and cogging; the designs still assume the ideal drive).
+//!
 //! Prints one Markdown table of max / rms error (µm), and writes it as CSV, JSON and a bar chart.
 //!
 //! `cargo run --release --example compare -- --help` lists the options.
@@ -21,7 +24,7 @@ use indicatif::{ProgressBar, ProgressStyle};
 use plotters::prelude::*;
 use rayon::prelude::*;
 use stiction::dynamics::Dynamics;
-use stiction::paper::{CaseResult, MethodDesign, PathKind};
+use stiction::paper::{CaseResult, Condition, MethodDesign, PathKind};
 use stiction::simulation::figures::PlotError;
 use stiction::{CircleScenario, Method, MethodComparison};
 
@@ -44,10 +47,18 @@ struct Args {
     /// of the three presets.
     #[command(flatten)]
     config: common::ConfigArgs,
+    #[command(flatten)]
+    drive: common::DriveArgs,
     /// The joints' plant: six independent axes, or one coupled rigid body (the plate couples
     /// the joints, gravity loads the vertical ones), which takes static friction maps only.
     #[arg(long, default_value = "decoupled")]
     dynamics: Dynamics,
+    /// Compare under the `real drive` condition instead of the four others: a 1.5 kHz current
+    /// loop at 24 V, a 400 Hz resonance with 2 % damping and the load on the sensor's side, 5 %
+    /// cogging at a 2 mm pitch, the designs still made for the ideal drive (files
+    /// compare-real-drive.*). Six independent axes only.
+    #[arg(long)]
+    real_drive: bool,
 }
 
 fn main() -> std::process::ExitCode {
@@ -65,6 +76,7 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
     if args.config.applies(&given, "--seed") {
         setup.sensor.seed = args.seed;
     }
+    args.drive.apply(&mut setup)?;
     if args.config.print(&setup)? {
         return Ok(());
     }
@@ -75,8 +87,18 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
         own_friction: args.config.config.is_some(),
         ..MethodComparison::paper()
     };
+    common::check_coupled_drive(&comparison.circle, &given)?;
+    if args.real_drive && args.dynamics == Dynamics::Coupled {
+        let why = "the real drive runs on six independent axes only (--dynamics decoupled): the \
+                   coupled plant's joints are ideal current sources on one rigid body";
+        return Err(common::Message(format!("--real-drive: {why}")).into());
+    }
     common::check_out(&args.out)?;
-    let cases = comparison.cases();
+    let (cases, stem) = if args.real_drive {
+        (comparison.cases_under(&[Condition::RealDrive]), "compare-real-drive")
+    } else {
+        (comparison.cases(), "compare")
+    };
 
     let start = Instant::now();
     let progress = ProgressBar::new(cases.len() as u64).with_style(ProgressStyle::with_template(
@@ -111,16 +133,16 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
         results.len(),
         rayon::current_num_threads()
     )?;
-    let csv = args.out.join("compare.csv");
+    let csv = args.out.join(format!("{stem}.csv"));
     std::fs::write(&csv, csv_table(&results))?;
-    let json = args.out.join("compare.json");
+    let json = args.out.join(format!("{stem}.json"));
     let summary = serde_json::json!({
         "settings": settings_json(&comparison),
         "design": design_summary(&design),
         "results": results,
     });
     std::fs::write(&json, serde_json::to_string_pretty(&summary)?)?;
-    let figures = write_chart(&args.out.join("compare"), &results, &methods)?;
+    let figures = write_chart(&args.out.join(stem), &results, &methods)?;
     common::write_paths(&mut out, &[csv, json])?;
     common::write_paths(&mut out, &figures)?;
     Ok(())
@@ -453,5 +475,6 @@ fn short_condition(condition: stiction::paper::Condition) -> &'static str {
         stiction::paper::Condition::FrictionHigh => "+50%",
         stiction::paper::Condition::FrictionLow => "-50%",
         stiction::paper::Condition::Sensor => "sensor",
+        stiction::paper::Condition::RealDrive => "real",
     }
 }

@@ -64,6 +64,8 @@ struct Args {
     json: bool,
     #[command(flatten)]
     config: common::ConfigArgs,
+    #[command(flatten)]
+    drive: common::DriveArgs,
 }
 
 /// The responses, as options.
@@ -113,6 +115,7 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
     let explain = |e: stiction::Error| changes.explain(e);
     let mut setup = file;
     args.config.apply_axis(&given, (args.friction, args.coulomb), &args.sensor, &mut setup)?;
+    args.drive.apply(&mut setup)?;
     if args.config.print(&setup)? {
         return Ok(());
     }

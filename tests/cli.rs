@@ -693,3 +693,61 @@ fn the_developer_tools_refuse_negative_and_tiny_arguments() {
     assert_rejected_as_given("circle_profile", &["plate", "-1"], "[COUNT]");
     assert_rejected_as_given("circle_profile", &["nope"], "[RUN]");
 }
+
+/// `--drive paper|real` in the examples that simulate one axis or the circle, and the file's
+/// `[drive]` tables: a bad preset, a bad value, a drive the actuator cannot carry and a drive on
+/// the coupled plant are each one line naming the option or the key; `--print-config --drive
+/// real` writes a file that reads back as the real drive.
+#[test]
+fn the_drive_option_and_section_are_checked() {
+    for example in ["axis", "circle", "compare", "autotune", "frequency_response"] {
+        let line = assert_rejected(example, &["--drive", "stiff"], "--drive");
+        assert!(line.contains("invalid value 'stiff'"), "{example}: {line}");
+        let printed = run(example, &["--drive", "real", "--print-config"]);
+        assert!(printed.status.success(), "{example}: {}", printed.stderr);
+        let setup = stiction::Setup::from_toml(&printed.stdout).expect("a valid file");
+        assert_eq!(setup.drive, stiction::plants::DriveConfig::real(), "{example}");
+    }
+    let folder = scratch("drive");
+    let write = |name: &str, text: &str| {
+        let path = folder.join(name);
+        std::fs::write(&path, text).expect("scratch file");
+        path.to_str().expect("utf-8").to_owned()
+    };
+    let real =
+        stiction::Setup { drive: stiction::plants::DriveConfig::real(), ..Default::default() };
+    let file = write("real.toml", &real.to_commented_toml());
+    // The file's drive reaches the example; `--drive paper` overrides it.
+    let reread = run("axis", &["--config", &file, "--print-config"]);
+    assert_eq!(stiction::Setup::from_toml(&reread.stdout).unwrap().drive, real.drive);
+    let paper = run("axis", &["--config", &file, "--drive", "paper", "--print-config"]);
+    assert!(stiction::Setup::from_toml(&paper.stdout).unwrap().drive.is_ideal());
+    let text = real.to_commented_toml();
+    for (from, to, key) in [
+        ("supply_v = 24.0", "supply_v = -24.0", "drive.coil.supply_v"),
+        ("loop_rate_hz = 20000.0", "loop_rate_hz = 100.0", "drive.coil.loop_rate_hz"),
+        ("load_mass_kg = 0.03", "load_mass_kg = 0.05", "drive.transmission.load_mass_kg"),
+        ("pitch_m = 0.002", "pitch_m = 0.0", "drive.cogging.pitch_m"),
+    ] {
+        assert!(text.contains(from), "{from}");
+        let bad = write("bad.toml", &text.replace(from, to));
+        let line = assert_rejected("axis", &["--config", &bad], key);
+        assert!(line.starts_with("error: --config: "), "{line}");
+    }
+    // The real drive's load (0.03 kg) on a lighter actuator.
+    let light = stiction::Setup {
+        actuator: stiction::plants::ActuatorConfig {
+            mass: 0.02,
+            ..stiction::Setup::paper().actuator
+        },
+        ..Default::default()
+    };
+    let light = write("light.toml", &light.to_commented_toml());
+    let line = assert_rejected("axis", &["--config", &light, "--drive", "real"], "--drive");
+    assert!(line.contains("load_mass"), "{line}");
+    // The coupled plant's joints are ideal current sources.
+    let coupled = ["--dynamics", "coupled"];
+    assert_rejected("circle", &[&coupled[..], &["--drive", "real"]].concat(), "--drive");
+    assert_rejected("circle", &[&coupled[..], &["--config", &file]].concat(), "--config");
+    assert_rejected("compare", &[&coupled[..], &["--real-drive"]].concat(), "--real-drive");
+}

@@ -309,6 +309,82 @@ pub fn check_coupled_friction(scenario: &CircleScenario) -> Result<(), OptionErr
     ))
 }
 
+/// The drive trains `--drive` names.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum DrivePreset {
+    /// The paper's: an ideal current source into a rigid mass.
+    Paper,
+    /// The comparison's `real drive` ([`DriveConfig::real`](stiction_plants::DriveConfig::real)).
+    Real,
+}
+
+impl DrivePreset {
+    /// The drive train of the preset.
+    #[must_use]
+    pub fn config(self) -> stiction_plants::DriveConfig<f64> {
+        match self {
+            Self::Paper => stiction_plants::DriveConfig::paper(),
+            Self::Real => stiction_plants::DriveConfig::real(),
+        }
+    }
+}
+
+/// `--drive`: the axis's drive train from a preset, instead of the file's (`[drive]`).
+#[derive(Debug, Clone, Copy, Default, clap::Args)]
+pub struct DriveArgs {
+    /// The drive train: paper (an ideal current source into a rigid mass) or real (a 1.5 kHz
+    /// current loop at 24 V, a 400 Hz resonance with 2 % damping and the load on the sensor's
+    /// side, 5 % cogging at a 2 mm pitch); default the file's `[drive]`, else paper.
+    #[arg(long, value_enum)]
+    pub drive: Option<DrivePreset>,
+}
+
+impl DriveArgs {
+    /// `--drive` in `setup`, if given, checked against the setup's actuator and friction (so
+    /// apply it after the options that change them).
+    ///
+    /// # Errors
+    /// A drive the actuator cannot carry (a load heavier than its mass, a current loop slower
+    /// than its period), naming `--drive`.
+    pub fn apply(&self, setup: &mut Setup) -> Result<(), OptionError> {
+        let Some(preset) = self.drive else { return Ok(()) };
+        let axis = stiction_simulation::Axis { drive: preset.config(), ..setup.axis() };
+        if let Err(e) =
+            stiction_plants::Drive::new(axis.actuator_config(), axis.drive, axis.friction)
+        {
+            return Err(OptionError::new(
+                "--drive",
+                format!("makes `{}` invalid on this axis: {}", e.parameter, describe(&e)),
+            ));
+        }
+        setup.drive = axis.drive;
+        Ok(())
+    }
+}
+
+/// The coupled plant's joints are ideal current sources on one rigid body: a drive train that
+/// is not ideal runs on the six independent axes only, named by `--drive` when given, else by
+/// the file's `[drive]`.
+///
+/// # Errors
+/// A drive train that is not ideal with [`Dynamics::Coupled`](stiction_simulation::dynamics::Dynamics::Coupled).
+pub fn check_coupled_drive(scenario: &CircleScenario, given: &[String]) -> Result<(), OptionError> {
+    if scenario.dynamics != stiction_simulation::dynamics::Dynamics::Coupled
+        || scenario.axis.drive.is_ideal()
+    {
+        return Ok(());
+    }
+    let (option, what) =
+        if gave(given, "--drive") { ("--drive", "this drive") } else { ("--config", "[drive]") };
+    Err(OptionError::new(
+        option,
+        format!(
+            "{what} does not run with --dynamics coupled: the coupled plant's joints are ideal \
+             current sources on one rigid body (--dynamics decoupled runs it)"
+        ),
+    ))
+}
+
 /// The options that say where the results go or how they are printed, not what is simulated.
 const OUTPUT_OPTIONS: [&str; 5] = ["--out", "--csv", "--json", "--config", "--print-config"];
 

@@ -10,8 +10,10 @@
 //!   the plate's centre over the moves and dwells, after an initial settle at rest.
 //!
 //! Conditions change the *plant*: friction 50 % above or below the nominal level the compensators
-//! assume, or the paper's 5 µm position quantization with 1 µm of noise. The designs
-//! ([`MethodDesign::paper`]) always assume the nominal friction and an ideal model of the coil.
+//! assume, or the paper's 5 µm position quantization with 1 µm of noise; apart from them
+//! ([`Condition::ALL`]) the `real drive` ([`Condition::RealDrive`]: a current loop, a resonance
+//! and cogging, [`DriveConfig::real`]). The designs ([`MethodDesign::paper`]) always assume the
+//! nominal friction and an ideal model of the coil.
 //!
 //! The plant runs the circle's 10 sub-steps per period unless a friction model needs more (the
 //! Karnopp band at +50 % friction needs 11).
@@ -21,7 +23,7 @@ use serde::Serialize;
 use stiction_kinematics::{ParallelMechanism, ThreePrps, ThreePrpsParams};
 use stiction_trajectories::{Sequence, Shape, Trajectory};
 
-use stiction_plants::FrictionKind;
+use stiction_plants::{DriveConfig, FrictionKind};
 
 use super::{CircleScenario, Method, MethodDesign, constants as paper};
 use crate::Error;
@@ -67,10 +69,14 @@ pub enum Condition {
     /// Nominal friction, the paper's 5 µm sensor resolution and 1 µm (standard deviation) of
     /// position noise.
     Sensor,
+    /// Nominal friction, ideal sensor, the comparison's drive train
+    /// ([`MethodComparison::real_drive`]) in place of the ideal current source and rigid mass;
+    /// not in [`ALL`](Self::ALL), so that the comparison's table stays the ideal drive's.
+    RealDrive,
 }
 
 impl Condition {
-    /// Every condition.
+    /// Every condition of the comparison's table ([`RealDrive`](Self::RealDrive) has its own).
     pub const ALL: [Self; 4] = [Self::Nominal, Self::FrictionHigh, Self::FrictionLow, Self::Sensor];
 
     /// A short label for tables.
@@ -81,6 +87,7 @@ impl Condition {
             Self::FrictionHigh => "friction +50%",
             Self::FrictionLow => "friction -50%",
             Self::Sensor => "5 µm + noise",
+            Self::RealDrive => "real drive",
         }
     }
 
@@ -90,7 +97,7 @@ impl Condition {
         match self {
             Self::FrictionHigh => 1.5,
             Self::FrictionLow => 0.5,
-            Self::Nominal | Self::Sensor => 1.0,
+            Self::Nominal | Self::Sensor | Self::RealDrive => 1.0,
         }
     }
 }
@@ -221,6 +228,8 @@ pub struct MethodComparison {
     pub sensor_resolution: f64,
     /// Sensor noise (standard deviation) of [`Condition::Sensor`], m.
     pub sensor_noise: f64,
+    /// The drive train of [`Condition::RealDrive`].
+    pub real_drive: DriveConfig<f64>,
     /// Compare on the circle axis's own friction model (scaled by the conditions) instead of
     /// the [`FRICTIONS`](Self::FRICTIONS) presets at its Coulomb level: the comparison of one's
     /// own, e.g. identified, axis.
@@ -234,7 +243,8 @@ impl MethodComparison {
         [FrictionKind::Coulomb, FrictionKind::Karnopp, FrictionKind::LuGre, FrictionKind::Gms];
 
     /// The paper's circle at 0.4 N with its 1 s revolution, one ramp-in, one warm-up and one
-    /// measured revolution; [`PointToPoint::paper`]; 5 µm and 1 µm for the sensor condition.
+    /// measured revolution; [`PointToPoint::paper`]; 5 µm and 1 µm for the sensor condition;
+    /// [`DriveConfig::real`] for the real drive.
     #[must_use]
     pub fn paper() -> Self {
         Self {
@@ -242,6 +252,7 @@ impl MethodComparison {
             point_to_point: PointToPoint::paper(),
             sensor_resolution: paper::SENSOR_RESOLUTION,
             sensor_noise: 1e-6,
+            real_drive: DriveConfig::real(),
             own_friction: false,
         }
     }
@@ -277,15 +288,23 @@ impl MethodComparison {
         methods
     }
 
-    /// Every case: paths × friction models × conditions × [`methods`](Self::methods).
+    /// Every case: paths × friction models × conditions ([`Condition::ALL`]) ×
+    /// [`methods`](Self::methods).
     #[must_use]
     pub fn cases(&self) -> Vec<Case> {
+        self.cases_under(&Condition::ALL)
+    }
+
+    /// The cases under `conditions`, in the order of [`cases`](Self::cases): e.g. the real
+    /// drive's table, `cases_under(&[Condition::RealDrive])`.
+    #[must_use]
+    pub fn cases_under(&self, conditions: &[Condition]) -> Vec<Case> {
         let mut cases = Vec::new();
         let frictions = self.frictions();
         let methods = self.methods();
         for path in PathKind::ALL {
             for &friction in &frictions {
-                for condition in Condition::ALL {
+                for &condition in conditions {
                     for &method in &methods {
                         cases.push(Case { path, friction, condition, method });
                     }
@@ -295,7 +314,8 @@ impl MethodComparison {
         cases
     }
 
-    /// The circle scenario of `case`: its friction kind, the plant's level and the sensor.
+    /// The circle scenario of `case`: its friction kind, the plant's level, the sensor and the
+    /// drive train.
     ///
     /// # Errors
     /// An invalid nominal friction level.
@@ -310,6 +330,12 @@ impl MethodComparison {
             CircleScenario { axis: Axis { friction, ..self.circle.axis }, ..self.circle }
         } else {
             self.circle.with_friction(case.friction, self.nominal_coulomb() * scale)?
+        };
+        let circle = match case.condition {
+            Condition::RealDrive => {
+                CircleScenario { axis: Axis { drive: self.real_drive, ..circle.axis }, ..circle }
+            }
+            _ => circle,
         };
         Ok(circle.with_sensor(resolution, noise_std))
     }

@@ -88,12 +88,17 @@ fn parameter(message: &str) -> Option<&str> {
     message.strip_prefix("invalid `")?.split('`').next()
 }
 
-/// The key of table `section` in `text` that holds `parameter`, and its line: the key named
+/// The key of table `section` (dotted when nested) in `text` that holds `parameter`, and its line: the key named
 /// `parameter`, or the one key named `parameter` and a unit suffix (`mass` in `mass_kg`).
 fn key_of(text: &str, section: &str, parameter: &str) -> Option<(String, usize)> {
     let document = toml::de::DeTable::parse(text).ok()?;
-    let (_, table) = document.get_ref().iter().find(|(k, _)| k.get_ref() == section)?;
-    let toml::de::DeValue::Table(table) = table.get_ref() else { return None };
+    // A nested section (`drive.coil`) table by table.
+    let mut table = document.get_ref();
+    for name in section.split('.') {
+        let (_, value) = table.iter().find(|(k, _)| k.get_ref() == name)?;
+        let toml::de::DeValue::Table(inner) = value.get_ref() else { return None };
+        table = inner;
+    }
     let holds = |key: &str| {
         key == parameter || key.strip_prefix(parameter).is_some_and(|unit| unit.starts_with('_'))
     };
