@@ -1,15 +1,15 @@
 //! The relay autotuner and the frequency-response tool on the simulated paper coil (0.044 kg,
 //! 0.8 N/A, 1 kHz, the 5 um sensor): the ultimate point against Coulomb friction up to 30 % of
 //! the relay with and without the correction and by the plain describing function, the tuned
-//! loop's crossover and margin as the frequency-response tool measures them, and that tool's
-//! accuracy against the exact sampled response.
+//! loop's crossover and margin as the frequency-response tool measures them (on the ideal coil
+//! and on the real drive), and that tool's accuracy against the exact sampled response.
 
 use approx::{abs_diff_eq, relative_eq};
 use nalgebra::Complex;
 use stiction::Setup;
 use stiction::controllers::autotune::{AutotuneConfig, Autotuner, Phase, Tuning, Ultimate};
 use stiction::controllers::{Pid, PidConfig};
-use stiction::plants::{CoulombConfig, PositionSensorConfig};
+use stiction::plants::{CoulombConfig, DriveConfig, PositionSensorConfig};
 use stiction::simulation::Axis;
 use stiction::simulation::SensingConfig;
 use stiction::simulation::autotune::{linear_ultimate, run_autotune};
@@ -45,11 +45,15 @@ fn coil(coulomb: f64) -> Axis {
 
 /// The tuner's result on the coil with Coulomb friction at `share` of the relay's force.
 fn tuned(share: f64) -> Tuning<f64> {
-    let axis = coil(share * RELAY_A * 0.8);
+    tuned_on(&coil(share * RELAY_A * 0.8))
+}
+
+/// The tuner's result on `axis`.
+fn tuned_on(axis: &Axis) -> Tuning<f64> {
     let run = run_autotune(config(), axis.build().unwrap(), &sensing(), 0.0).unwrap();
     match run.phase {
         Phase::Done(tuning) => tuning,
-        other => panic!("{share}: {other:?}"),
+        other => panic!("{axis:?}: {other:?}"),
     }
 }
 
@@ -89,7 +93,11 @@ fn the_corrected_ultimate_point_stays_within_5_percent_up_to_30_percent_friction
 /// The open loop of `gains` on the coil with `coulomb` (N) measured by a sinestream around the
 /// requested crossover, at `amplitude` (A).
 fn measured_margins(pid: PidConfig<f64>, coulomb: f64, amplitude: f64) -> (f64, f64) {
-    let axis = coil(coulomb);
+    margins_on(pid, &coil(coulomb), amplitude)
+}
+
+/// [`measured_margins`] on `axis`.
+fn margins_on(pid: PidConfig<f64>, axis: &Axis, amplitude: f64) -> (f64, f64) {
     let frequencies = (0..=16).map(|i| CROSSOVER_HZ * 0.7 * 1.05_f64.powi(i)).collect();
     let stream = Sinestream::new(frequencies, amplitude);
     let make = || {
@@ -111,6 +119,36 @@ fn the_tuned_loop_has_the_requested_crossover_and_margin() {
         let (crossover, margin) = measured_margins(pid, 0.0, 0.2);
         println!("{share}: linear {crossover:.2} Hz, {margin:.2} deg");
         assert!(relative_eq!(crossover, CROSSOVER_HZ, max_relative = 0.10), "{share}: {crossover}");
+        assert!(abs_diff_eq!(margin, MARGIN_DEG, epsilon = 5.0), "{share}: {margin} deg");
+    }
+}
+
+/// On the `real drive` (current loop, resonance, cogging: `DriveConfig::real`) the tuner runs
+/// as on the ideal coil. The loop it tunes, measured without friction (5 um sensor; tuned
+/// without friction / with it at 30 % of the relay):
+/// - on the drive's linear part (current loop and resonance, no cogging): 18.8 / 18.4 Hz and
+///   42.7 / 42.3 degrees at any amplitude, within both goals (10 %, 5 degrees);
+/// - with the cogging, which is not linear, the crossover depends on the injection: 25.7 Hz at
+///   0.2 A, 22.9 at 0.5 A, 17.8 at 1 A (margins 46.9, 45.8, 41.6 degrees). Within one 2 mm
+///   pitch the cogging is a spring of `2 pi amplitude / pitch` = 377 N/m, whose 14.7 Hz on the
+///   0.044 kg coil lies under the crossover and adds gain at small motion; large motion averages
+///   it out. At 1 A (the `autotune` example's measurement) the margin meets its goal and the
+///   crossover falls 11 % short, outside the 10 % goal: the tolerance is that shortfall and a
+///   little, so that a regression beyond it fails.
+#[test]
+fn on_the_real_drive_the_tuned_loop_keeps_its_margin_and_most_of_its_crossover() {
+    let real = |coulomb| Axis { drive: DriveConfig::real(), ..coil(coulomb) };
+    for share in [0.0, 0.3] {
+        let pid = tuned_on(&real(share * RELAY_A * 0.8)).pid_config();
+        let mut linear = real(0.0);
+        linear.drive.cogging = None;
+        let (crossover, margin) = margins_on(pid, &linear, 0.2);
+        println!("{share}: real drive without cogging {crossover:.2} Hz, {margin:.2} deg");
+        assert!(relative_eq!(crossover, CROSSOVER_HZ, max_relative = 0.10), "{share}: {crossover}");
+        assert!(abs_diff_eq!(margin, MARGIN_DEG, epsilon = 5.0), "{share}: {margin} deg");
+        let (crossover, margin) = margins_on(pid, &real(0.0), 1.0);
+        println!("{share}: real drive at 1 A {crossover:.2} Hz, {margin:.2} deg");
+        assert!(relative_eq!(crossover, CROSSOVER_HZ, max_relative = 0.13), "{share}: {crossover}");
         assert!(abs_diff_eq!(margin, MARGIN_DEG, epsilon = 5.0), "{share}: {margin} deg");
     }
 }

@@ -5,7 +5,9 @@
 //! - on the point-to-point path, the reversed integral the comparison builds (its direction rule
 //!   with the command band) reverses exactly when the exact joint motion does, fed the
 //!   interpolated command velocities the run recorded; a latch without the band does not, which
-//!   is why the band is there.
+//!   is why the band is there;
+//! - the real drive's condition: its own table, and what each of its elements costs on the
+//!   circle (the README's numbers).
 
 use std::collections::HashSet;
 
@@ -15,7 +17,8 @@ use stiction::controllers::{
 };
 use stiction::kinematics::ParallelMechanism;
 use stiction::paper::{Case, Condition, MethodDesign, PathKind};
-use stiction::plants::FrictionKind;
+use stiction::plants::{DriveConfig, FrictionKind};
+use stiction::simulation::Axis;
 use stiction::simulation::Record;
 use stiction::trajectories::Trajectory;
 use stiction::{CircleScenario, Method, MethodComparison};
@@ -191,4 +194,45 @@ fn the_command_band_leaves_exactly_the_real_reversals() {
     }
     // Without the band the interpolation's residue at the stops reads as reversals.
     assert!(raw_spurious > 0);
+}
+
+/// The real drive is a condition of its own: its cases are the table's at nominal friction with
+/// the drive train in the plant, and the table's cases do not hold it.
+#[test]
+fn the_real_drive_has_its_own_cases() {
+    let comparison = MethodComparison::paper();
+    assert!(comparison.cases().iter().all(|c| c.condition != Condition::RealDrive));
+    let real = comparison.cases_under(&[Condition::RealDrive]);
+    assert_eq!(real.len(), 2 * 4 * 8); // paths x frictions x methods
+    let scenario = comparison.scenario(&real[0]).unwrap();
+    assert_eq!(scenario.axis.drive, DriveConfig::real());
+    let nominal = Case { condition: Condition::Nominal, ..real[0] };
+    let ideal = comparison.scenario(&nominal).unwrap();
+    assert_eq!(
+        CircleScenario { axis: Axis { drive: DriveConfig::paper(), ..scenario.axis }, ..scenario },
+        ideal
+    );
+}
+
+/// The README's account of the real drive on the circle with Coulomb friction, element by
+/// element (PID / reversed max radial error, µm, as printed to 0.1 µm): the current loop changes
+/// nothing, the resonance costs the reversed integral 20 µm, the cogging the rest.
+#[test]
+fn each_element_of_the_real_drive_costs_what_the_readme_says() {
+    let real = DriveConfig::<f64>::real();
+    let circle = CircleScenario::paper().with_friction(FrictionKind::Coulomb, 0.4).unwrap();
+    let um = |x: f64| format!("{:.1}", x * 1e6);
+    for (drive, pid, reversed) in [
+        (DriveConfig { coil: real.coil, ..DriveConfig::paper() }, "107.6", "0.8"),
+        (DriveConfig { transmission: real.transmission, ..DriveConfig::paper() }, "107.4", "20.0"),
+        (DriveConfig { cogging: real.cogging, ..DriveConfig::paper() }, "121.1", "60.5"),
+    ] {
+        let scenario = CircleScenario { axis: Axis { drive, ..circle.axis }, ..circle };
+        let runs = scenario.compare().unwrap();
+        assert_eq!(
+            (um(runs.pid.radial.max), um(runs.reversed.radial.max)),
+            (pid.into(), reversed.into()),
+            "{drive:?}"
+        );
+    }
 }
