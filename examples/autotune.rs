@@ -7,8 +7,9 @@
 //! and `compare` take with `--config`.
 //!
 //! The crossover and margin (`crossover_hz`, `phase_margin_deg` in `--json`) are measured on the
-//! simulated loop without its friction: they describe a linear loop, and the design is for the
-//! axis's linear part. With its friction the loop's response depends on the amplitude (Coulomb
+//! simulated loop without its friction (and without a drive's cogging, `--drive real`: a force
+//! of position, which makes the crossover depend on the amplitude as friction does): they
+//! describe a linear loop, and the design is for the axis's linear part. With its friction the loop's response depends on the amplitude (Coulomb
 //! friction acts as a damper that weakens as the motion grows); the same measurement at
 //! `--measure-amplitude` with the friction is given beside it (`..._with_friction`), and comes
 //! closer to the request as the amplitude grows.
@@ -259,7 +260,8 @@ fn tuned_pid(setup: &Setup) -> Result<PidConfig<f64>, stiction::Error> {
     Ok(methods.pid)
 }
 
-/// The crossover and margin of `pid` on `setup`'s axis (without its friction when `linear`),
+/// The crossover and margin of `pid` on `setup`'s axis (without its friction and its drive's
+/// cogging when `linear`),
 /// by a sinestream of `amplitude` (A) at 15 frequencies 10 % apart from half to twice the
 /// requested `crossover` (Hz).
 fn margins(
@@ -272,6 +274,7 @@ fn margins(
     if linear {
         axis.friction =
             stiction::plants::CoulombConfig { coulomb: 0.0, viscous: 0.0 }.build()?.into();
+        axis.drive.cogging = None;
     }
     let frequencies = (0..=14).map(|i| crossover * 0.5 * 1.1_f64.powi(i)).collect();
     let stream = Sinestream::new(frequencies, amplitude);
