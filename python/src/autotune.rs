@@ -30,7 +30,7 @@ fn named(error: ConfigError) -> PyErr {
 }
 
 /// Tunes a PID on a simulated axis (`actuator`, its configuration dict, with `friction`, sensed
-/// by `sensing` as in `simulate`) by a relay experiment at rest at zero: a relay of
+/// by `sensing` in the drive train `drive` as in `simulate`) by a relay experiment at rest at zero: a relay of
 /// `relay_amplitude_a` (A) plus `bias_a` (A) on the position error through a probe filter, with
 /// hysteresis `hysteresis_m` (m), for `timeout_s` (s) at most. From its oscillation the tuner
 /// identifies the Coulomb friction (by energy) and the plant, corrects the ultimate gain and
@@ -46,7 +46,7 @@ fn named(error: ConfigError) -> PyErr {
 /// (the tuned PID's configuration, for `Pid`). A failed experiment (no oscillation, too large,
 /// timeout, no design) raises `StictionError`.
 #[pyfunction]
-#[pyo3(signature = (friction, actuator, relay_amplitude_a, crossover_hz, phase_margin_deg = 45.0, hysteresis_m = 0.0, bias_a = 0.0, derivative_filter_s = None, timeout_s = 30.0, sensing = None))]
+#[pyo3(signature = (friction, actuator, relay_amplitude_a, crossover_hz, phase_margin_deg = 45.0, hysteresis_m = 0.0, bias_a = 0.0, derivative_filter_s = None, timeout_s = 30.0, sensing = None, drive = None))]
 #[allow(clippy::too_many_arguments)] // the keyword arguments of a Python function
 pub fn autotune<'py>(
     py: Python<'py>,
@@ -60,9 +60,10 @@ pub fn autotune<'py>(
     derivative_filter_s: Option<f64>,
     timeout_s: f64,
     sensing: Option<&Bound<'py, PyAny>>,
+    drive: Option<&Bound<'py, PyAny>>,
 ) -> PyResult<Bound<'py, PyDict>> {
     let actuator: ActuatorConfig<f64> = from_py(actuator)?;
-    let drive = stiction::plants::DriveConfig::paper();
+    let drive = crate::drive::extract(drive)?;
     let axis = Axis { actuator, friction: friction::extract(friction)?, drive };
     let sensing = sensing_of(sensing)?;
     let base = AutotuneConfig::new(relay_amplitude_a, core::f64::consts::TAU * crossover_hz);

@@ -46,7 +46,7 @@ impl LawVisitor for Stream<'_, '_> {
 
 /// The frequency response of `controller` (a `Pid`, `ReversedPid`, `SlotineLi` or
 /// `Compensated`) regulating an axis (`actuator`, its configuration dict, with `friction`,
-/// sensed by `sensing` as in `simulate`) at rest at zero, by a sinestream injected at the plant's
+/// sensed by `sensing` in the drive train `drive` as in `simulate`) at rest at zero, by a sinestream injected at the plant's
 /// input: each frequency of `frequencies_hz` (Hz, each moved to a whole number of samples a
 /// period) settled for 10 periods and at least 0.5 s, then correlated over 10 periods, at each
 /// amplitude of `amplitudes` (A). `measure` is `"open-loop"` (`L = C P`, minus the controller's
@@ -59,7 +59,7 @@ impl LawVisitor for Stream<'_, '_> {
 /// amplitude to amplitude: that is the friction, not the estimate (within 0.5 dB and 3 degrees of
 /// the exact response of a linear axis up to a third of the Nyquist frequency).
 #[pyfunction]
-#[pyo3(signature = (controller, friction, actuator, frequencies_hz, amplitudes, measure = "open-loop", sensing = None))]
+#[pyo3(signature = (controller, friction, actuator, frequencies_hz, amplitudes, measure = "open-loop", sensing = None, drive = None))]
 #[allow(clippy::too_many_arguments)] // the keyword arguments of a Python function
 pub fn frequency_response<'py>(
     py: Python<'py>,
@@ -70,6 +70,7 @@ pub fn frequency_response<'py>(
     amplitudes: PyArrayLike1<'py, f64, AllowTypeChange>,
     measure: &str,
     sensing: Option<&Bound<'py, PyAny>>,
+    drive: Option<&Bound<'py, PyAny>>,
 ) -> PyResult<Bound<'py, PyList>> {
     let measured = match measure {
         "open-loop" => Measured::OpenLoop,
@@ -80,7 +81,7 @@ pub fn frequency_response<'py>(
         }
     };
     let actuator: ActuatorConfig<f64> = from_py(actuator)?;
-    let drive = stiction::plants::DriveConfig::paper();
+    let drive = crate::drive::extract(drive)?;
     let axis = Axis { actuator, friction: friction::extract(friction)?, drive };
     let sensing = sensing_of(sensing)?;
     let stream = Sinestream {

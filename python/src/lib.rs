@@ -6,6 +6,7 @@ mod compensation;
 mod controller;
 mod convert;
 mod design;
+mod drive;
 mod errors;
 mod frequency_response;
 mod friction;
@@ -42,6 +43,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(simulate::simulate, m)?)?;
     m.add_function(wrap_pyfunction!(frequency_response::frequency_response, m)?)?;
     m.add_function(wrap_pyfunction!(autotune::autotune, m)?)?;
+    m.add_function(wrap_pyfunction!(drive::real_drive, m)?)?;
     m.add_function(wrap_pyfunction!(design::design, m)?)?;
     m.add_function(wrap_pyfunction!(design::method_design, m)?)?;
     m.add_function(wrap_pyfunction!(paper::circle, m)?)?;

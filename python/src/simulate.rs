@@ -132,7 +132,9 @@ fn run<C: Controller<f64> + Send>(
 /// `force_constant_n_per_a`, `damping_n_s_per_m`, optional `current_limit_a`, `load_n`,
 /// `period_s`, `substeps`) with
 /// `friction` (a model), sensed by `sensing` (a dict of `position` and `velocity`; by default an
-/// ideal sensor and the backward difference), along the reference sampled once per control
+/// ideal sensor and the backward difference), in the drive train `drive` (a dict as
+/// `real_drive` returns; by default the ideal drive; with one the record's true position and
+/// velocity are those of the side the sensor is on), along the reference sampled once per control
 /// period: `reference_position` (m), optional `reference_velocity` (m/s) and
 /// `reference_acceleration` (m/s²), zero when left out. Starts at rest on the first reference.
 ///
@@ -142,7 +144,7 @@ fn run<C: Controller<f64> + Send>(
 /// `command_a`, `current_a`,
 /// `proportional_a`, `integral_a`, `derivative_a`, `feedforward_a`, `friction_n`.
 #[pyfunction]
-#[pyo3(signature = (controller, friction, actuator, reference_position, reference_velocity = None, reference_acceleration = None, sensing = None))]
+#[pyo3(signature = (controller, friction, actuator, reference_position, reference_velocity = None, reference_acceleration = None, sensing = None, drive = None))]
 #[allow(clippy::too_many_arguments)] // the keyword arguments of a Python function
 pub fn simulate<'py>(
     py: Python<'py>,
@@ -153,9 +155,10 @@ pub fn simulate<'py>(
     reference_velocity: Option<PyArrayLike1<'py, f64, AllowTypeChange>>,
     reference_acceleration: Option<PyArrayLike1<'py, f64, AllowTypeChange>>,
     sensing: Option<&Bound<'py, PyAny>>,
+    drive: Option<&Bound<'py, PyAny>>,
 ) -> PyResult<Bound<'py, PyDict>> {
     let actuator: ActuatorConfig<f64> = from_py(actuator)?;
-    let drive = stiction::plants::DriveConfig::paper();
+    let drive = crate::drive::extract(drive)?;
     let axis = Axis { actuator, friction: friction::extract(friction)?, drive };
     let sensing = sensing_of(sensing)?;
     let samples = reference(

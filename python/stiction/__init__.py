@@ -5,8 +5,8 @@ generalized Maxwell-slip `Gms`, each with the crates' preset `paper(coulomb_n)`)
 (`paper_actuator`), the PID and the reversed-integral PID (`Pid`, `ReversedPid`), the Slotine-Li
 adaptive law (`SlotineLi`), the friction compensators (`FrictionFeedforward`, `DisturbanceObserver`,
 `LuGreObserver`, `Dither`) added to a PID by `Compensated`, gain design (`design`, `method_design`),
-a single-axis closed loop run in Rust (`simulate`) and its frequency response as numpy arrays
-(`frequency_response`), a relay autotuner that knows friction (`autotune`), parameter sweeps on
+a single-axis closed loop run in Rust (`simulate`, on the ideal drive or a real one:
+`real_drive`) and its frequency response as numpy arrays (`frequency_response`), a relay autotuner that knows friction (`autotune`), parameter sweeps on
 any executor (`stiction.sweep`), the paper's circle (`circle`, `compare`), its Fig. 2
 (`estimate`), the method comparison (`comparison_cases`, `comparison_case`), the kinematics of
 the 3-PRPS (`ThreePrps`) and of a Stewart-Gough platform (`StewartGough`), reference generators
@@ -64,6 +64,7 @@ from ._native import (
     method_design,
     paper_actuator,
     pid_config,
+    real_drive,
     simulate,
 )
 
@@ -135,5 +136,6 @@ __all__ = [
     "method_design",
     "paper_actuator",
     "pid_config",
+    "real_drive",
     "simulate",
 ]

@@ -47,6 +47,7 @@ __all__ = [
     "method_design",
     "paper_actuator",
     "pid_config",
+    "real_drive",
     "simulate",
 ]
 
@@ -301,13 +302,15 @@ def simulate(
     reference_velocity: npt.ArrayLike | None = None,
     reference_acceleration: npt.ArrayLike | None = None,
     sensing: Config | None = None,
+    drive: Config | None = None,
 ) -> dict[str, FloatArray]:
     """One axis in closed loop, run in Rust, `controller` built afresh from its configuration for
     the actuator's period (the loop's); the references one sample per control period (m,
     m/s, m/s²). Returns the record's columns: `time_s`, `reference_m`,
     `reference_velocity_m_s`, `measured_position_m`, `velocity_estimate_m_s`, `true_position_m`,
     `true_velocity_m_s`, `command_a`, `current_a`, `proportional_a`, `integral_a`, `derivative_a`,
-    `feedforward_a`, `friction_n`."""
+    `feedforward_a`, `friction_n`. `drive` is the drive train (a dict as `real_drive` returns;
+    by default the ideal drive)."""
 
 def frequency_response(
     controller: Controller,
@@ -317,6 +320,7 @@ def frequency_response(
     amplitudes: npt.ArrayLike,
     measure: Literal["open-loop", "plant"] = "open-loop",
     sensing: Config | None = None,
+    drive: Config | None = None,
 ) -> list[dict[str, Any]]:
     """The axis's frequency response under `controller` by a sinestream at the plant's input,
     one dict per amplitude (A): `amplitude_a`, numpy arrays `frequency_hz`, `response`
@@ -335,6 +339,7 @@ def autotune(
     derivative_filter_s: float | None = None,
     timeout_s: float = 30.0,
     sensing: Config | None = None,
+    drive: Config | None = None,
 ) -> dict[str, Any]:
     """A relay experiment on the simulated axis: the Coulomb friction identified from its
     oscillation, the ultimate gain and period corrected for it (`ultimate_gain_a_per_m`,
@@ -353,6 +358,12 @@ Method = Literal[
     "lu-gre-observer",
     "dither",
 ]
+
+def real_drive() -> dict[str, Any]:
+    """The comparison's `real drive` as the `drive` dict of `simulate`, `frequency_response` and
+    `autotune`: `coil` (a 1.5 kHz current loop at 24 V), `transmission` (a 400 Hz resonance with
+    2 % damping, the load on the sensor's side) and `cogging` (0.12 N at a 2 mm pitch); leave a
+    table out for none of that element."""
 
 def circle(method: Method = "reversed-integral") -> dict[str, Any]:
     """The paper's circle under one method: radial and tracking errors (m), peak angles (deg),
