@@ -249,3 +249,18 @@ fn the_dwell_aware_reversed_integral_does_not_hunt_where_the_pid_does() {
         }
     }
 }
+
+/// The hunting analysis is of the rigid mass under an ideal current source: an axis with a
+/// drive train is refused, naming `drive`, not analysed as if ideal.
+#[test]
+fn an_axis_with_a_drive_train_is_refused_naming_it() {
+    let drive = stiction::plants::DriveConfig::real();
+    let axis = Axis { drive, ..Setup::paper().axis() };
+    match StandstillPlant::new(&axis) {
+        Err(HuntingError::Config(stiction::simulation::Error::Config(e))) => {
+            assert_eq!(e.parameter, "drive");
+        }
+        other => panic!("{:?}", other.map(|p| p.viscous)),
+    }
+    assert!(StandstillPlant::new(&Setup::paper().axis()).is_ok());
+}
