@@ -8,7 +8,7 @@ use stiction_app::cli as common;
 use std::io::{self, Write};
 use std::path::{Path, PathBuf};
 
-use clap::{Parser, ValueEnum};
+use clap::Parser;
 use stiction::design::PolePlacement;
 use stiction::paper::MethodDesign;
 use stiction::setup::PathShape;
@@ -22,11 +22,16 @@ use stiction_core::validate;
 #[command(version, allow_negative_numbers = true)]
 struct Args {
     /// Methods to run (repeat the option, or separate with commas).
-    #[arg(long, value_enum, value_delimiter = ',', default_values = ["pid", "reversed-integral"])]
-    method: Vec<MethodArg>,
+    #[arg(
+        long,
+        value_parser = common::MethodParser::ALL,
+        value_delimiter = ',',
+        default_values = ["pid", "reversed-integral"]
+    )]
+    method: Vec<Method>,
     /// The path: a sine, or moves out and back with dwells.
     #[arg(long, value_enum, default_value = "sine")]
-    path: PathArg,
+    path: PathShape,
     /// Amplitude of the path, m.
     #[arg(long, default_value_t = 1.5e-3)]
     amplitude: f64,
@@ -61,61 +66,6 @@ struct Args {
     json: bool,
     #[command(flatten)]
     config: common::ConfigArgs,
-}
-
-/// The paths, as options.
-#[derive(Debug, Clone, Copy, ValueEnum)]
-enum PathArg {
-    /// A sine of the amplitude, ramped in from rest.
-    Sine,
-    /// Minimum-jerk moves to +amplitude, to -amplitude and back to 0, each followed by a dwell
-    /// as long as the move.
-    Moves,
-}
-
-/// The methods, as options.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-enum MethodArg {
-    /// The conventional PID.
-    Pid,
-    /// The reversed-integral PID.
-    ReversedIntegral,
-    /// The reversed-integral PID told of dwells by the reference.
-    ReversedDwell,
-    /// The Slotine-Li adaptive law.
-    SlotineLi,
-    /// PID plus friction feed-forward.
-    FrictionFeedforward,
-    /// PID plus a disturbance observer.
-    DisturbanceObserver,
-    /// PID plus a LuGre observer.
-    LugreObserver,
-    /// PID plus dither.
-    Dither,
-}
-
-impl From<PathArg> for PathShape {
-    fn from(p: PathArg) -> Self {
-        match p {
-            PathArg::Sine => Self::Sine,
-            PathArg::Moves => Self::Moves,
-        }
-    }
-}
-
-impl From<MethodArg> for Method {
-    fn from(m: MethodArg) -> Self {
-        match m {
-            MethodArg::Pid => Self::Pid,
-            MethodArg::ReversedIntegral => Self::ReversedIntegral,
-            MethodArg::ReversedDwell => Self::ReversedDwell,
-            MethodArg::SlotineLi => Self::SlotineLi,
-            MethodArg::FrictionFeedforward => Self::FrictionFeedforward,
-            MethodArg::DisturbanceObserver => Self::DisturbanceObserver,
-            MethodArg::LugreObserver => Self::LuGreObserver,
-            MethodArg::Dither => Self::Dither,
-        }
-    }
 }
 
 /// The path's parameters as the trajectories name them, and the options they come from.
@@ -157,7 +107,7 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
     if let Some(csv) = &args.csv {
         common::check_file_folder("--csv", csv)?;
     }
-    let mut methods: Vec<Method> = args.method.iter().map(|&m| m.into()).collect();
+    let mut methods = args.method.clone();
     methods.dedup();
     let runs = methods
         .iter()
@@ -202,7 +152,7 @@ fn settings(
     let set = |option| config.applies(given, option);
     config.apply_axis(given, (args.friction, args.coulomb), &args.sensor, &mut setup)?;
     if set("--path") {
-        setup.path.shape = args.path.into();
+        setup.path.shape = args.path;
     }
     if set("--amplitude") {
         setup.path.amplitude = common::checked("--amplitude", args.amplitude, validate::finite)?;
@@ -312,7 +262,7 @@ fn write_csv(path: &Path, runs: &[Run]) -> Result<Vec<PathBuf>, Box<dyn std::err
             path.to_path_buf()
         } else {
             let stem = path.file_stem().and_then(|s| s.to_str()).unwrap_or("axis");
-            let slug = serde_json::to_value(r.method)?.as_str().unwrap_or("method").to_owned();
+            let slug = r.method.key();
             path.with_file_name(format!("{stem}-{slug}.csv"))
         };
         let writer = std::fs::File::create(&file).map_err(|e| fail(&e, &file))?;

@@ -10,7 +10,7 @@ use stiction_app::cli as common;
 use std::io::{self, Write};
 use std::path::{Path, PathBuf};
 
-use clap::{Parser, ValueEnum};
+use clap::Parser;
 use stiction::design::PolePlacement;
 use stiction::paper::MethodDesign;
 use stiction::simulation::figures::{self, Panel, Series, colours};
@@ -25,8 +25,8 @@ use stiction_core::validate;
 #[command(version, allow_negative_numbers = true)]
 struct Args {
     /// The method holding the setpoint.
-    #[arg(long, value_enum, default_value = "pid")]
-    method: MethodArg,
+    #[arg(long, value_parser = common::MethodParser(&METHODS), default_value = "pid")]
+    method: Method,
     /// Friction model of the axis: a static map, coulomb or stribeck.
     #[arg(long, value_parser = common::FrictionParser, default_value = "stribeck")]
     friction: stiction::plants::FrictionKind,
@@ -71,35 +71,16 @@ struct Args {
     config: common::ConfigArgs,
 }
 
-/// The methods, as options.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-enum MethodArg {
-    /// The conventional PID.
-    Pid,
-    /// The reversed-integral PID.
-    ReversedIntegral,
-    /// The reversed-integral PID told of dwells by the reference.
-    ReversedDwell,
-    /// PID plus friction feed-forward.
-    FrictionFeedforward,
-    /// PID plus a disturbance observer.
-    DisturbanceObserver,
-    /// PID plus dither.
-    Dither,
-}
-
-impl From<MethodArg> for Method {
-    fn from(m: MethodArg) -> Self {
-        match m {
-            MethodArg::Pid => Self::Pid,
-            MethodArg::ReversedIntegral => Self::ReversedIntegral,
-            MethodArg::ReversedDwell => Self::ReversedDwell,
-            MethodArg::FrictionFeedforward => Self::FrictionFeedforward,
-            MethodArg::DisturbanceObserver => Self::DisturbanceObserver,
-            MethodArg::Dither => Self::Dither,
-        }
-    }
-}
+/// The methods `--method` offers: the per-joint methods but Slotine-Li's and the LuGre
+/// observer's.
+const METHODS: [Method; 6] = [
+    Method::Pid,
+    Method::ReversedIntegral,
+    Method::ReversedDwell,
+    Method::FrictionFeedforward,
+    Method::DisturbanceObserver,
+    Method::Dither,
+];
 
 fn main() -> std::process::ExitCode {
     common::main_with(run)
@@ -119,10 +100,10 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
         PolePlacement::of(&setup.actuator, setup.bandwidth()).map_err(|e| changes.explain(e))?;
     let mut methods = MethodDesign::paper(&design, setup.actuator.current_limit, &setup.friction);
     methods.pid.gains = gains(&args, setup.controller.gains.unwrap_or(design.gains()))?;
-    let build = || methods.build(args.method.into(), setup.actuator.period);
+    let build = || methods.build(args.method, setup.actuator.period);
     build().map_err(|e| changes.explain(e))?;
     setup.sensor.build().map_err(|e| changes.explain(e))?;
-    if args.continuous && args.method != MethodArg::Pid {
+    if args.continuous && args.method != Method::Pid {
         let message = "the continuous-time analysis is the PID's; leave out --method".into();
         return Err(common::OptionError { option: "--continuous", message }.into());
     }
@@ -255,7 +236,7 @@ fn print_text(
         axis.friction_name(),
         axis.coulomb(),
         StandstillPlant::new(&axis).map_or(f64::NAN, |p| p.breakaway),
-        common::method_name(args.method.into()),
+        common::method_name(args.method),
         time,
     )?;
     let Some(largest) = orbits.iter().find(|o| o.stable) else {

@@ -206,6 +206,29 @@ fn every_friction_model_of_the_plants_crate_is_an_option() {
     }
 }
 
+/// `--method` takes every per-joint method of the paper crate by its key, the LuGre observer's
+/// as `lugre-observer` (the JSON names it so too); an unknown key is one line naming the option
+/// and listing the keys.
+#[test]
+fn every_method_of_the_paper_crate_is_an_option() {
+    let out = scratch("methods");
+    let out = out.to_str().expect("UTF-8 path");
+    let keys: Vec<&str> = stiction::Method::ALL.iter().map(|m| m.key()).collect();
+    let args = ["--method", &keys.join(","), "--duration", "1", "--json", "--out", out];
+    let outcome = run("axis", &args);
+    assert!(outcome.status.success(), "stderr {:?}", outcome.stderr);
+    let json: serde_json::Value = serde_json::from_str(&outcome.stdout).expect("JSON");
+    let named: Vec<&str> = json["runs"]
+        .as_array()
+        .expect("one row per method")
+        .iter()
+        .filter_map(|row| row["method"].as_str())
+        .collect();
+    assert_eq!(named, keys, "{}", outcome.stdout);
+    let line = assert_rejected("axis", &["--method", "lugre"], "--method");
+    assert!(line.contains("lugre-observer") && line.contains("reversed-dwell"), "{line}");
+}
+
 #[test]
 fn axis_rejects_bad_options_and_writes_what_it_says() {
     for (option, value) in [

@@ -51,6 +51,8 @@ fn hunting_rejects_bad_options() {
         (&["--start", "nan"], "--start"),
         (&["--continuous", "--method", "dither"], "--continuous"),
         (&["--method", "slotine"], "--method"),
+        // A method of the paper's that the analysis does not offer, by its key.
+        (&["--method", "lugre-observer"], "--method"),
         (&["--bogus"], "--bogus"),
     ] {
         assert_rejected(args, option);

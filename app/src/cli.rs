@@ -572,6 +572,45 @@ impl clap::builder::TypedValueParser for FrictionParser {
     }
 }
 
+/// The value parser of `--method`: a [`key`](Method::key) of one of the methods it offers (every
+/// per-joint method, [`MethodParser::ALL`], or an example's few), read with [`Method`]'s
+/// `FromStr`, so that `--help` lists them and a method added to the paper crate is an option
+/// here. A bad key is clap's one-line error naming the option and listing the keys.
+#[derive(Debug, Clone, Copy)]
+pub struct MethodParser(pub &'static [Method]);
+
+impl MethodParser {
+    /// Every per-joint method ([`Method::ALL`]).
+    pub const ALL: Self = Self(&Method::ALL);
+}
+
+impl clap::builder::TypedValueParser for MethodParser {
+    type Value = Method;
+
+    fn parse_ref(
+        &self,
+        cmd: &clap::Command,
+        arg: Option<&clap::Arg>,
+        value: &std::ffi::OsStr,
+    ) -> Result<Method, clap::Error> {
+        // The keys listed are those offered here, which may be fewer than the paper's.
+        let methods = self.0;
+        let keys = move || methods.iter().map(|m| m.key()).collect::<Vec<_>>().join(", ");
+        let offered = move |key: &str| match key.parse::<Method>() {
+            Ok(method) if methods.contains(&method) => Ok(method),
+            Ok(_) => Err(format!("{key} is not offered here: expected one of {}", keys())),
+            Err(_) => Err(format!("unknown method {key:?}: expected one of {}", keys())),
+        };
+        offered.parse_ref(cmd, arg, value)
+    }
+
+    fn possible_values(
+        &self,
+    ) -> Option<Box<dyn Iterator<Item = clap::builder::PossibleValue> + '_>> {
+        Some(Box::new(self.0.iter().map(|method| method.key().into())))
+    }
+}
+
 /// Host (trajectory and kinematics) samples the measured stretch of a circle run must hold: 32
 /// samples of 8 ms, 11.25 degrees apart on one revolution, resolve the six error peaks 60 degrees
 /// apart that the paper discusses (and 256 control ticks of 1 ms). A shorter stretch holds few or

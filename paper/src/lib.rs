@@ -37,7 +37,7 @@ pub use constants::*;
 pub use error::Error;
 pub use estimate::{EstimateRun, EstimateScenario};
 pub use friction::{NominalFriction, axis};
-pub use methods::{COMMAND_BAND, DWELL_BLEED, Method, MethodDesign};
+pub use methods::{COMMAND_BAND, DWELL_BLEED, Method, MethodDesign, UnknownMethod};
 pub use recording::paper_simulation;
 pub use stiction_core::{ConfigError, ErrorKind, Real};
 

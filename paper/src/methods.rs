@@ -20,6 +20,9 @@
 //! The model-based compensators assume the *nominal* friction of the joint's friction kind
 //! ([`NominalFriction`]); a study of model error changes the plant, not the design.
 
+use core::fmt;
+use core::str::FromStr;
+
 use nalgebra::SVector;
 use serde::Serialize;
 use stiction_controllers::{
@@ -37,6 +40,18 @@ use stiction_simulation::design::PolePlacement;
 use stiction_simulation::dynamics::{PRPS_PARAMETERS, PrpsBody, PrpsRegressor};
 
 /// A friction-compensation method: a feedback law, possibly with a compensator.
+///
+/// [`key`](Self::key) names it in options, files and JSON (serde writes the same key), and is
+/// what [`FromStr`] reads; [`label`](Self::label) is how tables print it.
+///
+/// ```
+/// use stiction_paper::Method;
+///
+/// let method: Method = "lugre-observer".parse().unwrap();
+/// assert_eq!(method, Method::LuGreObserver);
+/// assert_eq!(serde_json::to_value(method).unwrap(), method.key());
+/// assert!(Method::ALL.iter().all(|m| m.key().parse() == Ok(*m)));
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum Method {
@@ -54,6 +69,7 @@ pub enum Method {
     /// PID plus a disturbance observer.
     DisturbanceObserver,
     /// PID plus LuGre-observer friction compensation.
+    #[serde(rename = "lugre-observer")]
     LuGreObserver,
     /// PID plus dither.
     Dither,
@@ -90,7 +106,79 @@ impl Method {
             Self::ManipulatorSlotineLi => "manipulator S-L",
         }
     }
+
+    /// The method's key, as options, files and JSON name it: `"pid"`, `"reversed-integral"`,
+    /// `"reversed-dwell"`, `"slotine-li"`, `"friction-feedforward"`, `"disturbance-observer"`,
+    /// `"lugre-observer"` (the name of the LuGre model's key, `lugre`), `"dither"` and
+    /// `"manipulator-slotine-li"`.
+    #[must_use]
+    pub const fn key(self) -> &'static str {
+        match self {
+            Self::Pid => "pid",
+            Self::ReversedIntegral => "reversed-integral",
+            Self::ReversedDwell => "reversed-dwell",
+            Self::SlotineLi => "slotine-li",
+            Self::FrictionFeedforward => "friction-feedforward",
+            Self::DisturbanceObserver => "disturbance-observer",
+            Self::LuGreObserver => "lugre-observer",
+            Self::Dither => "dither",
+            Self::ManipulatorSlotineLi => "manipulator-slotine-li",
+        }
+    }
 }
+
+/// The spelling serde once gave [`Method::LuGreObserver`] (its kebab case of `LuGre`), still
+/// read so that names saved from earlier results keep working.
+const OLD_LUGRE_OBSERVER_KEY: &str = "lu-gre-observer";
+
+/// Reads the [`key`](Method::key) of one of [`Method::ALL`], exactly as written; the manipulator
+/// form of Slotine-Li is no one joint's method and is not read.
+///
+/// ```
+/// use stiction_paper::Method;
+///
+/// assert_eq!("dither".parse(), Ok(Method::Dither));
+/// let err = "pd".parse::<Method>().unwrap_err();
+/// assert_eq!(
+///     err.to_string(),
+///     "unknown method \"pd\": expected pid, reversed-integral, reversed-dwell, slotine-li, \
+///      friction-feedforward, disturbance-observer, lugre-observer or dither"
+/// );
+/// ```
+impl FromStr for Method {
+    type Err = UnknownMethod;
+
+    fn from_str(key: &str) -> Result<Self, Self::Err> {
+        if key == OLD_LUGRE_OBSERVER_KEY {
+            return Ok(Self::LuGreObserver);
+        }
+        Self::ALL
+            .into_iter()
+            .find(|method| method.key() == key)
+            .ok_or_else(|| UnknownMethod(key.into()))
+    }
+}
+
+/// A name that is no [`key`](Method::key) of [`Method::ALL`]; its message lists the keys.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct UnknownMethod(pub String);
+
+impl fmt::Display for UnknownMethod {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "unknown method {:?}: expected ", self.0)?;
+        for (i, method) in Method::ALL.iter().enumerate() {
+            let separator = match i {
+                0 => "",
+                i if i + 1 == Method::ALL.len() => " or ",
+                _ => ", ",
+            };
+            write!(f, "{separator}{}", method.key())?;
+        }
+        Ok(())
+    }
+}
+
+impl std::error::Error for UnknownMethod {}
 
 /// Everything the eight methods are built from; [`MethodDesign::paper`] gives the comparison's.
 #[derive(Debug, Clone, Copy, PartialEq)]

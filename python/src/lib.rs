@@ -50,6 +50,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(paper::estimate, m)?)?;
     m.add_function(wrap_pyfunction!(paper::comparison_cases, m)?)?;
     m.add_function(wrap_pyfunction!(paper::comparison_case, m)?)?;
+    m.add_function(wrap_pyfunction!(paper::methods, m)?)?;
     m.add_class::<kinematics::PyThreePrps>()?;
     m.add_class::<kinematics::PyStewartGough>()?;
     m.add_class::<trajectory::PySine>()?;

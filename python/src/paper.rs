@@ -7,26 +7,23 @@ use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use serde_json::{Value, json};
 use stiction::paper::reported;
-use stiction::paper::{Case, CircleRun, EstimateScenario};
+use stiction::paper::{Case, CircleRun, EstimateScenario, UnknownMethod};
 use stiction::{CircleScenario, Method, MethodComparison};
 
 use crate::convert::{json_to_py, to_py as to_py_value};
 use crate::errors::to_py;
 
-/// A method's name as in the files and the examples' JSON (`reversed-integral`, ...).
-fn method_name(method: Method) -> String {
-    match serde_json::to_value(method) {
-        Ok(Value::String(name)) => name,
-        _ => format!("{method:?}"),
-    }
+/// The method named `name` (its key), one of the comparison's eight; a bad name raises
+/// `ValueError` listing the keys.
+fn method(name: &str) -> PyResult<Method> {
+    name.parse().map_err(|e: UnknownMethod| PyValueError::new_err(e.to_string()))
 }
 
-/// The method named `name`, one of the comparison's eight.
-fn method(name: &str) -> PyResult<Method> {
-    Method::ALL.into_iter().find(|&m| method_name(m) == name).ok_or_else(|| {
-        let names: Vec<String> = Method::ALL.into_iter().map(method_name).collect();
-        PyValueError::new_err(format!("unknown method `{name}`, expected one of {names:?}"))
-    })
+/// The keys of the method comparison's eight single-axis methods (`Method::ALL`), in the order
+/// of its tables: the names `circle`, `comparison_case` and `stiction.sweep` take.
+#[pyfunction]
+pub fn methods() -> Vec<&'static str> {
+    Method::ALL.iter().map(|method| method.key()).collect()
 }
 
 /// A run's figures of merit ([`CircleRun::summary`]), with the keys of the `circle` example's
@@ -37,7 +34,8 @@ fn run_json(run: &CircleRun) -> Value {
 
 /// The paper's circle (1 s, one warm-up and one measured revolution, Stribeck friction at
 /// 0.4 N) under one of the eight methods: `pid`, `reversed-integral`, `reversed-dwell`,
-/// `slotine-li`, `friction-feedforward`, `disturbance-observer`, `lu-gre-observer`, `dither`.
+/// `slotine-li`, `friction-feedforward`, `disturbance-observer`, `lugre-observer`, `dither`
+/// (`methods()`).
 /// Returns its radial and tracking errors (m), the peak angles (degrees), forward-kinematics
 /// failures and travel.
 #[pyfunction]
@@ -113,6 +111,9 @@ pub fn comparison_case<'py>(
 ) -> PyResult<Bound<'py, PyAny>> {
     let comparison = MethodComparison::paper();
     let cases = comparison.cases();
+    // The method by its key, so that an older spelling the key's parser reads finds it too; an
+    // unknown one is an unknown case, named whole.
+    let method = method.parse::<Method>().map_or(method, |m| m.key());
     let wanted =
         json!({ "path": path, "friction": friction, "condition": condition, "method": method });
     let named = |case: &Case| serde_json::to_value(case).ok();

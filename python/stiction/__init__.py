@@ -8,7 +8,7 @@ adaptive law (`SlotineLi`), the friction compensators (`FrictionFeedforward`, `D
 a single-axis closed loop run in Rust (`simulate`) and its frequency response as numpy arrays
 (`frequency_response`), a relay autotuner that knows friction (`autotune`), parameter sweeps on
 any executor (`stiction.sweep`), the paper's circle (`circle`, `compare`), its Fig. 2
-(`estimate`), the method comparison (`comparison_cases`, `comparison_case`), the kinematics of
+(`estimate`), the method comparison (`methods`, `comparison_cases`, `comparison_case`), the kinematics of
 the 3-PRPS (`ThreePrps`) and of a Stewart-Gough platform (`StewartGough`), reference generators
 sampled over numpy times (`Sine`, `Circle`, `Profile`, `Polynomial`, `Sequence`, `Synchronized`),
 and friction identification from logged arrays (`identify`, `identification_experiment`).
@@ -62,6 +62,7 @@ from ._native import (
     identification_experiment,
     identify,
     method_design,
+    methods,
     paper_actuator,
     pid_config,
     simulate,
@@ -91,10 +92,10 @@ Method = Literal[
     "slotine-li",
     "friction-feedforward",
     "disturbance-observer",
-    "lu-gre-observer",
+    "lugre-observer",
     "dither",
 ]
-"""The method comparison's eight single-axis methods, by name."""
+"""The method comparison's eight single-axis methods, by name: `methods()`, Rust's keys."""
 
 __all__ = [
     "Circle",
@@ -133,6 +134,7 @@ __all__ = [
     "identification_experiment",
     "identify",
     "method_design",
+    "methods",
     "paper_actuator",
     "pid_config",
     "simulate",

@@ -45,6 +45,7 @@ __all__ = [
     "identification_experiment",
     "identify",
     "method_design",
+    "methods",
     "paper_actuator",
     "pid_config",
     "simulate",
@@ -350,7 +351,7 @@ Method = Literal[
     "slotine-li",
     "friction-feedforward",
     "disturbance-observer",
-    "lu-gre-observer",
+    "lugre-observer",
     "dither",
 ]
 
@@ -370,6 +371,10 @@ def estimate(coulomb_n: float = 0.4) -> dict[str, Any]:
     """The paper's Fig. 2: `K_t u_I` of the PID's integrator under a 1 Hz sine, at Coulomb level
     `coulomb_n` (N): `time_s`, `command_m`, `estimate_n` (arrays), `before_reversals` (list of
     (s, N)), `worst_relative_error` after the 1 s ramp-in."""
+
+def methods() -> list[Method]:
+    """The keys of the method comparison's eight single-axis methods (Rust's `Method::ALL`), in
+    the order of its tables."""
 
 def comparison_cases() -> list[dict[str, str]]:
     """The method comparison's 256 cases: dicts of `path`, `friction`, `condition`, `method`."""

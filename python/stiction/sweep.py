@@ -35,6 +35,7 @@ from ._native import (
     SlotineLi,
     Stribeck,
     method_design,
+    methods,
     paper_actuator,
     simulate,
 )
@@ -43,9 +44,9 @@ from ._native import (
 # current limit, 1 kHz with 10 sub-steps.
 ACTUATOR = paper_actuator()
 
-# The single-axis methods, by their names in the method comparison: each builds its controller
-# from a `method_design` dict for a period (s), as Rust's `MethodDesign::build` does.
-METHODS = {
+# How each method with Python classes builds its controller from a `method_design` dict for a
+# period (s), as Rust's `MethodDesign::build` does, by its key.
+_BUILDERS = {
     "pid": lambda d, period_s: Pid(d["pid"], period_s=period_s),
     "reversed-integral": lambda d, period_s: ReversedPid(
         d["pid"],
@@ -60,13 +61,17 @@ METHODS = {
     "disturbance-observer": lambda d, period_s: Compensated(
         Pid(d["pid"], period_s=period_s), DisturbanceObserver(d["observer"])
     ),
-    "lu-gre-observer": lambda d, period_s: Compensated(
+    "lugre-observer": lambda d, period_s: Compensated(
         Pid(d["pid"], period_s=period_s), LuGreObserver(d["lugre"])
     ),
     "dither": lambda d, period_s: Compensated(
         Pid(d["pid"], period_s=period_s), Dither(d["dither"])
     ),
 }
+
+# The single-axis methods, by the keys and in the order of the method comparison (`methods()`,
+# Rust's `Method::ALL`): those of them the package has the classes of.
+METHODS = {key: _BUILDERS[key] for key in methods() if key in _BUILDERS}
 
 
 def controller(method, actuator, bandwidth_rad_s, friction):

@@ -80,6 +80,11 @@ def test_dither_as_in_the_rust_example():
     np.testing.assert_allclose(commands, [0.0, 0.5, 0.0, -0.5], atol=1e-12)
 
 
+def test_the_sweep_builds_every_method_the_binding_has_the_classes_of():
+    # The dwell-aware reversed integral has no Python class: the sweep leaves it out.
+    assert list(METHODS) == [m for m in stiction.methods() if m != "reversed-dwell"]
+
+
 @pytest.mark.parametrize("method", sorted(METHODS))
 def test_stepping_equals_the_simulation(method, stribeck):
     law = controller(method, LIMITED, 2.0 * math.pi * 20.0, stribeck)

@@ -1,6 +1,7 @@
 """The paper's circle and Fig. 2 from Python equal the Rust examples' results."""
 
 import pathlib
+import typing
 
 import numpy as np
 import pytest
@@ -62,6 +63,29 @@ def test_an_unknown_method_lists_the_known_ones():
         stiction.circle("bang-bang")
 
 
+def test_the_methods_are_rusts_keys_as_the_options_spell_them():
+    assert stiction.methods() == [
+        "pid",
+        "reversed-integral",
+        "reversed-dwell",
+        "slotine-li",
+        "friction-feedforward",
+        "disturbance-observer",
+        "lugre-observer",
+        "dither",
+    ]
+    # The stubs' and the package's `Method` name the same keys.
+    assert list(typing.get_args(stiction.Method)) == stiction.methods()
+    cases = stiction.comparison_cases()
+    assert {case["method"] for case in cases} == set(stiction.methods())
+
+
+def test_the_old_spelling_of_the_lugre_observer_still_names_it():
+    case = {"path": "point-to-point", "friction": "coulomb", "condition": "nominal"}
+    old = stiction.comparison_case(**case, method="lu-gre-observer")
+    assert old["case"]["method"] == "lugre-observer"
+
+
 # `cargo run --release --example integrator_estimate` (Fig. 2, Table 1), as it prints them:
 # times to 1 ms, estimates to 0.1 mN, the worst error to 0.01 %. The first reversal comes at
 # 0.742 s, the ramp-in's end; every later one at a half period.
@@ -110,16 +134,8 @@ def test_the_method_comparison_is_the_rust_one():
             "5 µm + noise": "sensor",
         },
     }
-    methods = [
-        "pid",
-        "reversed-integral",
-        "reversed-dwell",
-        "slotine-li",
-        "friction-feedforward",
-        "disturbance-observer",
-        "lu-gre-observer",
-        "dither",
-    ]
+    # The table's columns are the methods in the binding's order.
+    methods = stiction.methods()
     table = comparison_table()
     cases = stiction.comparison_cases()
     assert len(table) * len(methods) == len(cases) == 256

@@ -21,8 +21,7 @@ pub struct Request {
     pub options: Options,
     /// The path: the 3-PRPS circle, or one axis along the file's sine or moves.
     pub path: Path,
-    /// The methods to run, by their keys (`pid`, `reversed-integral`, ... as
-    /// [`Method`] serializes).
+    /// The methods to run, by their keys (`pid`, `reversed-integral`, ...: [`Method::key`]).
     pub methods: Vec<String>,
 }
 
@@ -309,13 +308,9 @@ impl Request {
         }
         let mut methods = Vec::new();
         for key in &self.methods {
-            let method = Method::ALL
-                .into_iter()
-                .find(|m| {
-                    serde_json::to_value(m).ok().and_then(|v| v.as_str().map(|s| s == key))
-                        == Some(true)
-                })
-                .ok_or_else(|| PageError::new(Field::Methods, format!("unknown method `{key}`")))?;
+            let method = key
+                .parse::<Method>()
+                .map_err(|_| PageError::new(Field::Methods, format!("unknown method `{key}`")))?;
             if !methods.contains(&method) {
                 methods.push(method);
             }

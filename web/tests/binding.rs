@@ -150,3 +150,20 @@ fn the_reversal_marks_are_where_the_horizontal_joints_reverse() {
     }
     assert!(reversals >= 6, "{reversals} reversals in the measured revolution");
 }
+
+/// Every method the page lists is a key the binding reads (the LuGre observer's, once
+/// `lugre-observer` on the page and `lu-gre-observer` in the binding, was refused).
+#[test]
+fn every_method_of_the_page_is_a_key_of_the_binding() {
+    let page = include_str!("../static/app.js");
+    let list = page.split("const METHODS = [").nth(1).and_then(|rest| rest.split("];").next());
+    let keys: Vec<&str> = list
+        .expect("the page's METHODS list")
+        .lines()
+        .filter_map(|line| line.trim().strip_prefix("[\"")?.split('"').next())
+        .collect();
+    assert!(keys.len() >= 7, "{keys:?}");
+    let request: stiction_web::Request =
+        serde_json::from_value(json!({ "path": "circle", "methods": keys })).expect("a request");
+    assert_eq!(request.methods().expect("every key read").len(), keys.len());
+}

@@ -98,8 +98,10 @@ pub struct CirclePath {
     pub measured_revolutions: f64,
 }
 
-/// The shapes of the single-axis path.
+/// The shapes of the single-axis path (with the `cli` feature also the values of the examples'
+/// `--path`, spelt as in the file).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[cfg_attr(feature = "cli", derive(clap::ValueEnum))]
 #[serde(rename_all = "kebab-case")]
 pub enum PathShape {
     /// A sine of the amplitude and period, ramped in from rest.
