@@ -14,9 +14,9 @@ use std::path::{Path, PathBuf};
 use clap::Parser;
 use stiction::identification::{
     AxisSimulation, Directions, Estimate, Experiment, ExperimentConfig, IdentifyConfig,
-    IdentifyError, Log, Report, WarningKind, friction_samples, identify,
+    IdentifyError, Log, Report, WarningKind, friction_samples, identify, simulated_friction,
 };
-use stiction::plants::{ActuatorConfig, Friction, FrictionModel, StribeckConfig};
+use stiction::plants::{ActuatorConfig, Friction, FrictionModel};
 use stiction::simulation::figures::{self, Panel, Series, colours};
 use stiction::{MeasuredLog, Setup};
 use stiction_core::validate;
@@ -123,13 +123,7 @@ fn log_option(args: &Args) -> &'static str {
 
 /// The experiment recorded on the built-in plant, and the log's path.
 fn simulate(args: &Args) -> Result<(MeasuredLog, PathBuf), Box<dyn std::error::Error>> {
-    let truth = StribeckConfig {
-        coulomb: 0.4,
-        stiction: 0.6,
-        stribeck_velocity: 1e-3,
-        exponent: 2.0,
-        viscous: 2.0,
-    };
+    let truth = simulated_friction();
     let sensor = args.sensor.config();
     sensor.build().map_err(|e| common::explain(e))?;
     let axis = AxisSimulation::stiff(ActuatorConfig::paper(), truth.build()?.into(), sensor)

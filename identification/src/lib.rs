@@ -128,7 +128,7 @@ pub use differentiate::SavitzkyGolay;
 pub use error::IdentifyError;
 pub use experiments::{
     AxisSimulation, Experiment, ExperimentConfig, ExperimentSample, MAX_SPEEDS, RecordError,
-    STIFF_BANDWIDTH, STIFF_PERIOD, STIFF_SUBSTEPS, Segment, SumOfSines,
+    STIFF_BANDWIDTH, STIFF_PERIOD, STIFF_SUBSTEPS, Segment, SumOfSines, simulated_friction,
 };
 pub use log::{Log, MAX_SPACING_DEVIATION};
 pub use measured_log::{LogColumns, LogError, MeasuredLog};

@@ -7,9 +7,9 @@ use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use stiction::identification::{
     AxisSimulation, Directions, Estimate, Experiment, ExperimentConfig, IdentifyConfig,
-    IdentifyError, Report, identify,
+    IdentifyError, Report, identify, simulated_friction,
 };
-use stiction::plants::{ActuatorConfig, PositionSensorConfig, StribeckConfig};
+use stiction::plants::{ActuatorConfig, PositionSensorConfig};
 use stiction::{LogColumns, MeasuredLog};
 
 use crate::convert::from_py;
@@ -95,7 +95,8 @@ pub fn identify_log<'py>(
 /// breakaway, then constant-speed moves from 0.3 mm/s to 20 mm/s both ways, 21 s) recorded on
 /// the built-in plant under its stiff 20 kHz loop, as `identify --simulate` records it: the
 /// paper's actuator (0.044 kg, 0.8 N/A) with `friction` (a model; by default the example's
-/// Stribeck map, F_c 0.4 N, F_s 0.6 N, v_s 1 mm/s, exponent 2, viscous 2 N s/m) read by
+/// Stribeck map `simulated_friction`: F_c 0.4 N, F_s 0.6 N, v_s 1 mm/s, exponent 2, viscous
+/// 2 N s/m) read by
 /// `sensor` (a position-sensor dict: `resolution_m`, `noise_std_m`, `delayed`, `seed`; ideal by
 /// default). Returns the log's columns as numpy arrays: `time_s`, `position_m` (the readings),
 /// `current_a`, and the plant's truth `velocity_m_s` and `force_n` (the mean friction force
@@ -109,16 +110,7 @@ pub fn identification_experiment<'py>(
 ) -> PyResult<Bound<'py, PyDict>> {
     let friction = match friction {
         Some(model) => friction::extract(model)?,
-        None => {
-            let truth = StribeckConfig {
-                coulomb: 0.4,
-                stiction: 0.6,
-                stribeck_velocity: 1e-3,
-                exponent: 2.0,
-                viscous: 2.0,
-            };
-            truth.build().map_err(from_config)?.into()
-        }
+        None => simulated_friction().build().map_err(from_config)?.into(),
     };
     let sensor: PositionSensorConfig<f64> = match sensor {
         Some(sensor) => from_py(sensor)?,

@@ -10,4 +10,6 @@ mod recording;
 
 pub use excitation::SumOfSines;
 pub use experiment::{Experiment, ExperimentConfig, ExperimentSample, MAX_SPEEDS, Segment};
-pub use recording::{AxisSimulation, RecordError, STIFF_BANDWIDTH, STIFF_PERIOD, STIFF_SUBSTEPS};
+pub use recording::{
+    AxisSimulation, RecordError, STIFF_BANDWIDTH, STIFF_PERIOD, STIFF_SUBSTEPS, simulated_friction,
+};

@@ -6,7 +6,8 @@ use stiction_controllers::{
     Controller, Measurement, Output, Period, Pid, PidConfig, Reference, Terms,
 };
 use stiction_plants::{
-    ActuatorConfig, Friction, PositionSensorConfig, VelocityEstimatorConfig, VelocityFilter,
+    ActuatorConfig, Friction, PositionSensorConfig, StribeckConfig, VelocityEstimatorConfig,
+    VelocityFilter,
 };
 use stiction_trajectories::Trajectory;
 
@@ -28,6 +29,27 @@ pub const STIFF_SUBSTEPS: u32 = 10;
 
 /// The pole-placement bandwidth of [`AxisSimulation::stiff`], rad/s: 250 Hz.
 pub const STIFF_BANDWIDTH: f64 = 2.0 * core::f64::consts::PI * 250.0;
+
+/// The friction of the simulated axis the `identify` example (`--simulate`) and the Python
+/// binding's `identification_experiment` (by default) record the experiment on: a Stribeck map
+/// of `F_c` 0.4 N (the paper's level), `F_s` 0.6 N, `v_s` 1 mm/s, exponent 2 and viscous
+/// 2 N s/m, the known truth an identification of their log is judged against.
+///
+/// ```
+/// let truth = stiction_identification::simulated_friction();
+/// assert_eq!((truth.coulomb, truth.stiction, truth.viscous), (0.4, 0.6, 2.0));
+/// assert!(truth.build().is_ok());
+/// ```
+#[must_use]
+pub fn simulated_friction() -> StribeckConfig<f64> {
+    StribeckConfig {
+        coulomb: 0.4,
+        stiction: 0.6,
+        stribeck_velocity: 1e-3,
+        exponent: 2.0,
+        viscous: 2.0,
+    }
+}
 
 /// One simulated axis under a PID: what [`record`](Self::record) and
 /// [`record_experiment`](Self::record_experiment) run.
