@@ -4,22 +4,19 @@ use core::fmt;
 
 use stiction_kinematics::KinematicsError;
 
-use stiction_paper::Method;
-
 use crate::LogError;
 
 pub use stiction_controllers::ConfigError;
 
-/// What can go wrong assembling or running a simulation from the crates.
+/// What can go wrong assembling or running a simulation from the crates: the paper crate's
+/// error, which already holds the simulation's and the configuration's (so its messages and
+/// conversions are said once, there), or a measured log's.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Error {
-    /// A configuration parameter of any crate (controller, plant, sensor, mechanism, trajectory).
-    Config(ConfigError),
-    /// A pose the mechanism cannot reach, or forward kinematics that failed.
-    Kinematics(KinematicsError<f64>),
-    /// A method that controls all six joints together, asked for one joint's controller or run
-    /// on the decoupled joints: it runs on the coupled plant only.
-    CoupledOnly(Method),
+    /// A configuration parameter of any crate (controller, plant, sensor, mechanism,
+    /// trajectory, scenario), a pose or forward kinematics that failed, or a method run where
+    /// it cannot: [`stiction_paper::Error`], with its message.
+    Paper(stiction_paper::Error),
     /// A measured log that cannot be read or is not a valid log, naming the line and column.
     Log(LogError),
 }
@@ -27,9 +24,7 @@ pub enum Error {
 impl fmt::Display for Error {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            Self::Config(e) => write!(f, "{e}"),
-            Self::Kinematics(e) => write!(f, "kinematics: {e}"),
-            Self::CoupledOnly(method) => stiction_paper::Error::CoupledOnly(*method).fmt(f),
+            Self::Paper(e) => e.fmt(f),
             Self::Log(e) => write!(f, "log: {e}"),
         }
     }
@@ -37,44 +32,35 @@ impl fmt::Display for Error {
 
 impl std::error::Error for Error {}
 
+impl From<stiction_paper::Error> for Error {
+    fn from(e: stiction_paper::Error) -> Self {
+        Self::Paper(e)
+    }
+}
+
 impl From<ConfigError> for Error {
     fn from(e: ConfigError) -> Self {
-        Self::Config(e)
+        Self::Paper(e.into())
     }
 }
 
 impl From<KinematicsError<f64>> for Error {
     fn from(e: KinematicsError<f64>) -> Self {
-        Self::Kinematics(e)
+        Self::Paper(e.into())
     }
 }
 
-/// The simulation's errors are the facade's first two, with the same messages.
 impl From<stiction_simulation::Error> for Error {
     fn from(e: stiction_simulation::Error) -> Self {
-        match e {
-            stiction_simulation::Error::Config(e) => Self::Config(e),
-            stiction_simulation::Error::Kinematics(e) => Self::Kinematics(e),
-        }
+        Self::Paper(e.into())
     }
 }
 
-/// The paper's errors, with the same messages.
-impl From<stiction_paper::Error> for Error {
-    fn from(e: stiction_paper::Error) -> Self {
-        match e {
-            stiction_paper::Error::Config(e) => Self::Config(e),
-            stiction_paper::Error::Kinematics(e) => Self::Kinematics(e),
-            stiction_paper::Error::CoupledOnly(method) => Self::CoupledOnly(method),
-        }
-    }
-}
-
-/// The recording's errors, with the same messages.
+/// The recording's errors: a log's as [`Error::Log`], the others as the paper crate's.
 impl From<stiction_identification::RecordError> for Error {
     fn from(e: stiction_identification::RecordError) -> Self {
         match e {
-            stiction_identification::RecordError::Config(e) => Self::Config(e),
+            stiction_identification::RecordError::Config(e) => e.into(),
             stiction_identification::RecordError::Simulation(e) => e.into(),
             stiction_identification::RecordError::Log(e) => Self::Log(e),
         }
@@ -91,8 +77,46 @@ impl From<LogError> for Error {
 impl stiction_app::ConfigCause for Error {
     fn config(&self) -> Option<&ConfigError> {
         match self {
-            Self::Config(e) => Some(e),
-            Self::Kinematics(_) | Self::CoupledOnly(_) | Self::Log(_) => None,
+            Self::Paper(e) => stiction_app::ConfigCause::config(e),
+            Self::Log(_) => None,
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use stiction_app::ConfigCause;
+    use stiction_controllers::ErrorKind;
+    use stiction_paper::Method;
+
+    /// The facade's message of every error it wraps is the paper crate's, byte for byte (the
+    /// examples print it as their error line), and a configuration error stays one.
+    #[test]
+    fn the_facade_says_what_the_paper_crate_says() {
+        let config = ConfigError::new("period", ErrorKind::NotPositive);
+        let wrapped = [
+            (Error::from(config), stiction_paper::Error::from(config)),
+            (
+                Error::from(KinematicsError::Unreachable { leg: 2 }),
+                KinematicsError::Unreachable { leg: 2 }.into(),
+            ),
+            (
+                Error::from(stiction_simulation::Error::Config(config)),
+                config.into(),
+            ),
+            (
+                Error::from(stiction_paper::Error::CoupledOnly(Method::ManipulatorSlotineLi)),
+                stiction_paper::Error::CoupledOnly(Method::ManipulatorSlotineLi),
+            ),
+        ];
+        for (facade, paper) in wrapped {
+            assert_eq!(facade.to_string(), paper.to_string());
+            assert_eq!(facade.config(), paper.config());
+            assert_eq!(facade, Error::Paper(paper));
+        }
+        assert_eq!(Error::from(config).config(), Some(&config));
+        assert_eq!(Error::from(config).to_string(), config.to_string());
+        assert!(Error::from(KinematicsError::NonFinite).to_string().starts_with("kinematics: "));
     }
 }

@@ -4,8 +4,8 @@
 use pyo3::create_exception;
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
-use stiction::Error;
 use stiction::plants::ConfigError as RustConfigError;
+use stiction::{Error, paper};
 
 create_exception!(
     stiction,
@@ -55,8 +55,8 @@ pub fn invalid(parameter: &str, reason: impl std::fmt::Display) -> PyErr {
 /// The Python exception of a facade error (or of a simulation error, which is one).
 pub fn to_py(error: impl Into<Error>) -> PyErr {
     match error.into() {
-        Error::Config(e) => from_config(e),
-        Error::Kinematics(e) => KinematicsError::new_err(e.to_string()),
+        Error::Paper(paper::Error::Config(e)) => from_config(e),
+        Error::Paper(paper::Error::Kinematics(e)) => KinematicsError::new_err(e.to_string()),
         other => StictionError::new_err(other.to_string()),
     }
 }
