@@ -17,9 +17,9 @@ use clap::{Parser, ValueEnum};
 use stiction::identification::{
     AxisSimulation, Direction, Directions, Estimate, Experiment, ExperimentConfig, IdentifyConfig,
     IdentifyError, Log, Report, StepExperimentConfig, StepFitConfig, WarningKind, friction_samples,
-    identify, step_runs,
+    identify, simulated_friction, step_runs,
 };
-use stiction::plants::{ActuatorConfig, Friction, FrictionModel, StribeckConfig};
+use stiction::plants::{ActuatorConfig, Friction, FrictionModel};
 use stiction::simulation::design::PolePlacement;
 use stiction::simulation::figures::{self, Panel, Series, colours};
 use stiction::{MeasuredLog, Setup};
@@ -159,17 +159,6 @@ fn log_option(args: &Args) -> &'static str {
     }
 }
 
-/// The plant of `--simulate`.
-fn truth() -> StribeckConfig<f64> {
-    StribeckConfig {
-        coulomb: 0.4,
-        stiction: 0.6,
-        stribeck_velocity: 1e-3,
-        exponent: 2.0,
-        viscous: 2.0,
-    }
-}
-
 /// The step experiment's runs on the built-in plant at 1 kHz (the paper's actuator, open
 /// loop), from the steady-speed `report`'s breakaway, fitted together; the combined report and
 /// the logs' paths.
@@ -185,8 +174,12 @@ fn steps(
     let first = StepExperimentConfig::paper_axis(bound / actuator.force_constant);
     // Open loop: the PID of the design is not used.
     let design = PolePlacement::of(&actuator, PAPER_BANDWIDTH)?;
-    let axis =
-        AxisSimulation::new(actuator, truth().build()?.into(), args.sensor.config(), &design);
+    let axis = AxisSimulation::new(
+        actuator,
+        simulated_friction().build()?.into(),
+        args.sensor.config(),
+        &design,
+    );
     let record = |steps: &_| {
         axis.record_steps(steps)
             .map_err(|e| Box::new(stiction::Error::from(e)) as Box<dyn std::error::Error>)
@@ -204,7 +197,7 @@ fn steps(
 
 /// The experiment recorded on the built-in plant, and the log's path.
 fn simulate(args: &Args) -> Result<(MeasuredLog, PathBuf), Box<dyn std::error::Error>> {
-    let truth = truth();
+    let truth = simulated_friction();
     let sensor = args.sensor.config();
     sensor.build().map_err(|e| common::explain(e))?;
     let friction = truth.build()?.into();

@@ -144,7 +144,7 @@ pub use differentiate::SavitzkyGolay;
 pub use error::IdentifyError;
 pub use experiments::{
     AxisSimulation, Experiment, ExperimentConfig, ExperimentSample, MAX_SPEEDS, RecordError,
-    STIFF_BANDWIDTH, STIFF_PERIOD, STIFF_SUBSTEPS, Segment, SumOfSines,
+    STIFF_BANDWIDTH, STIFF_PERIOD, STIFF_SUBSTEPS, Segment, SumOfSines, simulated_friction,
 };
 pub use experiments::{EXCESS_LEVELS, MAX_STEPS, StepExperiment, StepExperimentConfig};
 pub use log::{Log, MAX_SPACING_DEVIATION};

@@ -11,5 +11,7 @@ mod step;
 
 pub use excitation::SumOfSines;
 pub use experiment::{Experiment, ExperimentConfig, ExperimentSample, MAX_SPEEDS, Segment};
-pub use recording::{AxisSimulation, RecordError, STIFF_BANDWIDTH, STIFF_PERIOD, STIFF_SUBSTEPS};
+pub use recording::{
+    AxisSimulation, RecordError, STIFF_BANDWIDTH, STIFF_PERIOD, STIFF_SUBSTEPS, simulated_friction,
+};
 pub use step::{EXCESS_LEVELS, MAX_STEPS, StepExperiment, StepExperimentConfig};
