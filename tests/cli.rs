@@ -693,3 +693,59 @@ fn the_developer_tools_refuse_negative_and_tiny_arguments() {
     assert_rejected_as_given("circle_profile", &["plate", "-1"], "[COUNT]");
     assert_rejected_as_given("circle_profile", &["nope"], "[RUN]");
 }
+
+#[test]
+fn paper_fit_rejects_bad_options() {
+    // The search's counts: out of range, not numbers.
+    for (option, value) in [
+        ("--grid", "0"),
+        ("--grid", "7"),
+        ("--grid", "-1"),
+        ("--grid", "x"),
+        ("--iterations", "1001"),
+        ("--iterations", "1.5"),
+        ("--threads", "0"),
+        ("--threads", "65"),
+        ("--friction", "maxwell"),
+    ] {
+        let line = assert_rejected_as_given("paper_fit", &[option, value], option);
+        assert!(line.starts_with("error: "), "{line}");
+    }
+    // A set's value outside `--evaluate` would be silently searched over instead.
+    assert_rejected_as_given("paper_fit", &["--bandwidth-hz", "14"], "--bandwidth-hz");
+    assert_rejected_as_given("paper_fit", &["--viscous", "0.1", "--grid", "1"], "--viscous");
+    // A set's bad values, each named; the resolution passes its own check but not the circle's.
+    for (option, value) in [
+        ("--bandwidth-hz", "0"),
+        ("--bandwidth-hz", "nan"),
+        ("--coulomb", "-0.4"),
+        ("--stiction-ratio", "0.5"),
+        ("--stiction-ratio", "inf"),
+        ("--stribeck-velocity-mm-s", "0"),
+        ("--viscous", "-1"),
+        ("--velocity-filter-ms", "0"),
+        ("--resolution-um", "-1"),
+        ("--resolution-um", "2000"),
+    ] {
+        let line = assert_rejected_as_given("paper_fit", &["--evaluate", option, value], option);
+        assert!(line.starts_with(&format!("error: {option}: ")), "{line}");
+    }
+}
+
+#[test]
+fn paper_fit_evaluates_a_set_and_fits_on_a_tiny_grid() {
+    // The paper scenario at 14 Hz: the numbers the circle example prints there.
+    let outcome =
+        run("paper_fit", &["--evaluate", "--bandwidth-hz", "14", "--friction", "stribeck"]);
+    assert!(outcome.status.success(), "{}", outcome.stderr);
+    assert!(outcome.stdout.contains("0.2209 (-1.0%)"), "{}", outcome.stdout);
+    // One grid point and two iterations: a fit that ends, with its JSON.
+    let args = ["--friction", "dahl", "--grid", "1", "--iterations", "2", "--json"];
+    let outcome = run("paper_fit", &args);
+    assert!(outcome.status.success(), "{}", outcome.stderr);
+    let json: serde_json::Value = serde_json::from_str(&outcome.stdout).expect("JSON");
+    let model = &json["models"][0];
+    assert_eq!(model["friction"], "dahl");
+    assert!(model["evaluations"].as_u64().is_some_and(|n| n > 2), "{model}");
+    assert!(model["worst_residual"].as_f64().is_some_and(f64::is_finite), "{model}");
+}

@@ -8,7 +8,8 @@
 //!   estimator of Fig. 2 ([`EstimateScenario`]);
 //! - the comparison of eight friction-compensation methods ([`Method`], built by
 //!   [`MethodDesign`]) against four friction models and four plant conditions on two paths
-//!   ([`MethodComparison`]).
+//!   ([`MethodComparison`]);
+//! - a fit of what the paper leaves open to the circle's four reported numbers (`fit`, feature `fit`).
 //!
 //! Built on the simulation crate and the leaf crates only; nothing below depends on this.
 //!
@@ -26,6 +27,8 @@ mod constants;
 mod coupled;
 mod error;
 mod estimate;
+#[cfg(feature = "fit")]
+pub mod fit;
 mod friction;
 mod methods;
 mod recording;
