@@ -144,15 +144,15 @@ pub enum Unknown {
     /// the desired command frequency range" (Section 3); 40 Hz is a 25th of the 1 kHz sample
     /// rate, below the twentieth beyond which the sampled loop no longer delivers the design.
     BandwidthHz,
-    /// The Coulomb level, 0.1 to 1.2 N: Fig. 2 simulates 0.4 and 1.2 N for this axis; below
-    /// 0.1 N friction could not make the PID's 0.2 mm errors at any bandwidth here, and the coil
-    /// delivers 2.4 N (3 A at 0.8 N/A).
+    /// The Coulomb level, 0.1 to 1.2 N: Fig. 2 simulates 0.4 and 1.2 N for this axis, so from a
+    /// quarter of the lower to the upper; the coil delivers 2.4 N (3 A at 0.8 N/A), twice the
+    /// upper end.
     Coulomb,
     /// `F_s / F_c`, 1 to 2.5: no stiction above the Coulomb level, to a breakaway force two and a
-    /// half times the sliding one, beyond what lubricated sliding bearings show.
+    /// half times the sliding one, a generous upper end for a sliding bearing.
     StictionRatio,
-    /// The Stribeck velocity, 0.1 to 20 mm/s (searched on a log scale): the range reported for
-    /// lubricated contacts; the plate moves at 9.4 mm/s on the circle, so 20 mm/s puts the whole
+    /// The Stribeck velocity, 0.1 to 20 mm/s (searched on a log scale): a tenth to twenty times the
+    /// preset's 1 mm/s; the plate moves at 9.4 mm/s on the circle, so 20 mm/s puts the whole
     /// circle on the Stribeck curve.
     StribeckVelocity,
     /// The viscous coefficient, 0 to 2 N s/m: the paper ignores damping; 2 N s/m is over twelve
