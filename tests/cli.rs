@@ -817,6 +817,7 @@ fn the_drive_option_and_section_are_checked() {
     assert_rejected("circle", &[&coupled[..], &["--drive", "real"]].concat(), "--drive");
     assert_rejected("circle", &[&coupled[..], &["--config", &file]].concat(), "--config");
     assert_rejected("compare", &[&coupled[..], &["--real-drive"]].concat(), "--real-drive");
+}
 
 #[test]
 fn paper_fit_rejects_bad_options() {
