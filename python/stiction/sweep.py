@@ -28,6 +28,7 @@ from ._native import (
     Compensated,
     DisturbanceObserver,
     Dither,
+    DwellReversedPid,
     FrictionFeedforward,
     LuGreObserver,
     Pid,
@@ -54,6 +55,7 @@ _BUILDERS = {
         hysteresis_m_s=d["reversal_hysteresis_m_s"],
         period_s=period_s,
     ),
+    "reversed-dwell": lambda d, period_s: DwellReversedPid(d["dwell"], period_s=period_s),
     "slotine-li": lambda d, period_s: SlotineLi(d["slotine_li"], period_s=period_s),
     "friction-feedforward": lambda d, period_s: Compensated(
         Pid(d["pid"], period_s=period_s), FrictionFeedforward(d["feedforward"])
@@ -70,8 +72,8 @@ _BUILDERS = {
 }
 
 # The single-axis methods, by the keys and in the order of the method comparison (`methods()`,
-# Rust's `Method::ALL`): those of them the package has the classes of.
-METHODS = {key: _BUILDERS[key] for key in methods() if key in _BUILDERS}
+# Rust's `Method::ALL`); a method without a builder here fails at import, naming it.
+METHODS = {key: _BUILDERS[key] for key in methods()}
 
 
 def controller(method, actuator, bandwidth_rad_s, friction):

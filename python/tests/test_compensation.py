@@ -80,9 +80,9 @@ def test_dither_as_in_the_rust_example():
     np.testing.assert_allclose(commands, [0.0, 0.5, 0.0, -0.5], atol=1e-12)
 
 
-def test_the_sweep_builds_every_method_the_binding_has_the_classes_of():
-    # The dwell-aware reversed integral has no Python class: the sweep leaves it out.
-    assert list(METHODS) == [m for m in stiction.methods() if m != "reversed-dwell"]
+def test_the_sweep_builds_every_method_of_the_comparison():
+    # Every method of the comparison has its classes in the binding, so the sweep runs them all.
+    assert list(METHODS) == stiction.methods()
 
 
 @pytest.mark.parametrize("method", sorted(METHODS))
