@@ -228,7 +228,8 @@ fn every_numeric_option_at_every_edge_value() {
 /// The options of `example` that take a value, as its `--help` lists them (`--name <VALUE>`),
 /// less those whose values are names or paths: the options the sweep must cover.
 fn valued_options(example: &str) -> Vec<String> {
-    const NOT_NUMBERS: [&str; 9] = [
+    // `--drive` and `--experiment` are names: their bad values are `tests/cli.rs`'s.
+    const NOT_NUMBERS: [&str; 11] = [
         "--out",
         "--csv",
         "--config",
@@ -237,6 +238,8 @@ fn valued_options(example: &str) -> Vec<String> {
         "--method",
         "--path",
         "--dynamics",
+        "--drive",
+        "--experiment",
         "--help",
     ];
     let help = common::run_limited(example, &["--help"], false, LIMIT).stdout;

@@ -6,7 +6,7 @@ use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use stiction::controllers::{Controller, Gains};
-use stiction::plants::ActuatorConfig;
+use stiction::plants::{ActuatorConfig, DriveConfig};
 use stiction::simulation::hunting::{
     self as analysis, ContinuousLoop, HuntingError, Orbit, Outcome, StandstillPlant,
 };
@@ -134,7 +134,9 @@ pub fn hunting<'py>(
     sensing: Option<&Bound<'py, PyAny>>,
 ) -> PyResult<Bound<'py, PyDict>> {
     let actuator: ActuatorConfig<f64> = from_py(actuator)?;
-    let axis = Axis { actuator, friction: friction::extract(friction)? };
+    // The analysis holds a rigid axis on an ideal current source: it refuses a drive train.
+    let axis =
+        Axis { actuator, friction: friction::extract(friction)?, drive: DriveConfig::paper() };
     let sensing = sensing_of(sensing)?;
     let plant = StandstillPlant::new(&axis).map_err(error)?;
     let gains = gains_of(controller);
