@@ -139,7 +139,6 @@ mod report;
 mod stribeck;
 
 pub use config::{CurrentTiming, IdentifyConfig, WINDOW_SPAN};
-pub use curve::{CURVE_POINTS, Curve, Curves};
 pub use differentiate::SavitzkyGolay;
 pub use error::IdentifyError;
 pub use experiments::{
@@ -151,8 +150,8 @@ pub use log::{Log, MAX_SPACING_DEVIATION};
 pub use measured_log::{LogColumns, LogError, MeasuredLog};
 pub use output_error::{StepFit, StepFitConfig, fit_steps, step_runs};
 pub use report::{
-    Direction, Directions, Estimate, ExponentModel, LinearFit, ModelChoice, Report, SampleCounts,
-    Source, Warning, WarningKind, parameter_name,
+    CURVE_POINTS, Curve, Curves, Direction, Directions, Estimate, ExponentModel, LinearFit,
+    ModelChoice, Report, SampleCounts, Source, Warning, WarningKind, parameter_name,
 };
 pub use stiction_core::{ConfigError, ErrorKind, Real};
 

@@ -3,10 +3,11 @@
 
 use core::fmt;
 
+use serde::Serialize;
+
 use stiction_plants::{ActuatorConfig, CoulombConfig, Friction, LuGreConfig, StribeckConfig};
 
 use super::IdentifyError;
-use super::curve::Curves;
 
 /// An estimate and its standard error (same unit).
 ///
@@ -713,5 +714,82 @@ mod tests {
         assert_eq!(negative.relative_error_to(-0.4), estimate.relative_error_to(0.4));
         assert_eq!(negative.relative_error_to(0.44), 2.0);
         assert_eq!(estimate.relative_error_to(0.44), 0.0);
+    }
+}
+
+/// The speeds of each direction's grid.
+pub const CURVE_POINTS: usize = 32;
+
+/// One direction's fitted friction curve on a grid of speeds, with its standard error.
+///
+/// The force is the magnitude of the friction opposing motion that way, as the report's
+/// per-direction levels are (the force at a negative velocity is minus it):
+/// `F_c,d + (F_s,d - F_c,d) exp(-(v / v_s)^a) + F_v,d v` with the report's estimates, or
+/// `F_c,d + F_v,d v` where the data show no stiction that way
+/// ([`WarningKind::NoStiction`]). The speeds are log-spaced (the curve's shape lives in decades
+/// of speed) from `rest_speed` to the fastest sliding sample that way: the range the fit saw.
+///
+/// The standard error is the delta method's, `sqrt(g^T C g)` with `g` the curve's gradient in
+/// the parameters, on the covariance `C` of the reported standard errors: its diagonal their
+/// squares, its correlations those of the block-robust sandwich they come from (see
+/// [`identify`](crate::identify)). Parameters of different fits are taken as uncorrelated: the
+/// curve's fit with the linear terms held, and a breakaway force held as `F_s`. In the JSON of
+/// the `identify` example: `curve.positive.speeds_m_s`, `force_n`, `std_error_n`.
+///
+/// ```
+/// # use stiction_identification::{IdentifyConfig, Log, identify};
+/// # use stiction_plants::{Actuator, ActuatorConfig, CoulombConfig};
+/// # let mut coil = Actuator::new(ActuatorConfig::paper(), CoulombConfig::paper(0.4).build()?)?;
+/// # let (mut time, mut position, mut current) = (vec![], vec![], vec![]);
+/// # for k in 0..2000 {
+/// #     let t = f64::from(k) * 1e-3;
+/// #     let i = 1.5 * (2.0 * std::f64::consts::PI * t).sin();
+/// #     time.push(t);
+/// #     position.push(coil.state().position);
+/// #     current.push(i);
+/// #     coil.step(i);
+/// # }
+/// # let log = Log { time: &time, position: &position, current: &current, velocity: None };
+/// # let report = identify(&log, &IdentifyConfig::new(0.8)).unwrap();
+/// // The paper's coil with 0.4 N Coulomb and 0.16 N s/m viscous friction, as in [`Report`]'s
+/// // example: no stiction, so each direction's curve is Coulomb's and viscous friction's.
+/// let forward = report.curve.positive.as_ref().unwrap();
+/// assert_eq!(forward.speeds_m_s.len(), stiction_identification::CURVE_POINTS);
+/// for ((v, f), s) in forward.speeds_m_s.iter().zip(&forward.force_n).zip(&forward.std_error_n) {
+///     // 1e-3 relative: an exact log, with only the smoothing of reversals left.
+///     assert!((f - (0.4 + 0.16 * v)).abs() < 1e-3 * 0.4);
+///     assert!(*s > 0.0 && *s < 1e-3);
+/// }
+/// # Ok::<(), stiction_plants::ConfigError>(())
+/// ```
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Curve {
+    /// Speeds (m/s), increasing.
+    pub speeds_m_s: Vec<f64>,
+    /// The fitted friction force at each speed (N).
+    pub force_n: Vec<f64>,
+    /// Its standard error (N).
+    pub std_error_n: Vec<f64>,
+}
+
+/// The fitted curve per direction ([`Curve`]): `None` for a direction that never slid, and for
+/// both when the log does not determine the map (no Stribeck curve fitted, yet stiction seen:
+/// too little slow sliding, or a fit that did not converge).
+#[derive(Clone, Debug, Default, PartialEq, Serialize)]
+pub struct Curves {
+    /// Moving toward positive positions.
+    pub positive: Option<Curve>,
+    /// Moving toward negative positions.
+    pub negative: Option<Curve>,
+}
+
+impl Curves {
+    /// The curve for `direction`.
+    #[must_use]
+    pub fn get(&self, direction: Direction) -> Option<&Curve> {
+        match direction {
+            Direction::Positive => self.positive.as_ref(),
+            Direction::Negative => self.negative.as_ref(),
+        }
     }
 }
