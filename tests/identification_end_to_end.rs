@@ -19,13 +19,7 @@ const MASS: f64 = 0.044;
 
 /// The true plant: F_c = 0.4 N, F_s = 0.6 N, v_s = 1 mm/s, exponent 2, viscous 2 N s/m.
 fn truth() -> StribeckConfig<f64> {
-    StribeckConfig {
-        coulomb: 0.4,
-        stiction: 0.6,
-        stribeck_velocity: 1e-3,
-        exponent: 2.0,
-        viscous: 2.0,
-    }
+    stiction::identification::simulated_friction()
 }
 
 fn friction() -> Friction<f64> {

@@ -14,14 +14,9 @@ const MASS: f64 = 0.044;
 const FORCE_CONSTANT: f64 = 0.8;
 const PERIOD: f64 = 1e-3;
 
+/// The identify example's simulated truth.
 fn friction() -> StribeckConfig<f64> {
-    StribeckConfig {
-        coulomb: 0.4,
-        stiction: 0.6,
-        stribeck_velocity: 1e-3,
-        exponent: 2.0,
-        viscous: 2.0,
-    }
+    stiction_identification::simulated_friction()
 }
 
 /// A logged run: the actuator, its sensor, a PD position loop, and the columns.
