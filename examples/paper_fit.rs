@@ -12,6 +12,7 @@ use std::io::{self, Write};
 use clap::Parser;
 use stiction::FrictionKind;
 use stiction::paper::fit::{self, Evaluation, FitOptions, FitPoint, FitResult, Unknown};
+use stiction::plants::DriveConfig;
 use stiction_core::validate;
 
 /// Fits the circle's unknowns (bandwidth, friction, velocity filter, sensor) to the paper's four
@@ -31,6 +32,11 @@ struct Args {
     /// Nelder-Mead iterations of each refinement, 0 to 1000.
     #[arg(long, default_value_t = 200)]
     iterations: u64,
+    /// Drive trains, comma-separated, each fixed during its fit: paper (ideal), real, or the real
+    /// drive's elements joined by `+` (coil, transmission, cogging; e.g. coil+cogging). Given,
+    /// the tables get a drive column.
+    #[arg(long, value_parser = drive, value_delimiter = ',')]
+    drive: Vec<Drive>,
     /// Worker threads of the grid, 1 to 64.
     #[arg(long, default_value_t = 2)]
     threads: usize,
@@ -82,6 +88,49 @@ const OPTIONS: [(&str, Unknown, f64, Rule); 7] = [
     ("--velocity-filter-ms", Unknown::VelocityFilter, 1e3, validate::positive),
     ("--resolution-um", Unknown::Resolution, 1e6, validate::non_negative),
 ];
+
+/// A drive train of `--drive`, by the name the tables print.
+#[derive(Debug, Clone)]
+struct Drive {
+    name: String,
+    config: DriveConfig<f64>,
+}
+
+/// The real drive's elements by name, in the order a name lists them.
+const ELEMENTS: [&str; 3] = ["coil", "transmission", "cogging"];
+
+/// `--drive`'s value: paper, real, or a `+`-list of [`ELEMENTS`] (each at most once), named as
+/// the tables print it (the elements in [`ELEMENTS`]' order; all three are `real`).
+fn drive(text: &str) -> Result<Drive, String> {
+    let real = DriveConfig::real();
+    let parts: Vec<&str> = match text {
+        "paper" => Vec::new(),
+        "real" => ELEMENTS.to_vec(),
+        _ => text.split('+').collect(),
+    };
+    let mut has = [false; 3];
+    for part in parts {
+        let i = ELEMENTS.iter().position(|e| *e == part).ok_or_else(|| {
+            format!("expected paper, real or a +-list of coil, transmission, cogging, got `{text}`")
+        })?;
+        if has[i] {
+            return Err(format!("`{part}` twice in `{text}`"));
+        }
+        has[i] = true;
+    }
+    let config = DriveConfig {
+        coil: real.coil.filter(|_| has[0]),
+        transmission: real.transmission.filter(|_| has[1]),
+        cogging: real.cogging.filter(|_| has[2]),
+    };
+    let listed: Vec<&str> = ELEMENTS.iter().zip(has).filter(|(_, h)| *h).map(|(e, _)| *e).collect();
+    let name = match listed.len() {
+        0 => "paper".into(),
+        3 => "real".into(),
+        _ => listed.join("+"),
+    };
+    Ok(Drive { name, config })
+}
 
 fn at_least_one(parameter: &'static str, value: f64) -> Result<f64, stiction_core::ConfigError> {
     let value = validate::finite(parameter, value)?;
@@ -138,28 +187,35 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
             true
         }
     });
+    let drives = if args.drive.is_empty() { vec![drive("paper")?] } else { args.drive.clone() };
+    // Each drive with each model, the drive's rows together.
+    let runs: Vec<(&Drive, FrictionKind)> =
+        drives.iter().flat_map(|d| models.iter().map(move |m| (d, *m))).collect();
     let pool = rayon::ThreadPoolBuilder::new().num_threads(args.threads).build()?;
     let results: Vec<FitResult> = if args.evaluate {
         let point = args.point.point()?;
-        let evaluate = |kind| {
-            fit::evaluate(kind, point).map(|best| FitResult {
+        let evaluate = |(drive, kind): &(&Drive, FrictionKind)| {
+            fit::evaluate_on(*kind, point, drive.config).map(|best| FitResult {
                 best,
                 evaluations: 1,
                 highest_crest_factors: best.crest_factors(),
             })
         };
-        pool.install(|| models.iter().map(|kind| evaluate(*kind)).collect::<Result<_, _>>())
-            .map_err(explain)?
+        pool.install(|| runs.iter().map(evaluate).collect::<Result<_, _>>()).map_err(explain)?
     } else {
         pool.install(|| {
-            models.iter().map(|kind| fit::fit(*kind, options)).collect::<Result<_, _>>()
+            runs.iter()
+                .map(|(drive, kind)| fit::fit(*kind, FitOptions { drive: drive.config, ..options }))
+                .collect::<Result<_, _>>()
         })?
     };
+    let names: Vec<&str> = runs.iter().map(|(d, _)| d.name.as_str()).collect();
+    let labels = Labels { drives: (!args.drive.is_empty()).then_some(names.as_slice()) };
     let mut out = common::stdout();
     if args.json {
-        common::write_json(&mut out, &json(&args, &results))?;
+        common::write_json(&mut out, &json(&args, &names, &results))?;
     } else {
-        print_table(&mut out, &args, &results)?;
+        print_table(&mut out, &args, &labels, &results)?;
     }
     Ok(())
 }
@@ -204,7 +260,12 @@ fn check(args: &Args) -> Result<FitOptions, common::OptionError> {
             });
         }
     }
-    Ok(FitOptions { levels: args.grid, starts: args.starts, iterations: args.iterations })
+    Ok(FitOptions {
+        levels: args.grid,
+        starts: args.starts,
+        iterations: args.iterations,
+        drive: DriveConfig::paper(),
+    })
 }
 
 /// A count within `low..=high`: the bounds keep a fit to minutes on two cores.
@@ -230,7 +291,25 @@ fn cell(e: &Evaluation, unknown: Unknown, scale: f64, digits: usize) -> String {
     }
 }
 
-fn print_table(out: &mut impl Write, args: &Args, results: &[FitResult]) -> io::Result<()> {
+/// The drive column of the tables, with `--drive` only (so that without it they are as before).
+struct Labels<'a> {
+    /// Each result's drive.
+    drives: Option<&'a [&'a str]>,
+}
+
+impl Labels<'_> {
+    /// The drive cell of result `i`, or of the header for `None`; empty without the column.
+    fn cell(&self, i: Option<usize>) -> String {
+        self.drives.map_or_else(String::new, |d| format!("{:<20} ", i.map_or("drive", |i| d[i])))
+    }
+}
+
+fn print_table(
+    out: &mut impl Write,
+    args: &Args,
+    labels: &Labels,
+    results: &[FitResult],
+) -> io::Result<()> {
     let [a, b, c, d] = fit::PAPER_NUMBERS.map(|x| x * 1e3);
     writeln!(
         out,
@@ -248,10 +327,18 @@ fn print_table(out: &mut impl Write, args: &Args, results: &[FitResult]) -> io::
     }
     writeln!(
         out,
-        "{:<9} {:>8} {:>6} {:>8} {:>9} {:>9} {:>7} {:>7}",
-        "model", "f_bw Hz", "F_c N", "F_s/F_c", "v_s mm/s", "F_v Ns/m", "T_v ms", "res um"
+        "{}{:<9} {:>8} {:>6} {:>8} {:>9} {:>9} {:>7} {:>7}",
+        labels.cell(None),
+        "model",
+        "f_bw Hz",
+        "F_c N",
+        "F_s/F_c",
+        "v_s mm/s",
+        "F_v Ns/m",
+        "T_v ms",
+        "res um"
     )?;
-    for r in results {
+    for (i, r) in results.iter().enumerate() {
         let e = &r.best;
         let cells = OPTIONS.map(|(_, unknown, scale, _)| {
             let digits = match unknown {
@@ -263,16 +350,23 @@ fn print_table(out: &mut impl Write, args: &Args, results: &[FitResult]) -> io::
         let [bw, fc, ratio, vs, fv, tv, res] = cells;
         writeln!(
             out,
-            "{:<9} {bw:>8} {fc:>6} {ratio:>8} {vs:>9} {fv:>9} {tv:>7} {res:>7}",
+            "{}{:<9} {bw:>8} {fc:>6} {ratio:>8} {vs:>9} {fv:>9} {tv:>7} {res:>7}",
+            labels.cell(Some(i)),
             e.friction.key()
         )?;
     }
     writeln!(
         out,
-        "\n{:<9} {:>17} {:>17} {:>17} {:>17} {:>7}",
-        "model", "PID max mm", "PID rms mm", "rev. max mm", "rev. rms mm", "worst"
+        "\n{}{:<9} {:>17} {:>17} {:>17} {:>17} {:>7}",
+        labels.cell(None),
+        "model",
+        "PID max mm",
+        "PID rms mm",
+        "rev. max mm",
+        "rev. rms mm",
+        "worst"
     )?;
-    for r in results {
+    for (i, r) in results.iter().enumerate() {
         let e = &r.best;
         let cells = core::array::from_fn::<_, 4, _>(|i| {
             format!("{:.4} ({:+.1}%)", e.numbers[i] * 1e3, e.residuals[i] * 100.0)
@@ -281,19 +375,25 @@ fn print_table(out: &mut impl Write, args: &Args, results: &[FitResult]) -> io::
         let followed = if e.followed { "" } else { " (did not follow the circle)" };
         writeln!(
             out,
-            "{:<9} {pm:>17} {pr:>17} {rm:>17} {rr:>17} {:>6.1}%{followed}",
+            "{}{:<9} {pm:>17} {pr:>17} {rm:>17} {rr:>17} {:>6.1}%{followed}",
+            labels.cell(Some(i)),
             e.friction.key(),
             e.worst() * 100.0
         )?;
     }
-    print_crest(out, args, results)?;
+    print_crest(out, args, labels, results)?;
     let runs: usize = results.iter().map(|r| r.evaluations).sum();
     writeln!(out, "\n{runs} circle comparisons run")
 }
 
 /// The crest factors (max over rms) of the best sets and the highest of the fit's runs, with
 /// the floor each puts under the worst residual (`fit::crest_floor`).
-fn print_crest(out: &mut impl Write, args: &Args, results: &[FitResult]) -> io::Result<()> {
+fn print_crest(
+    out: &mut impl Write,
+    args: &Args,
+    labels: &Labels,
+    results: &[FitResult],
+) -> io::Result<()> {
     let [pid, rev] = fit::paper_crest_factors();
     writeln!(
         out,
@@ -301,13 +401,15 @@ fn print_crest(out: &mut impl Write, args: &Args, results: &[FitResult]) -> io::
          they put under the worst residual"
     )?;
     let highest = if args.evaluate { "" } else { "   highest of the fit's runs" };
-    writeln!(out, "{:<9} {:>5} {:>5} {:>6}{highest}", "model", "PID", "rev.", "floor")?;
-    for r in results {
+    let drive = labels.cell(None);
+    writeln!(out, "{drive}{:<9} {:>5} {:>5} {:>6}{highest}", "model", "PID", "rev.", "floor")?;
+    for (i, r) in results.iter().enumerate() {
         let crest = r.best.crest_factors();
         let floor = fit::crest_floor(crest) * 100.0;
         write!(
             out,
-            "{:<9} {:>5.2} {:>5.2} {floor:>5.1}%",
+            "{}{:<9} {:>5.2} {:>5.2} {floor:>5.1}%",
+            labels.cell(Some(i)),
             r.best.friction.key(),
             crest[0],
             crest[1]
@@ -322,13 +424,15 @@ fn print_crest(out: &mut impl Write, args: &Args, results: &[FitResult]) -> io::
     Ok(())
 }
 
-fn json(args: &Args, results: &[FitResult]) -> serde_json::Value {
+fn json(args: &Args, drives: &[&str], results: &[FitResult]) -> serde_json::Value {
     let models: Vec<_> = results
         .iter()
-        .map(|r| {
+        .zip(drives)
+        .map(|(r, drive)| {
             let e = &r.best;
             serde_json::json!({
                 "friction": e.friction.key(),
+                "drive": drive,
                 "unknowns": Unknown::of(e.friction),
                 "point": e.point,
                 "numbers_m": e.numbers,

@@ -832,6 +832,11 @@ fn paper_fit_rejects_bad_options() {
         ("--threads", "0"),
         ("--threads", "65"),
         ("--friction", "maxwell"),
+        // A drive: not a preset, an unknown element, an element twice, an empty element.
+        ("--drive", "stiff"),
+        ("--drive", "coil+spring"),
+        ("--drive", "coil+coil"),
+        ("--drive", "coil+"),
     ] {
         let line = assert_rejected_as_given("paper_fit", &[option, value], option);
         assert!(line.starts_with("error: "), "{line}");
@@ -864,13 +869,15 @@ fn paper_fit_evaluates_a_set_and_fits_on_a_tiny_grid() {
         run("paper_fit", &["--evaluate", "--bandwidth-hz", "14", "--friction", "stribeck"]);
     assert!(outcome.status.success(), "{}", outcome.stderr);
     assert!(outcome.stdout.contains("0.2209 (-1.0%)"), "{}", outcome.stdout);
-    // One grid point and two iterations: a fit that ends, with its JSON.
+    // One grid point and two iterations: a fit that ends, with its JSON; on a drive of two
+    // elements, named in the elements' own order.
     let args = ["--friction", "dahl", "--grid", "1", "--iterations", "2", "--json"];
-    let outcome = run("paper_fit", &args);
+    let outcome = run("paper_fit", &[&args[..], &["--drive", "cogging+coil"]].concat());
     assert!(outcome.status.success(), "{}", outcome.stderr);
     let json: serde_json::Value = serde_json::from_str(&outcome.stdout).expect("JSON");
     let model = &json["models"][0];
     assert_eq!(model["friction"], "dahl");
+    assert_eq!(model["drive"], "coil+cogging");
     assert!(model["evaluations"].as_u64().is_some_and(|n| n > 2), "{model}");
     assert!(model["worst_residual"].as_f64().is_some_and(f64::is_finite), "{model}");
 }

@@ -13,7 +13,9 @@
 //! ([`crest_floor`]): the paper's peaks are sharper than a model's may get.
 //!
 //! Every other part of the scenario is [`CircleScenario::paper`]'s, which this module leaves as it
-//! is. Each run keeps only the plate ([`Recording::Plate`]).
+//! is, but for the drive train, which [`FitOptions::drive`] may set (fixed, not searched): the
+//! coil's current loop, a resonance and cogging change the errors' shape, not only their scale.
+//! Each run keeps only the plate ([`Recording::Plate`]).
 
 use std::f64::consts::PI;
 use std::sync::atomic::{AtomicUsize, Ordering};
@@ -23,8 +25,8 @@ use argmin::core::{CostFunction, Executor, State};
 use argmin::solver::neldermead::NelderMead;
 use rayon::prelude::*;
 use stiction_plants::{
-    CoulombConfig, DahlConfig, Friction, FrictionKind, GmsConfig, KarnoppConfig, LuGreConfig,
-    StribeckConfig,
+    CoulombConfig, DahlConfig, DriveConfig, Friction, FrictionKind, GmsConfig, KarnoppConfig,
+    LuGreConfig, StribeckConfig,
 };
 use stiction_simulation::Recording;
 
@@ -123,9 +125,21 @@ impl FitPoint {
     /// # Errors
     /// As [`friction`](Self::friction).
     pub fn scenario(&self, kind: FrictionKind) -> Result<CircleScenario, Error> {
+        self.scenario_on(kind, DriveConfig::paper())
+    }
+
+    /// [`scenario`](Self::scenario) with the axes on `drive` instead of the paper's ideal one.
+    ///
+    /// # Errors
+    /// As [`friction`](Self::friction).
+    pub fn scenario_on(
+        &self,
+        kind: FrictionKind,
+        drive: DriveConfig<f64>,
+    ) -> Result<CircleScenario, Error> {
         let paper = CircleScenario::paper();
         let scenario = CircleScenario {
-            axis: stiction_simulation::Axis { friction: self.friction(kind)?, ..paper.axis },
+            axis: stiction_simulation::Axis { friction: self.friction(kind)?, drive, ..paper.axis },
             bandwidth: 2.0 * PI * self.bandwidth_hz,
             velocity_filter: self.velocity_filter_s,
             recording: Recording::Plate,
@@ -331,7 +345,20 @@ pub fn crest_floor(crest: [f64; 2]) -> f64 {
 /// # Errors
 /// An invalid parameter (see [`FitPoint::friction`]), or a scenario the loop cannot run.
 pub fn evaluate(kind: FrictionKind, point: FitPoint) -> Result<Evaluation, Error> {
-    let scenario = point.scenario(kind)?;
+    evaluate_on(kind, point, DriveConfig::paper())
+}
+
+/// [`evaluate`] with the axes on `drive` ([`FitPoint::scenario_on`]): whether the drive's
+/// elements change the errors' shape where the friction cannot.
+///
+/// # Errors
+/// As [`evaluate`], and a drive the axis cannot carry.
+pub fn evaluate_on(
+    kind: FrictionKind,
+    point: FitPoint,
+    drive: DriveConfig<f64>,
+) -> Result<Evaluation, Error> {
+    let scenario = point.scenario_on(kind, drive)?;
     let design = scenario.design()?;
     let pid = scenario.run_with_design(Method::Pid, &design)?;
     let reversed = scenario.run_with_design(Method::ReversedIntegral, &design)?;
@@ -342,7 +369,7 @@ pub fn evaluate(kind: FrictionKind, point: FitPoint) -> Result<Evaluation, Error
 }
 
 /// How hard [`fit`] searches.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub struct FitOptions {
     /// Levels per grid unknown ([`Unknown::GRID`]): the centres of as many equal cells of each
     /// bound, so 3 levels give 81 points on a model with all four.
@@ -351,6 +378,8 @@ pub struct FitOptions {
     pub starts: usize,
     /// Nelder-Mead iterations of each refinement (0: the grid's best point).
     pub iterations: u64,
+    /// The axes' drive train, fixed during the search ([`DriveConfig::paper`]: the ideal one).
+    pub drive: DriveConfig<f64>,
 }
 
 /// The best set [`fit`] found for one model.
@@ -403,6 +432,7 @@ pub fn fit(kind: FrictionKind, options: FitOptions) -> Result<FitResult, Error> 
     let unknowns = Unknown::of(kind);
     let search = Search {
         kind,
+        drive: options.drive,
         unknowns: &unknowns,
         runs: AtomicUsize::new(0),
         crest: Mutex::new([0.0; 2]),
@@ -420,13 +450,13 @@ pub fn fit(kind: FrictionKind, options: FitOptions) -> Result<FitResult, Error> 
     let refined: Vec<Evaluation> = starts
         .par_iter()
         .map(|start| search.refine(start, step, options.iterations))
-        .map(|u| evaluate(kind, round(point_at(&unknowns, &clamped(&u)))))
+        .map(|u| evaluate_on(kind, round(point_at(&unknowns, &clamped(&u))), options.drive))
         .collect::<Result<_, _>>()?;
     search.runs.fetch_add(refined.len(), Ordering::Relaxed);
     let best = refined
         .into_iter()
         .min_by(|a, b| a.cost().total_cmp(&b.cost()))
-        .map_or_else(|| evaluate(kind, round(FitPoint::paper())), Ok)?;
+        .map_or_else(|| evaluate_on(kind, round(FitPoint::paper()), options.drive), Ok)?;
     let highest_crest_factors = *search.crest.lock().unwrap_or_else(PoisonError::into_inner);
     Ok(FitResult { best, evaluations: search.runs.into_inner(), highest_crest_factors })
 }
@@ -494,6 +524,7 @@ const FAILED: f64 = 1e3;
 /// they had (shared by the parallel grid and refinements).
 struct Search<'a> {
     kind: FrictionKind,
+    drive: DriveConfig<f64>,
     unknowns: &'a [Unknown],
     runs: AtomicUsize,
     crest: Mutex<[f64; 2]>,
@@ -507,7 +538,7 @@ impl Search<'_> {
         self.runs.fetch_add(1, Ordering::Relaxed);
         let inside = clamped(u);
         let outside: f64 = u.iter().zip(&inside).map(|(a, b)| (a - b) * (a - b)).sum();
-        let run = match evaluate(self.kind, point_at(self.unknowns, &inside)) {
+        let run = match evaluate_on(self.kind, point_at(self.unknowns, &inside), self.drive) {
             Ok(e) if e.followed => {
                 let mut crest = self.crest.lock().unwrap_or_else(PoisonError::into_inner);
                 let new = e.crest_factors();
