@@ -1,6 +1,7 @@
 //! The nonlinear slip phases (a Stribeck curve below its saturation speed), integrated to
 //! rounding: an adaptive Dormand-Prince 5(4) pair with a tolerance near the machine epsilon, and
-//! the phase's end located by bisection on the step.
+//! the phase's end located by bisection on the step (its signs known outside a bracket that
+//! regula falsi narrows first).
 //!
 //! Hand-written: the phases are short, stop at an event inside a step, and run millions of times
 //! in a grid; a general ODE crate's allocation and dense output are not needed for that.
@@ -124,6 +125,11 @@ pub(crate) fn integrate<const N: usize>(
 
 /// The event inside the step of `dt` from `y` at time `t`, by bisection on the step's length:
 /// the latest state before the sign change (its function still `> 0`) and its time.
+///
+/// The bisection's answer, found in fewer steps: regula falsi ([`bracket`]) first narrows the
+/// sign change to a few hundred ulps of the step in a few steps, and the bisection then only
+/// evaluates the midpoints inside that bracket widened by its width; outside it their signs are
+/// known (one sign change in a step), so it takes the same halvings to the same end.
 fn locate<const N: usize>(
     f: &impl Fn(&[f64; N]) -> [f64; N],
     event: &impl Fn(&[f64; N]) -> f64,
@@ -131,20 +137,78 @@ fn locate<const N: usize>(
     t: f64,
     dt: f64,
 ) -> End<N> {
-    let (mut low, mut high, mut state) = (0.0, dt, y);
+    let at = |length: f64| step(f, (&y, &slope), length, floor).0;
+    let (before, after) = bracket(&at, event, (event(&y), event(&at(dt))), dt);
+    // Signs are trusted only a bracket's width away from its ends: next to the sign change the
+    // event's rounding can flip them, and the bisection's own evaluations decide there.
+    let width = after - before;
+    let (before, after) = (before - width, after + width);
+    let (mut low, mut high, mut state) = (0.0, dt, Some(y));
     for _ in 0..BISECTIONS {
         let mid = 0.5 * (low + high);
         if mid <= low || mid >= high {
             break;
         }
-        let (y_mid, _, _) = step(f, (&y, &slope), mid, floor);
-        if event(&y_mid) > 0.0 {
-            (low, state) = (mid, y_mid);
-        } else {
+        if mid <= before {
+            (low, state) = (mid, None);
+        } else if mid >= after {
             high = mid;
+        } else {
+            let y_mid = at(mid);
+            if event(&y_mid) > 0.0 {
+                (low, state) = (mid, Some(y_mid));
+            } else {
+                high = mid;
+            }
         }
     }
-    End::Event { time: t + low, state }
+    End::Event { time: t + low, state: state.unwrap_or_else(|| at(low)) }
+}
+
+/// Step lengths `(before, after)` in `[0, dt]` around the event of the steps `at`, its function
+/// `> 0` at `before` (or `before = 0`) and `<= 0` at `after`, within `2^10` ulps of `dt` of each
+/// other unless the iterations run out: the Illinois variant of regula falsi, since the event of
+/// a step's result is smooth in its length. `g` is the function at both ends of the step.
+fn bracket<const N: usize>(
+    at: &impl Fn(f64) -> [f64; N],
+    event: &impl Fn(&[f64; N]) -> f64,
+    (mut g_low, mut g_high): (f64, f64),
+    dt: f64,
+) -> (f64, f64) {
+    let resolution = 1024.0 * f64::EPSILON * dt;
+    let (mut low, mut high) = (0.0, dt);
+    // Which end the last iteration moved (+1 the low end, -1 the high one).
+    let mut side = 0;
+    for _ in 0..BISECTIONS {
+        if high - low <= resolution {
+            break;
+        }
+        // Kept a quarter of the resolution inside: a point at an end steps just past it, which
+        // closes the bracket on the sign change from the other side.
+        let margin = 0.25 * resolution;
+        let secant = low + (high - low) * g_low / (g_low - g_high);
+        let mid = if secant.is_finite() {
+            secant.clamp(low + margin, high - margin)
+        } else {
+            0.5 * (low + high)
+        };
+        let g = event(&at(mid));
+        if g > 0.0 {
+            (low, g_low) = (mid, g);
+            // The other end kept twice in a row: halve its value so the secant moves it.
+            if side == 1 {
+                g_high *= 0.5;
+            }
+            side = 1;
+        } else {
+            (high, g_high) = (mid, g);
+            if side == -1 {
+                g_low *= 0.5;
+            }
+            side = -1;
+        }
+    }
+    (low, high)
 }
 
 #[cfg(test)]
@@ -164,5 +228,36 @@ mod tests {
         let end = integrate(f, |_| 1.0, [1.0, 0.0], 1.0, (0.1, [1.0; 2]), |_, _| {}).unwrap();
         let End::Elapsed { state } = end else { panic!("an event") };
         assert_relative_eq!(state[0], 1f64.cos(), max_relative = 1e-11);
+    }
+
+    #[test]
+    fn an_event_is_located_as_bisection_alone_locates_it_in_fewer_steps() {
+        // x'' = -x from (1, 0), one step of 2 s over the zero near pi / 2.
+        let calls = core::cell::Cell::new(0_usize);
+        let f = |y: &[f64; 2]| {
+            calls.set(calls.get() + 1);
+            [y[1], -y[0]]
+        };
+        let (y, floor, dt) = ([1.0, 0.0], [1.0; 2], 2.0);
+        let slope = f(&y);
+        // Bisection alone, every midpoint evaluated.
+        let (mut low, mut high, mut expected) = (0.0, dt, y);
+        for _ in 0..BISECTIONS {
+            let mid = 0.5 * (low + high);
+            if mid <= low || mid >= high {
+                break;
+            }
+            let (y_mid, _, _) = step(&f, (&y, &slope), mid, &floor);
+            if y_mid[0] > 0.0 {
+                (low, expected) = (mid, y_mid);
+            } else {
+                high = mid;
+            }
+        }
+        calls.set(0);
+        let end = locate(&f, &|y| y[0], (y, slope, &floor), 0.0, dt);
+        assert_eq!(end, End::Event { time: low, state: expected });
+        // Bisection alone takes some 50 steps of 6 evaluations here.
+        assert!(calls.get() <= 6 * 25, "{} evaluations", calls.get());
     }
 }
