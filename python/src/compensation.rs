@@ -13,7 +13,7 @@ use stiction::controllers::{
     SlotineLiConfig,
 };
 
-use crate::controller::{Law, PyPid, period, reduce, step};
+use crate::controller::{Law, PyPid, law_methods, step};
 use crate::convert::{from_args, from_py, to_py};
 use crate::errors::from_config;
 
@@ -27,67 +27,22 @@ use crate::errors::from_config;
 #[derive(Clone)]
 pub struct PySlotineLi(pub SlotineLi<f64>);
 
-#[pymethods]
-impl PySlotineLi {
-    /// Builds the law from a configuration dict or keywords, for the period `period_s` (s).
-    #[new]
-    #[pyo3(signature = (config = None, *, period_s, **kwargs))]
-    fn new(
-        config: Option<&Bound<'_, PyAny>>,
-        period_s: f64,
-        kwargs: Option<&Bound<'_, PyDict>>,
-    ) -> PyResult<Self> {
-        let config: SlotineLiConfig<f64> = from_args(config, kwargs)?;
-        SlotineLi::new(config, period(period_s)?).map(Self).map_err(from_config)
+law_methods!(
+    PySlotineLi,
+    SlotineLi,
+    SlotineLiConfig,
+    "One control period, as `Pid.step`: the references (m, m/s, m/s²) and the measured
+position (m) and velocity (m/s); returns `command` and its terms (A): the PD on the sliding
+variable as `proportional` and `derivative`, the friction estimate times the sign as
+`integral`, the inertia feed-forward as `feedforward`.",
+    {
+        /// The friction estimate `delta` (A).
+        #[getter]
+        fn estimate(&self) -> f64 {
+            self.0.estimate()
+        }
     }
-
-    /// The configuration as a dict, as in a configuration file.
-    fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
-        to_py(py, self.0.config())
-    }
-
-    /// Pickles as a fresh law of the same configuration and period (the state is not kept).
-    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<Bound<'py, PyTuple>> {
-        let dict = slf.borrow().to_dict(slf.py())?;
-        reduce(slf.get_type().as_any(), slf.borrow().0.period(), (dict,))
-    }
-
-    /// The period the law is built for (s).
-    #[getter]
-    fn period_s(&self) -> f64 {
-        self.0.period().seconds()
-    }
-
-    /// One control period, as `Pid.step`: the references (m, m/s, m/s²) and the measured
-    /// position (m) and velocity (m/s); returns `command` and its terms (A): the PD on the
-    /// sliding variable as `proportional` and `derivative`, the friction estimate times the
-    /// sign as `integral`, the inertia feed-forward as `feedforward`.
-    #[pyo3(signature = (reference_position, reference_velocity, position, velocity, reference_acceleration = 0.0))]
-    fn step<'py>(
-        &mut self,
-        py: Python<'py>,
-        reference_position: f64,
-        reference_velocity: f64,
-        position: f64,
-        velocity: f64,
-        reference_acceleration: f64,
-    ) -> PyResult<Bound<'py, PyDict>> {
-        let reference =
-            Reference::new(reference_position, reference_velocity, reference_acceleration);
-        step(py, &mut self.0, &reference, &Measurement::new(position, velocity))
-    }
-
-    /// The friction estimate `delta` (A).
-    #[getter]
-    fn estimate(&self) -> f64 {
-        self.0.estimate()
-    }
-
-    /// Back to the initial state.
-    fn reset(&mut self) {
-        self.0.reset();
-    }
-}
+);
 
 /// Declares the Python class of a compensator: its configuration (validated as the Rust one),
 /// `to_dict`, pickling through the dict and equality; the compensator itself is built for its

@@ -54,6 +54,77 @@ pub fn reduce<'py>(
     (partial, args).into_pyobject(py)
 }
 
+/// The Python methods every stand-alone law class built for a period shares (`SlotineLi`,
+/// `DwellReversedPid`): construction from a configuration dict or keywords for `period_s`,
+/// `to_dict`, pickling through the dict and the period, `period_s`, `step` (documented by
+/// `$step_doc`) and `reset`; `$extra` adds the class's own getters. One `#[pymethods]` block
+/// per class is all PyO3 allows without its `multiple-pymethods` feature, hence one macro for
+/// the whole block.
+macro_rules! law_methods {
+    ($class:ident, $law:ident, $config:ident, $step_doc:literal, { $($extra:tt)* }) => {
+        #[pymethods]
+        impl $class {
+            /// Builds the law from a configuration dict or keywords, for the period `period_s` (s).
+            #[new]
+            #[pyo3(signature = (config = None, *, period_s, **kwargs))]
+            fn new(
+                config: Option<&Bound<'_, PyAny>>,
+                period_s: f64,
+                kwargs: Option<&Bound<'_, pyo3::types::PyDict>>,
+            ) -> PyResult<Self> {
+                let config: $config<f64> = $crate::convert::from_args(config, kwargs)?;
+                let period = $crate::controller::period(period_s)?;
+                $law::new(config, period).map(Self).map_err($crate::errors::from_config)
+            }
+
+            /// The configuration as a dict, as in a configuration file (infinite entries left out).
+            fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+                $crate::convert::to_py(py, self.0.config())
+            }
+
+            /// Pickles as a fresh law of the same configuration and period (the state is not kept).
+            fn __reduce__<'py>(
+                slf: &Bound<'py, Self>,
+            ) -> PyResult<Bound<'py, pyo3::types::PyTuple>> {
+                let dict = slf.borrow().to_dict(slf.py())?;
+                $crate::controller::reduce(slf.get_type().as_any(), slf.borrow().0.period(), (dict,))
+            }
+
+            /// The period the law is built for (s).
+            #[getter]
+            fn period_s(&self) -> f64 {
+                self.0.period().seconds()
+            }
+
+            #[doc = $step_doc]
+            #[pyo3(signature = (reference_position, reference_velocity, position, velocity, reference_acceleration = 0.0))]
+            fn step<'py>(
+                &mut self,
+                py: Python<'py>,
+                reference_position: f64,
+                reference_velocity: f64,
+                position: f64,
+                velocity: f64,
+                reference_acceleration: f64,
+            ) -> PyResult<Bound<'py, pyo3::types::PyDict>> {
+                use stiction::controllers::{Measurement, Reference};
+                let reference =
+                    Reference::new(reference_position, reference_velocity, reference_acceleration);
+                let measurement = Measurement::new(position, velocity);
+                $crate::controller::step(py, &mut self.0, &reference, &measurement)
+            }
+
+            /// Back to the initial state.
+            fn reset(&mut self) {
+                stiction::controllers::Controller::reset(&mut self.0);
+            }
+
+            $($extra)*
+        }
+    };
+}
+pub(crate) use law_methods;
+
 /// A default configuration's dict: `PidConfig::new(kp, ki, kd)`, a parallel PID on the error with
 /// no feed-forward, filter or limits, to change and pass to `Pid` or `ReversedPid`.
 #[pyfunction]
